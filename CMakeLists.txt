@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.20)
+project(vgpu LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(VGPU_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(VGPU_TESTS "Build the unit tests" ON)
+option(VGPU_BENCH "Build the benchmarks" ON)
+
+# Project code: warnings are errors. Applied per target through vgpu_target().
+set(VGPU_WARNINGS -Wall -Wextra -Werror -Wno-missing-field-initializers)
+if(VGPU_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Threads REQUIRED)
+find_package(SPIRV-Tools REQUIRED)
+find_package(SPIRV-Tools-opt REQUIRED)
+find_package(glslang REQUIRED)
+find_package(glm REQUIRED)
+find_package(PNG REQUIRED)
+
+# vgpu_target(NAME): apply the project's flags to a target we own.
+function(vgpu_target name)
+  target_compile_options(${name} PRIVATE ${VGPU_WARNINGS})
+endfunction()
+
+if(VGPU_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+endif()
+
+foreach(module frontend vm builtins raster runtime cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()
+if(VGPU_TESTS)
+  add_subdirectory(tests)
+endif()
+if(VGPU_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

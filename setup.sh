@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs every Debian package vgpu's build, tests and CI need, then builds
+# build/vgpu (and build-asan/ with VGPU_SANITIZE=1). Run as root on Debian 12.
+set -euo pipefail
+cd "$(dirname "$0")"
+
+packages=(
+  build-essential cmake pkg-config
+  glslang-dev glslang-tools spirv-tools spirv-headers
+  libglm-dev libgtest-dev libgmock-dev libbenchmark-dev libpng-dev
+  libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
+  piglit
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -q
+  apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+jobs=$(nproc)
+cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+cmake --build build -j"$jobs"
+if [ "${VGPU_SANITIZE:-0}" = 1 ]; then
+  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DVGPU_SANITIZE=ON -DVGPU_BENCH=OFF >/dev/null
+  cmake --build build-asan -j"$jobs"
+fi
