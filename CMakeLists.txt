@@ -37,8 +37,11 @@ if(VGPU_TESTS)
   find_package(GTest REQUIRED)
 endif()
 
+# VGPU_MODULES restricts the build to some modules (for working on one part while
+# another is unfinished); the default builds everything.
+set(VGPU_MODULES "frontend;vm;builtins;raster;runtime;cli" CACHE STRING "modules to build")
 foreach(module frontend vm builtins raster runtime cli)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+  if(module IN_LIST VGPU_MODULES AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()
 endforeach()
