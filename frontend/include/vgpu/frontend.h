@@ -110,6 +110,26 @@ struct Shader {
   std::vector<Source> sources;      // as given, for the debugger's listings
 };
 
+// Implementation limits the compiled shaders see (gl_MaxLights, ...) and that a
+// device reports through glGetIntegerv: one table, so the two always agree.
+struct Limits {
+  int maxLights = 8;
+  int maxClipPlanes = 8;
+  int maxTextureUnits = 8;            // fixed-function units (GL_MAX_TEXTURE_UNITS)
+  int maxTextureCoords = 8;
+  int maxVertexAttribs = 16;
+  int maxVertexUniformComponents = 4096;
+  int maxFragmentUniformComponents = 4096;
+  int maxVaryingFloats = 128;         // GL_MAX_VARYING_FLOATS / _COMPONENTS
+  int maxVertexTextureImageUnits = 16;
+  int maxCombinedTextureImageUnits = 32;
+  int maxTextureImageUnits = 16;
+  int maxDrawBuffers = 8;
+  int maxSourceBytes = 4 << 20;       // per stage; larger sources are refused with a message
+  int maxNesting = 200;               // bracket nesting depth accepted by the frontend
+};
+const Limits& limits();
+
 struct Options {
   int defaultVersion = 110;  // used when a source has no #version
   bool debugInfo = true;     // keep OpLine/OpSource (and NonSemantic debug info where glslang emits it)

@@ -1,0 +1,33 @@
+// Internal steps of frontend::compile.
+#pragma once
+
+#include <vgpu/frontend.h>
+
+#include "spirv_module.h"
+
+namespace vgpu::frontend {
+
+// Rejects input glslang must not see: NUL/control bytes, invalid UTF-8, too large, too deeply nested.
+// Appends an error naming the file and line; returns false when the source is refused.
+bool checkSource(const Source& source, std::vector<Diagnostic>* diagnostics);
+
+// Output of the glslang step: SPIR-V straight from GlslangToSpv, plus what only the AST knows.
+struct GlslangOutput {
+  std::vector<uint32_t> spirv;
+  int version = 110;
+  bool es = false;
+  std::vector<Variable> declaredInputs;   // every global `attribute`/`varying in` declared, used or not
+  std::vector<Variable> declaredOutputs;  // every global `varying out` declared, used or not
+};
+bool compileWithGlslang(Stage stage, const std::vector<Source>& sources, const Options& options,
+                        GlslangOutput* out, std::vector<Diagnostic>* diagnostics);
+
+bool lowerBoolUniforms(spirv::Module& module, std::string* error);
+
+// Fills iface from the module (before bool lowering, so bools reflect as bools).
+void reflect(const spirv::Module& module, Stage stage, Interface* iface);
+
+// Line of the first declaration of `name` in the sources (0 when not found), for messages.
+int declarationLine(const std::vector<Source>& sources, const std::string& name, std::string* file);
+
+}  // namespace vgpu::frontend
