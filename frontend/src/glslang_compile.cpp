@@ -164,6 +164,7 @@ bool compileWithGlslang(Stage stage, const std::vector<Source>& sources, const O
     const char* name = sources[i].name.c_str();
     sh->setStringsWithLengthsAndNames(&text, &length, &name, 1);
     sh->setPreamble(kPreamble);
+    sh->setDebugInfo(options.debugInfo);  // keeps the source text for OpSource / DebugSource
     sh->setEnvInput(glslang::EShSourceGlsl, lang, glslang::EShClientNone, 0);
     if (!sh->parse(&res, options.defaultVersion, ENoProfile, false, false, messages)) parsed = false;
     parseLog(sh->getInfoLog(), {sources[i]}, diagnostics);
@@ -191,8 +192,6 @@ bool compileWithGlslang(Stage stage, const std::vector<Source>& sources, const O
   im->setSpv(spv);
   glslang::SpvOptions spvOptions;
   spvOptions.generateDebugInfo = options.debugInfo;
-  spvOptions.emitNonSemanticShaderDebugInfo = options.nonSemanticDebugInfo;
-  spvOptions.emitNonSemanticShaderDebugSource = options.nonSemanticDebugInfo;
   spvOptions.disableOptimizer = true;
   spv::SpvBuildLogger logger;
   glslang::GlslangToSpv(*im, out->spirv, &logger, &spvOptions);

@@ -5,7 +5,8 @@
 // bool with OpINotEqual against zero, so the rest of the module is unchanged.
 #include "passes.h"
 
-#include <functional>
+#include <algorithm>
+#include <iterator>
 
 namespace vgpu::frontend {
 
@@ -28,16 +29,30 @@ class BoolLowering {
       if (pointee && containsBool(pointee)) vars.push_back(in.operand(1));
     }
     if (vars.empty()) return true;
+    // New declarations, and the lowered variables after them, go at the end of the
+    // global section, where every type they use is already declared.
+    std::vector<Inst> decls;
+    std::vector<Inst> movedVars;
     for (uint32_t var : vars) {
-      size_t at = m_.defs.at(var);
-      std::vector<Inst> decls;
-      uint32_t oldPtr = m_.insts[at].operand(0);
-      uint32_t newPtr = mapPointer(oldPtr, &decls);
-      Inst& v = m_.insts[at];
-      v.words[1] = newPtr;
+      Inst v = *m_.def(var);
+      v.words[1] = mapPointer(v.operand(0), &decls);
       if (v.operandCount() >= 4) v.words[4] = mapConstant(v.operand(3), &decls);
-      lowered_[var] = newPtr;
-      m_.insts.insert(m_.insts.begin() + long(at), decls.begin(), decls.end());
+      lowered_[var] = v.operand(0);
+      movedVars.push_back(v);
+    }
+    {
+      std::vector<Inst> rebuilt;
+      bool inserted = false;
+      for (const Inst& in : m_.insts) {
+        if (in.op == spv::OpFunction && !inserted) {
+          rebuilt.insert(rebuilt.end(), decls.begin(), decls.end());
+          rebuilt.insert(rebuilt.end(), movedVars.begin(), movedVars.end());
+          inserted = true;
+        }
+        if (in.op == spv::OpVariable && lowered_.count(in.operand(1))) continue;
+        rebuilt.push_back(in);
+      }
+      m_.insts = std::move(rebuilt);
       m_.index();
     }
     // Pass 2: rewrite access chains and loads inside functions.
@@ -67,12 +82,17 @@ class BoolLowering {
         convert(boolType, uintType, loaded, result, &out);
         continue;
       }
-      for (size_t i = 1; i < in.words.size(); ++i) {
-        if (in.op != spv::OpName && in.op != spv::OpDecorate && in.op != spv::OpEntryPoint &&
-            in.op != spv::OpMemberName && lowered_.count(in.words[i]) && !isLoweredDefinition(in)) {
-          *error = std::string("bool uniform lowering: unexpected use of a bool uniform by opcode ") +
-                   std::to_string(int(in.op));
-          return false;
+      // Any other use of a lowered pointer would see the new type: refuse rather than miscompile.
+      static const spv::Op pointerUsers[] = {spv::OpFunctionCall, spv::OpCopyMemory, spv::OpCopyMemorySized,
+                                             spv::OpCopyObject, spv::OpStore, spv::OpPhi, spv::OpSelect,
+                                             spv::OpPtrAccessChain};
+      if (std::find(std::begin(pointerUsers), std::end(pointerUsers), in.op) != std::end(pointerUsers)) {
+        for (size_t i = 1; i < in.words.size(); ++i) {
+          if (lowered_.count(in.words[i])) {
+            *error = std::string("bool uniform lowering: unsupported use of a bool uniform by ") +
+                     ("opcode " + std::to_string(int(in.op)));
+            return false;
+          }
         }
       }
       out.push_back(in);
@@ -102,11 +122,6 @@ class BoolLowering {
   }
 
  private:
-  bool isLoweredDefinition(const Inst& in) {
-    size_t ri = 0;
-    return in.op == spv::OpVariable && spirv::resultIdIndex(in.op, &ri) && lowered_.count(in.operand(ri));
-  }
-
   uint32_t pointeeOf(uint32_t ptrType) {
     const Inst* p = m_.def(ptrType);
     return p && p->op == spv::OpTypePointer ? p->operand(2) : 0;
@@ -193,16 +208,25 @@ class BoolLowering {
     uint32_t type = k.operand(0);
     uint32_t nt = mapType(type, decls);
     switch (k.op) {
-      case spv::OpConstantTrue: return findOrAdd(spv::OpConstant, {nt, 1}, decls, true);
-      case spv::OpConstantFalse: return findOrAdd(spv::OpConstant, {nt, 0}, decls, true);
+      case spv::OpConstantTrue: return addConstant(spv::OpConstant, nt, {1}, decls);
+      case spv::OpConstantFalse: return addConstant(spv::OpConstant, nt, {0}, decls);
       case spv::OpConstantComposite: {
-        std::vector<uint32_t> ops{nt};
-        for (size_t i = 2; i < k.operandCount(); ++i) ops.push_back(mapConstant(k.operand(i), decls));
-        return findOrAdd(spv::OpConstantComposite, ops, decls, true);
+        std::vector<uint32_t> parts;
+        for (size_t i = 2; i < k.operandCount(); ++i) parts.push_back(mapConstant(k.operand(i), decls));
+        return addConstant(spv::OpConstantComposite, nt, parts, decls);
       }
-      case spv::OpConstantNull: return findOrAdd(spv::OpConstantNull, {nt}, decls, true);
+      case spv::OpConstantNull: return addConstant(spv::OpConstantNull, nt, {}, decls);
       default: return c;
     }
+  }
+
+  // Constants take <result type> <result id> operands (types take only the id).
+  uint32_t addConstant(spv::Op op, uint32_t type, const std::vector<uint32_t>& values, std::vector<Inst>* decls) {
+    uint32_t id = m_.newId();
+    std::vector<uint32_t> ops{type, id};
+    ops.insert(ops.end(), values.begin(), values.end());
+    decls->push_back(makeInst(op, ops));
+    return id;
   }
 
   uint32_t nullOf(uint32_t type) {

@@ -132,8 +132,9 @@ const Limits& limits();
 
 struct Options {
   int defaultVersion = 110;  // used when a source has no #version
-  bool debugInfo = true;     // keep OpLine/OpSource (and NonSemantic debug info where glslang emits it)
-  bool nonSemanticDebugInfo = false;  // request NonSemantic.Shader.DebugInfo.100 as well
+  // Keep OpLine/OpSource (with the source text) and OpName. NonSemantic.Shader.DebugInfo.100 is not
+  // requested: glslang 12's generator crashes emitting it for intermediates parsed without a SPIR-V target.
+  bool debugInfo = true;
 };
 
 struct CompileResult {

@@ -1,0 +1,4 @@
+void main() {
+  gl_FragColor = vec4(1.0);
+  float x = ;
+}

@@ -1,0 +1,95 @@
+// The bad-input corpus: each input gets an error with a location, never a crash or a hang.
+#include <gtest/gtest.h>
+#include <vgpu/frontend.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fe = vgpu::frontend;
+
+namespace {
+
+fe::CompileResult compileFile(const std::filesystem::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << f.rdbuf();
+  return fe::compile(fe::Stage::Fragment, {{p.filename().string(), ss.str()}});
+}
+
+void expectError(const fe::CompileResult& r, const std::string& file) {
+  ASSERT_FALSE(r.ok()) << file;
+  ASSERT_FALSE(r.diagnostics.empty()) << file;
+  bool anyError = false;
+  for (const fe::Diagnostic& d : r.diagnostics) {
+    if (d.kind == fe::Diagnostic::Kind::Warning) continue;
+    anyError = true;
+    EXPECT_EQ(d.file, file) << d.str();
+    EXPECT_FALSE(d.message.empty());
+    EXPECT_EQ(d.kind, fe::Diagnostic::Kind::Error) << d.str();
+  }
+  EXPECT_TRUE(anyError) << file;
+}
+
+}  // namespace
+
+TEST(BadInput, EveryCorpusFileIsRejectedWithALocation) {
+  std::filesystem::path dir = std::filesystem::path(VGPU_FRONTEND_TEST_DIR) / "bad_input";
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    SCOPED_TRACE(entry.path().string());
+    expectError(compileFile(entry.path()), entry.path().filename().string());
+    ++count;
+  }
+  EXPECT_GE(count, 10);
+}
+
+TEST(BadInput, InvalidUtf8NamesTheLine) {
+  auto r = fe::compile(fe::Stage::Fragment, {{"u.frag", "void main() {\n  gl_FragColor = vec4(1.0);\n}\n// \xff\n"}});
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.diagnostics[0].line, 4);
+  EXPECT_NE(r.diagnostics[0].message.find("UTF-8"), std::string::npos);
+}
+
+TEST(BadInput, ValidUtf8InCommentsIsAccepted) {
+  auto r = fe::compile(fe::Stage::Fragment, {{"u.frag", "// caf\xc3\xa9\nvoid main() { gl_FragColor = vec4(1.0); }\n"}});
+  EXPECT_TRUE(r.ok()) << r.log();
+}
+
+TEST(BadInput, TenThousandNestedParentheses) {
+  std::string text = "void main() { float x = " + std::string(10000, '(') + "1.0" + std::string(10000, ')') +
+                     "; gl_FragColor = vec4(x); }\n";
+  auto r = fe::compile(fe::Stage::Fragment, {{"deep.frag", text}});
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.diagnostics[0].line, 1);
+  EXPECT_NE(r.diagnostics[0].message.find("nested"), std::string::npos);
+}
+
+TEST(BadInput, ModerateNestingStillCompiles) {
+  std::string text = "void main() { float x = " + std::string(100, '(') + "1.0" + std::string(100, ')') +
+                     "; gl_FragColor = vec4(x); }\n";
+  auto r = fe::compile(fe::Stage::Fragment, {{"deep.frag", text}});
+  EXPECT_TRUE(r.ok()) << r.log();
+}
+
+TEST(BadInput, TenMegabyteSource) {
+  std::string text = "void main() { float x = 0.0;\n";
+  while (text.size() < 10u << 20) text += "x = x + 1.0;\n";
+  text += "gl_FragColor = vec4(x); }\n";
+  auto r = fe::compile(fe::Stage::Fragment, {{"huge.frag", text}});
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.diagnostics[0].message.find("MiB"), std::string::npos);
+}
+
+TEST(BadInput, UnterminatedComment) {
+  auto r = fe::compile(fe::Stage::Fragment, {{"c.frag", "void main() { gl_FragColor = vec4(1.0); }\n/* open\n\n"}});
+  ASSERT_FALSE(r.ok());
+  EXPECT_GE(r.diagnostics[0].line, 2);
+  EXPECT_NE(r.diagnostics[0].message.find("comment"), std::string::npos);
+}
+
+TEST(BadInput, NoSources) {
+  auto r = fe::compile(fe::Stage::Vertex, {});
+  ASSERT_FALSE(r.ok());
+  EXPECT_FALSE(r.diagnostics.empty());
+}

@@ -1,0 +1,222 @@
+#include <gtest/gtest.h>
+#include <vgpu/frontend.h>
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+namespace fe = vgpu::frontend;
+
+namespace {
+
+std::string readShader(const std::string& name) {
+  std::ifstream f(std::string(VGPU_FRONTEND_TEST_DIR) + "/shaders/" + name);
+  std::ostringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+fe::CompileResult compileText(fe::Stage stage, const std::string& text, const std::string& name = "test.glsl") {
+  return fe::compile(stage, {fe::Source{name, text}});
+}
+
+const fe::Uniform* findUniform(const fe::Shader& sh, const std::string& name) {
+  for (const fe::Uniform& u : sh.iface.uniforms)
+    if (u.name == name) return &u;
+  return nullptr;
+}
+
+const fe::Variable* findVar(const std::vector<fe::Variable>& vars, const std::string& name) {
+  for (const fe::Variable& v : vars)
+    if (v.name == name) return &v;
+  return nullptr;
+}
+
+bool contains(const std::vector<std::string>& v, const std::string& s) {
+  return std::find(v.begin(), v.end(), s) != v.end();
+}
+
+}  // namespace
+
+TEST(Frontend, LectureExampleCompilesAndValidates) {
+  auto vs = fe::compile(fe::Stage::Vertex, {{"normals.vert", readShader("normals.vert")}});
+  ASSERT_TRUE(vs.ok()) << vs.log();
+  auto fs = fe::compile(fe::Stage::Fragment, {{"normals.frag", readShader("normals.frag")}});
+  ASSERT_TRUE(fs.ok()) << fs.log();
+  EXPECT_EQ(fe::validate(vs.shader->spirv), "");
+  EXPECT_EQ(fe::validate(fs.shader->spirv), "");
+  EXPECT_EQ(vs.shader->version, 110);
+  // ftransform() is lowered to the fixed-function transform.
+  EXPECT_TRUE(contains(vs.shader->iface.builtinsRead, "gl_ModelViewProjectionMatrix"));
+  EXPECT_TRUE(contains(vs.shader->iface.builtinsRead, "gl_Vertex"));
+  EXPECT_TRUE(contains(vs.shader->iface.builtinsRead, "gl_Normal"));
+  EXPECT_TRUE(contains(vs.shader->iface.builtinsWritten, "gl_Position"));
+  const fe::Variable* color = findVar(vs.shader->iface.outputs, "color");
+  ASSERT_NE(color, nullptr);
+  EXPECT_EQ(color->type.glsl(), "vec4");
+  EXPECT_TRUE(fe::link(vs.shader.get(), fs.shader.get()).ok());
+  EXPECT_TRUE(contains(fs.shader->iface.builtinsWritten, "gl_FragColor"));
+}
+
+TEST(Frontend, DebugInformationIsKept) {
+  auto vs = fe::compile(fe::Stage::Vertex, {{"normals.vert", readShader("normals.vert")}});
+  ASSERT_TRUE(vs.ok()) << vs.log();
+  std::string dis = fe::disassemble(vs.shader->spirv);
+  EXPECT_NE(dis.find("OpLine"), std::string::npos);
+  EXPECT_NE(dis.find("OpSource GLSL 110"), std::string::npos);
+  EXPECT_NE(dis.find("OpString \"normals.vert\""), std::string::npos);
+  EXPECT_NE(dis.find("OpName %color \"color\""), std::string::npos);
+}
+
+TEST(Frontend, EveryBuiltInStateMemberReflects) {
+  auto vs = fe::compile(fe::Stage::Vertex, {{"builtin_state.vert", readShader("builtin_state.vert")}});
+  ASSERT_TRUE(vs.ok()) << vs.log();
+  const fe::Shader& sh = *vs.shader;
+  for (const char* member : {"ambient", "diffuse", "specular", "position", "halfVector", "spotDirection",
+                             "spotExponent", "spotCutoff", "spotCosCutoff", "constantAttenuation",
+                             "linearAttenuation", "quadraticAttenuation"}) {
+    for (int light = 0; light < fe::limits().maxLights; ++light) {
+      std::string name = "gl_LightSource[" + std::to_string(light) + "]." + member;
+      const fe::Uniform* u = findUniform(sh, name);
+      ASSERT_NE(u, nullptr) << name;
+      EXPECT_TRUE(u->builtin);
+    }
+  }
+  EXPECT_EQ(findUniform(sh, "gl_LightSource[8].ambient"), nullptr) << "GL 2.1 has 8 lights";
+  const fe::Uniform* spot = findUniform(sh, "gl_LightSource[1].spotDirection");
+  ASSERT_NE(spot, nullptr);
+  EXPECT_EQ(spot->type.glsl(), "vec3");
+  // 5 vec4 (ambient ... halfVector) + vec3 spotDirection + 6 floats = 29 scalars per light.
+  EXPECT_EQ(findUniform(sh, "gl_LightSource[1].ambient")->scalarOffset, 29u);
+  EXPECT_EQ(spot->scalarOffset, 29u + 20u);
+  for (const char* m : {"emission", "ambient", "diffuse", "specular", "shininess"})
+    EXPECT_NE(findUniform(sh, std::string("gl_FrontMaterial.") + m), nullptr) << m;
+  EXPECT_NE(findUniform(sh, "gl_LightModel.ambient"), nullptr);
+  const fe::Uniform* tm = findUniform(sh, "gl_TextureMatrix[0]");
+  ASSERT_NE(tm, nullptr);
+  EXPECT_EQ(tm->type.glsl(), "mat4");
+  EXPECT_EQ(findUniform(sh, "gl_NormalMatrix")->type.glsl(), "mat3");
+  for (const char* m : {"gl_ModelViewMatrix", "gl_ProjectionMatrix", "gl_ModelViewProjectionMatrix",
+                        "gl_ModelViewMatrixInverse", "gl_ProjectionMatrixInverse",
+                        "gl_ModelViewProjectionMatrixInverse", "gl_ModelViewMatrixTranspose",
+                        "gl_ModelViewMatrixInverseTranspose", "gl_ModelViewProjectionMatrixInverseTranspose",
+                        "gl_NormalScale"}) {
+    EXPECT_NE(findUniform(sh, m), nullptr) << m;
+    EXPECT_TRUE(contains(sh.iface.builtinsRead, m)) << m;
+  }
+  EXPECT_TRUE(contains(sh.iface.builtinsRead, "gl_LightSource"));
+  EXPECT_TRUE(contains(sh.iface.builtinsRead, "gl_FrontMaterial"));
+  EXPECT_TRUE(contains(sh.iface.builtinsRead, "gl_LightModel"));
+}
+
+TEST(Frontend, UserInterfaceReflectsGLNamesTypesAndInitializers) {
+  auto vs = fe::compile(fe::Stage::Vertex, {{"user_interface.vert", readShader("user_interface.vert")}});
+  ASSERT_TRUE(vs.ok()) << vs.log();
+  const fe::Shader& sh = *vs.shader;
+  EXPECT_EQ(sh.version, 120);
+  const fe::Variable* pos = findVar(sh.iface.inputs, "position");
+  ASSERT_NE(pos, nullptr);
+  EXPECT_EQ(pos->type.glsl(), "vec3");
+  EXPECT_FALSE(pos->builtin);
+  ASSERT_NE(findVar(sh.iface.inputs, "uv"), nullptr);
+  EXPECT_EQ(findVar(sh.iface.outputs, "v_color")->type.glsl(), "vec3");
+
+  const fe::Uniform* mvp = findUniform(sh, "mvp");
+  ASSERT_NE(mvp, nullptr);
+  EXPECT_EQ(mvp->type.glsl(), "mat4");
+  const fe::Uniform* l2 = findUniform(sh, "lights[2].color");
+  ASSERT_NE(l2, nullptr);
+  EXPECT_EQ(l2->type.glsl(), "vec3");
+  EXPECT_EQ(l2->variable, "lights");
+  EXPECT_EQ(l2->scalarOffset, 2u * 6u + 3u);
+  const fe::Uniform* w = findUniform(sh, "weights[0]");
+  ASSERT_NE(w, nullptr);
+  EXPECT_EQ(w->arraySize, 4);
+  EXPECT_EQ(w->elementStride, 1u);
+  const fe::Uniform* scale = findUniform(sh, "scale");
+  ASSERT_NE(scale, nullptr);
+  EXPECT_EQ(scale->initializer, (std::vector<double>{2.0, 3.0}));
+  const fe::Uniform* enabled = findUniform(sh, "enabled");
+  ASSERT_NE(enabled, nullptr);
+  EXPECT_EQ(enabled->type.base, fe::BaseType::Bool) << "bool uniforms reflect as bool after lowering";
+
+  auto fs = fe::compile(fe::Stage::Fragment, {{"user_interface.frag", readShader("user_interface.frag")}});
+  ASSERT_TRUE(fs.ok()) << fs.log();
+  const fe::Uniform* tex = findUniform(*fs.shader, "tex");
+  ASSERT_NE(tex, nullptr);
+  EXPECT_EQ(tex->type.base, fe::BaseType::Sampler2D);
+  EXPECT_TRUE(fe::link(vs.shader.get(), fs.shader.get()).ok());
+}
+
+TEST(Frontend, BoolUniformsOfEveryShapeValidate) {
+  auto r = compileText(fe::Stage::Fragment,
+                       "#version 120\n"
+                       "uniform bool b; uniform bvec3 bv; uniform bool arr[3];\n"
+                       "uniform struct S { bool on; bvec2 two; float f; } s[2];\n"
+                       "uniform bool init = true;\n"
+                       "void main() {\n"
+                       "  S copy = s[1];\n"
+                       "  bool any3 = any(bv) || arr[2] || copy.on || s[0].two.y || init;\n"
+                       "  gl_FragColor = vec4((b && any3) ? 1.0 : 0.0, copy.f, 0.0, 1.0);\n"
+                       "}\n");
+  ASSERT_TRUE(r.ok()) << r.log();
+  EXPECT_EQ(fe::validate(r.shader->spirv), "");
+  EXPECT_NE(findUniform(*r.shader, "s[1].two"), nullptr);
+  EXPECT_EQ(findUniform(*r.shader, "s[1].two")->type.glsl(), "bvec2");
+  EXPECT_EQ(findUniform(*r.shader, "init")->initializer, std::vector<double>{1.0});
+}
+
+TEST(Frontend, VersionsAndDefaults) {
+  auto es = compileText(fe::Stage::Fragment,
+                        "#version 100\nprecision mediump float;\nvoid main() { gl_FragColor = vec4(1.0); }\n");
+  ASSERT_TRUE(es.ok()) << es.log();
+  EXPECT_TRUE(es.shader->es);
+  EXPECT_EQ(es.shader->version, 100);
+  auto v130 = compileText(fe::Stage::Fragment, "#version 130\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n");
+  ASSERT_TRUE(v130.ok()) << v130.log();
+  EXPECT_EQ(v130.shader->version, 130);
+  fe::Options o;
+  o.defaultVersion = 120;
+  auto d = fe::compile(fe::Stage::Fragment, {{"x.frag", "void main() { gl_FragColor = vec4(1.0); }\n"}}, o);
+  ASSERT_TRUE(d.ok()) << d.log();
+  EXPECT_EQ(d.shader->version, 120);
+}
+
+TEST(Frontend, SeveralCompilationUnitsMakeOneStage) {
+  auto r = fe::compile(fe::Stage::Fragment,
+                       {{"a.frag", "vec4 color();\nvoid main() { gl_FragColor = color(); }\n"},
+                        {"b.frag", "vec4 color() { return vec4(0.5); }\n"}});
+  ASSERT_TRUE(r.ok()) << r.log();
+  auto missing = fe::compile(fe::Stage::Fragment, {{"a.frag", "vec4 color();\nvoid main() { gl_FragColor = color(); }\n"}});
+  EXPECT_FALSE(missing.ok());
+}
+
+TEST(Frontend, ErrorsCarryFileAndLine) {
+  auto r = compileText(fe::Stage::Fragment, "void main() {\n  gl_FragColor = vec4(1.0);\n  float x = ;\n}\n",
+                       "broken.frag");
+  ASSERT_FALSE(r.ok());
+  ASSERT_FALSE(r.diagnostics.empty());
+  EXPECT_EQ(r.diagnostics[0].file, "broken.frag");
+  EXPECT_EQ(r.diagnostics[0].line, 3);
+  EXPECT_EQ(r.diagnostics[0].str().rfind("broken.frag:3: error: ", 0), 0u) << r.diagnostics[0].str();
+
+  auto undeclared = compileText(fe::Stage::Vertex, "void main() {\n\n\n\n  gl_Position = nowhere;\n}\n", "u.vert");
+  ASSERT_FALSE(undeclared.ok());
+  EXPECT_EQ(undeclared.diagnostics[0].line, 5);
+  EXPECT_NE(undeclared.diagnostics[0].message.find("nowhere"), std::string::npos);
+}
+
+TEST(Frontend, FirstLineOffsetsLocations) {
+  fe::Source s{"test.shader_test", "void main() {\n  gl_FragColor = vec4(1.0)\n}\n", 40};
+  auto r = fe::compile(fe::Stage::Fragment, {s});
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.diagnostics[0].line, 42) << r.log();
+}
+
+TEST(Frontend, TypeNames) {
+  EXPECT_EQ((fe::Type{fe::BaseType::Float, 2, 3}).glsl(), "mat2x3");
+  EXPECT_EQ((fe::Type{fe::BaseType::Float, 3, 3}).glsl(), "mat3");
+  EXPECT_EQ((fe::Type{fe::BaseType::Int, 1, 4}).glsl(), "ivec4");
+  EXPECT_EQ((fe::Type{fe::BaseType::Bool, 1, 2}).glsl(), "bvec2");
+  EXPECT_EQ((fe::Type{fe::BaseType::Sampler2DShadow, 1, 1}).glsl(), "sampler2DShadow");
+}

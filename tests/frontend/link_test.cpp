@@ -1,0 +1,63 @@
+#include <gtest/gtest.h>
+#include <vgpu/frontend.h>
+
+namespace fe = vgpu::frontend;
+
+namespace {
+
+std::shared_ptr<const fe::Shader> stage(fe::Stage s, const char* name, const char* text) {
+  auto r = fe::compile(s, {{name, text}});
+  EXPECT_TRUE(r.ok()) << r.log();
+  return r.shader;
+}
+
+}  // namespace
+
+TEST(Link, MissingVaryingNamesBothSides) {
+  auto vs = stage(fe::Stage::Vertex, "v.vert", "varying vec4 a;\nvoid main() { a = vec4(1.0); gl_Position = gl_Vertex; }\n");
+  auto fs = stage(fe::Stage::Fragment, "f.frag", "varying vec4 a;\nvarying vec4 b;\nvoid main() { gl_FragColor = a + b; }\n");
+  ASSERT_TRUE(vs && fs);
+  fe::LinkResult r = fe::link(vs.get(), fs.get());
+  ASSERT_FALSE(r.ok());
+  ASSERT_EQ(r.diagnostics.size(), 1u);
+  const std::string msg = r.diagnostics[0].str();
+  EXPECT_EQ(msg.rfind("f.frag:2: error: ", 0), 0u) << msg;
+  EXPECT_NE(msg.find("'b'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("fragment shader (f.frag:2)"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("vertex shader (v.vert"), std::string::npos) << msg;
+}
+
+TEST(Link, DeclaredButUnwrittenVaryingLinks) {
+  // GL requires a declaration in the vertex shader, not a write.
+  auto vs = stage(fe::Stage::Vertex, "v.vert", "varying vec4 a;\nvoid main() { gl_Position = gl_Vertex; }\n");
+  auto fs = stage(fe::Stage::Fragment, "f.frag", "varying vec4 a;\nvoid main() { gl_FragColor = a; }\n");
+  ASSERT_TRUE(vs && fs);
+  EXPECT_TRUE(fe::link(vs.get(), fs.get()).ok()) << fe::link(vs.get(), fs.get()).log();
+}
+
+TEST(Link, VaryingTypeMismatch) {
+  auto vs = stage(fe::Stage::Vertex, "v.vert", "varying vec3 a;\nvoid main() { a = vec3(1.0); gl_Position = gl_Vertex; }\n");
+  auto fs = stage(fe::Stage::Fragment, "f.frag", "varying vec4 a;\nvoid main() { gl_FragColor = a; }\n");
+  ASSERT_TRUE(vs && fs);
+  fe::LinkResult r = fe::link(vs.get(), fs.get());
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.log().find("vec4 in the fragment shader"), std::string::npos) << r.log();
+  EXPECT_NE(r.log().find("vec3 in the vertex shader"), std::string::npos) << r.log();
+}
+
+TEST(Link, UniformTypesMustAgree) {
+  auto vs = stage(fe::Stage::Vertex, "v.vert", "uniform vec4 u;\nvoid main() { gl_Position = gl_Vertex + u; }\n");
+  auto fs = stage(fe::Stage::Fragment, "f.frag", "uniform vec3 u;\nvoid main() { gl_FragColor = vec4(u, 1.0); }\n");
+  ASSERT_TRUE(vs && fs);
+  fe::LinkResult r = fe::link(vs.get(), fs.get());
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.log().find("uniform 'u'"), std::string::npos) << r.log();
+}
+
+TEST(Link, BuiltInVaryingsNeedNoDeclaration) {
+  auto vs = stage(fe::Stage::Vertex, "v.vert", "void main() { gl_Position = gl_Vertex; }\n");
+  auto fs = stage(fe::Stage::Fragment, "f.frag", "void main() { gl_FragColor = gl_Color + gl_TexCoord[0]; }\n");
+  ASSERT_TRUE(vs && fs);
+  EXPECT_TRUE(fe::link(vs.get(), fs.get()).ok());
+  EXPECT_TRUE(fe::link(nullptr, fs.get()).ok());
+}
