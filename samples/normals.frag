@@ -1,0 +1,4 @@
+varying vec4 color;
+void main() {
+  gl_FragColor = color;
+}
