@@ -1,0 +1,298 @@
+// vgpu raster: the draw pipeline after vertex shading. Primitive assembly,
+// clipping, setup, binning into tiles, rasterization into 2x2 quads,
+// interpolation, batched fragment shading through a callback, per-fragment
+// operations in GL order, and the framebuffer they write.
+//
+// raster knows nothing about GLSL or the VM: the caller shades vertices
+// (in whatever batches it likes) before draw() and shades fragments inside
+// draw() through FragmentShader objects, one per worker thread.
+//
+// Coordinates are GL window coordinates: origin bottom-left, y up, pixel
+// centres at half-integers. Framebuffer rows are stored bottom-up, so row 0
+// is GL's y = 0 and read-backs come out in glReadPixels order.
+//
+// Enumerations that mirror a GL token carry that token's value, so a GL
+// front end can static_cast from GLenum (after checking it is valid).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace vgpu::raster {
+
+constexpr int kMaxColorAttachments = 8;  // gl_FragData[0..7]
+constexpr int kMaxClipDistances = 8;
+constexpr int kMaxLanes = 64;  // lanes per fragment batch: 16 quads
+constexpr int kSubpixelBits = 8;
+constexpr int kTileSize = 64;
+
+// --- framebuffer -------------------------------------------------------------
+
+enum class ColorFormat : uint8_t { RGBA8, RGBA32F };
+
+struct Rect {
+  int x = 0, y = 0, width = 0, height = 0;  // GL window coordinates, bottom-left corner
+};
+
+// Colour attachments, a 24-bit unorm depth buffer and an 8-bit stencil buffer
+// (stored together as D24S8, as GL's window has them). Depth values are
+// quantised to 24 bits on every write, so equality tests behave as on Mesa.
+class Framebuffer {
+ public:
+  // colorCount: 1..kMaxColorAttachments, all of one format. Sizes must be 1..16384
+  // (throws std::invalid_argument otherwise).
+  Framebuffer(int width, int height, ColorFormat format = ColorFormat::RGBA8, int colorCount = 1);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  ColorFormat format() const { return format_; }
+  int colorCount() const { return colorCount_; }
+
+  // Clears attachment `index` (channels with mask[c] false keep their value) inside `scissor`
+  // (null: everything). Values are clamped to [0,1] for RGBA8.
+  void clearColor(int index, const float rgba[4], const bool mask[4] = nullptr, const Rect* scissor = nullptr);
+  void clearDepth(double depth, const Rect* scissor = nullptr);                  // depth clamped to [0,1]
+  void clearStencil(uint8_t value, uint8_t writeMask = 0xff, const Rect* scissor = nullptr);
+
+  // Read-backs of a rectangle (clipped to the framebuffer; pixels outside are left untouched),
+  // rows bottom to top, tightly packed: 4 values per pixel for colour, 1 for depth/stencil.
+  void readColor(int index, int x, int y, int w, int h, float* rgba) const;
+  void readColor(int index, int x, int y, int w, int h, uint8_t* rgba) const;
+  void readDepth(int x, int y, int w, int h, float* depth) const;
+  void readStencil(int x, int y, int w, int h, uint8_t* stencil) const;
+
+  // Float depth in [0,1] -> the stored 24-bit value (round to nearest).
+  static uint32_t quantizeDepth(double z);
+
+  // Raw storage, row-major bottom-up. RGBA8: one uint32 per pixel, bytes R,G,B,A in memory order.
+  // RGBA32F: 4 floats per pixel. Depth/stencil: depth in bits 0..23, stencil in 24..31.
+  uint32_t* color8(int index) { return reinterpret_cast<uint32_t*>(color_[index].data()); }
+  float* color32f(int index) { return reinterpret_cast<float*>(color_[index].data()); }
+  uint32_t* depthStencil() { return depthStencil_.data(); }
+  const uint32_t* depthStencil() const { return depthStencil_.data(); }
+
+ private:
+  int width_, height_;
+  ColorFormat format_;
+  int colorCount_;
+  std::vector<std::vector<uint32_t>> color_;  // per attachment; RGBA32F uses 4 words per pixel
+  std::vector<uint32_t> depthStencil_;
+};
+
+// --- state -------------------------------------------------------------------
+
+enum class PrimitiveMode : uint16_t {
+  Points = 0x0000, Lines = 0x0001, LineLoop = 0x0002, LineStrip = 0x0003,
+  Triangles = 0x0004, TriangleStrip = 0x0005, TriangleFan = 0x0006,
+  Quads = 0x0007, QuadStrip = 0x0008, Polygon = 0x0009,
+};
+
+enum class CompareFunc : uint16_t {
+  Never = 0x0200, Less = 0x0201, Equal = 0x0202, LEqual = 0x0203,
+  Greater = 0x0204, NotEqual = 0x0205, GEqual = 0x0206, Always = 0x0207,
+};
+
+enum class StencilOp : uint16_t {
+  Zero = 0x0000, Keep = 0x1E00, Replace = 0x1E01, Incr = 0x1E02, Decr = 0x1E03,
+  Invert = 0x150A, IncrWrap = 0x8507, DecrWrap = 0x8508,
+};
+
+enum class BlendFactor : uint16_t {
+  Zero = 0x0000, One = 0x0001,
+  SrcColor = 0x0300, OneMinusSrcColor = 0x0301, SrcAlpha = 0x0302, OneMinusSrcAlpha = 0x0303,
+  DstAlpha = 0x0304, OneMinusDstAlpha = 0x0305, DstColor = 0x0306, OneMinusDstColor = 0x0307,
+  SrcAlphaSaturate = 0x0308,
+  ConstantColor = 0x8001, OneMinusConstantColor = 0x8002, ConstantAlpha = 0x8003, OneMinusConstantAlpha = 0x8004,
+};
+
+enum class BlendEquation : uint16_t {
+  Add = 0x8006, Min = 0x8007, Max = 0x8008, Subtract = 0x800A, ReverseSubtract = 0x800B,
+};
+
+enum class LogicOp : uint16_t {
+  Clear = 0x1500, And = 0x1501, AndReverse = 0x1502, Copy = 0x1503, AndInverted = 0x1504, Noop = 0x1505,
+  Xor = 0x1506, Or = 0x1507, Nor = 0x1508, Equiv = 0x1509, Invert = 0x150A, OrReverse = 0x150B,
+  CopyInverted = 0x150C, OrInverted = 0x150D, Nand = 0x150E, Set = 0x150F,
+};
+
+enum class Face : uint16_t { Front = 0x0404, Back = 0x0405, FrontAndBack = 0x0408 };
+enum class FrontFace : uint16_t { CW = 0x0900, CCW = 0x0901 };
+enum class PolygonMode : uint16_t { Point = 0x1B00, Line = 0x1B01, Fill = 0x1B02 };
+enum class ProvokingVertex : uint16_t { First = 0x8E4D, Last = 0x8E4E };
+enum class PointSpriteOrigin : uint16_t { LowerLeft = 0x8CA1, UpperLeft = 0x8CA2 };
+
+enum class Interpolation : uint8_t { Smooth, Flat, NoPerspective };
+
+struct StencilFace {
+  CompareFunc func = CompareFunc::Always;
+  uint8_t ref = 0, valueMask = 0xff, writeMask = 0xff;
+  StencilOp sfail = StencilOp::Keep, dpfail = StencilOp::Keep, dppass = StencilOp::Keep;
+};
+
+struct BlendState {
+  bool enable = false;
+  BlendFactor srcRGB = BlendFactor::One, dstRGB = BlendFactor::Zero;
+  BlendFactor srcAlpha = BlendFactor::One, dstAlpha = BlendFactor::Zero;
+  BlendEquation eqRGB = BlendEquation::Add, eqAlpha = BlendEquation::Add;
+};
+
+// Everything a draw needs besides vertices and the shader. Plain data: the caller keeps
+// one per context and passes it to each draw.
+struct DrawState {
+  // Transform. Viewport width/height > 0; depth range as glDepthRange (clamped to [0,1]).
+  Rect viewport;
+  double depthNear = 0.0, depthFar = 1.0;
+  bool depthClamp = false;  // GL_DEPTH_CLAMP: no near/far clipping, fragment depth clamped to the range
+
+  // Primitive processing.
+  ProvokingVertex provoking = ProvokingVertex::Last;
+  bool cullEnable = false;
+  Face cullFace = Face::Back;
+  FrontFace frontFace = FrontFace::CCW;
+  PolygonMode polygonModeFront = PolygonMode::Fill, polygonModeBack = PolygonMode::Fill;
+  bool offsetFill = false, offsetLine = false, offsetPoint = false;  // GL_POLYGON_OFFSET_{FILL,LINE,POINT}
+  float offsetFactor = 0.0f, offsetUnits = 0.0f;
+  uint8_t clipDistanceMask = 0;  // bit i: clip against distance i (GL_CLIP_PLANEi / GL_CLIP_DISTANCEi)
+
+  // Lines and points.
+  float lineWidth = 1.0f;        // rounded to an integer >= 1 (non-antialiased lines)
+  float pointSize = 1.0f;        // used when the vertices carry no point size
+  bool pointSprite = false;      // GL_POINT_SPRITE: gl_PointCoord varies over the point
+  PointSpriteOrigin pointSpriteOrigin = PointSpriteOrigin::UpperLeft;
+
+  // Per-fragment operations, in GL order.
+  bool scissorEnable = false;
+  Rect scissor;
+  bool alphaTest = false;
+  CompareFunc alphaFunc = CompareFunc::Always;
+  float alphaRef = 0.0f;
+  bool stencilTest = false;
+  StencilFace stencilFront, stencilBack;
+  bool depthTest = false;
+  CompareFunc depthFunc = CompareFunc::Less;
+  bool depthWrite = true;
+  BlendState blend;  // applies to every attachment (GL 2.1 has one blend state)
+  std::array<float, 4> blendColor = {0, 0, 0, 0};
+  bool logicOpEnable = false;  // RGBA8 attachments only (GL ignores it for float buffers)
+  LogicOp logicOp = LogicOp::Copy;
+  std::array<std::array<bool, 4>, kMaxColorAttachments> colorMask = [] {
+    std::array<std::array<bool, 4>, kMaxColorAttachments> m{};
+    for (auto& a : m) a = {true, true, true, true};
+    return m;
+  }();
+  // RGBA8 attachments always clamp. Float attachments clamp only when this is set
+  // (GL_CLAMP_FRAGMENT_COLOR = TRUE).
+  bool clampFloatColor = false;
+};
+
+// --- vertices ----------------------------------------------------------------
+
+// A float array of `count` vertices x `components` values. Element (vertex v, component c)
+// is at data[v * vertexStride + c * componentStride]: AoS has (components, 1), SoA (1, count).
+struct VertexArray {
+  const float* data = nullptr;
+  int components = 0;
+  int vertexStride = 0;
+  int componentStride = 1;
+  float at(int v, int c) const { return data[v * vertexStride + c * componentStride]; }
+};
+
+// Post-vertex-shader vertices of one draw.
+struct Vertices {
+  int count = 0;
+  VertexArray position;                 // clip-space x, y, z, w (4 components)
+  VertexArray varyings;                 // the fragment shader's inputs ("interpolants")
+  std::vector<Interpolation> interpolation;  // one per varying component; missing entries are Smooth
+  VertexArray pointSize;                // 1 component, or data == null: DrawState::pointSize
+  VertexArray clipDistances;            // up to kMaxClipDistances; used where DrawState::clipDistanceMask says
+  // Two-sided colour: on a back-facing polygon the shader sees varying `back` in varying `front`.
+  struct SidePair { int front, back, components; };
+  std::vector<SidePair> twoSided;
+};
+
+// --- fragment shading --------------------------------------------------------
+
+// Lanes of a batch come in 2x2 quads: lane 4q+0 is (x, y), 4q+1 (x+1, y), 4q+2 (x, y+1), 4q+3 (x+1, y+1),
+// with y upward, so dFdx = lane1 - lane0 and dFdy = lane2 - lane0. All arrays are SoA with kMaxLanes
+// entries per component; only the first `lanes` are valid. A batch may mix quads of several primitives.
+struct FragmentBatch {
+  int lanes = 0;           // multiple of 4, <= kMaxLanes
+  uint64_t coverage = 0;   // bit i: lane i is inside the primitive and will be written; others are helpers
+  uint64_t frontFacing = 0;  // bit i: lane i belongs to a front-facing primitive (always set for points and lines)
+  const float* x = nullptr;   // gl_FragCoord.x (pixel centre)
+  const float* y = nullptr;   // gl_FragCoord.y
+  const float* z = nullptr;   // gl_FragCoord.z (window depth, offset applied)
+  const float* w = nullptr;   // gl_FragCoord.w (1 / clip w)
+  const float* varyings = nullptr;  // varyings[i * kMaxLanes + lane]
+  int varyingCount = 0;
+  const float* pointCoord = nullptr;  // gl_PointCoord: s at [lane], t at [kMaxLanes + lane]; (0,0) for lines, polygons
+};
+
+// Where the shader writes its results. Raster owns the storage (per worker) and reads it after shade().
+struct FragmentOutput {
+  float* color = nullptr;   // output o channel c lane i at color[(o * 4 + c) * kMaxLanes + i]
+  float* depth = nullptr;   // [lane], read when DrawShader::writesDepth (window depth, clamped to [0,1])
+  uint64_t discarded = 0;   // the shader sets bit i to discard lane i (starts at 0)
+};
+
+// One shading context, used by one worker thread at a time for the whole draw.
+class FragmentShader {
+ public:
+  virtual ~FragmentShader() = default;
+  // Shades the batch. Must write every colour output of every covered lane; helper lanes'
+  // outputs are ignored. An exception thrown here stops the draw and is rethrown by draw().
+  virtual void shade(const FragmentBatch& batch, FragmentOutput& out) = 0;
+};
+
+// What draw() knows about the fragment stage.
+struct DrawShader {
+  // Called once per worker that takes part in the draw (from that worker's thread, at most
+  // `Pipeline::threads()` times, worker in [0, threads)), before its first batch.
+  std::function<std::unique_ptr<FragmentShader>(int worker)> create;
+  int outputs = 1;              // colour outputs written (gl_FragData[0..outputs-1]); output i -> attachment i
+  bool broadcastOutput0 = false;  // gl_FragColor: output 0 goes to every attachment
+  bool writesDepth = false;     // gl_FragDepth
+  bool mayDiscard = false;      // contains discard: no early depth/stencil test
+};
+
+// Wraps a callable as a DrawShader (each worker calls the same callable, which must be thread-safe).
+DrawShader lambdaShader(std::function<void(const FragmentBatch&, FragmentOutput&)> fn, int outputs = 1);
+
+// --- the pipeline ------------------------------------------------------------
+
+struct DrawStats {
+  uint64_t primitives = 0;   // after assembly, before clipping and culling
+  uint64_t rasterized = 0;   // triangles/lines/points sent to tiles
+  uint64_t quads = 0;        // 2x2 quads shaded
+  uint64_t fragments = 0;    // covered lanes shaded
+  uint64_t batches = 0;
+};
+
+class Pipeline {
+ public:
+  // threads: worker count; 0 = one per core, 1 = draw on the calling thread only.
+  explicit Pipeline(int threads = 0);
+  ~Pipeline();
+  Pipeline(const Pipeline&) = delete;
+  Pipeline& operator=(const Pipeline&) = delete;
+
+  int threads() const;
+
+  // Draws `indexCount` indices (null `indices`: 0, 1, 2, ...) of `mode`. Throws std::invalid_argument
+  // on bad input (index out of range, missing position, too many varyings) before touching the
+  // framebuffer; rethrows what a FragmentShader throws. The image does not depend on the thread count.
+  DrawStats draw(Framebuffer& fb, const DrawState& state, PrimitiveMode mode, const Vertices& vertices,
+                 const uint32_t* indices, int indexCount, const DrawShader& shader);
+
+  static constexpr int kMaxVaryings = 128;  // varying float components
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace vgpu::raster

@@ -1,0 +1,25 @@
+// Per-fragment operations (scalar, one fragment at a time).
+#pragma once
+
+#include <cstdint>
+
+#include "vgpu/raster.h"
+
+namespace vgpu::raster::detail {
+
+inline float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }  // NaN -> 0
+inline uint8_t toUnorm8(float v) { return uint8_t(clamp01(v) * 255.0f + 0.5f); }
+
+bool compare(CompareFunc f, uint32_t a, uint32_t b);  // a FUNC b
+// GL alpha test of the fragment's (clamped) alpha against the clamped reference.
+bool alphaTest(const DrawState& st, float alpha);
+// Stencil then depth test of one fragment at depth-stencil word `ds` with quantised depth `z`;
+// applies stencil ops and the depth write. True when the fragment survives.
+bool depthStencilTest(const DrawState& st, uint32_t& ds, uint32_t z, bool front);
+void blendColor(const DrawState& st, const float s[4], const float d[4], const float k[4], float out[4]);
+uint32_t packUnorm8(const float c[4]);
+// Blend/logic-op/mask one fragment colour into an RGBA8 or RGBA32F pixel.
+void writeColor8(const DrawState& st, int attachment, uint32_t& dst, const float src[4]);
+void writeColor32f(const DrawState& st, int attachment, float* dst, const float src[4]);
+
+}  // namespace vgpu::raster::detail

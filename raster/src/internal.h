@@ -1,0 +1,116 @@
+// Shared between the pipeline stages: the clip-space vertex record, the set-up
+// primitive that tiles rasterize, and the per-draw context.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "vgpu/raster.h"
+
+namespace vgpu::raster::detail {
+
+// Window coordinates never leave +-kGuardBand pixels, so fixed-point edge
+// functions stay within int64 (coordinates 24 bits, products 48 bits).
+constexpr double kGuardBand = 32768.0 - 256.0;
+constexpr int kSubpixel = 1 << kSubpixelBits;
+
+// A vertex as clipping sees it: one float record, laid out as
+// [x y z w | clip distances (numClip) | point size | varyings (numVaryings)].
+struct VertexLayout {
+  int numClip = 0;
+  int numVaryings = 0;
+  int stride() const { return 5 + numClip + numVaryings; }
+  int clipOffset() const { return 4; }
+  int pointSizeOffset() const { return 4 + numClip; }
+  int varyingOffset() const { return 5 + numClip; }
+};
+
+enum class PrimKind : uint8_t { Triangle, Line, Point };
+
+// A primitive ready for tiles: up to 4 fixed-point edges (inside iff every
+// E = A*X + B*Y + C >= 0 at the pixel centre, in 1/kSubpixel units) and the
+// planes interpolation needs, all relative to the reference point (x0, y0).
+struct Prim {
+  int64_t A[4], B[4], C[4];
+  int numEdges;
+  int minX, minY, maxX, maxY;  // inclusive pixel bounds, already clipped to the draw's rectangle
+  float x0, y0;
+  float z[3];   // window depth plane: value at (x0,y0), d/dx, d/dy (offset included)
+  float iw[3];  // 1/w plane
+  float p1[3], p2[3];  // perspective barycentric numerators (b/w)
+  float s1[3], s2[3];  // screen-space barycentrics
+  float pointCenter[2], pointInvSize;  // points only
+  bool front;
+  PrimKind kind;
+  uint32_t attrOffset;  // into DrawContext::attrs: 3 floats per varying (base, d1, d2)
+};
+
+// Fragment ops configuration derived once per draw.
+struct DrawContext {
+  const DrawState* state = nullptr;
+  const DrawShader* shader = nullptr;
+  Framebuffer* fb = nullptr;
+  int numVaryings = 0;
+  std::vector<uint16_t> smoothVaryings, noPerspVaryings, flatVaryings;
+  std::vector<Prim> prims;
+  std::vector<float> attrs;
+  // Draw rectangle: framebuffer intersected with the scissor (inclusive bounds).
+  int clipMinX = 0, clipMinY = 0, clipMaxX = -1, clipMaxY = -1;
+  float zMin = 0.0f, zMax = 1.0f;  // fragment depth clamp range
+  bool earlyTests = false;
+  bool pointSprite = false;
+  bool upperLeftOrigin = true;
+  // Tile bins: primitive indices per tile, in submission order.
+  int tilesX = 0, tilesY = 0;
+  std::vector<std::vector<uint32_t>> bins;
+};
+
+// Clip planes of a draw: view-volume planes as coefficients on (x, y, z, w), user planes as
+// indices of clip distances. A vertex is inside a plane when its distance is >= 0.
+struct ClipPlanes {
+  int count = 0;
+  float coef[6 + kMaxClipDistances][4];
+  int distance[6 + kMaxClipDistances];  // -1: use coef
+  uint32_t guardMask = 0;  // planes that are the x/y guard band
+};
+ClipPlanes makeClipPlanes(const DrawState& st, const VertexLayout& layout);
+uint32_t outcode(const ClipPlanes& planes, const VertexLayout& layout, const float* rec);
+// Sutherland-Hodgman against the planes in `mask`. `poly` holds n records and room for
+// n + popcount(mask) more; `scratch` as much. Returns the vertex count of the result in poly.
+int clipPolygon(const ClipPlanes& planes, uint32_t mask, const VertexLayout& layout, float* poly, int n,
+                float* scratch);
+// Clips the segment a-b in place; false when nothing is left.
+bool clipLine(const ClipPlanes& planes, uint32_t mask, const VertexLayout& layout, float* a, float* b);
+
+// Viewport transform and set-up parameters.
+struct SetupParams {
+  double scaleX, scaleY, scaleZ, offsetX, offsetY, offsetZ;
+  double lineWidth, pointSize;
+  bool pointSizeFromVertex;
+  // Triangles may not leave the viewport (x/y clipping is done by this rectangle, inclusive bounds).
+  int vpMinX, vpMinY, vpMaxX, vpMaxY;
+  // Varying sources per face: the front slot of a two-sided pair reads the back slot on back faces.
+  std::vector<uint16_t> frontSource, backSource;
+};
+// Set-up of clipped primitives into DrawContext::prims (records are in clip space).
+void setupTriangle(DrawContext& ctx, const SetupParams& sp, const VertexLayout& layout, const float* r0,
+                   const float* r1, const float* r2, bool front, bool offset);
+void setupLine(DrawContext& ctx, const SetupParams& sp, const VertexLayout& layout, const float* a, const float* b,
+               bool front, double zOffset);
+void setupPoint(DrawContext& ctx, const SetupParams& sp, const VertexLayout& layout, const float* r, bool front,
+                double zOffset);
+// Window depth offset of a triangle (GL polygon offset), from its window-space vertices.
+double polygonOffset(const DrawState& st, const double win[3][3]);
+
+// Front end (single-threaded): assembly, clipping, culling, setup, binning.
+void buildPrimitives(DrawContext& ctx, PrimitiveMode mode, const Vertices& vertices, const uint32_t* indices,
+                     int indexCount, DrawStats& stats);
+
+// Per-worker scratch used by the tile rasterizer.
+struct WorkerState;
+WorkerState* createWorkerState();
+void destroyWorkerState(WorkerState* w);
+// Rasterizes and shades one tile. `shader` is this worker's shading context.
+void rasterizeTile(const DrawContext& ctx, int tile, WorkerState& w, FragmentShader& shader, DrawStats& stats);
+
+}  // namespace vgpu::raster::detail

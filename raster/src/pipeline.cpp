@@ -1,0 +1,245 @@
+// Pipeline: validates a draw, runs the front end on the calling thread, then
+// shades tiles on the worker threads. Each tile belongs to one worker for the
+// whole draw and is processed in primitive order, so the image does not depend
+// on the thread count.
+#include <algorithm>
+#include <atomic>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+#include "internal.h"
+
+namespace vgpu::raster {
+
+using namespace detail;
+
+namespace {
+
+struct LambdaFragmentShader final : FragmentShader {
+  std::shared_ptr<std::function<void(const FragmentBatch&, FragmentOutput&)>> fn;
+  void shade(const FragmentBatch& b, FragmentOutput& o) override { (*fn)(b, o); }
+};
+
+void check(bool ok, const std::string& message) {
+  if (!ok) throw std::invalid_argument("raster: " + message);
+}
+
+void checkArray(const VertexArray& a, int count, int minComponents, const char* name) {
+  if (!a.data) return;
+  check(a.components >= minComponents, std::string(name) + " has " + std::to_string(a.components) +
+                                           " components, needs at least " + std::to_string(minComponents));
+  check(a.vertexStride >= 0 && a.componentStride >= 0, std::string(name) + " has a negative stride");
+  (void)count;
+}
+
+}  // namespace
+
+DrawShader lambdaShader(std::function<void(const FragmentBatch&, FragmentOutput&)> fn, int outputs) {
+  auto shared = std::make_shared<std::function<void(const FragmentBatch&, FragmentOutput&)>>(std::move(fn));
+  DrawShader s;
+  s.outputs = outputs;
+  s.create = [shared](int) {
+    auto sh = std::make_unique<LambdaFragmentShader>();
+    sh->fn = shared;
+    return std::unique_ptr<FragmentShader>(std::move(sh));
+  };
+  return s;
+}
+
+struct Worker {
+  WorkerState* state = nullptr;
+  std::unique_ptr<FragmentShader> shader;
+  DrawStats stats;
+  ~Worker() { destroyWorkerState(state); }
+};
+
+struct Pipeline::Impl {
+  int threads = 1;
+  std::vector<std::unique_ptr<Worker>> workers;
+  std::vector<std::thread> pool;
+
+  // The current job, published under `mutex` with a new generation.
+  std::mutex mutex;
+  std::condition_variable wake, done;
+  uint64_t generation = 0;
+  int running = 0;
+  bool quit = false;
+  const DrawContext* ctx = nullptr;
+  std::atomic<int> nextTile{0};
+  std::atomic<bool> failed{false};
+  std::exception_ptr error;
+
+  void runTiles(int worker) {
+    Worker& w = *workers[worker];
+    try {
+      for (;;) {
+        if (failed.load(std::memory_order_relaxed)) return;
+        int tile = nextTile.fetch_add(1, std::memory_order_relaxed);
+        if (tile >= int(ctx->bins.size())) return;
+        if (ctx->bins[tile].empty()) continue;
+        if (!w.shader) {
+          w.shader = ctx->shader->create(worker);
+          if (!w.shader) throw std::runtime_error("raster: the fragment shader factory returned no shader");
+        }
+        rasterizeTile(*ctx, tile, *w.state, *w.shader, w.stats);
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!error) error = std::current_exception();
+      failed = true;
+    }
+  }
+
+  void threadMain(int worker) {
+    uint64_t seen = 0;
+    for (;;) {
+      {
+        std::unique_lock<std::mutex> lock(mutex);
+        wake.wait(lock, [&] { return quit || generation != seen; });
+        if (quit) return;
+        seen = generation;
+      }
+      runTiles(worker);
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (--running == 0) done.notify_one();
+      }
+    }
+  }
+
+  void run(const DrawContext& c) {
+    ctx = &c;
+    nextTile = 0;
+    failed = false;
+    error = nullptr;
+    for (auto& w : workers) {
+      w->shader.reset();
+      w->stats = DrawStats{};
+    }
+    if (threads > 1) {
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        running = threads - 1;
+        ++generation;
+      }
+      wake.notify_all();
+    }
+    runTiles(0);
+    if (threads > 1) {
+      std::unique_lock<std::mutex> lock(mutex);
+      done.wait(lock, [&] { return running == 0; });
+    }
+    for (auto& w : workers) w->shader.reset();
+    ctx = nullptr;
+    if (error) std::rethrow_exception(error);
+  }
+};
+
+Pipeline::Pipeline(int threads) : impl_(std::make_unique<Impl>()) {
+  if (threads <= 0) threads = int(std::max(1u, std::thread::hardware_concurrency()));
+  threads = std::min(threads, 256);
+  impl_->threads = threads;
+  for (int i = 0; i < threads; ++i) {
+    impl_->workers.push_back(std::make_unique<Worker>());
+    impl_->workers.back()->state = createWorkerState();
+  }
+  for (int i = 1; i < threads; ++i) impl_->pool.emplace_back([this, i] { impl_->threadMain(i); });
+}
+
+Pipeline::~Pipeline() {
+  {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    impl_->quit = true;
+  }
+  impl_->wake.notify_all();
+  for (auto& t : impl_->pool) t.join();
+}
+
+int Pipeline::threads() const { return impl_->threads; }
+
+DrawStats Pipeline::draw(Framebuffer& fb, const DrawState& state, PrimitiveMode mode, const Vertices& v,
+                         const uint32_t* indices, int indexCount, const DrawShader& shader) {
+  DrawStats stats;
+  check(indexCount >= 0, "negative index count " + std::to_string(indexCount));
+  check(v.count >= 0, "negative vertex count");
+  if (indexCount == 0) return stats;
+  check(v.position.data != nullptr, "vertices have no position");
+  checkArray(v.position, v.count, 4, "position");
+  checkArray(v.varyings, v.count, 0, "varyings");
+  checkArray(v.pointSize, v.count, 1, "point size");
+  checkArray(v.clipDistances, v.count, 0, "clip distances");
+  const int numVaryings = v.varyings.data ? v.varyings.components : 0;
+  check(numVaryings <= kMaxVaryings,
+        std::to_string(numVaryings) + " varying components, at most " + std::to_string(kMaxVaryings));
+  check(!v.clipDistances.data || v.clipDistances.components <= kMaxClipDistances, "more than 8 clip distances");
+  check(bool(shader.create), "no fragment shader factory");
+  check(shader.outputs >= 0 && shader.outputs <= kMaxColorAttachments, "fragment outputs outside 0..8");
+  check(state.viewport.width > 0 && state.viewport.height > 0, "viewport size must be positive");
+  check(state.viewport.width <= 16384 && state.viewport.height <= 16384, "viewport larger than 16384");
+  for (const Vertices::SidePair& p : v.twoSided)
+    check(p.components >= 0 && p.front >= 0 && p.back >= 0 && p.front + p.components <= numVaryings &&
+              p.back + p.components <= numVaryings,
+          "two-sided varying pair outside the varyings");
+  if (indices) {
+    for (int i = 0; i < indexCount; ++i)
+      check(indices[i] < uint32_t(v.count), "index " + std::to_string(indices[i]) + " at " + std::to_string(i) +
+                                                " is out of range (" + std::to_string(v.count) + " vertices)");
+  } else {
+    check(indexCount <= v.count, "draw of " + std::to_string(indexCount) + " vertices but only " +
+                                     std::to_string(v.count) + " given");
+  }
+
+  DrawContext ctx;
+  ctx.state = &state;
+  ctx.shader = &shader;
+  ctx.fb = &fb;
+  ctx.numVaryings = numVaryings;
+  for (int i = 0; i < numVaryings; ++i) {
+    Interpolation in = i < int(v.interpolation.size()) ? v.interpolation[i] : Interpolation::Smooth;
+    if (in == Interpolation::Flat)
+      ctx.flatVaryings.push_back(uint16_t(i));
+    else if (in == Interpolation::NoPerspective)
+      ctx.noPerspVaryings.push_back(uint16_t(i));
+    else
+      ctx.smoothVaryings.push_back(uint16_t(i));
+  }
+  ctx.clipMinX = 0;
+  ctx.clipMinY = 0;
+  ctx.clipMaxX = fb.width() - 1;
+  ctx.clipMaxY = fb.height() - 1;
+  if (state.scissorEnable) {
+    const Rect& s = state.scissor;
+    ctx.clipMinX = std::max(ctx.clipMinX, s.x);
+    ctx.clipMinY = std::max(ctx.clipMinY, s.y);
+    ctx.clipMaxX = int(std::min<int64_t>(ctx.clipMaxX, int64_t(s.x) + s.width - 1));
+    ctx.clipMaxY = int(std::min<int64_t>(ctx.clipMaxY, int64_t(s.y) + s.height - 1));
+    if (ctx.clipMinX > ctx.clipMaxX || ctx.clipMinY > ctx.clipMaxY) return stats;
+  }
+  if (state.depthClamp) {
+    double n = std::clamp(state.depthNear, 0.0, 1.0), f = std::clamp(state.depthFar, 0.0, 1.0);
+    ctx.zMin = float(std::min(n, f));
+    ctx.zMax = float(std::max(n, f));
+  }
+  ctx.earlyTests = !shader.writesDepth && !shader.mayDiscard && !state.alphaTest;
+  ctx.pointSprite = state.pointSprite;
+  ctx.upperLeftOrigin = state.pointSpriteOrigin == PointSpriteOrigin::UpperLeft;
+  ctx.tilesX = (fb.width() + kTileSize - 1) / kTileSize;
+  ctx.tilesY = (fb.height() + kTileSize - 1) / kTileSize;
+  ctx.bins.resize(size_t(ctx.tilesX) * ctx.tilesY);
+
+  buildPrimitives(ctx, mode, v, indices, indexCount, stats);
+  if (ctx.prims.empty()) return stats;
+  impl_->run(ctx);
+  for (auto& w : impl_->workers) {
+    stats.quads += w->stats.quads;
+    stats.fragments += w->stats.fragments;
+    stats.batches += w->stats.batches;
+  }
+  return stats;
+}
+
+}  // namespace vgpu::raster

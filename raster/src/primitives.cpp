@@ -1,0 +1,262 @@
+// Primitive assembly (GL 2.1 modes, provoking vertex, quads and polygons split
+// as Mesa's llvmpipe splits them), facing, culling, polygon mode, then clipping
+// and set-up.
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+#include "internal.h"
+
+namespace vgpu::raster::detail {
+
+namespace {
+
+constexpr int kMaxRecord = 5 + kMaxClipDistances + Pipeline::kMaxVaryings;
+constexpr int kMaxPolyVerts = 3 + 6 + kMaxClipDistances + 2;
+
+// Edge flags of a triangle from a split quad or polygon: bit i = edge from vertex i to i+1 is
+// an edge of the original polygon (drawn in line mode; its first vertex is drawn in point mode).
+constexpr uint8_t kAllEdges = 7;
+
+class FrontEnd {
+ public:
+  FrontEnd(DrawContext& ctx, const Vertices& v, DrawStats& stats) : ctx_(ctx), st_(*ctx.state), stats_(stats) {
+    layout_.numClip = std::min(v.clipDistances.data ? v.clipDistances.components : 0, kMaxClipDistances);
+    layout_.numVaryings = ctx.numVaryings;
+    planes_ = makeClipPlanes(st_, layout_);
+    const int stride = layout_.stride();
+    records_.resize(size_t(v.count) * stride);
+    for (int i = 0; i < v.count; ++i) {
+      float* r = &records_[size_t(i) * stride];
+      for (int c = 0; c < 4; ++c) r[c] = v.position.at(i, c);
+      for (int c = 0; c < layout_.numClip; ++c) r[layout_.clipOffset() + c] = v.clipDistances.at(i, c);
+      r[layout_.pointSizeOffset()] = v.pointSize.data ? v.pointSize.at(i, 0) : st_.pointSize;
+      for (int c = 0; c < layout_.numVaryings; ++c) r[layout_.varyingOffset() + c] = v.varyings.at(i, c);
+    }
+    codes_.resize(v.count);
+    for (int i = 0; i < v.count; ++i) codes_[i] = outcode(planes_, layout_, &records_[size_t(i) * stride]);
+
+    // Flat slots: a back slot of a two-sided pair is flat when its front slot is.
+    flat_.assign(layout_.numVaryings, false);
+    for (uint16_t f : ctx.flatVaryings) flat_[f] = true;
+    sp_.frontSource.resize(layout_.numVaryings);
+    sp_.backSource.resize(layout_.numVaryings);
+    for (int i = 0; i < layout_.numVaryings; ++i) sp_.frontSource[i] = sp_.backSource[i] = uint16_t(i);
+    for (const Vertices::SidePair& pair : v.twoSided)
+      for (int c = 0; c < pair.components; ++c) {
+        sp_.backSource[pair.front + c] = uint16_t(pair.back + c);
+        if (flat_[pair.front + c]) flat_[pair.back + c] = true;
+      }
+    for (int i = 0; i < layout_.numVaryings; ++i)
+      if (flat_[i]) flatList_.push_back(uint16_t(i));
+
+    const Rect& vp = st_.viewport;
+    sp_.scaleX = vp.width * 0.5;
+    sp_.scaleY = vp.height * 0.5;
+    sp_.offsetX = vp.x + vp.width * 0.5;
+    sp_.offsetY = vp.y + vp.height * 0.5;
+    double n = std::clamp(st_.depthNear, 0.0, 1.0), f = std::clamp(st_.depthFar, 0.0, 1.0);
+    sp_.scaleZ = (f - n) * 0.5;
+    sp_.offsetZ = (f + n) * 0.5;
+    sp_.lineWidth = st_.lineWidth;
+    sp_.pointSize = st_.pointSize;
+    sp_.pointSizeFromVertex = v.pointSize.data != nullptr;
+    sp_.vpMinX = vp.x;
+    sp_.vpMinY = vp.y;
+    sp_.vpMaxX = int(std::min<int64_t>(int64_t(vp.x) + vp.width - 1, INT32_MAX));
+    sp_.vpMaxY = int(std::min<int64_t>(int64_t(vp.y) + vp.height - 1, INT32_MAX));
+  }
+
+  void point(uint32_t a) {
+    ++stats_.primitives;
+    pointRecord(rec(a), codes_[a], true, 0.0);
+  }
+
+  void line(uint32_t a, uint32_t b, uint32_t provoking) {
+    ++stats_.primitives;
+    lineRecords(rec(a), rec(b), codes_[a], codes_[b], rec(provoking), true, 0.0);
+  }
+
+  void triangle(uint32_t a, uint32_t b, uint32_t c, uint32_t provoking, uint8_t edges = kAllEdges) {
+    ++stats_.primitives;
+    const float* r[3] = {rec(a), rec(b), rec(c)};
+    uint32_t code[3] = {codes_[a], codes_[b], codes_[c]};
+    if (code[0] & code[1] & code[2]) return;  // all outside one plane
+    // Facing from the clip-space determinant: its sign is the window-space winding of whatever
+    // part survives clipping, even when some w < 0.
+    double det = 0.0;
+    {
+      const float* p0 = r[0];
+      const float* p1 = r[1];
+      const float* p2 = r[2];
+      det = double(p0[0]) * (double(p1[1]) * p2[3] - double(p2[1]) * p1[3]) -
+            double(p1[0]) * (double(p0[1]) * p2[3] - double(p2[1]) * p0[3]) +
+            double(p2[0]) * (double(p0[1]) * p1[3] - double(p1[1]) * p0[3]);
+    }
+    if (!(det != 0.0)) return;
+    bool ccw = det > 0.0;
+    bool front = ccw == (st_.frontFace == FrontFace::CCW);
+    if (st_.cullEnable) {
+      if (st_.cullFace == Face::FrontAndBack) return;
+      if ((st_.cullFace == Face::Front) == front) return;
+    }
+    PolygonMode mode = front ? st_.polygonModeFront : st_.polygonModeBack;
+    const float* prov = rec(provoking);
+    if (mode == PolygonMode::Fill) {
+      fill(r, code, prov, front);
+      return;
+    }
+    double zOffset = 0.0;
+    bool offset = mode == PolygonMode::Line ? st_.offsetLine : st_.offsetPoint;
+    if (offset && r[0][3] > 0 && r[1][3] > 0 && r[2][3] > 0) {
+      double win[3][3];
+      for (int i = 0; i < 3; ++i) {
+        double iw = 1.0 / r[i][3];
+        win[i][0] = sp_.offsetX + r[i][0] * iw * sp_.scaleX;
+        win[i][1] = sp_.offsetY + r[i][1] * iw * sp_.scaleY;
+        win[i][2] = sp_.offsetZ + r[i][2] * iw * sp_.scaleZ;
+      }
+      zOffset = polygonOffset(st_, win);
+    }
+    for (int i = 0; i < 3; ++i) {
+      if (!(edges & (1u << i))) continue;
+      if (mode == PolygonMode::Line)
+        lineRecords(r[i], r[(i + 1) % 3], code[i], code[(i + 1) % 3], prov, front, zOffset);
+      else
+        pointRecord(withFlat(r[i], prov, tmpA_), code[i], front, zOffset);
+    }
+  }
+
+ private:
+  const float* rec(uint32_t i) const { return &records_[size_t(i) * layout_.stride()]; }
+
+  // Copy of `r` with flat varyings taken from the provoking vertex.
+  const float* withFlat(const float* r, const float* prov, float* out) const {
+    if (flatList_.empty() || r == prov) return r;
+    std::memcpy(out, r, layout_.stride() * sizeof(float));
+    const int vo = layout_.varyingOffset();
+    for (uint16_t f : flatList_) out[vo + f] = prov[vo + f];
+    return out;
+  }
+
+  void fill(const float* r[3], const uint32_t code[3], const float* prov, bool front) {
+    const int stride = layout_.stride();
+    const bool offset = st_.offsetFill;
+    uint32_t clipMask = code[0] | code[1] | code[2];
+    float* poly = poly_;
+    for (int i = 0; i < 3; ++i) std::memcpy(poly + i * stride, withFlat(r[i], prov, tmpA_), stride * sizeof(float));
+    if (clipMask == 0) {
+      ++stats_.rasterized;
+      setupTriangle(ctx_, sp_, layout_, poly, poly + stride, poly + 2 * stride, front, offset);
+      return;
+    }
+    int n = clipPolygon(planes_, clipMask, layout_, poly, 3, scratch_);
+    for (int i = 1; i + 1 < n; ++i) {
+      ++stats_.rasterized;
+      setupTriangle(ctx_, sp_, layout_, poly, poly + i * stride, poly + (i + 1) * stride, front, offset);
+    }
+  }
+
+  void lineRecords(const float* a, const float* b, uint32_t ca, uint32_t cb, const float* prov, bool front,
+                   double zOffset) {
+    if (ca & cb) return;
+    const int stride = layout_.stride();
+    std::memcpy(lineA_, withFlat(a, prov, tmpA_), stride * sizeof(float));
+    std::memcpy(lineB_, withFlat(b, prov, tmpA_), stride * sizeof(float));
+    if ((ca | cb) && !clipLine(planes_, ca | cb, layout_, lineA_, lineB_)) return;
+    ++stats_.rasterized;
+    setupLine(ctx_, sp_, layout_, lineA_, lineB_, front, zOffset);
+  }
+
+  void pointRecord(const float* r, uint32_t code, bool front, double zOffset) {
+    // A point goes when its centre is outside a plane; x/y only by the guard band, so wide
+    // points at the window's edge keep their visible part (as Mesa draws them).
+    if (code) return;
+    ++stats_.rasterized;
+    setupPoint(ctx_, sp_, layout_, r, front, zOffset);
+  }
+
+  DrawContext& ctx_;
+  const DrawState& st_;
+  DrawStats& stats_;
+  VertexLayout layout_;
+  ClipPlanes planes_;
+  SetupParams sp_;
+  std::vector<float> records_;
+  std::vector<uint32_t> codes_;
+  std::vector<bool> flat_;
+  std::vector<uint16_t> flatList_;
+  float poly_[kMaxPolyVerts * kMaxRecord];
+  float scratch_[kMaxPolyVerts * kMaxRecord];
+  float tmpA_[kMaxRecord];
+  float lineA_[kMaxRecord], lineB_[kMaxRecord];
+};
+
+}  // namespace
+
+void buildPrimitives(DrawContext& ctx, PrimitiveMode mode, const Vertices& vertices, const uint32_t* indices,
+                     int n, DrawStats& stats) {
+  auto fe = std::make_unique<FrontEnd>(ctx, vertices, stats);
+  auto idx = [&](int i) -> uint32_t { return indices ? indices[i] : uint32_t(i); };
+  const bool first = ctx.state->provoking == ProvokingVertex::First;
+  switch (mode) {
+    case PrimitiveMode::Points:
+      for (int i = 0; i < n; ++i) fe->point(idx(i));
+      break;
+    case PrimitiveMode::Lines:
+      for (int i = 0; i + 1 < n; i += 2) fe->line(idx(i), idx(i + 1), idx(first ? i : i + 1));
+      break;
+    case PrimitiveMode::LineStrip:
+    case PrimitiveMode::LineLoop:
+      for (int i = 0; i + 1 < n; ++i) fe->line(idx(i), idx(i + 1), idx(first ? i : i + 1));
+      if (mode == PrimitiveMode::LineLoop && n >= 2) fe->line(idx(n - 1), idx(0), idx(first ? n - 1 : 0));
+      break;
+    case PrimitiveMode::Triangles:
+      for (int i = 0; i + 2 < n; i += 3) fe->triangle(idx(i), idx(i + 1), idx(i + 2), idx(first ? i : i + 2));
+      break;
+    case PrimitiveMode::TriangleStrip:
+      // Odd triangles swap their first two vertices to keep the strip's winding.
+      for (int i = 0; i + 2 < n; ++i) {
+        uint32_t prov = idx(first ? i : i + 2);
+        if (i & 1)
+          fe->triangle(idx(i + 1), idx(i), idx(i + 2), prov);
+        else
+          fe->triangle(idx(i), idx(i + 1), idx(i + 2), prov);
+      }
+      break;
+    case PrimitiveMode::TriangleFan:
+      for (int i = 1; i + 1 < n; ++i) fe->triangle(idx(0), idx(i), idx(i + 1), idx(first ? i : i + 1));
+      break;
+    case PrimitiveMode::Quads:
+      // Quads ignore the provoking-vertex convention: the last vertex is always provoking.
+      // Split along v1-v3; edge flags hide the diagonal in line mode.
+      for (int i = 0; i + 3 < n; i += 4) {
+        fe->triangle(idx(i), idx(i + 1), idx(i + 3), idx(i + 3), 0b101);
+        fe->triangle(idx(i + 1), idx(i + 2), idx(i + 3), idx(i + 3), 0b011);
+      }
+      break;
+    case PrimitiveMode::QuadStrip:
+      // Quad k is v2k, v2k+1, v2k+3, v2k+2; its last vertex (v2k+3) is provoking.
+      for (int i = 0; i + 3 < n; i += 2) {
+        fe->triangle(idx(i), idx(i + 1), idx(i + 3), idx(i + 3), 0b011);
+        fe->triangle(idx(i), idx(i + 3), idx(i + 2), idx(i + 3), 0b110);
+      }
+      break;
+    case PrimitiveMode::Polygon:
+      // A fan around v0; the first vertex is provoking (GL's rule for polygons).
+      for (int i = 1; i + 1 < n; ++i) {
+        uint8_t edges = 0b010;  // vi -> vi+1
+        if (i == 1) edges |= 0b001;
+        if (i + 2 == n) edges |= 0b100;
+        fe->triangle(idx(0), idx(i), idx(i + 1), idx(0), edges);
+      }
+      break;
+    default:
+      throw std::invalid_argument("raster: unknown primitive mode " + std::to_string(int(mode)));
+  }
+}
+
+}  // namespace vgpu::raster::detail

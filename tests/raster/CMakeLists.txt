@@ -1,0 +1,7 @@
+add_executable(raster_tests
+  framebuffer_test.cpp
+  triangle_test.cpp
+)
+target_link_libraries(raster_tests PRIVATE vgpu_raster GTest::gtest_main)
+vgpu_target(raster_tests)
+gtest_discover_tests(raster_tests)

@@ -1,0 +1,379 @@
+// Triangles: coverage and the fill rule, interpolation, depth, threads.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <random>
+
+#include "helpers.h"
+
+using namespace rt;
+
+namespace {
+
+// Counts how often each pixel is shaded as a covered lane.
+struct Counter {
+  int width, height;
+  std::vector<std::atomic<int>> hits;
+  Counter(int w, int h) : width(w), height(h), hits(size_t(w) * h) {}
+  DrawShader shader() {
+    return lambdaShader([this](const FragmentBatch& in, FragmentOutput& out) {
+      for (int l = 0; l < in.lanes; ++l) {
+        for (int c = 0; c < 4; ++c) out.color[c * kMaxLanes + l] = 1.0f;
+        if (!((in.coverage >> l) & 1)) continue;
+        int x = int(in.x[l]), y = int(in.y[l]);
+        EXPECT_EQ(in.x[l], float(x) + 0.5f);
+        EXPECT_EQ(in.y[l], float(y) + 0.5f);
+        hits[size_t(y) * width + x]++;
+      }
+    });
+  }
+};
+
+Mesh windowTriangle(const Framebuffer& fb, float x0, float y0, float x1, float y1, float x2, float y2) {
+  Mesh m;
+  m.add(ndcX(fb, x0), ndcY(fb, y0)).add(ndcX(fb, x1), ndcY(fb, y1)).add(ndcX(fb, x2), ndcY(fb, y2));
+  return m;
+}
+
+DrawStats draw(Pipeline& p, Framebuffer& fb, const DrawState& st, PrimitiveMode mode, const Mesh& m,
+               const DrawShader& sh) {
+  Vertices v = m.vertices();
+  return p.draw(fb, st, mode, v, nullptr, m.count(), sh);
+}
+
+}  // namespace
+
+TEST(Triangle, TopLeftRuleOnPixelCentres) {
+  // Every edge passes through pixel centres: the bottom edge (y = 0.5) and the hypotenuse are not
+  // top-left and lose their centres; the left edge (x = 0.5) keeps them.
+  Framebuffer fb(8, 8);
+  Pipeline p(1);
+  Counter count(8, 8);
+  draw(p, fb, stateFor(fb), PrimitiveMode::Triangles, windowTriangle(fb, 0.5f, 0.5f, 4.5f, 0.5f, 0.5f, 4.5f),
+       count.shader());
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 8; ++x) {
+      int expect = (y >= 1 && x + y <= 3) ? 1 : 0;
+      EXPECT_EQ(count.hits[y * 8 + x].load(), expect) << x << "," << y;
+    }
+}
+
+TEST(Triangle, WindingDoesNotChangeCoverage) {
+  Framebuffer fb(16, 16);
+  Pipeline p(1);
+  Counter a(16, 16), b(16, 16);
+  draw(p, fb, stateFor(fb), PrimitiveMode::Triangles, windowTriangle(fb, 1.5f, 2.5f, 13.0f, 4.5f, 6.5f, 14.5f),
+       a.shader());
+  draw(p, fb, stateFor(fb), PrimitiveMode::Triangles, windowTriangle(fb, 1.5f, 2.5f, 6.5f, 14.5f, 13.0f, 4.5f),
+       b.shader());
+  int total = 0;
+  for (size_t i = 0; i < a.hits.size(); ++i) {
+    EXPECT_EQ(a.hits[i].load(), b.hits[i].load());
+    total += a.hits[i];
+  }
+  EXPECT_GT(total, 40);
+}
+
+TEST(Triangle, FullWindowQuadCoversEveryPixelOnce) {
+  Framebuffer fb(67, 45);  // odd sizes: partial quads and tiles
+  Pipeline p(1);
+  Counter count(67, 45);
+  Mesh m;
+  m.add(-1, -1).add(1, -1).add(1, 1).add(-1, -1).add(1, 1).add(-1, 1);
+  DrawStats s = draw(p, fb, stateFor(fb), PrimitiveMode::Triangles, m, count.shader());
+  for (size_t i = 0; i < count.hits.size(); ++i) ASSERT_EQ(count.hits[i].load(), 1) << i;
+  EXPECT_EQ(s.fragments, 67u * 45u);
+  EXPECT_EQ(s.primitives, 2u);
+}
+
+TEST(Triangle, JitteredMeshHasNoGapsOrOverlaps) {
+  // A grid of jittered vertices, sub-pixel positions everywhere, covering the window: every
+  // pixel must be shaded exactly once.
+  const int W = 96, H = 80, N = 9;
+  Framebuffer fb(W, H);
+  Pipeline p(2);
+  Counter count(W, H);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> jitter(-0.3f, 0.3f);
+  std::vector<std::array<float, 2>> grid((N + 1) * (N + 1));
+  for (int j = 0; j <= N; ++j)
+    for (int i = 0; i <= N; ++i) {
+      float x = float(i) / N * 2 - 1, y = float(j) / N * 2 - 1;
+      if (i > 0 && i < N) x += jitter(rng) / N;
+      if (j > 0 && j < N) y += jitter(rng) / N;
+      grid[j * (N + 1) + i] = {x, y};
+    }
+  Mesh m;
+  auto put = [&](int i, int j) { m.add(grid[j * (N + 1) + i][0], grid[j * (N + 1) + i][1]); };
+  for (int j = 0; j < N; ++j)
+    for (int i = 0; i < N; ++i) {
+      put(i, j), put(i + 1, j), put(i + 1, j + 1);
+      put(i, j), put(i + 1, j + 1), put(i, j + 1);
+    }
+  draw(p, fb, stateFor(fb), PrimitiveMode::Triangles, m, count.shader());
+  for (size_t i = 0; i < count.hits.size(); ++i) ASSERT_EQ(count.hits[i].load(), 1) << "pixel " << i % W << "," << i / W;
+}
+
+TEST(Triangle, FanAroundCentreVertexHasNoGaps) {
+  // Many thin triangles sharing a vertex inside a pixel: shared edges at all angles.
+  const int W = 40, H = 40, K = 37;
+  Framebuffer fb(W, H);
+  Pipeline p(1);
+  Counter count(W, H);
+  Mesh m;
+  m.add(0.013f, -0.021f);
+  for (int k = 0; k <= K; ++k) {
+    double a = 2 * M_PI * k / K;
+    m.add(float(1.9 * std::cos(a)), float(1.9 * std::sin(a)));  // clipped by the viewport
+  }
+  draw(p, fb, stateFor(fb), PrimitiveMode::TriangleFan, m, count.shader());
+  for (size_t i = 0; i < count.hits.size(); ++i) ASSERT_EQ(count.hits[i].load(), 1) << "pixel " << i % W << "," << i / W;
+}
+
+TEST(Triangle, PerspectiveCorrectInterpolation) {
+  Framebuffer fb(32, 32, ColorFormat::RGBA32F);
+  Pipeline p(1);
+  const float w[3] = {1.0f, 3.0f, 0.5f};
+  const float ndc[3][2] = {{-0.9f, -0.8f}, {0.95f, -0.3f}, {-0.2f, 0.9f}};
+  const float val[3] = {0.0f, 1.0f, 0.25f};
+  Mesh m(2);
+  m.interp = {Interpolation::Smooth, Interpolation::NoPerspective};
+  for (int i = 0; i < 3; ++i) m.add(ndc[i][0] * w[i], ndc[i][1] * w[i], 0.0f, w[i], {val[i], val[i]});
+  draw(p, fb, stateFor(fb), PrimitiveMode::Triangles, m, varyingColor());
+  int checked = 0;
+  double wx[3], wy[3];
+  for (int i = 0; i < 3; ++i) {
+    // Vertices snap to the sub-pixel grid; the reference uses the snapped positions.
+    wx[i] = std::round((ndc[i][0] + 1) * 16 * 256) / 256;
+    wy[i] = std::round((ndc[i][1] + 1) * 16 * 256) / 256;
+  }
+  double area = (wx[1] - wx[0]) * (wy[2] - wy[0]) - (wx[2] - wx[0]) * (wy[1] - wy[0]);
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 32; ++x) {
+      double px = x + 0.5, py = y + 0.5;
+      double l[3];
+      for (int i = 0; i < 3; ++i) {
+        int j = (i + 1) % 3, k = (i + 2) % 3;
+        l[i] = ((wx[j] - px) * (wy[k] - py) - (wx[k] - px) * (wy[j] - py)) / area;
+      }
+      if (l[0] < 1e-3 || l[1] < 1e-3 || l[2] < 1e-3) continue;  // away from edges
+      double num = 0, den = 0, lin = 0;
+      for (int i = 0; i < 3; ++i) {
+        num += l[i] * val[i] / w[i];
+        den += l[i] / w[i];
+        lin += l[i] * val[i];
+      }
+      auto c = pixel(fb, x, y);
+      EXPECT_NEAR(c[0], num / den, 2e-5) << x << "," << y;
+      EXPECT_NEAR(c[1], lin, 2e-5) << x << "," << y;
+      EXPECT_EQ(c[3], 1.0f);
+      ++checked;
+    }
+  EXPECT_GT(checked, 150);
+}
+
+TEST(Triangle, FragCoordZAndW) {
+  Framebuffer fb(8, 8);
+  Pipeline p(1);
+  Mesh m;
+  for (int i = 0; i < 3; ++i) {
+    float v[3][2] = {{-1, -1}, {3, -1}, {-1, 3}};
+    m.add(v[i][0] * 2.0f, v[i][1] * 2.0f, 0.5f * 2.0f, 2.0f);  // ndc z 0.5, w 2
+  }
+  std::atomic<int> bad{0}, seen{0};
+  DrawState st = stateFor(fb);
+  st.depthNear = 0.25;
+  st.depthFar = 0.75;
+  draw(p, fb, st, PrimitiveMode::Triangles, m, lambdaShader([&](const FragmentBatch& in, FragmentOutput&) {
+         for (int l = 0; l < in.lanes; ++l) {
+           if (!((in.coverage >> l) & 1)) continue;
+           ++seen;
+           if (std::fabs(in.z[l] - 0.625f) > 1e-6f || std::fabs(in.w[l] - 0.5f) > 1e-6f) ++bad;
+           if (!((in.frontFacing >> l) & 1)) ++bad;
+         }
+       }));
+  EXPECT_EQ(seen.load(), 64);
+  EXPECT_EQ(bad.load(), 0);
+}
+
+TEST(Triangle, FlatShadingUsesProvokingVertex) {
+  Framebuffer fb(8, 8);
+  Pipeline p(1);
+  Mesh m(3);
+  m.interp = {Interpolation::Flat, Interpolation::Flat, Interpolation::Flat};
+  m.add(-1, -1, 0, 1, {1, 0, 0}).add(3, -1, 0, 1, {0, 1, 0}).add(-1, 3, 0, 1, {0, 0, 1});
+  DrawState st = stateFor(fb);
+  draw(p, fb, st, PrimitiveMode::Triangles, m, varyingColor());
+  EXPECT_EQ(pixel8(fb, 3, 3), (std::array<uint8_t, 4>{0, 0, 255, 255}));
+  st.provoking = ProvokingVertex::First;
+  draw(p, fb, st, PrimitiveMode::Triangles, m, varyingColor());
+  EXPECT_EQ(pixel8(fb, 3, 3), (std::array<uint8_t, 4>{255, 0, 0, 255}));
+}
+
+TEST(Triangle, DepthFunctionsAgainstClearedValue) {
+  struct Case {
+    CompareFunc f;
+    bool less, equal, greater;  // passes for a fragment nearer / equal / farther than the buffer
+  } cases[] = {
+      {CompareFunc::Never, false, false, false}, {CompareFunc::Less, true, false, false},
+      {CompareFunc::Equal, false, true, false},  {CompareFunc::LEqual, true, true, false},
+      {CompareFunc::Greater, false, false, true}, {CompareFunc::NotEqual, true, false, true},
+      {CompareFunc::GEqual, false, true, true},  {CompareFunc::Always, true, true, true},
+  };
+  Pipeline p(1);
+  for (const Case& c : cases) {
+    for (int which = 0; which < 3; ++which) {
+      Framebuffer fb(4, 4);
+      float black[4] = {0, 0, 0, 0};
+      fb.clearColor(0, black);
+      fb.clearDepth(0.5);
+      float z = which == 0 ? -0.5f : which == 1 ? 0.0f : 0.5f;  // window 0.25, 0.5, 0.75
+      Mesh m;
+      m.add(-1, -1, z).add(3, -1, z).add(-1, 3, z);
+      DrawState st = stateFor(fb);
+      st.depthTest = true;
+      st.depthFunc = c.f;
+      draw(p, fb, st, PrimitiveMode::Triangles, m, solid(1, 1, 1));
+      bool expect = which == 0 ? c.less : which == 1 ? c.equal : c.greater;
+      EXPECT_EQ(pixel8(fb, 1, 2)[0], expect ? 255 : 0) << "func " << int(c.f) << " case " << which;
+      float d = 0;
+      fb.readDepth(1, 2, 1, 1, &d);
+      float expectDepth = expect ? (z + 1) / 2 : 0.5f;
+      EXPECT_NEAR(d, expectDepth, 1e-6) << "func " << int(c.f) << " case " << which;
+    }
+  }
+}
+
+TEST(Triangle, DepthMaskAndOrder) {
+  Framebuffer fb(4, 4);
+  Pipeline p(1);
+  fb.clearDepth(1.0);
+  DrawState st = stateFor(fb);
+  st.depthTest = true;
+  Mesh near, far;
+  near.add(-1, -1, -0.5f).add(3, -1, -0.5f).add(-1, 3, -0.5f);
+  far.add(-1, -1, 0.5f).add(3, -1, 0.5f).add(-1, 3, 0.5f);
+  draw(p, fb, st, PrimitiveMode::Triangles, near, solid(1, 0, 0));
+  draw(p, fb, st, PrimitiveMode::Triangles, far, solid(0, 1, 0));
+  EXPECT_EQ(pixel8(fb, 2, 2), (std::array<uint8_t, 4>{255, 0, 0, 255}));
+  st.depthWrite = false;
+  st.depthFunc = CompareFunc::Always;
+  draw(p, fb, st, PrimitiveMode::Triangles, far, solid(0, 0, 1));
+  EXPECT_EQ(pixel8(fb, 2, 2), (std::array<uint8_t, 4>{0, 0, 255, 255}));
+  float d = 0;
+  fb.readDepth(2, 2, 1, 1, &d);
+  EXPECT_NEAR(d, 0.25f, 1e-6);
+}
+
+TEST(Triangle, ScissorColorMaskAndViewport) {
+  Framebuffer fb(16, 16);
+  Pipeline p(1);
+  float black[4] = {0, 0, 0, 0};
+  fb.clearColor(0, black);
+  DrawState st = stateFor(fb);
+  st.viewport = {4, 4, 8, 8};
+  st.scissorEnable = true;
+  st.scissor = {0, 0, 10, 16};
+  st.colorMask[0] = {true, false, true, true};
+  Mesh m;
+  m.add(-1, -1).add(1, -1).add(1, 1).add(-1, -1).add(1, 1).add(-1, 1);
+  draw(p, fb, st, PrimitiveMode::Triangles, m, solid(1, 1, 1, 1));
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 16; ++x) {
+      bool in = x >= 4 && x < 10 && y >= 4 && y < 12;
+      auto c = pixel8(fb, x, y);
+      ASSERT_EQ(c[0], in ? 255 : 0) << x << "," << y;
+      ASSERT_EQ(c[1], 0);
+      ASSERT_EQ(c[2], in ? 255 : 0);
+    }
+}
+
+TEST(Triangle, HelperLanesAreNotWritten) {
+  Framebuffer fb(8, 8);
+  Pipeline p(1);
+  float black[4] = {0, 0, 0, 0};
+  fb.clearColor(0, black);
+  std::atomic<int> helpers{0};
+  // One pixel-sized triangle around (2.5, 2.5): its quad has three helper lanes.
+  Mesh m = windowTriangle(fb, 2.2f, 2.2f, 2.9f, 2.2f, 2.2f, 2.9f);
+  draw(p, fb, stateFor(fb), PrimitiveMode::Triangles, m, lambdaShader([&](const FragmentBatch& in, FragmentOutput& out) {
+         EXPECT_EQ(in.lanes, 4);
+         for (int l = 0; l < in.lanes; ++l) {
+           if (!((in.coverage >> l) & 1)) ++helpers;
+           for (int c = 0; c < 4; ++c) out.color[c * kMaxLanes + l] = 1.0f;
+         }
+       }));
+  EXPECT_EQ(helpers.load(), 3);
+  int lit = 0;
+  for (int v : redMask(fb)) lit += v;
+  EXPECT_EQ(lit, 1);
+  EXPECT_EQ(pixel8(fb, 2, 2)[0], 255);
+}
+
+TEST(Triangle, ImageIndependentOfThreadCount) {
+  const int W = 200, H = 150;
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<float> pos(-1.3f, 1.3f), zr(-1.0f, 1.0f), col(0.0f, 1.0f), wr(0.5f, 2.0f);
+  Mesh m(4);
+  for (int t = 0; t < 300; ++t)
+    for (int k = 0; k < 3; ++k) {
+      float w = wr(rng);
+      m.add(pos(rng) * w, pos(rng) * w, zr(rng) * w, w, {col(rng), col(rng), col(rng), col(rng)});
+    }
+  std::vector<std::vector<uint8_t>> images;
+  std::vector<std::vector<float>> depths;
+  for (int threads : {1, 2, 3, 8}) {
+    Framebuffer fb(W, H);
+    Pipeline p(threads);
+    EXPECT_EQ(p.threads(), threads);
+    DrawState st = stateFor(fb);
+    st.depthTest = true;
+    st.depthFunc = CompareFunc::LEqual;
+    draw(p, fb, st, PrimitiveMode::Triangles, m, varyingColor());
+    // Order-dependent blending on top, without depth writes.
+    st.depthWrite = false;
+    st.depthFunc = CompareFunc::Always;
+    st.blend.enable = true;
+    st.blend.srcRGB = BlendFactor::SrcAlpha;
+    st.blend.dstRGB = BlendFactor::OneMinusSrcAlpha;
+    draw(p, fb, st, PrimitiveMode::Triangles, m, varyingColor());
+    std::vector<uint8_t> img(W * H * 4);
+    std::vector<float> dep(W * H);
+    fb.readColor(0, 0, 0, W, H, img.data());
+    fb.readDepth(0, 0, W, H, dep.data());
+    images.push_back(img);
+    depths.push_back(dep);
+  }
+  for (size_t i = 1; i < images.size(); ++i) {
+    EXPECT_TRUE(images[i] == images[0]) << "thread variant " << i;
+    EXPECT_TRUE(depths[i] == depths[0]) << "thread variant " << i;
+  }
+}
+
+TEST(Triangle, ShaderExceptionPropagates) {
+  Framebuffer fb(128, 128);
+  Pipeline p(2);
+  Mesh m;
+  m.add(-1, -1).add(3, -1).add(-1, 3);
+  DrawShader bad = lambdaShader([](const FragmentBatch&, FragmentOutput&) { throw std::runtime_error("boom"); });
+  EXPECT_THROW(draw(p, fb, stateFor(fb), PrimitiveMode::Triangles, m, bad), std::runtime_error);
+  // The pipeline stays usable.
+  draw(p, fb, stateFor(fb), PrimitiveMode::Triangles, m, solid(1, 0, 0));
+  EXPECT_EQ(pixel8(fb, 100, 100)[0], 255);
+}
+
+TEST(Triangle, BadInputIsRejected) {
+  Framebuffer fb(4, 4);
+  Pipeline p(1);
+  Mesh m;
+  m.add(-1, -1).add(3, -1).add(-1, 3);
+  Vertices v = m.vertices();
+  uint32_t idx[3] = {0, 1, 5};
+  EXPECT_THROW(p.draw(fb, stateFor(fb), PrimitiveMode::Triangles, v, idx, 3, solid(1, 1, 1)), std::invalid_argument);
+  EXPECT_THROW(p.draw(fb, stateFor(fb), PrimitiveMode::Triangles, v, nullptr, 6, solid(1, 1, 1)),
+               std::invalid_argument);
+  DrawState st = stateFor(fb);
+  st.viewport.width = 0;
+  EXPECT_THROW(p.draw(fb, st, PrimitiveMode::Triangles, v, nullptr, 3, solid(1, 1, 1)), std::invalid_argument);
+}
