@@ -23,13 +23,14 @@ int64_t snap(double v) { return std::llrint(v * kSubpixel); }
 
 int64_t floorDiv(int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 
-// Edge from (xi,yi) to (xj,yj) of a counter-clockwise (y up) polygon. The top-left rule, in GL's
-// y-up window coordinates: a centre exactly on an edge belongs to the polygon when the edge is a
-// left edge (going down) or a top edge (horizontal, going left).
+// Edge from (xi,yi) to (xj,yj) of a counter-clockwise (y up) polygon. A centre exactly on an edge
+// belongs to the polygon when the edge is a left edge (going down) or a horizontal edge with the
+// polygon above it (going right). That is the top-left rule in y-down memory order, which is what
+// Mesa applies to GL's y-up window coordinates (bottom_edge_rule), so shared edges match Mesa.
 void setEdge(Prim& p, int e, int64_t xi, int64_t yi, int64_t xj, int64_t yj) {
   int64_t A = yi - yj, B = xj - xi;
   int64_t C = -(A * xi + B * yi);
-  bool topLeft = (yj < yi) || (yj == yi && xj < xi);
+  bool topLeft = (yj < yi) || (yj == yi && xj > xi);
   if (!topLeft) C -= 1;
   p.A[e] = A;
   p.B[e] = B;

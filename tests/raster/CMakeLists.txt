@@ -1,5 +1,6 @@
 add_executable(raster_tests
   framebuffer_test.cpp
+  modes_test.cpp
   triangle_test.cpp
 )
 target_link_libraries(raster_tests PRIVATE vgpu_raster GTest::gtest_main)

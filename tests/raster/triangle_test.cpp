@@ -45,8 +45,8 @@ DrawStats draw(Pipeline& p, Framebuffer& fb, const DrawState& st, PrimitiveMode 
 }  // namespace
 
 TEST(Triangle, TopLeftRuleOnPixelCentres) {
-  // Every edge passes through pixel centres: the bottom edge (y = 0.5) and the hypotenuse are not
-  // top-left and lose their centres; the left edge (x = 0.5) keeps them.
+  // Every edge passes through pixel centres: the left edge (x = 0.5) and the bottom edge (y = 0.5,
+  // the top edge in memory order) keep their centres, the hypotenuse loses them.
   Framebuffer fb(8, 8);
   Pipeline p(1);
   Counter count(8, 8);
@@ -54,7 +54,7 @@ TEST(Triangle, TopLeftRuleOnPixelCentres) {
        count.shader());
   for (int y = 0; y < 8; ++y)
     for (int x = 0; x < 8; ++x) {
-      int expect = (y >= 1 && x + y <= 3) ? 1 : 0;
+      int expect = (x + y <= 3) ? 1 : 0;
       EXPECT_EQ(count.hits[y * 8 + x].load(), expect) << x << "," << y;
     }
 }
