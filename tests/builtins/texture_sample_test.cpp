@@ -1,0 +1,363 @@
+// Sampling: filters, wrap modes, border, mipmaps and LOD, shadow compare,
+// cube faces, completeness, texelFetch and size queries.
+#include <cmath>
+#include <functional>
+
+#include "test_util.h"
+#include "vgpu/builtins.h"
+
+namespace vgpu::builtins {
+namespace {
+
+// A 2D RGBA32F texture whose texel (x, y) at level 0 is (x, y, level, 1).
+void fill2D(Texture* t, int w, int h, int level = 0, GLint internal = GL_RGBA32F) {
+  std::vector<float> px;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) px.insert(px.end(), {float(x), float(y), float(level), 1});
+  ASSERT_EQ(t->image(t->target(), level, internal, w, h, 1, 0, GL_RGBA, GL_FLOAT, px.data()), GLenum(GL_NO_ERROR));
+}
+
+struct Lanes {
+  std::vector<float> s, t, r, dref, lod, out[4];
+  explicit Lanes(int n) : s(n), t(n), r(n), dref(n), lod(n) {
+    for (auto& o : out) o.assign(n, -1);
+  }
+  SampleOutput output() { return SampleOutput{{out[0].data(), out[1].data(), out[2].data(), out[3].data()}}; }
+};
+
+glm::vec4 sampleAt(const Texture& tex, float s, float t, float lod = 0, bool withLod = true) {
+  Lanes l(1);
+  l.s[0] = s;
+  l.t[0] = t;
+  l.lod[0] = lod;
+  SampleInput in;
+  in.count = 1;
+  in.coord[0] = l.s.data();
+  in.coord[1] = l.t.data();
+  if (withLod) in.lod = l.lod.data();
+  tex.sample(in, l.output());
+  return {l.out[0][0], l.out[1][0], l.out[2][0], l.out[3][0]};
+}
+
+void setFilters(Texture* t, GLenum min, GLenum mag) {
+  t->parameteri(GL_TEXTURE_MIN_FILTER, GLint(min));
+  t->parameteri(GL_TEXTURE_MAG_FILTER, GLint(mag));
+}
+
+TEST(Sample, Rgba8NearestAndLinear) {
+  Texture t(GL_TEXTURE_2D);
+  const uint8_t px[16] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255};
+  ASSERT_EQ(t.image(GL_TEXTURE_2D, 0, GL_RGBA8, 2, 2, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, px), GLenum(GL_NO_ERROR));
+  setFilters(&t, GL_NEAREST, GL_NEAREST);
+  test::expectNear(sampleAt(t, 0.25f, 0.25f), glm::vec4(1, 0, 0, 1));
+  test::expectNear(sampleAt(t, 0.75f, 0.25f), glm::vec4(0, 1, 0, 1));
+  test::expectNear(sampleAt(t, 0.25f, 0.75f), glm::vec4(0, 0, 1, 1));
+  setFilters(&t, GL_LINEAR, GL_LINEAR);
+  // The centre of the texture weighs all four texels equally.
+  test::expectNear(sampleAt(t, 0.5f, 0.5f), glm::vec4(0.5f, 0.5f, 0.5f, 1));
+  // A texel centre returns that texel exactly.
+  test::expectNear(sampleAt(t, 0.25f, 0.25f), glm::vec4(1, 0, 0, 1));
+  // 3/8 across between texel 0 and 1 horizontally (u - 0.5 = 0.25 with 2 texels at s = 0.375).
+  test::expectNear(sampleAt(t, 0.375f, 0.25f), glm::vec4(0.75f, 0.25f, 0, 1));
+}
+
+TEST(Sample, IncompleteIsOpaqueBlack) {
+  Texture t(GL_TEXTURE_2D);
+  fill2D(&t, 4, 4);
+  // Default min filter needs mipmaps: incomplete.
+  EXPECT_FALSE(t.complete());
+  test::expectNear(sampleAt(t, 0.5f, 0.5f), glm::vec4(0, 0, 0, 1));
+  t.parameteri(GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  EXPECT_TRUE(t.complete());
+  Texture empty(GL_TEXTURE_2D);
+  EXPECT_FALSE(empty.complete());
+}
+
+TEST(Sample, WrapModesNearest) {
+  Texture t(GL_TEXTURE_2D);
+  fill2D(&t, 4, 1);
+  setFilters(&t, GL_NEAREST, GL_NEAREST);
+  auto x = [&](float s) { return sampleAt(t, s, 0.5f).x; };
+  t.parameteri(GL_TEXTURE_WRAP_S, GL_REPEAT);
+  EXPECT_EQ(x(1.1f), 0);
+  EXPECT_EQ(x(-0.1f), 3);
+  EXPECT_EQ(x(1.0f), 0);
+  t.parameteri(GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  EXPECT_EQ(x(1.5f), 3);
+  EXPECT_EQ(x(-2), 0);
+  t.parameteri(GL_TEXTURE_WRAP_S, GL_CLAMP);
+  EXPECT_EQ(x(1.0f), 3);
+  t.parameteri(GL_TEXTURE_WRAP_S, GL_MIRRORED_REPEAT);
+  EXPECT_EQ(x(1.1f), 3);  // mirrored: 1.1 -> 0.9
+  EXPECT_EQ(x(1.9f), 0);
+  EXPECT_EQ(x(-0.1f), 0);
+  t.parameteri(GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+  const float border[4] = {0.25f, 0.5f, 0.75f, 1};
+  t.parameterfv(GL_TEXTURE_BORDER_COLOR, border);
+  test::expectNear(sampleAt(t, 1.2f, 0.5f), glm::vec4(0.25f, 0.5f, 0.75f, 1));
+  EXPECT_EQ(x(0.9f), 3);
+}
+
+TEST(Sample, WrapModesLinearAtEdges) {
+  Texture t(GL_TEXTURE_2D);
+  fill2D(&t, 4, 1);
+  setFilters(&t, GL_LINEAR, GL_LINEAR);
+  t.parameteri(GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  auto x = [&](float s) { return sampleAt(t, s, 0.5f).x; };
+  t.parameteri(GL_TEXTURE_WRAP_S, GL_REPEAT);
+  EXPECT_NEAR(x(0.0f), 1.5f, 1e-6);  // halfway between texel 3 and texel 0
+  t.parameteri(GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  EXPECT_NEAR(x(0.0f), 0.0f, 1e-6);
+  EXPECT_NEAR(x(1.0f), 3.0f, 1e-6);
+  t.parameteri(GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+  const float border[4] = {10, 10, 10, 10};  // clamped to 1 by GL 2.1
+  t.parameterfv(GL_TEXTURE_BORDER_COLOR, border);
+  EXPECT_NEAR(x(0.0f), 0.5f, 1e-6);  // texel 0 (0) and the border (1), half each
+  t.parameteri(GL_TEXTURE_WRAP_S, GL_CLAMP);
+  EXPECT_NEAR(x(-3.0f), 0.5f, 1e-6);  // GL_CLAMP blends with the border at the edge
+  t.parameteri(GL_TEXTURE_WRAP_S, GL_MIRRORED_REPEAT);
+  EXPECT_NEAR(x(0.0f), 0.0f, 1e-6);
+}
+
+TEST(Sample, MipmapSelection) {
+  Texture t(GL_TEXTURE_2D);
+  fill2D(&t, 8, 8, 0);
+  fill2D(&t, 4, 4, 1);
+  fill2D(&t, 2, 2, 2);
+  EXPECT_FALSE(t.complete());  // the 1x1 level is missing
+  fill2D(&t, 1, 1, 3);
+  EXPECT_TRUE(t.complete());
+  auto level = [&](float lod) { return sampleAt(t, 0.5f, 0.5f, lod).z; };
+  setFilters(&t, GL_NEAREST_MIPMAP_NEAREST, GL_NEAREST);
+  EXPECT_EQ(level(0.5f), 0);
+  EXPECT_EQ(level(0.51f), 1);
+  EXPECT_EQ(level(1.4f), 1);
+  EXPECT_EQ(level(2.6f), 3);
+  EXPECT_EQ(level(10), 3);
+  setFilters(&t, GL_NEAREST_MIPMAP_LINEAR, GL_NEAREST);
+  EXPECT_NEAR(level(1.25f), 1.25f, 1e-6);
+  EXPECT_NEAR(level(2.75f), 2.75f, 1e-6);
+  EXPECT_EQ(level(3.5f), 3);
+  // Base/max level and LOD clamps.
+  t.parameteri(GL_TEXTURE_MAX_LEVEL, 1);
+  EXPECT_EQ(level(3), 1);
+  t.parameteri(GL_TEXTURE_MAX_LEVEL, 1000);
+  const float minLod = 2;
+  t.parameterfv(GL_TEXTURE_MIN_LOD, &minLod);
+  EXPECT_NEAR(level(0.5f), 2.0f, 1e-6);
+  const float m = -1000;
+  t.parameterfv(GL_TEXTURE_MIN_LOD, &m);
+  const float bias = 1;
+  t.parameterfv(GL_TEXTURE_LOD_BIAS, &bias);
+  EXPECT_NEAR(level(0.5f), 1.5f, 1e-6);
+}
+
+TEST(Sample, LodFromDerivatives) {
+  Texture t(GL_TEXTURE_2D);
+  fill2D(&t, 16, 16, 0);
+  fill2D(&t, 8, 8, 1);
+  fill2D(&t, 4, 4, 2);
+  fill2D(&t, 2, 2, 3);
+  fill2D(&t, 1, 1, 4);
+  setFilters(&t, GL_NEAREST_MIPMAP_LINEAR, GL_NEAREST);
+  // One quad whose s steps by 4 texels per pixel and t by 1: rho = 4, lambda = 2.
+  Lanes l(4);
+  for (int i = 0; i < 4; ++i) {
+    l.s[i] = 0.5f + float(i & 1) * (4.0f / 16);
+    l.t[i] = 0.5f + float(i >> 1) * (1.0f / 16);
+  }
+  SampleInput in;
+  in.count = 4;
+  in.coord[0] = l.s.data();
+  in.coord[1] = l.t.data();
+  in.quads = true;
+  t.sample(in, l.output());
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(l.out[2][i], 2.0f, 1e-5) << "lane " << i;
+  // Explicit derivatives: |(3, 4)| texels = 5 -> lambda = log2(5).
+  std::vector<float> dsdx(1, 3.0f / 16), dtdx(1, 4.0f / 16), zero(1, 0);
+  Lanes one(1);
+  one.s[0] = one.t[0] = 0.5f;
+  SampleInput g;
+  g.count = 1;
+  g.coord[0] = one.s.data();
+  g.coord[1] = one.t.data();
+  g.dPdx[0] = dsdx.data();
+  g.dPdx[1] = dtdx.data();
+  g.dPdy[0] = zero.data();
+  g.dPdy[1] = zero.data();
+  t.sample(g, one.output());
+  EXPECT_NEAR(one.out[2][0], std::log2(5.0f), 1e-5);
+  // The texture unit bias and the shader bias add.
+  g.unitLodBias = 0.5f;
+  std::vector<float> b(1, 0.25f);
+  g.bias = b.data();
+  t.sample(g, one.output());
+  EXPECT_NEAR(one.out[2][0], std::log2(5.0f) + 0.75f, 1e-5);
+  // Vertex-shader style: no derivatives and no lod is level 0.
+  SampleInput v;
+  v.count = 1;
+  v.coord[0] = one.s.data();
+  v.coord[1] = one.t.data();
+  t.sample(v, one.output());
+  EXPECT_EQ(one.out[2][0], 0.0f);
+}
+
+TEST(Sample, MagnificationUsesMagFilter) {
+  Texture t(GL_TEXTURE_2D);
+  fill2D(&t, 2, 1);
+  fill2D(&t, 1, 1, 1);
+  setFilters(&t, GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR);
+  EXPECT_NEAR(sampleAt(t, 0.5f, 0.5f, -1).x, 0.5f, 1e-6);  // linear between texels 0 and 1
+  EXPECT_NEAR(sampleAt(t, 0.4f, 0.5f, 0.2f).x, 0.0f, 1e-6);  // minified: nearest in level 0
+}
+
+TEST(Sample, ShadowCompare) {
+  Texture t(GL_TEXTURE_2D);
+  const float d[4] = {0.2f, 0.4f, 0.6f, 0.8f};
+  ASSERT_EQ(t.image(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT32F, 2, 2, 1, 0, GL_DEPTH_COMPONENT, GL_FLOAT, d),
+            GLenum(GL_NO_ERROR));
+  setFilters(&t, GL_NEAREST, GL_NEAREST);
+  // Without compare: the depth value per GL_DEPTH_TEXTURE_MODE (LUMINANCE).
+  test::expectNear(sampleAt(t, 0.25f, 0.25f), glm::vec4(0.2f, 0.2f, 0.2f, 1));
+  t.parameteri(GL_DEPTH_TEXTURE_MODE, GL_ALPHA);
+  test::expectNear(sampleAt(t, 0.25f, 0.25f), glm::vec4(0, 0, 0, 0.2f));
+  t.parameteri(GL_DEPTH_TEXTURE_MODE, GL_INTENSITY);
+  t.parameteri(GL_TEXTURE_COMPARE_MODE, GL_COMPARE_R_TO_TEXTURE);
+  EXPECT_EQ(t.baseFormat(), GLenum(GL_INTENSITY));
+  auto shadow = [&](float s, float tt, float ref) {
+    Lanes l(1);
+    l.s[0] = s;
+    l.t[0] = tt;
+    l.dref[0] = ref;
+    SampleInput in;
+    in.count = 1;
+    in.coord[0] = l.s.data();
+    in.coord[1] = l.t.data();
+    in.dref = l.dref.data();
+    t.sample(in, l.output());
+    return l.out[3][0];
+  };
+  EXPECT_EQ(shadow(0.25f, 0.25f, 0.1f), 1.0f);  // LEQUAL: 0.1 <= 0.2
+  EXPECT_EQ(shadow(0.25f, 0.25f, 0.3f), 0.0f);
+  t.parameteri(GL_TEXTURE_COMPARE_FUNC, GL_GREATER);
+  EXPECT_EQ(shadow(0.25f, 0.25f, 0.3f), 1.0f);
+  t.parameteri(GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+  // Linear: compare each texel, then filter: at the centre, refs 0.5 pass for 0.6 and 0.8.
+  setFilters(&t, GL_LINEAR, GL_LINEAR);
+  EXPECT_NEAR(shadow(0.5f, 0.5f, 0.5f), 0.5f, 1e-6);
+  // Projective: coordinates and reference divided by q.
+  Lanes l(1);
+  l.s[0] = 0.5f;
+  l.t[0] = 0.5f;
+  l.dref[0] = 0.3f;  // 0.15 after the division passes against 0.2; 0.3 would not
+  std::vector<float> q(1, 2.0f);
+  SampleInput in;
+  in.count = 1;
+  in.coord[0] = l.s.data();
+  in.coord[1] = l.t.data();
+  in.dref = l.dref.data();
+  in.proj = q.data();
+  setFilters(&t, GL_NEAREST, GL_NEAREST);
+  t.sample(in, l.output());
+  EXPECT_EQ(l.out[0][0], 1.0f);  // texel (0, 0): depth 0.2
+}
+
+TEST(Sample, CubeFaceSelection) {
+  Texture t(GL_TEXTURE_CUBE_MAP);
+  for (int f = 0; f < 6; ++f) {
+    // Face f, 2x2: texel (x, y) = (f, x, y, 1).
+    std::vector<float> px;
+    for (int y = 0; y < 2; ++y)
+      for (int x = 0; x < 2; ++x) px.insert(px.end(), {float(f), float(x), float(y), 1});
+    ASSERT_EQ(t.image(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, 0, GL_RGBA32F, 2, 2, 1, 0, GL_RGBA, GL_FLOAT, px.data()),
+              GLenum(GL_NO_ERROR));
+  }
+  setFilters(&t, GL_NEAREST, GL_NEAREST);
+  EXPECT_TRUE(t.complete());
+  auto at = [&](float x, float y, float z) {
+    Lanes l(1);
+    l.s[0] = x;
+    l.t[0] = y;
+    l.r[0] = z;
+    SampleInput in;
+    in.count = 1;
+    in.coord[0] = l.s.data();
+    in.coord[1] = l.t.data();
+    in.coord[2] = l.r.data();
+    t.sample(in, l.output());
+    return glm::vec3(l.out[0][0], l.out[1][0], l.out[2][0]);
+  };
+  // +X: sc = -z, tc = -y. Direction (1, 0.5, 0.5): s = (1 - 0.5)/2 = 0.25, t = 0.25.
+  test::expectNear(at(1, 0.5f, 0.5f), glm::vec3(0, 0, 0));
+  test::expectNear(at(1, -0.5f, -0.5f), glm::vec3(0, 1, 1));
+  // -X: sc = +z.
+  test::expectNear(at(-1, -0.5f, 0.5f), glm::vec3(1, 1, 1));
+  // +Y: sc = x, tc = z.
+  test::expectNear(at(0.5f, 1, -0.5f), glm::vec3(2, 1, 0));
+  // -Y: tc = -z.
+  test::expectNear(at(0.5f, -1, -0.5f), glm::vec3(3, 1, 1));
+  // +Z: sc = x, tc = -y.
+  test::expectNear(at(-0.5f, 0.5f, 1), glm::vec3(4, 0, 0));
+  // -Z: sc = -x.
+  test::expectNear(at(-0.5f, 0.5f, -1), glm::vec3(5, 1, 0));
+}
+
+TEST(Sample, CubeIncompleteWhenFacesDiffer) {
+  Texture t(GL_TEXTURE_CUBE_MAP);
+  std::vector<float> px(16 * 4, 1.0f);
+  for (int f = 0; f < 6; ++f)
+    t.image(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, 0, GL_RGBA32F, f == 3 ? 4 : 2, f == 3 ? 4 : 2, 1, 0, GL_RGBA,
+            GL_FLOAT, px.data());
+  setFilters(&t, GL_NEAREST, GL_NEAREST);
+  EXPECT_FALSE(t.complete());
+}
+
+TEST(Sample, FetchAndSize) {
+  Texture t(GL_TEXTURE_2D);
+  fill2D(&t, 4, 2, 0);
+  fill2D(&t, 2, 1, 1);
+  fill2D(&t, 1, 1, 2);
+  int w, h, d;
+  t.size(0, &w, &h, &d);
+  EXPECT_EQ(w, 4);
+  EXPECT_EQ(h, 2);
+  EXPECT_EQ(d, 1);
+  t.size(1, &w, &h, &d);
+  EXPECT_EQ(w, 2);
+  EXPECT_EQ(h, 1);
+  t.size(5, &w, &h, &d);
+  EXPECT_EQ(w, 0);
+  std::vector<int32_t> x = {3, 1, 4}, y = {1, 0, 0}, lod = {0, 1, 0};
+  std::vector<float> out[4];
+  for (auto& o : out) o.assign(3, -1);
+  FetchInput in;
+  in.count = 3;
+  in.coord[0] = x.data();
+  in.coord[1] = y.data();
+  in.lod = lod.data();
+  t.fetch(in, SampleOutput{{out[0].data(), out[1].data(), out[2].data(), out[3].data()}});
+  EXPECT_EQ(out[0][0], 3);
+  EXPECT_EQ(out[1][0], 1);
+  EXPECT_EQ(out[0][1], 1);
+  EXPECT_EQ(out[2][1], 1);  // level 1
+  EXPECT_EQ(out[3][2], 0);  // out of range: zero
+}
+
+TEST(Sample, GenerateMipmapAveragesTexels) {
+  Texture t(GL_TEXTURE_2D);
+  const uint8_t px[16] = {255, 0, 0, 255, 0, 0, 0, 255, 0, 0, 0, 255, 0, 0, 255, 255};
+  t.image(GL_TEXTURE_2D, 0, GL_RGBA, 2, 2, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  ASSERT_EQ(t.generateMipmap(), GLenum(GL_NO_ERROR));
+  EXPECT_TRUE(t.complete());
+  const TextureLevel& l1 = t.level(0, 1);
+  ASSERT_EQ(l1.width, 1);
+  // (255 + 0 + 0 + 0) / 4 = 63.75 -> 64 at 8 bits.
+  EXPECT_NEAR(l1.texel(0, 0, 0)[0], 64 / 255.0f, 1e-6);
+  EXPECT_NEAR(l1.texel(0, 0, 0)[2], 64 / 255.0f, 1e-6);
+  EXPECT_EQ(l1.texel(0, 0, 0)[3], 1.0f);
+  Texture empty(GL_TEXTURE_2D);
+  EXPECT_EQ(empty.generateMipmap(), GLenum(GL_INVALID_OPERATION));
+}
+
+}  // namespace
+}  // namespace vgpu::builtins
