@@ -1,0 +1,43 @@
+set(SPV_HEADER /usr/include/spirv/unified1/spirv.hpp)
+foreach(hdr ${SPIRV-Headers_INCLUDE_DIRS} /usr/include)
+  if(EXISTS ${hdr}/spirv/unified1/spirv.hpp)
+    set(SPV_HEADER ${hdr}/spirv/unified1/spirv.hpp)
+    break()
+  endif()
+endforeach()
+
+# Opcode and capability names come from the SPIR-V header so that every
+# "unsupported: OpX" message names the instruction exactly as the spec does.
+set(VM_GEN ${CMAKE_CURRENT_BINARY_DIR}/gen)
+file(MAKE_DIRECTORY ${VM_GEN})
+file(STRINGS ${SPV_HEADER} spv_lines REGEX "^    (Op|Capability)[A-Za-z0-9_]+ = [0-9]+,$")
+set(op_rows "")
+set(cap_rows "")
+foreach(line IN LISTS spv_lines)
+  if(line MATCHES "^    (Op[A-Za-z0-9_]+) = ([0-9]+),$")
+    string(APPEND op_rows "{${CMAKE_MATCH_2}u, \"${CMAKE_MATCH_1}\"},\n")
+  elseif(line MATCHES "^    Capability([A-Za-z0-9_]+) = ([0-9]+),$")
+    string(APPEND cap_rows "{${CMAKE_MATCH_2}u, \"${CMAKE_MATCH_1}\"},\n")
+  endif()
+endforeach()
+file(CONFIGURE OUTPUT ${VM_GEN}/spv_names.inc CONTENT
+  "// Generated from ${SPV_HEADER}\nstatic const NameRow kOpNames[] = {\n${op_rows}};\nstatic const NameRow kCapNames[] = {\n${cap_rows}};\n")
+
+add_library(vgpu_vm
+  src/names.cpp
+  src/loader.cpp
+  src/lower_cfg.cpp
+  src/program.cpp
+  src/executor.cpp
+  src/ops_arith.cpp
+  src/ops_composite.cpp
+  src/ops_memory.cpp
+  src/ops_glsl.cpp
+  src/ops_image.cpp
+  src/ops_sample.cpp
+  src/debug.cpp
+)
+target_include_directories(vgpu_vm PUBLIC include PRIVATE src ${VM_GEN})
+# Registers are one array of 32-bit words read as float, int or uint by handlers.
+target_compile_options(vgpu_vm PRIVATE -fno-strict-aliasing -fno-math-errno $<$<NOT:$<CONFIG:Debug>>:-O3>)
+vgpu_target(vgpu_vm)

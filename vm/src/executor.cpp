@@ -1,0 +1,323 @@
+// The interpreter loop: min-pending-block scheduling over structured control
+// flow with lane masks, calls with static frames, the instruction budget.
+// run<Debug> is instantiated twice so that the hook costs nothing when absent.
+#include <algorithm>
+
+#include "debug.h"
+#include "internal.h"
+
+namespace vgpu::vm {
+
+struct Executor::State {
+  vm::State s;
+  std::shared_ptr<const Program> program;
+  bool dirty = false;  // an aborted run left pending masks behind
+};
+
+void copyMasked(State& s, uint32_t* __restrict d, const uint32_t* __restrict a, uint32_t n) {
+  if (s.full) {
+    std::memcpy(d, a, size_t(n) * W * 4);
+    return;
+  }
+  apply(s, d, n, [&](uint32_t k) { return a[k]; });
+}
+
+namespace {
+
+std::string where(const Module& m, uint32_t src) {
+  const Loc& l = m.locs[m.srcs[src].loc];
+  std::string f = m.files[l.file].empty() ? "<shader>" : m.files[l.file];
+  return f + ":" + std::to_string(l.line);
+}
+
+void takeEdge(State& s, const Module& m, uint64_t* pend, uint64_t* bits, uint32_t edge, LaneMask lanes) {
+  const Edge& e = m.edges[edge];
+  if (e.copyBegin != e.copyEnd) {
+    setMask(s, lanes);
+    if (!e.viaTemp) {
+      for (uint32_t c = e.copyBegin; c < e.copyEnd; c++) {
+        const PhiCopy& p = m.phiCopies[c];
+        copyMasked(s, s.regs + p.dst, s.regs + p.src, p.n);
+      }
+    } else {
+      // Parallel copy: read every source before writing any phi.
+      std::vector<uint32_t> tmp;
+      for (uint32_t c = e.copyBegin; c < e.copyEnd; c++) {
+        const PhiCopy& p = m.phiCopies[c];
+        tmp.insert(tmp.end(), s.regs + p.src, s.regs + p.src + p.n * W);
+      }
+      size_t at = 0;
+      for (uint32_t c = e.copyBegin; c < e.copyEnd; c++) {
+        const PhiCopy& p = m.phiCopies[c];
+        copyMasked(s, s.regs + p.dst, tmp.data() + at, p.n);
+        at += p.n * W;
+      }
+    }
+  }
+  pend[e.target] |= lanes;
+  bits[e.target >> 6] |= uint64_t(1) << (e.target & 63);
+}
+
+bool overBudget(State& s, const Module& m, const Block& b, LaneMask mask) {
+  uint64_t lanes = uint64_t(std::popcount(mask));
+  uint64_t cost = uint64_t(b.count + 1) * lanes;
+  if (s.used + cost <= s.budget) {
+    s.used += cost;
+    return false;
+  }
+  uint64_t k = (s.budget - std::min(s.budget, s.used)) / lanes;
+  uint32_t src = k < b.count ? m.code[b.first + k].src : b.src;
+  s.used = s.budget;
+  s.error = where(m, src) + ": error: instruction budget exceeded (" + std::to_string(s.budget) +
+            " lane-instructions); the shader may loop forever";
+  s.abort = true;
+  return true;
+}
+
+template <bool Debug>
+void runFunction(State& s, uint32_t fi, LaneMask entryMask);
+
+template <bool Debug>
+void doCall(State& s, const Insn& ins) {
+  const Module& m = *s.m;
+  const CallInfo& ci = m.calls[ins.aux];
+  const Function& G = m.funcs[ci.function];
+  LaneMask mask = s.mask;
+  for (const CallInfo::Arg& a : ci.args) {
+    if (!a.pointer) {
+      std::memcpy(s.regs + a.paramReg, s.regs + a.src, size_t(a.n) * W * 4);
+      continue;
+    }
+    const Ptr& p = m.ptrs[a.ptr];
+    int32_t* off = R<int32_t>(s, a.paramReg);
+    if (p.kind == Ptr::Static) {
+      s.paramVar[a.paramSlot] = p.var;
+      for (uint32_t l = 0; l < W; l++) off[l] = int32_t(p.off);
+    } else {
+      s.paramVar[a.paramSlot] = p.kind == Ptr::Param ? s.paramVar[p.var] : p.var;
+      std::memcpy(off, s.regs + p.offReg, W * 4);
+    }
+  }
+  s.callStack.push_back(int(ci.function));
+  runFunction<Debug>(s, ci.function, mask);
+  s.callStack.pop_back();
+  if (s.abort) return;
+  setMask(s, mask & s.alive);
+  if (ci.result != kNone) copyMasked(s, s.regs + ci.result, s.regs + G.retReg, ci.resultN);
+}
+
+template <bool Debug>
+void runFunction(State& s, uint32_t fi, LaneMask entryMask) {
+  const Module& m = *s.m;
+  const Function& F = m.funcs[fi];
+  uint64_t* pend = s.pending.data() + F.pendBase;
+  uint64_t* bits = s.pendBits.data() + F.bitsBase;
+  if (!F.inits.empty()) {
+    setMask(s, entryMask);
+    for (const LocalInit& li : F.inits) copyMasked(s, s.varMem[li.var], s.regs + li.init, m.vars[li.var].scalars);
+  }
+  pend[0] = entryMask;
+  bits[0] |= 1;
+  const Block* blocks = m.blocks.data() + F.blockBegin;
+  for (;;) {
+    uint32_t w = 0;
+    while (w < F.bitWords && !bits[w]) w++;
+    if (w == F.bitWords) return;
+    uint32_t bi = w * 64 + uint32_t(std::countr_zero(bits[w]));
+    bits[w] &= bits[w] - 1;
+    LaneMask mask = pend[bi] & s.alive;
+    pend[bi] = 0;
+    if (!mask) continue;
+    const Block& b = blocks[bi];
+    if (overBudget(s, m, b, mask)) return;
+    setMask(s, mask);
+    const Insn* ip = m.code.data() + b.first;
+    const Insn* end = ip + b.count;
+    for (; ip != end; ++ip) {
+      if constexpr (Debug) {
+        if (!debugStep(s, ip->src)) return;
+      }
+      if (ip->fn) {
+        ip->fn(s, *ip);
+      } else {
+        doCall<Debug>(s, *ip);
+        if (s.abort) return;
+      }
+    }
+    mask = s.mask;  // calls may have killed lanes
+    if constexpr (Debug) {
+      if (!debugStep(s, b.src)) return;
+    }
+    switch (b.term) {
+      case Term::Branch: takeEdge(s, m, pend, bits, b.edges[0], mask); break;
+      case Term::Cond: {
+        const uint32_t* c = s.regs + b.cond;
+        LaneMask t = 0;
+        for (uint32_t l = 0; l < W; l++) t |= LaneMask(c[l] != 0) << l;
+        t &= mask;
+        if (t) takeEdge(s, m, pend, bits, b.edges[0], t);
+        if (mask & ~t) takeEdge(s, m, pend, bits, b.edges[1], mask & ~t);
+        break;
+      }
+      case Term::Switch: {
+        const uint32_t* sel = s.regs + b.cond;
+        LaneMask rest = mask;
+        for (uint32_t k = b.caseBegin; k < b.caseEnd && rest; k++) {
+          LaneMask hit = 0;
+          for (uint32_t l = 0; l < W; l++) hit |= LaneMask(sel[l] == m.cases[k].value) << l;
+          hit &= rest;
+          if (hit) takeEdge(s, m, pend, bits, m.cases[k].edge, hit);
+          rest &= ~hit;
+        }
+        if (rest) takeEdge(s, m, pend, bits, b.edges[0], rest);
+        break;
+      }
+      case Term::ReturnValue: copyMasked(s, s.regs + F.retReg, s.regs + b.cond, F.retN); break;
+      case Term::Kill:
+        s.alive &= ~mask;
+        s.killed |= mask;
+        break;
+      case Term::Return: case Term::Unreachable: break;
+    }
+  }
+}
+
+}  // namespace
+
+Executor::Executor(std::shared_ptr<const Program> program) : state_(std::make_unique<State>()) {
+  state_->program = std::move(program);
+  vm::State& s = state_->s;
+  const Module& m = state_->program->impl();
+  s.m = &m;
+  s.prog = state_->program.get();
+  s.regStore.assign(m.regWords + 16, 0);
+  s.regs = s.regStore.data();
+  while (reinterpret_cast<uintptr_t>(s.regs) % 64) s.regs++;
+  for (const Module::ConstInit& c : m.consts)
+    for (uint32_t k = 0; k < c.words.size(); k++)
+      for (uint32_t l = 0; l < W; l++) s.regs[c.reg + k * W + l] = c.words[k];
+  size_t words = 0;
+  std::vector<size_t> at(m.vars.size());
+  for (size_t v = 0; v < m.vars.size(); v++) {
+    at[v] = words;
+    words += size_t(std::max(1u, m.vars[v].scalars)) * (m.vars[v].storage == Storage::Uniform ? 1 : W);
+  }
+  s.memStore.assign(words, 0);
+  s.varMem.assign(m.vars.size(), nullptr);
+  s.uniMem.assign(m.vars.size(), nullptr);
+  s.ownMem.assign(m.vars.size(), nullptr);
+  s.uniPad.resize(m.vars.size());
+  for (size_t v = 0; v < m.vars.size(); v++) {
+    s.ownMem[v] = s.memStore.data() + at[v];
+    if (m.vars[v].storage == Storage::Uniform) s.uniMem[v] = s.ownMem[v];
+    else s.varMem[v] = s.ownMem[v];
+  }
+  s.paramVar.assign(m.paramSlots, 0);
+  s.pending.assign(m.pendWords, 0);
+  s.pendBits.assign(m.bitWords, 0);
+  s.callStack.reserve(m.funcs.size() + 1);
+  if (!m.initCode.empty()) {
+    setMask(s, kAllLanes);
+    for (const Insn& i : m.initCode) i.fn(s, i);
+  }
+}
+
+Executor::~Executor() = default;
+
+const Program& Executor::program() const { return *state_->program; }
+
+void Executor::bindInput(int var, const void* data) {
+  vm::State& s = state_->s;
+  if (var < 0 || size_t(var) >= s.varMem.size() || s.m->vars[var].storage == Storage::Uniform) return;
+  // Inputs are never written by a shader (the validator forbids it), so the caller's
+  // buffer is used in place.
+  s.varMem[var] = data ? const_cast<uint32_t*>(static_cast<const uint32_t*>(data)) : s.ownMem[var];
+}
+
+void Executor::bindOutput(int var, void* data) {
+  vm::State& s = state_->s;
+  if (var < 0 || size_t(var) >= s.varMem.size() || s.m->vars[var].storage == Storage::Uniform) return;
+  s.varMem[var] = data ? static_cast<uint32_t*>(data) : s.ownMem[var];
+}
+
+void Executor::bindUniform(int var, const void* words, uint32_t count) {
+  vm::State& s = state_->s;
+  if (var < 0 || size_t(var) >= s.uniMem.size() || s.m->vars[var].storage != Storage::Uniform) return;
+  uint32_t need = s.m->vars[var].scalars;
+  if (words && count >= need) {
+    s.uniMem[var] = static_cast<const uint32_t*>(words);
+    return;
+  }
+  auto& pad = s.uniPad[var];
+  pad.assign(std::max(1u, need), 0);
+  if (words) std::memcpy(pad.data(), words, size_t(std::min(count, need)) * 4);
+  s.uniMem[var] = pad.data();
+}
+
+ValueRef Executor::variableValue(int var) const {
+  const vm::State& s = state_->s;
+  ValueRef r;
+  if (var < 0 || size_t(var) >= s.varMem.size()) return r;
+  const Variable& v = s.m->vars[var];
+  r.type = v.type;
+  r.scalars = v.scalars;
+  if (v.storage == Storage::Uniform) {
+    r.words = s.uniMem[var];
+  } else {
+    r.words = s.varMem[var];
+    r.stride = W;
+  }
+  return r;
+}
+
+void Executor::setEnvironment(Environment* env) { state_->s.env = env; }
+void Executor::setBudget(uint64_t limit) { state_->s.budget = limit; }
+void Executor::resetBudget() { state_->s.used = 0; }
+uint64_t Executor::budgetUsed() const { return state_->s.used; }
+
+RunResult Executor::run(LaneMask active, LaneMask helper, DebugHook* hook) {
+  vm::State& s = state_->s;
+  const Module& m = *s.m;
+  RunResult r;
+  if (state_->dirty) {
+    std::fill(s.pending.begin(), s.pending.end(), 0);
+    std::fill(s.pendBits.begin(), s.pendBits.end(), 0);
+    state_->dirty = false;
+  }
+  // Private globals start each invocation from their initializer (or zero).
+  for (size_t v = 0; v < m.vars.size(); v++) {
+    const Variable& var = m.vars[v];
+    if (var.storage != Storage::Private) continue;
+    if (m.varInit[v] != kNone) std::memcpy(s.varMem[v], s.regs + m.varInit[v], size_t(var.scalars) * W * 4);
+    else std::memset(s.varMem[v], 0, size_t(var.scalars) * W * 4);
+  }
+  for (size_t v = 0; v < m.vars.size(); v++)
+    if (m.vars[v].storage == Storage::Output && m.varInit[v] != kNone)
+      std::memcpy(s.varMem[v], s.regs + m.varInit[v], size_t(m.vars[v].scalars) * W * 4);
+  s.alive = active;
+  s.killed = 0;
+  s.helper = helper;
+  s.abort = false;
+  s.error.clear();
+  s.callStack.clear();
+  s.callStack.push_back(m.entry);
+  if (active) {
+    if (hook) {
+      DebugCtx ctx(s, hook);
+      s.dbg = &ctx;
+      runFunction<true>(s, uint32_t(m.entry), active);
+      s.dbg = nullptr;
+    } else {
+      runFunction<false>(s, uint32_t(m.entry), active);
+    }
+  }
+  if (s.abort) {
+    state_->dirty = true;
+    r.ok = false;
+    r.error = s.error;
+  }
+  r.killed = s.killed & ~helper;
+  return r;
+}
+
+}  // namespace vgpu::vm

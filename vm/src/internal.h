@@ -1,0 +1,285 @@
+// Internal representation shared by the loader, the handlers and the executor.
+#pragma once
+
+#include <bit>
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "vgpu/vm.h"
+
+namespace vgpu::vm {
+
+constexpr uint32_t W = kLanes;
+constexpr uint32_t kNone = ~0u;
+
+struct State;
+struct Insn;
+using Handler = void (*)(State&, const Insn&);
+
+// One decoded instruction. d/a/b/c are register word offsets (slot * W) unless
+// a handler documents otherwise; n is the component count the handler loops over.
+struct Insn {
+  Handler fn = nullptr;  // null: a call (executed by the interpreter loop itself)
+  uint32_t d = 0, a = 0, b = 0, c = 0;
+  uint32_t n = 0;
+  uint32_t aux = 0;      // index into Module::aux for operand lists
+  uint32_t src = 0;      // index into Module::srcs
+};
+
+// Debug information of a decoded instruction.
+struct SrcInfo {
+  uint32_t opcode = 0;
+  uint32_t result = 0;
+  uint32_t loc = 0;  // index into Module::locs (0 = unknown)
+};
+
+struct Loc {
+  uint32_t file = 0;  // index into Module::files
+  uint32_t line = 0, column = 0;
+};
+
+// A CFG edge: lanes move to `target` after the phi copies [copyBegin, copyEnd).
+struct Edge {
+  uint32_t target = 0;
+  uint32_t copyBegin = 0, copyEnd = 0;
+  bool viaTemp = false;  // parallel-copy semantics needed (a phi reads another phi of the block)
+};
+
+struct PhiCopy {
+  uint32_t dst, src, n;
+};
+
+enum class Term : uint8_t { Branch, Cond, Switch, Return, ReturnValue, Kill, Unreachable };
+
+struct Block {
+  uint32_t id = 0;
+  uint32_t first = 0, count = 0;  // insns
+  Term term = Term::Unreachable;
+  uint32_t cond = 0;              // Cond: bool register; Switch: selector register; ReturnValue: value register
+  uint32_t edges[2] = {0, 0};     // Branch: [0]; Cond: true, false; Switch: default=[0]
+  uint32_t caseBegin = 0, caseEnd = 0;  // Switch: into Module::cases
+  uint32_t src = 0;               // terminator's SrcInfo
+};
+
+struct Case {
+  uint32_t value;
+  uint32_t edge;
+};
+
+struct LocalInit {
+  uint32_t var, init;  // variable index, initializer register
+};
+
+struct Function {
+  uint32_t id = 0;
+  uint32_t blockBegin = 0, blockEnd = 0;  // into Module::blocks; entry first
+  uint32_t pendBase = 0;                  // into State::pending (one mask per block)
+  uint32_t bitsBase = 0, bitWords = 0;    // into State::pendBits
+  uint32_t retReg = kNone, retN = 0;
+  std::vector<uint32_t> params;           // parameter ids
+  std::vector<LocalInit> inits;           // Function variables with initializers
+  std::vector<uint32_t> locals;           // Function variable indices
+};
+
+// Where a pointer id points, resolved at load.
+struct Ptr {
+  enum Kind : uint8_t { Static, Dynamic, Param } kind = Static;
+  int32_t var = -1;      // Static/Dynamic: variable index; Param: parameter slot
+  uint32_t off = 0;      // Static: scalar offset inside the variable
+  uint32_t offReg = 0;   // Dynamic/Param: per-lane int scalar offsets register
+  uint32_t pointee = 0;  // type index
+  bool uniform = false;  // lane-uniform storage (known for Static/Dynamic)
+};
+
+// A call: argument binding and result.
+struct CallInfo {
+  uint32_t function;   // index into Module::funcs
+  uint32_t result;     // register of the result, kNone for void
+  uint32_t resultN;
+  struct Arg {
+    bool pointer;
+    uint32_t src, n;        // value: register and components
+    uint32_t ptr;           // pointer: id of the argument pointer
+    uint32_t paramSlot;     // pointer: callee's parameter slot
+    uint32_t paramReg;      // value: callee's parameter register; pointer: its offset register
+  };
+  std::vector<Arg> args;
+};
+
+// Program::Impl.
+struct Module {
+  Stage stage = Stage::Fragment;
+  std::vector<TypeInfo> types;
+  std::vector<Variable> vars;
+  std::vector<FunctionInfo> funcInfo;
+  std::vector<Function> funcs;
+  std::vector<Block> blocks;
+  std::vector<Edge> edges;
+  std::vector<PhiCopy> phiCopies;
+  std::vector<Case> cases;
+  std::vector<Insn> code;
+  std::vector<Insn> initCode;         // spec-constant ops, run once per executor
+  std::vector<uint32_t> aux;
+  std::vector<SrcInfo> srcs;
+  std::vector<Loc> locs;
+  std::vector<std::string> files;
+  std::vector<CallInfo> calls;
+  std::vector<Ptr> ptrs;              // indexed by id (kind Static var -1 = not a pointer)
+  std::vector<uint32_t> regOf;        // id -> register word offset (kNone: none)
+  std::vector<uint32_t> typeOfId;     // id -> type index (kNone)
+  std::vector<uint32_t> typeIndexOfId;// type id -> type index (kNone)
+  std::vector<std::string> names;     // id -> OpName
+  std::vector<uint32_t> varOfId;      // id -> variable index (kNone)
+  std::vector<int32_t> funcOfId;      // id -> function index, -1
+  struct ConstInit { uint32_t reg; std::vector<uint32_t> words; };
+  std::vector<ConstInit> consts;      // broadcast into registers at executor creation
+  std::vector<uint32_t> varInit;      // var -> initializer register (kNone)
+  uint32_t regWords = 0;              // register file size in words
+  uint32_t paramSlots = 0;            // pointer parameter slots
+  uint32_t pendWords = 0, bitWords = 0;
+  int entry = 0;
+  bool writesDepth = false, usesDiscard = false;
+  uint32_t bound = 0;
+  std::string empty;
+};
+
+struct Program::Impl : Module {};
+
+struct DebugCtx;
+
+// Executor::State: everything one batch needs, allocated once.
+struct State {
+  const Module* m = nullptr;
+  const Program* prog = nullptr;
+  uint32_t* regs = nullptr;           // register file (64-byte aligned)
+  std::vector<uint32_t> regStore;
+  std::vector<uint32_t*> varMem;      // per-lane variables: storage (scalars * W words)
+  std::vector<const uint32_t*> uniMem;  // uniform variables: flat words
+  std::vector<uint32_t> memStore;     // internal storage of Private/Function/unbound variables
+  std::vector<std::vector<uint32_t>> uniPad;  // zero-padded copies of short uniform bindings
+  std::vector<uint32_t*> ownMem;      // the internal storage of each variable
+  std::vector<int32_t> paramVar;      // pointer parameter slot -> variable index
+  std::vector<uint64_t> pending;
+  std::vector<uint64_t> pendBits;
+  std::vector<int> callStack;
+  Environment* env = nullptr;
+  LaneMask mask = 0;                  // active lanes of the current block
+  LaneMask alive = 0;                 // not killed
+  LaneMask killed = 0;
+  LaneMask helper = 0;
+  bool full = false;                  // mask == all lanes
+  bool abort = false;
+  std::string error;
+  uint64_t budget = ~uint64_t(0), used = 0;
+  DebugCtx* dbg = nullptr;
+  alignas(64) int32_t lm[W];          // mask as 0 / -1 per lane
+  alignas(64) uint32_t tmp[4 * W * 8];
+};
+
+inline void setMask(State& s, LaneMask m) {
+  s.mask = m;
+  s.full = m == kAllLanes;
+  if (!s.full)
+    for (uint32_t l = 0; l < W; l++) s.lm[l] = (m >> l & 1) ? -1 : 0;
+}
+
+template <class T>
+inline T* R(State& s, uint32_t off) {
+  return reinterpret_cast<T*>(s.regs + off);
+}
+
+// Applies f(k) to n*W elements of d with the current mask.
+template <class T, class F>
+inline void apply(State& s, T* __restrict d, uint32_t n, F f) {
+  if (s.full) {
+    for (uint32_t k = 0; k < n * W; k++) d[k] = f(k);
+  } else {
+    for (uint32_t c = 0; c < n; c++)
+      for (uint32_t l = 0; l < W; l++) {
+        uint32_t k = c * W + l;
+        T r = f(k);
+        d[k] = s.lm[l] ? r : d[k];
+      }
+  }
+}
+
+// Lowering interface the per-family files use.
+struct SpvInst {
+  uint32_t op;
+  const uint32_t* w;  // w[0] = count<<16|op, operands follow
+  uint32_t n;         // word count
+};
+
+struct Lowerer;
+// Each family returns true when it handled the opcode.
+bool lowerArith(Lowerer& L, const SpvInst& in);
+bool lowerComposite(Lowerer& L, const SpvInst& in);
+bool lowerMemory(Lowerer& L, const SpvInst& in);
+bool lowerGlsl(Lowerer& L, const SpvInst& in);
+bool lowerImage(Lowerer& L, const SpvInst& in);
+bool lowerImageOps(Lowerer& L, const SpvInst& in);  // sampling, fetch, queries
+
+struct Lowerer {
+  Module& m;
+  std::vector<Insn>* out;
+  uint32_t curSrc = 0;
+  uint32_t glslSet = kNone;   // GLSL.std.450 import id
+  std::vector<std::string> errors;
+  std::vector<std::string> unsupported;
+  std::unordered_map<uint32_t, std::vector<uint32_t>> constWords;  // id -> flat constant words
+  std::vector<uint32_t> scalarConst;  // helper for constant lookups
+
+  uint32_t reg(uint32_t id) const { return id < m.regOf.size() ? m.regOf[id] : kNone; }
+  const TypeInfo& type(uint32_t typeIndex) const { return m.types[typeIndex]; }
+  uint32_t typeIdx(uint32_t typeId) const { return m.typeIndexOfId[typeId]; }
+  const TypeInfo& typeOfId(uint32_t id) const {
+    static const TypeInfo none;
+    return id < m.typeOfId.size() && m.typeOfId[id] != kNone ? m.types[m.typeOfId[id]] : none;
+  }
+  // The register of an id that must have a value (an error otherwise).
+  uint32_t r(uint32_t id) {
+    uint32_t x = reg(id);
+    if (x != kNone) return x;
+    error("error: id " + std::to_string(id) + " is used as a value but has none");
+    return 0;
+  }
+  // Scalar kind of a scalar/vector/matrix type.
+  ScalarKind scalarKind(uint32_t typeIndex) const;
+  uint32_t components(uint32_t typeIndex) const { return m.types[typeIndex].scalars; }
+  bool constU32(uint32_t id, uint32_t& v) const;
+  void emit(Handler fn, uint32_t d, uint32_t a = 0, uint32_t b = 0, uint32_t c = 0, uint32_t n = 0, uint32_t aux = 0) {
+    Insn i;
+    i.fn = fn; i.d = d; i.a = a; i.b = b; i.c = c; i.n = n; i.aux = aux; i.src = curSrc;
+    out->push_back(i);
+  }
+  uint32_t auxPush(std::initializer_list<uint32_t> v) {
+    uint32_t at = uint32_t(m.aux.size());
+    m.aux.insert(m.aux.end(), v);
+    return at;
+  }
+  // A fresh register of n scalars for temporaries.
+  uint32_t newReg(uint32_t n) {
+    uint32_t r = m.regWords;
+    m.regWords += n * W;
+    return r;
+  }
+  void error(const std::string& msg) { errors.push_back(msg); }
+  void unsupportedOp(const std::string& what);
+};
+
+const char* opName(uint32_t op);
+const char* capabilityName(uint32_t cap);
+std::string glslName(uint32_t inst);
+
+// Emits a load / store of n scalars through pointer id `ptr` (used by families
+// whose instructions take pointer operands: Modf, Frexp, InterpolateAt*).
+bool emitLoad(Lowerer& L, uint32_t ptr, uint32_t dst);
+bool emitStore(Lowerer& L, uint32_t ptr, uint32_t value);
+
+// Runtime helpers shared by handlers.
+void copyMasked(State& s, uint32_t* __restrict d, const uint32_t* __restrict a, uint32_t n);
+
+}  // namespace vgpu::vm

@@ -1,0 +1,497 @@
+// Module-level decoding: header, capabilities, debug names, decorations, types,
+// constants and variables; register assignment for every function-level id.
+#define SPV_ENABLE_UTILITY_CODE
+#include <spirv/unified1/spirv.hpp>
+
+#include <algorithm>
+
+#include "loader.h"
+
+namespace vgpu::vm {
+
+namespace {
+
+std::string literalString(const uint32_t* w, uint32_t n) {
+  std::string s;
+  for (uint32_t i = 0; i < n; i++)
+    for (int b = 0; b < 4; b++) {
+      char c = char((w[i] >> (8 * b)) & 0xff);
+      if (!c) return s;
+      s += c;
+    }
+  return s;
+}
+
+bool capabilitySupported(uint32_t c) {
+  switch (spv::Capability(c)) {
+    case spv::CapabilityMatrix: case spv::CapabilityShader: case spv::CapabilitySampled1D:
+    case spv::CapabilityImage1D: case spv::CapabilitySampledRect: case spv::CapabilityImageRect:
+    case spv::CapabilitySampledBuffer: case spv::CapabilityImageBuffer: case spv::CapabilityImageQuery:
+    case spv::CapabilityDerivativeControl: case spv::CapabilityInterpolationFunction:
+    case spv::CapabilityClipDistance: case spv::CapabilityCullDistance: case spv::CapabilitySampledCubeArray:
+    case spv::CapabilityImageCubeArray: case spv::CapabilityLinkage:
+      return true;
+    default:
+      return false;
+  }
+}
+
+}  // namespace
+
+void Lowerer::unsupportedOp(const std::string& what) {
+  if (std::find(unsupported.begin(), unsupported.end(), what) == unsupported.end()) unsupported.push_back(what);
+}
+
+ScalarKind Lowerer::scalarKind(uint32_t t) const {
+  for (;;) {
+    const TypeInfo& ti = m.types[t];
+    switch (ti.kind) {
+      case TypeInfo::Kind::Bool: return ScalarKind::Bool;
+      case TypeInfo::Kind::Int: return ScalarKind::Int;
+      case TypeInfo::Kind::UInt: return ScalarKind::UInt;
+      case TypeInfo::Kind::Float: return ScalarKind::Float;
+      case TypeInfo::Kind::Vector: case TypeInfo::Kind::Matrix: case TypeInfo::Kind::Array: t = ti.element; break;
+      case TypeInfo::Kind::Struct: if (ti.members.empty()) return ScalarKind::UInt; t = ti.members[0]; break;
+      default: return ScalarKind::Int;  // images/samplers hold a unit
+    }
+  }
+}
+
+bool Lowerer::constU32(uint32_t id, uint32_t& v) const {
+  auto it = constWords.find(id);
+  if (it == constWords.end() || it->second.size() != 1) return false;
+  v = it->second[0];
+  return true;
+}
+
+uint32_t Loader::locIndex(uint32_t file, uint32_t line, uint32_t col) {
+  Module& m = *mod;
+  if (!m.locs.empty()) {
+    const Loc& b = m.locs.back();
+    if (b.file == file && b.line == line && b.column == col) return uint32_t(m.locs.size() - 1);
+  }
+  m.locs.push_back({file, line, col});
+  return uint32_t(m.locs.size() - 1);
+}
+
+void Loader::flatten(uint32_t t, std::vector<ScalarKind>& out) const {
+  const TypeInfo& ti = mod->types[t];
+  switch (ti.kind) {
+    case TypeInfo::Kind::Bool: out.push_back(ScalarKind::Bool); break;
+    case TypeInfo::Kind::Int: out.push_back(ScalarKind::Int); break;
+    case TypeInfo::Kind::UInt: out.push_back(ScalarKind::UInt); break;
+    case TypeInfo::Kind::Float: out.push_back(ScalarKind::Float); break;
+    case TypeInfo::Kind::Vector: case TypeInfo::Kind::Matrix: case TypeInfo::Kind::Array:
+      for (uint32_t i = 0; i < ti.count; i++) flatten(ti.element, out);
+      break;
+    case TypeInfo::Kind::Struct:
+      for (uint32_t mt : ti.members) flatten(mt, out);
+      break;
+    case TypeInfo::Kind::Image: case TypeInfo::Kind::Sampler: case TypeInfo::Kind::SampledImage:
+      out.push_back(ScalarKind::Int);
+      break;
+    default: break;
+  }
+}
+
+bool Loader::parse(std::span<const uint32_t> words) {
+  if (words.size() < 5 || words[0] != 0x07230203u) {
+    L->error("error: not a SPIR-V module (bad magic number)");
+    return false;
+  }
+  uint32_t bound = words[3];
+  if (bound > (1u << 22)) {
+    L->error("error: SPIR-V id bound too large");
+    return false;
+  }
+  mod->bound = bound;
+  for (size_t i = 5; i < words.size();) {
+    uint32_t n = words[i] >> 16, op = words[i] & 0xffff;
+    if (n == 0 || i + n > words.size()) {
+      L->error("error: truncated SPIR-V instruction at word " + std::to_string(i));
+      return false;
+    }
+    insts.push_back({op, &words[i], n});
+    i += n;
+  }
+  // Every id operand we index with is checked against the bound once, here.
+  for (const SpvInst& in : insts) {
+    bool hasRes = false, hasType = false;
+    spv::HasResultAndType(spv::Op(in.op), &hasRes, &hasType);
+    uint32_t need = 1 + (hasType ? 1 : 0) + (hasRes ? 1 : 0);
+    if (in.n < need) {
+      L->error(std::string("error: ") + opName(in.op) + " has too few operands");
+      return false;
+    }
+    if ((hasType && in.w[1] >= bound) || (hasRes && in.w[hasType ? 2 : 1] >= bound)) {
+      L->error(std::string("error: ") + opName(in.op) + " has an id beyond the bound");
+      return false;
+    }
+  }
+  Module& m = *mod;
+  m.regOf.assign(bound, kNone);
+  m.typeOfId.assign(bound, kNone);
+  m.typeIndexOfId.assign(bound, kNone);
+  m.names.assign(bound, {});
+  m.varOfId.assign(bound, kNone);
+  m.funcOfId.assign(bound, -1);
+  m.ptrs.assign(bound, Ptr{});
+  builtInOf.assign(bound, -1);
+  locationOf.assign(bound, -1);
+  flatOf.assign(bound, 0);
+  noPerspOf.assign(bound, 0);
+  centroidOf.assign(bound, 0);
+  m.files.push_back("");
+  m.locs.push_back({0, 0, 0});
+  return true;
+}
+
+uint32_t Loader::newVariable(uint32_t id, uint32_t ptrType, Storage st, int function) {
+  Module& m = *mod;
+  Variable v;
+  v.id = id;
+  v.name = m.names[id];
+  v.storage = st;
+  v.builtIn = BuiltIn(builtInOf[id]);
+  v.location = locationOf[id];
+  v.flat = flatOf[id];
+  v.noPerspective = noPerspOf[id];
+  v.centroid = centroidOf[id];
+  uint32_t pt = m.typeIndexOfId[ptrType];
+  v.type = pt == kNone ? 0 : m.types[pt].element;
+  v.scalars = m.types[v.type].scalars;
+  flatten(v.type, v.kinds);
+  v.function = function;
+  uint32_t idx = uint32_t(m.vars.size());
+  m.vars.push_back(std::move(v));
+  m.varOfId[id] = idx;
+  m.varInit.push_back(kNone);
+  Ptr& p = m.ptrs[id];
+  p.kind = Ptr::Static;
+  p.var = int32_t(idx);
+  p.off = 0;
+  p.pointee = m.vars[idx].type;
+  p.uniform = st == Storage::Uniform;
+  return idx;
+}
+
+static bool storageOf(uint32_t sc, Storage& st) {
+  switch (spv::StorageClass(sc)) {
+    case spv::StorageClassInput: st = Storage::Input; return true;
+    case spv::StorageClassOutput: st = Storage::Output; return true;
+    case spv::StorageClassUniformConstant: st = Storage::Uniform; return true;
+    case spv::StorageClassPrivate: st = Storage::Private; return true;
+    case spv::StorageClassFunction: st = Storage::Function; return true;
+    default: return false;
+  }
+}
+
+void Loader::moduleLevel() {
+  Module& m = *mod;
+  Lowerer& lw = *L;
+  auto addType = [&](uint32_t id, TypeInfo t) {
+    t.id = id;
+    t.name = m.names[id];
+    m.typeIndexOfId[id] = uint32_t(m.types.size());
+    m.types.push_back(std::move(t));
+  };
+  auto ti = [&](uint32_t id) -> uint32_t {
+    uint32_t t = id < m.typeIndexOfId.size() ? m.typeIndexOfId[id] : kNone;
+    if (t == kNone) {
+      lw.error("error: id " + std::to_string(id) + " is not a type");
+      return 0;
+    }
+    return t;
+  };
+  std::vector<std::vector<std::string>> memberNames(m.bound);
+  int fdepth = 0;
+  bool haveEntry = false;
+  for (const SpvInst& in : insts) {
+    const uint32_t* w = in.w;
+    switch (spv::Op(in.op)) {
+      case spv::OpCapability:
+        if (in.n >= 2 && !capabilitySupported(w[1])) lw.unsupportedOp(std::string("Capability") + capabilityName(w[1]));
+        break;
+      case spv::OpExtension: {
+        std::string e = literalString(w + 1, in.n - 1);
+        if (e != "SPV_KHR_non_semantic_info" && e != "SPV_KHR_terminate_invocation") lw.unsupportedOp("extension " + e);
+        break;
+      }
+      case spv::OpExtInstImport: {
+        std::string e = literalString(w + 2, in.n - 2);
+        if (e == "GLSL.std.450") lw.glslSet = w[1];
+        else if (e == "NonSemantic.Shader.DebugInfo.100") nonSemanticSet = w[1];
+        else if (e.rfind("NonSemantic.", 0) != 0) lw.unsupportedOp("extended instruction set " + e);
+        break;
+      }
+      case spv::OpEntryPoint:
+        if (!haveEntry && (w[1] == spv::ExecutionModelVertex || w[1] == spv::ExecutionModelFragment)) {
+          haveEntry = true;
+          m.stage = w[1] == spv::ExecutionModelVertex ? Stage::Vertex : Stage::Fragment;
+          entryId = w[2];
+        }
+        break;
+      case spv::OpString:
+        strings[w[1]] = uint32_t(m.files.size());
+        m.files.push_back(literalString(w + 2, in.n - 2));
+        break;
+      case spv::OpName:
+        if (in.n >= 3 && w[1] < m.bound) m.names[w[1]] = literalString(w + 2, in.n - 2);
+        break;
+      case spv::OpMemberName:
+        if (in.n >= 4 && w[1] < m.bound) {
+          auto& v = memberNames[w[1]];
+          if (v.size() <= w[2]) v.resize(w[2] + 1);
+          v[w[2]] = literalString(w + 3, in.n - 3);
+        }
+        break;
+      case spv::OpDecorate:
+        if (in.n >= 3 && w[1] < m.bound) {
+          switch (spv::Decoration(w[2])) {
+            case spv::DecorationBuiltIn: if (in.n >= 4) builtInOf[w[1]] = int32_t(w[3]); break;
+            case spv::DecorationLocation: if (in.n >= 4) locationOf[w[1]] = int32_t(w[3]); break;
+            case spv::DecorationFlat: flatOf[w[1]] = 1; break;
+            case spv::DecorationNoPerspective: noPerspOf[w[1]] = 1; break;
+            case spv::DecorationCentroid: centroidOf[w[1]] = 1; break;
+            default: break;
+          }
+        }
+        break;
+      case spv::OpTypeVoid: addType(w[1], {.kind = TypeInfo::Kind::Void}); break;
+      case spv::OpTypeBool: addType(w[1], {.kind = TypeInfo::Kind::Bool, .scalars = 1}); break;
+      case spv::OpTypeInt:
+        if (w[2] != 32) lw.unsupportedOp("OpTypeInt " + std::to_string(w[2]));
+        addType(w[1], {.kind = w[3] ? TypeInfo::Kind::Int : TypeInfo::Kind::UInt, .scalars = 1});
+        break;
+      case spv::OpTypeFloat:
+        if (w[2] != 32) lw.unsupportedOp("OpTypeFloat " + std::to_string(w[2]));
+        addType(w[1], {.kind = TypeInfo::Kind::Float, .scalars = 1});
+        break;
+      case spv::OpTypeVector: {
+        uint32_t e = ti(w[2]);
+        addType(w[1], {.kind = TypeInfo::Kind::Vector, .element = e, .count = w[3], .scalars = w[3]});
+        break;
+      }
+      case spv::OpTypeMatrix: {
+        uint32_t e = ti(w[2]);
+        addType(w[1], {.kind = TypeInfo::Kind::Matrix, .element = e, .count = w[3], .scalars = w[3] * m.types[e].scalars});
+        break;
+      }
+      case spv::OpTypeArray: {
+        uint32_t e = ti(w[2]), len = 0;
+        if (!lw.constU32(w[3], len) || len == 0) lw.error("error: array length is not a positive constant");
+        uint64_t sc = uint64_t(len) * m.types[e].scalars;
+        if (sc > (1u << 20)) { lw.error("error: array too large"); sc = 0; len = 0; }
+        addType(w[1], {.kind = TypeInfo::Kind::Array, .element = e, .count = len, .scalars = uint32_t(sc)});
+        break;
+      }
+      case spv::OpTypeRuntimeArray: lw.unsupportedOp("OpTypeRuntimeArray"); addType(w[1], {.kind = TypeInfo::Kind::Array}); break;
+      case spv::OpTypeStruct: {
+        TypeInfo t{.kind = TypeInfo::Kind::Struct};
+        uint64_t sc = 0;
+        for (uint32_t k = 2; k < in.n; k++) {
+          uint32_t e = ti(w[k]);
+          t.members.push_back(e);
+          sc += m.types[e].scalars;
+        }
+        t.scalars = uint32_t(std::min<uint64_t>(sc, 1u << 20));
+        t.memberNames = memberNames[w[1]];
+        t.memberNames.resize(t.members.size());
+        addType(w[1], std::move(t));
+        break;
+      }
+      case spv::OpTypePointer: {
+        Storage st;
+        if (!storageOf(w[2], st)) lw.unsupportedOp("storage class " + std::to_string(w[2]));
+        addType(w[1], {.kind = TypeInfo::Kind::Pointer, .element = ti(w[3])});
+        break;
+      }
+      case spv::OpTypeFunction: addType(w[1], {.kind = TypeInfo::Kind::Function}); break;
+      case spv::OpTypeSampler: addType(w[1], {.kind = TypeInfo::Kind::Sampler, .scalars = 1}); break;
+      case spv::OpTypeImage: {
+        TypeInfo t{.kind = TypeInfo::Kind::Image, .scalars = 1};
+        const TypeInfo& st = m.types[ti(w[2])];
+        t.sampled = st.kind == TypeInfo::Kind::Int ? ScalarKind::Int : st.kind == TypeInfo::Kind::UInt ? ScalarKind::UInt : ScalarKind::Float;
+        switch (spv::Dim(w[3])) {
+          case spv::Dim1D: t.dim = ImageDim::Dim1D; break;
+          case spv::Dim2D: t.dim = ImageDim::Dim2D; break;
+          case spv::Dim3D: t.dim = ImageDim::Dim3D; break;
+          case spv::DimCube: t.dim = ImageDim::Cube; break;
+          case spv::DimRect: t.dim = ImageDim::Rect; break;
+          case spv::DimBuffer: t.dim = ImageDim::Buffer; break;
+          default: lw.unsupportedOp("image dimension " + std::to_string(w[3]));
+        }
+        t.depth = w[4] == 1;
+        t.arrayed = w[5] != 0;
+        t.multisampled = w[6] != 0;
+        if (t.multisampled) lw.unsupportedOp("multisampled images");
+        if (w[7] == 2) lw.unsupportedOp("storage images");
+        addType(w[1], std::move(t));
+        break;
+      }
+      case spv::OpTypeSampledImage: {
+        TypeInfo t = m.types[ti(w[2])];
+        t.kind = TypeInfo::Kind::SampledImage;
+        t.element = ti(w[2]);
+        addType(w[1], std::move(t));
+        break;
+      }
+      case spv::OpConstantTrue: case spv::OpConstantFalse: case spv::OpSpecConstantTrue: case spv::OpSpecConstantFalse:
+        lw.constWords[w[2]] = {in.op == spv::OpConstantTrue || in.op == spv::OpSpecConstantTrue ? 1u : 0u};
+        break;
+      case spv::OpConstant: case spv::OpSpecConstant:
+        if (in.n < 4) { lw.error("error: OpConstant without a value"); break; }
+        lw.constWords[w[2]] = {w[3]};
+        break;
+      case spv::OpConstantComposite: case spv::OpSpecConstantComposite: {
+        std::vector<uint32_t> v;
+        for (uint32_t k = 3; k < in.n; k++) {
+          auto it = lw.constWords.find(w[k]);
+          if (it == lw.constWords.end()) { lw.error("error: composite constant of a non-constant"); break; }
+          v.insert(v.end(), it->second.begin(), it->second.end());
+        }
+        lw.constWords[w[2]] = std::move(v);
+        break;
+      }
+      case spv::OpConstantNull: case spv::OpUndef:
+        if (fdepth == 0) lw.constWords[w[2]] = std::vector<uint32_t>(m.types[ti(w[1])].scalars, 0u);
+        break;
+      case spv::OpVariable:
+        if (fdepth == 0) {
+          Storage st;
+          if (!storageOf(w[3], st)) { lw.unsupportedOp("storage class " + std::to_string(w[3])); break; }
+          newVariable(w[2], w[1], st, -1);
+        }
+        break;
+      case spv::OpExtInst:
+        if (fdepth == 0 && in.n >= 6 && w[3] == nonSemanticSet && w[4] == 35 /* DebugSource */) {
+          auto f = strings.find(w[5]);
+          if (f != strings.end()) debugSources[w[2]] = f->second;
+        }
+        break;
+      case spv::OpFunction: fdepth = 1; break;
+      case spv::OpFunctionEnd: fdepth = 0; break;
+      default: break;
+    }
+    bool hasRes = false, hasType = false;
+    spv::HasResultAndType(spv::Op(in.op), &hasRes, &hasType);
+    if (hasRes && hasType && m.typeIndexOfId[w[1]] != kNone) m.typeOfId[w[2]] = m.typeIndexOfId[w[1]];
+  }
+  if (!haveEntry) lw.error("error: the module has no Vertex or Fragment entry point");
+  for (auto& [id, words] : lw.constWords) {
+    m.regOf[id] = m.regWords;
+    m.consts.push_back({m.regWords, words});
+    m.regWords += uint32_t(std::max<size_t>(words.size(), 1)) * W;
+  }
+  // Global variable initializers are constants (or OpConstantNull).
+  for (const SpvInst& in : insts)
+    if (in.op == spv::OpVariable && in.n >= 5 && m.varOfId[in.w[2]] != kNone && m.vars[m.varOfId[in.w[2]]].function < 0)
+      m.varInit[m.varOfId[in.w[2]]] = m.regOf[in.w[4]];
+}
+
+void Loader::assignRegisters() {
+  Module& m = *mod;
+  RawFunc* f = nullptr;
+  RawBlock* b = nullptr;
+  for (size_t i = 0; i < insts.size(); i++) {
+    const SpvInst& in = insts[i];
+    const uint32_t* w = in.w;
+    switch (spv::Op(in.op)) {
+      case spv::OpFunction:
+        funcs.push_back({});
+        f = &funcs.back();
+        f->id = w[2];
+        f->resultType = w[1];
+        m.funcOfId[w[2]] = int32_t(funcs.size() - 1);
+        continue;
+      case spv::OpFunctionEnd:
+        f = nullptr;
+        b = nullptr;
+        continue;
+      case spv::OpLabel:
+        if (!f) break;
+        f->blocks.push_back({});
+        b = &f->blocks.back();
+        b->label = w[1];
+        b->begin = i + 1;
+        continue;
+      case spv::OpSelectionMerge: if (b) b->merge = w[1]; break;
+      case spv::OpLoopMerge: if (b && in.n >= 3) { b->merge = w[1]; b->cont = w[2]; } break;
+      case spv::OpBranch: if (b) b->succ = {w[1]}; break;
+      case spv::OpBranchConditional: if (b && in.n >= 4) b->succ = {w[2], w[3]}; break;
+      case spv::OpSwitch:
+        if (b && in.n >= 3) {
+          b->succ = {w[2]};
+          for (uint32_t k = 4; k < in.n; k += 2) b->succ.push_back(w[k]);
+        }
+        break;
+      default: break;
+    }
+    if (!f) continue;
+    switch (spv::Op(in.op)) {
+      case spv::OpBranch: case spv::OpBranchConditional: case spv::OpSwitch: case spv::OpReturn:
+      case spv::OpReturnValue: case spv::OpKill: case spv::OpUnreachable: case spv::OpTerminateInvocation:
+        if (b) b->end = i;
+        b = nullptr;
+        continue;
+      default: break;
+    }
+    bool hasRes = false, hasType = false;
+    spv::HasResultAndType(spv::Op(in.op), &hasRes, &hasType);
+    if (!hasRes || !hasType) continue;
+    uint32_t id = w[2], t = m.typeIndexOfId[w[1]];
+    if (t == kNone) continue;
+    const TypeInfo& ty = m.types[t];
+    if (in.op == spv::OpFunctionParameter) f->params.push_back(id);
+    if (ty.kind == TypeInfo::Kind::Pointer) {
+      if (in.op == spv::OpVariable) {
+        Storage st;
+        if (!storageOf(w[3], st) || st != Storage::Function) {
+          L->error("error: a function-scope OpVariable must have Function storage");
+          continue;
+        }
+        uint32_t v = newVariable(id, w[1], st, int(funcs.size() - 1));
+        if (in.n >= 5) m.varInit[v] = m.regOf[w[4]];  // resolved later if not a constant
+      } else if (in.op == spv::OpFunctionParameter) {
+        Ptr& p = m.ptrs[id];
+        p.kind = Ptr::Param;
+        p.var = int32_t(m.paramSlots++);
+        p.offReg = m.regWords;
+        p.pointee = ty.element;
+        m.regWords += W;
+      }
+      continue;
+    }
+    if (ty.scalars == 0 || m.regOf[id] != kNone) continue;
+    m.regOf[id] = m.regWords;
+    m.regWords += ty.scalars * W;
+  }
+}
+
+LoadResult Program::load(std::span<const uint32_t> spirv) {
+  Loader ld;
+  ld.mod = std::make_unique<Program::Impl>();
+  ld.L = std::make_unique<Lowerer>(Lowerer{*ld.mod, &ld.mod->code});
+  LoadResult r;
+  if (ld.parse(spirv)) {
+    ld.moduleLevel();
+    if (ld.L->errors.empty()) {
+      ld.assignRegisters();
+      if (ld.L->errors.empty()) ld.lowerFunctions();
+    }
+  }
+  r.unsupported = ld.L->unsupported;
+  if (!ld.L->unsupported.empty()) {
+    r.error = "unsupported: " + ld.L->unsupported[0];
+    for (size_t i = 1; i < ld.L->unsupported.size(); i++) r.error += ", " + ld.L->unsupported[i];
+    return r;
+  }
+  if (!ld.L->errors.empty()) {
+    r.error = ld.L->errors[0];
+    return r;
+  }
+  r.program = std::make_shared<Program>(std::move(ld.mod));
+  return r;
+}
+
+}  // namespace vgpu::vm

@@ -1,0 +1,292 @@
+// Per-function lowering: block order for the min-pending-block scheduler,
+// straight-line instructions through the families, terminators, phi edges, calls.
+#define SPV_ENABLE_UTILITY_CODE
+#include <spirv/unified1/spirv.hpp>
+#include <spirv/unified1/NonSemanticShaderDebugInfo100.h>
+
+#include <algorithm>
+#include <functional>
+
+#include "loader.h"
+
+namespace vgpu::vm {
+
+namespace {
+
+struct PhiInfo {
+  uint32_t dst, n;
+  std::vector<std::pair<uint32_t, uint32_t>> in;  // (value id, predecessor label)
+};
+
+bool lowerAny(Lowerer& L, const SpvInst& in) {
+  return lowerArith(L, in) || lowerComposite(L, in) || lowerMemory(L, in) || lowerGlsl(L, in) || lowerImage(L, in);
+}
+
+}  // namespace
+
+void Loader::lowerFunctions() {
+  Module& m = *mod;
+  // OpSpecConstantOp: the operation runs once per executor on constant registers.
+  for (const SpvInst& in : insts) {
+    if (in.op == spv::OpFunction) break;
+    if (in.op != spv::OpSpecConstantOp || in.n < 4) continue;
+    std::vector<uint32_t> w = {((in.n - 1) << 16) | in.w[3], in.w[1], in.w[2]};
+    w.insert(w.end(), in.w + 4, in.w + in.n);
+    synthetic.push_back(std::move(w));
+    const auto& sw = synthetic.back();
+    uint32_t t = m.typeIndexOfId[in.w[1]];
+    m.regOf[in.w[2]] = m.regWords;
+    m.regWords += (t == kNone ? 1 : std::max(1u, m.types[t].scalars)) * W;
+    L->out = &m.initCode;
+    L->curSrc = uint32_t(m.srcs.size());
+    m.srcs.push_back({in.w[3], in.w[2], 0});
+    if (!lowerAny(*L, {in.w[3], sw.data(), uint32_t(sw.size())}))
+      L->unsupportedOp(std::string(opName(in.w[3])) + " in OpSpecConstantOp");
+  }
+  L->out = &m.code;
+  m.funcs.resize(funcs.size());
+  m.funcInfo.resize(funcs.size());
+  for (uint32_t fi = 0; fi < funcs.size(); fi++) {
+    FunctionInfo& info = m.funcInfo[fi];
+    info.id = funcs[fi].id;
+    info.name = m.names[info.id].substr(0, m.names[info.id].find('('));
+    info.parameters = funcs[fi].params;
+  }
+  for (uint32_t fi = 0; fi < funcs.size(); fi++) lowerFunction(fi);
+  m.entry = entryId < m.funcOfId.size() ? m.funcOfId[entryId] : -1;
+  if (m.entry < 0) {
+    L->error("error: the entry point is not a function of the module");
+    return;
+  }
+  // Shaders cannot recurse; the executor relies on it (static frames).
+  std::vector<std::vector<uint32_t>> callees(funcs.size());
+  for (const CallInfo& c : m.calls) (void)c;
+  for (uint32_t fi = 0; fi < funcs.size(); fi++) {
+    const Function& F = m.funcs[fi];
+    for (uint32_t b = F.blockBegin; b < F.blockEnd; b++)
+      for (uint32_t k = m.blocks[b].first; k < m.blocks[b].first + m.blocks[b].count; k++)
+        if (!m.code[k].fn) callees[fi].push_back(m.calls[m.code[k].aux].function);
+  }
+  std::vector<uint8_t> color(funcs.size(), 0);
+  bool cycle = false;
+  std::function<void(uint32_t)> visit = [&](uint32_t f) {
+    color[f] = 1;
+    for (uint32_t g : callees[f]) {
+      if (color[g] == 1) cycle = true;
+      else if (color[g] == 0) visit(g);
+    }
+    color[f] = 2;
+  };
+  for (uint32_t f = 0; f < funcs.size() && !cycle; f++)
+    if (!color[f]) visit(f);
+  if (cycle) L->error("error: recursive function calls are not allowed in shaders");
+  for (Function& F : m.funcs) {
+    F.pendBase = m.pendWords;
+    m.pendWords += F.blockEnd - F.blockBegin;
+    F.bitsBase = m.bitWords;
+    F.bitWords = (F.blockEnd - F.blockBegin + 63) / 64;
+    m.bitWords += F.bitWords;
+  }
+  for (uint32_t v = 0; v < m.vars.size(); v++)
+    if (m.vars[v].function >= 0) {
+      Function& F = m.funcs[m.vars[v].function];
+      F.locals.push_back(v);
+      if (m.varInit[v] != kNone) F.inits.push_back({v, m.varInit[v]});
+    }
+}
+
+void Loader::lowerFunction(uint32_t fi) {
+  Module& m = *mod;
+  RawFunc& rf = funcs[fi];
+  Function& F = m.funcs[fi];
+  F.id = rf.id;
+  F.params = rf.params;
+  uint32_t rt = m.typeIndexOfId[rf.resultType];
+  if (rt != kNone && m.types[rt].scalars > 0) {
+    F.retN = m.types[rt].scalars;
+    F.retReg = m.regWords;
+    m.regWords += F.retN * W;
+  }
+  std::unordered_map<uint32_t, uint32_t> raw;  // label -> raw block
+  for (uint32_t i = 0; i < rf.blocks.size(); i++) raw[rf.blocks[i].label] = i;
+  // Reverse postorder with a construct's merge (and continue) visited first, so
+  // that a construct's blocks precede its merge: lanes that leave a construct
+  // early wait at the merge until the rest catch up.
+  std::vector<uint8_t> seen(rf.blocks.size(), 0);
+  std::vector<uint32_t> post;
+  std::function<void(uint32_t)> dfs = [&](uint32_t b) {
+    seen[b] = 1;
+    const RawBlock& rb = rf.blocks[b];
+    std::vector<uint32_t> order;
+    if (rb.merge) order.push_back(rb.merge);
+    if (rb.cont) order.push_back(rb.cont);
+    for (auto it = rb.succ.rbegin(); it != rb.succ.rend(); ++it) order.push_back(*it);
+    for (uint32_t l : order) {
+      auto f = raw.find(l);
+      if (f != raw.end() && !seen[f->second]) dfs(f->second);
+    }
+    post.push_back(b);
+  };
+  if (!rf.blocks.empty()) dfs(0);
+  std::vector<uint32_t> order(post.rbegin(), post.rend());
+  for (uint32_t b = 0; b < rf.blocks.size(); b++)
+    if (!seen[b]) order.push_back(b);
+  F.blockBegin = uint32_t(m.blocks.size());
+  std::unordered_map<uint32_t, uint32_t> index;  // label -> function-relative block index
+  for (uint32_t k = 0; k < order.size(); k++) {
+    index[rf.blocks[order[k]].label] = k;
+    Block b;
+    b.id = rf.blocks[order[k]].label;
+    m.blocks.push_back(b);
+  }
+  F.blockEnd = uint32_t(m.blocks.size());
+  // Phis of every block, by label.
+  std::unordered_map<uint32_t, std::vector<PhiInfo>> phis;
+  for (const RawBlock& rb : rf.blocks)
+    for (size_t i = rb.begin; i < rb.end; i++) {
+      const SpvInst& in = insts[i];
+      if (in.op != spv::OpPhi) continue;
+      PhiInfo p{m.regOf[in.w[2]], m.types[m.typeOfId[in.w[2]]].scalars, {}};
+      if (p.dst == kNone) { L->unsupportedOp("OpPhi of pointers"); continue; }
+      for (uint32_t k = 3; k + 1 < in.n; k += 2) p.in.push_back({in.w[k], in.w[k + 1]});
+      phis[rb.label].push_back(std::move(p));
+    }
+  auto makeEdge = [&](uint32_t from, uint32_t to) -> uint32_t {
+    Edge e;
+    auto it = index.find(to);
+    if (it == index.end()) {
+      L->error("error: branch to a label outside the function");
+      return 0;
+    }
+    e.target = it->second;
+    e.copyBegin = uint32_t(m.phiCopies.size());
+    auto& ps = phis[to];
+    for (const PhiInfo& p : ps)
+      for (auto [val, pred] : p.in)
+        if (pred == from) {
+          uint32_t src = m.regOf[val];
+          if (src == kNone) { L->error("error: OpPhi operand without a value"); continue; }
+          for (const PhiInfo& q : ps) if (q.dst == src) e.viaTemp = true;
+          m.phiCopies.push_back({p.dst, src, p.n});
+        }
+    e.copyEnd = uint32_t(m.phiCopies.size());
+    m.edges.push_back(e);
+    return uint32_t(m.edges.size() - 1);
+  };
+  for (uint32_t k = 0; k < order.size(); k++) {
+    const RawBlock& rb = rf.blocks[order[k]];
+    uint32_t bi = F.blockBegin + k;
+    m.blocks[bi].first = uint32_t(m.code.size());
+    uint32_t loc = 0;
+    if (rb.end == 0) {
+      L->error("error: a block without a terminator");
+      return;
+    }
+    for (size_t i = rb.begin; i < rb.end; i++) {
+      const SpvInst& in = insts[i];
+      const uint32_t* w = in.w;
+      switch (spv::Op(in.op)) {
+        case spv::OpLine: {
+          auto s = strings.find(w[1]);
+          loc = locIndex(s == strings.end() ? 0 : s->second, w[2], in.n > 3 ? w[3] : 0);
+          continue;
+        }
+        case spv::OpNoLine: loc = 0; continue;
+        case spv::OpPhi: case spv::OpSelectionMerge: case spv::OpLoopMerge: case spv::OpNop:
+        case spv::OpVariable: case spv::OpUndef:
+          continue;
+        case spv::OpExtInst:
+          if (w[3] != L->glslSet) {
+            if (w[3] == nonSemanticSet && in.n >= 7 && w[4] == NonSemanticShaderDebugInfo100DebugLine) {
+              auto s = debugSources.find(w[5]);
+              uint32_t line = 0, col = 0;
+              if (auto it = L->constWords.find(w[6]); it != L->constWords.end() && !it->second.empty()) line = it->second[0];
+              if (in.n >= 9)
+                if (auto it = L->constWords.find(w[8]); it != L->constWords.end() && !it->second.empty()) col = it->second[0];
+              loc = locIndex(s == debugSources.end() ? 0 : s->second, line, col);
+            } else if (w[3] == nonSemanticSet && in.n >= 5 && w[4] == NonSemanticShaderDebugInfo100DebugNoLine) {
+              loc = 0;
+            }
+            continue;  // non-semantic instructions have no effect
+          }
+          break;
+        default: break;
+      }
+      bool hasRes = false, hasType = false;
+      spv::HasResultAndType(spv::Op(in.op), &hasRes, &hasType);
+      L->curSrc = uint32_t(m.srcs.size());
+      m.srcs.push_back({in.op, hasRes ? w[hasType ? 2 : 1] : 0, loc});
+      if (in.op == spv::OpFunctionCall) {
+        int32_t callee = in.n >= 4 ? m.funcOfId[w[3]] : -1;
+        if (callee < 0) { L->error("error: OpFunctionCall of a non-function"); continue; }
+        CallInfo ci;
+        ci.function = uint32_t(callee);
+        ci.result = m.regOf[w[2]];
+        ci.resultN = ci.result == kNone ? 0 : m.types[m.typeOfId[w[2]]].scalars;
+        const RawFunc& g = funcs[callee];
+        if (g.params.size() != in.n - 4) { L->error("error: OpFunctionCall argument count mismatch"); continue; }
+        for (uint32_t a = 0; a < g.params.size(); a++) {
+          CallInfo::Arg arg{};
+          uint32_t pid = g.params[a], aid = w[4 + a];
+          const Ptr& pp = m.ptrs[pid];
+          if (pp.kind == Ptr::Param && m.regOf[pid] == kNone) {
+            arg.pointer = true;
+            arg.ptr = aid;
+            arg.paramSlot = uint32_t(pp.var);
+            arg.paramReg = pp.offReg;
+            if (m.ptrs[aid].var < 0) { L->error("error: pointer argument of unknown origin"); continue; }
+          } else {
+            arg.src = m.regOf[aid];
+            arg.paramReg = m.regOf[pid];
+            arg.n = m.types[m.typeOfId[pid]].scalars;
+            if (arg.src == kNone || arg.paramReg == kNone) { L->error("error: call argument without a value"); continue; }
+          }
+          ci.args.push_back(arg);
+        }
+        Insn call;
+        call.fn = nullptr;
+        call.aux = uint32_t(m.calls.size());
+        call.src = L->curSrc;
+        m.calls.push_back(std::move(ci));
+        m.code.push_back(call);
+        continue;
+      }
+      if (!lowerAny(*L, in)) L->unsupportedOp(opName(in.op));
+    }
+    Block& B = m.blocks[bi];
+    B.count = uint32_t(m.code.size()) - B.first;
+    const SpvInst& t = insts[rb.end];
+    B.src = uint32_t(m.srcs.size());
+    m.srcs.push_back({t.op, 0, loc});
+    switch (spv::Op(t.op)) {
+      case spv::OpBranch: B.term = Term::Branch; B.edges[0] = makeEdge(rb.label, t.w[1]); break;
+      case spv::OpBranchConditional:
+        B.term = Term::Cond;
+        B.cond = m.regOf[t.w[1]];
+        if (B.cond == kNone) L->error("error: OpBranchConditional condition has no value");
+        B.edges[0] = makeEdge(rb.label, t.w[2]);
+        B.edges[1] = makeEdge(rb.label, t.w[3]);
+        break;
+      case spv::OpSwitch: {
+        B.term = Term::Switch;
+        B.cond = m.regOf[t.w[1]];
+        if (B.cond == kNone) L->error("error: OpSwitch selector has no value");
+        B.edges[0] = makeEdge(rb.label, t.w[2]);
+        B.caseBegin = uint32_t(m.cases.size());
+        for (uint32_t c = 3; c + 1 < t.n; c += 2) m.cases.push_back({t.w[c], makeEdge(rb.label, t.w[c + 1])});
+        m.blocks[bi].caseEnd = uint32_t(m.cases.size());
+        break;
+      }
+      case spv::OpReturn: B.term = Term::Return; break;
+      case spv::OpReturnValue:
+        B.term = Term::ReturnValue;
+        B.cond = m.regOf[t.w[1]];
+        if (B.cond == kNone || F.retReg == kNone) L->error("error: OpReturnValue without a value");
+        break;
+      case spv::OpKill: case spv::OpTerminateInvocation: B.term = Term::Kill; m.usesDiscard = true; break;
+      default: B.term = Term::Unreachable; break;
+    }
+  }
+}
+
+}  // namespace vgpu::vm

@@ -1,0 +1,218 @@
+// Composite and matrix instructions: construct/extract/insert/shuffle over the
+// flattened component layout, dynamic vector indexing (clamped), matrix products.
+#include <spirv/unified1/spirv.hpp>
+
+#include "internal.h"
+
+namespace vgpu::vm {
+
+namespace {
+
+using u32 = uint32_t;
+
+void hCopy(State& s, const Insn& i) { copyMasked(s, R<u32>(s, i.d), R<u32>(s, i.a), i.n); }
+
+// aux: [pieces, (src, n)...]: concatenates pieces into d.
+void hConstruct(State& s, const Insn& i) {
+  const u32* aux = &s.m->aux[i.aux];
+  u32 pieces = aux[0], at = 0;
+  for (u32 p = 0; p < pieces; p++) {
+    u32 src = aux[1 + 2 * p], n = aux[2 + 2 * p];
+    copyMasked(s, R<u32>(s, i.d + at * W), R<u32>(s, src), n);
+    at += n;
+  }
+}
+
+// d = b (composite of n) with object a (aux components) at component c.
+void hInsert(State& s, const Insn& i) {
+  copyMasked(s, R<u32>(s, i.d), R<u32>(s, i.b), i.n);
+  copyMasked(s, R<u32>(s, i.d + i.c * W), R<u32>(s, i.a), i.aux);
+}
+
+inline u32 clampIndex(u32 idx, u32 n) { return int32_t(idx) < 0 ? 0 : (idx >= n ? n - 1 : idx); }
+
+void hExtractDyn(State& s, const Insn& i) {
+  const u32* v = R<u32>(s, i.a);
+  const u32* idx = R<u32>(s, i.b);
+  apply(s, R<u32>(s, i.d), 1, [&](u32 l) { return v[clampIndex(idx[l], i.n) * W + l]; });
+}
+
+void hInsertDyn(State& s, const Insn& i) {
+  const u32* v = R<u32>(s, i.a);
+  const u32* comp = R<u32>(s, i.b);
+  const u32* idx = R<u32>(s, i.c);
+  apply(s, R<u32>(s, i.d), i.n, [&](u32 k) {
+    u32 l = k % W;
+    return clampIndex(idx[l], i.n) == k / W ? comp[l] : v[k];
+  });
+}
+
+void hTranspose(State& s, const Insn& i) {  // a: n columns of aux rows
+  const u32* a = R<u32>(s, i.a);
+  u32 C = i.n, Rr = i.aux;
+  u32* t = s.tmp;
+  for (u32 c = 0; c < C; c++)
+    for (u32 r = 0; r < Rr; r++)
+      for (u32 l = 0; l < W; l++) t[(r * C + c) * W + l] = a[(c * Rr + r) * W + l];
+  copyMasked(s, R<u32>(s, i.d), t, C * Rr);
+}
+
+void hDot(State& s, const Insn& i) {
+  const float* a = R<float>(s, i.a);
+  const float* b = R<float>(s, i.b);
+  float acc[W];
+  for (u32 l = 0; l < W; l++) acc[l] = a[l] * b[l];
+  for (u32 c = 1; c < i.n; c++)
+    for (u32 l = 0; l < W; l++) acc[l] += a[c * W + l] * b[c * W + l];
+  apply(s, R<float>(s, i.d), 1, [&](u32 l) { return acc[l]; });
+}
+
+// Generic product: d[c*Rr + r] = sum_k A[k*Rr + r] * B[c*K + k]   (A: K cols of Rr rows, B: C cols of K rows)
+void product(State& s, const Insn& i, const float* A, const float* B, u32 Rr, u32 K, u32 C) {
+  float* t = reinterpret_cast<float*>(s.tmp);
+  for (u32 c = 0; c < C; c++)
+    for (u32 r = 0; r < Rr; r++) {
+      float* out = t + (c * Rr + r) * W;
+      for (u32 l = 0; l < W; l++) out[l] = A[r * W + l] * B[(c * K) * W + l];
+      for (u32 k = 1; k < K; k++)
+        for (u32 l = 0; l < W; l++) out[l] += A[(k * Rr + r) * W + l] * B[(c * K + k) * W + l];
+    }
+  copyMasked(s, R<u32>(s, i.d), s.tmp, C * Rr);
+}
+
+// Matrix (K columns of Rr rows) times vector (K): aux = Rr.
+void hMxV(State& s, const Insn& i) { product(s, i, R<float>(s, i.a), R<float>(s, i.b), i.aux, i.n, 1); }
+// Vector (Rr) times matrix (C columns of Rr rows) = for each column c: dot(v, M[c]).
+void hVxM(State& s, const Insn& i) { product(s, i, R<float>(s, i.a), R<float>(s, i.b), 1, i.aux, i.n); }
+// aux: [Rr, K, C]
+void hMxM(State& s, const Insn& i) {
+  const u32* aux = &s.m->aux[i.aux];
+  product(s, i, R<float>(s, i.a), R<float>(s, i.b), aux[0], aux[1], aux[2]);
+}
+// Outer product: a column vector (Rr = aux) times b row vector (C = n).
+void hOuter(State& s, const Insn& i) { product(s, i, R<float>(s, i.a), R<float>(s, i.b), i.aux, 1, i.n); }
+
+// Flattened offset and type after walking literal indices into a composite type.
+bool walkLiterals(Lowerer& L, uint32_t type, const uint32_t* idx, uint32_t count, uint32_t& off, uint32_t& outType) {
+  off = 0;
+  for (uint32_t k = 0; k < count; k++) {
+    const TypeInfo& t = L.type(type);
+    if (t.kind == TypeInfo::Kind::Struct) {
+      if (idx[k] >= t.members.size()) return false;
+      for (uint32_t m = 0; m < idx[k]; m++) off += L.type(t.members[m]).scalars;
+      type = t.members[idx[k]];
+    } else if (t.kind == TypeInfo::Kind::Vector || t.kind == TypeInfo::Kind::Matrix || t.kind == TypeInfo::Kind::Array) {
+      if (idx[k] >= t.count) return false;
+      off += idx[k] * L.type(t.element).scalars;
+      type = t.element;
+    } else {
+      return false;
+    }
+  }
+  outType = type;
+  return true;
+}
+
+}  // namespace
+
+bool lowerComposite(Lowerer& L, const SpvInst& in) {
+  const uint32_t* w = in.w;
+  using namespace spv;
+  switch (Op(in.op)) {
+    case OpCompositeConstruct: {
+      std::vector<uint32_t> pieces;
+      for (uint32_t k = 3; k < in.n; k++) {
+        uint32_t src = L.r(w[k]), n = L.typeOfId(w[k]).scalars;
+        if (!pieces.empty() && pieces[pieces.size() - 2] + pieces.back() * W == src) pieces.back() += n;
+        else { pieces.push_back(src); pieces.push_back(n); }
+      }
+      if (pieces.size() == 2) {
+        L.emit(hCopy, L.r(w[2]), pieces[0], 0, 0, pieces[1]);
+        return true;
+      }
+      uint32_t at = uint32_t(L.m.aux.size());
+      L.m.aux.push_back(uint32_t(pieces.size() / 2));
+      L.m.aux.insert(L.m.aux.end(), pieces.begin(), pieces.end());
+      L.emit(hConstruct, L.r(w[2]), 0, 0, 0, 0, at);
+      return true;
+    }
+    case OpCompositeExtract: {
+      uint32_t off, t;
+      if (!walkLiterals(L, L.m.typeOfId[w[3]], w + 4, in.n - 4, off, t)) {
+        L.error("error: OpCompositeExtract index out of range");
+        return true;
+      }
+      L.emit(hCopy, L.r(w[2]), L.r(w[3]) + off * W, 0, 0, L.type(t).scalars);
+      return true;
+    }
+    case OpCompositeInsert: {
+      uint32_t off, t;
+      if (!walkLiterals(L, L.m.typeOfId[w[4]], w + 5, in.n - 5, off, t)) {
+        L.error("error: OpCompositeInsert index out of range");
+        return true;
+      }
+      L.emit(hInsert, L.r(w[2]), L.r(w[3]), L.r(w[4]), off, L.typeOfId(w[2]).scalars, L.type(t).scalars);
+      return true;
+    }
+    case OpVectorShuffle: {
+      uint32_t n1 = L.typeOfId(w[3]).scalars, v1 = L.r(w[3]), v2 = L.r(w[4]);
+      std::vector<uint32_t> pieces;
+      uint32_t zero = kNone;
+      for (uint32_t k = 5; k < in.n; k++) {
+        uint32_t c = w[k], src;
+        if (c == 0xffffffffu) {
+          if (zero == kNone) zero = L.newReg(1);  // registers start zeroed and are never written
+          src = zero;
+        } else {
+          src = c < n1 ? v1 + c * W : v2 + (c - n1) * W;
+        }
+        if (!pieces.empty() && pieces[pieces.size() - 2] + pieces.back() * W == src) pieces.back() += 1;
+        else { pieces.push_back(src); pieces.push_back(1); }
+      }
+      if (pieces.size() == 2) {
+        L.emit(hCopy, L.r(w[2]), pieces[0], 0, 0, pieces[1]);
+        return true;
+      }
+      uint32_t at = uint32_t(L.m.aux.size());
+      L.m.aux.push_back(uint32_t(pieces.size() / 2));
+      L.m.aux.insert(L.m.aux.end(), pieces.begin(), pieces.end());
+      L.emit(hConstruct, L.r(w[2]), 0, 0, 0, 0, at);
+      return true;
+    }
+    case OpVectorExtractDynamic:
+      L.emit(hExtractDyn, L.r(w[2]), L.r(w[3]), L.r(w[4]), 0, L.typeOfId(w[3]).scalars);
+      return true;
+    case OpVectorInsertDynamic:
+      L.emit(hInsertDyn, L.r(w[2]), L.r(w[3]), L.r(w[4]), L.r(w[5]), L.typeOfId(w[2]).scalars);
+      return true;
+    case OpTranspose: {
+      const TypeInfo& t = L.typeOfId(w[3]);
+      L.emit(hTranspose, L.r(w[2]), L.r(w[3]), 0, 0, t.count, t.count ? t.scalars / t.count : 0);
+      return true;
+    }
+    case OpDot: L.emit(hDot, L.r(w[2]), L.r(w[3]), L.r(w[4]), 0, L.typeOfId(w[3]).scalars); return true;
+    case OpMatrixTimesVector: {
+      const TypeInfo& m = L.typeOfId(w[3]);
+      L.emit(hMxV, L.r(w[2]), L.r(w[3]), L.r(w[4]), 0, m.count, m.count ? m.scalars / m.count : 0);
+      return true;
+    }
+    case OpVectorTimesMatrix: {
+      const TypeInfo& m = L.typeOfId(w[4]);
+      L.emit(hVxM, L.r(w[2]), L.r(w[3]), L.r(w[4]), 0, m.count, m.count ? m.scalars / m.count : 0);
+      return true;
+    }
+    case OpMatrixTimesMatrix: {
+      const TypeInfo& a = L.typeOfId(w[3]);
+      const TypeInfo& b = L.typeOfId(w[4]);
+      uint32_t Rr = a.count ? a.scalars / a.count : 0;
+      L.emit(hMxM, L.r(w[2]), L.r(w[3]), L.r(w[4]), 0, 0, L.auxPush({Rr, a.count, b.count}));
+      return true;
+    }
+    case OpOuterProduct:
+      L.emit(hOuter, L.r(w[2]), L.r(w[3]), L.r(w[4]), 0, L.typeOfId(w[4]).scalars, L.typeOfId(w[3]).scalars);
+      return true;
+    default: return false;
+  }
+}
+
+}  // namespace vgpu::vm

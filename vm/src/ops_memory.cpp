@@ -1,0 +1,185 @@
+// Memory instructions: loads and stores through pointers resolved at load
+// (static offsets), per-lane offsets (dynamic access chains, clamped into the
+// object) or pointer parameters; uniforms are lane-uniform flat words.
+#include <spirv/unified1/spirv.hpp>
+
+#include "internal.h"
+
+namespace vgpu::vm {
+
+namespace {
+
+using u32 = uint32_t;
+using i32 = int32_t;
+
+// Static: a = variable, b = scalar offset.
+void hLoadS(State& s, const Insn& i) { copyMasked(s, R<u32>(s, i.d), s.varMem[i.a] + i.b * W, i.n); }
+
+void hLoadSU(State& s, const Insn& i) {
+  const u32* u = s.uniMem[i.a] + i.b;
+  apply(s, R<u32>(s, i.d), i.n, [&](u32 k) { return u[k / W]; });
+}
+
+void gather(State& s, const Insn& i, i32 var, const i32* off) {
+  u32* d = R<u32>(s, i.d);
+  if (s.m->vars[var].storage == Storage::Uniform) {
+    const u32* u = s.uniMem[var];
+    apply(s, d, i.n, [&](u32 k) { return u[u32(off[k % W]) + k / W]; });
+  } else {
+    const u32* mem = s.varMem[var];
+    apply(s, d, i.n, [&](u32 k) { return mem[(u32(off[k % W]) + k / W) * W + k % W]; });
+  }
+}
+
+// Dynamic: a = variable, b = offsets register.
+void hLoadD(State& s, const Insn& i) { gather(s, i, i32(i.a), R<i32>(s, i.b)); }
+// Param: a = parameter slot, b = offsets register.
+void hLoadP(State& s, const Insn& i) { gather(s, i, s.paramVar[i.a], R<i32>(s, i.b)); }
+
+// Stores: a = variable / slot, b = offset / offsets register, c = value.
+void hStoreS(State& s, const Insn& i) { copyMasked(s, s.varMem[i.a] + i.b * W, R<u32>(s, i.c), i.n); }
+
+void scatter(State& s, const Insn& i, i32 var, const i32* off) {
+  if (s.m->vars[var].storage == Storage::Uniform) return;  // the validator forbids it; never write
+  u32* mem = s.varMem[var];
+  const u32* v = R<u32>(s, i.c);
+  for (u32 l = 0; l < W; l++) {
+    if (!(s.mask >> l & 1)) continue;
+    u32 base = u32(off[l]);
+    for (u32 c = 0; c < i.n; c++) mem[(base + c) * W + l] = v[c * W + l];
+  }
+}
+
+void hStoreD(State& s, const Insn& i) { scatter(s, i, i32(i.a), R<i32>(s, i.b)); }
+void hStoreP(State& s, const Insn& i) { scatter(s, i, s.paramVar[i.a], R<i32>(s, i.b)); }
+
+// Offsets: d = base offsets (a, or constant c when a == kNone) + sum of clamped indices.
+// aux: [count, (index register, length, stride)...]
+void hChain(State& s, const Insn& i) {
+  const u32* aux = &s.m->aux[i.aux];
+  i32* d = R<i32>(s, i.d);
+  i32 t[W];
+  if (i.a != kNone) {
+    const i32* base = R<i32>(s, i.a);
+    for (u32 l = 0; l < W; l++) t[l] = base[l] + i32(i.c);
+  } else {
+    for (u32 l = 0; l < W; l++) t[l] = i32(i.c);
+  }
+  for (u32 k = 0; k < aux[0]; k++) {
+    const i32* idx = R<i32>(s, aux[1 + 3 * k]);
+    i32 len = i32(aux[2 + 3 * k]), stride = i32(aux[3 + 3 * k]);
+    for (u32 l = 0; l < W; l++) {
+      i32 x = idx[l] < 0 ? 0 : (idx[l] >= len ? len - 1 : idx[l]);
+      t[l] += x * stride;
+    }
+  }
+  apply(s, d, 1, [&](u32 l) { return t[l]; });
+}
+
+}  // namespace
+
+bool emitLoad(Lowerer& L, uint32_t ptr, uint32_t d) {
+  if (ptr >= L.m.ptrs.size() || L.m.ptrs[ptr].var < 0) return false;
+  const Ptr& p = L.m.ptrs[ptr];
+  uint32_t n = L.type(p.pointee).scalars;
+  if (p.kind == Ptr::Static) L.emit(p.uniform ? hLoadSU : hLoadS, d, uint32_t(p.var), p.off, 0, n);
+  else L.emit(p.kind == Ptr::Dynamic ? hLoadD : hLoadP, d, uint32_t(p.var), p.offReg, 0, n);
+  return true;
+}
+
+bool emitStore(Lowerer& L, uint32_t ptr, uint32_t v) {
+  if (ptr >= L.m.ptrs.size() || L.m.ptrs[ptr].var < 0 || L.m.ptrs[ptr].uniform) return false;
+  const Ptr& p = L.m.ptrs[ptr];
+  uint32_t n = L.type(p.pointee).scalars;
+  if (p.kind == Ptr::Static) L.emit(hStoreS, 0, uint32_t(p.var), p.off, v, n);
+  else L.emit(p.kind == Ptr::Dynamic ? hStoreD : hStoreP, 0, uint32_t(p.var), p.offReg, v, n);
+  return true;
+}
+
+bool lowerMemory(Lowerer& L, const SpvInst& in) {
+  const uint32_t* w = in.w;
+  Module& m = L.m;
+  using namespace spv;
+  auto ptrOf = [&](uint32_t id) -> const Ptr* {
+    if (id >= m.ptrs.size() || m.ptrs[id].var < 0) {
+      L.error("error: id " + std::to_string(id) + " is not a pointer the VM can follow");
+      return nullptr;
+    }
+    return &m.ptrs[id];
+  };
+  auto isDepth = [&](const Ptr& p) {
+    return p.kind != Ptr::Param && m.vars[p.var].builtIn == BuiltIn::FragDepth;
+  };
+  switch (Op(in.op)) {
+    case OpLoad:
+      if (ptrOf(w[3])) emitLoad(L, w[3], L.r(w[2]));
+      return true;
+    case OpStore: {
+      const Ptr* p = ptrOf(w[1]);
+      if (!p) return true;
+      if (p->uniform) { L.error("error: OpStore to a uniform"); return true; }
+      if (isDepth(*p)) m.writesDepth = true;
+      emitStore(L, w[1], L.r(w[2]));
+      return true;
+    }
+    case OpCopyMemory: {
+      const Ptr* dst = ptrOf(w[1]);
+      const Ptr* src = ptrOf(w[2]);
+      if (!dst || !src) return true;
+      uint32_t t = L.newReg(L.type(src->pointee).scalars);
+      emitLoad(L, w[2], t);
+      if (!emitStore(L, w[1], t)) L.error("error: OpCopyMemory to a uniform");
+      return true;
+    }
+    case OpAccessChain: case OpInBoundsAccessChain: {
+      const Ptr* bp = ptrOf(w[3]);
+      if (!bp) return true;
+      Ptr p = *bp;
+      uint32_t type = p.pointee, constOff = 0;
+      std::vector<uint32_t> dyn;
+      for (uint32_t k = 4; k < in.n; k++) {
+        const TypeInfo& t = L.type(type);
+        uint32_t idx;
+        bool isConst = L.constU32(w[k], idx);
+        if (t.kind == TypeInfo::Kind::Struct) {
+          if (!isConst || idx >= t.members.size()) { L.error("error: struct index must be a constant in range"); return true; }
+          for (uint32_t mb = 0; mb < idx; mb++) constOff += L.type(t.members[mb]).scalars;
+          type = t.members[idx];
+        } else if (t.kind == TypeInfo::Kind::Vector || t.kind == TypeInfo::Kind::Matrix || t.kind == TypeInfo::Kind::Array) {
+          uint32_t stride = L.type(t.element).scalars;
+          if (isConst) {
+            uint32_t c = int32_t(idx) < 0 ? 0 : (idx >= t.count ? t.count - 1 : idx);  // clamped, as at run time
+            constOff += c * stride;
+          } else {
+            dyn.insert(dyn.end(), {L.r(w[k]), t.count, stride});
+          }
+          type = t.element;
+        } else {
+          L.error("error: OpAccessChain indexes a non-composite");
+          return true;
+        }
+      }
+      Ptr& out = m.ptrs[w[2]];
+      out = p;
+      out.pointee = type;
+      if (p.kind == Ptr::Static && dyn.empty()) {
+        out.off = p.off + constOff;
+        return true;
+      }
+      uint32_t at = uint32_t(m.aux.size());
+      m.aux.push_back(uint32_t(dyn.size() / 3));
+      m.aux.insert(m.aux.end(), dyn.begin(), dyn.end());
+      out.offReg = L.newReg(1);
+      if (p.kind == Ptr::Static) {
+        out.kind = Ptr::Dynamic;
+        L.emit(hChain, out.offReg, kNone, 0, p.off + constOff, 0, at);
+      } else {
+        L.emit(hChain, out.offReg, p.offReg, 0, constOff, 0, at);
+      }
+      return true;
+    }
+    default: return false;
+  }
+}
+
+}  // namespace vgpu::vm
