@@ -35,7 +35,8 @@ struct Prim {
   int numEdges;
   int minX, minY, maxX, maxY;  // inclusive pixel bounds, already clipped to the draw's rectangle
   float x0, y0;
-  float z[3];   // window depth plane: value at (x0,y0), d/dx, d/dy (offset included)
+  double z[3];  // window depth plane: value at (x0,y0), d/dx, d/dy (offset included); double so that
+                // a one-unit polygon offset survives 24-bit quantisation
   float iw[3];  // 1/w plane
   float p1[3], p2[3];  // perspective barycentric numerators (b/w)
   float s1[3], s2[3];  // screen-space barycentrics
@@ -56,7 +57,7 @@ struct DrawContext {
   std::vector<float> attrs;
   // Draw rectangle: framebuffer intersected with the scissor (inclusive bounds).
   int clipMinX = 0, clipMinY = 0, clipMaxX = -1, clipMaxY = -1;
-  float zMin = 0.0f, zMax = 1.0f;  // fragment depth clamp range
+  double zMin = 0.0, zMax = 1.0;  // fragment depth clamp range
   bool earlyTests = false;
   bool pointSprite = false;
   bool upperLeftOrigin = true;

@@ -221,8 +221,8 @@ DrawStats Pipeline::draw(Framebuffer& fb, const DrawState& state, PrimitiveMode 
   }
   if (state.depthClamp) {
     double n = std::clamp(state.depthNear, 0.0, 1.0), f = std::clamp(state.depthFar, 0.0, 1.0);
-    ctx.zMin = float(std::min(n, f));
-    ctx.zMax = float(std::max(n, f));
+    ctx.zMin = std::min(n, f);
+    ctx.zMax = std::max(n, f);
   }
   ctx.earlyTests = !shader.writesDepth && !shader.mayDiscard && !state.alphaTest;
   ctx.pointSprite = state.pointSprite;

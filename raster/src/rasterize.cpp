@@ -148,10 +148,10 @@ void addQuad(const DrawContext& ctx, WorkerState& w, const Prim& p, int qx, int 
   float zl[4];
   uint32_t zq[4];
   for (int l = 0; l < 4; ++l) {
-    float dx = float(qx + (l & 1)) + 0.5f - p.x0, dy = float(qy + (l >> 1)) + 0.5f - p.y0;
-    float z = evalPlane(p.z, dx, dy);
-    z = z > ctx.zMin ? (z < ctx.zMax ? z : ctx.zMax) : ctx.zMin;
-    zl[l] = z;
+    double dx = double(qx + (l & 1)) + 0.5 - double(p.x0), dy = double(qy + (l >> 1)) + 0.5 - double(p.y0);
+    double z = p.z[0] + p.z[1] * dx + p.z[2] * dy;
+    z = z > ctx.zMin ? (z < ctx.zMax ? z : ctx.zMax) : ctx.zMin;  // NaN -> zMin
+    zl[l] = float(z);
     zq[l] = Framebuffer::quantizeDepth(z);
   }
   const DrawState& st = *ctx.state;

@@ -21,6 +21,12 @@ Win toWindow(const SetupParams& sp, const float* r) {
 
 int64_t snap(double v) { return std::llrint(v * kSubpixel); }
 
+// Clipping keeps finite vertices inside the guard band; NaN or infinite input is dropped here.
+bool usable(const Win& w) {
+  return std::fabs(w.x) <= kGuardBand + 1.0 && std::fabs(w.y) <= kGuardBand + 1.0 && std::isfinite(w.z) &&
+         std::isfinite(w.iw);
+}
+
 int64_t floorDiv(int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 
 // Edge from (xi,yi) to (xj,yj) of a counter-clockwise (y up) polygon. A centre exactly on an edge
@@ -41,6 +47,12 @@ void setPlane(float out[3], double a0, double dadx, double dady) {
   out[0] = float(a0);
   out[1] = float(dadx);
   out[2] = float(dady);
+}
+
+void setPlane(double out[3], double a0, double dadx, double dady) {
+  out[0] = a0;
+  out[1] = dadx;
+  out[2] = dady;
 }
 
 // Pixel bounds of a fixed-point box (centres inside [min, max]), clipped to the draw rectangle.
@@ -116,6 +128,7 @@ void setupTriangle(DrawContext& ctx, const SetupParams& sp, const VertexLayout& 
   int64_t X[3], Y[3];
   for (int i = 0; i < 3; ++i) {
     w[i] = toWindow(sp, r[i]);
+    if (!usable(w[i])) return;
     X[i] = snap(w[i].x);
     Y[i] = snap(w[i].y);
   }
@@ -137,7 +150,7 @@ void setupTriangle(DrawContext& ctx, const SetupParams& sp, const VertexLayout& 
   double dx1 = double(X[1] - X[0]) / kSubpixel, dy1 = double(Y[1] - Y[0]) / kSubpixel;
   double dx2 = double(X[2] - X[0]) / kSubpixel, dy2 = double(Y[2] - Y[0]) / kSubpixel;
   double inv = 1.0 / (dx1 * dy2 - dx2 * dy1);
-  auto plane = [&](float out[3], double a0, double a1, double a2) {
+  auto plane = [&](auto& out, double a0, double a1, double a2) {
     double da1 = a1 - a0, da2 = a2 - a0;
     setPlane(out, a0, (da1 * dy2 - da2 * dy1) * inv, (da2 * dx1 - da1 * dx2) * inv);
   };
@@ -145,8 +158,8 @@ void setupTriangle(DrawContext& ctx, const SetupParams& sp, const VertexLayout& 
   p.y0 = float(y0);
   plane(p.z, w[0].z, w[1].z, w[2].z);
   if (offset) {
-    double m = std::max(std::fabs(double(p.z[1])), std::fabs(double(p.z[2])));
-    p.z[0] = float(w[0].z + double(ctx.state->offsetFactor) * m + double(ctx.state->offsetUnits) / 16777215.0);
+    double m = std::max(std::fabs(p.z[1]), std::fabs(p.z[2]));
+    p.z[0] = w[0].z + double(ctx.state->offsetFactor) * m + double(ctx.state->offsetUnits) / 16777215.0;
   }
   plane(p.iw, w[0].iw, w[1].iw, w[2].iw);
   plane(p.p1, 0.0, w[1].iw, 0.0);
@@ -161,6 +174,7 @@ void setupTriangle(DrawContext& ctx, const SetupParams& sp, const VertexLayout& 
 void setupLine(DrawContext& ctx, const SetupParams& sp, const VertexLayout& layout, const float* a, const float* b,
                bool front, double zOffset) {
   Win wa = toWindow(sp, a), wb = toWindow(sp, b);
+  if (!usable(wa) || !usable(wb)) return;
   double dx = wb.x - wa.x, dy = wb.y - wa.y;
   double len2 = dx * dx + dy * dy;
   if (!(len2 > 0.0)) return;
@@ -215,6 +229,7 @@ void setupLine(DrawContext& ctx, const SetupParams& sp, const VertexLayout& layo
 void setupPoint(DrawContext& ctx, const SetupParams& sp, const VertexLayout& layout, const float* r, bool front,
                 double zOffset) {
   Win w = toWindow(sp, r);
+  if (!usable(w)) return;
   double size = sp.pointSizeFromVertex ? double(r[layout.pointSizeOffset()]) : sp.pointSize;
   if (!(size >= 1.0)) size = 1.0;  // also NaN
   size = std::min(size, 255.0);

@@ -1,4 +1,6 @@
 add_executable(raster_tests
+  clip_test.cpp
+  faces_test.cpp
   framebuffer_test.cpp
   modes_test.cpp
   triangle_test.cpp
