@@ -19,7 +19,12 @@ std::shared_ptr<const vgpu::vm::Program> load(vgpu::frontend::Stage stage, const
   return r.program;
 }
 
-Runner::Runner(std::shared_ptr<const vgpu::vm::Program> p) : prog_(p), ex_(p) {}
+Runner::Runner(std::shared_ptr<const vgpu::vm::Program> p) : prog_(p), ex_(p) {
+  // Bind every named input and output up front: outputs must be bound before run().
+  for (const auto& v : prog_->variables())
+    if ((v.storage == vgpu::vm::Storage::Input || v.storage == vgpu::vm::Storage::Output) && !v.name.empty())
+      buffer(v.name, v.storage);
+}
 
 std::vector<uint32_t>& Runner::buffer(const std::string& name, vgpu::vm::Storage st) {
   int v = prog_->findVariable(name, st);

@@ -1,0 +1,230 @@
+// Divergent control flow, calls with in/out/inout parameters, dynamic indexing,
+// switch, phis, the instruction budget.
+#include <cmath>
+
+#include "vm_test_util.h"
+
+using namespace vmtest;
+
+namespace {
+
+std::shared_ptr<const vgpu::vm::Program> mustFS(const std::string& src, int version = 110) {
+  std::string err;
+  auto p = loadFS(src, &err, version);
+  EXPECT_TRUE(p) << err;
+  return p;
+}
+
+}  // namespace
+
+TEST(VmControl, DivergentLoopsBreakContinue) {
+  auto p = mustFS(R"(
+varying float k;
+void main() {
+  float acc = 0.0;
+  int n = int(k);
+  for (int i = 0; i < 100; i++) {
+    if (i >= n) break;
+    if (i == 2) continue;
+    acc += float(i);
+  }
+  int j = 0;
+  while (j < n) { j += 3; }
+  gl_FragColor = vec4(acc, float(j), 0.0, 1.0);
+})");
+  ASSERT_TRUE(p);
+  Runner r(p);
+  for (int l = 0; l < kLanes; l++) r.input("k", 0, l, float(l % 13));
+  auto res = r.run();
+  ASSERT_TRUE(res.ok) << res.error;
+  for (int l = 0; l < kLanes; l++) {
+    int n = l % 13;
+    float acc = 0;
+    for (int i = 0; i < n; i++)
+      if (i != 2) acc += float(i);
+    int j = 0;
+    while (j < n) j += 3;
+    EXPECT_FLOAT_EQ(r.out("gl_FragColor", 0, l), acc) << l;
+    EXPECT_FLOAT_EQ(r.out("gl_FragColor", 1, l), float(j)) << l;
+  }
+}
+
+TEST(VmControl, FunctionsWithOutInoutAndEarlyReturn) {
+  auto p = mustFS(R"(
+varying float k;
+void split(in float x, out float whole, inout float acc) {
+  whole = floor(x);
+  acc += x - whole;
+}
+float pick(float x) {
+  if (x > 5.0) return x * 2.0;
+  if (x > 2.0) return -x;
+  return 7.0;
+}
+void main() {
+  float w; float acc = 1.0;
+  split(k * 1.5, w, acc);
+  gl_FragColor = vec4(w, acc, pick(k), 1.0);
+})");
+  ASSERT_TRUE(p);
+  Runner r(p);
+  for (int l = 0; l < kLanes; l++) r.input("k", 0, l, float(l) * 0.37f);
+  auto res = r.run();
+  ASSERT_TRUE(res.ok) << res.error;
+  for (int l = 0; l < kLanes; l++) {
+    float k = float(l) * 0.37f, x = k * 1.5f, w = std::floor(x);
+    float pk = k > 5.0f ? k * 2.0f : (k > 2.0f ? -k : 7.0f);
+    EXPECT_FLOAT_EQ(r.out("gl_FragColor", 0, l), w) << l;
+    EXPECT_FLOAT_EQ(r.out("gl_FragColor", 1, l), 1.0f + (x - w)) << l;
+    EXPECT_FLOAT_EQ(r.out("gl_FragColor", 2, l), pk) << l;
+  }
+}
+
+TEST(VmControl, DynamicIndexGatherScatterClamped) {
+  auto p = mustFS(R"(
+varying float k;
+uniform float table[4];
+void main() {
+  float a[5];
+  for (int i = 0; i < 5; i++) a[i] = float(i) * 10.0;
+  int idx = int(k);
+  a[idx] = -1.0;            // per-lane scatter (clamped beyond 4)
+  vec4 v = vec4(1.0, 2.0, 3.0, 4.0);
+  gl_FragColor = vec4(a[idx > 0 ? idx - 1 : 0] + a[4], table[idx], v[idx], 1.0);
+})");
+  ASSERT_TRUE(p);
+  Runner r(p);
+  r.uniform("table", {0.5f, 1.5f, 2.5f, 3.5f});
+  for (int l = 0; l < kLanes; l++) r.input("k", 0, l, float(l % 8) - 1.0f);  // -1 .. 6
+  auto res = r.run();
+  ASSERT_TRUE(res.ok) << res.error;
+  for (int l = 0; l < kLanes; l++) {
+    int idx = l % 8 - 1;
+    float a[5];
+    for (int i = 0; i < 5; i++) a[i] = float(i) * 10.0f;
+    int ci = std::clamp(idx, 0, 4);
+    a[ci] = -1.0f;
+    int j = idx > 0 ? idx - 1 : 0;
+    EXPECT_FLOAT_EQ(r.out("gl_FragColor", 0, l), a[std::clamp(j, 0, 4)] + a[4]) << l;
+    EXPECT_FLOAT_EQ(r.out("gl_FragColor", 1, l), 0.5f + float(std::clamp(idx, 0, 3))) << l;
+    EXPECT_FLOAT_EQ(r.out("gl_FragColor", 2, l), 1.0f + float(std::clamp(idx, 0, 3))) << l;
+  }
+}
+
+TEST(VmControl, SwitchAndShortCircuit) {
+  auto p = mustFS(R"(#version 130
+in float k;
+out vec4 color;
+void main() {
+  int i = int(k);
+  float r = 0.0;
+  switch (i) {
+    case 0: r = 10.0; break;
+    case 1: r = 20.0;
+    case 2: r += 1.0; break;
+    default: r = -1.0;
+  }
+  bool b = (k > 2.0 && k < 5.0) || k == 0.0;
+  color = vec4(r, b ? 1.0 : 0.0, i % 3 == 0 ? 3.0 : 4.0, 1.0);
+})", 130);
+  ASSERT_TRUE(p);
+  Runner r(p);
+  for (int l = 0; l < kLanes; l++) r.input("k", 0, l, float(l % 7));
+  auto res = r.run();
+  ASSERT_TRUE(res.ok) << res.error;
+  for (int l = 0; l < kLanes; l++) {
+    int i = l % 7;
+    float k = float(i);
+    float rr = i == 0 ? 10.0f : i == 1 ? 21.0f : i == 2 ? 1.0f : -1.0f;
+    bool b = (k > 2 && k < 5) || k == 0;
+    EXPECT_FLOAT_EQ(r.out("color", 0, l), rr) << l;
+    EXPECT_FLOAT_EQ(r.out("color", 1, l), b ? 1.0f : 0.0f) << l;
+    EXPECT_FLOAT_EQ(r.out("color", 2, l), i % 3 == 0 ? 3.0f : 4.0f) << l;
+  }
+}
+
+TEST(VmControl, IntegerDivisionByZeroIsDefined) {
+  auto p = mustFS(R"(#version 130
+in float k;
+out vec4 color;
+void main() {
+  int a = int(k) - 3;
+  int b = int(k) % 2;       // 0 for even lanes
+  uint u = uint(k);
+  color = vec4(float(a / b), float(a % b), float(u / uint(b)), float(u % uint(b)));
+})", 130);
+  ASSERT_TRUE(p);
+  Runner r(p);
+  for (int l = 0; l < kLanes; l++) r.input("k", 0, l, float(l));
+  auto res = r.run();
+  ASSERT_TRUE(res.ok) << res.error;
+  for (int l = 0; l < kLanes; l++) {
+    int a = l - 3, b = l % 2;
+    float q = b ? float(a / b) : 0.0f, m = b ? float(a % b) : float(a);
+    EXPECT_FLOAT_EQ(r.out("color", 0, l), q) << l;
+    EXPECT_FLOAT_EQ(r.out("color", 1, l), m) << l;
+    EXPECT_FLOAT_EQ(r.out("color", 2, l), b ? float(uint32_t(l) / 1u) : 0.0f) << l;
+    EXPECT_FLOAT_EQ(r.out("color", 3, l), b ? 0.0f : float(l)) << l;
+  }
+}
+
+TEST(VmControl, BudgetStopsRunawayLoopNamingTheLine) {
+  auto p = mustFS("varying float k;\nvoid main() {\n  float x = 0.0;\n  while (k >= 0.0) {\n    x += 1.0;\n  }\n  gl_FragColor = vec4(x);\n}\n");
+  ASSERT_TRUE(p);
+  Runner r(p);
+  r.exec().setBudget(100000);
+  auto res = r.run();
+  EXPECT_FALSE(res.ok);
+  EXPECT_NE(res.error.find("test.glsl:"), std::string::npos) << res.error;
+  EXPECT_NE(res.error.find("instruction budget exceeded"), std::string::npos) << res.error;
+  // Lines 4-5 hold the loop.
+  EXPECT_TRUE(res.error.find(":4:") != std::string::npos || res.error.find(":5:") != std::string::npos) << res.error;
+  EXPECT_GE(r.exec().budgetUsed(), 100000u);
+  // A reset budget lets the next draw run (lanes with k < 0 finish).
+  r.exec().resetBudget();
+  for (int l = 0; l < kLanes; l++) r.input("k", 0, l, -1.0f);
+  res = r.run();
+  EXPECT_TRUE(res.ok) << res.error;
+}
+
+TEST(VmControl, VertexTransformAndMatrices) {
+  std::string err;
+  auto p = loadVS(R"(
+uniform mat4 m;
+uniform mat3 n3;
+varying vec3 t;
+void main() {
+  gl_Position = m * gl_Vertex;
+  t = n3 * gl_Normal + (gl_Vertex.xyz * n3);
+})", &err);
+  ASSERT_TRUE(p) << err;
+  Runner r(p);
+  std::vector<float> m(16), n3(9);
+  for (int i = 0; i < 16; i++) m[i] = float(i) * 0.5f - 3.0f;
+  for (int i = 0; i < 9; i++) n3[i] = float(i * i) * 0.1f;
+  r.uniform("m", m);
+  r.uniform("n3", n3);
+  for (int l = 0; l < kLanes; l++)
+    for (int c = 0; c < 4; c++) {
+      r.input("gl_Vertex", c, l, float(l + c));
+      if (c < 3) r.input("gl_Normal", c, l, float(l - c) * 0.5f);
+    }
+  auto res = r.run();
+  ASSERT_TRUE(res.ok) << res.error;
+  int pos = p->findBuiltIn(vgpu::vm::BuiltIn::Position);
+  ASSERT_GE(pos, 0);
+  auto posv = r.exec().variableValue(pos);
+  for (int l = 0; l < kLanes; l++) {
+    for (int row = 0; row < 4; row++) {
+      float e = 0;
+      for (int c = 0; c < 4; c++) e += m[c * 4 + row] * float(l + c);
+      EXPECT_NEAR(flt(posv.at(row, l)), e, 1e-3f * std::fabs(e) + 1e-4f);
+    }
+    for (int row = 0; row < 3; row++) {
+      float e = 0;
+      for (int c = 0; c < 3; c++) e += n3[c * 3 + row] * float(l - c) * 0.5f;  // n3 * N
+      for (int c = 0; c < 3; c++) e += float(l + c) * n3[row * 3 + c];         // v * n3
+      EXPECT_NEAR(r.out("t", row, l), e, 1e-3f * std::fabs(e) + 1e-4f);
+    }
+  }
+}
