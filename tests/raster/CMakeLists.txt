@@ -2,6 +2,7 @@ add_executable(raster_tests
   clip_test.cpp
   faces_test.cpp
   framebuffer_test.cpp
+  fragment_ops_test.cpp
   modes_test.cpp
   triangle_test.cpp
 )
