@@ -13,3 +13,23 @@ endforeach()
 vgpu_target(vgpu_runtime)
 
 # --- Mesa backend (EGL surfaceless + GL compatibility context) ---
+# Built only where CMake finds EGL and the GLVND OpenGL library; elsewhere createMesaContext()
+# returns null with the reason. The shader_test runner and tools write PNG through libpng.
+set(OpenGL_GL_PREFERENCE GLVND)
+find_package(OpenGL COMPONENTS OpenGL EGL)
+if(OpenGL_OpenGL_FOUND AND OpenGL_EGL_FOUND)
+  target_sources(vgpu_runtime PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/mesa/mesa_device.cpp)
+  target_link_libraries(vgpu_runtime PRIVATE OpenGL::OpenGL OpenGL::EGL)
+else()
+  message(STATUS "vgpu: EGL or OpenGL not found, the Mesa backend is not built")
+  target_sources(vgpu_runtime PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/mesa/mesa_unavailable.cpp)
+endif()
+target_link_libraries(vgpu_runtime PRIVATE PNG::PNG)
+# While vgpu's own device (src/context/) has no sources, createContext() says so at run time.
+if(NOT VGPU_RUNTIME_SOURCES MATCHES "/src/context/")
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/context_missing.cpp
+       "#include \"vgpu/runtime.h\"\nnamespace vgpu {\nstd::unique_ptr<GLApi> createContext(const ContextOptions&) { return nullptr; }\n}\n")
+  target_sources(vgpu_runtime PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/context_missing.cpp)
+endif()
+# vgpu conformance finds the project's expectations file from here by default.
+target_compile_definitions(vgpu_runtime PRIVATE VGPU_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

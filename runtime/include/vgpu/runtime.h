@@ -186,3 +186,62 @@ std::unique_ptr<GLApi> createContext(const ContextOptions& options = {});
 std::unique_ptr<GLApi> createMesaContext(std::string* error);
 
 }  // namespace vgpu
+
+// ===== The shader_test runner and the tools (runtime/src/shader_test, runtime/src/tools) =====
+// The entry points the vgpu command line calls; each returns the process exit status.
+#include <iosfwd>
+#include <utility>
+
+namespace vgpu {
+
+// The device a backend name selects: "vgpu" (createContext) or "mesa" (createMesaContext).
+// Null, with the reason in *error, for an unknown name or a device this build lacks.
+std::unique_ptr<GLApi> createDevice(const std::string& backend, std::string* error);
+
+struct RunOptions {
+  std::string backend = "vgpu";  // "vgpu" or "mesa"
+  std::string pngPath;           // when set, the framebuffer after the test is written there
+};
+// Runs one piglit shader_test file as Mesa's shader_runner does, printing what it prints and
+// its last line (PIGLIT: {"result": "pass" }). Returns 0 on pass (and warn), 77 on skip, 1 otherwise.
+int runShaderTest(const std::string& path, const RunOptions& options, std::ostream& out);
+
+struct CompareOptions {
+  std::string diffPath;  // when set: side by side vgpu | mesa | difference, as PNG
+  std::string first = "vgpu", second = "mesa";  // the two backends
+};
+// Renders the test with both backends and prints the largest channel difference, the number of
+// differing pixels and the PSNR. Returns 0 when every pixel agrees within the test's probe
+// tolerance, 1 when not, 2 when a backend cannot run it.
+int compareShaderTest(const std::string& path, const CompareOptions& options, std::ostream& out);
+
+struct ConformanceOptions {
+  std::string backend = "vgpu";
+  std::string list;          // test list (TSV, paths in the first column); default: the corpus list
+  std::string root;          // directory the listed paths are relative to; default: piglit's
+  std::string expectations;  // expectations TSV (path, mesa, vgpu); default: the project's
+  std::string jsonPath;      // when set, a JSON report of every test
+  std::vector<std::string> filters;  // run only paths containing one of these
+  int jobs = 0;                      // parallel tests; 0: one per core
+  double timeoutSeconds = 60;        // per test; a test that takes longer is a "timeout"
+  std::string executable;            // the vgpu binary that runs each test (default: this one)
+  int progress = -1;                 // progress bar: 1 on, 0 off, -1 when the output is a terminal
+  bool updateExpectations = false;   // write this run's results into the backend's column
+};
+// Runs the corpus, each test in its own process (a crash or hang ends only that test), prints a
+// summary by directory and, last, "N passed, N failed, N skipped". Returns 1 when a test the
+// expectations say passes did not, else 0.
+int runConformance(const ConformanceOptions& options, std::ostream& out);
+
+struct RenderOptions {
+  std::string fragmentPath;  // required
+  std::string vertexPath;    // optional: piglit's passthrough vertex shader otherwise
+  std::string outputPath;    // PNG
+  int width = 250, height = 250;
+  std::vector<std::pair<std::string, std::string>> uniforms;  // NAME=VALUE: "1.0", "0.5 0.5 1 1", "3"
+  std::string backend = "vgpu";
+};
+// Draws one full-window rectangle with the fragment shader and writes the image.
+int renderFragment(const RenderOptions& options, std::ostream& out);
+
+}  // namespace vgpu
