@@ -6,3 +6,11 @@ add_executable(vm_tests
 target_link_libraries(vm_tests PRIVATE vgpu_vm vgpu_frontend GTest::gtest GTest::gtest_main)
 vgpu_target(vm_tests)
 gtest_discover_tests(vm_tests)
+
+# The corpus coverage check is its own executable: it compiles ~5,700 stages.
+add_executable(vm_corpus_tests vm_corpus_test.cpp)
+target_link_libraries(vm_corpus_tests PRIVATE vgpu_vm vgpu_frontend GTest::gtest GTest::gtest_main)
+target_compile_definitions(vm_corpus_tests PRIVATE
+  VGPU_CONFORMANCE_LIST="${CMAKE_SOURCE_DIR}/../shared/conformance/piglit-legacy-glsl.tsv")
+vgpu_target(vm_corpus_tests)
+gtest_discover_tests(vm_corpus_tests PROPERTIES TIMEOUT 600)
