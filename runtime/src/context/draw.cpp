@@ -1,0 +1,193 @@
+// Drawing: vertex fetch, the vertex stage on the VM in batches, varying
+// routing (gl_FrontColor -> gl_Color, two-sided colour, gl_TexCoord),
+// clip distances, and the fragment stage on the VM inside raster's workers.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+#include <unordered_map>
+
+#include "context.h"
+#include "draw_internal.h"
+
+namespace vgpu::ctx {
+
+namespace {
+
+
+
+}  // namespace
+
+void Context::DrawArrays(GLenum mode, GLint first, GLsizei count) {
+  if (mode > GL_POLYGON) return record(GL_INVALID_ENUM);
+  if (first < 0 || count < 0) return record(GL_INVALID_VALUE);
+  if (count == 0) return;
+  draw(mode, count, nullptr, uint32_t(count - 1), uint32_t(first));
+}
+
+void Context::DrawElements(GLenum mode, GLsizei count, GLenum type, const void* indices) {
+  if (mode > GL_POLYGON) return record(GL_INVALID_ENUM);
+  if (count < 0) return record(GL_INVALID_VALUE);
+  if (type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT && type != GL_UNSIGNED_INT)
+    return record(GL_INVALID_ENUM);
+  if (count == 0) return;
+  const uint8_t* src = static_cast<const uint8_t*>(indices);
+  const size_t elem = typeSize(type);
+  if (elementBuffer_) {
+    std::vector<uint8_t>* b = boundBuffer(GL_ELEMENT_ARRAY_BUFFER);
+    size_t offset = reinterpret_cast<uintptr_t>(indices);
+    if (!b || offset + size_t(count) * elem > b->size()) return record(GL_INVALID_OPERATION);
+    src = b->data() + offset;
+  }
+  if (!src) return record(GL_INVALID_VALUE);
+  std::vector<uint32_t> idx(static_cast<size_t>(count));
+  uint32_t maxIndex = 0;
+  for (size_t i = 0; i < idx.size(); ++i) {
+    if (type == GL_UNSIGNED_BYTE) idx[i] = src[i];
+    else if (type == GL_UNSIGNED_SHORT) { uint16_t v; std::memcpy(&v, src + 2 * i, 2); idx[i] = v; }
+    else std::memcpy(&idx[i], src + 4 * i, 4);
+    maxIndex = std::max(maxIndex, idx[i]);
+  }
+  draw(mode, count, idx.data(), maxIndex, 0);
+}
+
+StageInstance* Context::fixedFunctionStage(int stage, bool userVertexShader, uint32_t texCoordsRead) {
+  const builtins::FixedFunctionCache::Entry* entry;
+  if (stage == 0) {
+    entry = &ffCache_.vertex(builtins::makeVertexKey(ff_, texCoordsRead));
+  } else {
+    auto lookup = [this](int unit, GLenum target) { return boundTexture(unit, target); };
+    entry = &ffCache_.fragment(builtins::makeFragmentKey(ff_, lookup, userVertexShader));
+  }
+  if (!entry->shader) {
+    messages_.push_back("internal error: the fixed-function " + std::string(stage ? "fragment" : "vertex") +
+                        " shader does not compile:\n" + entry->log);
+    return nullptr;
+  }
+  auto& inst = ffInstances_[entry->shader.get()];
+  if (!inst) {
+    std::string error;
+    inst = makeStageInstance(entry->shader, &error);
+    if (!inst) {
+      messages_.push_back("internal error: the fixed-function shader does not load: " + error);
+      return nullptr;
+    }
+    inst->generatedSource = entry->source;
+    for (int unit = 0; unit < builtins::kMaxTextureUnits; ++unit) {
+      for (const frontend::Uniform& u : entry->shader->iface.uniforms) {
+        if (u.name != builtins::fixedFunctionSamplerName(unit)) continue;
+        if (uint32_t* w = inst->storage(u.variableId)) w[u.scalarOffset] = uint32_t(unit);
+      }
+    }
+  }
+  return inst.get();
+}
+
+void Context::draw(GLenum mode, GLsizei count, const uint32_t* indices, uint32_t maxIndex, uint32_t first) {
+  ProgramObject* p = program(current_);
+  StageInstance* vs = p && p->stage[0] ? p->stage[0].get() : nullptr;
+  StageInstance* fs = p && p->stage[1] ? p->stage[1].get() : nullptr;
+  uint32_t texCoordsRead = 0;
+  if (fs) {
+    for (const frontend::Variable& v : fs->shader->iface.inputs)
+      if (v.name == "gl_TexCoord") texCoordsRead = (1u << std::min(std::max(v.arraySize, 1), 8)) - 1;
+  } else {
+    texCoordsRead = 0;
+  }
+  const bool userVS = vs != nullptr;
+  if (!vs) vs = fixedFunctionStage(0, false, texCoordsRead);
+  if (!fs) fs = fixedFunctionStage(1, userVS, 0);
+  if (!vs || !fs) return;
+
+  DrawInputs in;
+  in.mode = mode;
+  in.count = count;
+  in.indices = indices;
+  in.maxIndex = maxIndex;
+  in.first = first;
+  in.userVertexShader = userVS;
+  in.twoSide = userVS ? vertexProgramTwoSide_ : (ff_.lighting() && ff_.lightModel().twoSide);
+  in.flatColors = ff_.shadeModel() == GL_FLAT;
+  in.programPointSize = userVS ? ff_.point().programPointSize : true;
+
+  // The gl_* uniforms follow the GL state; only leaves whose state changed are written.
+  for (StageInstance* s : {vs, fs}) {
+    if (s->builtinsFor == ff_.generation()) continue;
+    s->builtinTable.update(ff_, [s](uint32_t id) { return s->storage(id); });
+    s->builtinsFor = ff_.generation();
+  }
+
+  // Attribute sources for the vertex stage's inputs.
+  const auto& vars = vs->program->variables();
+  auto resolve = [&](const AttribArray* a, const std::array<float, 4>& constant) {
+    AttributeSource src;
+    src.constant = constant;
+    if (!a || !a->enabled) return src;
+    src.array = a;
+    if (a->buffer) {
+      auto it = buffers_.find(a->buffer);
+      size_t offset = reinterpret_cast<uintptr_t>(a->pointer);
+      if (it == buffers_.end() || offset > it->second.size()) {
+        src.array = nullptr;
+        return src;
+      }
+      src.base = it->second.data() + offset;
+      src.bufferSize = it->second.size() - offset;
+    } else {
+      src.base = static_cast<const uint8_t*>(a->pointer);
+      if (!src.base) src.array = nullptr;
+    }
+    return src;
+  };
+  auto vec4 = [](const glm::vec4& v) { return std::array<float, 4>{v.x, v.y, v.z, v.w}; };
+  for (size_t i = 0; i < vars.size(); ++i) {
+    const vm::Variable& v = vars[i];
+    if (v.storage != vm::Storage::Input) continue;
+    VertexInput input;
+    input.var = int(i);
+    if (v.builtIn == vm::BuiltIn::VertexId || v.builtIn == vm::BuiltIn::VertexIndex) {
+      input.vertexId = true;
+    } else if (v.name == "gl_Vertex") {
+      const AttribArray* a = vertexArray_.enabled ? &vertexArray_ : &generic_[0];
+      input.columns.push_back(resolve(a, {0, 0, 0, 1}));
+    } else if (v.name == "gl_Normal") {
+      glm::vec3 n = ff_.currentNormal();
+      input.columns.push_back(resolve(&normalArray_, {n.x, n.y, n.z, 1}));
+    } else if (v.name == "gl_Color") {
+      input.columns.push_back(resolve(&colorArray_, vec4(ff_.currentColor())));
+    } else if (v.name == "gl_SecondaryColor") {
+      input.columns.push_back(resolve(&secondaryColorArray_, vec4(ff_.currentSecondaryColor())));
+    } else if (v.name == "gl_FogCoord") {
+      input.columns.push_back(resolve(&fogCoordArray_, {ff_.currentFogCoord(), 0, 0, 1}));
+    } else if (v.name.rfind("gl_MultiTexCoord", 0) == 0) {
+      int unit = std::atoi(v.name.c_str() + 16);
+      if (unit >= 0 && unit < builtins::kMaxTextureUnits)
+        input.columns.push_back(resolve(&texCoordArrays_[size_t(unit)], vec4(ff_.unit(unit).currentTexCoord)));
+    } else if (p) {
+      auto loc = p->attribLocation.find(v.name);
+      if (loc != p->attribLocation.end()) {
+        int columns = std::max<int>(1, int(v.scalars) / 4);
+        const vm::TypeInfo& t = vs->program->types()[v.type];
+        if (t.kind == vm::TypeInfo::Kind::Matrix) columns = int(t.count);
+        for (int c = 0; c < columns && loc->second + c < int(generic_.size()); ++c) {
+          size_t slot = size_t(loc->second + c);
+          input.columns.push_back(resolve(&generic_[slot], genericCurrent_[slot]));
+        }
+      }
+    }
+    in.vertexInputs.push_back(std::move(input));
+  }
+
+  raster::DrawState state = draw_;
+  state.alphaTest = ff_.alphaTest();
+  state.alphaFunc = raster::CompareFunc(ff_.alphaFunc());
+  state.alphaRef = ff_.alphaRef();
+  state.clipDistanceMask = 0;
+  for (int i = 0; i < builtins::kMaxClipPlanes; ++i)
+    if (ff_.clipPlane(i).enabled) state.clipDistanceMask |= uint8_t(1u << i);
+
+  std::string error;
+  if (!runDraw(*this, in, *vs, *fs, state, &error)) messages_.push_back(error);
+}
+
+}  // namespace vgpu::ctx

@@ -1,0 +1,359 @@
+// One draw on the VM and the rasterizer: the vertex stage in batches of
+// vm::kLanes vertices, varyings routed from vertex outputs to fragment inputs,
+// then the fragment stage inside raster's worker threads.
+#include <glm/glm.hpp>
+
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+#include <unordered_map>
+
+#include "draw_internal.h"
+#include "texture_environment.h"
+
+namespace vgpu::ctx {
+
+namespace {
+
+constexpr int W = vm::kLanes;
+static_assert(vm::kLanes == raster::kMaxLanes, "VM batches and raster batches must have the same width");
+
+// Where a vertex output lives in the per-vertex record.
+struct OutputSlot {
+  int var = -1;
+  uint32_t offset = 0, scalars = 0;
+};
+
+// The vertex stage's output named `name`, or null.
+const OutputSlot* findOutput(const std::vector<OutputSlot>& outs, const vm::Program& p, const std::string& name) {
+  for (const OutputSlot& o : outs)
+    if (p.variables()[size_t(o.var)].name == name) return &o;
+  return nullptr;
+}
+
+const OutputSlot* findOutput(const std::vector<OutputSlot>& outs, const vm::Program& p, vm::BuiltIn b) {
+  for (const OutputSlot& o : outs)
+    if (p.variables()[size_t(o.var)].builtIn == b) return &o;
+  return nullptr;
+}
+
+// The vertex output that feeds a fragment input (GL 2.1's built-in varying pairs).
+std::string sourceOf(const std::string& fsInput, bool back) {
+  if (fsInput == "gl_Color") return back ? "gl_BackColor" : "gl_FrontColor";
+  if (fsInput == "gl_SecondaryColor") return back ? "gl_BackSecondaryColor" : "gl_FrontSecondaryColor";
+  return fsInput;
+}
+
+// How a fragment input is fed.
+struct FragmentInput {
+  int var = -1;
+  enum class Kind { Varying, FragCoord, FrontFacing, PointCoord, Helper, Zero } kind = Kind::Varying;
+  int slot = 0;  // first varying component (Varying)
+};
+
+struct FragmentOutputSlot {
+  int var = -1;
+  int firstOutput = 0;
+  bool depth = false;
+};
+
+void bindUniforms(vm::Executor& ex, StageInstance& s) {
+  for (StageInstance::UniformVar& u : s.uniforms) ex.bindUniform(u.var, u.words.data(), uint32_t(u.words.size()));
+}
+
+class FragmentRunner final : public raster::FragmentShader {
+ public:
+  FragmentRunner(const Context& context, StageInstance& fs, const std::vector<FragmentInput>& inputs,
+                 const std::vector<FragmentOutputSlot>& outputs, uint64_t budget)
+      : env_(context), ex_(fs.program), inputs_(inputs), outputs_(outputs) {
+    ex_.setEnvironment(&env_);
+    ex_.setBudget(budget);
+    bindUniforms(ex_, fs);
+    zeros_.assign(size_t(W) * 64, 0.0f);
+    for (const FragmentInput& in : inputs_) {
+      const vm::Variable& v = fs.program->variables()[size_t(in.var)];
+      if (in.kind == FragmentInput::Kind::Zero) {
+        if (zeros_.size() < size_t(v.scalars) * W) zeros_.assign(size_t(v.scalars) * W, 0.0f);
+        ex_.bindInput(in.var, zeros_.data());
+      }
+    }
+  }
+
+  void shade(const raster::FragmentBatch& b, raster::FragmentOutput& out) override {
+    for (const FragmentInput& in : inputs_) {
+      switch (in.kind) {
+        case FragmentInput::Kind::Varying: ex_.bindInput(in.var, b.varyings + size_t(in.slot) * W); break;
+        case FragmentInput::Kind::FragCoord:
+          std::memcpy(fragCoord_, b.x, sizeof(float) * W);
+          std::memcpy(fragCoord_ + W, b.y, sizeof(float) * W);
+          std::memcpy(fragCoord_ + 2 * W, b.z, sizeof(float) * W);
+          std::memcpy(fragCoord_ + 3 * W, b.w, sizeof(float) * W);
+          ex_.bindInput(in.var, fragCoord_);
+          break;
+        case FragmentInput::Kind::FrontFacing:
+          for (int l = 0; l < W; ++l) facing_[l] = uint32_t(b.frontFacing >> l & 1);
+          ex_.bindInput(in.var, facing_);
+          break;
+        case FragmentInput::Kind::PointCoord:
+          if (b.pointCoord) ex_.bindInput(in.var, b.pointCoord);
+          else ex_.bindInput(in.var, zeros_.data());
+          break;
+        case FragmentInput::Kind::Helper:
+          for (int l = 0; l < W; ++l) helper_[l] = uint32_t(!(b.coverage >> l & 1));
+          ex_.bindInput(in.var, helper_);
+          break;
+        case FragmentInput::Kind::Zero: break;
+      }
+    }
+    for (const FragmentOutputSlot& o : outputs_) {
+      if (o.depth) ex_.bindOutput(o.var, out.depth);
+      else ex_.bindOutput(o.var, out.color + size_t(o.firstOutput) * 4 * W);
+    }
+    const vm::LaneMask active = b.lanes >= 64 ? vm::kAllLanes : ((vm::LaneMask(1) << b.lanes) - 1);
+    vm::RunResult r = ex_.run(active, active & ~b.coverage);
+    if (!r.ok) throw std::runtime_error(r.error);
+    out.discarded = r.killed;
+  }
+
+ private:
+  TextureEnvironment env_;
+  vm::Executor ex_;
+  const std::vector<FragmentInput>& inputs_;
+  const std::vector<FragmentOutputSlot>& outputs_;
+  std::vector<float> zeros_;
+  alignas(64) float fragCoord_[4 * W];
+  alignas(64) uint32_t facing_[W];
+  alignas(64) uint32_t helper_[W];
+};
+
+}  // namespace
+
+bool runDraw(Context& c, const DrawInputs& in, StageInstance& vs, StageInstance& fs, const raster::DrawState& state,
+             std::string* error) {
+  const vm::Program& vp = *vs.program;
+  const vm::Program& fp = *fs.program;
+
+  // Vertices to shade, each once, and the indices raster draws with.
+  std::vector<uint32_t> shade;
+  std::vector<uint32_t> drawIndices;
+  if (!in.indices) {
+    shade.resize(size_t(in.count));
+    for (size_t i = 0; i < shade.size(); ++i) shade[i] = in.first + uint32_t(i);
+  } else {
+    std::unordered_map<uint32_t, uint32_t> remap;
+    drawIndices.resize(size_t(in.count));
+    for (size_t i = 0; i < drawIndices.size(); ++i) {
+      auto [it, added] = remap.emplace(in.indices[i], uint32_t(shade.size()));
+      if (added) shade.push_back(in.indices[i]);
+      drawIndices[i] = it->second;
+    }
+  }
+  const size_t nv = shade.size();
+
+  // The vertex stage's outputs, packed into one record per vertex.
+  std::vector<OutputSlot> outs;
+  uint32_t record = 0;
+  for (size_t i = 0; i < vp.variables().size(); ++i) {
+    const vm::Variable& v = vp.variables()[i];
+    if (v.storage != vm::Storage::Output) continue;
+    outs.push_back({int(i), record, v.scalars});
+    record += v.scalars;
+  }
+  std::vector<float> vout(nv * record, 0.0f);
+
+  {
+    TextureEnvironment env(c);
+    vm::Executor ex(vs.program);
+    ex.setEnvironment(&env);
+    ex.setBudget(c.options_.instructionBudget);
+    bindUniforms(ex, vs);
+    std::vector<std::vector<uint32_t>> inputData(in.vertexInputs.size());
+    for (size_t k = 0; k < in.vertexInputs.size(); ++k) {
+      const vm::Variable& v = vp.variables()[size_t(in.vertexInputs[k].var)];
+      inputData[k].assign(size_t(v.scalars) * W, 0);
+      ex.bindInput(in.vertexInputs[k].var, inputData[k].data());
+    }
+    std::vector<std::vector<float>> outputData(outs.size());
+    for (size_t k = 0; k < outs.size(); ++k) {
+      outputData[k].assign(size_t(outs[k].scalars) * W, 0.0f);
+      ex.bindOutput(outs[k].var, outputData[k].data());
+    }
+    for (size_t base = 0; base < nv; base += W) {
+      const int lanes = int(std::min<size_t>(W, nv - base));
+      for (size_t k = 0; k < in.vertexInputs.size(); ++k) {
+        const VertexInput& input = in.vertexInputs[k];
+        const vm::Variable& v = vp.variables()[size_t(input.var)];
+        uint32_t* data = inputData[k].data();
+        for (int l = 0; l < lanes; ++l) {
+          const uint32_t vertex = shade[base + size_t(l)];
+          if (input.vertexId) {
+            data[l] = vertex;
+            continue;
+          }
+          if (input.columns.empty()) continue;
+          const uint32_t perColumn = v.scalars / uint32_t(input.columns.size());
+          for (size_t col = 0; col < input.columns.size(); ++col) {
+            float value[4];
+            input.columns[col].fetch(vertex, value);
+            for (uint32_t s = 0; s < perColumn && s < 4; ++s) {
+              const uint32_t scalar = uint32_t(col) * perColumn + s;
+              const vm::ScalarKind kind = v.kinds.empty() ? vm::ScalarKind::Float : v.kinds[scalar];
+              if (kind == vm::ScalarKind::Float) std::memcpy(&data[scalar * W + uint32_t(l)], &value[s], 4);
+              else data[scalar * W + uint32_t(l)] = uint32_t(int32_t(value[s]));
+            }
+          }
+        }
+      }
+      const vm::LaneMask active = lanes >= 64 ? vm::kAllLanes : ((vm::LaneMask(1) << lanes) - 1);
+      vm::RunResult r = ex.run(active);
+      if (!r.ok) {
+        *error = r.error;
+        return false;
+      }
+      for (size_t k = 0; k < outs.size(); ++k) {
+        const float* src = outputData[k].data();
+        for (int l = 0; l < lanes; ++l) {
+          float* dst = &vout[(base + size_t(l)) * record + outs[k].offset];
+          for (uint32_t s = 0; s < outs[k].scalars; ++s) dst[s] = src[s * W + uint32_t(l)];
+        }
+      }
+    }
+  }
+
+  // Fragment inputs: special built-ins, or a range of varying components fed by a vertex output.
+  struct Copy {
+    uint32_t from, to, count;
+  };
+  std::vector<Copy> copies;
+  std::vector<raster::Interpolation> interpolation;
+  std::vector<raster::Vertices::SidePair> twoSided;
+  std::vector<FragmentInput> fragInputs;
+  int varyings = 0;
+  for (size_t i = 0; i < fp.variables().size(); ++i) {
+    const vm::Variable& v = fp.variables()[i];
+    if (v.storage != vm::Storage::Input) continue;
+    FragmentInput fi;
+    fi.var = int(i);
+    switch (v.builtIn) {
+      case vm::BuiltIn::FragCoord: fi.kind = FragmentInput::Kind::FragCoord; break;
+      case vm::BuiltIn::FrontFacing: fi.kind = FragmentInput::Kind::FrontFacing; break;
+      case vm::BuiltIn::PointCoord: fi.kind = FragmentInput::Kind::PointCoord; break;
+      case vm::BuiltIn::HelperInvocation: fi.kind = FragmentInput::Kind::Helper; break;
+      default: break;
+    }
+    if (fi.kind != FragmentInput::Kind::Varying) {
+      fragInputs.push_back(fi);
+      continue;
+    }
+    const bool color = v.name == "gl_Color" || v.name == "gl_SecondaryColor";
+    const raster::Interpolation mode = (v.flat || (color && in.flatColors)) ? raster::Interpolation::Flat
+                                       : v.noPerspective ? raster::Interpolation::NoPerspective
+                                                         : raster::Interpolation::Smooth;
+    fi.slot = varyings;
+    varyings += int(v.scalars);
+    if (varyings > raster::Pipeline::kMaxVaryings) {
+      *error = "error: the fragment shader reads more than " + std::to_string(raster::Pipeline::kMaxVaryings) +
+               " varying components";
+      return false;
+    }
+    interpolation.insert(interpolation.end(), v.scalars, mode);
+    if (const OutputSlot* src = findOutput(outs, vp, sourceOf(v.name, false)))
+      copies.push_back({src->offset, uint32_t(fi.slot), std::min(src->scalars, v.scalars)});
+    if (color && in.twoSide) {
+      const int back = varyings;
+      varyings += int(v.scalars);
+      interpolation.insert(interpolation.end(), v.scalars, mode);
+      if (const OutputSlot* src = findOutput(outs, vp, sourceOf(v.name, true)))
+        copies.push_back({src->offset, uint32_t(back), std::min(src->scalars, v.scalars)});
+      twoSided.push_back({fi.slot, back, int(v.scalars)});
+    }
+    fragInputs.push_back(fi);
+  }
+
+  // Per-vertex arrays for raster.
+  std::vector<float> position(nv * 4, 0.0f), varying(nv * size_t(std::max(varyings, 1)), 0.0f);
+  const OutputSlot* pos = findOutput(outs, vp, vm::BuiltIn::Position);
+  for (size_t v = 0; v < nv; ++v) {
+    const float* rec = &vout[v * record];
+    if (pos) std::copy(rec + pos->offset, rec + pos->offset + 4, &position[v * 4]);
+    for (const Copy& cp : copies) std::copy(rec + cp.from, rec + cp.from + cp.count, &varying[v * size_t(varyings) + cp.to]);
+  }
+  raster::Vertices vertices;
+  vertices.count = int(nv);
+  vertices.position = {position.data(), 4, 4, 1};
+  vertices.varyings = {varying.data(), varyings, varyings, 1};
+  vertices.interpolation = interpolation;
+  vertices.twoSided = twoSided;
+
+  std::vector<float> pointSize;
+  const OutputSlot* ps = findOutput(outs, vp, vm::BuiltIn::PointSize);
+  if (ps && in.programPointSize) {
+    pointSize.resize(nv);
+    for (size_t v = 0; v < nv; ++v) pointSize[v] = vout[v * record + ps->offset];
+    vertices.pointSize = {pointSize.data(), 1, 1, 1};
+  }
+
+  // Clip distances: gl_ClipDistance, else the planes against gl_ClipVertex (eye space),
+  // else against the eye-space position recovered from gl_Position.
+  std::vector<float> clip;
+  if (state.clipDistanceMask) {
+    clip.assign(nv * raster::kMaxClipDistances, 0.0f);
+    const OutputSlot* cd = findOutput(outs, vp, vm::BuiltIn::ClipDistance);
+    const OutputSlot* cv = findOutput(outs, vp, "gl_ClipVertex");
+    const glm::mat4 projInv = glm::inverse(c.ff_.projection());
+    for (size_t v = 0; v < nv; ++v) {
+      const float* rec = &vout[v * record];
+      glm::vec4 eye;
+      if (cv) eye = glm::vec4(rec[cv->offset], rec[cv->offset + 1], rec[cv->offset + 2], rec[cv->offset + 3]);
+      else if (pos) eye = projInv * glm::vec4(rec[pos->offset], rec[pos->offset + 1], rec[pos->offset + 2], rec[pos->offset + 3]);
+      for (int i = 0; i < raster::kMaxClipDistances; ++i) {
+        if (!(state.clipDistanceMask >> i & 1)) continue;
+        float d;
+        if (cd && uint32_t(i) < cd->scalars) d = rec[cd->offset + uint32_t(i)];
+        else d = glm::dot(c.ff_.clipPlane(i).eyePlane, eye);
+        clip[v * raster::kMaxClipDistances + size_t(i)] = d;
+      }
+    }
+    vertices.clipDistances = {clip.data(), raster::kMaxClipDistances, raster::kMaxClipDistances, 1};
+  }
+
+  // Fragment outputs: gl_FragColor (broadcast), gl_FragData[], or user outputs by location.
+  std::vector<FragmentOutputSlot> fragOutputs;
+  raster::DrawShader shader;
+  shader.outputs = 1;
+  for (size_t i = 0; i < fp.variables().size(); ++i) {
+    const vm::Variable& v = fp.variables()[i];
+    if (v.storage != vm::Storage::Output) continue;
+    FragmentOutputSlot o;
+    o.var = int(i);
+    if (v.builtIn == vm::BuiltIn::FragDepth) {
+      o.depth = true;
+    } else if (v.name == "gl_FragColor") {
+      shader.broadcastOutput0 = true;
+    } else if (v.name == "gl_FragData") {
+      shader.outputs = std::max(shader.outputs, int(v.scalars / 4));
+    } else {
+      o.firstOutput = std::max(0, v.location);
+      shader.outputs = std::max(shader.outputs, o.firstOutput + int(std::max(1u, v.scalars / 4)));
+    }
+    fragOutputs.push_back(o);
+  }
+  shader.outputs = std::min(shader.outputs, raster::kMaxColorAttachments);
+  shader.writesDepth = fp.writesDepth();
+  shader.mayDiscard = fp.usesDiscard();
+  const uint64_t budget = c.options_.instructionBudget;
+  shader.create = [&c, &fs, &fragInputs, &fragOutputs, budget](int) -> std::unique_ptr<raster::FragmentShader> {
+    return std::make_unique<FragmentRunner>(c, fs, fragInputs, fragOutputs, budget);
+  };
+
+  try {
+    c.pipeline_->draw(*c.fb_, state, raster::PrimitiveMode(in.mode), vertices,
+                      drawIndices.empty() ? nullptr : drawIndices.data(), in.count, shader);
+  } catch (const std::exception& e) {
+    *error = e.what();
+    return false;
+  }
+  return true;
+}
+
+}  // namespace vgpu::ctx

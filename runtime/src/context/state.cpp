@@ -1,0 +1,626 @@
+// GL state that is not programs or drawing: enables, rasterization and
+// fragment-operation state, buffers, vertex arrays, textures, queries, clear
+// and read-back.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "context.h"
+
+namespace vgpu::ctx {
+
+namespace {
+
+bool isCompareFunc(GLenum f) { return f >= GL_NEVER && f <= GL_ALWAYS; }
+
+bool isStencilOp(GLenum op) {
+  switch (op) {
+    case GL_ZERO: case GL_KEEP: case GL_REPLACE: case GL_INCR: case GL_DECR: case GL_INVERT:
+    case GL_INCR_WRAP: case GL_DECR_WRAP: return true;
+    default: return false;
+  }
+}
+
+bool isBlendFactor(GLenum f) {
+  switch (f) {
+    case GL_ZERO: case GL_ONE: case GL_SRC_COLOR: case GL_ONE_MINUS_SRC_COLOR: case GL_SRC_ALPHA:
+    case GL_ONE_MINUS_SRC_ALPHA: case GL_DST_ALPHA: case GL_ONE_MINUS_DST_ALPHA: case GL_DST_COLOR:
+    case GL_ONE_MINUS_DST_COLOR: case GL_SRC_ALPHA_SATURATE: case GL_CONSTANT_COLOR:
+    case GL_ONE_MINUS_CONSTANT_COLOR: case GL_CONSTANT_ALPHA: case GL_ONE_MINUS_CONSTANT_ALPHA: return true;
+    default: return false;
+  }
+}
+
+bool isBlendEquation(GLenum e) {
+  return e == GL_FUNC_ADD || e == GL_FUNC_SUBTRACT || e == GL_FUNC_REVERSE_SUBTRACT || e == GL_MIN || e == GL_MAX;
+}
+
+float clamp01(float v) { return v < 0 ? 0 : v > 1 ? 1 : v; }
+
+}  // namespace
+
+Context::Context(const ContextOptions& options) : options_(options) {
+  pipeline_ = std::make_unique<raster::Pipeline>(options.threads);
+  for (auto& g : genericCurrent_) g = {0, 0, 0, 1};
+  createFramebuffer(250, 250, false);  // piglit's default window size
+}
+
+Context::~Context() = default;
+
+void Context::createFramebuffer(int width, int height, bool floatColor) {
+  fb_ = std::make_unique<raster::Framebuffer>(width, height,
+                                              floatColor ? raster::ColorFormat::RGBA32F : raster::ColorFormat::RGBA8,
+                                              1);
+  draw_.viewport = {0, 0, width, height};
+  draw_.scissor = {0, 0, width, height};
+}
+
+std::vector<std::string> Context::takeDeviceMessages() {
+  std::vector<std::string> out;
+  out.swap(messages_);
+  return out;
+}
+
+GLenum Context::GetError() {
+  GLenum e = error_;
+  error_ = 0;
+  return e;
+}
+
+void Context::setEnabled(GLenum cap, bool on) {
+  switch (cap) {
+    case GL_DEPTH_TEST: draw_.depthTest = on; return;
+    case GL_BLEND: draw_.blend.enable = on; return;
+    case GL_CULL_FACE: draw_.cullEnable = on; return;
+    case GL_SCISSOR_TEST: draw_.scissorEnable = on; return;
+    case GL_STENCIL_TEST: draw_.stencilTest = on; return;
+    case GL_POLYGON_OFFSET_FILL: draw_.offsetFill = on; return;
+    case GL_POLYGON_OFFSET_LINE: draw_.offsetLine = on; return;
+    case GL_POLYGON_OFFSET_POINT: draw_.offsetPoint = on; return;
+    case GL_DEPTH_CLAMP: draw_.depthClamp = on; return;
+    case GL_COLOR_LOGIC_OP: draw_.logicOpEnable = on; return;
+    case GL_VERTEX_PROGRAM_TWO_SIDE: vertexProgramTwoSide_ = on; return;
+    case GL_LINE_SMOOTH: lineSmooth_ = on; return;
+    case GL_POLYGON_SMOOTH: polygonSmooth_ = on; return;
+    case GL_DITHER: dither_ = on; return;
+    case GL_MULTISAMPLE: multisample_ = on; return;
+    case GL_POINT_SPRITE:
+      draw_.pointSprite = on;
+      record(ff_.setEnabled(cap, on));
+      return;
+    default: break;
+  }
+  if (builtins::GLState::isCapability(cap)) return record(ff_.setEnabled(cap, on));
+  record(GL_INVALID_ENUM);
+}
+
+GLboolean Context::IsEnabled(GLenum cap) {
+  switch (cap) {
+    case GL_DEPTH_TEST: return draw_.depthTest;
+    case GL_BLEND: return draw_.blend.enable;
+    case GL_CULL_FACE: return draw_.cullEnable;
+    case GL_SCISSOR_TEST: return draw_.scissorEnable;
+    case GL_STENCIL_TEST: return draw_.stencilTest;
+    case GL_POLYGON_OFFSET_FILL: return draw_.offsetFill;
+    case GL_POLYGON_OFFSET_LINE: return draw_.offsetLine;
+    case GL_POLYGON_OFFSET_POINT: return draw_.offsetPoint;
+    case GL_DEPTH_CLAMP: return draw_.depthClamp;
+    case GL_COLOR_LOGIC_OP: return draw_.logicOpEnable;
+    case GL_VERTEX_PROGRAM_TWO_SIDE: return vertexProgramTwoSide_;
+    case GL_LINE_SMOOTH: return lineSmooth_;
+    case GL_POLYGON_SMOOTH: return polygonSmooth_;
+    case GL_DITHER: return dither_;
+    case GL_MULTISAMPLE: return multisample_;
+    default: break;
+  }
+  if (builtins::GLState::isCapability(cap)) return ff_.IsEnabled(cap);
+  record(GL_INVALID_ENUM);
+  return 0;
+}
+
+void Context::Viewport(GLint x, GLint y, GLsizei w, GLsizei h) {
+  if (w < 0 || h < 0) return record(GL_INVALID_VALUE);
+  draw_.viewport = {x, y, std::min(w, 16384), std::min(h, 16384)};
+}
+
+void Context::Scissor(GLint x, GLint y, GLsizei w, GLsizei h) {
+  if (w < 0 || h < 0) return record(GL_INVALID_VALUE);
+  draw_.scissor = {x, y, w, h};
+}
+
+void Context::DepthRange(GLdouble n, GLdouble f) {
+  draw_.depthNear = std::clamp(n, 0.0, 1.0);
+  draw_.depthFar = std::clamp(f, 0.0, 1.0);
+  record(ff_.DepthRange(n, f));
+}
+
+void Context::DepthFunc(GLenum func) {
+  if (!isCompareFunc(func)) return record(GL_INVALID_ENUM);
+  draw_.depthFunc = raster::CompareFunc(func);
+}
+
+void Context::ColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) {
+  for (auto& m : draw_.colorMask) m = {r != 0, g != 0, b != 0, a != 0};
+}
+
+void Context::StencilFunc(GLenum func, GLint ref, GLuint mask) {
+  if (!isCompareFunc(func)) return record(GL_INVALID_ENUM);
+  for (raster::StencilFace* f : {&draw_.stencilFront, &draw_.stencilBack}) {
+    f->func = raster::CompareFunc(func);
+    f->ref = uint8_t(std::clamp(ref, 0, 255));
+    f->valueMask = uint8_t(mask);
+  }
+}
+
+void Context::StencilOp(GLenum sfail, GLenum dpfail, GLenum dppass) {
+  if (!isStencilOp(sfail) || !isStencilOp(dpfail) || !isStencilOp(dppass)) return record(GL_INVALID_ENUM);
+  for (raster::StencilFace* f : {&draw_.stencilFront, &draw_.stencilBack}) {
+    f->sfail = raster::StencilOp(sfail);
+    f->dpfail = raster::StencilOp(dpfail);
+    f->dppass = raster::StencilOp(dppass);
+  }
+}
+
+void Context::StencilMask(GLuint mask) {
+  draw_.stencilFront.writeMask = uint8_t(mask);
+  draw_.stencilBack.writeMask = uint8_t(mask);
+}
+
+void Context::Clear(GLbitfield mask) {
+  if (mask & ~GLbitfield(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT))
+    return record(GL_INVALID_VALUE);
+  const raster::Rect* scissor = draw_.scissorEnable ? &draw_.scissor : nullptr;
+  if (mask & GL_COLOR_BUFFER_BIT) {
+    bool m[4] = {draw_.colorMask[0][0], draw_.colorMask[0][1], draw_.colorMask[0][2], draw_.colorMask[0][3]};
+    for (int i = 0; i < fb_->colorCount(); ++i) fb_->clearColor(i, clearColor_.data(), m, scissor);
+  }
+  if ((mask & GL_DEPTH_BUFFER_BIT) && draw_.depthWrite) fb_->clearDepth(clearDepth_, scissor);
+  if (mask & GL_STENCIL_BUFFER_BIT)
+    fb_->clearStencil(uint8_t(clearStencil_), draw_.stencilFront.writeMask, scissor);
+}
+
+void Context::BlendFuncSeparate(GLenum srcRGB, GLenum dstRGB, GLenum srcAlpha, GLenum dstAlpha) {
+  if (!isBlendFactor(srcRGB) || !isBlendFactor(dstRGB) || !isBlendFactor(srcAlpha) || !isBlendFactor(dstAlpha))
+    return record(GL_INVALID_ENUM);
+  draw_.blend.srcRGB = raster::BlendFactor(srcRGB);
+  draw_.blend.dstRGB = raster::BlendFactor(dstRGB);
+  draw_.blend.srcAlpha = raster::BlendFactor(srcAlpha);
+  draw_.blend.dstAlpha = raster::BlendFactor(dstAlpha);
+}
+
+void Context::BlendEquationSeparate(GLenum modeRGB, GLenum modeAlpha) {
+  if (!isBlendEquation(modeRGB) || !isBlendEquation(modeAlpha)) return record(GL_INVALID_ENUM);
+  draw_.blend.eqRGB = raster::BlendEquation(modeRGB);
+  draw_.blend.eqAlpha = raster::BlendEquation(modeAlpha);
+}
+
+void Context::BlendColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
+  draw_.blendColor = {clamp01(r), clamp01(g), clamp01(b), clamp01(a)};
+}
+
+void Context::LogicOp(GLenum op) {
+  if (op < GL_CLEAR || op > GL_SET) return record(GL_INVALID_ENUM);
+  draw_.logicOp = raster::LogicOp(op);
+}
+
+void Context::CullFace(GLenum mode) {
+  if (mode != GL_FRONT && mode != GL_BACK && mode != GL_FRONT_AND_BACK) return record(GL_INVALID_ENUM);
+  draw_.cullFace = raster::Face(mode);
+}
+
+void Context::FrontFace(GLenum mode) {
+  if (mode != GL_CW && mode != GL_CCW) return record(GL_INVALID_ENUM);
+  draw_.frontFace = raster::FrontFace(mode);
+}
+
+void Context::PolygonMode(GLenum face, GLenum mode) {
+  if (face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) return record(GL_INVALID_ENUM);
+  if (mode != GL_POINT && mode != GL_LINE && mode != GL_FILL) return record(GL_INVALID_ENUM);
+  if (face != GL_BACK) draw_.polygonModeFront = raster::PolygonMode(mode);
+  if (face != GL_FRONT) draw_.polygonModeBack = raster::PolygonMode(mode);
+}
+
+void Context::PolygonOffset(GLfloat factor, GLfloat units) {
+  draw_.offsetFactor = factor;
+  draw_.offsetUnits = units;
+}
+
+void Context::PointSize(GLfloat size) {
+  if (!(size > 0)) return record(GL_INVALID_VALUE);
+  draw_.pointSize = size;
+  record(ff_.PointSize(size));
+}
+
+void Context::LineWidth(GLfloat width) {
+  if (!(width > 0)) return record(GL_INVALID_VALUE);
+  draw_.lineWidth = width;
+}
+
+void Context::ProvokingVertex(GLenum mode) {
+  if (mode != GL_FIRST_VERTEX_CONVENTION && mode != GL_LAST_VERTEX_CONVENTION) return record(GL_INVALID_ENUM);
+  draw_.provoking = raster::ProvokingVertex(mode);
+}
+
+void Context::Hint(GLenum target, GLenum mode) {
+  if (mode != GL_FASTEST && mode != GL_NICEST && mode != GL_DONT_CARE) return record(GL_INVALID_ENUM);
+  switch (target) {
+    case GL_PERSPECTIVE_CORRECTION_HINT: lastHint_[0] = mode; break;
+    case GL_POINT_SMOOTH_HINT: case GL_LINE_SMOOTH_HINT: case GL_POLYGON_SMOOTH_HINT: lastHint_[1] = mode; break;
+    case GL_FOG_HINT: lastHint_[2] = mode; break;
+    case GL_GENERATE_MIPMAP_HINT: case GL_FRAGMENT_SHADER_DERIVATIVE_HINT: case GL_TEXTURE_COMPRESSION_HINT:
+      lastHint_[3] = mode;
+      break;
+    default: record(GL_INVALID_ENUM);
+  }
+}
+
+void Context::PointParameterfv(GLenum pname, const GLfloat* p) {
+  record(ff_.PointParameterfv(pname, p));
+  if (pname == GL_POINT_SPRITE_COORD_ORIGIN && (GLenum(p[0]) == GL_LOWER_LEFT || GLenum(p[0]) == GL_UPPER_LEFT))
+    draw_.pointSpriteOrigin = raster::PointSpriteOrigin(GLenum(p[0]));
+}
+
+// --- buffers and vertex arrays ----------------------------------------------
+
+GLuint Context::GenBuffer() {
+  GLuint id = nextName_++;
+  buffers_[id];
+  return id;
+}
+
+std::vector<uint8_t>* Context::boundBuffer(GLenum target) {
+  GLuint id = target == GL_ARRAY_BUFFER ? arrayBuffer_ : target == GL_ELEMENT_ARRAY_BUFFER ? elementBuffer_ : 0;
+  if (!id) return nullptr;
+  auto it = buffers_.find(id);
+  return it == buffers_.end() ? nullptr : &it->second;
+}
+
+void Context::BindBuffer(GLenum target, GLuint buffer) {
+  if (target != GL_ARRAY_BUFFER && target != GL_ELEMENT_ARRAY_BUFFER) return record(GL_INVALID_ENUM);
+  if (buffer) buffers_[buffer];  // glBindBuffer creates the object
+  (target == GL_ARRAY_BUFFER ? arrayBuffer_ : elementBuffer_) = buffer;
+}
+
+void Context::BufferData(GLenum target, GLsizeiptr size, const void* data, GLenum) {
+  if (target != GL_ARRAY_BUFFER && target != GL_ELEMENT_ARRAY_BUFFER) return record(GL_INVALID_ENUM);
+  if (size < 0) return record(GL_INVALID_VALUE);
+  std::vector<uint8_t>* b = boundBuffer(target);
+  if (!b) return record(GL_INVALID_OPERATION);
+  b->assign(size_t(size), 0);
+  if (data && size) std::memcpy(b->data(), data, size_t(size));
+}
+
+void Context::BufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, const void* data) {
+  if (target != GL_ARRAY_BUFFER && target != GL_ELEMENT_ARRAY_BUFFER) return record(GL_INVALID_ENUM);
+  std::vector<uint8_t>* b = boundBuffer(target);
+  if (!b) return record(GL_INVALID_OPERATION);
+  if (offset < 0 || size < 0 || size_t(offset + size) > b->size()) return record(GL_INVALID_VALUE);
+  if (size) std::memcpy(b->data() + offset, data, size_t(size));
+}
+
+void Context::DeleteBuffer(GLuint buffer) {
+  if (arrayBuffer_ == buffer) arrayBuffer_ = 0;
+  if (elementBuffer_ == buffer) elementBuffer_ = 0;
+  buffers_.erase(buffer);
+}
+
+namespace {
+
+bool isAttribType(GLenum t) {
+  switch (t) {
+    case GL_BYTE: case GL_UNSIGNED_BYTE: case GL_SHORT: case GL_UNSIGNED_SHORT: case GL_INT:
+    case GL_UNSIGNED_INT: case GL_FLOAT: case GL_DOUBLE: return true;
+    default: return false;
+  }
+}
+
+}  // namespace
+
+void Context::VertexAttribPointer(GLuint index, GLint size, GLenum type, GLboolean normalized, GLsizei stride,
+                                  const void* pointer) {
+  if (index >= generic_.size() || size < 1 || size > 4 || stride < 0) return record(GL_INVALID_VALUE);
+  if (!isAttribType(type)) return record(GL_INVALID_ENUM);
+  AttribArray& a = generic_[index];
+  a.size = size;
+  a.type = type;
+  a.normalized = normalized != 0;
+  a.stride = stride;
+  a.pointer = pointer;
+  a.buffer = arrayBuffer_;
+}
+
+void Context::EnableVertexAttribArray(GLuint index) {
+  if (index >= generic_.size()) return record(GL_INVALID_VALUE);
+  generic_[index].enabled = true;
+}
+
+void Context::DisableVertexAttribArray(GLuint index) {
+  if (index >= generic_.size()) return record(GL_INVALID_VALUE);
+  generic_[index].enabled = false;
+}
+
+void Context::VertexAttrib4fv(GLuint index, const GLfloat* v) {
+  if (index >= generic_.size()) return record(GL_INVALID_VALUE);
+  std::copy(v, v + 4, genericCurrent_[index].begin());
+}
+
+void Context::LegacyArrayPointer(GLenum array, GLint size, GLenum type, GLsizei stride, const void* pointer) {
+  AttribArray* a = nullptr;
+  bool normalized = false;
+  switch (array) {
+    case GL_VERTEX_ARRAY: a = &vertexArray_; break;
+    case GL_NORMAL_ARRAY: a = &normalArray_; size = 3; normalized = true; break;
+    case GL_COLOR_ARRAY: a = &colorArray_; normalized = true; break;
+    case GL_SECONDARY_COLOR_ARRAY: a = &secondaryColorArray_; normalized = true; break;
+    case GL_FOG_COORD_ARRAY: a = &fogCoordArray_; size = 1; break;
+    case GL_TEXTURE_COORD_ARRAY: a = &texCoordArrays_[size_t(clientActiveTexture_)]; break;
+    default: return record(GL_INVALID_ENUM);
+  }
+  if (size < 1 || size > 4 || stride < 0) return record(GL_INVALID_VALUE);
+  if (!isAttribType(type)) return record(GL_INVALID_ENUM);
+  a->size = size;
+  a->type = type;
+  a->normalized = normalized && type != GL_FLOAT && type != GL_DOUBLE;
+  a->stride = stride;
+  a->pointer = pointer;
+  a->buffer = arrayBuffer_;
+}
+
+void Context::EnableClientState(GLenum array) {
+  switch (array) {
+    case GL_VERTEX_ARRAY: vertexArray_.enabled = true; return;
+    case GL_NORMAL_ARRAY: normalArray_.enabled = true; return;
+    case GL_COLOR_ARRAY: colorArray_.enabled = true; return;
+    case GL_SECONDARY_COLOR_ARRAY: secondaryColorArray_.enabled = true; return;
+    case GL_FOG_COORD_ARRAY: fogCoordArray_.enabled = true; return;
+    case GL_TEXTURE_COORD_ARRAY: texCoordArrays_[size_t(clientActiveTexture_)].enabled = true; return;
+    default: record(GL_INVALID_ENUM);
+  }
+}
+
+void Context::DisableClientState(GLenum array) {
+  switch (array) {
+    case GL_VERTEX_ARRAY: vertexArray_.enabled = false; return;
+    case GL_NORMAL_ARRAY: normalArray_.enabled = false; return;
+    case GL_COLOR_ARRAY: colorArray_.enabled = false; return;
+    case GL_SECONDARY_COLOR_ARRAY: secondaryColorArray_.enabled = false; return;
+    case GL_FOG_COORD_ARRAY: fogCoordArray_.enabled = false; return;
+    case GL_TEXTURE_COORD_ARRAY: texCoordArrays_[size_t(clientActiveTexture_)].enabled = false; return;
+    default: record(GL_INVALID_ENUM);
+  }
+}
+
+void Context::ClientActiveTexture(GLenum texture) {
+  int unit = int(texture) - GL_TEXTURE0;
+  if (unit < 0 || unit >= builtins::kMaxTextureUnits) return record(GL_INVALID_ENUM);
+  clientActiveTexture_ = unit;
+}
+
+// --- textures -----------------------------------------------------------------
+
+GLuint Context::GenTexture() { return nextName_++; }
+
+void Context::DeleteTexture(GLuint texture) {
+  if (!texture) return;
+  for (auto& u : units_)
+    for (GLuint* b : {&u.tex1D, &u.tex2D, &u.tex3D, &u.texCube})
+      if (*b == texture) *b = 0;
+  textures_.erase(texture);
+}
+
+void Context::ActiveTexture(GLenum unit) {
+  int i = int(unit) - GL_TEXTURE0;
+  if (i < 0 || i >= int(units_.size())) return record(GL_INVALID_ENUM);
+  activeUnit_ = i;
+  // Fixed-function state exists for the first kMaxTextureUnits units only.
+  if (i < builtins::kMaxTextureUnits) record(ff_.ActiveTexture(unit));
+}
+
+GLuint* Context::bindingFor(GLenum target) {
+  TextureUnitBinding& u = units_[size_t(activeUnit_)];
+  switch (target) {
+    case GL_TEXTURE_1D: return &u.tex1D;
+    case GL_TEXTURE_2D: return &u.tex2D;
+    case GL_TEXTURE_3D: return &u.tex3D;
+    case GL_TEXTURE_CUBE_MAP: return &u.texCube;
+    default: return nullptr;
+  }
+}
+
+void Context::BindTexture(GLenum target, GLuint texture) {
+  GLuint* binding = bindingFor(target);
+  if (!binding) return record(GL_INVALID_ENUM);
+  if (texture) {
+    auto it = textures_.find(texture);
+    if (it == textures_.end()) {
+      textures_[texture] = std::make_unique<builtins::Texture>(target);
+    } else if (it->second->target() != target) {
+      return record(GL_INVALID_OPERATION);
+    }
+  }
+  *binding = texture;
+}
+
+builtins::Texture* Context::textureFor(GLenum target, bool* isCubeFace) {
+  GLenum base = target;
+  if (target >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && target <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z) base = GL_TEXTURE_CUBE_MAP;
+  if (isCubeFace) *isCubeFace = base != target;
+  GLuint* binding = bindingFor(base);
+  if (!binding) return nullptr;
+  if (*binding == 0) {
+    auto& def = defaultTextures_[base];
+    if (!def) def = std::make_unique<builtins::Texture>(base);
+    return def.get();
+  }
+  return textures_[*binding].get();
+}
+
+const builtins::Texture* Context::boundTexture(int unit, GLenum target) const {
+  if (unit < 0 || unit >= int(units_.size())) return nullptr;
+  const TextureUnitBinding& u = units_[size_t(unit)];
+  GLuint id = target == GL_TEXTURE_1D ? u.tex1D : target == GL_TEXTURE_2D ? u.tex2D
+              : target == GL_TEXTURE_3D ? u.tex3D : target == GL_TEXTURE_CUBE_MAP ? u.texCube : 0;
+  if (id == 0) {
+    auto it = defaultTextures_.find(target);
+    return it == defaultTextures_.end() ? nullptr : it->second.get();
+  }
+  auto it = textures_.find(id);
+  return it == textures_.end() ? nullptr : it->second.get();
+}
+
+void Context::TexImage(GLenum target, GLint level, GLint internalFormat, GLsizei width, GLsizei height,
+                       GLsizei depth, GLint border, GLenum format, GLenum type, const void* pixels) {
+  bool face = false;
+  builtins::Texture* t = textureFor(target, &face);
+  if (!t) return record(GL_INVALID_ENUM);
+  builtins::PixelUnpack unpack;
+  unpack.alignment = unpackAlignment_;
+  record(t->image(target, level, internalFormat, width, height, depth, border, format, type, pixels, unpack));
+}
+
+void Context::TexParameteri(GLenum target, GLenum pname, GLint param) {
+  builtins::Texture* t = textureFor(target);
+  if (!t || target != t->target()) return record(GL_INVALID_ENUM);
+  record(t->parameteri(pname, param));
+}
+
+void Context::TexParameterfv(GLenum target, GLenum pname, const GLfloat* params) {
+  builtins::Texture* t = textureFor(target);
+  if (!t || target != t->target()) return record(GL_INVALID_ENUM);
+  record(t->parameterfv(pname, params));
+}
+
+void Context::GenerateMipmap(GLenum target) {
+  builtins::Texture* t = textureFor(target);
+  if (!t || target != t->target()) return record(GL_INVALID_ENUM);
+  record(t->generateMipmap());
+}
+
+// --- queries ------------------------------------------------------------------
+
+void Context::GetIntegerv(GLenum pname, GLint* data) {
+  const frontend::Limits& l = frontend::limits();
+  switch (pname) {
+    case GL_MAX_LIGHTS: *data = l.maxLights; return;
+    case GL_MAX_CLIP_PLANES: *data = l.maxClipPlanes; return;
+    case GL_MAX_TEXTURE_UNITS: *data = l.maxTextureUnits; return;
+    case GL_MAX_TEXTURE_COORDS: *data = l.maxTextureCoords; return;
+    case GL_MAX_VERTEX_ATTRIBS: *data = l.maxVertexAttribs; return;
+    case GL_MAX_VERTEX_UNIFORM_COMPONENTS: *data = l.maxVertexUniformComponents; return;
+    case GL_MAX_FRAGMENT_UNIFORM_COMPONENTS: *data = l.maxFragmentUniformComponents; return;
+    case GL_MAX_VARYING_FLOATS: *data = l.maxVaryingFloats; return;
+    case GL_MAX_VERTEX_TEXTURE_IMAGE_UNITS: *data = l.maxVertexTextureImageUnits; return;
+    case GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS: *data = l.maxCombinedTextureImageUnits; return;
+    case GL_MAX_TEXTURE_IMAGE_UNITS: *data = l.maxTextureImageUnits; return;
+    case GL_MAX_DRAW_BUFFERS: *data = l.maxDrawBuffers; return;
+    case GL_MAX_TEXTURE_SIZE: *data = 16384; return;
+    case GL_MAX_3D_TEXTURE_SIZE: *data = 2048; return;
+    case GL_MAX_CUBE_MAP_TEXTURE_SIZE: *data = 16384; return;
+    case GL_MAX_VIEWPORT_DIMS: data[0] = data[1] = 16384; return;
+    case GL_MAX_MODELVIEW_STACK_DEPTH: *data = builtins::kModelViewStackDepth; return;
+    case GL_MAX_PROJECTION_STACK_DEPTH: *data = builtins::kProjectionStackDepth; return;
+    case GL_MAX_TEXTURE_STACK_DEPTH: *data = builtins::kTextureStackDepth; return;
+    case GL_MAX_ELEMENTS_VERTICES: case GL_MAX_ELEMENTS_INDICES: *data = 1 << 20; return;
+    case GL_VIEWPORT:
+      data[0] = draw_.viewport.x, data[1] = draw_.viewport.y, data[2] = draw_.viewport.width,
+      data[3] = draw_.viewport.height;
+      return;
+    case GL_SCISSOR_BOX:
+      data[0] = draw_.scissor.x, data[1] = draw_.scissor.y, data[2] = draw_.scissor.width,
+      data[3] = draw_.scissor.height;
+      return;
+    case GL_CURRENT_PROGRAM: *data = GLint(current_); return;
+    case GL_ACTIVE_TEXTURE: *data = GL_TEXTURE0 + activeUnit_; return;
+    case GL_RED_BITS: case GL_GREEN_BITS: case GL_BLUE_BITS: case GL_ALPHA_BITS:
+      *data = fb_->format() == raster::ColorFormat::RGBA8 ? 8 : 32;
+      return;
+    case GL_DEPTH_BITS: *data = 24; return;
+    case GL_STENCIL_BITS: *data = 8; return;
+    case GL_SUBPIXEL_BITS: *data = raster::kSubpixelBits; return;
+    case GL_MATRIX_MODE: *data = GLint(ff_.matrixMode()); return;
+    case GL_SHADE_MODEL: *data = GLint(ff_.shadeModel()); return;
+    case GL_DEPTH_FUNC: *data = GLint(draw_.depthFunc); return;
+    case GL_UNPACK_ALIGNMENT: *data = unpackAlignment_; return;
+    case GL_ARRAY_BUFFER_BINDING: *data = GLint(arrayBuffer_); return;
+    case GL_ELEMENT_ARRAY_BUFFER_BINDING: *data = GLint(elementBuffer_); return;
+    case GL_MAJOR_VERSION: *data = 2; return;
+    case GL_MINOR_VERSION: *data = 1; return;
+    case GL_NUM_EXTENSIONS: *data = 0; return;
+    default: record(GL_INVALID_ENUM);
+  }
+}
+
+void Context::GetFloatv(GLenum pname, GLfloat* data) {
+  switch (pname) {
+    case GL_COLOR_CLEAR_VALUE: std::copy(clearColor_.begin(), clearColor_.end(), data); return;
+    case GL_DEPTH_CLEAR_VALUE: *data = float(clearDepth_); return;
+    case GL_DEPTH_RANGE: data[0] = float(draw_.depthNear), data[1] = float(draw_.depthFar); return;
+    case GL_POINT_SIZE: *data = draw_.pointSize; return;
+    case GL_LINE_WIDTH: *data = draw_.lineWidth; return;
+    case GL_ALIASED_POINT_SIZE_RANGE: case GL_SMOOTH_POINT_SIZE_RANGE:
+      data[0] = 1, data[1] = builtins::kMaxPointSize;
+      return;
+    case GL_ALIASED_LINE_WIDTH_RANGE: case GL_SMOOTH_LINE_WIDTH_RANGE: data[0] = 1, data[1] = 255; return;
+    case GL_MODELVIEW_MATRIX: std::memcpy(data, &ff_.modelView()[0][0], 64); return;
+    case GL_PROJECTION_MATRIX: std::memcpy(data, &ff_.projection()[0][0], 64); return;
+    case GL_TEXTURE_MATRIX: std::memcpy(data, &ff_.textureMatrix(ff_.activeTexture())[0][0], 64); return;
+    case GL_CURRENT_COLOR: std::memcpy(data, &ff_.currentColor()[0], 16); return;
+    case GL_MAX_TEXTURE_LOD_BIAS: *data = builtins::kMaxTextureLodBias; return;
+    default: break;
+  }
+  GLint tmp[4] = {};
+  GLenum before = error_;
+  GetIntegerv(pname, tmp);
+  if (error_ && !before) return;
+  for (int i = 0; i < 4; ++i) data[i] = float(tmp[i]);
+}
+
+std::string Context::GetString(GLenum name) {
+  switch (name) {
+    case GL_VENDOR: return "vgpu";
+    case GL_RENDERER: return "vgpu (software SPIR-V interpreter)";
+    case GL_VERSION: return "2.1 vgpu";
+    case GL_SHADING_LANGUAGE_VERSION: return "1.20";
+    case GL_EXTENSIONS:
+      return "GL_ARB_texture_non_power_of_two GL_ARB_draw_buffers GL_ARB_texture_mirrored_repeat "
+             "GL_ARB_texture_border_clamp GL_ARB_depth_texture GL_ARB_shadow GL_ARB_point_sprite "
+             "GL_EXT_blend_minmax GL_EXT_blend_subtract GL_EXT_blend_color GL_EXT_blend_func_separate "
+             "GL_EXT_blend_equation_separate GL_EXT_stencil_wrap GL_EXT_secondary_color GL_EXT_fog_coord "
+             "GL_ARB_depth_clamp GL_EXT_provoking_vertex GL_ARB_texture_float";
+    default: record(GL_INVALID_ENUM); return "";
+  }
+}
+
+// --- read back -------------------------------------------------------------------
+
+void Context::ReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum type, void* data) {
+  if (w < 0 || h < 0) return record(GL_INVALID_VALUE);
+  const size_t n = size_t(w) * size_t(h);
+  if (format == GL_DEPTH_COMPONENT) {
+    if (type != GL_FLOAT) return record(GL_INVALID_ENUM);
+    fb_->readDepth(x, y, w, h, static_cast<float*>(data));
+    return;
+  }
+  if (format == GL_STENCIL_INDEX) {
+    if (type != GL_UNSIGNED_BYTE) return record(GL_INVALID_ENUM);
+    fb_->readStencil(x, y, w, h, static_cast<uint8_t*>(data));
+    return;
+  }
+  if (format != GL_RGBA && format != GL_RGB) return record(GL_INVALID_ENUM);
+  if (type != GL_FLOAT && type != GL_UNSIGNED_BYTE) return record(GL_INVALID_ENUM);
+  std::vector<float> rgba(n * 4, 0.0f);
+  fb_->readColor(0, x, y, w, h, rgba.data());
+  const int channels = format == GL_RGBA ? 4 : 3;
+  for (size_t i = 0; i < n; ++i) {
+    for (int c = 0; c < channels; ++c) {
+      float v = rgba[i * 4 + size_t(c)];
+      if (type == GL_FLOAT) {
+        static_cast<float*>(data)[i * size_t(channels) + size_t(c)] = v;
+      } else {
+        static_cast<uint8_t*>(data)[i * size_t(channels) + size_t(c)] = uint8_t(std::lround(clamp01(v) * 255.0f));
+      }
+    }
+  }
+}
+
+}  // namespace vgpu::ctx
