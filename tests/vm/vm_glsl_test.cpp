@@ -1,0 +1,219 @@
+// GLSL.std.450 and the arithmetic built-ins against <cmath> (in double) over
+// many inputs per function, with the precision GLSL 4.60 (and the Vulkan
+// environment's table for the transcendental functions) allows.
+#include <cmath>
+#include <functional>
+
+#include "vm_test_util.h"
+
+using namespace vmtest;
+
+namespace {
+
+using Ref = std::function<double(double, double, double)>;
+using Tol = std::function<double(double, double, double, double)>;  // allowed |error| for (a, b, c, ref)
+
+double ulp(double ref) {
+  float f = std::fabs(float(ref));
+  if (f == 0.0f) return std::ldexp(1.0, -149);
+  return double(std::nextafter(f, INFINITY) - f);
+}
+Tol ulps(double n) {
+  return [n](double, double, double, double r) { return n * ulp(r); };
+}
+Tol absolute(double e) {
+  return [e](double, double, double, double) { return e; };
+}
+Tol relative(double e) {
+  return [e](double, double, double, double r) { return e * std::fabs(r) + 1e-30; };
+}
+Tol exact() { return [](double, double, double, double) { return 0.0; }; }
+
+struct Case {
+  const char* name;
+  const char* expr;   // GLSL float expression of a, b, c
+  double lo[3], hi[3];
+  Ref ref;
+  Tol tol;
+  int version = 130;
+};
+
+constexpr double kPi = 3.14159265358979323846;
+
+float inputOf(uint32_t& seed, double lo, double hi) {
+  seed = seed * 1664525u + 1013904223u;
+  return float(lo + (hi - lo) * double(seed >> 8) / double(1 << 24));
+}
+
+void runCase(const Case& c) {
+  SCOPED_TRACE(c.name);
+  std::string src = "#version " + std::to_string(c.version) + "\nin float a; in float b; in float c;\nout vec4 color;\n" +
+                    "void main() { color = vec4(" + c.expr + "); }\n";
+  std::string err;
+  auto p = loadFS(src, &err, c.version);
+  ASSERT_TRUE(p) << err << "\n" << src;
+  Runner r(p);
+  uint32_t seed = 12345;
+  int bad = 0;
+  for (int batch = 0; batch < 16; batch++) {
+    float in[3][kLanes];
+    for (int l = 0; l < kLanes; l++)
+      for (int k = 0; k < 3; k++) {
+        in[k][l] = inputOf(seed, c.lo[k], c.hi[k]);
+        r.input(k == 0 ? "a" : k == 1 ? "b" : "c", 0, l, in[k][l]);
+      }
+    auto res = r.run();
+    ASSERT_TRUE(res.ok) << res.error;
+    for (int l = 0; l < kLanes; l++) {
+      double a = in[0][l], b = in[1][l], cc = in[2][l];
+      double ref = c.ref(a, b, cc), got = r.out("color", 0, l);
+      double tol = c.tol(a, b, cc, ref);
+      bool ok = std::isnan(ref) ? std::isnan(got) : std::fabs(got - ref) <= tol;
+      if (!ok && bad++ < 5)
+        ADD_FAILURE() << c.expr << " at (" << a << ", " << b << ", " << cc << "): got " << got << ", want " << ref
+                      << " +- " << tol;
+    }
+  }
+}
+
+double fmodGlsl(double x, double y) { return x - y * std::floor(x / y); }
+double smooth(double e0, double e1, double x) {
+  double t = std::clamp((x - e0) / (e1 - e0), 0.0, 1.0);
+  return t * t * (3 - 2 * t);
+}
+// The ULP bound GLSL gives exp/exp2: 3 + 2|x|.
+Tol expTol() {
+  return [](double a, double, double, double r) { return (3 + 2 * std::fabs(a)) * ulp(r); };
+}
+// log/log2: 3 ULP outside [0.5, 2], absolute 2^-21 inside.
+Tol logTol() {
+  return [](double a, double, double, double r) { return a >= 0.5 && a <= 2.0 ? std::ldexp(1.0, -21) : 3 * ulp(r); };
+}
+// pow inherits exp2(y * log2(x)): the exp2 bound at y*log2(x) plus log2's error scaled by y.
+Tol powTol() {
+  return [](double a, double b, double, double r) {
+    double t = b * std::log2(a);
+    return (3 + 2 * std::fabs(t)) * ulp(r) + std::fabs(r) * std::log(2.0) * std::fabs(b) * 3 * ulp(std::log2(a)) + 1e-30;
+  };
+}
+
+const Case kCases[] = {
+    {"add", "a + b", {-1e3, -1e3, 0}, {1e3, 1e3, 1}, [](double a, double b, double) { return double(float(a + b)); }, exact()},
+    {"mul", "a * b", {-1e3, -1e3, 0}, {1e3, 1e3, 1}, [](double a, double b, double) { return double(float(a * b)); }, exact()},
+    {"div", "a / b", {-1e3, 0.01, 0}, {1e3, 1e3, 1}, [](double a, double b, double) { return a / b; }, ulps(2.5)},
+    {"sin", "sin(a)", {-kPi, 0, 0}, {kPi, 1, 1}, [](double a, double, double) { return std::sin(a); }, absolute(std::ldexp(1.0, -11))},
+    {"cos", "cos(a)", {-kPi, 0, 0}, {kPi, 1, 1}, [](double a, double, double) { return std::cos(a); }, absolute(std::ldexp(1.0, -11))},
+    {"tan", "tan(a)", {-1.4, 0, 0}, {1.4, 1, 1}, [](double a, double, double) { return std::tan(a); }, relative(1e-5)},
+    {"asin", "asin(a)", {-1, 0, 0}, {1, 1, 1}, [](double a, double, double) { return std::asin(a); }, ulps(4096)},
+    {"acos", "acos(a)", {-1, 0, 0}, {1, 1, 1}, [](double a, double, double) { return std::acos(a); }, ulps(4096)},
+    {"atan", "atan(a)", {-100, 0, 0}, {100, 1, 1}, [](double a, double, double) { return std::atan(a); }, ulps(4096)},
+    {"atan2", "atan(a, b)", {-10, -10, 0}, {10, 10, 1}, [](double a, double b, double) { return std::atan2(a, b); }, ulps(4096)},
+    {"sinh", "sinh(a)", {-5, 0, 0}, {5, 1, 1}, [](double a, double, double) { return std::sinh(a); }, relative(1e-5)},
+    {"cosh", "cosh(a)", {-5, 0, 0}, {5, 1, 1}, [](double a, double, double) { return std::cosh(a); }, relative(1e-5)},
+    {"tanh", "tanh(a)", {-5, 0, 0}, {5, 1, 1}, [](double a, double, double) { return std::tanh(a); }, absolute(1e-5)},
+    {"asinh", "asinh(a)", {-50, 0, 0}, {50, 1, 1}, [](double a, double, double) { return std::asinh(a); }, relative(1e-5)},
+    {"acosh", "acosh(a)", {1, 0, 0}, {50, 1, 1}, [](double a, double, double) { return std::acosh(a); }, absolute(1e-4)},
+    {"atanh", "atanh(a)", {-0.99, 0, 0}, {0.99, 1, 1}, [](double a, double, double) { return std::atanh(a); }, absolute(1e-4)},
+    {"exp", "exp(a)", {-10, 0, 0}, {10, 1, 1}, [](double a, double, double) { return std::exp(a); }, expTol()},
+    {"exp2", "exp2(a)", {-20, 0, 0}, {20, 1, 1}, [](double a, double, double) { return std::exp2(a); }, expTol()},
+    {"log", "log(a)", {0.001, 0, 0}, {1000, 1, 1}, [](double a, double, double) { return std::log(a); }, logTol()},
+    {"log2", "log2(a)", {0.001, 0, 0}, {1000, 1, 1}, [](double a, double, double) { return std::log2(a); }, logTol()},
+    {"pow", "pow(a, b)", {0.01, -4, 0}, {10, 4, 1}, [](double a, double b, double) { return std::pow(a, b); }, powTol()},
+    {"sqrt", "sqrt(a)", {0, 0, 0}, {1e4, 1, 1}, [](double a, double, double) { return std::sqrt(a); }, ulps(3)},
+    {"inversesqrt", "inversesqrt(a)", {1e-3, 0, 0}, {1e4, 1, 1}, [](double a, double, double) { return 1 / std::sqrt(a); }, ulps(2)},
+    {"radians", "radians(a)", {-720, 0, 0}, {720, 1, 1}, [](double a, double, double) { return a * kPi / 180; }, ulps(1)},
+    {"degrees", "degrees(a)", {-7, 0, 0}, {7, 1, 1}, [](double a, double, double) { return a * 180 / kPi; }, ulps(1)},
+    {"abs", "abs(a)", {-9, 0, 0}, {9, 1, 1}, [](double a, double, double) { return std::fabs(a); }, exact()},
+    {"sign", "sign(a)", {-2, 0, 0}, {2, 1, 1}, [](double a, double, double) { return double((a > 0) - (a < 0)); }, exact()},
+    {"floor", "floor(a)", {-9, 0, 0}, {9, 1, 1}, [](double a, double, double) { return std::floor(a); }, exact()},
+    {"ceil", "ceil(a)", {-9, 0, 0}, {9, 1, 1}, [](double a, double, double) { return std::ceil(a); }, exact()},
+    {"trunc", "trunc(a)", {-9, 0, 0}, {9, 1, 1}, [](double a, double, double) { return std::trunc(a); }, exact()},
+    {"round", "round(a * 4.0) / 4.0", {-9, 0, 0}, {9, 1, 1}, [](double a, double, double) { return std::round(double(float(a * 4))) / 4; }, absolute(0.25)},
+    {"roundEven", "roundEven(a)", {-9, 0, 0}, {9, 1, 1}, [](double a, double, double) { return std::nearbyint(a); }, exact()},
+    {"fract", "fract(a)", {-9, 0, 0}, {9, 1, 1}, [](double a, double, double) { return a - std::floor(a); }, ulps(1)},
+    {"mod", "mod(a, b)", {-50, 0.5, 0}, {50, 7, 1}, [](double a, double b, double) { return fmodGlsl(a, b); }, absolute(1e-5)},
+    {"min", "min(a, b)", {-9, -9, 0}, {9, 9, 1}, [](double a, double b, double) { return std::min(a, b); }, exact()},
+    {"max", "max(a, b)", {-9, -9, 0}, {9, 9, 1}, [](double a, double b, double) { return std::max(a, b); }, exact()},
+    {"clamp", "clamp(a, b, b + c)", {-9, -3, 0}, {9, 3, 3}, [](double a, double b, double c) { return std::clamp(a, b, double(float(b + c))); }, exact()},
+    {"mix", "mix(a, b, c)", {-9, -9, 0}, {9, 9, 1}, [](double a, double b, double c) { return a * (1 - c) + b * c; }, absolute(1e-5)},
+    {"step", "step(a, b)", {-1, -1, 0}, {1, 1, 1}, [](double a, double b, double) { return b < a ? 0.0 : 1.0; }, exact()},
+    {"smoothstep", "smoothstep(a, a + 1.0 + c, b)", {-1, -2, 0}, {1, 2, 1}, [](double a, double b, double c) { return smooth(a, a + 1 + c, b); }, absolute(1e-5)},
+    {"fma", "fma(a, b, c)", {-9, -9, -9}, {9, 9, 9}, [](double a, double b, double c) { return double(std::fma(float(a), float(b), float(c))); }, exact(), 400},
+    {"ldexp", "ldexp(a, int(b))", {-9, -20, 0}, {9, 20, 1}, [](double a, double b, double) { return std::ldexp(a, int(b)); }, exact(), 400},
+    {"frexp", "frexp(a, i) + float(i)", {-900, 0, 0}, {900, 1, 1}, [](double a, double, double) { int e; double m = std::frexp(a, &e); return m + e; }, ulps(1), 0},
+    {"modf", "modf(a, w) + w * 10.0", {-90, 0, 0}, {90, 1, 1}, [](double a, double, double) { double w; double f = std::modf(a, &w); return f + w * 10; }, absolute(1e-4), 0},
+    {"length", "length(vec3(a, b, c))", {-9, -9, -9}, {9, 9, 9}, [](double a, double b, double c) { return std::sqrt(a * a + b * b + c * c); }, relative(1e-6)},
+    {"distance", "distance(vec2(a, b), vec2(c, 1.0))", {-9, -9, -9}, {9, 9, 9}, [](double a, double b, double c) { return std::hypot(a - c, b - 1); }, relative(1e-6)},
+    {"dot", "dot(vec3(a, b, c), vec3(c, a, b))", {-9, -9, -9}, {9, 9, 9}, [](double a, double b, double c) { return a * c + b * a + c * b; }, absolute(1e-4)},
+    {"cross", "cross(vec3(a, b, c), vec3(b, c, a)).z", {-9, -9, -9}, {9, 9, 9}, [](double a, double b, double c) { return a * c - b * b; }, absolute(1e-4)},
+    {"normalize", "normalize(vec3(a, b, c)).y", {-9, -9, -9}, {9, 9, 9}, [](double a, double b, double c) { return b / std::sqrt(a * a + b * b + c * c); }, absolute(1e-6)},
+    {"reflect", "reflect(vec2(a, b), vec2(0.6, 0.8)).x", {-9, -9, 0}, {9, 9, 1}, [](double a, double b, double) { double d = 0.6 * a + 0.8 * b; return a - 2 * d * 0.6; }, absolute(1e-5)},
+    {"refract", "refract(vec2(0.6, -0.8), vec2(0.0, 1.0), a).y", {0.1, 0, 0}, {2, 1, 1}, [](double e, double, double) { double d = -0.8, k = 1 - e * e * (1 - d * d); return k < 0 ? 0.0 : e * -0.8 - (e * d + std::sqrt(k)); }, absolute(1e-5)},
+    {"faceforward", "faceforward(vec2(1.0, 2.0), vec2(a, b), vec2(c, 1.0)).y", {-9, -9, -9}, {9, 9, 9}, [](double a, double b, double c) { return c * a + b < 0 ? 2.0 : -2.0; }, exact()},
+    {"determinant", "determinant(mat3(a, b, c, b, c, a, c, a + 1.0, b))", {-3, -3, -3}, {3, 3, 3}, [](double a, double b, double c) {
+       double m[3][3] = {{a, b, c}, {b, c, a}, {c, a + 1, b}};  // columns
+       return m[0][0] * (m[1][1] * m[2][2] - m[2][1] * m[1][2]) - m[1][0] * (m[0][1] * m[2][2] - m[2][1] * m[0][2]) + m[2][0] * (m[0][1] * m[1][2] - m[1][1] * m[0][2]);
+     }, absolute(1e-3), 150},
+    {"inverse", "(inverse(mat2(a, b, c, a + 5.0)))[1][0]", {1, -3, -3}, {3, 3, 3}, [](double a, double b, double c) {
+       double d = a * (a + 5) - c * b;
+       return -c / d;
+     }, relative(1e-5), 150},
+    {"packUnorm2x16", "float(packUnorm2x16(vec2(a, b)) >> 16u)", {-0.5, -0.5, 0}, {1.5, 1.5, 1}, [](double, double b, double) { return double(std::round(std::clamp(float(b), 0.0f, 1.0f) * 65535.0f)); }, exact(), 400},
+    {"unpackSnorm4x8", "unpackSnorm4x8(uint(a) * 16777216u).w", {0, 0, 0}, {255, 1, 1}, [](double a, double, double) { return std::max(double(int8_t(uint8_t(unsigned(a)))) / 127.0, -1.0); }, ulps(1), 400},
+    {"packHalf2x16", "unpackHalf2x16(packHalf2x16(vec2(a, b))).y", {-9, -9, 0}, {9, 9, 1}, [](double, double b, double) { return b; }, relative(1.0 / 2048), 420},
+    {"findMSB", "float(findMSB(int(a)))", {-70000, 0, 0}, {70000, 1, 1}, [](double a, double, double) { int v = int(a); unsigned u = v < 0 ? ~unsigned(v) : unsigned(v); return u ? 31.0 - std::countl_zero(u) : -1.0; }, exact(), 400},
+    {"findLSB", "float(findLSB(int(a)))", {-70000, 0, 0}, {70000, 1, 1}, [](double a, double, double) { int v = int(a); return v ? double(std::countr_zero(unsigned(v))) : -1.0; }, exact(), 400},
+    {"bitCount", "float(bitCount(int(a)))", {-70000, 0, 0}, {70000, 1, 1}, [](double a, double, double) { return double(std::popcount(unsigned(int(a)))); }, exact(), 400},
+    {"bitfieldExtract", "float(bitfieldExtract(int(a), 3, 7))", {-70000, 0, 0}, {70000, 1, 1}, [](double a, double, double) { int v = int(a); return double((v << (32 - 10)) >> (32 - 7)); }, exact(), 400},
+    {"umulExtended", "float(hi) + float(lo % 1000u)", {0, 0, 0}, {4e9, 4e9, 1}, [](double a, double b, double) { uint64_t p = uint64_t(unsigned(a)) * unsigned(b); return double(float(float(unsigned(p >> 32)) + float(unsigned(p) % 1000u))); }, absolute(0.5), 1},
+    {"isnan", "float(isnan(a / b)) + 2.0 * float(isinf(a / b))", {-1, -1, 0}, {1, 1, 1}, [](double, double, double) { return 0.0; }, exact()},
+};
+
+}  // namespace
+
+class VmGlsl : public ::testing::TestWithParam<int> {};
+
+TEST_P(VmGlsl, MatchesCmathWithinGlslPrecision) {
+  Case c = kCases[GetParam()];
+  std::string expr = c.expr;
+  if (c.version == 0) {  // out-parameter built-ins need a statement
+    c.version = 130;
+    if (std::string(c.name) == "frexp") {
+      c.version = 400;
+      c.expr = "fr(a)";
+    }
+  }
+  if (std::string(c.name) == "frexp" || std::string(c.name) == "modf" || std::string(c.name) == "umulExtended") {
+    // Wrap in a helper function so the expression can use out parameters.
+    std::string fn, call;
+    if (std::string(c.name) == "frexp") { fn = "float f(float a) { int i; float m = frexp(a, i); return m + float(i); }"; c.version = 400; }
+    else if (std::string(c.name) == "modf") fn = "float f(float a) { float w; float fr = modf(a, w); return fr + w * 10.0; }";
+    else { fn = "float f(float a, float b) { uint hi, lo; umulExtended(uint(a), uint(b), hi, lo); return float(hi) + float(lo % 1000u); }"; c.version = 400; }
+    std::string src = "#version " + std::to_string(c.version) + "\nin float a; in float b; in float c;\nout vec4 color;\n" + fn +
+                      "\nvoid main() { color = vec4(" + (std::string(c.name) == "umulExtended" ? "f(a, b)" : "f(a)") + "); }\n";
+    std::string err;
+    auto p = loadFS(src, &err, c.version);
+    ASSERT_TRUE(p) << err << "\n" << src;
+    Runner r(p);
+    uint32_t seed = 777;
+    for (int batch = 0; batch < 8; batch++) {
+      float in[2][kLanes];
+      for (int l = 0; l < kLanes; l++)
+        for (int k = 0; k < 2; k++) {
+          in[k][l] = inputOf(seed, c.lo[k], c.hi[k]);
+          r.input(k == 0 ? "a" : "b", 0, l, in[k][l]);
+        }
+      auto res = r.run();
+      ASSERT_TRUE(res.ok) << res.error;
+      for (int l = 0; l < kLanes; l++) {
+        double ref = c.ref(in[0][l], in[1][l], 0), got = r.out("color", 0, l);
+        EXPECT_LE(std::fabs(got - ref), c.tol(in[0][l], in[1][l], 0, ref)) << c.name << " at " << in[0][l] << ", " << in[1][l];
+      }
+    }
+    return;
+  }
+  runCase(c);
+}
+
+INSTANTIATE_TEST_SUITE_P(Functions, VmGlsl, ::testing::Range(0, int(sizeof kCases / sizeof kCases[0])),
+                         [](const ::testing::TestParamInfo<int>& i) { return std::string(kCases[i.param].name); });
