@@ -4,9 +4,13 @@ add_library(vgpu_raster
   src/framebuffer.cpp
   src/pipeline.cpp
   src/primitives.cpp
+  src/resolve.cpp
   src/rasterize.cpp
   src/setup.cpp
 )
 target_include_directories(vgpu_raster PUBLIC include PRIVATE src)
 target_link_libraries(vgpu_raster PUBLIC Threads::Threads)
 vgpu_target(vgpu_raster)
+# Lets GCC if-convert float min/max and compares (colour clamps, depth clamps) into vector code.
+# raster never inspects floating-point exception flags, so results are unchanged.
+target_compile_options(vgpu_raster PRIVATE -fno-trapping-math)

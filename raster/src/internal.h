@@ -58,7 +58,8 @@ struct DrawContext {
   // Draw rectangle: framebuffer intersected with the scissor (inclusive bounds).
   int clipMinX = 0, clipMinY = 0, clipMaxX = -1, clipMaxY = -1;
   double zMin = 0.0, zMax = 1.0;  // fragment depth clamp range
-  bool earlyTests = false;
+  bool earlyTests = false;         // depth/stencil before shading (no discard, depth write, alpha test)
+  bool earlyDepthStencil = false;  // earlyTests with depth or stencil enabled
   bool pointSprite = false;
   bool upperLeftOrigin = true;
   // Tile bins: primitive indices per tile, in submission order.

@@ -225,6 +225,7 @@ DrawStats Pipeline::draw(Framebuffer& fb, const DrawState& state, PrimitiveMode 
     ctx.zMax = std::max(n, f);
   }
   ctx.earlyTests = !shader.writesDepth && !shader.mayDiscard && !state.alphaTest;
+  ctx.earlyDepthStencil = ctx.earlyTests && (state.depthTest || state.stencilTest);
   ctx.pointSprite = state.pointSprite;
   ctx.upperLeftOrigin = state.pointSpriteOrigin == PointSpriteOrigin::UpperLeft;
   ctx.tilesX = (fb.width() + kTileSize - 1) / kTileSize;

@@ -1,0 +1,185 @@
+// Batch resolve: the fragment operations after shading for a whole batch.
+// Lanes of a batch cover distinct pixels, so colour work runs as plain loops
+// over all lanes (which the compiler vectorises) and only the final stores
+// look at the live mask. Late depth/stencil stays per fragment, in lane order.
+#include <algorithm>
+#include <bit>
+#include <cmath>
+
+#include "fragment_ops.h"
+#include "worker.h"
+
+namespace vgpu::raster::detail {
+
+namespace {
+
+inline float sat(float v) { return std::max(0.0f, std::min(v, 1.0f)); }  // NaN -> 0
+
+// Packs SoA channels (rows of kMaxLanes) into RGBA8 words with unorm rounding.
+void pack(const float* c, uint32_t* out, int n) {
+  for (int l = 0; l < n; ++l) {
+    uint32_t r = uint32_t(int32_t(sat(c[l]) * 255.0f + 0.5f));
+    uint32_t g = uint32_t(int32_t(sat(c[kMaxLanes + l]) * 255.0f + 0.5f));
+    uint32_t b = uint32_t(int32_t(sat(c[2 * kMaxLanes + l]) * 255.0f + 0.5f));
+    uint32_t a = uint32_t(int32_t(sat(c[3 * kMaxLanes + l]) * 255.0f + 0.5f));
+    out[l] = r | (g << 8) | (b << 16) | (a << 24);
+  }
+}
+
+// Blend factor `f` for channel `c` of every lane. s and d are SoA colours, k the constant.
+void factor(BlendFactor f, int c, const float* s, const float* d, const float k[4], float* out, int n) {
+  const float* sc = s + c * kMaxLanes;
+  const float* sa = s + 3 * kMaxLanes;
+  const float* dc = d + c * kMaxLanes;
+  const float* da = d + 3 * kMaxLanes;
+  switch (f) {
+    case BlendFactor::Zero: std::fill(out, out + n, 0.0f); return;
+    case BlendFactor::One: std::fill(out, out + n, 1.0f); return;
+    case BlendFactor::SrcColor: std::copy(sc, sc + n, out); return;
+    case BlendFactor::OneMinusSrcColor: for (int l = 0; l < n; ++l) out[l] = 1.0f - sc[l]; return;
+    case BlendFactor::SrcAlpha: std::copy(sa, sa + n, out); return;
+    case BlendFactor::OneMinusSrcAlpha: for (int l = 0; l < n; ++l) out[l] = 1.0f - sa[l]; return;
+    case BlendFactor::DstAlpha: std::copy(da, da + n, out); return;
+    case BlendFactor::OneMinusDstAlpha: for (int l = 0; l < n; ++l) out[l] = 1.0f - da[l]; return;
+    case BlendFactor::DstColor: std::copy(dc, dc + n, out); return;
+    case BlendFactor::OneMinusDstColor: for (int l = 0; l < n; ++l) out[l] = 1.0f - dc[l]; return;
+    case BlendFactor::SrcAlphaSaturate:
+      if (c == 3) {
+        std::fill(out, out + n, 1.0f);
+      } else {
+        for (int l = 0; l < n; ++l) out[l] = std::min(sa[l], 1.0f - da[l]);
+      }
+      return;
+    case BlendFactor::ConstantColor: std::fill(out, out + n, k[c]); return;
+    case BlendFactor::OneMinusConstantColor: std::fill(out, out + n, 1.0f - k[c]); return;
+    case BlendFactor::ConstantAlpha: std::fill(out, out + n, k[3]); return;
+    case BlendFactor::OneMinusConstantAlpha: std::fill(out, out + n, 1.0f - k[3]); return;
+  }
+  std::fill(out, out + n, 0.0f);
+}
+
+// out = blend(s, d) for all lanes, SoA.
+void blend(const DrawState& st, WorkerState& w, const float* s, const float* d, const float k[4], float* out, int n) {
+  const BlendState& b = st.blend;
+  for (int c = 0; c < 4; ++c) {
+    const bool alpha = c == 3;
+    BlendEquation eq = alpha ? b.eqAlpha : b.eqRGB;
+    const float* sc = s + c * kMaxLanes;
+    const float* dc = d + c * kMaxLanes;
+    float* oc = out + c * kMaxLanes;
+    if (eq == BlendEquation::Min) {
+      for (int l = 0; l < n; ++l) oc[l] = std::min(sc[l], dc[l]);
+      continue;
+    }
+    if (eq == BlendEquation::Max) {
+      for (int l = 0; l < n; ++l) oc[l] = std::max(sc[l], dc[l]);
+      continue;
+    }
+    factor(alpha ? b.srcAlpha : b.srcRGB, c, s, d, k, w.fs, n);
+    factor(alpha ? b.dstAlpha : b.dstRGB, c, s, d, k, w.fd, n);
+    if (eq == BlendEquation::Add)
+      for (int l = 0; l < n; ++l) oc[l] = sc[l] * w.fs[l] + dc[l] * w.fd[l];
+    else if (eq == BlendEquation::Subtract)
+      for (int l = 0; l < n; ++l) oc[l] = sc[l] * w.fs[l] - dc[l] * w.fd[l];
+    else
+      for (int l = 0; l < n; ++l) oc[l] = dc[l] * w.fd[l] - sc[l] * w.fs[l];
+  }
+}
+
+void writeRgba8(const DrawContext& ctx, WorkerState& w, int attachment, const float* src, uint64_t live, int n) {
+  const DrawState& st = *ctx.state;
+  uint32_t* base = ctx.fb->color8(attachment);
+  uint32_t keep = 0;
+  for (int c = 0; c < 4; ++c)
+    if (!st.colorMask[attachment][c]) keep |= 0xffu << (8 * c);
+  if (keep == 0xffffffffu) return;
+  if (st.logicOpEnable) {
+    // Logic ops work on the stored integers; do them fragment by fragment.
+    float s[4];
+    for (uint64_t m = live; m; m &= m - 1) {
+      int l = std::countr_zero(m);
+      for (int c = 0; c < 4; ++c) s[c] = src[c * kMaxLanes + l];
+      writeColor8(st, attachment, base[w.pixel[l]], s);
+    }
+    return;
+  }
+  if (st.blend.enable) {
+    float* s = w.blended;  // clamped source
+    for (int c = 0; c < 4; ++c)
+      for (int l = 0; l < n; ++l) s[c * kMaxLanes + l] = sat(src[c * kMaxLanes + l]);
+    for (int l = 0; l < n; ++l) {
+      uint32_t v = ((live >> l) & 1) ? base[w.pixel[l]] : 0;
+      for (int c = 0; c < 4; ++c) w.dst[c * kMaxLanes + l] = float((v >> (8 * c)) & 0xff) * (1.0f / 255.0f);
+    }
+    float k[4];
+    for (int c = 0; c < 4; ++c) k[c] = sat(st.blendColor[c]);
+    alignas(64) float out[4 * kMaxLanes];
+    blend(st, w, s, w.dst, k, out, n);
+    pack(out, w.packed, n);
+  } else {
+    pack(src, w.packed, n);
+  }
+  if (keep == 0) {
+    for (uint64_t m = live; m; m &= m - 1) {
+      int l = std::countr_zero(m);
+      base[w.pixel[l]] = w.packed[l];
+    }
+  } else {
+    for (uint64_t m = live; m; m &= m - 1) {
+      int l = std::countr_zero(m);
+      uint32_t& d = base[w.pixel[l]];
+      d = (d & keep) | (w.packed[l] & ~keep);
+    }
+  }
+}
+
+}  // namespace
+
+void resolveBatch(const DrawContext& ctx, WorkerState& w, uint64_t discarded) {
+  const DrawState& st = *ctx.state;
+  Framebuffer& fb = *ctx.fb;
+  const int n = w.quads * 4;
+  uint64_t live = w.coverage & ~discarded;
+  const bool lateTests = !ctx.earlyTests && (st.alphaTest || st.depthTest || st.stencilTest);
+  if (lateTests) {
+    const bool clampAlpha = fb.format() == ColorFormat::RGBA8 || st.clampFloatColor;
+    uint32_t* ds = fb.depthStencil();
+    for (uint64_t m = live; m; m &= m - 1) {
+      int l = std::countr_zero(m);
+      bool pass = true;
+      if (st.alphaTest) {
+        float a = w.color[3 * kMaxLanes + l];
+        pass = alphaTest(st, clampAlpha ? clamp01(a) : a);
+      }
+      if (pass && (st.depthTest || st.stencilTest)) {
+        uint32_t z = w.zq[l];
+        if (ctx.shader->writesDepth) {
+          float d = w.depth[l];
+          z = Framebuffer::quantizeDepth(std::isnan(d) ? 0.0 : double(d));
+        }
+        pass = depthStencilTest(st, ds[w.pixel[l]], z, (w.front >> l) & 1);
+      }
+      if (!pass) live &= ~(uint64_t(1) << l);
+    }
+  }
+  if (!live) return;
+  const int attachments = fb.colorCount();
+  for (int a = 0; a < attachments; ++a) {
+    int o = ctx.shader->broadcastOutput0 ? 0 : a;
+    if (o >= ctx.shader->outputs) break;
+    const float* src = w.color + o * 4 * kMaxLanes;
+    if (fb.format() == ColorFormat::RGBA8) {
+      writeRgba8(ctx, w, a, src, live, n);
+    } else {
+      float* base = fb.color32f(a);
+      float s[4];
+      for (uint64_t m = live; m; m &= m - 1) {
+        int l = std::countr_zero(m);
+        for (int c = 0; c < 4; ++c) s[c] = src[c * kMaxLanes + l];
+        writeColor32f(st, a, base + size_t(w.pixel[l]) * 4, s);
+      }
+    }
+  }
+}
+
+}  // namespace vgpu::raster::detail

@@ -1,0 +1,39 @@
+// Per-worker batch storage shared by the tile rasterizer and the batch resolve.
+#pragma once
+
+#include <cstdint>
+
+#include "internal.h"
+
+namespace vgpu::raster::detail {
+
+constexpr int kMaxQuads = kMaxLanes / 4;
+constexpr int kTileQuads = (kTileSize / 2) * (kTileSize / 2);
+
+struct WorkerState {
+  int quads = 0;
+  uint64_t coverage = 0, front = 0;
+  const Prim* quadPrim[kMaxQuads];
+  int quadX[kMaxQuads], quadY[kMaxQuads];
+  // A batch never holds the same quad twice (a repeat flushes first), so the resolve may
+  // gather, blend and scatter all lanes at once.
+  uint32_t stamp[kTileQuads];
+  uint32_t batchId = 1;
+  alignas(64) float x[kMaxLanes], y[kMaxLanes], z[kMaxLanes], w[kMaxLanes];
+  alignas(64) float pb1[kMaxLanes], pb2[kMaxLanes], sb1[kMaxLanes], sb2[kMaxLanes];
+  alignas(64) uint32_t zq[kMaxLanes];
+  alignas(64) uint32_t pixel[kMaxLanes];
+  alignas(64) float pointCoord[2 * kMaxLanes];
+  alignas(64) float depth[kMaxLanes];
+  alignas(64) float color[kMaxColorAttachments * 4 * kMaxLanes];
+  alignas(64) float varyings[Pipeline::kMaxVaryings * kMaxLanes];
+  // Resolve scratch.
+  alignas(64) uint32_t packed[kMaxLanes];
+  alignas(64) float dst[4 * kMaxLanes], fs[kMaxLanes], fd[kMaxLanes], blended[4 * kMaxLanes];
+};
+
+// Fragment operations of a shaded batch: late tests, blending, masks, writes. `discarded`
+// comes from the shader.
+void resolveBatch(const DrawContext& ctx, WorkerState& w, uint64_t discarded);
+
+}  // namespace vgpu::raster::detail
