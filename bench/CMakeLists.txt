@@ -1,8 +1,9 @@
 find_package(benchmark REQUIRED)
 
-# --- raster: rasterizer overhead (bench/raster_bench.cpp) ---------------------
-if(TARGET vgpu_raster)
-  add_executable(raster_bench raster_bench.cpp)
-  target_link_libraries(raster_bench PRIVATE vgpu_raster benchmark::benchmark)
-  vgpu_target(raster_bench)
+if(TARGET vgpu_vm AND TARGET vgpu_frontend)
+  add_executable(vm_bench vm_lighting_bench.cpp)
+  target_link_libraries(vm_bench PRIVATE vgpu_vm vgpu_frontend benchmark::benchmark)
+  # The native reference gets the same optimisation flags as the VM's handlers.
+  target_compile_options(vm_bench PRIVATE -O3 -fno-math-errno)
+  vgpu_target(vm_bench)
 endif()
