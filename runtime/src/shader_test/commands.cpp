@@ -1,6 +1,7 @@
 // [test] commands: uniforms, draws, clears, state, and the dispatch of every command.
 #include <cctype>
 #include <cstdlib>
+#include <initializer_list>
 
 #include "shader_test/gl_constants.h"
 #include "shader_test/interpreter_impl.h"
@@ -212,24 +213,37 @@ void Interpreter::enableDisable(Cursor& c, bool enable) {
   checkGLError(enable ? "glEnable" : "glDisable");
 }
 
+namespace {
+
+// Consumes the whole words `ws` when the line continues with them all.
+bool words(Cursor& c, std::initializer_list<const char*> ws) {
+  Cursor tryIt = c;
+  for (const char* w : ws)
+    if (!tryIt.keyword(w)) return false;
+  c = tryIt;
+  return true;
+}
+
+}  // namespace
+
 Result Interpreter::command(const Line& line) {
   Cursor c(line.text);
   std::string verb;
   Cursor peek(line.text);
   peek.word(&verb);
 
-  if (c.literal("clear color")) {
+  if (words(c, {"clear", "color"})) {
     auto v = numbers(c, 4, "a colour component");
     gl_.ClearColor(v[0], v[1], v[2], v[3]);
     clearBits_ |= glc::COLOR_BUFFER_BIT;
-  } else if (c.literal("clear depth")) {
+  } else if (words(c, {"clear", "depth"})) {
     float d = number(c, "a depth value");
     gl_.ClearDepth(d);
     clearBits_ |= glc::DEPTH_BUFFER_BIT;
   } else if (c.keyword("clear")) {
     // shader_runner clears only the buffers a "clear color"/"clear depth" named before.
     gl_.Clear(clearBits_);
-  } else if (c.literal("draw rect")) {
+  } else if (words(c, {"draw", "rect"})) {
     Result r = programMustBeInUse();
     bool tex = c.keyword("tex"), ortho = !tex && c.keyword("ortho");
     if (c.keyword("patch")) error("unsupported: patches need tessellation shaders");
@@ -241,17 +255,17 @@ Result Interpreter::command(const Line& line) {
     else
       drawRect(v[0], v[1], v[2], v[3], tex ? &v[4] : nullptr);
     return r;
-  } else if (c.literal("draw arrays")) {
+  } else if (words(c, {"draw", "arrays"})) {
     Result r = programMustBeInUse();
     if (c.keyword("instanced")) error("unsupported: instanced draws need GL 3.1");
     drawArrays(c);
     return r;
-  } else if (c.literal("draw instanced")) {
+  } else if (words(c, {"draw", "instanced"})) {
     error("unsupported: instanced draws need GL 3.1");
   } else if (verb == "probe") {
     c.keyword("probe");
     return probe(c, false);
-  } else if (c.literal("relative probe")) {
+  } else if (words(c, {"relative", "probe"})) {
     return probe(c, true);
   } else if (c.keyword("tolerance")) {
     for (int i = 0; i < 4 && !c.atEnd(); ++i) exec_.tolerance[i] = number(c, "a tolerance");
@@ -292,7 +306,7 @@ Result Interpreter::command(const Line& line) {
     gl_.MatrixMode(glc::MODELVIEW);
     gl_.LoadIdentity();
     checkGLError("glFrustum");
-  } else if (c.literal("clip plane")) {
+  } else if (words(c, {"clip", "plane"})) {
     int i = integer(c, "a clip plane number");
     double eq[4];
     for (double& d : eq) {
@@ -312,7 +326,7 @@ Result Interpreter::command(const Line& line) {
     expectEnd(c);
     gl_.Hint(target, mode);
     checkGLError("glHint");
-  } else if (c.literal("shade model")) {
+  } else if (words(c, {"shade", "model"})) {
     std::string m;
     c.word(&m);
     if (m == "smooth" || m == "GL_SMOOTH") gl_.ShadeModel(glc::SMOOTH);
@@ -324,13 +338,13 @@ Result Interpreter::command(const Line& line) {
     expectEnd(c);
     gl_.DepthFunc(f);
     checkGLError("glDepthFunc");
-  } else if (c.literal("polygon mode")) {
+  } else if (words(c, {"polygon", "mode"})) {
     GLenum face = enumName(c, "a face");
     GLenum mode = enumName(c, "a polygon mode");
     expectEnd(c);
     gl_.PolygonMode(face, mode);
     checkGLError("glPolygonMode");
-  } else if (c.literal("provoking vertex")) {
+  } else if (words(c, {"provoking", "vertex"})) {
     std::string w;
     c.word(&w);
     GLenum m = 0;
@@ -339,14 +353,14 @@ Result Interpreter::command(const Line& line) {
     else error("expected 'provoking vertex first' or 'provoking vertex last', got '" + w + "'");
     expectEnd(c);
     gl_.ProvokingVertex(m);
-  } else if (c.literal("link error")) {
+  } else if (words(c, {"link", "error"})) {
     linkErrorExpected_ = true;
     if (linkOk_) {
       out_ << "shader link error expected, but it was successful!\n";
       throw Stop{Result::Fail};
     }
     out_ << "Failed to link:\n" << linkLog_ << "\n";
-  } else if (c.literal("link success")) {
+  } else if (words(c, {"link", "success"})) {
     return programMustBeInUse();
   } else if (fixedFunctionCommand(verb, c)) {
     // handled
