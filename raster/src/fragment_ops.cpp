@@ -86,20 +86,6 @@ uint32_t logicOp(LogicOp op, uint32_t s, uint32_t d) {
 
 }  // namespace
 
-bool compare(CompareFunc f, uint32_t a, uint32_t b) {
-  switch (f) {
-    case CompareFunc::Never: return false;
-    case CompareFunc::Less: return a < b;
-    case CompareFunc::Equal: return a == b;
-    case CompareFunc::LEqual: return a <= b;
-    case CompareFunc::Greater: return a > b;
-    case CompareFunc::NotEqual: return a != b;
-    case CompareFunc::GEqual: return a >= b;
-    case CompareFunc::Always: return true;
-  }
-  return true;
-}
-
 bool alphaTest(const DrawState& st, float alpha) {
   float ref = std::clamp(st.alphaRef, 0.0f, 1.0f);
   switch (st.alphaFunc) {

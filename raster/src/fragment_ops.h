@@ -10,7 +10,27 @@ namespace vgpu::raster::detail {
 inline float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }  // NaN -> 0
 inline uint8_t toUnorm8(float v) { return uint8_t(clamp01(v) * 255.0f + 0.5f); }
 
-bool compare(CompareFunc f, uint32_t a, uint32_t b);  // a FUNC b
+// a FUNC b.
+inline bool compare(CompareFunc f, uint32_t a, uint32_t b) {
+  switch (f) {
+    case CompareFunc::Never: return false;
+    case CompareFunc::Less: return a < b;
+    case CompareFunc::Equal: return a == b;
+    case CompareFunc::LEqual: return a <= b;
+    case CompareFunc::Greater: return a > b;
+    case CompareFunc::NotEqual: return a != b;
+    case CompareFunc::GEqual: return a >= b;
+    case CompareFunc::Always: return true;
+  }
+  return true;
+}
+
+// Depth test alone (no stencil): the common case, kept inline.
+inline bool depthOnlyTest(const DrawState& st, uint32_t& ds, uint32_t z) {
+  if (!compare(st.depthFunc, z, ds & 0xffffffu)) return false;
+  if (st.depthWrite) ds = (ds & 0xff000000u) | z;
+  return true;
+}
 // GL alpha test of the fragment's (clamped) alpha against the clamped reference.
 bool alphaTest(const DrawState& st, float alpha);
 // Stencil then depth test of one fragment at depth-stencil word `ds` with quantised depth `z`;

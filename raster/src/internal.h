@@ -37,6 +37,7 @@ struct Prim {
   float x0, y0;
   double z[3];  // window depth plane: value at (x0,y0), d/dx, d/dy (offset included); double so that
                 // a one-unit polygon offset survives 24-bit quantisation
+  float zf[3];  // the same plane in float, for gl_FragCoord.z
   float iw[3];  // 1/w plane
   float p1[3], p2[3];  // perspective barycentric numerators (b/w)
   float s1[3], s2[3];  // screen-space barycentrics
@@ -61,6 +62,7 @@ struct DrawContext {
   bool earlyTests = false;         // depth/stencil before shading (no discard, depth write, alpha test)
   bool earlyDepthStencil = false;  // earlyTests with depth or stencil enabled
   bool pointSprite = false;
+  bool anyPoints = false;  // some primitive is a point: gl_PointCoord varies
   bool upperLeftOrigin = true;
   // Tile bins: primitive indices per tile, in submission order.
   int tilesX = 0, tilesY = 0;

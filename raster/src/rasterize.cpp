@@ -20,6 +20,12 @@ inline float evalPlane(const float p[3], float dx, float dy) { return p[0] + p[1
 
 // Interpolation per run of quads from one primitive, as loops over the run's lanes.
 void interpolate(const DrawContext& ctx, WorkerState& w) {
+  if (ctx.anyPoints) {
+    w.pointCoordZero = false;
+  } else if (!w.pointCoordZero) {
+    std::fill(w.pointCoord, w.pointCoord + 2 * kMaxLanes, 0.0f);
+    w.pointCoordZero = true;
+  }
   for (int q = 0; q < w.quads;) {
     const Prim& p = *w.quadPrim[q];
     int e = q + 1;
@@ -28,11 +34,8 @@ void interpolate(const DrawContext& ctx, WorkerState& w) {
     q = e;
     const float zMin = float(ctx.zMin), zMax = float(ctx.zMax);
     for (int l = a; l < b; ++l) {
-      double z = p.z[0] + p.z[1] * (double(w.x[l]) - double(p.x0)) + p.z[2] * (double(w.y[l]) - double(p.y0));
-      w.z[l] = std::max(zMin, std::min(float(z), zMax));
-    }
-    for (int l = a; l < b; ++l) {
       float dx = w.x[l] - p.x0, dy = w.y[l] - p.y0;
+      w.z[l] = std::max(zMin, std::min(evalPlane(p.zf, dx, dy), zMax));  // NaN -> zMin
       float iw = evalPlane(p.iw, dx, dy);
       float r = 1.0f / iw;
       w.w[l] = iw;
@@ -41,7 +44,9 @@ void interpolate(const DrawContext& ctx, WorkerState& w) {
       w.sb1[l] = evalPlane(p.s1, dx, dy);
       w.sb2[l] = evalPlane(p.s2, dx, dy);
     }
-    if (p.kind == PrimKind::Point) {
+    if (!ctx.anyPoints) {
+      // No point in the draw: the coordinates stay zero from the last fill.
+    } else if (p.kind == PrimKind::Point) {
       const float sign = ctx.upperLeftOrigin ? -1.0f : 1.0f;
       for (int l = a; l < b; ++l) {
         w.pointCoord[l] = 0.5f + (w.x[l] - p.pointCenter[0]) * p.pointInvSize;
@@ -126,9 +131,12 @@ void addQuad(const DrawContext& ctx, WorkerState& w, const Prim& p, int qx, int 
   const uint32_t pixels[4] = {pixel0, pixel0 + 1, pixel0 + uint32_t(width), pixel0 + uint32_t(width) + 1};
   if (ctx.earlyDepthStencil) {
     uint32_t* ds = ctx.fb->depthStencil();
-    for (int l = 0; l < 4; ++l) {
-      if (!(mask & (1u << l))) continue;
-      if (!depthStencilTest(*ctx.state, ds[pixels[l]], zq[l], p.front)) mask &= ~(1u << l);
+    if (!ctx.state->stencilTest) {
+      for (int l = 0; l < 4; ++l)
+        if ((mask & (1u << l)) && !depthOnlyTest(*ctx.state, ds[pixels[l]], zq[l])) mask &= ~(1u << l);
+    } else {
+      for (int l = 0; l < 4; ++l)
+        if ((mask & (1u << l)) && !depthStencilTest(*ctx.state, ds[pixels[l]], zq[l], p.front)) mask &= ~(1u << l);
     }
     if (!mask) return;
   }

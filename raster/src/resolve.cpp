@@ -141,7 +141,15 @@ void resolveBatch(const DrawContext& ctx, WorkerState& w, uint64_t discarded) {
   const int n = w.quads * 4;
   uint64_t live = w.coverage & ~discarded;
   const bool lateTests = !ctx.earlyTests && (st.alphaTest || st.depthTest || st.stencilTest);
-  if (lateTests) {
+  if (lateTests && !st.alphaTest && !st.stencilTest) {
+    uint32_t* ds = fb.depthStencil();
+    const bool fragDepth = ctx.shader->writesDepth;
+    for (uint64_t m = live; m; m &= m - 1) {
+      int l = std::countr_zero(m);
+      uint32_t z = fragDepth ? Framebuffer::quantizeDepth(std::isnan(w.depth[l]) ? 0.0 : double(w.depth[l])) : w.zq[l];
+      if (!depthOnlyTest(st, ds[w.pixel[l]], z)) live &= ~(uint64_t(1) << l);
+    }
+  } else if (lateTests) {
     const bool clampAlpha = fb.format() == ColorFormat::RGBA8 || st.clampFloatColor;
     uint32_t* ds = fb.depthStencil();
     for (uint64_t m = live; m; m &= m - 1) {

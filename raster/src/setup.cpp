@@ -74,6 +74,8 @@ bool setBounds(Prim& p, const DrawContext& ctx, int64_t minX, int64_t minY, int6
 }
 
 void emit(DrawContext& ctx, Prim& p) {
+  for (int i = 0; i < 3; ++i) p.zf[i] = float(p.z[i]);
+  if (p.kind == PrimKind::Point) ctx.anyPoints = true;
   uint32_t index = uint32_t(ctx.prims.size());
   ctx.prims.push_back(p);
   for (int ty = p.minY / kTileSize; ty <= p.maxY / kTileSize; ++ty)
