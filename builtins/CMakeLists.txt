@@ -7,6 +7,10 @@ add_library(vgpu_builtins
   src/pixel_convert.cpp
   src/texture.cpp
   src/sample.cpp
+  src/ff_key.cpp
+  src/ff_vertex.cpp
+  src/ff_fragment.cpp
+  src/ff_cache.cpp
 )
 target_include_directories(vgpu_builtins PUBLIC include)
 target_link_libraries(vgpu_builtins PUBLIC glm::glm)

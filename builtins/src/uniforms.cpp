@@ -198,12 +198,15 @@ bool BuiltinUniform::resolve(const std::string& name, int arraySize, BuiltinUnif
     if (member != e.member) continue;
     int first = index < 0 ? 0 : index;
     int count = arraySize < 1 ? 1 : arraySize;
-    if (e.arrayLength == 0 ? (index >= 0 || count != 1) : first + count > e.arrayLength) {
+    // glslang sizes some built-in arrays by other limits than GL does (gl_TextureEnvColor by
+    // the image units); elements past GL's array evaluate to zero.
+    if (e.arrayLength == 0 ? (index >= 0 || count != 1) : first >= e.arrayLength) {
       *error = "built-in uniform '" + name + "' indexes outside " + base +
                (e.arrayLength ? "[" + std::to_string(e.arrayLength) + "]" : std::string(" (not an array)"));
       return false;
     }
     out->fn_ = e.fn;
+    out->length_ = e.arrayLength == 0 ? 1 : e.arrayLength;
     out->first_ = first;
     out->count_ = count;
     out->components_ = e.columns * e.rows;
@@ -232,7 +235,13 @@ bool BuiltinUniform::resolve(const frontend::Uniform& leaf, BuiltinUniform* out,
 }
 
 void BuiltinUniform::evaluate(const GLState& state, float* out) const {
-  for (int k = 0; k < count_; ++k) fn_(state, first_ + k, out + k * components_);
+  for (int k = 0; k < count_; ++k) {
+    if (first_ + k < length_) {
+      fn_(state, first_ + k, out + k * components_);
+    } else {
+      std::fill(out + k * components_, out + (k + 1) * components_, 0.0f);
+    }
+  }
 }
 
 bool BuiltinUniformTable::build(const std::vector<frontend::Uniform>& uniforms, std::string* error) {

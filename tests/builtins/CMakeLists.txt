@@ -3,7 +3,11 @@ add_executable(vgpu_builtins_tests
   uniforms_test.cpp
   texture_format_test.cpp
   texture_sample_test.cpp
+  ff_generator_test.cpp
 )
 target_link_libraries(vgpu_builtins_tests PRIVATE vgpu_builtins GTest::gtest_main)
+if(TARGET vgpu_frontend)
+  target_compile_definitions(vgpu_builtins_tests PRIVATE VGPU_TEST_FRONTEND=1)
+endif()
 vgpu_target(vgpu_builtins_tests)
 gtest_discover_tests(vgpu_builtins_tests)

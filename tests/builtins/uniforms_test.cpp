@@ -201,7 +201,18 @@ TEST(Uniforms, UnknownNamesAreErrors) {
   EXPECT_FALSE(BuiltinUniform::resolve("gl_LightSource[0].bogus", 1, &u, &error));
   EXPECT_NE(error.find("no member 'bogus'"), std::string::npos) << error;
   EXPECT_FALSE(BuiltinUniform::resolve("gl_LightSource[8].position", 1, &u, &error));
-  EXPECT_FALSE(BuiltinUniform::resolve("gl_TextureMatrix[6]", 4, &u, &error));
+  EXPECT_FALSE(BuiltinUniform::resolve("gl_TextureMatrix[8]", 1, &u, &error));
+  // glslang declares gl_TextureEnvColor[gl_MaxTextureImageUnits]: extra elements are zero.
+  ASSERT_TRUE(BuiltinUniform::resolve("gl_TextureEnvColor[0]", 16, &u, &error)) << error;
+  GLState s;
+  const float white[4] = {1, 1, 1, 1};
+  s.ActiveTexture(GL_TEXTURE7);
+  s.TexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, white);
+  std::vector<float> env(64, -1);
+  u.evaluate(s, env.data());
+  EXPECT_EQ(env[7 * 4], 1.0f);
+  EXPECT_EQ(env[8 * 4], 0.0f);
+  EXPECT_EQ(env[63], 0.0f);
   EXPECT_FALSE(BuiltinUniform::resolve("gl_NormalMatrix[0]", 1, &u, &error));
   EXPECT_FALSE(BuiltinUniform::resolve("gl_Fog.color]", 1, &u, &error));
 

@@ -298,7 +298,8 @@ class GLState {
 
 // Computes one gl_* leaf as its reflection names it ("gl_LightSource[0].position",
 // "gl_TextureMatrix[0]" with arraySize elements, "gl_Fog.scale"). `out` receives
-// arraySize * components floats in the flattened layout. False with a message
+// arraySize * components floats in the flattened layout (elements past GL's
+// array size, which glslang may declare, are zero). False with a message
 // for names that are not GL 2.1 built-in uniforms or whose type does not match.
 class BuiltinUniform {
  public:
@@ -312,7 +313,7 @@ class BuiltinUniform {
  private:
   using Fn = void (*)(const GLState&, int index, float* out);
   Fn fn_ = nullptr;
-  int first_ = 0, count_ = 1, components_ = 0;
+  int first_ = 0, count_ = 1, components_ = 0, length_ = 1;  // length_: GL's array size
   frontend::Type type_;
   uint32_t groups_ = 0;
 };
