@@ -7,3 +7,10 @@ if(TARGET vgpu_vm AND TARGET vgpu_frontend)
   target_compile_options(vm_bench PRIVATE -O3 -fno-math-errno)
   vgpu_target(vm_bench)
 endif()
+
+# --- raster: rasterizer overhead (bench/raster_bench.cpp, owned by raster/) ---
+if(TARGET vgpu_raster)
+  add_executable(raster_bench raster_bench.cpp)
+  target_link_libraries(raster_bench PRIVATE vgpu_raster benchmark::benchmark)
+  vgpu_target(raster_bench)
+endif()
