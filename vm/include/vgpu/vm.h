@@ -182,14 +182,14 @@ class Environment {
 
 // ---- Debugging --------------------------------------------------------------
 
-// A value as stored: scalar s of lane l is words[s*stride + (stride ? l : 0)].
+// A value as stored: scalar s of lane l is words[s*stride + l] (per-lane) or words[s] (uniform).
 struct ValueRef {
   const uint32_t* words = nullptr;  // null: no value (an id without storage)
   uint32_t stride = 0;              // kLanes for per-lane values, 0 for lane-uniform ones (uniforms)
   uint32_t type = ~0u;              // index into Program::types()
   uint32_t scalars = 0;
   explicit operator bool() const { return words != nullptr; }
-  uint32_t at(uint32_t scalar, int lane) const { return words[scalar * stride + (stride ? uint32_t(lane) : 0)]; }
+  uint32_t at(uint32_t scalar, int lane) const { return stride ? words[scalar * stride + uint32_t(lane)] : words[scalar]; }
 };
 
 struct NamedValue {

@@ -1,0 +1,124 @@
+// The debug hook: source locations, call stacks, values by name, trace recording, abort.
+#include <cmath>
+
+#include "vm_test_util.h"
+
+using namespace vmtest;
+
+namespace {
+
+const char* kSrc =
+    "varying float k;\n"                         // 1
+    "float twice(float x) {\n"                   // 2
+    "  float y = x * 2.0;\n"                     // 3
+    "  return y;\n"                              // 4
+    "}\n"                                        // 5
+    "void main() {\n"                            // 6
+    "  float acc = 1.0;\n"                       // 7
+    "  for (int i = 0; i < 3; i++) {\n"          // 8
+    "    acc = acc + twice(k);\n"                // 9
+    "  }\n"                                      // 10
+    "  gl_FragColor = vec4(acc);\n"              // 11
+    "}\n";
+
+struct StopAt : vgpu::vm::DebugHook {
+  uint32_t line;
+  int seen = 0;
+  std::string yValue;
+  std::vector<std::string> stack;
+  bool onInstruction(const vgpu::vm::DebugView& v) override {
+    if (v.location().line != line) return true;
+    seen++;
+    for (int f : v.callStack()) stack.push_back(v.program().functions()[f].name);
+    auto acc = v.lookup("acc");  // main's local is not visible inside twice()
+    if (acc) yValue = "acc visible";
+    auto x = v.lookup("x");
+    if (x) yValue = vgpu::vm::formatValue(v.program(), x, 1);
+    return false;  // stop the batch here
+  }
+};
+
+}  // namespace
+
+TEST(VmDebug, TraceHasLinesCallStacksAndValues) {
+  std::string err;
+  auto p = loadFS(kSrc, &err);
+  ASSERT_TRUE(p) << err;
+  Runner r(p);
+  for (int l = 0; l < kLanes; l++) r.input("k", 0, l, float(l));
+  vgpu::vm::TraceRecorder trace;
+  auto res = r.run(vgpu::vm::kAllLanes, 0, &trace);
+  ASSERT_TRUE(res.ok) << res.error;
+  EXPECT_FLOAT_EQ(r.out("gl_FragColor", 0, 5), 1.0f + 3 * 10.0f);
+  const auto& steps = trace.steps();
+  ASSERT_FALSE(steps.empty());
+  std::vector<uint32_t> lines;
+  for (const auto& s : steps) lines.push_back(s.location.line);
+  // Each of the 3 iterations enters twice() at line 3 with a deeper call stack.
+  int inTwice = 0;
+  for (const auto& s : steps)
+    if (s.location.line == 3) {
+      inTwice++;
+      ASSERT_EQ(s.callStack.size(), 2u);
+      EXPECT_EQ(p->functions()[s.callStack[0]].name, "main");
+      EXPECT_EQ(p->functions()[s.callStack[1]].name, "twice");
+      EXPECT_EQ(s.location.file, "test.glsl");
+    }
+  EXPECT_EQ(inTwice, 3);
+  EXPECT_EQ(lines.front(), 7u);
+  EXPECT_EQ(lines.back(), 11u);
+  // At the last step on line 11, acc holds its final value for every lane.
+  const auto& last = steps.back();
+  bool found = false;
+  for (const auto& v : last.values)
+    if (v.name == "acc") {
+      found = true;
+      ASSERT_EQ(v.stride, uint32_t(kLanes));
+      for (int l = 0; l < kLanes; l++) EXPECT_FLOAT_EQ(flt(v.words[l]), 1.0f + 6.0f * float(l)) << l;
+    }
+  EXPECT_TRUE(found);
+  // Uniform-less globals (inputs) are visible too.
+  bool kSeen = false;
+  for (const auto& v : last.values) kSeen |= v.name == "k";
+  EXPECT_TRUE(kSeen);
+}
+
+TEST(VmDebug, HookCanStopAndSeesParameters) {
+  std::string err;
+  auto p = loadFS(kSrc, &err);
+  ASSERT_TRUE(p) << err;
+  Runner r(p);
+  for (int l = 0; l < kLanes; l++) r.input("k", 0, l, float(l) + 0.5f);
+  StopAt hook;
+  hook.line = 4;
+  auto res = r.run(vgpu::vm::kAllLanes, 0, &hook);
+  EXPECT_FALSE(res.ok);
+  EXPECT_EQ(res.error, "stopped by the debugger");
+  EXPECT_EQ(hook.seen, 1);
+  ASSERT_EQ(hook.stack.size(), 2u);
+  EXPECT_EQ(hook.stack[1], "twice");
+  EXPECT_EQ(hook.yValue, "1.5");  // x of lane 1
+  // The executor recovers: the next run without a hook completes.
+  res = r.run();
+  EXPECT_TRUE(res.ok) << res.error;
+  EXPECT_FLOAT_EQ(r.out("gl_FragColor", 0, 1), 1.0f + 3 * 3.0f);
+}
+
+TEST(VmDebug, FormatsAggregates) {
+  std::string err;
+  auto p = loadFS(R"(
+struct S { vec2 a; int b; float c; };
+uniform S s;
+uniform mat2 m;
+void main() { gl_FragColor = vec4(s.a, float(s.b), m[1][0]); }
+)", &err);
+  ASSERT_TRUE(p) << err;
+  Runner r(p);
+  const uint32_t words[4] = {bits(1.5f), bits(-2.0f), 7u, bits(0.25f)};
+  r.exec().bindUniform(p->findVariable("s", vgpu::vm::Storage::Uniform), words, 4);
+  auto v = r.exec().variableValue(p->findVariable("s", vgpu::vm::Storage::Uniform));
+  EXPECT_EQ(vgpu::vm::formatValue(*p, v, 0), "{a = vec2(1.5, -2), b = 7, c = 0.25}");
+  r.uniform("m", {1, 2, 3, 4});
+  auto mv = r.exec().variableValue(p->findVariable("m", vgpu::vm::Storage::Uniform));
+  EXPECT_EQ(vgpu::vm::formatValue(*p, mv, 0), "mat2x2(vec2(1, 2), vec2(3, 4))");
+}
