@@ -56,6 +56,9 @@ struct DrawContext {
   std::vector<uint16_t> smoothVaryings, noPerspVaryings, flatVaryings;
   std::vector<Prim> prims;
   std::vector<float> attrs;
+  // Front-end scratch, kept across draws: vertex records and their clip codes.
+  std::vector<float> records;
+  std::vector<uint32_t> codes;
   // Draw rectangle: framebuffer intersected with the scissor (inclusive bounds).
   int clipMinX = 0, clipMinY = 0, clipMaxX = -1, clipMaxY = -1;
   double zMin = 0.0, zMax = 1.0;  // fragment depth clamp range

@@ -73,6 +73,9 @@ struct Pipeline::Impl {
   std::atomic<bool> failed{false};
   std::exception_ptr error;
 
+  // Kept across draws so their storage is reused (no page faults per draw).
+  DrawContext reuse;
+
   void runTiles(int worker) {
     Worker& w = *workers[worker];
     try {
@@ -193,7 +196,15 @@ DrawStats Pipeline::draw(Framebuffer& fb, const DrawState& state, PrimitiveMode 
                                      std::to_string(v.count) + " given");
   }
 
-  DrawContext ctx;
+  DrawContext& ctx = impl_->reuse;
+  ctx.prims.clear();
+  ctx.attrs.clear();
+  ctx.smoothVaryings.clear();
+  ctx.noPerspVaryings.clear();
+  ctx.flatVaryings.clear();
+  ctx.anyPoints = false;
+  ctx.zMin = 0.0;
+  ctx.zMax = 1.0;
   ctx.state = &state;
   ctx.shader = &shader;
   ctx.fb = &fb;
@@ -231,6 +242,8 @@ DrawStats Pipeline::draw(Framebuffer& fb, const DrawState& state, PrimitiveMode 
   ctx.tilesX = (fb.width() + kTileSize - 1) / kTileSize;
   ctx.tilesY = (fb.height() + kTileSize - 1) / kTileSize;
   ctx.bins.resize(size_t(ctx.tilesX) * ctx.tilesY);
+  for (auto& bin : ctx.bins) bin.clear();
+  ctx.prims.reserve(size_t(indexCount));
 
   buildPrimitives(ctx, mode, v, indices, indexCount, stats);
   if (ctx.prims.empty()) return stats;

@@ -23,7 +23,8 @@ constexpr uint8_t kAllEdges = 7;
 
 class FrontEnd {
  public:
-  FrontEnd(DrawContext& ctx, const Vertices& v, DrawStats& stats) : ctx_(ctx), st_(*ctx.state), stats_(stats) {
+  FrontEnd(DrawContext& ctx, const Vertices& v, DrawStats& stats)
+      : ctx_(ctx), st_(*ctx.state), stats_(stats), records_(ctx.records), codes_(ctx.codes) {
     layout_.numClip = std::min(v.clipDistances.data ? v.clipDistances.components : 0, kMaxClipDistances);
     layout_.numVaryings = ctx.numVaryings;
     planes_ = makeClipPlanes(st_, layout_);
@@ -185,8 +186,8 @@ class FrontEnd {
   VertexLayout layout_;
   ClipPlanes planes_;
   SetupParams sp_;
-  std::vector<float> records_;
-  std::vector<uint32_t> codes_;
+  std::vector<float>& records_;
+  std::vector<uint32_t>& codes_;
   std::vector<bool> flat_;
   std::vector<uint16_t> flatList_;
   float poly_[kMaxPolyVerts * kMaxRecord];

@@ -133,22 +133,52 @@ void writeRgba8(const DrawContext& ctx, WorkerState& w, int attachment, const fl
   }
 }
 
+template <class Cmp>
+uint64_t lateDepthWith(uint32_t* ds, const WorkerState& w, uint64_t live, bool write, Cmp cmp) {
+  for (uint64_t m = live; m; m &= m - 1) {
+    int l = std::countr_zero(m);
+    uint32_t& d = ds[w.pixel[l]];
+    if (!cmp(w.zq[l], d & 0xffffffu))
+      live &= ~(uint64_t(1) << l);
+    else if (write)
+      d = (d & 0xff000000u) | w.zq[l];
+  }
+  return live;
+}
+
+// Depth test alone after shading, with the compare hoisted out of the lane loop.
+uint64_t lateDepth(const DrawState& st, WorkerState& w, uint64_t live) {
+  uint32_t* ds = w.fbDepth;
+  const bool write = st.depthWrite;
+  switch (st.depthFunc) {
+    case CompareFunc::Never: return 0;
+    case CompareFunc::Less: return lateDepthWith(ds, w, live, write, [](uint32_t a, uint32_t b) { return a < b; });
+    case CompareFunc::Equal: return lateDepthWith(ds, w, live, write, [](uint32_t a, uint32_t b) { return a == b; });
+    case CompareFunc::LEqual: return lateDepthWith(ds, w, live, write, [](uint32_t a, uint32_t b) { return a <= b; });
+    case CompareFunc::Greater: return lateDepthWith(ds, w, live, write, [](uint32_t a, uint32_t b) { return a > b; });
+    case CompareFunc::NotEqual: return lateDepthWith(ds, w, live, write, [](uint32_t a, uint32_t b) { return a != b; });
+    case CompareFunc::GEqual: return lateDepthWith(ds, w, live, write, [](uint32_t a, uint32_t b) { return a >= b; });
+    case CompareFunc::Always: return lateDepthWith(ds, w, live, write, [](uint32_t, uint32_t) { return true; });
+  }
+  return live;
+}
+
 }  // namespace
 
 void resolveBatch(const DrawContext& ctx, WorkerState& w, uint64_t discarded) {
   const DrawState& st = *ctx.state;
   Framebuffer& fb = *ctx.fb;
   const int n = w.quads * 4;
+  w.fbDepth = fb.depthStencil();
   uint64_t live = w.coverage & ~discarded;
   const bool lateTests = !ctx.earlyTests && (st.alphaTest || st.depthTest || st.stencilTest);
   if (lateTests && !st.alphaTest && !st.stencilTest) {
-    uint32_t* ds = fb.depthStencil();
-    const bool fragDepth = ctx.shader->writesDepth;
-    for (uint64_t m = live; m; m &= m - 1) {
-      int l = std::countr_zero(m);
-      uint32_t z = fragDepth ? Framebuffer::quantizeDepth(std::isnan(w.depth[l]) ? 0.0 : double(w.depth[l])) : w.zq[l];
-      if (!depthOnlyTest(st, ds[w.pixel[l]], z)) live &= ~(uint64_t(1) << l);
-    }
+    if (ctx.shader->writesDepth)
+      for (int l = 0; l < n; ++l) {
+        float d = w.depth[l];
+        w.zq[l] = Framebuffer::quantizeDepth(std::isnan(d) ? 0.0 : double(d));
+      }
+    live = lateDepth(st, w, live);
   } else if (lateTests) {
     const bool clampAlpha = fb.format() == ColorFormat::RGBA8 || st.clampFloatColor;
     uint32_t* ds = fb.depthStencil();

@@ -19,7 +19,8 @@ struct WorkerState {
   // gather, blend and scatter all lanes at once.
   uint32_t stamp[kTileQuads];
   uint32_t batchId = 1;
-  bool pointCoordZero = false;  // pointCoord holds zeros in every lane
+  bool pointCoordZero = false;
+  uint32_t* fbDepth = nullptr;  // pointCoord holds zeros in every lane
   alignas(64) float x[kMaxLanes], y[kMaxLanes], z[kMaxLanes], w[kMaxLanes];
   alignas(64) float pb1[kMaxLanes], pb2[kMaxLanes], sb1[kMaxLanes], sb2[kMaxLanes];
   alignas(64) uint32_t zq[kMaxLanes];
