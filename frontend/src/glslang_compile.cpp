@@ -164,7 +164,8 @@ bool compileWithGlslang(Stage stage, const std::vector<Source>& sources, const O
     const char* name = sources[i].name.c_str();
     sh->setStringsWithLengthsAndNames(&text, &length, &name, 1);
     sh->setPreamble(kPreamble);
-    sh->setDebugInfo(options.debugInfo);  // keeps the source text for OpSource / DebugSource
+    // Not setDebugInfo(): with it glslang 12 emits debug lexical blocks and crashes in
+    // makeDebugLexicalBlock on the legacy path. OpLine and OpName come from generateDebugInfo.
     sh->setEnvInput(glslang::EShSourceGlsl, lang, glslang::EShClientNone, 0);
     if (!sh->parse(&res, options.defaultVersion, ENoProfile, false, false, messages)) parsed = false;
     parseLog(sh->getInfoLog(), {sources[i]}, diagnostics);

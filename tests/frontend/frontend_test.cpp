@@ -220,3 +220,12 @@ TEST(Frontend, TypeNames) {
   EXPECT_EQ((fe::Type{fe::BaseType::Bool, 1, 2}).glsl(), "bvec2");
   EXPECT_EQ((fe::Type{fe::BaseType::Sampler2DShadow, 1, 1}).glsl(), "sampler2DShadow");
 }
+
+TEST(Frontend, NestedScopesCompile) {
+  // glslang's debug-scope path crashed on blocks inside selections; the frontend must not take it.
+  auto r = compileText(fe::Stage::Vertex,
+                       "#version 120\nuniform float a;\nvarying vec4 c;\n"
+                       "void main() {\n  if (a > 0.0) {\n    { float t = max(a, 1.0); c = vec4(t); }\n  } else {\n"
+                       "    do { float u = a; c = vec4(u); } while (false);\n  }\n  gl_Position = gl_Vertex;\n}\n");
+  ASSERT_TRUE(r.ok()) << r.log();
+}
