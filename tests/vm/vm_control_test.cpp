@@ -228,3 +228,22 @@ void main() {
     }
   }
 }
+
+TEST(VmControl, CallChainBehindUntakenBranchCostsNothing) {
+  // f0 calls f1 twice, f1 calls f2 twice ... f63: 2^64 calls if the branch were taken.
+  std::string src = "varying float k;\nfloat f64(float x) { return x + 1.0; }\n";
+  for (int i = 63; i >= 0; i--)
+    src += "float f" + std::to_string(i) + "(float x) {\n  if (x > 1e30) { x = f" + std::to_string(i + 1) + "(x) + f" +
+           std::to_string(i + 1) + "(x * 0.5); }\n  return x;\n}\n";
+  src += "void main() { gl_FragColor = vec4(f0(k)); }\n";
+  auto p = mustFS(src);
+  ASSERT_TRUE(p);
+  EXPECT_EQ(p->functions().size(), 66u);
+  Runner r(p);
+  for (int l = 0; l < kLanes; l++) r.input("k", 0, l, float(l));
+  auto res = r.run();
+  ASSERT_TRUE(res.ok) << res.error;
+  EXPECT_FLOAT_EQ(r.out("gl_FragColor", 0, 9), 9.0f);
+  // Only main and f0's untaken test run: a few dozen instructions per lane.
+  EXPECT_LT(r.exec().budgetUsed(), 64u * 100u);
+}
