@@ -32,7 +32,7 @@ void checkArray(const VertexArray& a, int count, int minComponents, const char* 
   if (!a.data) return;
   check(a.components >= minComponents, std::string(name) + " has " + std::to_string(a.components) +
                                            " components, needs at least " + std::to_string(minComponents));
-  check(a.vertexStride >= 0 && a.componentStride >= 0, std::string(name) + " has a negative stride");
+  check(a.vertexStride >= 0 && a.componentStride >= 0 && a.block >= 0, std::string(name) + " has a negative stride");
   (void)count;
 }
 

@@ -4,6 +4,7 @@ add_executable(raster_tests
   framebuffer_test.cpp
   fragment_ops_test.cpp
   modes_test.cpp
+  pipeline_test.cpp
   triangle_test.cpp
 )
 target_link_libraries(raster_tests PRIVATE vgpu_raster GTest::gtest_main)

@@ -193,12 +193,19 @@ struct DrawState {
 
 // A float array of `count` vertices x `components` values. Element (vertex v, component c)
 // is at data[v * vertexStride + c * componentStride]: AoS has (components, 1), SoA (1, count).
+// With block > 0 the array is blocked SoA, as a vertex shader run in batches of `block` lanes
+// writes it: data[(v / block) * block * components + c * block + v % block] (strides unused).
 struct VertexArray {
   const float* data = nullptr;
   int components = 0;
   int vertexStride = 0;
   int componentStride = 1;
-  float at(int v, int c) const { return data[v * vertexStride + c * componentStride]; }
+  int block = 0;
+  float at(int v, int c) const {
+    if (block > 0)
+      return data[size_t(v / block) * size_t(block) * size_t(components) + size_t(c) * size_t(block) + size_t(v % block)];
+    return data[size_t(v) * size_t(vertexStride) + size_t(c) * size_t(componentStride)];
+  }
 };
 
 // Post-vertex-shader vertices of one draw.
@@ -288,7 +295,7 @@ class Pipeline {
   DrawStats draw(Framebuffer& fb, const DrawState& state, PrimitiveMode mode, const Vertices& vertices,
                  const uint32_t* indices, int indexCount, const DrawShader& shader);
 
-  static constexpr int kMaxVaryings = 128;  // varying float components
+  static constexpr int kMaxVaryings = 256;  // varying float components
 
  private:
   struct Impl;
