@@ -83,6 +83,7 @@ void flush(const DrawContext& ctx, WorkerState& w, FragmentShader& shader, DrawS
   batch.lanes = lanes;
   batch.coverage = w.coverage;
   batch.frontFacing = w.front;
+  batch.fragCoord = w.x;
   batch.x = w.x;
   batch.y = w.y;
   batch.z = w.z;

@@ -1,6 +1,7 @@
 // Per-worker batch storage shared by the tile rasterizer and the batch resolve.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 #include "internal.h"
@@ -21,6 +22,7 @@ struct WorkerState {
   uint32_t batchId = 1;
   bool pointCoordZero = false;
   uint32_t* fbDepth = nullptr;  // pointCoord holds zeros in every lane
+  // x, y, z, w back to back: FragmentBatch::fragCoord points at x.
   alignas(64) float x[kMaxLanes], y[kMaxLanes], z[kMaxLanes], w[kMaxLanes];
   alignas(64) float pb1[kMaxLanes], pb2[kMaxLanes], sb1[kMaxLanes], sb2[kMaxLanes];
   alignas(64) uint32_t zq[kMaxLanes];
@@ -33,6 +35,11 @@ struct WorkerState {
   alignas(64) uint32_t packed[kMaxLanes];
   alignas(64) float dst[4 * kMaxLanes], fs[kMaxLanes], fd[kMaxLanes], blended[4 * kMaxLanes];
 };
+
+static_assert(offsetof(WorkerState, y) == offsetof(WorkerState, x) + sizeof(float) * kMaxLanes &&
+                  offsetof(WorkerState, z) == offsetof(WorkerState, y) + sizeof(float) * kMaxLanes &&
+                  offsetof(WorkerState, w) == offsetof(WorkerState, z) + sizeof(float) * kMaxLanes,
+              "gl_FragCoord rows must be contiguous");
 
 // Fragment operations of a shaded batch: late tests, blending, masks, writes. `discarded`
 // comes from the shader.

@@ -190,6 +190,8 @@ TEST(Triangle, FragCoordZAndW) {
            if (!((in.coverage >> l) & 1)) continue;
            ++seen;
            if (std::fabs(in.z[l] - 0.625f) > 1e-6f || std::fabs(in.w[l] - 0.5f) > 1e-6f) ++bad;
+           for (int c = 0; c < 4; ++c)
+             if (in.fragCoord[c * kMaxLanes + l] != (c == 0 ? in.x : c == 1 ? in.y : c == 2 ? in.z : in.w)[l]) ++bad;
            if (!((in.frontFacing >> l) & 1)) ++bad;
          }
        }));

@@ -230,6 +230,7 @@ struct FragmentBatch {
   int lanes = 0;           // multiple of 4, <= kMaxLanes
   uint64_t coverage = 0;   // bit i: lane i is inside the primitive and will be written; others are helpers
   uint64_t frontFacing = 0;  // bit i: lane i belongs to a front-facing primitive (always set for points and lines)
+  const float* fragCoord = nullptr;  // gl_FragCoord as SoA vec4: x, y, z, w rows of kMaxLanes (the four below)
   const float* x = nullptr;   // gl_FragCoord.x (pixel centre)
   const float* y = nullptr;   // gl_FragCoord.y
   const float* z = nullptr;   // gl_FragCoord.z (window depth, offset applied)
