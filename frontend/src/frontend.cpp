@@ -118,6 +118,13 @@ CompileResult compile(Stage stage, const std::vector<Source>& sources, const Opt
 
   GlslangOutput out;
   if (!compileWithGlslang(stage, sources, options, &out, &result.diagnostics)) return result;
+  if (options.compileOnly) {
+    auto shader = std::make_shared<Shader>();
+    shader->stage = stage;
+    shader->sources = sources;
+    result.shader = std::move(shader);
+    return result;
+  }
 
   spirv::Module module;
   std::string error;

@@ -172,6 +172,7 @@ bool compileWithGlslang(Stage stage, const std::vector<Source>& sources, const O
     shaders.push_back(std::move(sh));
   }
   if (!parsed) return false;
+  if (options.compileOnly) return true;
 
   glslang::TProgram program;
   for (auto& sh : shaders) program.addShader(sh.get());

@@ -51,16 +51,30 @@ std::string describe(const Type& t, int arraySize) {
 
 LinkResult link(const Shader* vs, const Shader* fs) {
   LinkResult r;
+  if (vs && !vs->es && vs->version < 140) {
+    bool position = false;
+    for (const std::string& b : vs->iface.builtinsWritten) position = position || b == "gl_Position";
+    if (!position) {
+      Diagnostic d;
+      d.kind = Diagnostic::Kind::Error;
+      d.file = vs->sources.empty() ? "" : vs->sources[0].name;
+      d.message = "the vertex shader does not write gl_Position";
+      r.diagnostics.push_back(d);
+    }
+  }
   if (vs && fs) {
     for (const Variable& in : fs->iface.inputs) {
       if (in.builtin) continue;
       const Variable* out = nullptr;
       for (const Variable& o : vs->iface.outputs)
         if (o.name == in.name) out = &o;
-      if (!out) {
+      // Mesa's rule for GLSL before 1.30: a varying the fragment stage reads must be written
+      // (statically assigned) by the vertex stage, not only declared there.
+      if (!out || !out->variableId) {
         r.diagnostics.push_back(linkError(*fs, in.name,
                                           "varying '" + in.name + "' is read by the " + where(*fs, in.name) +
-                                              " but not declared by the " + where(*vs, in.name)));
+                                              " but " + (out ? "not written" : "not declared") + " by the " +
+                                              where(*vs, in.name)));
         continue;
       }
       bool sizesKnown = in.arraySize != 0 && out->arraySize != 0;

@@ -27,12 +27,32 @@ TEST(Link, MissingVaryingNamesBothSides) {
   EXPECT_NE(msg.find("vertex shader (v.vert"), std::string::npos) << msg;
 }
 
-TEST(Link, DeclaredButUnwrittenVaryingLinks) {
-  // GL requires a declaration in the vertex shader, not a write.
+TEST(Link, DeclaredButUnwrittenVaryingIsAnError) {
+  // As Mesa links GLSL 1.10/1.20: the vertex shader must write what the fragment shader reads.
   auto vs = stage(fe::Stage::Vertex, "v.vert", "varying vec4 a;\nvoid main() { gl_Position = gl_Vertex; }\n");
   auto fs = stage(fe::Stage::Fragment, "f.frag", "varying vec4 a;\nvoid main() { gl_FragColor = a; }\n");
   ASSERT_TRUE(vs && fs);
-  EXPECT_TRUE(fe::link(vs.get(), fs.get()).ok()) << fe::link(vs.get(), fs.get()).log();
+  fe::LinkResult r = fe::link(vs.get(), fs.get());
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.log().find("not written by the vertex shader (v.vert:1)"), std::string::npos) << r.log();
+}
+
+TEST(Link, VertexShaderMustWriteGlPosition) {
+  auto vs = stage(fe::Stage::Vertex, "v.vert", "void main() { gl_FrontColor = vec4(1.0); }\n");
+  ASSERT_TRUE(vs);
+  fe::LinkResult r = fe::link(vs.get(), nullptr);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.log().find("gl_Position"), std::string::npos) << r.log();
+}
+
+TEST(Link, CompileOnlyAcceptsAUnitWithoutMain) {
+  fe::Options o;
+  o.compileOnly = true;
+  auto r = fe::compile(fe::Stage::Fragment, {{"helper.frag", "vec4 color() { return vec4(1.0); }\n"}}, o);
+  ASSERT_TRUE(r.ok()) << r.log();
+  EXPECT_TRUE(r.shader->spirv.empty());
+  auto bad = fe::compile(fe::Stage::Fragment, {{"helper.frag", "vec4 color() { return vec4(1.0) }\n"}}, o);
+  EXPECT_FALSE(bad.ok());
 }
 
 TEST(Link, VaryingTypeMismatch) {

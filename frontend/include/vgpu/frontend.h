@@ -135,6 +135,10 @@ struct Options {
   // Keep OpLine/OpSource (with the source text) and OpName. NonSemantic.Shader.DebugInfo.100 is not
   // requested: glslang 12's generator crashes emitting it for intermediates parsed without a SPIR-V target.
   bool debugInfo = true;
+  // Parse and check the units without linking them into a stage: what glCompileShader does for
+  // one unit, which may lack main() or call functions another unit defines. The result has no
+  // SPIR-V and an empty interface; LinkProgram compiles the units together.
+  bool compileOnly = false;
 };
 
 struct CompileResult {

@@ -137,7 +137,11 @@ void Context::CompileShader(GLuint id) {
   std::string text;
   for (const std::string& part : s->strings) text += part;
   fe::Stage stage = s->type == GL_VERTEX_SHADER ? fe::Stage::Vertex : fe::Stage::Fragment;
-  fe::CompileResult r = fe::compile(stage, {fe::Source{std::string(fe::stageName(stage)) + " shader", text, 1}});
+  // glCompileShader checks one unit on its own; LinkProgram compiles a stage's units together.
+  fe::Options options;
+  options.compileOnly = true;
+  fe::CompileResult r =
+      fe::compile(stage, {fe::Source{std::string(fe::stageName(stage)) + " shader", text, 1}}, options);
   s->compiled = r.ok();
   s->log = r.log();
   s->shader = r.shader;
@@ -219,13 +223,14 @@ namespace {
 
 // The GLSL of every compilation unit attached for one stage, linked as one stage.
 std::shared_ptr<const fe::Shader> linkStage(const std::vector<const ShaderObject*>& objects, std::string* log) {
-  if (objects.size() == 1) return objects[0]->shader;
   std::vector<fe::Source> units;
   fe::Stage stage = objects[0]->type == GL_VERTEX_SHADER ? fe::Stage::Vertex : fe::Stage::Fragment;
   for (size_t i = 0; i < objects.size(); ++i) {
     std::string text;
     for (const std::string& part : objects[i]->strings) text += part;
-    units.push_back({std::string(fe::stageName(stage)) + " shader " + std::to_string(i + 1), text, 1});
+    std::string name = std::string(fe::stageName(stage)) + " shader";
+    if (objects.size() > 1) name += " " + std::to_string(i + 1);
+    units.push_back({name, text, 1});
   }
   fe::CompileResult r = fe::compile(stage, units);
   *log += r.log();
