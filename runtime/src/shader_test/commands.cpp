@@ -48,7 +48,9 @@ GLenum Interpreter::enumName(Cursor& c, const char* what) {
 
 void Interpreter::expectEnd(Cursor& c) {
   c.skipTuplePunctuation();
-  if (!c.atEnd()) error("unexpected text '" + std::string(c.rest()) + "' at the end of the command");
+  // shader_runner reads what it needs and ignores the rest; corpus tests rely on that (extra
+  // components, trailing comments), so the rest is only worth a warning.
+  if (!c.atEnd() && c.rest()[0] != '#') warning("ignored text at the end of the command: '" + std::string(c.rest()) + "'");
 }
 
 void Interpreter::checkGLError(const char* call) {
@@ -92,7 +94,14 @@ void Interpreter::uniform(Cursor& c) {
         v.resize(n, zero);
         return v;
       }
-      if (!parse(&x)) error("bad value '" + std::string(c.rest()) + "' for uniform " + name + " of type " + type);
+      if (!parse(&x)) {
+        if (i == 0) error("bad value '" + std::string(c.rest()) + "' for uniform " + name + " of type " + type);
+        // shader_runner stops at the first text that is not a number, as here.
+        warning("uniform " + name + " of type " + type + ": read " + std::to_string(i) + " of " + std::to_string(n) +
+                " values, stopping at '" + std::string(c.rest()) + "'; the rest are 0");
+        v.resize(n, zero);
+        return v;
+      }
       v.push_back(x);
     }
     return v;

@@ -98,6 +98,24 @@ void Interpreter::texture(Cursor& c) {
     gl_.Enable(glc::TEXTURE_2D);
     return;
   }
+  if (c.keyword("miptree")) {
+    // 8x8 with its three smaller levels, each one solid: red, green, blue, white.
+    int unit = integer(c, "a texture unit");
+    expectEnd(c);
+    bindNew(unit, glc::TEXTURE_2D);
+    basicParams(glc::TEXTURE_2D, glc::CLAMP_TO_EDGE);
+    gl_.TexParameteri(glc::TEXTURE_2D, glc::TEXTURE_MIN_FILTER, static_cast<GLint>(glc::NEAREST_MIPMAP_NEAREST));
+    const float* wheel[4] = {kRed, kGreen, kBlue, kWhite};
+    for (int level = 0; level < 4; ++level) {
+      int size = 8 >> level;
+      std::vector<float> img(static_cast<size_t>(size) * size * 4);
+      for (int i = 0; i < size * size; ++i) std::memcpy(&img[static_cast<size_t>(i) * 4], wheel[level], 16);
+      gl_.TexImage(glc::TEXTURE_2D, level, static_cast<GLint>(glc::RGBA), size, size, 1, 0, glc::RGBA, glc::FLOAT,
+                   img.data());
+    }
+    gl_.Enable(glc::TEXTURE_2D);
+    return;
+  }
   if (c.keyword("checkerboard")) {
     int unit = integer(c, "a texture unit");
     int level = integer(c, "a mipmap level");
