@@ -2,6 +2,7 @@ add_library(vgpu_raster
   src/clip.cpp
   src/fragment_ops.cpp
   src/framebuffer.cpp
+  src/lines_points.cpp
   src/pipeline.cpp
   src/primitives.cpp
   src/resolve.cpp

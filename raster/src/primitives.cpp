@@ -233,10 +233,19 @@ void buildPrimitives(DrawContext& ctx, PrimitiveMode mode, const Vertices& verti
       break;
     case PrimitiveMode::Quads:
       // Quads ignore the provoking-vertex convention: the last vertex is always provoking.
-      // Split along v1-v3; edge flags hide the diagonal in line mode.
+      // Split as Mesa's llvmpipe splits them: along v1-v3 under the first-vertex convention or
+      // when a varying is flat, else along v0-v2. Edge flags hide the diagonal in line mode.
       for (int i = 0; i + 3 < n; i += 4) {
-        fe->triangle(idx(i), idx(i + 1), idx(i + 3), idx(i + 3), 0b101);
-        fe->triangle(idx(i + 1), idx(i + 2), idx(i + 3), idx(i + 3), 0b011);
+        if (first) {
+          fe->triangle(idx(i + 3), idx(i), idx(i + 1), idx(i + 3), 0b011);
+          fe->triangle(idx(i + 3), idx(i + 1), idx(i + 2), idx(i + 3), 0b110);
+        } else if (!ctx.flatVaryings.empty()) {
+          fe->triangle(idx(i), idx(i + 1), idx(i + 3), idx(i + 3), 0b101);
+          fe->triangle(idx(i + 1), idx(i + 2), idx(i + 3), idx(i + 3), 0b011);
+        } else {
+          fe->triangle(idx(i), idx(i + 1), idx(i + 2), idx(i + 3), 0b011);
+          fe->triangle(idx(i), idx(i + 2), idx(i + 3), idx(i + 3), 0b110);
+        }
       }
       break;
     case PrimitiveMode::QuadStrip:

@@ -104,7 +104,7 @@ TEST(Faces, PolygonModeLineDrawsQuadOutlineWithoutDiagonal) {
   at(2.5f, 2.5f), at(12.5f, 2.5f), at(12.5f, 12.5f), at(2.5f, 12.5f);
   Vertices v = m.vertices();
   DrawStats s = p.draw(fb, st, PrimitiveMode::Quads, v, nullptr, 4, solid(1, 1, 1));
-  EXPECT_EQ(s.fragments, 40u);
+  EXPECT_EQ(s.fragments, 39u);  // the outline's top-left corner is not drawn, as on Mesa (see Modes tests)
   EXPECT_EQ(pixel8(fb, 7, 7)[0], 0);  // no diagonal
   EXPECT_EQ(pixel8(fb, 2, 7)[0], 255);
   st.polygonModeFront = PolygonMode::Point;

@@ -153,10 +153,15 @@ TEST(Modes, LineStripAndLoopDrawEachPixelOnce) {
   Mesh m = windowMesh(16, 16, {{2.5f, 2.5f}, {10.5f, 2.5f}, {10.5f, 10.5f}, {2.5f, 10.5f}});
   Hits strip = drawCount(16, 16, PrimitiveMode::LineStrip, m);
   EXPECT_EQ(strip.total(), 24);
+  // Mesa's llvmpipe leaves out the corner (2, 10): the closing edge ends there and the left edge,
+  // a y-major line starting downwards exactly on that pixel centre, does not draw its first pixel.
   Hits loop = drawCount(16, 16, PrimitiveMode::LineLoop, m);
-  EXPECT_EQ(loop.total(), 32);
+  EXPECT_EQ(loop.total(), 31);
   for (int v : loop.n) EXPECT_LE(v, 1);
   EXPECT_EQ(loop.at(2, 6), 1);
+  EXPECT_EQ(loop.at(2, 10), 0);
+  EXPECT_EQ(loop.at(2, 2), 1);
+  EXPECT_EQ(loop.at(10, 10), 1);
   EXPECT_EQ(strip.at(2, 6), 0);
   Hits lines = drawCount(16, 16, PrimitiveMode::Lines, m);
   EXPECT_EQ(lines.total(), 16);
