@@ -3,6 +3,7 @@ add_executable(raster_tests
   faces_test.cpp
   framebuffer_test.cpp
   fragment_ops_test.cpp
+  mesa_rules_test.cpp
   modes_test.cpp
   pipeline_test.cpp
   triangle_test.cpp
