@@ -70,7 +70,7 @@ LinkResult link(const Shader* vs, const Shader* fs) {
         if (o.name == in.name) out = &o;
       // Mesa's rule for GLSL before 1.30: a varying the fragment stage reads must be written
       // (statically assigned) by the vertex stage, not only declared there.
-      if (!out || !out->variableId) {
+      if (!out || !out->written) {
         r.diagnostics.push_back(linkError(*fs, in.name,
                                           "varying '" + in.name + "' is read by the " + where(*fs, in.name) +
                                               " but " + (out ? "not written" : "not declared") + " by the " +

@@ -3,6 +3,7 @@
 // (see frontend.h) that the VM uses for the same variables.
 #include <algorithm>
 #include <cstring>
+#include <map>
 #include <set>
 
 #include "passes.h"
@@ -185,10 +186,25 @@ void addVariable(const Module& m, uint32_t id, uint32_t pointee, const std::stri
   out->push_back(v);
 }
 
+// Output variables some instruction stores to (through any access chain).
+std::set<uint32_t> storedVariables(const Module& m) {
+  std::map<uint32_t, uint32_t> root;  // pointer id -> variable id
+  std::set<uint32_t> stored;
+  for (const Inst& in : m.insts) {
+    if (in.op == spv::OpVariable) root[in.operand(1)] = in.operand(1);
+    if ((in.op == spv::OpAccessChain || in.op == spv::OpInBoundsAccessChain) && root.count(in.operand(2)))
+      root[in.operand(1)] = root[in.operand(2)];
+    if ((in.op == spv::OpStore || in.op == spv::OpCopyMemory) && root.count(in.operand(0)))
+      stored.insert(root[in.operand(0)]);
+  }
+  return stored;
+}
+
 }  // namespace
 
 void reflect(const Module& m, Stage stage, Interface* iface) {
   (void)stage;
+  const std::set<uint32_t> stored = storedVariables(m);
   std::set<std::string> read, written;
   for (const Inst& in : m.insts) {
     if (in.op == spv::OpKill) iface->usesDiscard = true;
@@ -230,12 +246,15 @@ void reflect(const Module& m, Stage stage, Interface* iface) {
         auto mn = m.memberNames.find({pointee, uint32_t(i - 1)});
         std::string member = mn != m.memberNames.end() ? mn->second : name + "." + std::to_string(i - 1);
         addVariable(m, id, t->operand(i), member, true, list);
-        if (member.rfind("gl_", 0) == 0) used.insert(member);
+        list->back().written = stored.count(id) > 0;
+        if (member.rfind("gl_", 0) == 0 && (storage == spv::StorageClassInput || stored.count(id)))
+          used.insert(member);
       }
       continue;
     }
     addVariable(m, id, pointee, name, builtin, list);
-    if (builtin) used.insert(name);
+    list->back().written = stored.count(id) > 0;
+    if (builtin && (storage == spv::StorageClassInput || stored.count(id))) used.insert(name);
     uint32_t b = 0;
     if (m.hasDecoration(id, spv::DecorationBuiltIn, &b) && b == spv::BuiltInFragDepth) iface->writesDepth = true;
   }

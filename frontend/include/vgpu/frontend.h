@@ -83,6 +83,7 @@ struct Variable {
   bool builtin = false;     // gl_Vertex, gl_FrontColor, gl_TexCoord, ...
   bool flat = false;
   bool invariant = false;
+  bool written = false;     // outputs: statically assigned somewhere in the stage
 };
 
 // The flattened layout rule shared with vm/: a variable's value is a sequence
