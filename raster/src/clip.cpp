@@ -20,13 +20,14 @@ void lerp(const VertexLayout& layout, const float* a, const float* b, float t, f
   for (int k = 0, n = layout.stride(); k < n; ++k) out[k] = a[k] + (b[k] - a[k]) * t;
 }
 
-void addPlane(ClipPlanes& p, float a, float b, float c, float d, bool guard = false) {
+void addPlane(ClipPlanes& p, float a, float b, float c, float d, bool guard = false, bool view = false) {
   p.coef[p.count][0] = a;
   p.coef[p.count][1] = b;
   p.coef[p.count][2] = c;
   p.coef[p.count][3] = d;
   p.distance[p.count] = -1;
   if (guard) p.guardMask |= 1u << p.count;
+  if (view) p.viewMask |= 1u << p.count;
   ++p.count;
 }
 
@@ -48,6 +49,10 @@ ClipPlanes makeClipPlanes(const DrawState& st, const VertexLayout& layout) {
   addPlane(p, 1, 0, 0, float((kGuardBand + cx) / hw), true);
   addPlane(p, 0, -1, 0, float((kGuardBand - cy) / hh), true);
   addPlane(p, 0, 1, 0, float((kGuardBand + cy) / hh), true);
+  addPlane(p, -1, 0, 0, 1, false, true);
+  addPlane(p, 1, 0, 0, 1, false, true);
+  addPlane(p, 0, -1, 0, 1, false, true);
+  addPlane(p, 0, 1, 0, 1, false, true);
   for (int i = 0; i < layout.numClip; ++i) {
     if (!(st.clipDistanceMask & (1u << i))) continue;
     p.distance[p.count] = i;
@@ -110,7 +115,7 @@ bool clipLine(const ClipPlanes& planes, uint32_t mask, const VertexLayout& layou
     if (!(t0 <= t1)) return false;
   }
   const int stride = layout.stride();
-  float na[6 + kMaxClipDistances + 1 + Pipeline::kMaxVaryings], nb[6 + kMaxClipDistances + 1 + Pipeline::kMaxVaryings];
+  float na[5 + kMaxClipDistances + Pipeline::kMaxVaryings], nb[5 + kMaxClipDistances + Pipeline::kMaxVaryings];
   lerp(layout, a, b, t0, na);
   lerp(layout, a, b, t1, nb);
   std::memcpy(a, na, stride * sizeof(float));

@@ -76,9 +76,12 @@ struct DrawContext {
 // indices of clip distances. A vertex is inside a plane when its distance is >= 0.
 struct ClipPlanes {
   int count = 0;
-  float coef[6 + kMaxClipDistances][4];
-  int distance[6 + kMaxClipDistances];  // -1: use coef
-  uint32_t guardMask = 0;  // planes that are the x/y guard band
+  float coef[10 + kMaxClipDistances][4];
+  int distance[10 + kMaxClipDistances];  // -1: use coef
+  uint32_t guardMask = 0;  // the x/y guard band: polygons clip against it (the viewport scissors them)
+  uint32_t viewMask = 0;   // the x/y view volume: lines and points clip against it, as on Mesa
+  uint32_t polygonPlanes() const { return ~viewMask; }
+  uint32_t linePlanes() const { return ~guardMask; }
 };
 ClipPlanes makeClipPlanes(const DrawState& st, const VertexLayout& layout);
 uint32_t outcode(const ClipPlanes& planes, const VertexLayout& layout, const float* rec);

@@ -15,7 +15,7 @@ namespace vgpu::raster::detail {
 namespace {
 
 constexpr int kMaxRecord = 5 + kMaxClipDistances + Pipeline::kMaxVaryings;
-constexpr int kMaxPolyVerts = 3 + 6 + kMaxClipDistances + 2;
+constexpr int kMaxPolyVerts = 3 + 10 + kMaxClipDistances + 2;
 
 // Edge flags of a triangle from a split quad or polygon: bit i = edge from vertex i to i+1 is
 // an edge of the original polygon (drawn in line mode; its first vertex is drawn in point mode).
@@ -73,19 +73,22 @@ class FrontEnd {
 
   void point(uint32_t a) {
     ++stats_.primitives;
-    pointRecord(rec(a), codes_[a], true, 0.0);
+    pointRecord(rec(a), codes_[a] & planes_.linePlanes(), true, 0.0);
   }
 
   void line(uint32_t a, uint32_t b, uint32_t provoking) {
     ++stats_.primitives;
-    lineRecords(rec(a), rec(b), codes_[a], codes_[b], rec(provoking), true, 0.0);
+    lineRecords(rec(a), rec(b), codes_[a] & planes_.linePlanes(), codes_[b] & planes_.linePlanes(), rec(provoking), true,
+                0.0);
   }
 
   void triangle(uint32_t a, uint32_t b, uint32_t c, uint32_t provoking, uint8_t edges = kAllEdges) {
     ++stats_.primitives;
     const float* r[3] = {rec(a), rec(b), rec(c)};
+    // Facing, culling and polygon mode come first: filled polygons clip against the guard band,
+    // their lines and points (polygon mode) against the view volume.
     uint32_t code[3] = {codes_[a], codes_[b], codes_[c]};
-    if (code[0] & code[1] & code[2]) return;  // all outside one plane
+    if (code[0] & code[1] & code[2] & planes_.polygonPlanes()) return;  // all outside one plane
     // Facing from the clip-space determinant: its sign is the window-space winding of whatever
     // part survives clipping, even when some w < 0.
     double det = 0.0;
@@ -125,9 +128,10 @@ class FrontEnd {
     for (int i = 0; i < 3; ++i) {
       if (!(edges & (1u << i))) continue;
       if (mode == PolygonMode::Line)
-        lineRecords(r[i], r[(i + 1) % 3], code[i], code[(i + 1) % 3], prov, front, zOffset);
+        lineRecords(r[i], r[(i + 1) % 3], code[i] & planes_.linePlanes(), code[(i + 1) % 3] & planes_.linePlanes(),
+                    prov, front, zOffset);
       else
-        pointRecord(withFlat(r[i], prov, tmpA_), code[i], front, zOffset);
+        pointRecord(withFlat(r[i], prov, tmpA_), code[i] & planes_.linePlanes(), front, zOffset);
     }
   }
 
@@ -146,7 +150,7 @@ class FrontEnd {
   void fill(const float* r[3], const uint32_t code[3], const float* prov, bool front) {
     const int stride = layout_.stride();
     const bool offset = st_.offsetFill;
-    uint32_t clipMask = code[0] | code[1] | code[2];
+    uint32_t clipMask = (code[0] | code[1] | code[2]) & planes_.polygonPlanes();
     float* poly = poly_;
     for (int i = 0; i < 3; ++i) std::memcpy(poly + i * stride, withFlat(r[i], prov, tmpA_), stride * sizeof(float));
     if (clipMask == 0) {
@@ -173,8 +177,8 @@ class FrontEnd {
   }
 
   void pointRecord(const float* r, uint32_t code, bool front, double zOffset) {
-    // A point goes when its centre is outside a plane; x/y only by the guard band, so wide
-    // points at the window's edge keep their visible part (as Mesa draws them).
+    // A point goes when its centre is outside a plane (the view volume included); a wide point
+    // near the edge keeps its part outside the viewport, as on Mesa.
     if (code) return;
     ++stats_.rasterized;
     setupPoint(ctx_, sp_, layout_, r, front, zOffset);
