@@ -14,14 +14,6 @@ struct Executor::State {
   bool dirty = false;  // an aborted run left pending masks behind
 };
 
-void copyMasked(State& s, uint32_t* __restrict d, const uint32_t* __restrict a, uint32_t n) {
-  if (s.full) {
-    std::memcpy(d, a, size_t(n) * W * 4);
-    return;
-  }
-  apply(s, d, n, [&](uint32_t k) { return a[k]; });
-}
-
 namespace {
 
 std::string where(const Module& m, uint32_t src) {

@@ -4,6 +4,8 @@
 #include <bit>
 #include <cstdint>
 #include <cstring>
+#include <map>
+#include <tuple>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -206,6 +208,18 @@ inline void apply(State& s, T* __restrict d, uint32_t n, F f) {
   }
 }
 
+// Writes lane-uniform words u[0..n) to every lane of d's n components.
+inline void broadcastMasked(State& s, uint32_t* __restrict d, const uint32_t* __restrict u, uint32_t n) {
+  for (uint32_t c = 0; c < n; c++) {
+    uint32_t v = u[c];
+    uint32_t* __restrict dc = d + c * W;
+    if (s.full)
+      for (uint32_t l = 0; l < W; l++) dc[l] = v;
+    else
+      for (uint32_t l = 0; l < W; l++) dc[l] = s.lm[l] ? v : dc[l];
+  }
+}
+
 // Lowering interface the per-family files use.
 struct SpvInst {
   uint32_t op;
@@ -230,7 +244,14 @@ struct Lowerer {
   std::vector<std::string> errors;
   std::vector<std::string> unsupported;
   std::unordered_map<uint32_t, std::vector<uint32_t>> constWords;  // id -> flat constant words
-  std::vector<uint32_t> scalarConst;  // helper for constant lookups
+  // Load forwarding inside one block: (variable, offset, count) -> the register that
+  // holds its current contents (a stored value or an earlier load). Loads of ids used
+  // only in their own block then reuse that register instead of copying.
+  std::map<std::tuple<int32_t, uint32_t, uint32_t>, uint32_t> fwd;
+  std::vector<uint8_t> blockLocal;  // id -> used only inside its defining block
+  void forgetVar(int32_t var) {
+    for (auto it = fwd.begin(); it != fwd.end();) it = std::get<0>(it->first) == var ? fwd.erase(it) : std::next(it);
+  }
 
   uint32_t reg(uint32_t id) const { return id < m.regOf.size() ? m.regOf[id] : kNone; }
   const TypeInfo& type(uint32_t typeIndex) const { return m.types[typeIndex]; }
@@ -279,7 +300,14 @@ std::string glslName(uint32_t inst);
 bool emitLoad(Lowerer& L, uint32_t ptr, uint32_t dst);
 bool emitStore(Lowerer& L, uint32_t ptr, uint32_t value);
 
-// Runtime helpers shared by handlers.
-void copyMasked(State& s, uint32_t* __restrict d, const uint32_t* __restrict a, uint32_t n);
+// Copies n components (n*W words) under the current mask. Inline: the common
+// sizes (1-4 components) are a few vector moves, cheaper than a memcpy call.
+inline void copyMasked(State& s, uint32_t* __restrict d, const uint32_t* __restrict a, uint32_t n) {
+  if (s.full) {
+    for (uint32_t k = 0; k < n * W; k++) d[k] = a[k];
+    return;
+  }
+  apply(s, d, n, [&](uint32_t k) { return a[k]; });
+}
 
 }  // namespace vgpu::vm

@@ -173,9 +173,36 @@ void Loader::lowerFunction(uint32_t fi) {
     m.edges.push_back(e);
     return uint32_t(m.edges.size() - 1);
   };
+  // Which ids are used only inside the block that defines them (operands that are
+  // literals may look like ids: that only makes the answer more conservative).
+  L->blockLocal.assign(m.bound, 0);
+  {
+    std::vector<int32_t> defBlock(m.bound, -1);
+    for (uint32_t b = 0; b < rf.blocks.size(); b++)
+      for (size_t i = rf.blocks[b].begin; i < rf.blocks[b].end; i++) {
+        bool hasRes = false, hasType = false;
+        spv::HasResultAndType(spv::Op(insts[i].op), &hasRes, &hasType);
+        if (hasRes && hasType) {
+          defBlock[insts[i].w[2]] = int32_t(b);
+          L->blockLocal[insts[i].w[2]] = 1;
+        }
+      }
+    for (uint32_t b = 0; b < rf.blocks.size(); b++)
+      for (size_t i = rf.blocks[b].begin; i <= rf.blocks[b].end && i < insts.size(); i++) {
+        const SpvInst& in = insts[i];
+        bool hasRes = false, hasType = false;
+        spv::HasResultAndType(spv::Op(in.op), &hasRes, &hasType);
+        uint32_t first = 1 + (hasType ? 1 : 0) + (hasRes ? 1 : 0);
+        for (uint32_t k = first; k < in.n; k++) {
+          uint32_t id = in.w[k];
+          if (id < m.bound && defBlock[id] >= 0 && (defBlock[id] != int32_t(b) || in.op == spv::OpPhi)) L->blockLocal[id] = 0;
+        }
+      }
+  }
   for (uint32_t k = 0; k < order.size(); k++) {
     const RawBlock& rb = rf.blocks[order[k]];
     uint32_t bi = F.blockBegin + k;
+    L->fwd.clear();
     m.blocks[bi].first = uint32_t(m.code.size());
     uint32_t loc = 0;
     if (rb.end == 0) {
@@ -249,6 +276,7 @@ void Loader::lowerFunction(uint32_t fi) {
         call.src = L->curSrc;
         m.calls.push_back(std::move(ci));
         m.code.push_back(call);
+        L->fwd.clear();  // the callee may write any variable
         continue;
       }
       if (!lowerAny(*L, in)) L->unsupportedOp(opName(in.op));

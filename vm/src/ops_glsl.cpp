@@ -107,8 +107,9 @@ I1(FindSMsb, u32, findSMsb(x))
 
 void hLength(State& s, const Insn& i) {
   const float* a = R<float>(s, i.a);
-  float acc[W] = {};
-  for (u32 c = 0; c < i.n; c++)
+  float acc[W];
+  for (u32 l = 0; l < W; l++) acc[l] = a[l] * a[l];
+  for (u32 c = 1; c < i.n; c++)
     for (u32 l = 0; l < W; l++) acc[l] += a[c * W + l] * a[c * W + l];
   apply(s, R<float>(s, i.d), 1, [&](u32 l) { return std::sqrt(acc[l]); });
 }
@@ -116,8 +117,9 @@ void hLength(State& s, const Insn& i) {
 void hDistance(State& s, const Insn& i) {
   const float* a = R<float>(s, i.a);
   const float* b = R<float>(s, i.b);
-  float acc[W] = {};
-  for (u32 c = 0; c < i.n; c++)
+  float acc[W];
+  for (u32 l = 0; l < W; l++) acc[l] = (a[l] - b[l]) * (a[l] - b[l]);
+  for (u32 c = 1; c < i.n; c++)
     for (u32 l = 0; l < W; l++) {
       float t = a[c * W + l] - b[c * W + l];
       acc[l] += t * t;
@@ -127,8 +129,9 @@ void hDistance(State& s, const Insn& i) {
 
 void hNormalize(State& s, const Insn& i) {
   const float* a = R<float>(s, i.a);
-  float inv[W] = {};
-  for (u32 c = 0; c < i.n; c++)
+  float inv[W];
+  for (u32 l = 0; l < W; l++) inv[l] = a[l] * a[l];
+  for (u32 c = 1; c < i.n; c++)
     for (u32 l = 0; l < W; l++) inv[l] += a[c * W + l] * a[c * W + l];
   for (u32 l = 0; l < W; l++) inv[l] = 1.0f / std::sqrt(inv[l]);
   apply(s, R<float>(s, i.d), i.n, [&](u32 k) { return a[k] * inv[k % W]; });
@@ -151,8 +154,9 @@ void hCross(State& s, const Insn& i) {
 void hReflect(State& s, const Insn& i) {
   const float* I = R<float>(s, i.a);
   const float* N = R<float>(s, i.b);
-  float d[W] = {};
-  for (u32 c = 0; c < i.n; c++)
+  float d[W];
+  for (u32 l = 0; l < W; l++) d[l] = N[l] * I[l];
+  for (u32 c = 1; c < i.n; c++)
     for (u32 l = 0; l < W; l++) d[l] += N[c * W + l] * I[c * W + l];
   apply(s, R<float>(s, i.d), i.n, [&](u32 k) { return I[k] - 2.0f * d[k % W] * N[k]; });
 }
@@ -161,8 +165,9 @@ void hRefract(State& s, const Insn& i) {
   const float* I = R<float>(s, i.a);
   const float* N = R<float>(s, i.b);
   const float* eta = R<float>(s, i.c);
-  float d[W] = {}, kk[W], f[W];
-  for (u32 c = 0; c < i.n; c++)
+  float d[W], kk[W], f[W];
+  for (u32 l = 0; l < W; l++) d[l] = N[l] * I[l];
+  for (u32 c = 1; c < i.n; c++)
     for (u32 l = 0; l < W; l++) d[l] += N[c * W + l] * I[c * W + l];
   for (u32 l = 0; l < W; l++) {
     kk[l] = 1.0f - eta[l] * eta[l] * (1.0f - d[l] * d[l]);
@@ -178,8 +183,9 @@ void hFaceForward(State& s, const Insn& i) {
   const float* N = R<float>(s, i.a);
   const float* I = R<float>(s, i.b);
   const float* Nr = R<float>(s, i.c);
-  float d[W] = {};
-  for (u32 c = 0; c < i.n; c++)
+  float d[W];
+  for (u32 l = 0; l < W; l++) d[l] = Nr[l] * I[l];
+  for (u32 c = 1; c < i.n; c++)
     for (u32 l = 0; l < W; l++) d[l] += Nr[c * W + l] * I[c * W + l];
   apply(s, R<float>(s, i.d), i.n, [&](u32 k) { return d[k % W] < 0.0f ? N[k] : -N[k]; });
 }

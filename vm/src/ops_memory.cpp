@@ -15,15 +15,23 @@ using i32 = int32_t;
 // Static: a = variable, b = scalar offset.
 void hLoadS(State& s, const Insn& i) { copyMasked(s, R<u32>(s, i.d), s.varMem[i.a] + i.b * W, i.n); }
 
-void hLoadSU(State& s, const Insn& i) {
-  const u32* u = s.uniMem[i.a] + i.b;
-  apply(s, R<u32>(s, i.d), i.n, [&](u32 k) { return u[k / W]; });
-}
+void hLoadSU(State& s, const Insn& i) { broadcastMasked(s, R<u32>(s, i.d), s.uniMem[i.a] + i.b, i.n); }
 
 void gather(State& s, const Insn& i, i32 var, const i32* off) {
   u32* d = R<u32>(s, i.d);
   if (s.m->vars[var].storage == Storage::Uniform) {
     const u32* u = s.uniMem[var];
+    // Indices into uniforms are usually lane-uniform (loop counters): broadcast then.
+    i32 o0 = off[std::countr_zero(s.mask | (LaneMask(1) << (W - 1)))];
+    i32 diff = 0;
+    if (s.full)
+      for (u32 l = 0; l < W; l++) diff |= off[l] ^ o0;
+    else
+      for (u32 l = 0; l < W; l++) diff |= (off[l] ^ o0) & s.lm[l];
+    if (!diff) {
+      broadcastMasked(s, d, u + o0, i.n);
+      return;
+    }
     apply(s, d, i.n, [&](u32 k) { return u[u32(off[k % W]) + k / W]; });
   } else {
     const u32* mem = s.varMem[var];
@@ -91,6 +99,12 @@ bool emitStore(Lowerer& L, uint32_t ptr, uint32_t v) {
   if (ptr >= L.m.ptrs.size() || L.m.ptrs[ptr].var < 0 || L.m.ptrs[ptr].uniform) return false;
   const Ptr& p = L.m.ptrs[ptr];
   uint32_t n = L.type(p.pointee).scalars;
+  if (p.kind == Ptr::Param) {
+    L.fwd.clear();  // the variable is only known at run time
+  } else {
+    L.forgetVar(p.var);
+    if (p.kind == Ptr::Static) L.fwd[{p.var, p.off, n}] = v;
+  }
   if (p.kind == Ptr::Static) L.emit(hStoreS, 0, uint32_t(p.var), p.off, v, n);
   else L.emit(p.kind == Ptr::Dynamic ? hStoreD : hStoreP, 0, uint32_t(p.var), p.offReg, v, n);
   return true;
@@ -111,9 +125,23 @@ bool lowerMemory(Lowerer& L, const SpvInst& in) {
     return p.kind != Ptr::Param && m.vars[p.var].builtIn == BuiltIn::FragDepth;
   };
   switch (Op(in.op)) {
-    case OpLoad:
-      if (ptrOf(w[3])) emitLoad(L, w[3], L.r(w[2]));
+    case OpLoad: {
+      const Ptr* p = ptrOf(w[3]);
+      if (!p) return true;
+      if (p->kind == Ptr::Static) {
+        auto key = std::make_tuple(p->var, p->off, L.type(p->pointee).scalars);
+        auto it = L.fwd.find(key);
+        if (it != L.fwd.end() && w[2] < L.blockLocal.size() && L.blockLocal[w[2]]) {
+          m.regOf[w[2]] = it->second;
+          return true;
+        }
+        emitLoad(L, w[3], L.r(w[2]));
+        L.fwd[key] = L.r(w[2]);
+        return true;
+      }
+      emitLoad(L, w[3], L.r(w[2]));
       return true;
+    }
     case OpStore: {
       const Ptr* p = ptrOf(w[1]);
       if (!p) return true;
