@@ -1,5 +1,9 @@
 // The debug hook: source locations, call stacks, values by name, trace recording, abort.
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
 
 #include "vm_test_util.h"
 
@@ -121,4 +125,51 @@ void main() { gl_FragColor = vec4(s.a, float(s.b), m[1][0]); }
   r.uniform("m", {1, 2, 3, 4});
   auto mv = r.exec().variableValue(p->findVariable("m", vgpu::vm::Storage::Uniform));
   EXPECT_EQ(vgpu::vm::formatValue(*p, mv, 0), "mat2x2(vec2(1, 2), vec2(3, 4))");
+}
+
+TEST(VmDebug, NonSemanticDebugInfoLocations) {
+  // The frontend does not emit NonSemantic.Shader.DebugInfo.100 (glslang crashes on the
+  // legacy path); glslangValidator does for #version 450, which exercises DebugLine.
+  const char* src =
+      "#version 450\n"
+      "layout(location=0) in float k;\n"
+      "layout(location=0) out vec4 color;\n"
+      "float twice(float x) {\n"
+      "  float y = x * 2.0;\n"
+      "  return y;\n"
+      "}\n"
+      "void main() {\n"
+      "  float acc = 1.0;\n"
+      "  for (int i = 0; i < 3; i++) acc = acc + twice(k);\n"
+      "  color = vec4(acc);\n"
+      "}\n";
+  std::string dir = ::testing::TempDir();
+  std::string frag = dir + "/vm_ns.frag", spv = dir + "/vm_ns.spv";
+  {
+    std::ofstream(frag) << src;
+  }
+  std::string cmd = "glslangValidator -G -gVS -o " + spv + " " + frag + " > /dev/null 2>&1";
+  if (std::system(cmd.c_str()) != 0) GTEST_SKIP() << "glslangValidator unavailable";
+  std::ifstream in(spv, std::ios::binary);
+  std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::vector<uint32_t> words(bytes.size() / 4);
+  std::memcpy(words.data(), bytes.data(), words.size() * 4);
+  auto r = vgpu::vm::Program::load(words);
+  ASSERT_TRUE(r.ok()) << r.error;
+  vgpu::vm::Executor ex(r.program);
+  std::vector<float> k(kLanes, 2.0f), out(4 * kLanes);
+  ex.bindInput(r.program->findVariable("k", vgpu::vm::Storage::Input), k.data());
+  ex.bindOutput(r.program->findVariable("color", vgpu::vm::Storage::Output), out.data());
+  vgpu::vm::TraceRecorder trace;
+  auto res = ex.run(vgpu::vm::kAllLanes, 0, &trace);
+  ASSERT_TRUE(res.ok) << res.error;
+  EXPECT_FLOAT_EQ(out[3], 13.0f);
+  bool line5 = false, line11 = false;
+  for (const auto& s : trace.steps()) {
+    EXPECT_NE(s.location.file.find("vm_ns.frag"), std::string::npos) << s.location.file;
+    line5 |= s.location.line == 5 && s.callStack.size() == 2;
+    line11 |= s.location.line == 11;
+  }
+  EXPECT_TRUE(line5);
+  EXPECT_TRUE(line11);
 }

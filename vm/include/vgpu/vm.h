@@ -102,7 +102,7 @@ class Program {
   static LoadResult load(std::span<const uint32_t> spirv);
 
   Stage stage() const;
-  const std::vector<Variable>& variables() const;  // Input, Output, Uniform, Private, then Function ones
+  const std::vector<Variable>& variables() const;  // module-scope ones in module order, then Function ones
   const std::vector<TypeInfo>& types() const;
   const std::vector<FunctionInfo>& functions() const;  // [entryFunction()] is main
   int entryFunction() const;
