@@ -46,21 +46,28 @@ void setupTriangle(DrawContext& ctx, const SetupParams& sp, const VertexLayout& 
                  std::max({Y[0], Y[1], Y[2]}), sp.vpMinX, sp.vpMinY, sp.vpMaxX, sp.vpMaxY))
     return;
 
-  // Planes from the snapped positions, so interpolation agrees with coverage.
-  double x0 = double(X[0]) / kSubpixel, y0 = double(Y[0]) / kSubpixel;
-  double dx1 = double(X[1] - X[0]) / kSubpixel, dy1 = double(Y[1] - Y[0]) / kSubpixel;
-  double dx2 = double(X[2] - X[0]) / kSubpixel, dy2 = double(Y[2] - Y[0]) / kSubpixel;
-  double inv = 1.0 / (dx1 * dy2 - dx2 * dy1);
-  auto plane = [&](auto& out, double a0, double a1, double a2) {
+  // Planes from the exact (unsnapped) positions, as llvmpipe computes them: depth then agrees
+  // with Mesa to the unit even on steep slopes, where snapping would move it by hundreds.
+  double x0 = w[0].x, y0 = w[0].y;
+  double dx1 = w[1].x - x0, dy1 = w[1].y - y0;
+  double dx2 = w[2].x - x0, dy2 = w[2].y - y0;
+  double det = dx1 * dy2 - dx2 * dy1;
+  if (!(det != 0.0)) return;
+  double inv = 1.0 / det;
+  // Evaluated relative to the snapped first vertex, which float holds exactly.
+  const double xr = double(X[0]) / kSubpixel, yr = double(Y[0]) / kSubpixel;
+  auto plane = [&](auto& out, double a0, double a1, double a2, double bias = 0.0) {
     double da1 = a1 - a0, da2 = a2 - a0;
-    setPlane(out, a0, (da1 * dy2 - da2 * dy1) * inv, (da2 * dx1 - da1 * dx2) * inv);
+    double dadx = (da1 * dy2 - da2 * dy1) * inv, dady = (da2 * dx1 - da1 * dx2) * inv;
+    setPlane(out, a0 + bias + dadx * (xr - x0) + dady * (yr - y0), dadx, dady);
   };
-  p.x0 = float(x0);
-  p.y0 = float(y0);
+  p.x0 = float(xr);
+  p.y0 = float(yr);
   plane(p.z, w[0].z, w[1].z, w[2].z);
   if (offset) {
     double m = std::max(std::fabs(p.z[1]), std::fabs(p.z[2]));
-    p.z[0] = w[0].z + double(ctx.state->offsetFactor) * m + double(ctx.state->offsetUnits) / 16777215.0;
+    plane(p.z, w[0].z, w[1].z, w[2].z,
+          double(ctx.state->offsetFactor) * m + double(ctx.state->offsetUnits) / 16777215.0);
   }
   plane(p.iw, w[0].iw, w[1].iw, w[2].iw);
   plane(p.p1, 0.0, w[1].iw, 0.0);

@@ -144,9 +144,8 @@ TEST(Triangle, PerspectiveCorrectInterpolation) {
   int checked = 0;
   double wx[3], wy[3];
   for (int i = 0; i < 3; ++i) {
-    // Vertices snap to the sub-pixel grid; the reference uses the snapped positions.
-    wx[i] = std::round((ndc[i][0] + 1) * 16 * 256) / 256;
-    wy[i] = std::round((ndc[i][1] + 1) * 16 * 256) / 256;
+    wx[i] = (ndc[i][0] + 1) * 16;
+    wy[i] = (ndc[i][1] + 1) * 16;
   }
   double area = (wx[1] - wx[0]) * (wy[2] - wy[0]) - (wx[2] - wx[0]) * (wy[1] - wy[0]);
   for (int y = 0; y < 32; ++y)
