@@ -153,7 +153,9 @@ bool compileWithGlslang(Stage stage, const std::vector<Source>& sources, const O
   // Lines of a source that starts at line N of its file are padded with N-1
   // newlines, so every location glslang reports (and every OpLine) is a file line.
   std::vector<std::string> texts;
-  for (const Source& s : sources) texts.push_back(std::string(size_t(std::max(0, s.firstLine - 1)), '\n') + s.text);
+  for (const Source& s : sources)
+    texts.push_back(std::string(size_t(std::max(0, s.firstLine - 1)), '\n') +
+                    normalizeSource(s.text, options.defaultVersion));
 
   std::vector<std::unique_ptr<glslang::TShader>> shaders;
   bool parsed = true;

@@ -11,6 +11,10 @@ namespace vgpu::frontend {
 // Appends an error naming the file and line; returns false when the source is refused.
 bool checkSource(const Source& source, std::vector<Diagnostic>* diagnostics);
 
+// Rewrites spellings Mesa accepts and glslang refuses for old versions (line continuations,
+// `1.0f` before GLSL 1.20), keeping line numbers.
+std::string normalizeSource(const std::string& text, int defaultVersion);
+
 // Output of the glslang step: SPIR-V straight from GlslangToSpv, plus what only the AST knows.
 struct GlslangOutput {
   std::vector<uint32_t> spirv;

@@ -229,3 +229,17 @@ TEST(Frontend, NestedScopesCompile) {
                        "    do { float u = a; c = vec4(u); } while (false);\n  }\n  gl_Position = gl_Vertex;\n}\n");
   ASSERT_TRUE(r.ok()) << r.log();
 }
+
+TEST(Frontend, LineContinuationsAndFloatSuffixesAsMesaAcceptsThem) {
+  auto r = compileText(fe::Stage::Fragment,
+                       "#define RED \\\n  vec4(1.0f, 0.0, 0.0, 1.0)\n"
+                       "void main() { float h = 0x1f == 31 ? 2.5e1F : .5f; gl_FragColor = RED * h; }\n"
+                       "void broken() { float x = ; }\n",
+                       "cont.frag");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.diagnostics[0].line, 4) << "a continuation must not shift later lines: " << r.log();
+  auto ok = compileText(fe::Stage::Fragment,
+                        "#define RED \\\n  vec4(1.0f, 0.0, 0.0, 1.0)\n"
+                        "void main() { float h = 0x1f == 31 ? 2.5e1F : .5f; gl_FragColor = RED * h; }\n");
+  EXPECT_TRUE(ok.ok()) << ok.log();
+}
