@@ -142,6 +142,11 @@ struct BlendState {
 
 // Everything a draw needs besides vertices and the shader. Plain data: the caller keeps
 // one per context and passes it to each draw.
+//
+// Primitive assembly follows llvmpipe too: quads split along v0-v2 (v1-v3 under the
+// first-vertex convention or when a varying is flat) with the quad's last vertex provoking,
+// polygons fan around v0 with v0 provoking. Polygon edges use the top-left rule of y-down
+// memory order (in GL's y-up window coordinates: left and bottom edges own their centres).
 struct DrawState {
   // Transform. Viewport width/height > 0; depth range as glDepthRange (clamped to [0,1]).
   Rect viewport;
@@ -158,11 +163,14 @@ struct DrawState {
   float offsetFactor = 0.0f, offsetUnits = 0.0f;
   uint8_t clipDistanceMask = 0;  // bit i: clip against distance i (GL_CLIP_PLANEi / GL_CLIP_DISTANCEi)
 
-  // Lines and points.
-  float lineWidth = 1.0f;        // rounded to an integer >= 1 (non-antialiased lines)
-  float pointSize = 1.0f;        // used when the vertices carry no point size
-  bool pointSprite = false;      // GL_POINT_SPRITE: gl_PointCoord varies over the point
-  PointSpriteOrigin pointSpriteOrigin = PointSpriteOrigin::UpperLeft;
+  // Lines and points, rasterized as Mesa's llvmpipe does for a compatibility context: lines
+  // with GL's diamond-exit end pixels and an integer width (rounded, >= 1) along the minor
+  // axis; points without sprites as GL 2.1's integer squares; sprites as exact squares.
+  // Lines and points clip against the view volume, so wide ones spill past the viewport.
+  float lineWidth = 1.0f;
+  float pointSize = 1.0f;        // used when the vertices carry no point size; clamped to [1, 255]
+  bool pointSprite = false;      // GL_POINT_SPRITE
+  PointSpriteOrigin pointSpriteOrigin = PointSpriteOrigin::UpperLeft;  // of gl_PointCoord.t
 
   // Per-fragment operations, in GL order.
   bool scissorEnable = false;
