@@ -3,7 +3,9 @@ add_executable(vgpu_builtins_tests
   uniforms_test.cpp
   texture_format_test.cpp
   texture_sample_test.cpp
+  texture_targets_test.cpp
   ff_generator_test.cpp
+  lighting_reference_test.cpp
 )
 target_link_libraries(vgpu_builtins_tests PRIVATE vgpu_builtins GTest::gtest_main)
 if(TARGET vgpu_frontend)
