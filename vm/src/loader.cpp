@@ -3,6 +3,8 @@
 #define SPV_ENABLE_UTILITY_CODE
 #include <spirv/unified1/spirv.hpp>
 
+#include <spirv-tools/libspirv.hpp>
+
 #include <algorithm>
 
 #include "loader.h"
@@ -468,11 +470,22 @@ void Loader::assignRegisters() {
   }
 }
 
-LoadResult Program::load(std::span<const uint32_t> spirv) {
+LoadResult Program::load(std::span<const uint32_t> spirv, const LoadOptions& options) {
+  LoadResult r;
+  if (options.validate) {
+    spvtools::SpirvTools tools(SPV_ENV_OPENGL_4_5);
+    std::string msg;
+    tools.SetMessageConsumer([&](spv_message_level_t, const char*, const spv_position_t& pos, const char* m) {
+      if (msg.empty()) msg = "error: invalid SPIR-V (word " + std::to_string(pos.index) + "): " + m;
+    });
+    if (!tools.Validate(spirv.data(), spirv.size())) {
+      r.error = msg.empty() ? "error: invalid SPIR-V" : msg;
+      return r;
+    }
+  }
   Loader ld;
   ld.mod = std::make_unique<Program::Impl>();
   ld.L = std::make_unique<Lowerer>(Lowerer{*ld.mod, &ld.mod->code});
-  LoadResult r;
   if (ld.parse(spirv)) {
     ld.moduleLevel();
     if (ld.L->errors.empty()) {

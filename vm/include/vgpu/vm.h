@@ -94,12 +94,18 @@ struct SourceLocation {
 
 struct LoadResult;
 
+struct LoadOptions {
+  // Run SPIRV-Tools' validator (OpenGL 4.5 environment) first; the decoder relies on a
+  // valid module. Only skip it for modules validated already (frontend::compile output).
+  bool validate = true;
+};
+
 // A decoded module. Immutable after load; share it between threads freely.
 class Program {
  public:
   // Decodes one entry point (the first Vertex or Fragment one). Every opcode and
   // capability without a handler is reported ("unsupported: OpImageGather"), never skipped.
-  static LoadResult load(std::span<const uint32_t> spirv);
+  static LoadResult load(std::span<const uint32_t> spirv, const LoadOptions& options = {});
 
   Stage stage() const;
   const std::vector<Variable>& variables() const;  // module-scope ones in module order, then Function ones

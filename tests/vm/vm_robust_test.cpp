@@ -1,0 +1,90 @@
+// Bad input: mutated and truncated modules are rejected or, when still valid,
+// load and run without crashing; garbage gets a clear error.
+#include "vm_test_util.h"
+
+using namespace vmtest;
+
+namespace {
+
+const char* kShaders[] = {
+    R"(varying vec3 n; uniform vec3 lpos[3]; uniform sampler2D t;
+void main() {
+  vec3 c = normalize(n);
+  for (int i = 0; i < 3; i++) { if (c.x > 0.5) break; c += lpos[i] * texture2D(t, n.xy).xyz; }
+  if (c.y < 0.0) discard;
+  gl_FragColor = vec4(c, 1.0);
+})",
+    R"(uniform mat4 m; varying vec2 uv; attribute vec4 p;
+float f(inout float x) { x *= 2.0; return x > 1.0 ? x : -x; }
+void main() { float a = p.x; uv = vec2(f(a), a); gl_Position = m * p; })",
+};
+
+struct NullEnv : vgpu::vm::Environment {
+  void texture(const vgpu::vm::TextureRequest&) override {}
+};
+
+}  // namespace
+
+TEST(VmRobust, GarbageIsRejectedWithAMessage) {
+  std::vector<uint32_t> junk = {1, 2, 3};
+  auto r = vgpu::vm::Program::load(junk);
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(r.error.find("error"), std::string::npos) << r.error;
+  r = vgpu::vm::Program::load({});
+  EXPECT_FALSE(r.ok());
+}
+
+TEST(VmRobust, UnsupportedInstructionIsNamed) {
+  // A valid module using OpImageGather (GLSL 4.00 textureGather): rejected by name.
+  auto c = vgpu::frontend::compile(vgpu::frontend::Stage::Fragment,
+                                   {{"g.frag", "#version 400\nuniform sampler2D s; in vec2 uv; out vec4 o;\n"
+                                               "void main() { o = textureGather(s, uv); }\n"}});
+  ASSERT_TRUE(c.ok()) << c.log();
+  auto r = vgpu::vm::Program::load(c.shader->spirv);
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.error, "unsupported: OpImageGather");
+  ASSERT_EQ(r.unsupported.size(), 1u);
+}
+
+TEST(VmRobust, MutatedModulesNeverCrash) {
+  uint32_t seed = 99;
+  auto rnd = [&](uint32_t n) {
+    seed = seed * 1664525u + 1013904223u;
+    return (seed >> 8) % n;
+  };
+  int loaded = 0, total = 0;
+  for (const char* src : kShaders) {
+    bool vs = std::string(src).find("gl_Position") != std::string::npos;
+    auto c = vgpu::frontend::compile(vs ? vgpu::frontend::Stage::Vertex : vgpu::frontend::Stage::Fragment, {{"m.glsl", src}});
+    ASSERT_TRUE(c.ok()) << c.log();
+    const auto& base = c.shader->spirv;
+    for (int k = 0; k < 1500; k++) {
+      std::vector<uint32_t> w = base;
+      int edits = 1 + int(rnd(3));
+      for (int e = 0; e < edits; e++) {
+        size_t at = 5 + rnd(uint32_t(w.size() - 5));
+        switch (rnd(4)) {
+          case 0: w[at] = rnd(w[3] + 2); break;             // another id
+          case 1: w[at] ^= 1u << rnd(32); break;            // a bit flip
+          case 2: w.resize(at); break;                      // truncation
+          default: w[at] = (w[at] & 0xffff0000u) | rnd(400); // another opcode
+        }
+        if (w.size() <= 5) break;
+      }
+      total++;
+      auto r = vgpu::vm::Program::load(w);
+      if (!r.ok()) {
+        EXPECT_FALSE(r.error.empty());
+        continue;
+      }
+      loaded++;
+      vgpu::vm::Executor ex(r.program);
+      NullEnv env;
+      ex.setEnvironment(&env);
+      ex.setBudget(1u << 20);
+      ex.run(vgpu::vm::kAllLanes);
+    }
+  }
+  std::printf("mutated modules: %d, still valid and run: %d\n", total, loaded);
+  EXPECT_GT(total, 0);
+}
