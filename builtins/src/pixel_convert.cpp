@@ -262,7 +262,9 @@ GLenum convertPixels(const InternalFormat& internal, int width, int height, int 
   size_t count = size_t(width) * height * depth;
   texels->assign(count * 4, 0.0f);
   if (!pixels || count == 0) {
-    for (size_t i = 0; i < count; ++i) (*texels)[i * 4 + 3] = internal.base == GL_DEPTH_COMPONENT ? 1.0f : 0.0f;
+    // Undefined contents: zero components, expanded like any texel (RGB gets alpha 1).
+    const float zero[4] = {0, 0, 0, 0};
+    for (size_t i = 0; i < count; ++i) detail::expand(internal.base, zero, &(*texels)[i * 4]);
     return GL_NO_ERROR;
   }
 

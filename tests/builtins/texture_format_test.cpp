@@ -130,6 +130,18 @@ TEST(TexFormat, DepthComponent) {
   EXPECT_EQ(convertPixels(depth, 1, 1, 1, GL_RGBA, GL_FLOAT, d, {}, &out), GLenum(GL_INVALID_OPERATION));
 }
 
+TEST(TexFormat, NullPixelsAreZeroTexels) {
+  InternalFormat rgb;
+  lookupInternalFormat(GL_RGB, &rgb);
+  std::vector<float> t;
+  ASSERT_EQ(convertPixels(rgb, 2, 1, 1, GL_RGB, GL_UNSIGNED_BYTE, nullptr, {}, &t), GLenum(GL_NO_ERROR));
+  expectTexel(t, 1, 0, 0, 0, 1);
+  InternalFormat a;
+  lookupInternalFormat(GL_ALPHA, &a);
+  ASSERT_EQ(convertPixels(a, 1, 1, 1, GL_ALPHA, GL_UNSIGNED_BYTE, nullptr, {}, &t), GLenum(GL_NO_ERROR));
+  expectTexel(t, 0, 0, 0, 0, 0);
+}
+
 TEST(TexFormat, InvalidEnums) {
   InternalFormat f;
   EXPECT_FALSE(lookupInternalFormat(GL_COMPRESSED_RGBA, &f));
