@@ -264,7 +264,9 @@ struct Sampler {
     }
   }
 
-  // lambda_base from scaled derivatives (GL 2.1 eq. 3.18-3.20).
+  // lambda_base from scaled derivatives (GL 2.1 eq. 3.18-3.20): exact rho, and
+  // log2 by llvmpipe's piecewise-linear approximation (exact at powers of two),
+  // so trilinear weights and level choices agree with Mesa.
   float lambdaFrom(const float dx[3], const float dy[3]) const {
     const TextureLevel& b = level(0, base);
     float size[3] = {float(b.width), float(b.height), float(b.depth)};
@@ -275,7 +277,9 @@ struct Sampler {
     }
     float rho2 = std::max(lx, ly);
     if (!(rho2 > 0) || !std::isfinite(rho2)) return rho2 > 0 ? 1000.0f : -1000.0f;
-    return 0.5f * std::log2(rho2);
+    int e;
+    float m = std::frexp(rho2, &e);  // rho2 = m * 2^e, m in [0.5, 1)
+    return 0.5f * (float(e) - 2.0f + 2.0f * m);
   }
 
   float finalLambda(float lambdaBase, float bias) const {

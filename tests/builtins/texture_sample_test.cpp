@@ -173,7 +173,8 @@ TEST(Sample, LodFromDerivatives) {
   in.quads = true;
   t.sample(in, l.output());
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(l.out[2][i], 2.0f, 1e-5) << "lane " << i;
-  // Explicit derivatives: |(3, 4)| texels = 5 -> lambda = log2(5).
+  // Explicit derivatives: |(3, 4)| texels = 5 -> lambda = log2(5) = 2.32, which llvmpipe
+  // approximates piecewise linearly: 0.5 * (4 + 25/16 - 1) = 2.28125.
   std::vector<float> dsdx(1, 3.0f / 16), dtdx(1, 4.0f / 16), zero(1, 0);
   Lanes one(1);
   one.s[0] = one.t[0] = 0.5f;
@@ -186,13 +187,13 @@ TEST(Sample, LodFromDerivatives) {
   g.dPdy[0] = zero.data();
   g.dPdy[1] = zero.data();
   t.sample(g, one.output());
-  EXPECT_NEAR(one.out[2][0], std::log2(5.0f), 1e-5);
+  EXPECT_NEAR(one.out[2][0], 2.28125f, 1e-5);
   // The texture unit bias and the shader bias add.
   g.unitLodBias = 0.5f;
   std::vector<float> b(1, 0.25f);
   g.bias = b.data();
   t.sample(g, one.output());
-  EXPECT_NEAR(one.out[2][0], std::log2(5.0f) + 0.75f, 1e-5);
+  EXPECT_NEAR(one.out[2][0], 2.28125f + 0.75f, 1e-5);
   // Vertex-shader style: no derivatives and no lod is level 0.
   SampleInput v;
   v.count = 1;
