@@ -13,7 +13,7 @@ namespace {
 
 float distance(const ClipPlanes& p, int i, const VertexLayout& layout, const float* rec) {
   if (p.distance[i] >= 0) return rec[layout.clipOffset() + p.distance[i]];
-  return p.coef[i][0] * rec[0] + p.coef[i][1] * rec[1] + p.coef[i][2] * rec[2] + p.coef[i][3] * rec[3];
+  return p.coef[i][0] * rec[0] + p.coef[i][1] * rec[1] + p.coef[i][2] * rec[2] + p.coef[i][3] * rec[3] + p.offset[i];
 }
 
 void lerp(const VertexLayout& layout, const float* a, const float* b, float t, float* out) {
@@ -26,6 +26,7 @@ void addPlane(ClipPlanes& p, float a, float b, float c, float d, bool guard = fa
   p.coef[p.count][2] = c;
   p.coef[p.count][3] = d;
   p.distance[p.count] = -1;
+  p.offset[p.count] = 0.0f;
   if (guard) p.guardMask |= 1u << p.count;
   if (view) p.viewMask |= 1u << p.count;
   ++p.count;
@@ -36,8 +37,10 @@ void addPlane(ClipPlanes& p, float a, float b, float c, float d, bool guard = fa
 ClipPlanes makeClipPlanes(const DrawState& st, const VertexLayout& layout) {
   ClipPlanes p;
   if (st.depthClamp) {
-    // No near/far clipping, but vertices behind the eye must still go.
+    // No near/far clipping, but what lies behind the eye must still go: keep w >= a tiny
+    // positive value so every surviving vertex can be projected.
     addPlane(p, 0, 0, 0, 1);
+    p.offset[0] = -1e-6f;
   } else {
     addPlane(p, 0, 0, 1, 1);   // z >= -w
     addPlane(p, 0, 0, -1, 1);  // z <= w
@@ -56,6 +59,7 @@ ClipPlanes makeClipPlanes(const DrawState& st, const VertexLayout& layout) {
   for (int i = 0; i < layout.numClip; ++i) {
     if (!(st.clipDistanceMask & (1u << i))) continue;
     p.distance[p.count] = i;
+    p.offset[p.count] = 0.0f;
     ++p.count;
   }
   return p;

@@ -77,6 +77,7 @@ struct DrawContext {
 struct ClipPlanes {
   int count = 0;
   float coef[10 + kMaxClipDistances][4];
+  float offset[10 + kMaxClipDistances];  // distance = coef . (x, y, z, w) + offset
   int distance[10 + kMaxClipDistances];  // -1: use coef
   uint32_t guardMask = 0;  // the x/y guard band: polygons clip against it (the viewport scissors them)
   uint32_t viewMask = 0;   // the x/y view volume: lines and points clip against it, as on Mesa

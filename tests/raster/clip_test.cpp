@@ -233,3 +233,28 @@ TEST(Clip, LineAndPointClipping) {
   s = p.draw(fb, st, PrimitiveMode::Points, pv, nullptr, 2, solid(1, 1, 1));
   EXPECT_EQ(s.fragments, 0u);
 }
+
+TEST(Clip, DepthClampedTriangleThroughTheEyePlane) {
+  // One vertex behind the eye: with depth clamp only w > 0 clips, and the visible part keeps
+  // everything near clipping would have cut off.
+  ClipVertex v[3] = {project(-0.2, -0.2, -0.5, 0), project(0.3, -0.2, -0.5, 1), project(0, 1, 2, 0.25)};
+  auto count = [&](bool clamp) {
+    Framebuffer fb(64, 64);
+    Pipeline p(1);
+    Mesh m(1);
+    for (auto& c : v) m.add(float(c.c[0]), float(c.c[1]), float(c.c[2]), float(c.c[3]), {float(c.value)});
+    DrawState st = stateFor(fb);
+    st.depthClamp = clamp;
+    st.depthTest = true;
+    st.depthFunc = CompareFunc::Always;
+    Vertices vx = m.vertices();
+    DrawStats s = p.draw(fb, st, PrimitiveMode::Triangles, vx, nullptr, 3, varyingColor());
+    std::vector<float> d(64 * 64);
+    fb.readDepth(0, 0, 64, 64, d.data());
+    for (float z : d) EXPECT_TRUE(z >= 0.0f && z <= 1.0f);
+    return s.fragments;
+  };
+  uint64_t clipped = count(false), clamped = count(true);
+  EXPECT_EQ(clipped, 0u);  // the whole triangle is nearer than the near plane
+  EXPECT_GT(clamped, 500u);
+}
