@@ -9,6 +9,9 @@
 // a GL error (GetError) and does nothing.
 #pragma once
 
+#include <vgpu/frontend.h>
+#include <vgpu/vm.h>
+
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -36,6 +39,9 @@ class GLApi {
   // (Re)creates the window-sized default framebuffer: RGBA8 colour, 24-bit depth, 8-bit stencil
   // (what piglit's window has). floatColor selects an RGBA32F colour buffer instead.
   virtual void createFramebuffer(int width, int height, bool floatColor = false) = 0;
+  // Messages the device has for the user beyond GL errors (a draw stopped by the instruction
+  // budget, with the shader's file:line), cleared by the call. Empty when there are none.
+  virtual std::vector<std::string> takeDeviceMessages() { return {}; }
 
   // --- queries --------------------------------------------------------------
   virtual GLenum GetError() = 0;
@@ -180,6 +186,55 @@ struct ContextOptions {
   uint64_t instructionBudget = 1ull << 32;  // per draw, all lanes together; exceeded -> the draw stops with an error
 };
 std::unique_ptr<GLApi> createContext(const ContextOptions& options = {});
+
+// ----- Debugging a draw on vgpu's device (the debugger's view of the pipeline) -----
+
+// One stage of a draw as the debugger shows it: the GLSL the user wrote (or, for a stage the fixed
+// function supplies, the GLSL builtins generated) and the VM program that runs it.
+struct DebugStage {
+  std::shared_ptr<const frontend::Shader> shader;   // sources, interface
+  std::shared_ptr<const vm::Program> program;       // names, types, variables
+  bool fixedFunction = false;
+  std::string generatedSource;                      // fixedFunction: the generated GLSL
+};
+
+// What one draw did at the debugged pixel (or to the debugged vertex).
+struct DebugOutcome {
+  int draw = 0;              // 1-based index of the draw in the context's life
+  bool covered = false;      // pixel: a primitive of this draw covers it (rasterized, before any test)
+  bool discarded = false;    // pixel: the fragment shader discarded it
+  bool depthFailed = false;  // pixel: the depth test rejected it (depth test enabled)
+  float fragmentColor[4] = {0, 0, 0, 0};  // the fragment shader's output 0 (before blending)
+  float fragmentDepth = 0;                // the fragment's window depth
+  float before[4] = {0, 0, 0, 0};         // the framebuffer pixel before the draw
+  float after[4] = {0, 0, 0, 0};          // ... and after it (what was written)
+  int vertexCount = 0;                    // vertices the draw shaded
+  std::vector<float> vertexPosition;      // vertex: gl_Position of the debugged vertex (4 floats)
+};
+
+// Receives every draw of a vgpu context (see setDebugObserver).
+class DebugObserver {
+ public:
+  virtual ~DebugObserver() = default;
+  // Before draw `draw` (1-based). Return a hook to run the target invocation of this draw under
+  // (the fragment quad that contains the pixel, or the batch that holds the vertex, with the
+  // target lane given by DebugTarget), or null to run the draw normally.
+  virtual vm::DebugHook* beginDraw(int draw, const DebugStage& vertex, const DebugStage& fragment) = 0;
+  virtual void endDraw(const DebugOutcome& outcome) = 0;
+};
+
+struct DebugTarget {
+  enum class Kind { Pixel, Vertex } kind = Kind::Pixel;
+  int x = 0, y = 0;   // pixel, GL window coordinates (origin bottom-left)
+  int vertex = 0;     // vertex: index into the draw's vertex sequence (0 = the first vertex drawn)
+  // A hooked fragment draw shades only the 2x2 quad around the pixel (what the pixel needs);
+  // other draws run in full. The hooked lanes are: the pixel's lane in the quad (lane
+  // (y&1)*2 + (x&1)) / the vertex's lane in its batch (vertex % vm::kLanes).
+};
+
+// Attaches an observer to a device made by createContext(); false (and nothing attached) for
+// other devices. Pass null to detach.
+bool setDebugObserver(GLApi& device, DebugObserver* observer, const DebugTarget& target);
 
 // Mesa through EGL (surfaceless platform) with a GL compatibility context. Returns null, with the
 // reason in *error, when EGL/GL are not available or were not found at build time.

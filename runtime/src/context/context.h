@@ -14,6 +14,7 @@
 
 #include <array>
 #include <map>
+#include <mutex>
 #include <memory>
 #include <string>
 #include <unordered_map>
@@ -108,6 +109,17 @@ struct TextureUnitBinding {
 GLenum glTypeOf(const frontend::Type& t);
 
 struct DrawInputs;
+
+// The debugger's probe into one draw: which invocation to watch or hook, and what happened to it.
+// Filled from raster's worker threads under `mutex`.
+struct DebugProbe {
+  DebugTarget target;
+  vm::DebugHook* hook = nullptr;   // non-null: run the target's batch under it
+  int hookVertexBatch = -1;        // vertex target: the batch (of vm::kLanes) that holds it
+  int vertexSlot = -1;             // vertex target: its index among the shaded vertices
+  std::mutex mutex;
+  DebugOutcome outcome;
+};
 
 class Context final : public GLApi {
  public:
@@ -251,7 +263,8 @@ class Context final : public GLApi {
 
  private:
   friend bool runDraw(Context&, const DrawInputs&, StageInstance&, StageInstance&,
-                      const raster::DrawState&, std::string*);
+                      const raster::DrawState&, std::string*, DebugProbe*);
+  friend bool vgpu::setDebugObserver(GLApi&, DebugObserver*, const DebugTarget&);
   void record(GLenum error) {
     if (error && !error_) error_ = error;
   }
@@ -267,6 +280,9 @@ class Context final : public GLApi {
   void draw(GLenum mode, GLsizei count, const uint32_t* indices, uint32_t maxIndex, uint32_t first);
 
   ContextOptions options_;
+  DebugObserver* debugObserver_ = nullptr;
+  DebugTarget debugTarget_;
+  int drawCount_ = 0;
   GLenum error_ = 0;
   std::vector<std::string> messages_;
   std::unique_ptr<raster::Framebuffer> fb_;

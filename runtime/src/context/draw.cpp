@@ -179,6 +179,7 @@ void Context::draw(GLenum mode, GLsizei count, const uint32_t* indices, uint32_t
   }
 
   raster::DrawState state = draw_;
+  if (state.viewport.width == 0 || state.viewport.height == 0) return;
   state.alphaTest = ff_.alphaTest();
   state.alphaFunc = raster::CompareFunc(ff_.alphaFunc());
   state.alphaRef = ff_.alphaRef();
@@ -186,8 +187,64 @@ void Context::draw(GLenum mode, GLsizei count, const uint32_t* indices, uint32_t
   for (int i = 0; i < builtins::kMaxClipPlanes; ++i)
     if (ff_.clipPlane(i).enabled) state.clipDistanceMask |= uint8_t(1u << i);
 
+  ++drawCount_;
   std::string error;
-  if (!runDraw(*this, in, *vs, *fs, state, &error)) messages_.push_back(error);
+  if (!debugObserver_) {
+    if (!runDraw(*this, in, *vs, *fs, state, &error)) messages_.push_back(error);
+    return;
+  }
+  DebugProbe probe;
+  probe.target = debugTarget_;
+  probe.outcome.draw = drawCount_;
+  auto stageOf = [](const StageInstance& s, bool fixed) {
+    DebugStage d;
+    d.shader = s.shader;
+    d.program = s.program;
+    d.fixedFunction = fixed;
+    d.generatedSource = s.generatedSource;
+    return d;
+  };
+  probe.hook = debugObserver_->beginDraw(drawCount_, stageOf(*vs, !userVS), stageOf(*fs, !(p && p->stage[1])));
+  const bool pixel = debugTarget_.kind == DebugTarget::Kind::Pixel;
+  const int px = debugTarget_.x, py = debugTarget_.y;
+  const bool inside = px >= 0 && py >= 0 && px < fb_->width() && py < fb_->height();
+  if (pixel && inside) fb_->readColor(0, px, py, 1, 1, probe.outcome.before);
+  float depthBefore = 1.0f;
+  if (pixel && inside) fb_->readDepth(px, py, 1, 1, &depthBefore);
+  if (pixel && probe.hook) {
+    // Only the quad around the pixel: what the pixel's derivatives need, and nothing else.
+    raster::Rect quad{px & ~1, py & ~1, 2, 2};
+    if (state.scissorEnable) {
+      int x0 = std::max(quad.x, state.scissor.x), y0 = std::max(quad.y, state.scissor.y);
+      int x1 = std::min(quad.x + 2, state.scissor.x + state.scissor.width);
+      int y1 = std::min(quad.y + 2, state.scissor.y + state.scissor.height);
+      quad = {x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0)};
+    }
+    state.scissorEnable = true;
+    state.scissor = quad;
+  }
+  if (!runDraw(*this, in, *vs, *fs, state, &error, &probe)) messages_.push_back(error);
+  if (pixel && inside) {
+    fb_->readColor(0, px, py, 1, 1, probe.outcome.after);
+    DebugOutcome& o = probe.outcome;
+    if (o.covered && !o.discarded && state.depthTest) {
+      const uint32_t z = raster::Framebuffer::quantizeDepth(o.fragmentDepth);
+      const uint32_t d = raster::Framebuffer::quantizeDepth(depthBefore);
+      bool pass = true;
+      switch (GLenum(state.depthFunc)) {
+        case GL_NEVER: pass = false; break;
+        case GL_LESS: pass = z < d; break;
+        case GL_EQUAL: pass = z == d; break;
+        case GL_LEQUAL: pass = z <= d; break;
+        case GL_GREATER: pass = z > d; break;
+        case GL_NOTEQUAL: pass = z != d; break;
+        case GL_GEQUAL: pass = z >= d; break;
+        default: break;
+      }
+      o.depthFailed = !pass;
+    }
+  }
+  debugObserver_->endDraw(probe.outcome);
 }
 
 }  // namespace vgpu::ctx

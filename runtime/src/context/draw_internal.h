@@ -77,6 +77,6 @@ struct DrawInputs {
 // Runs one draw through the VM and the rasterizer. False with a message when the
 // draw was stopped (instruction budget, shader fault).
 bool runDraw(Context& context, const DrawInputs& in, StageInstance& vs, StageInstance& fs,
-             const raster::DrawState& state, std::string* error);
+             const raster::DrawState& state, std::string* error, DebugProbe* probe = nullptr);
 
 }  // namespace vgpu::ctx

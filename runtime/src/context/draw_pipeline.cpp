@@ -64,8 +64,8 @@ void bindUniforms(vm::Executor& ex, StageInstance& s) {
 class FragmentRunner final : public raster::FragmentShader {
  public:
   FragmentRunner(const Context& context, StageInstance& fs, const std::vector<FragmentInput>& inputs,
-                 const std::vector<FragmentOutputSlot>& outputs, uint64_t budget)
-      : env_(context), ex_(fs.program), inputs_(inputs), outputs_(outputs) {
+                 const std::vector<FragmentOutputSlot>& outputs, uint64_t budget, DebugProbe* probe)
+      : env_(context), ex_(fs.program), inputs_(inputs), outputs_(outputs), probe_(probe) {
     ex_.setEnvironment(&env_);
     ex_.setBudget(budget);
     bindUniforms(ex_, fs);
@@ -110,16 +110,32 @@ class FragmentRunner final : public raster::FragmentShader {
       else ex_.bindOutput(o.var, out.color + size_t(o.firstOutput) * 4 * W);
     }
     const vm::LaneMask active = b.lanes >= 64 ? vm::kAllLanes : ((vm::LaneMask(1) << b.lanes) - 1);
-    vm::RunResult r = ex_.run(active, active & ~b.coverage);
+    int target = -1;
+    if (probe_ && probe_->target.kind == DebugTarget::Kind::Pixel) {
+      const float tx = float(probe_->target.x) + 0.5f, ty = float(probe_->target.y) + 0.5f;
+      for (int l = 0; l < b.lanes; ++l)
+        if ((b.coverage >> l & 1) && b.x[l] == tx && b.y[l] == ty) target = l;
+    }
+    vm::RunResult r = ex_.run(active, active & ~b.coverage, target >= 0 ? probe_->hook : nullptr);
     if (!r.ok) throw std::runtime_error(r.error);
     out.discarded = r.killed;
+    if (target >= 0) {
+      std::lock_guard<std::mutex> lock(probe_->mutex);
+      DebugOutcome& o = probe_->outcome;
+      o.covered = true;
+      o.discarded = r.killed >> target & 1;
+      for (int c = 0; c < 4; ++c) o.fragmentColor[c] = out.color[size_t(c) * W + size_t(target)];
+      o.fragmentDepth = writesDepth_ && out.depth ? out.depth[target] : b.z[target];
+    }
   }
+  bool writesDepth_ = false;
 
  private:
   TextureEnvironment env_;
   vm::Executor ex_;
   const std::vector<FragmentInput>& inputs_;
   const std::vector<FragmentOutputSlot>& outputs_;
+  DebugProbe* probe_;
   std::vector<float> zeros_;
   alignas(64) float fragCoord_[4 * W];
   alignas(64) uint32_t facing_[W];
@@ -129,7 +145,7 @@ class FragmentRunner final : public raster::FragmentShader {
 }  // namespace
 
 bool runDraw(Context& c, const DrawInputs& in, StageInstance& vs, StageInstance& fs, const raster::DrawState& state,
-             std::string* error) {
+             std::string* error, DebugProbe* probe) {
   const vm::Program& vp = *vs.program;
   const vm::Program& fp = *fs.program;
 
@@ -149,6 +165,15 @@ bool runDraw(Context& c, const DrawInputs& in, StageInstance& vs, StageInstance&
     }
   }
   const size_t nv = shade.size();
+  int hookedBatch = -1;
+  if (probe) {
+    probe->outcome.vertexCount = int(nv);
+    if (probe->target.kind == DebugTarget::Kind::Vertex && probe->target.vertex >= 0 &&
+        probe->target.vertex < in.count) {
+      probe->vertexSlot = in.indices ? int(drawIndices[size_t(probe->target.vertex)]) : probe->target.vertex;
+      if (probe->hook) hookedBatch = probe->vertexSlot / W;
+    }
+  }
 
   // The vertex stage's outputs, packed into one record per vertex.
   std::vector<OutputSlot> outs;
@@ -205,7 +230,7 @@ bool runDraw(Context& c, const DrawInputs& in, StageInstance& vs, StageInstance&
         }
       }
       const vm::LaneMask active = lanes >= 64 ? vm::kAllLanes : ((vm::LaneMask(1) << lanes) - 1);
-      vm::RunResult r = ex.run(active);
+      vm::RunResult r = ex.run(active, 0, int(base / W) == hookedBatch ? probe->hook : nullptr);
       if (!r.ok) {
         *error = r.error;
         return false;
@@ -273,6 +298,10 @@ bool runDraw(Context& c, const DrawInputs& in, StageInstance& vs, StageInstance&
   // Per-vertex arrays for raster.
   std::vector<float> position(nv * 4, 0.0f), varying(nv * size_t(std::max(varyings, 1)), 0.0f);
   const OutputSlot* pos = findOutput(outs, vp, vm::BuiltIn::Position);
+  if (probe && probe->vertexSlot >= 0 && pos) {
+    const float* rec = &vout[size_t(probe->vertexSlot) * record + pos->offset];
+    probe->outcome.vertexPosition.assign(rec, rec + 4);
+  }
   for (size_t v = 0; v < nv; ++v) {
     const float* rec = &vout[v * record];
     if (pos) std::copy(rec + pos->offset, rec + pos->offset + 4, &position[v * 4]);
@@ -342,8 +371,12 @@ bool runDraw(Context& c, const DrawInputs& in, StageInstance& vs, StageInstance&
   shader.writesDepth = fp.writesDepth();
   shader.mayDiscard = fp.usesDiscard();
   const uint64_t budget = c.options_.instructionBudget;
-  shader.create = [&c, &fs, &fragInputs, &fragOutputs, budget](int) -> std::unique_ptr<raster::FragmentShader> {
-    return std::make_unique<FragmentRunner>(c, fs, fragInputs, fragOutputs, budget);
+  const bool writesDepth = shader.writesDepth;
+  shader.create = [&c, &fs, &fragInputs, &fragOutputs, budget, probe,
+                   writesDepth](int) -> std::unique_ptr<raster::FragmentShader> {
+    auto runner = std::make_unique<FragmentRunner>(c, fs, fragInputs, fragOutputs, budget, probe);
+    runner->writesDepth_ = writesDepth;
+    return runner;
   };
 
   try {
