@@ -288,6 +288,8 @@ struct DrawStats {
   uint64_t batches = 0;
 };
 
+// Owns the worker threads and per-draw scratch. One draw at a time: draw() is not re-entrant
+// and a Pipeline must not be shared by threads that draw concurrently.
 class Pipeline {
  public:
   // threads: worker count; 0 = one per core, 1 = draw on the calling thread only.
