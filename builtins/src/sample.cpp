@@ -230,8 +230,9 @@ struct Sampler {
       bool linearInLevel = filter == GL_LINEAR_MIPMAP_NEAREST || filter == GL_LINEAR_MIPMAP_LINEAR;
       bool betweenLevels = filter == GL_NEAREST_MIPMAP_LINEAR || filter == GL_LINEAR_MIPMAP_LINEAR;
       if (!betweenLevels) {
-        // GL 2.1 eq. 3.22: d = base for lambda <= 1/2, else base + ceil(lambda + 1/2) - 1.
-        int d = lambda <= 0.5f ? base : base + int(std::ceil(lambda + 0.5f)) - 1;
+        // GL 2.1 eq. 3.22 rounds lambda to the nearest level with halves going down;
+        // llvmpipe rounds halves up (floor(lambda + 1/2)), and so do we.
+        int d = base + int(std::floor(lambda + 0.5f));
         filterLevel(face, std::min(d, q), linearInLevel, st, dref, r);
       } else {
         int d1 = base + int(std::floor(lambda));

@@ -129,8 +129,9 @@ TEST(Sample, MipmapSelection) {
   EXPECT_TRUE(t.complete());
   auto level = [&](float lod) { return sampleAt(t, 0.5f, 0.5f, lod).z; };
   setFilters(&t, GL_NEAREST_MIPMAP_NEAREST, GL_NEAREST);
-  EXPECT_EQ(level(0.5f), 0);
-  EXPECT_EQ(level(0.51f), 1);
+  EXPECT_EQ(level(0.49f), 0);
+  EXPECT_EQ(level(0.5f), 1);  // halves round up, as llvmpipe does
+  EXPECT_EQ(level(1.49f), 1);
   EXPECT_EQ(level(1.4f), 1);
   EXPECT_EQ(level(2.6f), 3);
   EXPECT_EQ(level(10), 3);

@@ -93,7 +93,7 @@ TEST(Mipmaps, LinearMipmapLinearBlendsLevels) {
   t.parameteri(GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
   float lod = 1.25f;
   EXPECT_NEAR(sample1(t, {0.3f, 0.7f, 0}, &lod).x, 1.25f, 1e-6);
-  lod = 0.5f;
+  lod = 0.45f;
   t.parameteri(GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
   EXPECT_EQ(sample1(t, {0.3f, 0.7f, 0}, &lod).x, 0);
   lod = 0.6f;
