@@ -72,9 +72,9 @@ TEST(VmDebug, TraceHasLinesCallStacksAndValues) {
   EXPECT_EQ(lines.front(), 7u);
   EXPECT_EQ(lines.back(), 11u);
   // At the last step on line 11, acc holds its final value for every lane.
-  const auto& last = steps.back();
+  auto last = trace.stateAt(steps.size() - 1);
   bool found = false;
-  for (const auto& v : last.values)
+  for (const auto& v : last)
     if (v.name == "acc") {
       found = true;
       ASSERT_EQ(v.stride, uint32_t(kLanes));
@@ -83,8 +83,22 @@ TEST(VmDebug, TraceHasLinesCallStacksAndValues) {
   EXPECT_TRUE(found);
   // Uniform-less globals (inputs) are visible too.
   bool kSeen = false;
-  for (const auto& v : last.values) kSeen |= v.name == "k";
+  for (const auto& v : last) kSeen |= v.name == "k";
   EXPECT_TRUE(kSeen);
+  // Steps record only changes: k (an input) is recorded once, at the first step.
+  int kRecords = 0;
+  for (const auto& s : steps)
+    for (const auto& v : s.changed) kRecords += v.name == "k";
+  EXPECT_EQ(kRecords, 1);
+  // Reverse stepping: the state at the first step on line 9 has acc == 1 (before the first add).
+  for (size_t i = 0; i < steps.size(); i++)
+    if (steps[i].location.line == 9) {
+      for (const auto& v : trace.stateAt(i))
+        if (v.name == "acc") {
+          EXPECT_FLOAT_EQ(flt(v.ref().at(0, 3)), 1.0f);
+        }
+      break;
+    }
 }
 
 TEST(VmDebug, HookCanStopAndSeesParameters) {

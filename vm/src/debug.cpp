@@ -1,6 +1,8 @@
 // Debug hook support: the DebugView over a running batch, the trace recorder
 // and value formatting for the debugger.
+#include <algorithm>
 #include <cstdio>
+#include <unordered_map>
 
 #include "debug.h"
 
@@ -96,9 +98,9 @@ bool TraceRecorder::onInstruction(const DebugView& view) {
   auto stack = view.callStack();
   if (loc.line == 0) return true;
   if (!steps_.empty()) {
-    const TraceStep& last = steps_.back();
-    if (last.location.line == loc.line && last.location.file == loc.file && last.callStack.size() == stack.size() &&
-        last.active == view.activeMask())
+    const TraceStep& prev = steps_.back();
+    if (prev.location.line == loc.line && prev.location.file == loc.file && prev.callStack.size() == stack.size() &&
+        prev.active == view.activeMask())
       return true;
   }
   if (steps_.size() >= maxSteps_) {
@@ -110,17 +112,37 @@ bool TraceRecorder::onInstruction(const DebugView& view) {
   st.callStack.assign(stack.begin(), stack.end());
   st.active = view.activeMask();
   for (const NamedValue& nv : view.visible()) {
+    size_t n = size_t(nv.value.scalars) * (nv.value.stride ? nv.value.stride : 1);
+    if (nv.id >= last_.size()) last_.resize(nv.id + 1);
+    std::vector<uint32_t>& before = last_[nv.id];
+    if (before.size() == n && std::equal(before.begin(), before.end(), nv.value.words)) continue;
+    before.assign(nv.value.words, nv.value.words + n);
     TraceStep::Value v;
     v.name = nv.name;
     v.id = nv.id;
     v.type = nv.value.type;
     v.stride = nv.value.stride;
-    size_t n = size_t(nv.value.scalars) * (nv.value.stride ? nv.value.stride : 1);
-    v.words.assign(nv.value.words, nv.value.words + n);
-    st.values.push_back(std::move(v));
+    v.words = before;
+    st.changed.push_back(std::move(v));
   }
   steps_.push_back(std::move(st));
   return true;
+}
+
+std::vector<TraceStep::Value> TraceRecorder::stateAt(size_t step) const {
+  std::vector<TraceStep::Value> out;
+  std::unordered_map<uint32_t, size_t> at;
+  for (size_t k = 0; k <= step && k < steps_.size(); k++)
+    for (const TraceStep::Value& v : steps_[k].changed) {
+      auto it = at.find(v.id);
+      if (it == at.end()) {
+        at[v.id] = out.size();
+        out.push_back(v);
+      } else {
+        out[it->second] = v;
+      }
+    }
+  return out;
 }
 
 namespace {

@@ -276,21 +276,22 @@ class Executor {
 };
 
 // Debugger support: records one step per executed source line change (or call
-// depth change) with the full named state of every lane, for step/next/finish and
-// reverse stepping over a finished batch.
+// depth / active mask change). Each step stores only the named values that changed
+// since the previous step; stateAt() rebuilds the full state, which gives the
+// debugger step/next/finish and reverse stepping over a finished batch.
 struct TraceStep {
   SourceLocation location;
   std::vector<int> callStack;
   LaneMask active = 0;
-  // Named values visible at this step, copied (per-lane values: scalars*kLanes words).
   struct Value {
     std::string name;
     uint32_t id = 0;
     uint32_t type = ~0u;
-    uint32_t stride = 0;
-    std::vector<uint32_t> words;
+    uint32_t stride = 0;          // kLanes (per-lane) or 0 (uniform)
+    std::vector<uint32_t> words;  // scalars * (stride ? kLanes : 1)
+    ValueRef ref() const { return {words.data(), stride, type, uint32_t(words.size() / (stride ? stride : 1))}; }
   };
-  std::vector<Value> values;
+  std::vector<Value> changed;  // values that differ from the previous step (all of them at step 0)
 };
 
 class TraceRecorder : public DebugHook {
@@ -299,11 +300,14 @@ class TraceRecorder : public DebugHook {
   bool onInstruction(const DebugView& view) override;
   const std::vector<TraceStep>& steps() const { return steps_; }
   bool truncated() const { return truncated_; }
+  // Every value recorded up to and including `step` (latest contents), keyed by id.
+  std::vector<TraceStep::Value> stateAt(size_t step) const;
 
  private:
   size_t maxSteps_;
   bool truncated_ = false;
   std::vector<TraceStep> steps_;
+  std::vector<std::vector<uint32_t>> last_;  // by id: words at the last recorded step
 };
 
 // Formats a value of a lane as GLSL-ish text: "vec3(1, 0.5, 0)", "{pos = vec4(...), ...}".
