@@ -12,6 +12,7 @@ struct Executor::State {
   vm::State s;
   std::shared_ptr<const Program> program;
   bool dirty = false;  // an aborted run left pending masks behind
+  std::vector<uint32_t> resetVars;  // Private variables, and Outputs with initializers
 };
 
 namespace {
@@ -204,6 +205,9 @@ Executor::Executor(std::shared_ptr<const Program> program) : state_(std::make_un
     if (m.vars[v].storage == Storage::Uniform) s.uniMem[v] = s.ownMem[v];
     else s.varMem[v] = s.ownMem[v];
   }
+  for (uint32_t v = 0; v < m.vars.size(); v++)
+    if (m.vars[v].storage == Storage::Private || (m.vars[v].storage == Storage::Output && m.varInit[v] != kNone))
+      state_->resetVars.push_back(v);
   s.paramVar.assign(m.paramSlots, 0);
   s.pending.assign(m.pendWords, 0);
   s.pendBits.assign(m.bitWords, 0);
@@ -220,7 +224,7 @@ const Program& Executor::program() const { return *state_->program; }
 
 void Executor::bindInput(int var, const void* data) {
   vm::State& s = state_->s;
-  if (var < 0 || size_t(var) >= s.varMem.size() || s.m->vars[var].storage == Storage::Uniform) return;
+  if (var < 0 || size_t(var) >= s.varMem.size() || s.m->vars[var].storage != Storage::Input) return;
   // Inputs are never written by a shader (the validator forbids it), so the caller's
   // buffer is used in place.
   s.varMem[var] = data ? const_cast<uint32_t*>(static_cast<const uint32_t*>(data)) : s.ownMem[var];
@@ -228,7 +232,7 @@ void Executor::bindInput(int var, const void* data) {
 
 void Executor::bindOutput(int var, void* data) {
   vm::State& s = state_->s;
-  if (var < 0 || size_t(var) >= s.varMem.size() || s.m->vars[var].storage == Storage::Uniform) return;
+  if (var < 0 || size_t(var) >= s.varMem.size() || s.m->vars[var].storage != Storage::Output) return;
   s.varMem[var] = data ? static_cast<uint32_t*>(data) : s.ownMem[var];
 }
 
@@ -276,16 +280,13 @@ RunResult Executor::run(LaneMask active, LaneMask helper, DebugHook* hook) {
     std::fill(s.pendBits.begin(), s.pendBits.end(), 0);
     state_->dirty = false;
   }
-  // Private globals start each invocation from their initializer (or zero).
-  for (size_t v = 0; v < m.vars.size(); v++) {
+  // Private globals start each invocation from their initializer (or zero); outputs
+  // with an initializer start from it.
+  for (uint32_t v : state_->resetVars) {
     const Variable& var = m.vars[v];
-    if (var.storage != Storage::Private) continue;
     if (m.varInit[v] != kNone) std::memcpy(s.varMem[v], s.regs + m.varInit[v], size_t(var.scalars) * W * 4);
     else std::memset(s.varMem[v], 0, size_t(var.scalars) * W * 4);
   }
-  for (size_t v = 0; v < m.vars.size(); v++)
-    if (m.vars[v].storage == Storage::Output && m.varInit[v] != kNone)
-      std::memcpy(s.varMem[v], s.regs + m.varInit[v], size_t(m.vars[v].scalars) * W * 4);
   s.alive = active;
   s.killed = 0;
   s.helper = helper;
