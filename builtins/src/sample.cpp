@@ -2,7 +2,9 @@
 // explicit-LOD lookups): LOD from derivatives, mag/min selection, mipmap
 // level choice, wrap modes, border texels, depth compare, cube faces.
 // Where GL leaves freedom the choices follow Mesa's llvmpipe: float lerp
-// weights, one LOD per 2x2 quad, per-texel depth compare before filtering.
+// weights (fixed-point 1/256 weights for 8-bit unorm formats with REPEAT or
+// CLAMP_TO_EDGE, as llvmpipe's AoS path), one LOD per 2x2 quad, per-texel
+// depth compare before filtering.
 #include <algorithm>
 #include <cmath>
 
@@ -109,6 +111,31 @@ bool compare(GLenum func, float r, float d) {
 
 float lerp(float a, float b, float w) { return a + w * (b - a); }
 
+// llvmpipe's 8-bit path (AoS sampling of unorm8 formats): weights in 1/256,
+// a + ((b - a) * w + 128) >> 8 with a flooring shift. Measured against
+// Mesa 22.3 (e.g. s = 0.97 between white and black gives 113, float gives 112).
+int lerp8(int a, int b, int w) { return a + (((b - a) * w + 128) >> 8); }
+
+int to8(float v) { return int(std::nearbyint(v * 255.0f)); }
+
+// Linear pair for one axis of the 8-bit path: coordinates in 24.8 fixed point,
+// rounded to nearest. Only REPEAT and CLAMP_TO_EDGE take this path.
+void wrapLinear8(float s, int n, GLenum wrap, int* i0, int* i1, int* w) {
+  if (!std::isfinite(s)) s = 0;
+  if (wrap == GL_REPEAT) s -= std::floor(s);
+  float scaled = std::min(std::max(s * float(n) * 256.0f, -1073741824.0f), 1073741824.0f);
+  int fixed = int(std::nearbyint(scaled)) - 128;
+  *w = fixed & 255;
+  int i = fixed >> 8;
+  if (wrap == GL_REPEAT) {
+    *i0 = positiveMod(i, n);
+    *i1 = positiveMod(i + 1, n);
+  } else {
+    *i0 = std::min(std::max(i, 0), n - 1);
+    *i1 = std::min(std::max(i + 1, 0), n - 1);
+  }
+}
+
 // Cube face selection (GL 2.1 table 3.21). Returns the face index and writes
 // the face coordinates s, t in [0, 1].
 int cubeFace(float x, float y, float z, float* s, float* t) {
@@ -161,6 +188,7 @@ struct Sampler {
   const SamplerState& s;
   int base, q, dims;
   bool depth, shadow;
+  bool path8;  // llvmpipe's AoS 8-bit filtering applies
   Vec4 border;
 
   explicit Sampler(const Texture& t) : tex(t), s(t.sampler_) {
@@ -170,6 +198,12 @@ struct Sampler {
     const TextureLevel& b = t.faces_[0][base];
     depth = b.format.base == GL_DEPTH_COMPONENT;
     shadow = depth && s.compareMode == GL_COMPARE_R_TO_TEXTURE;
+    // llvmpipe filters formats that fit 8-bit unorm in fixed point when every
+    // wrap mode in use is REPEAT or CLAMP_TO_EDGE.
+    auto simple = [](GLenum w) { return w == GL_REPEAT || w == GL_CLAMP_TO_EDGE; };
+    int axes = t.target_ == GL_TEXTURE_1D ? 1 : t.target_ == GL_TEXTURE_3D ? 3 : 2;
+    path8 = b.format.kind == InternalFormat::Kind::UNorm && b.format.bits == 8 && !depth && simple(s.wrapS) &&
+            (axes < 2 || simple(s.wrapT)) && (axes < 3 || simple(s.wrapR));
     // The border colour is a texel of the texture's base format (table 3.15).
     float bc[4] = {s.borderColor.r, s.borderColor.g, s.borderColor.b, s.borderColor.a};
     detail::expand(b.format.base, bc, border.v);
@@ -195,6 +229,22 @@ struct Sampler {
       bool isBorder = idx[0] < 0 || idx[1] < 0 || idx[2] < 0;
       for (int c = 0; c < channels; ++c)
         out[c] = texel(lv, isBorder ? -1 : idx[0], idx[1], idx[2], c, dref);
+      return;
+    }
+    if (path8) {
+      int j0[3] = {0, 0, 0}, j1[3] = {0, 0, 0}, w8[3] = {0, 0, 0};
+      for (int a = 0; a < dims; ++a) wrapLinear8(st[a], n[a], wraps[a], &j0[a], &j1[a], &w8[a]);
+      for (int c = 0; c < 4; ++c) {
+        auto at8 = [&](int x, int y, int z) { return to8(lv.texel(x, y, z)[c]); };
+        auto plane = [&](int z) {
+          int top = lerp8(at8(j0[0], j0[1], z), at8(j1[0], j0[1], z), w8[0]);
+          if (dims < 2) return top;
+          return lerp8(top, lerp8(at8(j0[0], j1[1], z), at8(j1[0], j1[1], z), w8[0]), w8[1]);
+        };
+        int v = plane(j0[2]);
+        if (dims == 3) v = lerp8(v, plane(j1[2]), w8[2]);
+        out[c] = float(v) / 255.0f;
+      }
       return;
     }
     int i0[3] = {0, 0, 0}, i1[3] = {0, 0, 0};
@@ -243,7 +293,13 @@ struct Sampler {
           float r2[4] = {0, 0, 0, 1};
           filterLevel(face, d1, linearInLevel, st, dref, r);
           filterLevel(face, d1 + 1, linearInLevel, st, dref, r2);
-          for (int c = 0; c < 4; ++c) r[c] = lerp(r[c], r2[c], a);
+          if (path8) {
+            // The 8-bit path truncates the level weight to 1/256 (measured on llvmpipe).
+            int w8 = std::min(int(a * 256.0f), 255);
+            for (int c = 0; c < 4; ++c) r[c] = float(lerp8(to8(r[c]), to8(r2[c]), w8)) / 255.0f;
+          } else {
+            for (int c = 0; c < 4; ++c) r[c] = lerp(r[c], r2[c], a);
+          }
         }
       }
     }

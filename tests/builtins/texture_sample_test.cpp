@@ -2,6 +2,8 @@
 // cube faces, completeness, texelFetch and size queries.
 #include <cmath>
 #include <functional>
+#include <tuple>
+#include <utility>
 
 #include "test_util.h"
 #include "vgpu/builtins.h"
@@ -53,12 +55,60 @@ TEST(Sample, Rgba8NearestAndLinear) {
   test::expectNear(sampleAt(t, 0.75f, 0.25f), glm::vec4(0, 1, 0, 1));
   test::expectNear(sampleAt(t, 0.25f, 0.75f), glm::vec4(0, 0, 1, 1));
   setFilters(&t, GL_LINEAR, GL_LINEAR);
-  // The centre of the texture weighs all four texels equally.
-  test::expectNear(sampleAt(t, 0.5f, 0.5f), glm::vec4(0.5f, 0.5f, 0.5f, 1));
+  // RGBA8 filters in 8-bit fixed point as llvmpipe does: the centre weighs all four
+  // texels equally: 255 * 1/2 -> 128 (rounded), 0 -> 0.
+  test::expectNear(sampleAt(t, 0.5f, 0.5f), glm::vec4(128, 128, 128, 255) / 255.0f);
   // A texel centre returns that texel exactly.
   test::expectNear(sampleAt(t, 0.25f, 0.25f), glm::vec4(1, 0, 0, 1));
-  // 3/8 across between texel 0 and 1 horizontally (u - 0.5 = 0.25 with 2 texels at s = 0.375).
-  test::expectNear(sampleAt(t, 0.375f, 0.25f), glm::vec4(0.75f, 0.25f, 0, 1));
+  // 3/8 across between texel 0 and 1 (weight 64/256): 255 - 64 = 191 and 64.
+  test::expectNear(sampleAt(t, 0.375f, 0.25f), glm::vec4(191, 64, 0, 255) / 255.0f);
+}
+
+// Values measured on Mesa 22.3 llvmpipe with piglit's 2x2 white/black checkerboard
+// (REPEAT, LINEAR): the 8-bit path differs from float filtering at these points.
+TEST(Sample, Rgba8MatchesLlvmpipeFixedPoint) {
+  Texture t(GL_TEXTURE_2D);
+  const uint8_t px[16] = {255, 255, 255, 255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 255, 255};
+  t.image(GL_TEXTURE_2D, 0, GL_RGBA, 2, 2, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  setFilters(&t, GL_LINEAR, GL_LINEAR);
+  const std::pair<float, int> measured[] = {{0.3f, 229}, {0.2999f, 229}, {0.33f, 214}, {0.27f, 245},
+                                            {0.95f, 102}, {0.9f, 77}, {0.8f, 26}, {0.97f, 113}};
+  for (auto [s, want] : measured) EXPECT_EQ(std::lround(sampleAt(t, s, 0.25f).x * 255), want) << "s = " << s;
+  // CLAMP_TO_BORDER leaves the 8-bit path: float weights (border red, as piglit sets it).
+  t.parameteri(GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+  const float red[4] = {1, 0, 0, 1};
+  t.parameterfv(GL_TEXTURE_BORDER_COLOR, red);
+  test::expectNear(sampleAt(t, 0.0f, 0.25f), glm::vec4(1, 0.5f, 0.5f, 1));  // measured: (255, 128, 128)
+}
+
+// Mesa 22.3 llvmpipe, piglit's miptree texture (8x8 RGBA8, level 1 green, level 2 blue),
+// GL_LINEAR_MIPMAP_LINEAR: the level weight is truncated to 1/256.
+TEST(Sample, Rgba8MipWeightMatchesLlvmpipe) {
+  Texture t(GL_TEXTURE_2D);
+  const uint8_t colors[4][4] = {{255, 0, 0, 255}, {0, 255, 0, 255}, {0, 0, 255, 255}, {255, 255, 255, 255}};
+  for (int l = 0; l < 4; ++l) {
+    int n = 8 >> l;
+    std::vector<uint8_t> px;
+    for (int i = 0; i < n * n; ++i) px.insert(px.end(), colors[l], colors[l] + 4);
+    t.image(GL_TEXTURE_2D, l, GL_RGBA, n, n, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+  }
+  setFilters(&t, GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR);
+  const std::tuple<float, int, int> measured[] = {{3.2f, 93, 162}, {3.3f, 82, 173}, {2.9f, 122, 133}, {3.0f, 112, 143}};
+  for (auto [rho, green, blue] : measured) {
+    Lanes l(4);
+    for (int i = 0; i < 4; ++i) {
+      l.s[i] = 0.3f + float(i & 1) * rho / 8;
+      l.t[i] = 0.6f + float(i >> 1) * rho / 8;
+    }
+    SampleInput in;
+    in.count = 4;
+    in.coord[0] = l.s.data();
+    in.coord[1] = l.t.data();
+    in.quads = true;
+    t.sample(in, l.output());
+    EXPECT_EQ(std::lround(l.out[1][0] * 255), green) << "rho = " << rho;
+    EXPECT_EQ(std::lround(l.out[2][0] * 255), blue) << "rho = " << rho;
+  }
 }
 
 TEST(Sample, IncompleteIsOpaqueBlack) {
