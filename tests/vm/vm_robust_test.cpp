@@ -1,5 +1,10 @@
 // Bad input: mutated and truncated modules are rejected or, when still valid,
 // load and run without crashing; garbage gets a clear error.
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+
 #include "vm_test_util.h"
 
 using namespace vmtest;
@@ -87,4 +92,46 @@ TEST(VmRobust, MutatedModulesNeverCrash) {
   }
   std::printf("mutated modules: %d, still valid and run: %d\n", total, loaded);
   EXPECT_GT(total, 0);
+}
+
+TEST(VmRobust, SpecializationConstants) {
+  // GLSL 1.x has none; ARB_gl_spirv modules do. glslangValidator makes one.
+  const char* src =
+      "#version 450\n"
+      "layout(constant_id = 3) const int N = 4;\n"
+      "layout(constant_id = 4) const bool B = true;\n"
+      "const int M = N * 3 + 1;\n"
+      "layout(location=0) in float k;\n"
+      "layout(location=0) out vec4 color;\n"
+      "void main() {\n"
+      "  float arr[M];\n"
+      "  for (int i = 0; i < M; i++) arr[i] = float(i) * 2.0;\n"
+      "  color = vec4(float(M), arr[int(k)], B ? 1.0 : 0.0, float(N));\n"
+      "}\n";
+  std::string dir = ::testing::TempDir();
+  std::string frag = dir + "/vm_sc.frag", spv = dir + "/vm_sc.spv";
+  {
+    std::ofstream(frag) << src;
+  }
+  if (std::system(("glslangValidator -G -o " + spv + " " + frag + " > /dev/null 2>&1").c_str()) != 0)
+    GTEST_SKIP() << "glslangValidator unavailable";
+  std::ifstream in(spv, std::ios::binary);
+  std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::vector<uint32_t> words(bytes.size() / 4);
+  std::memcpy(words.data(), bytes.data(), words.size() * 4);
+  auto r = vgpu::vm::Program::load(words);
+  ASSERT_TRUE(r.ok()) << r.error;
+  vgpu::vm::Executor ex(r.program);
+  std::vector<float> k(kLanes), out(4 * kLanes);
+  for (int l = 0; l < kLanes; l++) k[l] = float(l % 20);
+  ex.bindInput(r.program->findVariable("k", vgpu::vm::Storage::Input), k.data());
+  ex.bindOutput(r.program->findVariable("color", vgpu::vm::Storage::Output), out.data());
+  auto res = ex.run(vgpu::vm::kAllLanes);
+  ASSERT_TRUE(res.ok) << res.error;
+  for (int l = 0; l < kLanes; l++) {
+    EXPECT_FLOAT_EQ(out[l], 13.0f);
+    EXPECT_FLOAT_EQ(out[kLanes + l], 2.0f * float(std::min(l % 20, 12)));  // clamped index
+    EXPECT_FLOAT_EQ(out[2 * kLanes + l], 1.0f);
+    EXPECT_FLOAT_EQ(out[3 * kLanes + l], 4.0f);
+  }
 }

@@ -38,6 +38,49 @@ bool capabilitySupported(uint32_t c) {
   }
 }
 
+bool foldSpecOp(const Lowerer& lw, const SpvInst& in, uint32_t& out) {
+  const uint32_t* w = in.w;
+  uint32_t a[3] = {0, 0, 0};
+  uint32_t n = in.n - 4;
+  if (n > 3) return false;
+  for (uint32_t k = 0; k < n; k++)
+    if (!lw.constU32(w[4 + k], a[k])) return false;
+  int32_t x = int32_t(a[0]), y = int32_t(a[1]);
+  switch (spv::Op(w[3])) {
+    case spv::OpIAdd: out = a[0] + a[1]; return true;
+    case spv::OpISub: out = a[0] - a[1]; return true;
+    case spv::OpIMul: out = a[0] * a[1]; return true;
+    case spv::OpUDiv: out = a[1] ? a[0] / a[1] : 0; return true;
+    case spv::OpSDiv: out = y == 0 ? 0 : (y == -1 ? 0u - a[0] : uint32_t(x / y)); return true;
+    case spv::OpUMod: out = a[1] ? a[0] % a[1] : a[0]; return true;
+    case spv::OpSRem: out = y == 0 ? a[0] : (y == -1 ? 0 : uint32_t(x % y)); return true;
+    case spv::OpSNegate: out = 0u - a[0]; return true;
+    case spv::OpNot: out = ~a[0]; return true;
+    case spv::OpShiftLeftLogical: out = a[0] << (a[1] & 31); return true;
+    case spv::OpShiftRightLogical: out = a[0] >> (a[1] & 31); return true;
+    case spv::OpShiftRightArithmetic: out = uint32_t(x >> (a[1] & 31)); return true;
+    case spv::OpBitwiseAnd: out = a[0] & a[1]; return true;
+    case spv::OpBitwiseOr: out = a[0] | a[1]; return true;
+    case spv::OpBitwiseXor: out = a[0] ^ a[1]; return true;
+    case spv::OpLogicalAnd: out = (a[0] && a[1]) ? 1 : 0; return true;
+    case spv::OpLogicalOr: out = (a[0] || a[1]) ? 1 : 0; return true;
+    case spv::OpLogicalNot: out = a[0] ? 0 : 1; return true;
+    case spv::OpLogicalEqual: out = (!a[0] == !a[1]) ? 1 : 0; return true;
+    case spv::OpLogicalNotEqual: out = (!a[0] != !a[1]) ? 1 : 0; return true;
+    case spv::OpIEqual: out = a[0] == a[1]; return true;
+    case spv::OpINotEqual: out = a[0] != a[1]; return true;
+    case spv::OpSLessThan: out = x < y; return true;
+    case spv::OpSGreaterThan: out = x > y; return true;
+    case spv::OpSLessThanEqual: out = x <= y; return true;
+    case spv::OpSGreaterThanEqual: out = x >= y; return true;
+    case spv::OpULessThan: out = a[0] < a[1]; return true;
+    case spv::OpUGreaterThan: out = a[0] > a[1]; return true;
+    case spv::OpSelect: out = a[0] ? a[1] : a[2]; return true;
+    case spv::OpUConvert: case spv::OpSConvert: out = a[0]; return true;
+    default: return false;
+  }
+}
+
 }  // namespace
 
 void Lowerer::unsupportedOp(const std::string& what) {
@@ -353,6 +396,12 @@ void Loader::moduleLevel() {
           v.insert(v.end(), it->second.begin(), it->second.end());
         }
         lw.constWords[w[2]] = std::move(v);
+        break;
+      }
+      case spv::OpSpecConstantOp: {
+        // Fold scalar integer/bool operations now: array lengths may depend on them.
+        uint32_t v;
+        if (in.n >= 5 && foldSpecOp(lw, in, v)) lw.constWords[w[2]] = {v};
         break;
       }
       case spv::OpConstantNull: case spv::OpUndef:

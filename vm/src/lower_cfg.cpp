@@ -29,7 +29,7 @@ void Loader::lowerFunctions() {
   // OpSpecConstantOp: the operation runs once per executor on constant registers.
   for (const SpvInst& in : insts) {
     if (in.op == spv::OpFunction) break;
-    if (in.op != spv::OpSpecConstantOp || in.n < 4) continue;
+    if (in.op != spv::OpSpecConstantOp || in.n < 4 || m.regOf[in.w[2]] != kNone) continue;  // folded at load
     std::vector<uint32_t> w = {((in.n - 1) << 16) | in.w[3], in.w[1], in.w[2]};
     w.insert(w.end(), in.w + 4, in.w + in.n);
     synthetic.push_back(std::move(w));
