@@ -1,5 +1,5 @@
-// End-to-end runs on the Mesa device: the interpreter's commands reach real GL and the probes
-// read what Mesa drew. Skipped where the Mesa device cannot be created.
+// End-to-end runs on each device (Mesa, then vgpu's own): the interpreter's commands reach the
+// device and the probes read what it drew. Skipped where a device cannot be created.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -12,20 +12,17 @@
 namespace vgpu::testing {
 namespace {
 
-std::unique_ptr<GLApi> mesaOrSkip(std::string* why) {
-  auto gl = createMesaContext(why);
-  return gl;
-}
+class DeviceRunner : public ::testing::TestWithParam<std::string> {};
 
-#define REQUIRE_MESA(gl)                         \
+#define REQUIRE_DEVICE(gl)                       \
   std::string why_;                              \
-  auto gl = mesaOrSkip(&why_);                   \
+  auto gl = createDevice(GetParam(), &why_);     \
   if (!gl) GTEST_SKIP() << why_;
 
 using shader_test::Result;
 
-TEST(MesaRunner, ShaderTestPassesAndFails) {
-  REQUIRE_MESA(gl);
+TEST_P(DeviceRunner, ShaderTestPassesAndFails) {
+  REQUIRE_DEVICE(gl);
   const std::string text =
       "[require]\nGLSL >= 1.20\n[vertex shader passthrough]\n[fragment shader]\nuniform vec4 c;\n"
       "void main() { gl_FragColor = c; }\n[test]\nuniform vec4 c 0.0 1.0 0.0 1.0\ndraw rect -1 -1 1 2\n"
@@ -40,8 +37,8 @@ TEST(MesaRunner, ShaderTestPassesAndFails) {
       << o.output;
 }
 
-TEST(MesaRunner, CompileErrorsReachTheOutput) {
-  REQUIRE_MESA(gl);
+TEST_P(DeviceRunner, CompileErrorsReachTheOutput) {
+  REQUIRE_DEVICE(gl);
   auto o = runText("[require]\nGLSL >= 1.10\n[fragment shader]\nvoid main() { gl_FragColor = undefined; }\n[test]\n",
                    *gl);
   EXPECT_EQ(o.result, Result::Fail);
@@ -49,8 +46,8 @@ TEST(MesaRunner, CompileErrorsReachTheOutput) {
   EXPECT_NE(o.output.find("undefined"), std::string::npos) << o.output;
 }
 
-TEST(MesaRunner, FixedFunctionLightingCommands) {
-  REQUIRE_MESA(gl);
+TEST_P(DeviceRunner, FixedFunctionLightingCommands) {
+  REQUIRE_DEVICE(gl);
   // One directional light: scene ambient 0.2 x material ambient 0.2, plus a red diffuse term.
   auto o = runText(
       "[require]\nGLSL >= 1.10\n[test]\nenable GL_LIGHTING\nenable GL_LIGHT0\nnormal 0 0 1\n"
@@ -62,8 +59,8 @@ TEST(MesaRunner, FixedFunctionLightingCommands) {
   EXPECT_EQ(o.result, Result::Pass) << o.output;
 }
 
-TEST(MesaRunner, MatrixAndFogCommands) {
-  REQUIRE_MESA(gl);
+TEST_P(DeviceRunner, MatrixAndFogCommands) {
+  REQUIRE_DEVICE(gl);
   // The rectangle moved right by one NDC unit covers only the right half.
   auto o = runText(
       "[require]\nGLSL >= 1.10\n[test]\ncolor 1 1 1 1\nmatrix GL_MODELVIEW translate 1 0 0\n"
@@ -75,8 +72,8 @@ TEST(MesaRunner, MatrixAndFogCommands) {
   EXPECT_EQ(o.result, Result::Pass) << o.output;
 }
 
-TEST(MesaRunner, VertexDataAndDrawArrays) {
-  REQUIRE_MESA(gl);
+TEST_P(DeviceRunner, VertexDataAndDrawArrays) {
+  REQUIRE_DEVICE(gl);
   auto o = runText(
       "[require]\nGLSL >= 1.10\n[vertex shader]\nattribute vec4 pos;\nattribute vec4 col;\nvarying vec4 c;\n"
       "void main() { gl_Position = pos; c = col; }\n[fragment shader]\nvarying vec4 c;\n"
@@ -86,16 +83,27 @@ TEST(MesaRunner, VertexDataAndDrawArrays) {
   EXPECT_EQ(o.result, Result::Pass) << o.output;
 }
 
-TEST(MesaRunner, RunShaderTestPrintsPiglitsLastLine) {
+TEST_P(DeviceRunner, LegacyVertexDataColumnsFeedTheFixedFunction) {
+  REQUIRE_DEVICE(gl);
+  // Flat shading takes the last vertex's colour: the second triangle of the strip is blue.
+  auto o = runText(
+      "[require]\nGLSL >= 1.10\n[vertex data]\ngl_Vertex/float/2 gl_Color/float/4 gl_MultiTexCoord1/float/2\n"
+      "-1 -1 1 0 0 1 0 0\n1 -1 1 0 0 1 1 0\n-1 1 0 1 0 1 0 1\n1 1 0 0 1 1 1 1\n[test]\nshade model flat\n"
+      "draw arrays GL_TRIANGLE_STRIP 0 4\nprobe rgba 240 240 0 0 1 1\nprobe rgba 5 5 0 1 0 1\n",
+      *gl);
+  EXPECT_EQ(o.result, Result::Pass) << o.output;
+}
+
+TEST_P(DeviceRunner, RunShaderTestPrintsPiglitsLastLine) {
   std::string why;
-  if (!createMesaContext(&why)) GTEST_SKIP() << why;
-  const std::string path = ::testing::TempDir() + "vgpu_run_test.shader_test";
+  if (!createDevice(GetParam(), &why)) GTEST_SKIP() << why;
+  const std::string path = ::testing::TempDir() + "vgpu_run_test_" + GetParam() + ".shader_test";
   std::ofstream(path) << "[require]\nGLSL >= 1.10\n[fragment shader]\nvoid main() { gl_FragColor = vec4(1); }\n"
                          "[test]\ndraw rect -1 -1 2 2\nprobe all rgba 1 1 1 1\n";
   std::ostringstream out;
   RunOptions ro;
-  ro.backend = "mesa";
-  ro.pngPath = ::testing::TempDir() + "vgpu_run_test.png";
+  ro.backend = GetParam();
+  ro.pngPath = ::testing::TempDir() + "vgpu_run_test_" + GetParam() + ".png";
   EXPECT_EQ(runShaderTest(path, ro, out), 0) << out.str();
   EXPECT_EQ(out.str(), "PIGLIT: {\"result\": \"pass\" }\n");
   std::ifstream png(ro.pngPath, std::ios::binary);
@@ -104,7 +112,7 @@ TEST(MesaRunner, RunShaderTestPrintsPiglitsLastLine) {
   EXPECT_EQ(std::string(sig + 1, 3), "PNG");
 
   CompareOptions co;
-  co.first = co.second = "mesa";
+  co.first = co.second = GetParam();
   std::ostringstream cmp;
   EXPECT_EQ(compareShaderTest(path, co, cmp), 0) << cmp.str();
   EXPECT_NE(cmp.str().find("PSNR: inf"), std::string::npos) << cmp.str();
@@ -117,15 +125,15 @@ TEST(MesaRunner, RunShaderTestPrintsPiglitsLastLine) {
   std::remove(ro.pngPath.c_str());
 }
 
-TEST(MesaRunner, RenderSetsUniformsByTheirType) {
+TEST_P(DeviceRunner, RenderSetsUniformsByTheirType) {
   std::string why;
-  if (!createMesaContext(&why)) GTEST_SKIP() << why;
-  const std::string frag = ::testing::TempDir() + "vgpu_render_test.frag";
+  if (!createDevice(GetParam(), &why)) GTEST_SKIP() << why;
+  const std::string frag = ::testing::TempDir() + "vgpu_render_test_" + GetParam() + ".frag";
   std::ofstream(frag) << "uniform vec4 color;\nuniform int n;\nvoid main() { gl_FragColor = color * float(n); }\n";
   RenderOptions ro;
-  ro.backend = "mesa";
+  ro.backend = GetParam();
   ro.fragmentPath = frag;
-  ro.outputPath = ::testing::TempDir() + "vgpu_render_test.png";
+  ro.outputPath = ::testing::TempDir() + "vgpu_render_test_" + GetParam() + ".png";
   ro.width = 16;
   ro.height = 8;
   ro.uniforms = {{"color", "0.25 0.5 0 0.5"}, {"n", "2"}};
@@ -138,6 +146,9 @@ TEST(MesaRunner, RenderSetsUniformsByTheirType) {
   std::remove(frag.c_str());
   std::remove(ro.outputPath.c_str());
 }
+
+INSTANTIATE_TEST_SUITE_P(Devices, DeviceRunner, ::testing::Values("mesa", "vgpu"),
+                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
 
 }  // namespace
 }  // namespace vgpu::testing
