@@ -16,8 +16,10 @@ option(VGPU_BENCH "Build the benchmarks" ON)
 # Project code: warnings are errors. Applied per target through vgpu_target().
 set(VGPU_WARNINGS -Wall -Wextra -Werror -Wno-missing-field-initializers)
 if(VGPU_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  # vptr checks need RTTI from every library an object passes through; Debian's glslang has none.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 
 find_package(Threads REQUIRED)

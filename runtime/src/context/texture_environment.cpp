@@ -85,7 +85,6 @@ void TextureEnvironment::texture(const vm::TextureRequest& r) {
           in.dPdx[c] = r.dPdx ? r.dPdx + c * W : nullptr;
           in.dPdy[c] = r.dPdy ? r.dPdy + c * W : nullptr;
         }
-        if (!r.dPdx) in.quads = true;
         break;
       default: break;
     }
