@@ -5,3 +5,8 @@ foreach(module frontend vm builtins raster runtime cli)
     add_subdirectory(${module})
   endif()
 endforeach()
+
+# Whole-program tests of the samples (need the vgpu executable).
+if("cli" IN_LIST VGPU_MODULES)
+  add_subdirectory(samples)
+endif()
