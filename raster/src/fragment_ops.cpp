@@ -62,6 +62,8 @@ float equation(BlendEquation e, float s, float fs, float d, float fd) {
   return s;
 }
 
+}  // namespace
+
 uint32_t logicOp(LogicOp op, uint32_t s, uint32_t d) {
   switch (op) {
     case LogicOp::Clear: return 0;
@@ -83,8 +85,6 @@ uint32_t logicOp(LogicOp op, uint32_t s, uint32_t d) {
   }
   return s;
 }
-
-}  // namespace
 
 bool alphaTest(const DrawState& st, float alpha) {
   float ref = std::clamp(st.alphaRef, 0.0f, 1.0f);
@@ -128,36 +128,6 @@ void blendColor(const DrawState& st, const float s[4], const float d[4], const f
     BlendFactor fs = alpha ? b.srcAlpha : b.srcRGB, fd = alpha ? b.dstAlpha : b.dstRGB;
     out[c] = equation(alpha ? b.eqAlpha : b.eqRGB, s[c], factor(fs, c, s, d, k), d[c], factor(fd, c, s, d, k));
   }
-}
-
-uint32_t packUnorm8(const float c[4]) {
-  uint32_t v = 0;
-  for (int i = 0; i < 4; ++i) v |= uint32_t(toUnorm8(c[i])) << (8 * i);
-  return v;
-}
-
-void writeColor8(const DrawState& st, int attachment, uint32_t& dst, const float src[4]) {
-  const auto& mask = st.colorMask[attachment];
-  float s[4];
-  for (int c = 0; c < 4; ++c) s[c] = clamp01(src[c]);
-  uint32_t value;
-  if (st.logicOpEnable) {
-    value = logicOp(st.logicOp, packUnorm8(s), dst);
-  } else if (st.blend.enable) {
-    float d[4], k[4], o[4];
-    for (int c = 0; c < 4; ++c) {
-      d[c] = float((dst >> (8 * c)) & 0xff) * (1.0f / 255.0f);
-      k[c] = clamp01(st.blendColor[c]);
-    }
-    blendColor(st, s, d, k, o);
-    value = packUnorm8(o);
-  } else {
-    value = packUnorm8(s);
-  }
-  uint32_t keep = 0;
-  for (int c = 0; c < 4; ++c)
-    if (!mask[c]) keep |= 0xffu << (8 * c);
-  dst = (dst & keep) | (value & ~keep);
 }
 
 void writeColor32f(const DrawState& st, int attachment, float* dst, const float src[4]) {

@@ -37,9 +37,9 @@ bool alphaTest(const DrawState& st, float alpha);
 // applies stencil ops and the depth write. True when the fragment survives.
 bool depthStencilTest(const DrawState& st, uint32_t& ds, uint32_t z, bool front);
 void blendColor(const DrawState& st, const float s[4], const float d[4], const float k[4], float out[4]);
-uint32_t packUnorm8(const float c[4]);
-// Blend/logic-op/mask one fragment colour into an RGBA8 or RGBA32F pixel.
-void writeColor8(const DrawState& st, int attachment, uint32_t& dst, const float src[4]);
+// GL logic op on packed RGBA8 words.
+uint32_t logicOp(LogicOp op, uint32_t s, uint32_t d);
+// Blend/mask one fragment colour into an RGBA32F pixel.
 void writeColor32f(const DrawState& st, int attachment, float* dst, const float src[4]);
 
 }  // namespace vgpu::raster::detail

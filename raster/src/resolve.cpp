@@ -6,6 +6,7 @@
 #include <bit>
 #include <cmath>
 
+#include "blend8.h"
 #include "fragment_ops.h"
 #include "worker.h"
 
@@ -26,66 +27,6 @@ void pack(const float* c, uint32_t* out, int n) {
   }
 }
 
-// Blend factor `f` for channel `c` of every lane. s and d are SoA colours, k the constant.
-void factor(BlendFactor f, int c, const float* s, const float* d, const float k[4], float* out, int n) {
-  const float* sc = s + c * kMaxLanes;
-  const float* sa = s + 3 * kMaxLanes;
-  const float* dc = d + c * kMaxLanes;
-  const float* da = d + 3 * kMaxLanes;
-  switch (f) {
-    case BlendFactor::Zero: std::fill(out, out + n, 0.0f); return;
-    case BlendFactor::One: std::fill(out, out + n, 1.0f); return;
-    case BlendFactor::SrcColor: std::copy(sc, sc + n, out); return;
-    case BlendFactor::OneMinusSrcColor: for (int l = 0; l < n; ++l) out[l] = 1.0f - sc[l]; return;
-    case BlendFactor::SrcAlpha: std::copy(sa, sa + n, out); return;
-    case BlendFactor::OneMinusSrcAlpha: for (int l = 0; l < n; ++l) out[l] = 1.0f - sa[l]; return;
-    case BlendFactor::DstAlpha: std::copy(da, da + n, out); return;
-    case BlendFactor::OneMinusDstAlpha: for (int l = 0; l < n; ++l) out[l] = 1.0f - da[l]; return;
-    case BlendFactor::DstColor: std::copy(dc, dc + n, out); return;
-    case BlendFactor::OneMinusDstColor: for (int l = 0; l < n; ++l) out[l] = 1.0f - dc[l]; return;
-    case BlendFactor::SrcAlphaSaturate:
-      if (c == 3) {
-        std::fill(out, out + n, 1.0f);
-      } else {
-        for (int l = 0; l < n; ++l) out[l] = std::min(sa[l], 1.0f - da[l]);
-      }
-      return;
-    case BlendFactor::ConstantColor: std::fill(out, out + n, k[c]); return;
-    case BlendFactor::OneMinusConstantColor: std::fill(out, out + n, 1.0f - k[c]); return;
-    case BlendFactor::ConstantAlpha: std::fill(out, out + n, k[3]); return;
-    case BlendFactor::OneMinusConstantAlpha: std::fill(out, out + n, 1.0f - k[3]); return;
-  }
-  std::fill(out, out + n, 0.0f);
-}
-
-// out = blend(s, d) for all lanes, SoA.
-void blend(const DrawState& st, WorkerState& w, const float* s, const float* d, const float k[4], float* out, int n) {
-  const BlendState& b = st.blend;
-  for (int c = 0; c < 4; ++c) {
-    const bool alpha = c == 3;
-    BlendEquation eq = alpha ? b.eqAlpha : b.eqRGB;
-    const float* sc = s + c * kMaxLanes;
-    const float* dc = d + c * kMaxLanes;
-    float* oc = out + c * kMaxLanes;
-    if (eq == BlendEquation::Min) {
-      for (int l = 0; l < n; ++l) oc[l] = std::min(sc[l], dc[l]);
-      continue;
-    }
-    if (eq == BlendEquation::Max) {
-      for (int l = 0; l < n; ++l) oc[l] = std::max(sc[l], dc[l]);
-      continue;
-    }
-    factor(alpha ? b.srcAlpha : b.srcRGB, c, s, d, k, w.fs, n);
-    factor(alpha ? b.dstAlpha : b.dstRGB, c, s, d, k, w.fd, n);
-    if (eq == BlendEquation::Add)
-      for (int l = 0; l < n; ++l) oc[l] = sc[l] * w.fs[l] + dc[l] * w.fd[l];
-    else if (eq == BlendEquation::Subtract)
-      for (int l = 0; l < n; ++l) oc[l] = sc[l] * w.fs[l] - dc[l] * w.fd[l];
-    else
-      for (int l = 0; l < n; ++l) oc[l] = dc[l] * w.fd[l] - sc[l] * w.fs[l];
-  }
-}
-
 void writeRgba8(const DrawContext& ctx, WorkerState& w, int attachment, const float* src, uint64_t live, int n) {
   const DrawState& st = *ctx.state;
   uint32_t* base = ctx.fb->color8(attachment);
@@ -93,31 +34,20 @@ void writeRgba8(const DrawContext& ctx, WorkerState& w, int attachment, const fl
   for (int c = 0; c < 4; ++c)
     if (!st.colorMask[attachment][c]) keep |= 0xffu << (8 * c);
   if (keep == 0xffffffffu) return;
-  if (st.logicOpEnable) {
-    // Logic ops work on the stored integers; do them fragment by fragment.
-    float s[4];
-    for (uint64_t m = live; m; m &= m - 1) {
-      int l = std::countr_zero(m);
-      for (int c = 0; c < 4; ++c) s[c] = src[c * kMaxLanes + l];
-      writeColor8(st, attachment, base[w.pixel[l]], s);
-    }
-    return;
-  }
-  if (st.blend.enable) {
-    float* s = w.blended;  // clamped source
-    for (int c = 0; c < 4; ++c)
-      for (int l = 0; l < n; ++l) s[c * kMaxLanes + l] = sat(src[c * kMaxLanes + l]);
-    for (int l = 0; l < n; ++l) {
-      uint32_t v = ((live >> l) & 1) ? base[w.pixel[l]] : 0;
-      for (int c = 0; c < 4; ++c) w.dst[c * kMaxLanes + l] = float((v >> (8 * c)) & 0xff) * (1.0f / 255.0f);
-    }
-    float k[4];
-    for (int c = 0; c < 4; ++c) k[c] = sat(st.blendColor[c]);
-    alignas(64) float out[4 * kMaxLanes];
-    blend(st, w, s, w.dst, k, out, n);
-    pack(out, w.packed, n);
+  if (st.blend.enable && !st.logicOpEnable) {  // a logic op replaces blending
+    alignas(64) uint32_t dst[kMaxLanes];
+    for (int l = 0; l < n; ++l) dst[l] = ((live >> l) & 1) ? base[w.pixel[l]] : 0;
+    blendUnorm8(st, src, dst, w.packed, n);
   } else {
     pack(src, w.packed, n);
+  }
+  if (st.logicOpEnable) {
+    for (uint64_t m = live; m; m &= m - 1) {
+      int l = std::countr_zero(m);
+      uint32_t& d = base[w.pixel[l]];
+      d = (d & keep) | (logicOp(st.logicOp, w.packed[l], d) & ~keep);
+    }
+    return;
   }
   if (keep == 0) {
     for (uint64_t m = live; m; m &= m - 1) {
