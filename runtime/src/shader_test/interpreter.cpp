@@ -284,6 +284,12 @@ void Interpreter::link() {
   shaders_.clear();
 }
 
+void Interpreter::reportDeviceMessages() {
+  // Devices may explain more than a GL error can (a draw stopped by vgpu's instruction budget,
+  // with the shader's file:line); the test's line goes in front.
+  for (const std::string& m : gl_.takeDeviceMessages()) out_ << where() << ": " << m << "\n";
+}
+
 Execution Interpreter::run() {
   try {
     if (!s_.unsupported.empty()) {
@@ -310,6 +316,7 @@ Execution Interpreter::run() {
     for (const Line& l : s_.test) {
       line_ = &l;
       Result r = command(l);
+      reportDeviceMessages();
       if (r != Result::Pass) {
         out_ << "Test failure on line " << l.number << "\n";
         full = r;

@@ -64,6 +64,7 @@ class Interpreter {
   GLenum enumName(Cursor& c, const char* what);
   void expectEnd(Cursor& c);
   void checkGLError(const char* call);  // a GL error from a state command is a bad value
+  void reportDeviceMessages();
 
   const Script& s_;
   GLApi& gl_;
