@@ -18,8 +18,7 @@ double polygonOffset(const DrawState& st, const double win[3][3]) {
     double dzdx = (dz1 * dy2 - dz2 * dy1) / det, dzdy = (dz2 * dx1 - dz1 * dx2) / det;
     m = std::max(std::fabs(dzdx), std::fabs(dzdy));
   }
-  // r: the smallest difference a 24-bit unorm depth buffer resolves.
-  return double(st.offsetFactor) * m + double(st.offsetUnits) / 16777215.0;
+  return double(st.offsetFactor) * m + double(st.offsetUnits) * kOffsetUnit;
 }
 
 void setupTriangle(DrawContext& ctx, const SetupParams& sp, const VertexLayout& layout, const float* r0,
@@ -67,7 +66,7 @@ void setupTriangle(DrawContext& ctx, const SetupParams& sp, const VertexLayout& 
   if (offset) {
     double m = std::max(std::fabs(p.z[1]), std::fabs(p.z[2]));
     plane(p.z, w[0].z, w[1].z, w[2].z,
-          double(ctx.state->offsetFactor) * m + double(ctx.state->offsetUnits) / 16777215.0);
+          double(ctx.state->offsetFactor) * m + double(ctx.state->offsetUnits) * kOffsetUnit);
   }
   plane(p.iw, w[0].iw, w[1].iw, w[2].iw);
   plane(p.p1, 0.0, w[1].iw, 0.0);

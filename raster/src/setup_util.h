@@ -8,6 +8,10 @@
 
 namespace vgpu::raster::detail {
 
+// Depth of one polygon-offset unit: what llvmpipe applies to a 24-bit depth buffer (2^-23,
+// twice the buffer's step), so offset polygons land on the same D24 values as on Mesa.
+constexpr double kOffsetUnit = 1.0 / 8388608.0;
+
 
 struct Win {
   double x, y, z, iw;

@@ -130,7 +130,7 @@ TEST(Faces, PolygonOffsetUnitsAndFactor) {
   st.offsetUnits = 4;
   p.draw(fb, st, PrimitiveMode::Triangles, v, nullptr, 3, solid(1, 1, 1));
   uint32_t z = fb.depthStencil()[3 * 8 + 3] & 0xffffff;
-  EXPECT_EQ(z, Framebuffer::quantizeDepth(0.5 + 4.0 / 16777215.0));
+  EXPECT_EQ(z, 8388615u);  // 0.5 plus 4 units of 2^-23, the value llvmpipe stores
   // Factor: window z = x / 8, a slope of 1/8 per pixel.
   Mesh slope;
   slope.add(-1, -1, -1).add(3, -1, 3).add(-1, 3, -1);
