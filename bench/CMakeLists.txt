@@ -20,3 +20,11 @@ if(TARGET vgpu_vm AND TARGET vgpu_frontend)
   target_link_libraries(vm_dump PRIVATE vgpu_vm vgpu_frontend)
   vgpu_target(vm_dump)
 endif()
+
+# --- draw speed, vgpu beside Mesa (bench/draw_speed.cpp, owned by runtime/) ---
+if(TARGET vgpu_runtime)
+  add_executable(draw_speed draw_speed.cpp)
+  target_link_libraries(draw_speed PRIVATE vgpu_runtime)
+  set_target_properties(draw_speed PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  vgpu_target(draw_speed)
+endif()
