@@ -11,3 +11,13 @@ add_executable(raster_tests
 target_link_libraries(raster_tests PRIVATE vgpu_raster GTest::gtest_main)
 vgpu_target(raster_tests)
 gtest_discover_tests(raster_tests)
+
+# raster against Mesa's llvmpipe, where EGL and GL are found (skips without a Mesa device).
+set(OpenGL_GL_PREFERENCE GLVND)
+find_package(OpenGL COMPONENTS OpenGL EGL)
+if(OpenGL_OpenGL_FOUND AND OpenGL_EGL_FOUND)
+  add_executable(raster_llvmpipe_tests llvmpipe_test.cpp)
+  target_link_libraries(raster_llvmpipe_tests PRIVATE vgpu_raster GTest::gtest_main OpenGL::OpenGL OpenGL::EGL)
+  vgpu_target(raster_llvmpipe_tests)
+  gtest_discover_tests(raster_llvmpipe_tests)
+endif()
