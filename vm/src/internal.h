@@ -2,6 +2,7 @@
 #pragma once
 
 #include <bit>
+#include <type_traits>
 #include <cstdint>
 #include <cstring>
 #include <map>
@@ -193,16 +194,25 @@ inline T* R(State& s, uint32_t off) {
   return reinterpret_cast<T*>(s.regs + off);
 }
 
-// Applies f(k) to n*W elements of d with the current mask.
+// Applies f to n*W elements of d with the current mask: f(k) with k = c*W + l, or
+// f(k, l) when the handler needs the lane (the loop nest makes l a plain induction
+// variable, so per-lane operands vectorize).
+template <class T, class F>
+inline T call(F& f, uint32_t k, uint32_t l) {
+  if constexpr (std::is_invocable_v<F&, uint32_t, uint32_t>) return f(k, l);
+  else return f(k);
+}
+
 template <class T, class F>
 inline void apply(State& s, T* __restrict d, uint32_t n, F f) {
   if (s.full) {
-    for (uint32_t k = 0; k < n * W; k++) d[k] = f(k);
+    for (uint32_t c = 0; c < n; c++)
+      for (uint32_t l = 0; l < W; l++) d[c * W + l] = call<T>(f, c * W + l, l);
   } else {
     for (uint32_t c = 0; c < n; c++)
       for (uint32_t l = 0; l < W; l++) {
         uint32_t k = c * W + l;
-        T r = f(k);
+        T r = call<T>(f, k, l);
         d[k] = s.lm[l] ? r : d[k];
       }
   }

@@ -34,7 +34,7 @@ template <class T, class Op>
 void hBinScalar(State& s, const Insn& i) {
   const T* __restrict a = R<T>(s, i.a);
   const T* __restrict b = R<T>(s, i.b);
-  apply(s, R<T>(s, i.d), i.n, [&](u32 k) { return Op::f(a[k], b[k % W]); });
+  apply(s, R<T>(s, i.d), i.n, [&](u32 k, u32 l) { return Op::f(a[k], b[l]); });
 }
 
 template <class D, class A, class Op>
@@ -49,7 +49,7 @@ void hSelect(State& s, const Insn& i) {
   const u32* __restrict c = R<u32>(s, i.a);
   const u32* __restrict x = R<u32>(s, i.b);
   const u32* __restrict y = R<u32>(s, i.c);
-  apply(s, R<u32>(s, i.d), i.n, [&](u32 k) { return c[ScalarCond ? k % W : k] ? x[k] : y[k]; });
+  apply(s, R<u32>(s, i.d), i.n, [&](u32 k, u32 l) { return c[ScalarCond ? l : k] ? x[k] : y[k]; });
 }
 
 template <bool All>
@@ -175,8 +175,8 @@ void hBitFieldInsert(State& s, const Insn& i) {
   const u32* ins = R<u32>(s, i.b);
   const u32* offs = R<u32>(s, i.c);
   const u32* cnts = R<u32>(s, s.m->aux[i.aux]);
-  apply(s, R<u32>(s, i.d), i.n, [&](u32 k) {
-    u32 o = offs[k % W] & 31, c = cnts[k % W];
+  apply(s, R<u32>(s, i.d), i.n, [&](u32 k, u32 l) {
+    u32 o = offs[l] & 31, c = cnts[l];
     if (c == 0 || o + c > 32) return c == 0 ? base[k] : base[k];
     u32 mask = (c == 32 ? ~0u : ((1u << c) - 1)) << o;
     return (base[k] & ~mask) | ((ins[k] << o) & mask);
@@ -188,8 +188,8 @@ void hBitFieldExtract(State& s, const Insn& i) {
   const u32* base = R<u32>(s, i.a);
   const u32* offs = R<u32>(s, i.b);
   const u32* cnts = R<u32>(s, i.c);
-  apply(s, R<u32>(s, i.d), i.n, [&](u32 k) {
-    u32 o = offs[k % W], c = cnts[k % W];
+  apply(s, R<u32>(s, i.d), i.n, [&](u32 k, u32 l) {
+    u32 o = offs[l], c = cnts[l];
     if (c == 0 || o > 31 || o + c > 32) return 0u;
     u32 v = (base[k] >> o) & (c == 32 ? ~0u : ((1u << c) - 1));
     if (Signed && c < 32 && (v >> (c - 1) & 1)) v |= ~0u << c;

@@ -41,8 +41,7 @@ void hInsertDyn(State& s, const Insn& i) {
   const u32* v = R<u32>(s, i.a);
   const u32* comp = R<u32>(s, i.b);
   const u32* idx = R<u32>(s, i.c);
-  apply(s, R<u32>(s, i.d), i.n, [&](u32 k) {
-    u32 l = k % W;
+  apply(s, R<u32>(s, i.d), i.n, [&](u32 k, u32 l) {
     return clampIndex(idx[l], i.n) == k / W ? comp[l] : v[k];
   });
 }

@@ -134,7 +134,7 @@ void hNormalize(State& s, const Insn& i) {
   for (u32 c = 1; c < i.n; c++)
     for (u32 l = 0; l < W; l++) inv[l] += a[c * W + l] * a[c * W + l];
   for (u32 l = 0; l < W; l++) inv[l] = 1.0f / std::sqrt(inv[l]);
-  apply(s, R<float>(s, i.d), i.n, [&](u32 k) { return a[k] * inv[k % W]; });
+  apply(s, R<float>(s, i.d), i.n, [&](u32 k, u32 l) { return a[k] * inv[l]; });
 }
 
 void hCross(State& s, const Insn& i) {
@@ -158,7 +158,7 @@ void hReflect(State& s, const Insn& i) {
   for (u32 l = 0; l < W; l++) d[l] = N[l] * I[l];
   for (u32 c = 1; c < i.n; c++)
     for (u32 l = 0; l < W; l++) d[l] += N[c * W + l] * I[c * W + l];
-  apply(s, R<float>(s, i.d), i.n, [&](u32 k) { return I[k] - 2.0f * d[k % W] * N[k]; });
+  apply(s, R<float>(s, i.d), i.n, [&](u32 k, u32 l) { return I[k] - 2.0f * d[l] * N[k]; });
 }
 
 void hRefract(State& s, const Insn& i) {
@@ -173,8 +173,7 @@ void hRefract(State& s, const Insn& i) {
     kk[l] = 1.0f - eta[l] * eta[l] * (1.0f - d[l] * d[l]);
     f[l] = kk[l] < 0.0f ? 0.0f : eta[l] * d[l] + std::sqrt(kk[l]);
   }
-  apply(s, R<float>(s, i.d), i.n, [&](u32 k) {
-    u32 l = k % W;
+  apply(s, R<float>(s, i.d), i.n, [&](u32 k, u32 l) {
     return kk[l] < 0.0f ? 0.0f : eta[l] * I[k] - f[l] * N[k];
   });
 }
@@ -187,7 +186,7 @@ void hFaceForward(State& s, const Insn& i) {
   for (u32 l = 0; l < W; l++) d[l] = Nr[l] * I[l];
   for (u32 c = 1; c < i.n; c++)
     for (u32 l = 0; l < W; l++) d[l] += Nr[c * W + l] * I[c * W + l];
-  apply(s, R<float>(s, i.d), i.n, [&](u32 k) { return d[k % W] < 0.0f ? N[k] : -N[k]; });
+  apply(s, R<float>(s, i.d), i.n, [&](u32 k, u32 l) { return d[l] < 0.0f ? N[k] : -N[k]; });
 }
 
 // Fract part into d, whole part into register c (then stored or placed in the struct).
@@ -351,8 +350,8 @@ void hUnpack(State& s, const Insn& i) {
 void hAtOffset(State& s, const Insn& i) {
   const float* v = R<float>(s, i.a);
   const float* off = R<float>(s, i.b);
-  apply(s, R<float>(s, i.d), i.n, [&](u32 k) {
-    u32 l = k % W, q = k - (l & 3), x = l & 1, y = (l >> 1) & 1;
+  apply(s, R<float>(s, i.d), i.n, [&](u32 k, u32 l) {
+    u32 q = k - (l & 3), x = l & 1, y = (l >> 1) & 1;
     float dx = v[q + (y << 1) + 1] - v[q + (y << 1)];
     float dy = v[q + 2 + x] - v[q + x];
     return v[k] + dx * off[l] + dy * off[W + l];

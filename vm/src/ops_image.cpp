@@ -16,8 +16,8 @@ using u32 = uint32_t;
 template <bool X, bool Fine>
 void hDeriv(State& s, const Insn& i) {
   const float* a = R<float>(s, i.a);
-  apply(s, R<float>(s, i.d), i.n, [&](u32 k) {
-    u32 l = k % W, q = k - (l & 3), x = l & 1, y = (l >> 1) & 1;
+  apply(s, R<float>(s, i.d), i.n, [&](u32 k, u32 l) {
+    u32 q = k - (l & 3), x = l & 1, y = (l >> 1) & 1;
     if (X) {
       u32 row = Fine ? (y << 1) : 0;
       return a[q + row + 1] - a[q + row];
@@ -30,8 +30,8 @@ void hDeriv(State& s, const Insn& i) {
 template <bool Fine>
 void hFwidth(State& s, const Insn& i) {
   const float* a = R<float>(s, i.a);
-  apply(s, R<float>(s, i.d), i.n, [&](u32 k) {
-    u32 l = k % W, q = k - (l & 3), x = l & 1, y = (l >> 1) & 1;
+  apply(s, R<float>(s, i.d), i.n, [&](u32 k, u32 l) {
+    u32 q = k - (l & 3), x = l & 1, y = (l >> 1) & 1;
     u32 row = Fine ? (y << 1) : 0, col = Fine ? x : 0;
     float dx = a[q + row + 1] - a[q + row], dy = a[q + 2 + col] - a[q + col];
     return std::fabs(dx) + std::fabs(dy);

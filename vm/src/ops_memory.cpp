@@ -32,10 +32,10 @@ void gather(State& s, const Insn& i, i32 var, const i32* off) {
       broadcastMasked(s, d, u + o0, i.n);
       return;
     }
-    apply(s, d, i.n, [&](u32 k) { return u[u32(off[k % W]) + k / W]; });
+    apply(s, d, i.n, [&](u32 k, u32 l) { return u[u32(off[l]) + k / W]; });
   } else {
     const u32* mem = s.varMem[var];
-    apply(s, d, i.n, [&](u32 k) { return mem[(u32(off[k % W]) + k / W) * W + k % W]; });
+    apply(s, d, i.n, [&](u32 k, u32 l) { return mem[(u32(off[l]) + k / W) * W + l]; });
   }
 }
 
