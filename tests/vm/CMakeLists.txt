@@ -7,6 +7,7 @@ add_executable(vm_tests
   vm_debug_test.cpp
   vm_diff_test.cpp
   vm_robust_test.cpp
+  vm_layout_test.cpp
 )
 target_link_libraries(vm_tests PRIVATE vgpu_vm vgpu_frontend GTest::gtest GTest::gtest_main)
 vgpu_target(vm_tests)
