@@ -247,3 +247,50 @@ TEST(VmControl, CallChainBehindUntakenBranchCostsNothing) {
   // Only main and f0's untaken test run: a few dozen instructions per lane.
   EXPECT_LT(r.exec().budgetUsed(), 64u * 100u);
 }
+
+TEST(VmControl, PointerParametersArraysStructsAndSamplers) {
+  auto p = mustFS(R"(
+struct S { vec2 v; float w[3]; };
+uniform sampler2D tex[2];
+varying float k;
+void bump(inout float a[4], int i) { a[i] += 10.0; a[3 - i] -= 1.0; }
+float pickW(S s, int i) { return s.w[i]; }
+void scale(inout S s, int i) { s.w[i] *= 3.0; s.v.y = float(i); }
+vec4 look(sampler2D t, vec2 uv) { return texture2D(t, uv); }
+void main() {
+  float a[4];
+  for (int j = 0; j < 4; j++) a[j] = float(j);
+  int i = int(k);
+  bump(a, i);
+  S s;
+  s.v = vec2(1.0, 2.0); s.w[0] = 5.0; s.w[1] = 6.0; s.w[2] = 7.0;
+  scale(s, i > 2 ? 2 : i);
+  vec4 t = look(tex[1], vec2(0.0));
+  gl_FragColor = vec4(a[0] + 100.0 * a[3], pickW(s, i > 2 ? 2 : i), s.v.y, t.x);
+})");
+  ASSERT_TRUE(p);
+  Runner r(p);
+  struct Env : vgpu::vm::Environment {
+    void texture(const vgpu::vm::TextureRequest& q) override {
+      for (int l = 0; l < kLanes; l++) q.result[l] = bits(float(q.unit[l]));
+    }
+  } env;
+  r.exec().setEnvironment(&env);
+  r.uniformI("tex", {3, 8});
+  for (int l = 0; l < kLanes; l++) r.input("k", 0, l, float(l % 4));
+  auto res = r.run();
+  ASSERT_TRUE(res.ok) << res.error;
+  for (int l = 0; l < kLanes; l++) {
+    int i = l % 4;
+    float a[4] = {0, 1, 2, 3};
+    a[i] += 10;
+    a[3 - i] -= 1;
+    float w[3] = {5, 6, 7};
+    int si = i > 2 ? 2 : i;
+    w[si] *= 3;
+    EXPECT_FLOAT_EQ(r.out("gl_FragColor", 0, l), a[0] + 100 * a[3]) << l;
+    EXPECT_FLOAT_EQ(r.out("gl_FragColor", 1, l), w[si]) << l;
+    EXPECT_FLOAT_EQ(r.out("gl_FragColor", 2, l), float(si)) << l;
+    EXPECT_FLOAT_EQ(r.out("gl_FragColor", 3, l), 8.0f) << l;
+  }
+}
