@@ -129,8 +129,9 @@ void BM_NativeLighting(benchmark::State& state) {
   }
 }
 
-BENCHMARK(BM_VmLighting)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_NativeLighting)->Unit(benchmark::kMillisecond);
+// Repetitions: the ratio uses each side's fastest repetition (the machine is shared).
+BENCHMARK(BM_VmLighting)->Unit(benchmark::kMillisecond)->Repetitions(3);
+BENCHMARK(BM_NativeLighting)->Unit(benchmark::kMillisecond)->Repetitions(3);
 
 // Prints the usual table, then the two ns/lane figures and their ratio.
 class RatioReporter : public benchmark::ConsoleReporter {
@@ -139,9 +140,13 @@ class RatioReporter : public benchmark::ConsoleReporter {
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (const Run& r : runs)
-      if (!r.error_occurred && r.run_type == Run::RT_Iteration)
+      if (!r.error_occurred && r.run_type == Run::RT_Iteration) {
         // CPU time: the machine is shared, wall time includes other processes' slices.
-        nsPerLane[r.benchmark_name()] = r.GetAdjustedCPUTime() * 1e6 / kTotalLanes;  // ms -> ns
+        double ns = r.GetAdjustedCPUTime() * 1e6 / kTotalLanes;  // ms -> ns
+        std::string name = r.run_name.function_name;
+        auto it = nsPerLane.find(name);
+        if (it == nsPerLane.end() || ns < it->second) nsPerLane[name] = ns;
+      }
   }
 };
 
@@ -153,7 +158,8 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks(&rep);
   double vm = rep.nsPerLane["BM_VmLighting"], native = rep.nsPerLane["BM_NativeLighting"];
   if (vm > 0 && native > 0)
-    std::printf("lighting (CPU time): vm %.2f ns/lane, native %.2f ns/lane, ratio vm/native %.2f\n", vm, native, vm / native);
+    std::printf("lighting (CPU time, best of the repetitions): vm %.2f ns/lane, native %.2f ns/lane, ratio vm/native %.2f\n",
+                vm, native, vm / native);
   benchmark::Shutdown();
   return 0;
 }
