@@ -64,7 +64,7 @@ LinkResult link(const Shader* vs, const Shader* fs) {
   }
   if (vs && fs) {
     for (const Variable& in : fs->iface.inputs) {
-      if (in.builtin) continue;
+      if (in.builtin || !in.read) continue;
       const Variable* out = nullptr;
       for (const Variable& o : vs->iface.outputs)
         if (o.name == in.name) out = &o;

@@ -186,16 +186,18 @@ void addVariable(const Module& m, uint32_t id, uint32_t pointee, const std::stri
   out->push_back(v);
 }
 
-// Output variables some instruction stores to (through any access chain).
-std::set<uint32_t> storedVariables(const Module& m) {
+// Variables some instruction stores to / loads from (through any access chain).
+std::set<uint32_t> accessedVariables(const Module& m, bool stores) {
   std::map<uint32_t, uint32_t> root;  // pointer id -> variable id
   std::set<uint32_t> stored;
   for (const Inst& in : m.insts) {
     if (in.op == spv::OpVariable) root[in.operand(1)] = in.operand(1);
     if ((in.op == spv::OpAccessChain || in.op == spv::OpInBoundsAccessChain) && root.count(in.operand(2)))
       root[in.operand(1)] = root[in.operand(2)];
-    if ((in.op == spv::OpStore || in.op == spv::OpCopyMemory) && root.count(in.operand(0)))
+    if (stores && (in.op == spv::OpStore || in.op == spv::OpCopyMemory) && root.count(in.operand(0)))
       stored.insert(root[in.operand(0)]);
+    if (!stores && in.op == spv::OpLoad && root.count(in.operand(2))) stored.insert(root[in.operand(2)]);
+    if (!stores && in.op == spv::OpCopyMemory && root.count(in.operand(1))) stored.insert(root[in.operand(1)]);
   }
   return stored;
 }
@@ -204,7 +206,8 @@ std::set<uint32_t> storedVariables(const Module& m) {
 
 void reflect(const Module& m, Stage stage, Interface* iface) {
   (void)stage;
-  const std::set<uint32_t> stored = storedVariables(m);
+  const std::set<uint32_t> stored = accessedVariables(m, true);
+  const std::set<uint32_t> loaded = accessedVariables(m, false);
   std::set<std::string> read, written;
   for (const Inst& in : m.insts) {
     if (in.op == spv::OpKill) iface->usesDiscard = true;
@@ -247,6 +250,7 @@ void reflect(const Module& m, Stage stage, Interface* iface) {
         std::string member = mn != m.memberNames.end() ? mn->second : name + "." + std::to_string(i - 1);
         addVariable(m, id, t->operand(i), member, true, list);
         list->back().written = stored.count(id) > 0;
+        list->back().read = loaded.count(id) > 0;
         if (member.rfind("gl_", 0) == 0 && (storage == spv::StorageClassInput || stored.count(id)))
           used.insert(member);
       }
@@ -254,6 +258,7 @@ void reflect(const Module& m, Stage stage, Interface* iface) {
     }
     addVariable(m, id, pointee, name, builtin, list);
     list->back().written = stored.count(id) > 0;
+    list->back().read = loaded.count(id) > 0;
     if (builtin && (storage == spv::StorageClassInput || stored.count(id))) used.insert(name);
     uint32_t b = 0;
     if (m.hasDecoration(id, spv::DecorationBuiltIn, &b) && b == spv::BuiltInFragDepth) iface->writesDepth = true;

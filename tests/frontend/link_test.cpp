@@ -81,3 +81,10 @@ TEST(Link, BuiltInVaryingsNeedNoDeclaration) {
   EXPECT_TRUE(fe::link(vs.get(), fs.get()).ok());
   EXPECT_TRUE(fe::link(nullptr, fs.get()).ok());
 }
+
+TEST(Link, DeclaredButUnreadVaryingNeedsNoWriter) {
+  auto vs = stage(fe::Stage::Vertex, "v.vert", "varying vec4 a;\nvoid main() { gl_Position = gl_Vertex; }\n");
+  auto fs = stage(fe::Stage::Fragment, "f.frag", "varying vec4 a;\nvoid main() { gl_FragColor = vec4(1.0); }\n");
+  ASSERT_TRUE(vs && fs);
+  EXPECT_TRUE(fe::link(vs.get(), fs.get()).ok()) << fe::link(vs.get(), fs.get()).log();
+}

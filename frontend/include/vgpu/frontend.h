@@ -84,6 +84,7 @@ struct Variable {
   bool flat = false;
   bool invariant = false;
   bool written = false;     // outputs: statically assigned somewhere in the stage
+  bool read = false;        // inputs: statically read somewhere in the stage
 };
 
 // The flattened layout rule shared with vm/: a variable's value is a sequence
