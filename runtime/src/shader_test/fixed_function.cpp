@@ -1,6 +1,7 @@
 // Commands for the GL 2.1 fixed-function state: color, normal, light, material, lightmodel,
 // fog, texenv, texgen, matrix, blend, alphafunc, colormaterial. A parameter whose value is an
 // enum takes its name (fog GL_FOG_MODE GL_LINEAR); other values are numbers.
+#include <cstdlib>
 #include <cstring>
 
 #include "shader_test/gl_constants.h"
@@ -219,6 +220,60 @@ bool Interpreter::fixedFunctionCommand(const std::string& verb, Cursor& c) {
     } else {
       error("expected 'blend func SRC DST', 'blend equation MODE' or 'blend color R G B A'");
     }
+  } else if (verb == "secondarycolor") {
+    c.keyword("secondarycolor");
+    auto v = numbers(c, 3, "a colour component", true);
+    expectEnd(c);
+    gl_.SecondaryColor3f(v[0], v[1], v[2]);
+  } else if (verb == "fogcoord") {
+    c.keyword("fogcoord");
+    float f = number(c, "a fog coordinate");
+    expectEnd(c);
+    gl_.FogCoordf(f);
+  } else if (verb == "vertex") {
+    // "vertex attrib TYPE NAME VALUES": the current value of a generic attribute (shader_runner
+    // knows only bindless handles here; float types are vgpu's addition).
+    c.keyword("vertex");
+    if (!c.keyword("attrib")) error("expected 'vertex attrib TYPE NAME VALUES'");
+    std::string type, name;
+    c.word(&type);
+    c.word(&name);
+    size_t n = type == "float" ? 1 : type == "vec2" ? 2 : type == "vec3" ? 3 : type == "vec4" ? 4 : 0;
+    if (!n) error("unsupported vertex attrib type \"" + type + "\" (float, vec2, vec3 or vec4)");
+    GLint loc;
+    char* end = nullptr;
+    long num = std::strtol(name.c_str(), &end, 0);
+    if (!name.empty() && *end == '\0') loc = static_cast<GLint>(num);
+    else loc = gl_.GetAttribLocation(program_, name);
+    if (loc < 0) error("cannot get location of vertex attrib \"" + name + "\"");
+    auto v = numbers(c, n, "an attribute component", true);
+    expectEnd(c);
+    float full[4] = {0, 0, 0, 1};
+    for (size_t i = 0; i < n; ++i) full[i] = v[i];
+    gl_.VertexAttrib4fv(static_cast<GLuint>(loc), full);
+    checkGLError("glVertexAttrib4fv");
+  } else if (verb == "viewport") {
+    c.keyword("viewport");
+    int x = integer(c, "x"), y = integer(c, "y"), w = integer(c, "a width"), h = integer(c, "a height");
+    expectEnd(c);
+    gl_.Viewport(x, y, w, h);
+    checkGLError("glViewport");
+  } else if (verb == "pointsize" || verb == "linewidth") {
+    std::string w;
+    c.word(&w);
+    float s = number(c, "a size");
+    expectEnd(c);
+    if (verb == "pointsize") gl_.PointSize(s);
+    else gl_.LineWidth(s);
+    checkGLError(verb == "pointsize" ? "glPointSize" : "glLineWidth");
+  } else if (verb == "cullface" || verb == "frontface") {
+    std::string w;
+    c.word(&w);
+    GLenum mode = enumName(c, verb == "cullface" ? "a face" : "a winding (GL_CW or GL_CCW)");
+    expectEnd(c);
+    if (verb == "cullface") gl_.CullFace(mode);
+    else gl_.FrontFace(mode);
+    checkGLError(verb == "cullface" ? "glCullFace" : "glFrontFace");
   } else if (verb == "alphafunc") {
     c.keyword("alphafunc");
     GLenum f = enumName(c, "an alpha function");
