@@ -315,6 +315,24 @@ void Context::LinkProgram(GLuint pid) {
     }
   }
 
+  // A 1.20 initializer in one stage gives the program-wide uniform its value in every stage.
+  for (int s = 0; s < 2; ++s) {
+    if (!stages[s]) continue;
+    for (const fe::Uniform& u : stages[s]->iface.uniforms) {
+      if (u.builtin || u.initializer.empty()) continue;
+      const uint32_t* from = p->stage[s]->storage(u.variableId);
+      auto loc = p->locationByName.find(u.name);
+      if (!from || loc == p->locationByName.end()) continue;
+      for (int e = 0; e < u.arraySize; ++e) {
+        for (const UniformSlot::Target& t : p->slots[size_t(loc->second + e)].targets) {
+          uint32_t* to = p->stage[t.stage]->storage(t.id);
+          if (to && t.stage != s)
+            std::memcpy(to + t.offset, from + u.scalarOffset + uint32_t(e) * u.elementStride, 4 * u.elementStride);
+        }
+      }
+    }
+  }
+
   // Attribute locations: bound names first, then the lowest free slots (gl_Vertex aliases 0).
   std::vector<bool> used(generic_.size(), false);
   if (stages[0]) {
