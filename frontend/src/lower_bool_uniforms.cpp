@@ -61,6 +61,11 @@ class BoolLowering {
     for (size_t k = 0; k < m_.insts.size(); ++k) {
       Inst in = m_.insts[k];
       if ((in.op == spv::OpAccessChain || in.op == spv::OpInBoundsAccessChain) && lowered_.count(in.operand(2))) {
+        // A member without bools (s.f) keeps its pointer type: loads from it need no conversion.
+        if (!containsBool(pointeeOf(in.operand(0)))) {
+          out.push_back(in);
+          continue;
+        }
         uint32_t newPtr = mappedPointers_.count(in.operand(0)) ? mappedPointers_[in.operand(0)] : 0;
         if (!newPtr) {
           *error = "bool uniform lowering: access chain result type has no lowered form";

@@ -153,11 +153,12 @@ TEST(Frontend, BoolUniformsOfEveryShapeValidate) {
                        "#version 120\n"
                        "uniform bool b; uniform bvec3 bv; uniform bool arr[3];\n"
                        "uniform struct S { bool on; bvec2 two; float f; } s[2];\n"
+                       "uniform struct T { bool b; float g; } t;\n"
                        "uniform bool init = true;\n"
                        "void main() {\n"
                        "  S copy = s[1];\n"
                        "  bool any3 = any(bv) || arr[2] || copy.on || s[0].two.y || init;\n"
-                       "  gl_FragColor = vec4((b && any3) ? 1.0 : 0.0, copy.f, 0.0, 1.0);\n"
+                       "  gl_FragColor = vec4((b && any3 && t.b) ? 1.0 : 0.0, copy.f + s[0].f, t.g, 1.0);\n"
                        "}\n");
   ASSERT_TRUE(r.ok()) << r.log();
   EXPECT_EQ(fe::validate(r.shader->spirv), "");
