@@ -19,6 +19,8 @@ if(VGPU_SANITIZE)
   # vptr checks need RTTI from every library an object passes through; Debian's glslang has none.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
+  # GCC's maybe-uninitialized analysis gives false positives in libstdc++ (std::regex) under ASan.
+  list(APPEND VGPU_WARNINGS -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 
