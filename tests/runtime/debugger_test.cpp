@@ -82,7 +82,7 @@ TEST_P(DebuggerGolden, MatchesTranscript) {
 
 INSTANTIATE_TEST_SUITE_P(Sessions, DebuggerGolden,
                          testing::Values("break_step_print", "watch_reverse_finish", "quad_info_list", "discard",
-                                         "vertex", "trace", "json", "errors", "pixel_outside", "no_draw"));
+                                         "vertex", "trace", "json", "errors", "pixel_outside", "no_such_draw", "not_covered", "passthrough"));
 
 // --- the written value equals what an undebugged run leaves in the framebuffer ---
 

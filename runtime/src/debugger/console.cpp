@@ -41,6 +41,11 @@ void Console::error(const std::string& message) {
   else out_ << message << "\n";
 }
 
+size_t Console::here() const {
+  // Once the invocation has finished, values are those it ended with.
+  return s_.finished() && s_.hasFinalState() ? s_.stepCount() : s_.position();
+}
+
 std::string Console::frameName(size_t step) const {
   const vm::TraceStep& st = s_.step(step);
   int fn = st.callStack.empty() ? s_.program().entryFunction() : st.callStack.back();
@@ -82,14 +87,14 @@ void Console::reportStop(const std::string& reason) {
     emit(e);
     return;
   }
-  if (reason.rfind("watch", 0) == 0) {
-    int id = std::stoi(reason.substr(6));
+  if (reason.rfind("watch ", 0) == 0) {
+    int id = std::atoi(reason.c_str() + 6);
     for (const Watch& w : s_.watches())
       if (w.id == id) text("Watchpoint " + std::to_string(id) + ": " + w.expr);
     text("Old value = " + s_.watchOld());
     text("New value = " + s_.watchNew());
   }
-  std::string head = reason.rfind("breakpoint", 0) == 0 ? "Breakpoint " + reason.substr(11) + ", " : "";
+  std::string head = reason.rfind("breakpoint ", 0) == 0 ? "Breakpoint " + reason.substr(11) + ", " : "";
   text(head + fn + " () at " + loc.file + ":" + std::to_string(loc.line));
   printFrameLine(p);
   listFile_ = loc.file;
@@ -98,7 +103,7 @@ void Console::reportStop(const std::string& reason) {
 
 void Console::printValue(const std::string& expr) {
   if (s_.stepCount() == 0) return error("error: the invocation executed no source line");
-  Evaluated v = s_.evaluate(expr, s_.position());
+  Evaluated v = s_.evaluate(expr, here());
   if (!v.ok()) return error(v.error);
   std::string value = s_.format(v, s_.lane());
   if (json_) emit(Json::object().set("event", "value").set("expr", trim(expr)).set("value", value));
@@ -107,7 +112,7 @@ void Console::printValue(const std::string& expr) {
 
 void Console::printQuad(const std::string& expr) {
   if (s_.stepCount() == 0) return error("error: the invocation executed no source line");
-  Evaluated v = s_.evaluate(expr, s_.position());
+  Evaluated v = s_.evaluate(expr, here());
   if (!v.ok()) return error(v.error);
   const vm::TraceStep& st = s_.step(s_.position());
   int base = s_.lane() & ~3;
@@ -154,10 +159,12 @@ void Console::info(const std::string& what) {
     return error("error: unknown info command '" + what +
                  "' (try: locals, args, uniforms, varyings, inputs, outputs, globals, breakpoints, program)");
   if (s_.stepCount() == 0) return text(none);
-  auto values = s_.scope(s_.position(), scope);
+  auto values = s_.scope(here(), scope);
   if (values.empty()) return text(none);
   Json list = Json::array();
   for (const auto* v : values) {
+    // glslang's copies of call arguments, not variables the user wrote.
+    if (scope == Session::Scope::Locals && v->name == "param") continue;
     std::string value = s_.formatValue(*v, s_.lane());
     if (json_) list.push(Json::object().set("name", v->name).set("value", value));
     else text(v->name + " = " + value);
@@ -237,6 +244,14 @@ bool Console::execute(const std::string& lineIn) {
     return false;
   };
   auto motion = [&](const std::string& reason) { reportStop(reason); };
+  bool forwardMotion = cmd == "continue" || cmd == "c" || cmd == "cont" || cmd == "step" || cmd == "s" ||
+                       cmd == "stepi" || cmd == "si" || cmd == "next" || cmd == "n" || cmd == "nexti" || cmd == "ni" ||
+                       cmd == "finish" || cmd == "fin";
+  if (forwardMotion && s_.finished()) {
+    error(std::string("error: the ") + s_.stageName() +
+          " shader has finished ('run' or 'start' restarts it, 'reverse-step' goes back)");
+    return true;
+  }
   auto repeat = [&]() {
     int n = count(arg);
     if (n < 0) error("error: '" + arg + "' is not a repeat count");
@@ -259,7 +274,7 @@ bool Console::execute(const std::string& lineIn) {
            (b->otherStage ? std::string(" (in the ") + (s_.fragment() ? "vertex" : "fragment") +
                                 " shader, which this session does not debug: debug it with " +
                                 (s_.fragment() ? "--vertex N" : "--pixel X,Y") + ")"
-                          : ""));
+                          : !b->reached ? " (this invocation runs no code on that line)" : ""));
     }
   } else if (cmd == "delete" || cmd == "d") {
     if (arg.empty()) {
@@ -371,12 +386,13 @@ void Console::trace() {
     UserLocation loc = s_.location(i);
     Json changes = Json::array();
     std::vector<std::string> changed;
-    if (i + 1 < s_.stepCount()) {
+    if (i + 1 < s_.stepCount() || (i + 1 == s_.stepCount() && s_.hasFinalState())) {
       // Values that come into scope in a callee are not changes the line made.
-      bool call = s_.depth(i + 1) > s_.depth(i);
+      bool call = i + 1 < s_.stepCount() && s_.depth(i + 1) > s_.depth(i);
       std::map<uint32_t, std::string> next;
       for (const auto* v : s_.values(i + 1)) next[v->id] = s_.formatValue(*v, s_.lane());
       for (const auto* v : s_.values(i + 1)) {
+        if (v->name == "param") continue;
         auto before = shown.find(v->id);
         const std::string& nv = next[v->id];
         if (before == shown.end() ? !call : before->second != nv) {

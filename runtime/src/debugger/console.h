@@ -32,6 +32,7 @@ class Console {
   void list(const std::string& arg);
   void help();
   std::string frameName(size_t step) const;
+  size_t here() const;  // the step whose values print shows
 
   Session& s_;
   std::ostream& out_;

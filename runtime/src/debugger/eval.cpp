@@ -136,7 +136,7 @@ Evaluated Session::evaluate(const std::string& exprIn, size_t stepIndex) const {
     return r;
   };
   if (steps_.empty()) return fail("the invocation executed no source line");
-  if (stepIndex >= steps_.size()) stepIndex = steps_.size() - 1;
+  if (stepIndex >= steps_.size()) stepIndex = final_.empty() ? steps_.size() - 1 : steps_.size();
   const vm::Program& p = program();
   size_t i = 0;
   auto ident = [&]() {
@@ -154,7 +154,12 @@ Evaluated Session::evaluate(const std::string& exprIn, size_t stepIndex) const {
       found = v;
       break;
     }
-  if (!found) return fail("no variable '" + name + "' in the current scope");
+  if (!found) {
+    if (name.rfind("gl_", 0) == 0)
+      return fail("'" + name + "' is not used by this shader, so it has no value" +
+                  (fragment() ? " (the pixel is (" + std::to_string(target_.x) + ", " + std::to_string(target_.y) + "))" : ""));
+    return fail("no variable '" + name + "' in the current scope");
+  }
   if (found->type >= p.types().size()) return fail("'" + name + "' has no value here");
   r.type = found->type;
   r.words = found->words;
@@ -247,10 +252,10 @@ Evaluated Session::evaluate(const std::string& exprIn, size_t stepIndex) const {
 std::vector<const vm::TraceStep::Value*> Session::scope(size_t stepIndex, Scope which) const {
   std::vector<const vm::TraceStep::Value*> out;
   if (steps_.empty()) return out;
-  if (stepIndex >= steps_.size()) stepIndex = steps_.size() - 1;
-  const vm::TraceStep& st = *steps_[stepIndex];
+  if (stepIndex >= steps_.size()) stepIndex = final_.empty() ? steps_.size() - 1 : steps_.size();
   const vm::Program& p = program();
-  int fn = st.callStack.empty() ? p.entryFunction() : st.callStack.back();
+  int fn = stepIndex == steps_.size() || steps_[stepIndex]->callStack.empty() ? p.entryFunction()
+                                                                              : steps_[stepIndex]->callStack.back();
   const auto& params = p.functions()[size_t(fn)].parameters;
   for (const auto* vp : values(stepIndex)) {
     const auto& v = *vp;

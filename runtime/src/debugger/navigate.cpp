@@ -12,6 +12,8 @@ const char* kEnd = "end";
 
 bool Session::lineHit(size_t i) const {
   const vm::TraceStep& st = *steps_[i];
+  // Coming back to the caller's line after a call is not arriving at it.
+  if (i > 0 && steps_[i - 1]->callStack.size() > st.callStack.size()) return false;
   int line = location(i).line;
   bool entered = i == 0 || steps_[i - 1]->callStack.size() < st.callStack.size();
   for (const Breakpoint& b : breakpoints_) {
@@ -157,7 +159,8 @@ std::string Session::continueBackward() {
     --i;
     if (lineHit(i)) {
       pos_ = i;
-      return "breakpoint";
+      std::string r = stopReason(i);
+      return r.empty() ? "step" : r;
     }
   }
   pos_ = 0;
@@ -203,6 +206,7 @@ std::optional<Breakpoint> Session::addBreakpoint(const std::string& specIn, std:
       // A line no instruction of this stage maps to never stops: say so, as gdb does.
       bool any = false;
       for (size_t i = 0; i < steps_.size() && !any; ++i) any = location(i).line == b.line;
+      b.reached = any;
       if (!any) {
         auto lines = sourceLines(location(0).file, b.line, b.line);
         if (lines.empty() && !steps_.empty()) {

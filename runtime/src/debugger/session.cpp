@@ -45,7 +45,7 @@ class DrawRecorder : public DebugObserver {
     const DebugStage& s = target_.kind == DebugTarget::Kind::Pixel ? fragment : vertex;
     current_.reset();
     if (!s.program) return nullptr;
-    current_ = std::make_shared<vm::TraceRecorder>();
+    current_ = std::make_shared<InvocationRecorder>();
     currentStage_ = s;
     return current_.get();
   }
@@ -67,7 +67,7 @@ class DrawRecorder : public DebugObserver {
   int want_ = 0;
   int draws_ = 0, hits_ = 0;
   bool wantSeen_ = false, wantHit_ = false;
-  std::shared_ptr<vm::TraceRecorder> current_, best_;
+  std::shared_ptr<InvocationRecorder> current_, best_;
   DebugStage currentStage_, stage_;
   DebugOutcome outcome_;
 };
@@ -146,7 +146,9 @@ std::unique_ptr<Session> Session::open(const std::string& path, const DebugTarge
   s->stage_ = rec.stage_;
   s->outcome_ = rec.outcome_;
   s->recorder_ = rec.best_;
-  s->truncated_ = rec.best_->truncated();
+  s->truncated_ = rec.best_->trace.truncated();
+  for (const auto& f : rec.best_->finals)
+    if (f.lanes >> s->lane_ & 1) s->final_ = f.values;
   s->lane_ = target.kind == DebugTarget::Kind::Pixel ? (target.y & 1) * 2 + (target.x & 1) : target.vertex % vm::kLanes;
 
   // Source units: what the device compiled for this stage, matched to the test's sections.
@@ -179,7 +181,7 @@ std::unique_ptr<Session> Session::open(const std::string& path, const DebugTarge
   }
 
   // The steps the target lane takes part in, one per arrival at a line.
-  const auto& recorded = rec.best_->steps();
+  const auto& recorded = rec.best_->trace.steps();
   for (size_t k = 0; k < recorded.size(); ++k) {
     const vm::TraceStep& st = recorded[k];
     if (!(st.active >> s->lane_ & 1)) continue;
@@ -195,6 +197,34 @@ std::unique_ptr<Session> Session::open(const std::string& path, const DebugTarge
   return s;
 }
 
+bool InvocationRecorder::onInstruction(const vm::DebugView& view) {
+  bool go = trace.onInstruction(view);
+  uint32_t op = view.opcode();
+  // OpReturn / OpReturnValue in main, OpKill, OpTerminateInvocation: the lanes end here.
+  bool end = (op == 253 || op == 254) && view.callStack().size() <= 1;
+  if (end || op == 252 || op == 4416) {
+    Final f;
+    f.lanes = view.activeMask();
+    for (const vm::NamedValue& nv : view.visible()) {
+      // main's own scope: module-scope values and main's locals.
+      int var = view.program().variableById(nv.id);
+      if (var < 0) continue;
+      const vm::Variable& vd = view.program().variables()[size_t(var)];
+      if (vd.function >= 0 && vd.function != view.program().entryFunction()) continue;
+      vm::TraceStep::Value v;
+      v.name = nv.name;
+      v.id = nv.id;
+      v.type = nv.value.type;
+      v.stride = nv.value.stride;
+      size_t n = size_t(nv.value.scalars) * (nv.value.stride ? nv.value.stride : 1);
+      v.words.assign(nv.value.words, nv.value.words + n);
+      f.values.push_back(std::move(v));
+    }
+    finals.push_back(std::move(f));
+  }
+  return go;
+}
+
 namespace {
 // What a recorder step holds: the values that changed (or, from a recorder that copies the whole
 // state at every step, all of them; replaying either gives the state).
@@ -207,9 +237,13 @@ const std::vector<vm::TraceStep::Value>& recordedValues(const Step& st) {
 
 std::vector<const vm::TraceStep::Value*> Session::values(size_t i) const {
   std::vector<const vm::TraceStep::Value*> out;
+  if (i == steps_.size() && !final_.empty()) {
+    for (const auto& v : final_) out.push_back(&v);
+    return out;
+  }
   if (i >= steps_.size()) return out;
   size_t target = recIndex_[i];
-  const auto& rec = recorder_->steps();
+  const auto& rec = recorder_->trace.steps();
   size_t from = 0;
   if (stateAt_ != ~size_t(0) && stateAt_ <= target) {
     from = stateAt_ + 1;

@@ -20,6 +20,19 @@ struct UserLocation {
   std::string text;  // that source line ("" when unknown)
 };
 
+// Records the invocation's lines (vm::TraceRecorder) and, since a trace step holds the state
+// before its line, the state when main returns or discards: what the last line did.
+class InvocationRecorder : public vm::DebugHook {
+ public:
+  bool onInstruction(const vm::DebugView& view) override;
+  vm::TraceRecorder trace;
+  struct Final {
+    vm::LaneMask lanes = 0;
+    std::vector<vm::TraceStep::Value> values;
+  };
+  std::vector<Final> finals;  // in execution order
+};
+
 struct Breakpoint {
   int id = 0;
   enum class Kind { Line, Function } kind = Kind::Line;
@@ -27,6 +40,7 @@ struct Breakpoint {
   int line = 0;
   std::string function;
   std::string spec;  // as the user wrote it
+  bool reached = true;  // the recorded invocation runs code there
 };
 
 struct Watch {
@@ -43,7 +57,7 @@ struct Evaluated {
   std::vector<uint32_t> words;  // a copy of the whole source value
   uint32_t stride = 0;
   bool ok() const { return error.empty(); }
-  uint32_t word(size_t i, int lane) const { return words[scalars[i] * stride + (stride ? uint32_t(lane) : 0)]; }
+  uint32_t word(size_t i, int lane) const { return stride ? words[scalars[i] * stride + uint32_t(lane)] : words[scalars[i]]; }
 };
 
 class Session {
@@ -106,7 +120,9 @@ class Session {
   enum class Scope { Args, Locals, Uniforms, Inputs, Outputs, Globals };
   std::vector<const vm::TraceStep::Value*> scope(size_t step, Scope scope) const;
   std::string formatValue(const vm::TraceStep::Value& v, int lane) const;
-  // Every named value in scope at step i (parameters, locals, then globals), valid until the next call.
+  // Every named value in scope at step i (parameters, locals, then globals), valid until the next
+  // call; i == stepCount() is the state at the end, when hasFinalState().
+  bool hasFinalState() const { return !final_.empty(); }
   std::vector<const vm::TraceStep::Value*> values(size_t i) const;
   void setPrecision(int digits) { precision_ = digits; }
 
@@ -128,7 +144,8 @@ class Session {
   DebugTarget target_;
   DebugStage stage_;
   DebugOutcome outcome_;
-  std::shared_ptr<vm::TraceRecorder> recorder_;
+  std::shared_ptr<InvocationRecorder> recorder_;
+  std::vector<vm::TraceStep::Value> final_;  // the target lane's state at the end (empty: unknown)
   std::vector<const vm::TraceStep*> steps_;  // recorder steps where the target lane is active
   bool truncated_ = false;
   int lane_ = 0;
