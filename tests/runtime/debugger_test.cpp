@@ -82,7 +82,7 @@ TEST_P(DebuggerGolden, MatchesTranscript) {
 
 INSTANTIATE_TEST_SUITE_P(Sessions, DebuggerGolden,
                          testing::Values("break_step_print", "watch_reverse_finish", "quad_info_list", "discard",
-                                         "vertex", "trace", "json", "errors", "pixel_outside", "no_such_draw", "not_covered", "passthrough"));
+                                         "vertex", "trace", "json", "errors", "pixel_outside", "no_such_draw", "not_covered", "passthrough", "fixed_function"));
 
 // --- the written value equals what an undebugged run leaves in the framebuffer ---
 
@@ -104,7 +104,8 @@ TEST(Debugger, WrittenValueMatchesReadPixels) {
       for (int c = 0; c < 4; ++c) EXPECT_EQ(s->outcome().after[c], px[c]) << test << " (" << x << "," << y << ")[" << c << "]";
       if (!s->outcome().discarded) {
         // The colour the shader computed, read from the recorded trace, is what was written (RGBA8).
-        debugger::Evaluated v = s->evaluate("gl_FragColor", s->stepCount() - 1);
+        ASSERT_TRUE(s->hasFinalState());
+        debugger::Evaluated v = s->evaluate("gl_FragColor", s->stepCount());
         ASSERT_TRUE(v.ok()) << v.error;
         for (int c = 0; c < 4; ++c) {
           float f;
