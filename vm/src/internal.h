@@ -9,6 +9,7 @@
 #include <tuple>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "vgpu/vm.h"
@@ -141,6 +142,7 @@ struct Module {
   std::vector<ConstInit> consts;      // broadcast into registers at executor creation
   std::vector<uint32_t> varInit;      // var -> initializer register (kNone)
   uint32_t regWords = 0;              // register file size in words
+  std::unordered_set<uint32_t> shadowTexel;  // ids of depth comparisons whose register holds a vec4 texel
   uint32_t paramSlots = 0;            // pointer parameter slots
   uint32_t pendWords = 0, bitWords = 0;
   int entry = 0;

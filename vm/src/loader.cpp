@@ -515,7 +515,12 @@ void Loader::assignRegisters() {
     }
     if (ty.scalars == 0 || m.regOf[id] != kNone) continue;
     m.regOf[id] = m.regWords;
-    m.regWords += ty.scalars * W;
+    // A depth comparison's register holds the whole texel the Environment returns (GL's
+    // depth texture mode), so legacy shadow*() results read as vec4 (see lowerComposite).
+    const bool dref = in.op == spv::OpImageSampleDrefImplicitLod || in.op == spv::OpImageSampleDrefExplicitLod ||
+                      in.op == spv::OpImageSampleProjDrefImplicitLod || in.op == spv::OpImageSampleProjDrefExplicitLod;
+    if (dref && ty.scalars == 1) m.shadowTexel.insert(id);
+    m.regWords += (dref && ty.scalars == 1 ? 4 : ty.scalars) * W;
   }
 }
 

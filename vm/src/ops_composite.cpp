@@ -119,6 +119,13 @@ bool lowerComposite(Lowerer& L, const SpvInst& in) {
   using namespace spv;
   switch (Op(in.op)) {
     case OpCompositeConstruct: {
+      // glslang spells GLSL 1.10's vec4 shadow*() as the scalar comparison repeated four
+      // times; the comparison's register has the texel GL's depth texture mode gives.
+      if (in.n == 7 && w[3] == w[4] && w[3] == w[5] && w[3] == w[6] && L.m.shadowTexel.count(w[3]) &&
+          L.typeOfId(w[2]).scalars == 4) {
+        L.emit(hCopy, L.r(w[2]), L.r(w[3]), 0, 0, 4);
+        return true;
+      }
       std::vector<uint32_t> pieces;
       for (uint32_t k = 3; k < in.n; k++) {
         uint32_t src = L.r(w[k]), n = L.typeOfId(w[k]).scalars;

@@ -134,7 +134,7 @@ bool lowerImageOps(Lowerer& L, const SpvInst& in) {
   a[kKind] = u32(img.sampled);
   a[kProj] = 0;
   a[kImplicit] = 0;
-  a[kResultN] = L.typeOfId(w[2]).scalars;
+  a[kResultN] = L.m.shadowTexel.count(w[2]) ? 4 : L.typeOfId(w[2]).scalars;
   a[kCoordN] = 0;
   a[kOffsetN] = 0;
   bool dref = op == OpImageSampleDrefImplicitLod || op == OpImageSampleDrefExplicitLod ||
