@@ -83,8 +83,10 @@ F1(Sqrt, std::sqrt(x))
 F1(InvSqrt, 1.0f / std::sqrt(x))
 F2(Atan2, std::atan2(x, y))
 F2(Pow, std::pow(x, y))
-F2(FMin, y < x ? y : x)
-F2(FMax, x < y ? y : x)
+// min/max return the operand that is a number when the other is NaN, as Mesa does
+// (GLSL leaves NaN undefined; piglit's nan-builtin tests expect this).
+F2(FMin, (y < x || x != x) ? y : x)
+F2(FMax, (x < y || x != x) ? y : x)
 F2(NMin, std::fmin(x, y))
 F2(NMax, std::fmax(x, y))
 F2(Step, y < x ? 0.0f : 1.0f)
