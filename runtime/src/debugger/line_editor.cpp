@@ -24,7 +24,7 @@ int getByte() {
   return n == 1 ? c : -1;
 }
 
-// Restores the terminal on every way out of read().
+// Restores the terminal on every way out of read(); TCSADRAIN keeps what was typed ahead.
 struct RawMode {
   termios saved{};
   bool ok = false;
@@ -35,10 +35,10 @@ struct RawMode {
     raw.c_iflag &= ~tcflag_t(IXON | ICRNL);
     raw.c_cc[VMIN] = 1;
     raw.c_cc[VTIME] = 0;
-    ok = tcsetattr(STDIN_FILENO, TCSAFLUSH, &raw) == 0;
+    ok = tcsetattr(STDIN_FILENO, TCSADRAIN, &raw) == 0;
   }
   ~RawMode() {
-    if (ok) tcsetattr(STDIN_FILENO, TCSAFLUSH, &saved);
+    if (ok) tcsetattr(STDIN_FILENO, TCSADRAIN, &saved);
   }
 };
 
