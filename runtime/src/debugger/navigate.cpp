@@ -202,6 +202,11 @@ std::optional<Breakpoint> Session::addBreakpoint(const std::string& specIn, std:
     }
     b.kind = Breakpoint::Kind::Line;
     b.line = std::stoi(spec);
+    // A line of the other stage's section names that stage.
+    if (stage.empty())
+      for (const Section& sec : sections_)
+        if (b.line >= sec.first && b.line <= sec.last && sec.vertex == fragment() && !stage_.fixedFunction)
+          b.otherStage = true;
     if (!b.otherStage) {
       // A line no instruction of this stage maps to never stops: say so, as gdb does.
       bool any = false;

@@ -153,6 +153,9 @@ std::unique_ptr<Session> Session::open(const std::string& path, const DebugTarge
 
   // Source units: what the device compiled for this stage, matched to the test's sections.
   GLenum glStage = target.kind == DebugTarget::Kind::Pixel ? 0x8B30 : 0x8B31;  // GL_FRAGMENT_SHADER / GL_VERTEX_SHADER
+  for (const auto& sec : script.shaders)
+    if (!sec.passthrough)
+      s->sections_.push_back({sec.stage == 0x8B31, sec.firstLine + 1, sec.firstLine + countLines(sec.source)});
   std::vector<const shader_test::ShaderSection*> sections;
   for (const auto& sec : script.shaders)
     if (sec.stage == glStage) sections.push_back(&sec);

@@ -163,6 +163,11 @@ class Session {
     std::vector<std::string> lines;  // generated sources only
   };
   std::vector<Unit> units_;
+  struct Section {
+    bool vertex = false;
+    int first = 0, last = 0;  // file lines of the section's source
+  };
+  std::vector<Section> sections_;
   // The recorder keeps what changed per step; the state at a step is rebuilt forward from the
   // last one asked for (motions mostly go forward), from the start otherwise.
   std::vector<size_t> recIndex_;  // steps_[i] is recorder step recIndex_[i]
