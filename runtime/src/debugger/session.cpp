@@ -122,7 +122,7 @@ std::unique_ptr<Session> Session::open(const std::string& path, const DebugTarge
   }
   std::string what = target.kind == DebugTarget::Kind::Pixel
                          ? "covers pixel (" + std::to_string(target.x) + ", " + std::to_string(target.y) + ")"
-                         : "draws vertex " + std::to_string(target.vertex);
+                         : "has a vertex " + std::to_string(target.vertex);
   if (!rec.best_) {
     if (rec.draws_ == 0) {
       std::string out = log.str();
@@ -131,7 +131,7 @@ std::unique_ptr<Session> Session::open(const std::string& path, const DebugTarge
       *error = where + "there is no draw " + std::to_string(draw) + " (the test made " + std::to_string(rec.draws_) +
                (rec.draws_ == 1 ? " draw)" : " draws)");
     } else if (draw && !rec.wantHit_) {
-      *error = where + "draw " + std::to_string(draw) + " does not " + (target.kind == DebugTarget::Kind::Pixel ? "cover pixel (" + std::to_string(target.x) + ", " + std::to_string(target.y) + ")" : "draw vertex " + std::to_string(target.vertex));
+      *error = where + "draw " + std::to_string(draw) + " does not " + (target.kind == DebugTarget::Kind::Pixel ? "cover pixel (" + std::to_string(target.x) + ", " + std::to_string(target.y) + ")" : "have a vertex " + std::to_string(target.vertex));
     } else {
       *error = where + "no draw " + what + " (the test made " + std::to_string(rec.draws_) +
                (rec.draws_ == 1 ? " draw)" : " draws)");
