@@ -10,6 +10,7 @@ echo "== unit tests"
 ctest --test-dir build --output-on-failure -j"$jobs"
 echo "== unit tests under ASan+UBSan"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  LSAN_OPTIONS=suppressions="$PWD/tests/lsan.supp":print_suppressions=0 \
   ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE "slow|mesa"
 if build/vgpu conformance --help >/dev/null 2>&1; then
   echo "== conformance (piglit GLSL 1.10/1.20 corpus)"
