@@ -19,4 +19,4 @@ target_link_libraries(vm_corpus_tests PRIVATE vgpu_vm vgpu_frontend GTest::gtest
 target_compile_definitions(vm_corpus_tests PRIVATE
   VGPU_CONFORMANCE_LIST="${CMAKE_SOURCE_DIR}/../shared/conformance/piglit-legacy-glsl.tsv")
 vgpu_target(vm_corpus_tests)
-gtest_discover_tests(vm_corpus_tests PROPERTIES TIMEOUT 600)
+gtest_discover_tests(vm_corpus_tests PROPERTIES TIMEOUT 600 LABELS slow)
