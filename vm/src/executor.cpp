@@ -1,6 +1,8 @@
 // The interpreter loop: min-pending-block scheduling over structured control
 // flow with lane masks, calls with static frames, the instruction budget.
 // run<Debug> is instantiated twice so that the hook costs nothing when absent.
+#include <xmmintrin.h>
+
 #include <algorithm>
 
 #include "debug.h"
@@ -271,7 +273,26 @@ void Executor::setBudget(uint64_t limit) { state_->s.budget = limit; }
 void Executor::resetBudget() { state_->s.used = 0; }
 uint64_t Executor::budgetUsed() const { return state_->s.used; }
 
+namespace {
+
+// Denormal floats are flushed to zero while shaders run, as GPUs and Mesa's
+// llvmpipe do (GLSL allows it; piglit's underflow tests expect it). The
+// caller's floating-point mode is restored afterwards.
+class FlushDenormals {
+ public:
+  FlushDenormals() : saved_(_mm_getcsr()) { _mm_setcsr(saved_ | 0x8040); }  // FTZ | DAZ
+  ~FlushDenormals() { _mm_setcsr(saved_); }
+  FlushDenormals(const FlushDenormals&) = delete;
+  FlushDenormals& operator=(const FlushDenormals&) = delete;
+
+ private:
+  unsigned saved_;
+};
+
+}  // namespace
+
 RunResult Executor::run(LaneMask active, LaneMask helper, DebugHook* hook) {
+  FlushDenormals ftz;
   vm::State& s = state_->s;
   const Module& m = *s.m;
   RunResult r;
