@@ -24,7 +24,7 @@ int conformance(int argc, char** argv) {
       "  --filter TEXT           only tests whose path contains TEXT (repeatable)\n"
       "  --update-expectations   write this run's results into the backend's column\n"
       "  --progress / --no-progress  the progress bar (default: on a terminal)\n"
-      "  Last line: N passed, N failed, N skipped. Exit status 1 when a test expected to pass did not.\n";
+      "  Last line: N passed, N warned, N failed, N skipped. Exit status 1 when a test expected to pass did not.\n";
   ConformanceOptions o;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];

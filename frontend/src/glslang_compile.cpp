@@ -176,6 +176,10 @@ bool compileWithGlslang(Stage stage, const std::vector<Source>& sources, const O
   if (!parsed) return false;
   if (options.compileOnly) return true;
 
+  std::vector<const glslang::TIntermediate*> units;
+  for (auto& sh : shaders) units.push_back(sh->getIntermediate());
+  if (!checkGlobalInitializers(units, diagnostics)) return false;
+
   glslang::TProgram program;
   for (auto& sh : shaders) program.addShader(sh.get());
   if (!program.link(messages)) {

@@ -5,6 +5,10 @@
 
 #include "spirv_module.h"
 
+namespace glslang {
+class TIntermediate;
+}
+
 namespace vgpu::frontend {
 
 // Rejects input glslang must not see: NUL/control bytes, invalid UTF-8, too large, too deeply nested.
@@ -25,6 +29,11 @@ struct GlslangOutput {
 };
 bool compileWithGlslang(Stage stage, const std::vector<Source>& sources, const Options& options,
                         GlslangOutput* out, std::vector<Diagnostic>* diagnostics);
+
+// The link rule for globals that several compilation units of a stage initialize:
+// equal constant values only. Appends an error per conflict; false when there is one.
+bool checkGlobalInitializers(const std::vector<const glslang::TIntermediate*>& units,
+                             std::vector<Diagnostic>* diagnostics);
 
 bool lowerBoolUniforms(spirv::Module& module, std::string* error);
 

@@ -88,3 +88,47 @@ TEST(Link, DeclaredButUnreadVaryingNeedsNoWriter) {
   ASSERT_TRUE(vs && fs);
   EXPECT_TRUE(fe::link(vs.get(), fs.get()).ok()) << fe::link(vs.get(), fs.get()).log();
 }
+
+namespace {
+
+fe::CompileResult twoUnits(const char* a, const char* b) {
+  return fe::compile(fe::Stage::Vertex, {{"a.vert", a}, {"b.vert", b}});
+}
+
+const char* kMain = "void main() { gl_Position = gl_Vertex * g; }\n";
+
+}  // namespace
+
+TEST(Link, SharedGlobalWithEqualConstantInitializers) {
+  auto r = twoUnits("float g = 1.0;\nvoid f() {}\n", (std::string("float g = 1.0;\n") + kMain).c_str());
+  EXPECT_TRUE(r.ok()) << r.log();
+}
+
+TEST(Link, SharedGlobalInitializedInOneUnitOnly) {
+  auto r = twoUnits("float g;\nvoid f() {}\n", (std::string("float g = 2.0;\n") + kMain).c_str());
+  EXPECT_TRUE(r.ok()) << r.log();
+}
+
+TEST(Link, SharedGlobalWithDifferentConstantInitializers) {
+  auto r = twoUnits("float g = 1.0;\nvoid f() {}\n", (std::string("\nfloat g = 2.0;\n") + kMain).c_str());
+  ASSERT_FALSE(r.ok());
+  ASSERT_EQ(r.diagnostics.size(), 1u) << r.log();
+  const std::string msg = r.diagnostics[0].str();
+  EXPECT_EQ(msg.rfind("b.vert:2: error: ", 0), 0u) << msg;
+  EXPECT_NE(msg.find("different values"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("a.vert:1"), std::string::npos) << msg;
+}
+
+TEST(Link, SharedGlobalWithNonConstantInitializers) {
+  // Even equal expressions: a non-constant initializer may appear in one unit only.
+  auto r = twoUnits("uniform float u;\nfloat g = sin(u);\nvoid f() {}\n",
+                    (std::string("uniform float u;\nfloat g = sin(u);\n") + kMain).c_str());
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.log().find("non-constant initializer"), std::string::npos) << r.log();
+}
+
+TEST(Link, LocalAssignmentsAreNotInitializers) {
+  auto r = twoUnits("float g = 1.0;\nvoid f() { g = 3.0; }\n",
+                    "float g;\nvoid main() { float g2 = 2.0; g = g2; gl_Position = gl_Vertex * g; }\n");
+  EXPECT_TRUE(r.ok()) << r.log();
+}

@@ -54,12 +54,14 @@ bool lowerImage(Lowerer& L, const SpvInst& in) {
     return true;
   };
   switch (Op(in.op)) {
-    case OpDPdx: case OpDPdxCoarse: return der(hDeriv<true, false>);
-    case OpDPdy: case OpDPdyCoarse: return der(hDeriv<false, false>);
-    case OpDPdxFine: return der(hDeriv<true, true>);
-    case OpDPdyFine: return der(hDeriv<false, true>);
-    case OpFwidth: case OpFwidthCoarse: return der(hFwidth<false>);
-    case OpFwidthFine: return der(hFwidth<true>);
+    // Plain dFdx/dFdy/fwidth are fine, per row and column, as llvmpipe computes
+    // them (piglit's fs-dfdx-accuracy expects an exact dFdx(x*y) == y).
+    case OpDPdxCoarse: return der(hDeriv<true, false>);
+    case OpDPdyCoarse: return der(hDeriv<false, false>);
+    case OpDPdx: case OpDPdxFine: return der(hDeriv<true, true>);
+    case OpDPdy: case OpDPdyFine: return der(hDeriv<false, true>);
+    case OpFwidthCoarse: return der(hFwidth<false>);
+    case OpFwidth: case OpFwidthFine: return der(hFwidth<true>);
     default: return lowerImageOps(L, in);
   }
 }

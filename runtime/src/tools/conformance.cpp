@@ -38,7 +38,8 @@ std::string classify(const tools::ChildResult& r) {
   return "crash";
 }
 
-bool passed(const std::string& r) { return r == "pass" || r == "warn"; }
+// piglit's "warn" (a probe that allows a miss) is counted on its own, not as a pass.
+bool passed(const std::string& r) { return r == "pass"; }
 
 std::string directoryOf(const std::string& path) {
   // Four components name a part of the corpus: generated_tests/spec/glsl-1.10/execution.
@@ -180,7 +181,7 @@ int runConformance(const ConformanceOptions& o, std::ostream& out) {
   };
   std::vector<Slot> running;
   size_t next = 0, done = 0;
-  int npass = 0, nfail = 0, nskip = 0;
+  int npass = 0, nwarn = 0, nfail = 0, nskip = 0;
   const double start = tools::monotonicSeconds();
   auto record = [&](Slot& s) {
     tools::ChildResult r = s.child.finish();
@@ -191,6 +192,7 @@ int runConformance(const ConformanceOptions& o, std::ostream& out) {
     t.seconds = r.seconds;
     t.expected = exp.expected(t.path, o.backend);
     if (passed(t.result)) ++npass;
+    else if (t.result == "warn") ++nwarn;
     else if (t.result == "skip") ++nskip;
     else ++nfail;
     ++done;
@@ -273,7 +275,7 @@ int runConformance(const ConformanceOptions& o, std::ostream& out) {
     if (writeExpectations(expectationsPath, exp, &err)) out << "updated the " << o.backend << " column of " << expectationsPath << "\n";
     else out << err << "\n";
   }
-  out << npass << " passed, " << nfail << " failed, " << nskip << " skipped\n";
+  out << npass << " passed, " << nwarn << " warned, " << nfail << " failed, " << nskip << " skipped\n";
   out.flush();
   return regressions.empty() ? 0 : 1;
 }
