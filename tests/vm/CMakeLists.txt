@@ -4,6 +4,7 @@ add_executable(vm_tests
   vm_control_test.cpp
   vm_image_test.cpp
   vm_glsl_test.cpp
+  vm_legacy_glsl_test.cpp
   vm_debug_test.cpp
   vm_diff_test.cpp
   vm_robust_test.cpp

@@ -1,0 +1,65 @@
+// GLSL 1.10/1.20 that Mesa compiles one way and glslang alone another: the
+// frontend's rewrites must make the VM compute what the GLSL spec (and Mesa)
+// give. Each shader writes values the test reads back from gl_FragColor.
+#include "vm_test_util.h"
+
+using namespace vmtest;
+
+namespace {
+
+// Runs a fragment shader once and returns gl_FragColor of lane 0.
+std::vector<float> fragColor(const std::string& src, int version, const std::map<std::string, int>& ints = {}) {
+  std::string err;
+  auto p = loadFS(src, &err, version);
+  EXPECT_TRUE(p) << err << "\n" << src;
+  if (!p) return {};
+  Runner r(p);
+  for (const auto& [name, v] : ints) r.uniformI(name, {v});
+  r.run();
+  return {r.out("gl_FragColor", 0, 0), r.out("gl_FragColor", 1, 0), r.out("gl_FragColor", 2, 0),
+          r.out("gl_FragColor", 3, 0)};
+}
+
+}  // namespace
+
+TEST(LegacyGlsl, FloatLiteralsFoldInSinglePrecision) {
+  // 3.1415926535 rounds to the float 3.14159274, whose degrees() is just above 180;
+  // folded from the double literal it would be 179.99999998 and truncate to 179.
+  auto c = fragColor(
+      "#version 120\nvoid main() {\n  const int x = int(degrees(3.1415926535));\n"
+      "  gl_FragColor = vec4(float(x), degrees(3.1415926535) - 180.0, 0.1, 1.0);\n}\n",
+      120);
+  ASSERT_EQ(c.size(), 4u);
+  EXPECT_EQ(c[0], 180.0f);
+  EXPECT_GT(c[1], 0.0f);
+  EXPECT_EQ(c[2], 0.1f);
+}
+
+TEST(LegacyGlsl, FloatSuffixAcceptedBefore120) {
+  auto c = fragColor("void main() { gl_FragColor = vec4(1.5f, 2e1F, .25f, 1.0); }\n", 110);
+  ASSERT_EQ(c.size(), 4u);
+  EXPECT_EQ(c[0], 1.5f);
+  EXPECT_EQ(c[1], 20.0f);
+  EXPECT_EQ(c[2], 0.25f);
+}
+
+TEST(LegacyGlsl, DoWhileBodyIsItsOwnScope) {
+  // The `i` in the condition is the outer one (17): the loop runs once.
+  auto c = fragColor(
+      "#version 120\nvoid main() {\n  int i = 17;\n  int j = -2;\n  do\n    // a comment\n"
+      "    int i = (j++, 0);\n  while (i <= 0 && j < 3);\n  gl_FragColor = vec4(float(j), float(i), 0.0, 1.0);\n}\n",
+      120);
+  ASSERT_EQ(c.size(), 4u);
+  EXPECT_EQ(c[0], -1.0f);
+  EXPECT_EQ(c[1], 17.0f);
+}
+
+TEST(LegacyGlsl, NestedAndCompoundDoWhileBodiesUnchanged) {
+  auto c = fragColor(
+      "void main() {\n  int n = 0; int m = 0;\n  do do n++; while (n < 3); while (++m < 2);\n"
+      "  do { n += 10; } while (false);\n  gl_FragColor = vec4(float(n), float(m), 0.0, 1.0);\n}\n",
+      110);
+  ASSERT_EQ(c.size(), 4u);
+  EXPECT_EQ(c[0], 14.0f);
+  EXPECT_EQ(c[1], 2.0f);
+}
