@@ -9,9 +9,11 @@
 #include <glslang/Public/ShaderLang.h>
 #include <glslang/SPIRV/GlslangToSpv.h>
 
+#include <algorithm>
 #include <memory>
 #include <mutex>
 #include <regex>
+#include <set>
 #include <sstream>
 
 #include "passes.h"
@@ -121,6 +123,8 @@ Variable variableOf(const glslang::TIntermSymbol& sym) {
   return v;
 }
 
+constexpr int kMaxConstRetries = 32;
+
 // Every global the linker sees, used or not: GL's linking rules talk about declarations.
 void collectDeclarations(const glslang::TIntermediate& im, Stage stage, GlslangOutput* out) {
   TIntermNode* root = im.getTreeRoot();
@@ -160,17 +164,30 @@ bool compileWithGlslang(Stage stage, const std::vector<Source>& sources, const O
   std::vector<std::unique_ptr<glslang::TShader>> shaders;
   bool parsed = true;
   for (size_t i = 0; i < sources.size(); ++i) {
-    auto sh = std::make_unique<glslang::TShader>(lang);
-    const char* text = texts[i].c_str();
-    const int length = int(texts[i].size());
-    const char* name = sources[i].name.c_str();
-    sh->setStringsWithLengthsAndNames(&text, &length, &name, 1);
-    sh->setPreamble(kPreamble);
-    // Not setDebugInfo(): with it glslang 12 emits debug lexical blocks and crashes in
-    // makeDebugLexicalBlock on the legacy path. OpLine and OpName come from generateDebugInfo.
-    sh->setEnvInput(glslang::EShSourceGlsl, lang, glslang::EShClientNone, 0);
-    if (!sh->parse(&res, options.defaultVersion, ENoProfile, false, false, messages)) parsed = false;
+    std::unique_ptr<glslang::TShader> sh;
+    bool ok = false;
+    std::set<int> demoted;  // lines whose `const` was dropped
+    // A `const` whose initializer calls a built-in glslang cannot fold (transpose,
+    // matrixCompMult, ...) is a constant expression in GLSL 1.20 and for Mesa; such a
+    // declaration is compiled again as a plain variable, which has the same value.
+    for (int attempt = 0; attempt < kMaxConstRetries; ++attempt) {
+      sh = std::make_unique<glslang::TShader>(lang);
+      const char* text = texts[i].c_str();
+      const int length = int(texts[i].size());
+      const char* name = sources[i].name.c_str();
+      sh->setStringsWithLengthsAndNames(&text, &length, &name, 1);
+      sh->setPreamble(kPreamble);
+      // Not setDebugInfo(): with it glslang 12 emits debug lexical blocks and crashes in
+      // makeDebugLexicalBlock on the legacy path. OpLine and OpName come from generateDebugInfo.
+      sh->setEnvInput(glslang::EShSourceGlsl, lang, glslang::EShClientNone, 0);
+      ok = sh->parse(&res, options.defaultVersion, ENoProfile, false, false, messages);
+      int line = 0;
+      if (ok || !demoteUnfoldableConst(sh->getInfoLog(), &texts[i], &line)) break;
+      demoted.insert(line);
+    }
     parseLog(sh->getInfoLog(), {sources[i]}, diagnostics);
+    if (ok) ok = checkDemotedConsts(*sh->getIntermediate(), demoted, sources[i].name, diagnostics);
+    if (!ok) parsed = false;
     shaders.push_back(std::move(sh));
   }
   if (!parsed) return false;

@@ -3,6 +3,8 @@
 
 #include <vgpu/frontend.h>
 
+#include <set>
+
 #include "spirv_module.h"
 
 namespace glslang {
@@ -34,6 +36,14 @@ bool compileWithGlslang(Stage stage, const std::vector<Source>& sources, const O
 // equal constant values only. Appends an error per conflict; false when there is one.
 bool checkGlobalInitializers(const std::vector<const glslang::TIntermediate*>& units,
                              std::vector<Diagnostic>* diagnostics);
+
+// A const declaration glslang refused for a "non-constant initializer": drops the
+// `const` on the reported line of *text, sets *line; false when there is none.
+bool demoteUnfoldableConst(const std::string& log, std::string* text, int* line);
+// After such a unit parsed: each demoted declaration's initializer must be a
+// constant expression and the variable never written; errors name `file`.
+bool checkDemotedConsts(const glslang::TIntermediate& unit, const std::set<int>& lines, const std::string& file,
+                        std::vector<Diagnostic>* diagnostics);
 
 bool lowerBoolUniforms(spirv::Module& module, std::string* error);
 

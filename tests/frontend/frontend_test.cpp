@@ -244,3 +244,38 @@ TEST(Frontend, LineContinuationsAndFloatSuffixesAsMesaAcceptsThem) {
                         "void main() { float h = 0x1f == 31 ? 2.5e1F : .5f; gl_FragColor = RED * h; }\n");
   EXPECT_TRUE(ok.ok()) << ok.log();
 }
+
+namespace {
+
+vgpu::frontend::CompileResult fs120(const std::string& body) {
+  return vgpu::frontend::compile(vgpu::frontend::Stage::Fragment,
+                                 {{"c.frag", "#version 120\nuniform mat2 u;\nvoid main() {\n" + body + "}\n"}});
+}
+
+}  // namespace
+
+TEST(ConstInitializers, BuiltInCallsOnConstantsAreConstantExpressions) {
+  // glslang cannot fold transpose or matrixCompMult; GLSL 1.20 and Mesa take them.
+  auto r = fs120(
+      "  const mat2 m = mat2(1.0, 2.0, 4.0, 8.0);\n  const mat2 t = transpose(m);\n"
+      "  const mat2 c = matrixCompMult(t, transpose(t));\n  gl_FragColor = vec4(c[0], c[1]);\n");
+  EXPECT_TRUE(r.ok()) << r.log();
+}
+
+TEST(ConstInitializers, NonConstantInitializerIsAnError) {
+  auto r = fs120("  const mat2 t = transpose(u);\n  gl_FragColor = vec4(t[0], t[1]);\n");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.log().find("c.frag:4: error: 't': the initializer of a const variable must be a constant expression"),
+            std::string::npos)
+      << r.log();
+  auto plain = fs120("  const float x = u[0][0];\n  gl_FragColor = vec4(x);\n");
+  EXPECT_FALSE(plain.ok());
+}
+
+TEST(ConstInitializers, DemotedConstStaysReadOnly) {
+  auto r = fs120(
+      "  const mat2 t = transpose(mat2(1.0));\n  vec4 c = vec4(t[0], t[1]);\n  t[0] = vec2(2.0);\n"
+      "  gl_FragColor = c;\n");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.log().find("c.frag:6: error: 't': cannot assign to a const variable"), std::string::npos) << r.log();
+}

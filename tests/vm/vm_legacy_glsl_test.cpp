@@ -63,3 +63,16 @@ TEST(LegacyGlsl, NestedAndCompoundDoWhileBodiesUnchanged) {
   EXPECT_EQ(c[0], 14.0f);
   EXPECT_EQ(c[1], 2.0f);
 }
+
+TEST(LegacyGlsl, ConstBuiltInsGlslangDoesNotFold) {
+  auto c = fragColor(
+      "#version 120\nvoid main() {\n  const mat2 m1 = mat2(1.0, 2.0, 4.0, 8.0);\n"
+      "  const mat2 m2 = matrixCompMult(m1, mat2(1.0, 0.5, 0.25, 0.125));\n  const mat2 t = transpose(m1);\n"
+      "  gl_FragColor = vec4(m2[0][1], m2[1][0], t[0][1], t[1][0]);\n}\n",
+      120);
+  ASSERT_EQ(c.size(), 4u);
+  EXPECT_EQ(c[0], 1.0f);
+  EXPECT_EQ(c[1], 1.0f);
+  EXPECT_EQ(c[2], 4.0f);
+  EXPECT_EQ(c[3], 2.0f);
+}
