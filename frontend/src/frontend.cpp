@@ -132,6 +132,7 @@ CompileResult compile(Stage stage, const std::vector<Source>& sources, const Opt
     result.diagnostics.push_back({Diagnostic::Kind::Internal, "", 0, "glslang's SPIR-V: " + error});
     return result;
   }
+  stripProvidedFunctionLines(module, out.providedFunctions);
   auto shader = std::make_shared<Shader>();
   shader->stage = stage;
   shader->version = out.version;

@@ -161,6 +161,12 @@ bool compileWithGlslang(Stage stage, const std::vector<Source>& sources, const O
     texts.push_back(std::string(size_t(std::max(0, s.firstLine - 1)), '\n') +
                     normalizeSource(s.text, options.defaultVersion));
 
+  std::vector<std::string> preambles;
+  std::set<std::string> integerFamiliesDefined;
+  for (const std::string& t : texts)
+    preambles.push_back(kPreamble +
+                        integerBuiltinPreamble(t, sourceVersion(t, options.defaultVersion), &integerFamiliesDefined));
+
   std::vector<std::unique_ptr<glslang::TShader>> shaders;
   bool parsed = true;
   for (size_t i = 0; i < sources.size(); ++i) {
@@ -176,7 +182,7 @@ bool compileWithGlslang(Stage stage, const std::vector<Source>& sources, const O
       const int length = int(texts[i].size());
       const char* name = sources[i].name.c_str();
       sh->setStringsWithLengthsAndNames(&text, &length, &name, 1);
-      sh->setPreamble(kPreamble);
+      sh->setPreamble(preambles[i].c_str());
       // Not setDebugInfo(): with it glslang 12 emits debug lexical blocks and crashes in
       // makeDebugLexicalBlock on the legacy path. OpLine and OpName come from generateDebugInfo.
       sh->setEnvInput(glslang::EShSourceGlsl, lang, glslang::EShClientNone, 0);
@@ -208,6 +214,7 @@ bool compileWithGlslang(Stage stage, const std::vector<Source>& sources, const O
     diagnostics->push_back({Diagnostic::Kind::Internal, "", 0, "glslang produced no intermediate for the stage"});
     return false;
   }
+  out->providedFunctions = integerFamiliesDefined;
   out->version = im->getVersion();
   out->es = im->getProfile() == EEsProfile;
   collectDeclarations(*im, stage, out);

@@ -179,7 +179,9 @@ void braceDoWhileBodies(const std::string& in, const std::vector<Token>& toks, s
   }
 }
 
-int declaredVersion(const std::string& text) {
+}  // namespace
+
+int sourceVersion(const std::string& text, int defaultVersion) {
   static const std::regex version(R"(^\s*#\s*version\s+(\d+))");
   std::smatch m;
   size_t start = 0;
@@ -190,15 +192,12 @@ int declaredVersion(const std::string& text) {
     if (std::regex_search(line, m, version)) return std::stoi(m[1]);
     start = end + 1;
   }
-  return 0;
+  return defaultVersion;
 }
-
-}  // namespace
 
 std::string normalizeSource(const std::string& text, int defaultVersion) {
   std::string in = joinContinuations(text);
-  int version = declaredVersion(in);
-  if (!version) version = defaultVersion;
+  const int version = sourceVersion(in, defaultVersion);
   const std::vector<Token> toks = lex(in);
   std::vector<Edit> edits;
   for (const Token& t : toks) {

@@ -21,6 +21,18 @@ bool checkSource(const Source& source, std::vector<Diagnostic>* diagnostics);
 // `1.0f` before GLSL 1.20), keeping line numbers.
 std::string normalizeSource(const std::string& text, int defaultVersion);
 
+// The #version a source declares, or defaultVersion.
+int sourceVersion(const std::string& text, int defaultVersion);
+
+// Integer abs/sign/min/max/clamp for desktop GLSL before 1.30, as Mesa offers them:
+// definitions of the families `text` calls that no earlier unit defined (recorded
+// in *defined), prototypes of the others. Empty when nothing is needed.
+std::string integerBuiltinPreamble(const std::string& text, int version, std::set<std::string>* defined);
+
+// Those functions carry no source lines (their text is not the user's): drops
+// OpLine/OpNoLine inside the functions of the named families.
+void stripProvidedFunctionLines(spirv::Module& module, const std::set<std::string>& families);
+
 // Output of the glslang step: SPIR-V straight from GlslangToSpv, plus what only the AST knows.
 struct GlslangOutput {
   std::vector<uint32_t> spirv;
@@ -28,6 +40,7 @@ struct GlslangOutput {
   bool es = false;
   std::vector<Variable> declaredInputs;   // every global `attribute`/`varying in` declared, used or not
   std::vector<Variable> declaredOutputs;  // every global `varying out` declared, used or not
+  std::set<std::string> providedFunctions;  // integer built-in families defined by integerBuiltinPreamble
 };
 bool compileWithGlslang(Stage stage, const std::vector<Source>& sources, const Options& options,
                         GlslangOutput* out, std::vector<Diagnostic>* diagnostics);

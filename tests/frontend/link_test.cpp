@@ -132,3 +132,11 @@ TEST(Link, LocalAssignmentsAreNotInitializers) {
                     "float g;\nvoid main() { float g2 = 2.0; g = g2; gl_Position = gl_Vertex * g; }\n");
   EXPECT_TRUE(r.ok()) << r.log();
 }
+
+TEST(Link, IntegerBuiltInsInSeveralUnitsAreDefinedOnce) {
+  // Each unit calls integer min before 1.30; one definition must reach the linker.
+  auto r = fe::compile(fe::Stage::Vertex,
+                       {{"a.vert", "uniform int u;\nint f() { return min(u, 2) + clamp(u, 0, 1); }\n"},
+                        {"b.vert", "uniform int u;\nint f();\nvoid main() { gl_Position = gl_Vertex * float(min(f(), u)); }\n"}});
+  EXPECT_TRUE(r.ok()) << r.log();
+}

@@ -76,3 +76,31 @@ TEST(LegacyGlsl, ConstBuiltInsGlslangDoesNotFold) {
   EXPECT_EQ(c[2], 4.0f);
   EXPECT_EQ(c[3], 2.0f);
 }
+
+TEST(LegacyGlsl, IntegerMinMaxClampAbsSignBefore130) {
+  // GLSL 1.30's integer overloads, which Mesa also offers to 1.10 and 1.20 shaders.
+  for (int version : {110, 120}) {
+    SCOPED_TRACE(version);
+    auto c = fragColor(
+        "uniform int u;\nvoid main() {\n  ivec3 v = ivec3(u, -u, 2 * u);\n"
+        "  ivec3 c = clamp(v, -1, 4) + abs(v) * 10 + sign(v) * 100;\n"
+        "  int m = min(u, 2) + max(u, 5) * 10;\n"
+        "  gl_FragColor = vec4(c, float(m) + float(max(ivec2(u), ivec2(7)).y) * 100.0);\n}\n",
+        version, {{"u", 3}});
+    ASSERT_EQ(c.size(), 4u);
+    EXPECT_EQ(c[0], 3.0f + 30.0f + 100.0f);
+    EXPECT_EQ(c[1], -1.0f + 30.0f - 100.0f);
+    EXPECT_EQ(c[2], 4.0f + 60.0f + 100.0f);
+    EXPECT_EQ(c[3], 2.0f + 50.0f + 700.0f);
+  }
+}
+
+TEST(LegacyGlsl, OwnIntegerOverloadIsKept) {
+  auto c = fragColor(
+      "uniform int u;\nint min(int a, int b) { return a + b; }\n"
+      "void main() { gl_FragColor = vec4(float(min(u, 2)), min(1.5, 0.5), 0.0, 1.0); }\n",
+      110, {{"u", 3}});
+  ASSERT_EQ(c.size(), 4u);
+  EXPECT_EQ(c[0], 5.0f);
+  EXPECT_EQ(c[1], 0.5f);
+}
