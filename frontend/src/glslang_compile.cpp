@@ -76,6 +76,12 @@ void parseLog(const std::string& log, const std::vector<Source>& sources, std::v
         d.message = d.message.substr(d.message.find("stage: ") + 7);
       if (sources.size() == 1) d.file = sources[0].name;
     } else {
+      // glslang continues some link errors on indented lines ("found:\n    never(").
+      if (!out->empty() && !line.empty() && (line[0] == ' ' || line[0] == '\t')) {
+        std::string more = line.substr(line.find_first_not_of(" \t"));
+        if (!more.empty() && more.back() == '(') more += ")";
+        out->back().message += (out->back().message.empty() ? "" : " ") + more;
+      }
       continue;
     }
     d.kind = kind == "WARNING" ? Diagnostic::Kind::Warning
@@ -167,12 +173,14 @@ bool compileWithGlslang(Stage stage, const std::vector<Source>& sources, const O
     preambles.push_back(kPreamble +
                         integerBuiltinPreamble(t, sourceVersion(t, options.defaultVersion), &integerFamiliesDefined));
 
-  std::vector<std::unique_ptr<glslang::TShader>> shaders;
-  bool parsed = true;
-  for (size_t i = 0; i < sources.size(); ++i) {
+  // Parses unit i into shaders[i], its diagnostics into unitLogs[i].
+  std::vector<std::unique_ptr<glslang::TShader>> shaders(sources.size());
+  std::vector<std::vector<Diagnostic>> unitLogs(sources.size());
+  auto parseUnit = [&](size_t i) {
     std::unique_ptr<glslang::TShader> sh;
     bool ok = false;
     std::set<int> demoted;  // lines whose `const` was dropped
+    unitLogs[i].clear();
     // A `const` whose initializer calls a built-in glslang cannot fold (transpose,
     // matrixCompMult, ...) is a constant expression in GLSL 1.20 and for Mesa; such a
     // declaration is compiled again as a plain variable, which has the same value.
@@ -191,11 +199,21 @@ bool compileWithGlslang(Stage stage, const std::vector<Source>& sources, const O
       if (ok || !demoteUnfoldableConst(sh->getInfoLog(), &texts[i], &line)) break;
       demoted.insert(line);
     }
-    parseLog(sh->getInfoLog(), {sources[i]}, diagnostics);
-    if (ok) ok = checkDemotedConsts(*sh->getIntermediate(), demoted, sources[i].name, diagnostics);
-    if (!ok) parsed = false;
-    shaders.push_back(std::move(sh));
+    parseLog(sh->getInfoLog(), {sources[i]}, &unitLogs[i]);
+    if (ok) ok = checkDemotedConsts(*sh->getIntermediate(), demoted, sources[i].name, &unitLogs[i]);
+    shaders[i] = std::move(sh);
+    return ok;
+  };
+  bool parsed = true;
+  for (size_t i = 0; i < sources.size(); ++i) parsed = parseUnit(i) && parsed;
+  if (parsed && !options.compileOnly) {
+    // Functions without a body that only code folded away calls get an empty one, as
+    // Mesa drops such calls before linking; the units given one are parsed again.
+    std::vector<const glslang::TIntermediate*> units;
+    for (auto& sh : shaders) units.push_back(sh->getIntermediate());
+    for (size_t i : defineUnreachedFunctions(units, &texts)) parsed = parseUnit(i) && parsed;
   }
+  for (auto& log : unitLogs) diagnostics->insert(diagnostics->end(), log.begin(), log.end());
   if (!parsed) return false;
   if (options.compileOnly) return true;
 

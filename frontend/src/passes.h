@@ -58,6 +58,12 @@ bool demoteUnfoldableConst(const std::string& log, std::string* text, int* line)
 bool checkDemotedConsts(const glslang::TIntermediate& unit, const std::set<int>& lines, const std::string& file,
                         std::vector<Diagnostic>* diagnostics);
 
+// Functions called, but only from branches glslang folded to never run, and defined
+// nowhere: turns a prototype of each into a definition with an empty body (in *texts,
+// on the same line). Returns the indices of the units changed.
+std::vector<size_t> defineUnreachedFunctions(const std::vector<const glslang::TIntermediate*>& units,
+                                             std::vector<std::string>* texts);
+
 bool lowerBoolUniforms(spirv::Module& module, std::string* error);
 
 // Fills iface from the module (before bool lowering, so bools reflect as bools).

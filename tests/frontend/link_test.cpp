@@ -140,3 +140,20 @@ TEST(Link, IntegerBuiltInsInSeveralUnitsAreDefinedOnce) {
                         {"b.vert", "uniform int u;\nint f();\nvoid main() { gl_Position = gl_Vertex * float(min(f(), u)); }\n"}});
   EXPECT_TRUE(r.ok()) << r.log();
 }
+
+TEST(Link, UndefinedFunctionCalledOnlyFromFoldedBranches) {
+  // As Mesa folds `if (false)` and constant built-in comparisons away before linking.
+  auto r = fe::compile(fe::Stage::Fragment,
+                       {{"f.frag",
+                         "void never();\nvec2 neither(float x);\nvoid main() {\n  gl_FragColor = vec4(1.0);\n"
+                         "  if (false) never();\n  else if (sqrt(4.0) != 2.0) gl_FragColor.xy = neither(1.0);\n}\n"}});
+  EXPECT_TRUE(r.ok()) << r.log();
+}
+
+TEST(Link, UndefinedFunctionCalledFromLiveCodeIsAnError) {
+  auto r = fe::compile(fe::Stage::Fragment,
+                       {{"f.frag", "uniform bool u;\nvoid never();\nvoid main() {\n  gl_FragColor = vec4(1.0);\n"
+                                   "  if (u) never();\n  if (false) never();\n}\n"}});
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.log().find("never"), std::string::npos) << r.log();
+}
