@@ -1,9 +1,10 @@
 // GL 2.1 lighting (section 2.14.1) reference cases: state set-up through
 // GLState, one vertex, and the colours the fixed-function vertex stage must
-// produce, worked out by hand from equation 2.5. A VM test runs the generated
-// vertex shader on each case and compares gl_FrontColor / gl_BackColor /
-// gl_FrontSecondaryColor with these values; lighting_reference_test.cpp checks
-// the values against an independent C++ evaluation of the same equations.
+// produce, worked out by hand from equation 2.5. ff_lighting_vm_test.cpp runs
+// the generated vertex shader on the VM for each case and compares
+// gl_FrontColor / gl_BackColor / gl_FrontSecondaryColor with these values;
+// lighting_reference_test.cpp checks the values against an independent C++
+// evaluation of the same equations.
 #pragma once
 
 #include <functional>

@@ -1,6 +1,6 @@
 // Checks the hand-computed lighting cases against an independent C++
 // evaluation of GL 2.1 equation 2.5 on the same GLState. The generated
-// vertex shader is checked against the same cases once it runs on the VM.
+// vertex shader is checked against the same cases in ff_lighting_vm_test.cpp.
 #include <algorithm>
 #include <cmath>
 
