@@ -192,15 +192,23 @@ float quantizeImpl(float v, const InternalFormat& f) {
   switch (f.kind) {
     case K::Float: return v;
     case K::Half: return quantizeHalf(v);
+    // Colour channels: the product is rounded to float before rounding to the nearest
+    // even integer, as Mesa stores texels: 0.3 in RGBA8 is 76 (0.3f * 255 is 76.5f),
+    // not 77. Depth (24 bits) keeps the exact product.
     case K::UNorm: {
-      double maxv = std::ldexp(1.0, f.bits) - 1.0;
-      double c = std::min(1.0, std::max(0.0, double(v)));
-      return float(std::nearbyint(c * maxv) / maxv);
+      if (f.bits > 16) {
+        double maxv = std::ldexp(1.0, f.bits) - 1.0;
+        double c = std::min(1.0, std::max(0.0, double(v)));
+        return float(std::nearbyint(c * maxv) / maxv);
+      }
+      const float maxv = float(std::ldexp(1.0, f.bits) - 1.0);
+      const float c = std::min(1.0f, std::max(0.0f, v));
+      return float(double(std::nearbyint(c * maxv)) / double(maxv));
     }
     case K::SNorm: {
-      double maxv = std::ldexp(1.0, f.bits - 1) - 1.0;
-      double c = std::min(1.0, std::max(-1.0, double(v)));
-      return float(std::nearbyint(c * maxv) / maxv);
+      const float maxv = float(std::ldexp(1.0, f.bits - 1) - 1.0);
+      const float c = std::min(1.0f, std::max(-1.0f, v));
+      return float(double(std::nearbyint(c * maxv)) / double(maxv));
     }
   }
   return v;

@@ -6,12 +6,13 @@
 #include <cmath>
 
 #include "blend8.h"
+#include "fragment_ops.h"
 
 namespace vgpu::raster::detail {
 
 namespace {
 
-inline int32_t unorm8(float v) { return int32_t(std::max(0.0f, std::min(v, 1.0f)) * 255.0f + 0.5f); }
+inline int32_t unorm8(float v) { return toUnorm8(v); }
 
 // a * b / 255, rounded to nearest, for a, b in [0, 255]. Every step fits 16 bits, so the
 // lane loops use 16-bit vector multiplies.

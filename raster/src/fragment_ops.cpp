@@ -86,8 +86,12 @@ uint32_t logicOp(LogicOp op, uint32_t s, uint32_t d) {
   return s;
 }
 
-bool alphaTest(const DrawState& st, float alpha) {
+bool alphaTest(const DrawState& st, float alpha, bool unorm8) {
   float ref = std::clamp(st.alphaRef, 0.0f, 1.0f);
+  if (unorm8) {
+    alpha = float(toUnorm8(alpha));
+    ref = float(toUnorm8(ref));
+  }
   switch (st.alphaFunc) {
     case CompareFunc::Never: return false;
     case CompareFunc::Less: return alpha < ref;

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "fragment_ops.h"
 #include "vgpu/raster.h"
 
 namespace vgpu::raster {
@@ -28,12 +29,6 @@ Span clipRect(int width, int height, const Rect* r) {
 Span readSpan(int width, int height, int x, int y, int w, int h) {
   return {std::max(x, 0), std::max(y, 0), int(std::min<int64_t>(int64_t(x) + std::max(w, 0), width)),
           int(std::min<int64_t>(int64_t(y) + std::max(h, 0), height))};
-}
-
-uint8_t toUnorm8(float v) {
-  v = std::clamp(v, 0.0f, 1.0f);  // NaN compares false both ways and becomes 0 below
-  if (!(v >= 0.0f)) v = 0.0f;
-  return uint8_t(v * 255.0f + 0.5f);
 }
 
 }  // namespace
@@ -66,7 +61,7 @@ void Framebuffer::clearColor(int index, const float rgba[4], const bool mask[4],
   if (format_ == ColorFormat::RGBA8) {
     uint32_t value = 0, keep = 0;
     for (int c = 0; c < 4; ++c) {
-      value |= uint32_t(toUnorm8(rgba[c])) << (8 * c);
+      value |= uint32_t(detail::toUnorm8(rgba[c])) << (8 * c);
       if (!m[c]) keep |= 0xffu << (8 * c);
     }
     uint32_t* base = color8(index);
@@ -136,7 +131,7 @@ void Framebuffer::readColor(int index, int x, int y, int w, int h, uint8_t* rgba
       } else {
         float f[4];
         std::memcpy(f, &color_[index][i * 4], 16);
-        for (int c = 0; c < 4; ++c) out[c] = toUnorm8(f[c]);
+        for (int c = 0; c < 4; ++c) out[c] = detail::toUnorm8(f[c]);
       }
     }
 }

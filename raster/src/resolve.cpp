@@ -14,15 +14,13 @@ namespace vgpu::raster::detail {
 
 namespace {
 
-inline float sat(float v) { return std::max(0.0f, std::min(v, 1.0f)); }  // NaN -> 0
-
 // Packs SoA channels (rows of kMaxLanes) into RGBA8 words with unorm rounding.
 void pack(const float* c, uint32_t* out, int n) {
   for (int l = 0; l < n; ++l) {
-    uint32_t r = uint32_t(int32_t(sat(c[l]) * 255.0f + 0.5f));
-    uint32_t g = uint32_t(int32_t(sat(c[kMaxLanes + l]) * 255.0f + 0.5f));
-    uint32_t b = uint32_t(int32_t(sat(c[2 * kMaxLanes + l]) * 255.0f + 0.5f));
-    uint32_t a = uint32_t(int32_t(sat(c[3 * kMaxLanes + l]) * 255.0f + 0.5f));
+    uint32_t r = toUnorm8(c[l]);
+    uint32_t g = toUnorm8(c[kMaxLanes + l]);
+    uint32_t b = toUnorm8(c[2 * kMaxLanes + l]);
+    uint32_t a = toUnorm8(c[3 * kMaxLanes + l]);
     out[l] = r | (g << 8) | (b << 16) | (a << 24);
   }
 }
@@ -117,7 +115,7 @@ void resolveBatch(const DrawContext& ctx, WorkerState& w, uint64_t discarded) {
       bool pass = true;
       if (st.alphaTest) {
         float a = w.color[3 * kMaxLanes + l];
-        pass = alphaTest(st, clampAlpha ? clamp01(a) : a);
+        pass = alphaTest(st, clampAlpha ? clamp01(a) : a, fb.format() == ColorFormat::RGBA8);
       }
       if (pass && (st.depthTest || st.stencilTest)) {
         uint32_t z = w.zq[l];

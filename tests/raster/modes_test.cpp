@@ -1,4 +1,5 @@
 // Every GL 2.1 primitive mode: coverage, decomposition and the provoking vertex.
+#include <cmath>
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -202,7 +203,7 @@ TEST(Modes, ProvokingVertexPerMode) {
     return m;
   };
   auto red = [](std::array<uint8_t, 4> c) { return int(c[0]); };
-  auto r = [](int i) { return int(float(i) * 0.1f * 255 + 0.5f); };
+  auto r = [](int i) { return int(std::lrint(float(i) * 0.1f * 255.0f)); };  // unorm8: ties to even, as llvmpipe
   using PV = ProvokingVertex;
   Mesh tris = mesh({{1, 1}, {15, 1}, {1, 15}});
   EXPECT_EQ(red(flatColorAt(PrimitiveMode::Triangles, tris, PV::Last, 3, 3)), r(2));
