@@ -9,6 +9,7 @@
 
 namespace glslang {
 class TIntermediate;
+class TPoolAllocator;
 }
 
 namespace vgpu::frontend {
@@ -63,6 +64,10 @@ bool checkDemotedConsts(const glslang::TIntermediate& unit, const std::set<int>&
 // on the same line). Returns the indices of the units changed.
 std::vector<size_t> defineUnreachedFunctions(const std::vector<const glslang::TIntermediate*>& units,
                                              std::vector<std::string>* texts);
+
+// An `out` argument whose copy-out glslang converts (`f(i, value[i])` with int to float)
+// has its variable indexes evaluated before the call, as GLSL says; nodes come from pool.
+void hoistOutArgumentIndexes(glslang::TIntermediate& unit, glslang::TPoolAllocator* pool);
 
 bool lowerBoolUniforms(spirv::Module& module, std::string* error);
 

@@ -104,3 +104,20 @@ TEST(LegacyGlsl, OwnIntegerOverloadIsKept) {
   EXPECT_EQ(c[0], 5.0f);
   EXPECT_EQ(c[1], 0.5f);
 }
+
+TEST(LegacyGlsl, OutArgumentIndexIsTheOneBeforeTheCall) {
+  // The int out argument is converted to float on copy-out; its index is still the
+  // value i had when f was called (1), not the one f left (0).
+  auto c = fragColor(
+      "#version 120\nuniform int u;\nvoid f(inout int i, out int x) { x = 4; i = 0; }\n"
+      "void g(inout int i, out int x) { x = 7; i = 2; }\n"
+      "void main() {\n  vec4 value = vec4(0.0);\n  int i = u;\n  f(i, value[i]);\n"
+      "  mat2 m = mat2(0.0);\n  int j = u;\n  g(j, m[j - 1][j]);\n"
+      "  gl_FragColor = vec4(value.x, value.y, m[0][1], float(i + j));\n}\n",
+      120, {{"u", 1}});
+  ASSERT_EQ(c.size(), 4u);
+  EXPECT_EQ(c[0], 0.0f);
+  EXPECT_EQ(c[1], 4.0f);
+  EXPECT_EQ(c[2], 7.0f);
+  EXPECT_EQ(c[3], 2.0f);
+}

@@ -164,7 +164,7 @@ void Console::info(const std::string& what) {
   Json list = Json::array();
   for (const auto* v : values) {
     // glslang's copies of call arguments, not variables the user wrote.
-    if (scope == Session::Scope::Locals && v->name == "param") continue;
+    if (scope == Session::Scope::Locals && compilerTemporary(v->name)) continue;
     std::string value = s_.formatValue(*v, s_.lane());
     if (json_) list.push(Json::object().set("name", v->name).set("value", value));
     else text(v->name + " = " + value);
@@ -392,7 +392,7 @@ void Console::trace() {
       std::map<uint32_t, std::string> next;
       for (const auto* v : s_.values(i + 1)) next[v->id] = s_.formatValue(*v, s_.lane());
       for (const auto* v : s_.values(i + 1)) {
-        if (v->name == "param") continue;
+        if (compilerTemporary(v->name)) continue;
         auto before = shown.find(v->id);
         const std::string& nv = next[v->id];
         if (before == shown.end() ? !call : before->second != nv) {

@@ -294,7 +294,7 @@ void Server::variables(const Json& req) {
     auto pick = [&](Session::Scope s, bool builtins) {
       for (const auto* v : session_->scope(ref.step, s)) {
         bool gl = v->name.rfind("gl_", 0) == 0;
-        if (s == Session::Scope::Locals && v->name == "param") continue;
+        if (s == Session::Scope::Locals && compilerTemporary(v->name)) continue;
         if (gl == builtins) list.push(variable(v->name, v->name, ref.lane, ref.step));
       }
     };
