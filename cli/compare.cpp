@@ -3,6 +3,7 @@
 #include <iostream>
 #include <string>
 
+#include "args.h"
 #include "commands.h"
 #include "vgpu/runtime.h"
 
@@ -16,38 +17,27 @@ int compare(int argc, char** argv) {
       "  Exit status: 0 when the images agree within the test's tolerance, 1 when not, 2 on errors.\n";
   CompareOptions options;
   std::string path;
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    if (a == "--help" || a == "-h") {
-      std::fputs(usage, stdout);
-      return 0;
-    } else if (a == "--diff" && i + 1 < argc) {
-      options.diffPath = argv[++i];
-    } else if (a.rfind("--diff=", 0) == 0) {
-      options.diffPath = a.substr(7);
-    } else if (a == "--backends" && i + 1 < argc) {
-      std::string b = argv[++i];
+  Args args("compare", argc, argv, usage);
+  while (args.next()) {
+    std::string b;
+    if (args.help()) return 0;
+    if (args.value("--diff", &options.diffPath)) continue;
+    if (args.value("--backends", &b)) {
       size_t comma = b.find(',');
-      if (comma == std::string::npos) {
-        std::fprintf(stderr, "vgpu compare: --backends takes two names, like vgpu,mesa\n");
-        return 2;
-      }
+      if (args.failed()) break;
+      if (comma == std::string::npos) args.fail("--backends takes two names, like vgpu,mesa");
       options.first = b.substr(0, comma);
-      options.second = b.substr(comma + 1);
-    } else if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr, "vgpu compare: unknown option '%s'\n%s", a.c_str(), usage);
-      return 2;
-    } else if (path.empty()) {
-      path = a;
+      options.second = comma == std::string::npos ? "" : b.substr(comma + 1);
+    } else if (args.operand() && path.empty()) {
+      path = args.arg();
+    } else if (args.operand()) {
+      args.fail("one test file at a time", true);
     } else {
-      std::fprintf(stderr, "vgpu compare: one test file at a time\n%s", usage);
-      return 2;
+      args.unknown();
     }
   }
-  if (path.empty()) {
-    std::fputs(usage, stderr);
-    return 2;
-  }
+  if (args.failed()) return 2;
+  if (path.empty()) return args.usageError();
   return compareShaderTest(path, options, std::cout);
 }
 

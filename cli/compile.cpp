@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "args.h"
 #include "commands.h"
 
 namespace vgpu::cli {
@@ -92,30 +93,17 @@ int compile(int argc, char** argv) {
   std::string stageArg, outPath;
   bool dis = false;
   int version = 110;
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    if (a == "--help" || a == "-h") {
-      std::fputs(kUsage, stdout);
-      return 0;
-    } else if (a == "--stage" && i + 1 < argc) {
-      stageArg = argv[++i];
-    } else if (a == "-o" && i + 1 < argc) {
-      outPath = argv[++i];
-    } else if (a == "--dis") {
-      dis = true;
-    } else if (a == "--version" && i + 1 < argc) {
-      version = std::atoi(argv[++i]);
-    } else if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr, "vgpu compile: unknown option '%s'\n%s", a.c_str(), kUsage);
-      return 2;
-    } else {
-      files.push_back(a);
-    }
+  Args args("compile", argc, argv, kUsage);
+  while (args.next()) {
+    if (args.help()) return 0;
+    if (args.value("--stage", &stageArg) || args.value("-o", &outPath) || args.integer("--version", 100, &version))
+      continue;
+    if (args.is("--dis")) dis = true;
+    else if (args.operand()) files.push_back(args.arg());
+    else args.unknown();
   }
-  if (files.empty()) {
-    std::fputs(kUsage, stderr);
-    return 2;
-  }
+  if (args.failed()) return 2;
+  if (files.empty()) return args.usageError();
   if (!stageArg.empty() && stageArg != "vert" && stageArg != "frag") {
     std::fprintf(stderr, "vgpu compile: --stage takes 'vert' or 'frag', not '%s'\n", stageArg.c_str());
     return 2;

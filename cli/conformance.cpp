@@ -5,6 +5,7 @@
 #include <iostream>
 #include <string>
 
+#include "args.h"
 #include "commands.h"
 #include "vgpu/runtime.h"
 
@@ -26,62 +27,30 @@ int conformance(int argc, char** argv) {
       "  --progress / --no-progress  the progress bar (default: on a terminal)\n"
       "  Last line: N passed, N warned, N failed, N skipped. Exit status 1 when a test expected to pass did not.\n";
   ConformanceOptions o;
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    auto value = [&](std::string* dst) {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "vgpu conformance: %s needs a value\n", a.c_str());
-        return false;
-      }
-      *dst = argv[++i];
-      return true;
-    };
+  Args args("conformance", argc, argv, usage);
+  while (args.next()) {
     std::string v;
-    if (a == "--help" || a == "-h") {
-      std::fputs(usage, stdout);
-      return 0;
-    } else if (a == "--backend") {
-      if (!value(&o.backend)) return 2;
-    } else if (a == "-j" || a.rfind("-j", 0) == 0) {
-      if (a == "-j") {
-        if (!value(&v)) return 2;
-      } else {
-        v = a.substr(2);
-      }
-      o.jobs = std::atoi(v.c_str());
-      if (o.jobs <= 0) {
-        std::fprintf(stderr, "vgpu conformance: -j takes a positive number\n");
-        return 2;
-      }
-    } else if (a == "--list") {
-      if (!value(&o.list)) return 2;
-    } else if (a == "--root") {
-      if (!value(&o.root)) return 2;
-    } else if (a == "--expectations") {
-      if (!value(&o.expectations)) return 2;
-    } else if (a == "--json") {
-      if (!value(&o.jsonPath)) return 2;
-    } else if (a == "--timeout") {
-      if (!value(&v)) return 2;
-      o.timeoutSeconds = std::atof(v.c_str());
-      if (o.timeoutSeconds <= 0) {
-        std::fprintf(stderr, "vgpu conformance: --timeout takes a positive number of seconds\n");
-        return 2;
-      }
-    } else if (a == "--filter") {
-      if (!value(&v)) return 2;
+    if (args.help()) return 0;
+    if (args.value("--backend", &o.backend) || args.integer("-j", 1, &o.jobs) || args.value("--list", &o.list) ||
+        args.value("--root", &o.root) || args.value("--expectations", &o.expectations) ||
+        args.value("--json", &o.jsonPath))
+      continue;
+    if (args.value("--timeout", &v)) {
+      char* end = nullptr;
+      o.timeoutSeconds = std::strtod(v.c_str(), &end);
+      if (!args.failed() && (v.empty() || *end || !(o.timeoutSeconds > 0)))
+        args.fail("--timeout takes a positive number of seconds, not '" + v + "'");
+    } else if (args.value("--filter", &v)) {
       o.filters.push_back(v);
-    } else if (a == "--update-expectations") {
+    } else if (args.is("--update-expectations")) {
       o.updateExpectations = true;
-    } else if (a == "--progress") {
-      o.progress = 1;
-    } else if (a == "--no-progress") {
-      o.progress = 0;
+    } else if (args.is("--progress") || args.is("--no-progress")) {
+      o.progress = args.is("--progress") ? 1 : 0;
     } else {
-      std::fprintf(stderr, "vgpu conformance: unknown argument '%s'\n%s", a.c_str(), usage);
-      return 2;
+      args.unknown();
     }
   }
+  if (args.failed()) return 2;
   if (o.backend != "vgpu" && o.backend != "mesa") {
     std::fprintf(stderr, "vgpu conformance: unknown backend '%s' (vgpu or mesa)\n", o.backend.c_str());
     return 2;

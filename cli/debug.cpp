@@ -6,6 +6,7 @@
 #include <iostream>
 #include <string>
 
+#include "args.h"
 #include "commands.h"
 #include "vgpu/runtime.h"
 
@@ -35,63 +36,46 @@ int debug(int argc, char** argv) {
   DebugOptions options;
   std::string script;
   bool haveTarget = false;
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    auto value = [&](const char* name) -> std::string {
-      std::string n = name;
-      if (a == n && i + 1 < argc) return argv[++i];
-      if (a.rfind(n + "=", 0) == 0) return a.substr(n.size() + 1);
-      return "\x01";
-    };
+  Args args("debug", argc, argv, usage);
+  while (args.next()) {
     std::string v;
-    if (a == "--help" || a == "-h") {
-      std::fputs(usage, stdout);
-      return 0;
-    } else if ((v = value("--pixel")) != "\x01") {
+    if (args.help()) return 0;
+    if (args.value("--pixel", &v)) {
       size_t comma = v.find(',');
       int x = 0, y = 0;
-      if (comma == std::string::npos || !parseInt(v.substr(0, comma), &x) || !parseInt(v.substr(comma + 1), &y)) {
-        std::fprintf(stderr, "vgpu debug: --pixel expects X,Y (two integers), got '%s'\n", v.c_str());
-        return 2;
-      }
+      if (args.failed()) break;
+      if (comma == std::string::npos || !parseInt(v.substr(0, comma), &x) || !parseInt(v.substr(comma + 1), &y))
+        args.fail("--pixel expects X,Y (two integers), got '" + v + "'");
       options.target.kind = DebugTarget::Kind::Pixel;
       options.target.x = x;
       options.target.y = y;
       haveTarget = true;
-    } else if ((v = value("--vertex")) != "\x01") {
+    } else if (args.value("--vertex", &v)) {
       int n = 0;
-      if (!parseInt(v, &n) || n < 0) {
-        std::fprintf(stderr, "vgpu debug: --vertex expects a vertex index (0, 1, ...), got '%s'\n", v.c_str());
-        return 2;
-      }
+      if (args.failed()) break;
+      if (!parseInt(v, &n) || n < 0) args.fail("--vertex expects a vertex index (0, 1, ...), got '" + v + "'");
       options.target.kind = DebugTarget::Kind::Vertex;
       options.target.vertex = n;
       haveTarget = true;
-    } else if ((v = value("--draw")) != "\x01") {
-      if (!parseInt(v, &options.draw) || options.draw < 1) {
-        std::fprintf(stderr, "vgpu debug: --draw expects a draw number (1 is the first draw), got '%s'\n", v.c_str());
-        return 2;
-      }
-    } else if ((v = value("--script")) != "\x01") {
-      script = v;
-    } else if (a == "--json") {
+    } else if (args.value("--draw", &v)) {
+      if (args.failed()) break;
+      if (!parseInt(v, &options.draw) || options.draw < 1)
+        args.fail("--draw expects a draw number (1 is the first draw), got '" + v + "'");
+    } else if (args.value("--script", &script)) {
+    } else if (args.is("--json")) {
       options.json = true;
-    } else if (a == "--trace") {
+    } else if (args.is("--trace")) {
       options.trace = true;
-    } else if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr, "vgpu debug: unknown option '%s'\n%s", a.c_str(), usage);
-      return 2;
-    } else if (options.path.empty()) {
-      options.path = a;
+    } else if (args.operand() && options.path.empty()) {
+      options.path = args.arg();
+    } else if (args.operand()) {
+      args.fail("one test file at a time", true);
     } else {
-      std::fprintf(stderr, "vgpu debug: one test file at a time\n%s", usage);
-      return 2;
+      args.unknown();
     }
   }
-  if (options.path.empty() || !haveTarget) {
-    std::fputs(usage, stderr);
-    return 2;
-  }
+  if (args.failed()) return 2;
+  if (options.path.empty() || !haveTarget) return args.usageError();
   if (!script.empty()) {
     std::ifstream in(script);
     if (!in) {
