@@ -154,8 +154,8 @@ int scalarBytes(GLenum type) {
 
 uint32_t load(const uint8_t* p, int bytes, bool swap) {
   uint8_t b[4] = {};
-  std::memcpy(b, p, size_t(bytes));
-  if (swap) std::reverse(b, b + bytes);
+  const int n = std::clamp(bytes, 0, 4);
+  for (int i = 0; i < n; ++i) b[i] = p[swap ? n - 1 - i : i];  // GL_UNPACK_SWAP_BYTES
   if (bytes == 1) return b[0];
   if (bytes == 2) {
     uint16_t v;
