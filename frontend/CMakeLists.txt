@@ -3,7 +3,7 @@ add_library(vgpu_frontend STATIC
   src/lower_bool_uniforms.cpp src/link.cpp src/spirv_module.cpp src/normalize_source.cpp
   src/global_initializers.cpp src/const_initializers.cpp
   src/integer_builtins.cpp src/unreached_functions.cpp
-  src/out_argument_indexes.cpp)
+  src/out_argument_indexes.cpp src/large_stack.cpp)
 target_include_directories(vgpu_frontend PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(vgpu_frontend PRIVATE glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
   SPIRV-Tools-opt SPIRV-Tools-static Threads::Threads)

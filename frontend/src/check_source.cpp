@@ -3,7 +3,9 @@
 // missing (bytes that are not text), and some would take minutes.
 #include "passes.h"
 
+#include <cctype>
 #include <cstdio>
+#include <string_view>
 
 namespace vgpu::frontend {
 
@@ -45,13 +47,32 @@ bool checkSource(const Source& s, std::vector<Diagnostic>* diagnostics) {
   }
   const auto* p = reinterpret_cast<const unsigned char*>(s.text.data());
   size_t n = s.text.size();
-  int line = 1, depth = 0;
-  bool lineComment = false, blockComment = false;
+  int line = 1, depth = 0, loops = 0, branches = 0;
+  bool lineComment = false, blockComment = false, directive = false, lineStart = true;
+  // Counts a control-flow construct; false (with an error) past the limits.
+  auto construct = [&](bool loop) {
+    loops += loop;
+    ++branches;
+    if (loops > lim.maxLoops) {
+      diagnostics->push_back(error(s, line, "more than " + std::to_string(lim.maxLoops) +
+                                                " loops; vgpu accepts at most that many per shader"));
+      return false;
+    }
+    if (branches > lim.maxBranches) {
+      diagnostics->push_back(error(s, line, "more than " + std::to_string(lim.maxBranches) +
+                                                " branches (if, ?:, &&, || and loops); vgpu accepts at most that "
+                                                "many per shader"));
+      return false;
+    }
+    return true;
+  };
   for (size_t i = 0; i < n;) {
     unsigned char c = p[i];
     if (c == '\n') {
       ++line;
       lineComment = false;
+      directive = false;
+      lineStart = true;
       ++i;
       continue;
     }
@@ -79,6 +100,25 @@ bool checkSource(const Source& s, std::vector<Diagnostic>* diagnostics) {
     if (!lineComment && !blockComment) {
       if (c == '/' && i + 1 < n && p[i + 1] == '/') { lineComment = true; i += 2; continue; }
       if (c == '/' && i + 1 < n && p[i + 1] == '*') { blockComment = true; i += 2; continue; }
+      if (c == '#' && lineStart) directive = true;
+      if (c != ' ' && c != '\t') lineStart = false;
+      if (std::isalpha(c) || c == '_') {
+        size_t j = i;
+        while (j < n && (std::isalnum(p[j]) || p[j] == '_')) ++j;
+        const std::string_view word(s.text.data() + i, j - i);
+        if (!directive && (word == "for" || word == "while" || word == "if") && !construct(word != "if"))
+          return false;
+        i = j;
+        continue;
+      }
+      if (std::isdigit(c)) {  // numbers (1e5, 0x1f) are not words
+        while (i < n && (std::isalnum(p[i]) || p[i] == '.')) ++i;
+        continue;
+      }
+      if (!directive && (c == '?' || ((c == '&' || c == '|') && i + 1 < n && p[i + 1] == c))) {
+        if (!construct(false)) return false;
+        if (c != '?') ++i;
+      }
       if (c == '(' || c == '[' || c == '{') {
         if (++depth > lim.maxNesting) {
           diagnostics->push_back(error(s, line, "brackets nested more than " + std::to_string(lim.maxNesting) +

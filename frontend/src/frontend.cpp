@@ -117,7 +117,9 @@ CompileResult compile(Stage stage, const std::vector<Source>& sources, const Opt
   }
 
   GlslangOutput out;
-  if (!compileWithGlslang(stage, sources, options, &out, &result.diagnostics)) return result;
+  bool compiled = false;
+  runWithLargeStack([&] { compiled = compileWithGlslang(stage, sources, options, &out, &result.diagnostics); });
+  if (!compiled) return result;
   if (options.compileOnly) {
     auto shader = std::make_shared<Shader>();
     shader->stage = stage;

@@ -143,7 +143,7 @@ struct Edit {
 };
 
 // `do STATEMENT; while` → `do { STATEMENT; } while`, for a simple statement that
-// does not itself start another do-while and lies outside preprocessor lines.
+// holds no other do-while and lies outside preprocessor lines.
 void braceDoWhileBodies(const std::string& in, const std::vector<Token>& toks, std::vector<Edit>* edits) {
   auto text = [&](const Token& t) { return in.substr(t.begin, t.end - t.begin); };
   std::vector<size_t> sig;  // indices of significant tokens
@@ -162,6 +162,8 @@ void braceDoWhileBodies(const std::string& in, const std::vector<Token>& toks, s
     for (; e < sig.size(); ++e) {
       const Token& t = toks[sig[e]];
       if (t.directive) break;
+      // A nested do-while is left alone; stopping here also keeps the scan linear.
+      if (t.kind == Token::Ident && text(t) == "do") break;
       if (t.kind != Token::Punct) continue;
       const char c = in[t.begin];
       if (c == '(' || c == '[') ++depth;

@@ -3,6 +3,7 @@
 
 #include <vgpu/frontend.h>
 
+#include <functional>
 #include <set>
 
 #include "spirv_module.h"
@@ -33,6 +34,9 @@ std::string integerBuiltinPreamble(const std::string& text, int version, std::se
 // Those functions carry no source lines (their text is not the user's): drops
 // OpLine/OpNoLine inside the functions of the named families.
 void stripProvidedFunctionLines(spirv::Module& module, const std::set<std::string>& families);
+
+// Runs work on a thread with a 512 MiB stack (glslang's recursion), and waits for it.
+void runWithLargeStack(const std::function<void()>& work);
 
 // Output of the glslang step: SPIR-V straight from GlslangToSpv, plus what only the AST knows.
 struct GlslangOutput {

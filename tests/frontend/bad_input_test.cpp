@@ -93,3 +93,37 @@ TEST(BadInput, NoSources) {
   ASSERT_FALSE(r.ok());
   EXPECT_FALSE(r.diagnostics.empty());
 }
+
+namespace {
+
+std::string repeated(const std::string& statement, int n) {
+  std::string body;
+  for (int i = 0; i < n; ++i) body += statement;
+  return "uniform float u;\nvoid main() {\n  float x = 0.0;\n" + body + "  gl_FragColor = vec4(x);\n}\n";
+}
+
+}  // namespace
+
+TEST(BadInput, TooManyLoopsAreRefusedWithTheLine) {
+  // 90,000 sequential loops would take SPIRV-Tools' validator hours.
+  auto r = fe::compile(fe::Stage::Fragment, {{"l.frag", repeated("  do x += 1.5; while (x < u);\n", 90000)}});
+  ASSERT_FALSE(r.ok());
+  ASSERT_EQ(r.diagnostics.size(), 1u) << r.log();
+  EXPECT_EQ(r.diagnostics[0].line, 3 + fe::limits().maxLoops + 1);
+  EXPECT_NE(r.diagnostics[0].message.find("loops"), std::string::npos);
+}
+
+TEST(BadInput, TooManyBranchesAreRefused) {
+  auto r = fe::compile(fe::Stage::Fragment, {{"b.frag", repeated("  x += (x > u || u < 1.0) ? 1.0 : 2.0;\n", 3000)}});
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.log().find("branches"), std::string::npos) << r.log();
+}
+
+TEST(BadInput, ManyBranchesWithinTheLimitsCompile) {
+  // Just under the branch limit; and words in comments and directives do not count.
+  auto r = fe::compile(fe::Stage::Fragment, {{"ok.frag", repeated("  if (x > u) x = x + 1.5;\n", 4000)}});
+  EXPECT_TRUE(r.ok()) << r.log();
+  auto words = fe::compile(fe::Stage::Fragment, {{"w.frag", "#if 1\n// for while if ? && ||\n#endif\n" +
+                                                                repeated("  x += 1.0; // if while\n", 10)}});
+  EXPECT_TRUE(words.ok()) << words.log();
+}

@@ -129,6 +129,10 @@ struct Limits {
   int maxDrawBuffers = 8;
   int maxSourceBytes = 4 << 20;       // per stage; larger sources are refused with a message
   int maxNesting = 200;               // bracket nesting depth accepted by the frontend
+  // Control flow per source: SPIR-Tools' structured-CFG validation takes time quadratic
+  // in the number of constructs (4,000 loops take seconds), so longer sources are refused.
+  int maxLoops = 1024;                // for, while, do-while
+  int maxBranches = 4096;             // if, ?:, &&, || and loops together
 };
 const Limits& limits();
 
