@@ -9,6 +9,7 @@ add_library(vgpu_raster
   src/resolve.cpp
   src/rasterize.cpp
   src/setup.cpp
+  src/smooth.cpp
 )
 target_include_directories(vgpu_raster PUBLIC include PRIVATE src)
 target_link_libraries(vgpu_raster PUBLIC Threads::Threads)

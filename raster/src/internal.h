@@ -42,6 +42,11 @@ struct Prim {
   float p1[3], p2[3];  // perspective barycentric numerators (b/w)
   float s1[3], s2[3];  // screen-space barycentrics
   float pointCenter[2], pointInvSize;  // points only
+  // Smooth lines and points: coverage from two planes (line: across and along the line, in
+  // pixels; point: s and t over the unit circle) and two constants (line: half width and
+  // half length; point: k, where the falloff starts).
+  uint8_t smooth = 0;  // 0 none, 1 line, 2 point
+  float su[3], sv[3], sa, sb;
   bool front;
   PrimKind kind;
   uint32_t attrOffset;  // into DrawContext::attrs: 3 floats per varying (base, d1, d2)
@@ -66,6 +71,7 @@ struct DrawContext {
   bool earlyDepthStencil = false;  // earlyTests with depth or stencil enabled
   bool pointSprite = false;
   bool anyPoints = false;  // some primitive is a point: gl_PointCoord varies
+  bool anySmooth = false;  // some primitive is a smooth line or point
   bool upperLeftOrigin = true;
   // Tile bins: primitive indices per tile, in submission order.
   int tilesX = 0, tilesY = 0;
@@ -98,6 +104,7 @@ struct SetupParams {
   double scaleX, scaleY, scaleZ, offsetX, offsetY, offsetZ;
   double lineWidth, pointSize;
   bool pointSizeFromVertex;
+  bool lineSmooth, pointSmooth;
   // Triangles may not leave the viewport (x/y clipping is done by this rectangle, inclusive bounds).
   int vpMinX, vpMinY, vpMaxX, vpMaxY;
   // Varying sources per face: the front slot of a two-sided pair reads the back slot on back faces.
@@ -110,6 +117,11 @@ void setupLine(DrawContext& ctx, const SetupParams& sp, const VertexLayout& layo
                bool front, double zOffset);
 void setupPoint(DrawContext& ctx, const SetupParams& sp, const VertexLayout& layout, const float* r, bool front,
                 double zOffset);
+// GL_LINE_SMOOTH and GL_POINT_SMOOTH: the quads Mesa's draw module draws (smooth.cpp).
+void setupSmoothLine(DrawContext& ctx, const SetupParams& sp, const VertexLayout& layout, const float* a,
+                     const float* b, bool front);
+void setupSmoothPoint(DrawContext& ctx, const SetupParams& sp, const VertexLayout& layout, const float* r,
+                      double size, bool front);
 // Window depth offset of a triangle (GL polygon offset), from its window-space vertices.
 double polygonOffset(const DrawState& st, const double win[3][3]);
 

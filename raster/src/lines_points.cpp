@@ -92,6 +92,7 @@ void diamondExit(LineEnd& s, LineEnd& e, bool xMajor) {
 
 void setupLine(DrawContext& ctx, const SetupParams& sp, const VertexLayout& layout, const float* a, const float* b,
                bool front, double zOffset) {
+  if (sp.lineSmooth) return setupSmoothLine(ctx, sp, layout, a, b, front);
   Win wa = toWindow(sp, a), wb = toWindow(sp, b);
   if (!usable(wa) || !usable(wb)) return;
   LineEnd s{float(wa.x), float(wa.y)}, e{float(wb.x), float(wb.y)};
@@ -142,6 +143,7 @@ void setupPoint(DrawContext& ctx, const SetupParams& sp, const VertexLayout& lay
   double size = sp.pointSizeFromVertex ? double(r[layout.pointSizeOffset()]) : sp.pointSize;
   if (!(size >= 1.0)) size = 1.0;  // also NaN
   size = std::min(size, 255.0);
+  if (sp.pointSmooth) return setupSmoothPoint(ctx, sp, layout, r, size, front);
   const int64_t cx = snap(w.x), cy = snap(w.y);
   int64_t x0, y0, x1, y1;  // fixed-point square
   if (!ctx.pointSprite) {

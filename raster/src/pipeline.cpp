@@ -203,6 +203,7 @@ DrawStats Pipeline::draw(Framebuffer& fb, const DrawState& state, PrimitiveMode 
   ctx.noPerspVaryings.clear();
   ctx.flatVaryings.clear();
   ctx.anyPoints = false;
+  ctx.anySmooth = false;
   ctx.zMin = 0.0;
   ctx.zMax = 1.0;
   ctx.state = &state;
@@ -235,7 +236,8 @@ DrawStats Pipeline::draw(Framebuffer& fb, const DrawState& state, PrimitiveMode 
     ctx.zMin = std::min(n, f);
     ctx.zMax = std::max(n, f);
   }
-  ctx.earlyTests = !shader.writesDepth && !shader.mayDiscard && !state.alphaTest;
+  // Smooth points drop the fragments outside their circle, after shading.
+  ctx.earlyTests = !shader.writesDepth && !shader.mayDiscard && !state.alphaTest && !state.pointSmooth;
   ctx.earlyDepthStencil = ctx.earlyTests && (state.depthTest || state.stencilTest);
   ctx.pointSprite = state.pointSprite;
   ctx.upperLeftOrigin = state.pointSpriteOrigin == PointSpriteOrigin::UpperLeft;

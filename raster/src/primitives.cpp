@@ -65,6 +65,8 @@ class FrontEnd {
     sp_.lineWidth = st_.lineWidth;
     sp_.pointSize = st_.pointSize;
     sp_.pointSizeFromVertex = v.pointSize.data != nullptr;
+    sp_.lineSmooth = st_.lineSmooth;
+    sp_.pointSmooth = st_.pointSmooth && !st_.pointSprite;
     sp_.vpMinX = vp.x;
     sp_.vpMinY = vp.y;
     sp_.vpMaxX = int(std::min<int64_t>(int64_t(vp.x) + vp.width - 1, INT32_MAX));

@@ -18,8 +18,30 @@ namespace {
 
 inline float evalPlane(const float p[3], float dx, float dy) { return p[0] + p[1] * dx + p[2] * dy; }
 
+inline float sat(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
+
+// Alpha factors of lanes [a, b) of a smooth line or point (smooth.cpp), and the lanes a
+// point's circle leaves out.
+void smoothCoverage(const Prim& p, WorkerState& w, int a, int b) {
+  for (int l = a; l < b; ++l) {
+    const float dx = w.x[l] - p.x0, dy = w.y[l] - p.y0;
+    const float u = evalPlane(p.su, dx, dy), v = evalPlane(p.sv, dx, dy);
+    if (p.smooth == 1) {
+      w.smoothCoverage[l] = sat(p.sa - std::fabs(u)) * sat(p.sb - std::fabs(v));
+    } else {
+      const float d = u * u + v * v;
+      if (d > 1.0f) w.smoothKill |= uint64_t(1) << l;
+      w.smoothCoverage[l] = p.sb >= d ? (1.0f / (1.0f - p.sb)) * (1.0f - d) : 1.0f;
+    }
+  }
+}
+
 // Interpolation per run of quads from one primitive, as loops over the run's lanes.
 void interpolate(const DrawContext& ctx, WorkerState& w) {
+  if (ctx.anySmooth) {
+    std::fill(w.smoothCoverage, w.smoothCoverage + 4 * w.quads, 1.0f);
+    w.smoothKill = 0;
+  }
   if (ctx.anyPoints) {
     w.pointCoordZero = false;
   } else if (!w.pointCoordZero) {
@@ -56,6 +78,7 @@ void interpolate(const DrawContext& ctx, WorkerState& w) {
       std::fill(w.pointCoord + a, w.pointCoord + b, 0.0f);
       std::fill(w.pointCoord + kMaxLanes + a, w.pointCoord + kMaxLanes + b, 0.0f);
     }
+    if (p.smooth) smoothCoverage(p, w, a, b);
     const float* attrs = ctx.attrs.data() + p.attrOffset;
     for (uint16_t v : ctx.smoothVaryings) {
       const float a0 = attrs[3 * v], d1 = attrs[3 * v + 1], d2 = attrs[3 * v + 2];
@@ -97,6 +120,12 @@ void flush(const DrawContext& ctx, WorkerState& w, FragmentShader& shader, DrawS
   out.discarded = 0;
   if (ctx.shader->writesDepth) std::copy(w.z, w.z + lanes, w.depth);
   shader.shade(batch, out);
+  if (ctx.anySmooth) {
+    // Mesa scales the shader's colour 0 alpha, before the alpha test and blending.
+    float* alpha = w.color + 3 * kMaxLanes;
+    for (int l = 0; l < lanes; ++l) alpha[l] *= w.smoothCoverage[l];
+    out.discarded |= w.smoothKill;
+  }
   ++stats.batches;
   stats.quads += uint64_t(w.quads);
   stats.fragments += uint64_t(std::popcount(w.coverage));

@@ -28,6 +28,8 @@ struct WorkerState {
   alignas(64) uint32_t zq[kMaxLanes];
   alignas(64) uint32_t pixel[kMaxLanes];
   alignas(64) float pointCoord[2 * kMaxLanes];
+  alignas(64) float smoothCoverage[kMaxLanes];  // smooth lines and points: alpha factor per lane
+  uint64_t smoothKill = 0;                       // lanes outside a smooth point's circle
   alignas(64) float depth[kMaxLanes];
   alignas(64) float color[kMaxColorAttachments * 4 * kMaxLanes];
   alignas(64) float varyings[Pipeline::kMaxVaryings * kMaxLanes];

@@ -170,6 +170,9 @@ struct DrawState {
   float lineWidth = 1.0f;
   float pointSize = 1.0f;        // used when the vertices carry no point size; clamped to [1, 255]
   bool pointSprite = false;      // GL_POINT_SPRITE
+  // GL_LINE_SMOOTH / GL_POINT_SMOOTH, as Mesa's draw module draws them for llvmpipe: each
+  // line or point becomes a quad whose fragments have colour 0's alpha scaled by coverage.
+  bool lineSmooth = false, pointSmooth = false;
   PointSpriteOrigin pointSpriteOrigin = PointSpriteOrigin::UpperLeft;  // of gl_PointCoord.t
 
   // Per-fragment operations, in GL order.

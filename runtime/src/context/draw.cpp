@@ -181,6 +181,8 @@ void Context::draw(GLenum mode, GLsizei count, const uint32_t* indices, uint32_t
   raster::DrawState state = draw_;
   if (state.viewport.width == 0 || state.viewport.height == 0) return;
   state.alphaTest = ff_.alphaTest();
+  state.lineSmooth = lineSmooth_;
+  state.pointSmooth = ff_.IsEnabled(GL_POINT_SMOOTH);
   state.alphaFunc = raster::CompareFunc(ff_.alphaFunc());
   state.alphaRef = ff_.alphaRef();
   state.clipDistanceMask = 0;
