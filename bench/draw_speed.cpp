@@ -1,9 +1,10 @@
 // Draw speed, vgpu beside Mesa in one run: a WxH window (default 1024x1024),
 // the per-pixel lighting shader of the VM benchmark (with a discard no driver
 // can prove dead), drawn N times (default 100) as full-window rectangles.
-// Prints milliseconds per draw for each device and the ratio.
+// Prints milliseconds per draw for each device and the ratio. --frag and --vert
+// time other shaders the same way (the vertex shader gets gl_Vertex in -1..1).
 //
-//   build/draw_speed [--size WxH] [--draws N] [--threads T]
+//   build/draw_speed [--size WxH] [--draws N] [--threads T] [--frag F.frag] [--vert V.vert]
 #include <vgpu/runtime.h>
 
 #include <GL/gl.h>
@@ -13,6 +14,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -51,13 +54,13 @@ struct Result {
   float center[4] = {};
 };
 
-Result measure(vgpu::GLApi& gl, int w, int h, int draws) {
+Result measure(vgpu::GLApi& gl, int w, int h, int draws, const std::string& vertex, const std::string& fragment) {
   Result r;
   gl.createFramebuffer(w, h, false);
   gl.Viewport(0, 0, w, h);
   GLuint vs = gl.CreateShader(GL_VERTEX_SHADER), fs = gl.CreateShader(GL_FRAGMENT_SHADER);
-  gl.ShaderSource(vs, {kVertex});
-  gl.ShaderSource(fs, {kFragment});
+  gl.ShaderSource(vs, {vertex});
+  gl.ShaderSource(fs, {fragment});
   gl.CompileShader(vs);
   gl.CompileShader(fs);
   GLuint prog = gl.CreateProgram();
@@ -73,8 +76,8 @@ Result measure(vgpu::GLApi& gl, int w, int h, int draws) {
   gl.UseProgram(prog);
   const float lpos[9] = {2, 2, 2, -3, 1, 1, 0, -3, 4};
   const float lcol[9] = {1, 0.8f, 0.6f, 0.3f, 0.4f, 1, 0.5f, 0.5f, 0.5f};
-  gl.Uniformfv(gl.GetUniformLocation(prog, "lpos"), 3, 3, lpos);
-  gl.Uniformfv(gl.GetUniformLocation(prog, "lcol"), 3, 3, lcol);
+  if (GLint l = gl.GetUniformLocation(prog, "lpos"); l >= 0) gl.Uniformfv(l, 3, 3, lpos);
+  if (GLint l = gl.GetUniformLocation(prog, "lcol"); l >= 0) gl.Uniformfv(l, 3, 3, lcol);
   static const float quad[8] = {-1, -1, 1, -1, -1, 1, 1, 1};
   gl.LegacyArrayPointer(GL_VERTEX_ARRAY, 2, GL_FLOAT, 0, quad);
   gl.EnableClientState(GL_VERTEX_ARRAY);
@@ -94,15 +97,32 @@ Result measure(vgpu::GLApi& gl, int w, int h, int draws) {
 
 }  // namespace
 
+bool readFile(const std::string& path, std::string* out) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) return false;
+  std::ostringstream ss;
+  ss << f.rdbuf();
+  *out = ss.str();
+  return true;
+}
+
 int main(int argc, char** argv) {
   int w = 1024, h = 1024, draws = 100, threads = 0;
+  std::string vertex = kVertex, fragment = kFragment, what = "the per-pixel lighting shader";
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--size" && i + 1 < argc && std::sscanf(argv[i + 1], "%dx%d", &w, &h) == 2) ++i;
     else if (a == "--draws" && i + 1 < argc) draws = std::atoi(argv[++i]);
     else if (a == "--threads" && i + 1 < argc) threads = std::atoi(argv[++i]);
-    else {
-      std::fprintf(stderr, "usage: draw_speed [--size WxH] [--draws N] [--threads T]\n");
+    else if ((a == "--frag" || a == "--vert") && i + 1 < argc) {
+      std::string path = argv[++i];
+      if (!readFile(path, a == "--frag" ? &fragment : &vertex)) {
+        std::fprintf(stderr, "draw_speed: cannot read %s\n", path.c_str());
+        return 2;
+      }
+      what = path;
+    } else {
+      std::fprintf(stderr, "usage: draw_speed [--size WxH] [--draws N] [--threads T] [--frag F] [--vert V]\n");
       return 2;
     }
   }
@@ -113,12 +133,12 @@ int main(int argc, char** argv) {
   vgpu::ContextOptions options;
   options.threads = threads;
   auto ours = vgpu::createContext(options);
-  Result a = measure(*ours, w, h, draws);
+  Result a = measure(*ours, w, h, draws, vertex, fragment);
   if (!a.ok) {
     std::fprintf(stderr, "vgpu: %s\n", a.error.c_str());
     return 1;
   }
-  std::printf("%dx%d, %d full-window draws of the per-pixel lighting shader\n", w, h, draws);
+  std::printf("%dx%d, %d full-window draws of %s\n", w, h, draws, what.c_str());
   std::printf("vgpu:  %9.2f ms per draw\n", a.msPerDraw);
   std::string why;
   auto mesa = vgpu::createMesaContext(&why);
@@ -126,7 +146,7 @@ int main(int argc, char** argv) {
     std::printf("mesa:  unavailable (%s)\n", why.c_str());
     return 0;
   }
-  Result b = measure(*mesa, w, h, draws);
+  Result b = measure(*mesa, w, h, draws, vertex, fragment);
   if (!b.ok) {
     std::fprintf(stderr, "mesa: %s\n", b.error.c_str());
     return 1;
