@@ -66,7 +66,7 @@ class Hoister : public TIntermTraverser {
       if (op == EOpIndexIndirect && !b->getRight()->getAsConstantUnion()) {
         TIntermTyped* index = b->getRight();
         const TSourceLoc loc = index->getLoc();
-        TVariable* tmp = new TVariable(NewPoolTString(("vgpu_index" + std::to_string(hoisted)).c_str()),
+        TVariable* tmp = new TVariable(NewPoolTString(("__vgpu_index" + std::to_string(hoisted)).c_str()),
                                        TType(index->getBasicType(), EvqTemporary));
         tmp->setUniqueId((1LL << 50) + hoisted++);  // apart from the ids glslang hands out
         before->push_back(im_.addAssign(EOpAssign, im_.addSymbol(*tmp, loc), index, loc));

@@ -13,13 +13,14 @@
 
 namespace vgpu::debugger {
 
-// Where a recorded step is, as the user reads it: the shader_test file and its line.
 // Variables the compilers made, not the user: glslang's argument copies ("param",
-// "tempArg", "tempReturn") and the frontend's own ("vgpu_..."). Views of locals skip them.
+// "tempArg", "tempReturn") and the frontend's own ("__vgpu...", a name GLSL reserves).
+// Views of locals skip them.
 inline bool compilerTemporary(const std::string& name) {
-  return name == "param" || name == "tempArg" || name == "tempReturn" || name.rfind("vgpu_", 0) == 0;
+  return name == "param" || name == "tempArg" || name == "tempReturn" || name.rfind("__vgpu", 0) == 0;
 }
 
+// Where a recorded step is, as the user reads it: the shader_test file and its line.
 struct UserLocation {
   std::string file;  // the shader_test path, or the name of a generated (fixed-function) source
   int line = 0;      // line in `file` (0: unknown)
