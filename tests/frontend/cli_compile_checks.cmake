@@ -28,3 +28,24 @@ execute_process(COMMAND ${SPIRV_VAL} --target-env opengl4.5 ${out} RESULT_VARIAB
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "spirv-val rejected vgpu's output: ${err}")
 endif()
+
+# Argument errors: exit status 2 and a message naming the option.
+function(expect_usage_error pattern)
+  execute_process(COMMAND ${VGPU} ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
+  if(NOT rc EQUAL 2)
+    message(FATAL_ERROR "vgpu ${ARGN} exited ${rc}, not 2")
+  endif()
+  if(NOT err MATCHES "${pattern}")
+    message(FATAL_ERROR "vgpu ${ARGN}: expected '${pattern}' in:\n${err}")
+  endif()
+endfunction()
+expect_usage_error("vgpu compile: --version takes a whole number of at least 100, not 'x'"
+                   compile --version x ${SRC}/shaders/normals.vert)
+expect_usage_error("vgpu compile: -o needs a value" compile ${SRC}/shaders/normals.vert -o)
+# The other subcommands exist when the runtime is built.
+execute_process(COMMAND ${VGPU} run --help RESULT_VARIABLE have_run OUTPUT_QUIET ERROR_QUIET)
+if(have_run EQUAL 0)
+  expect_usage_error("vgpu run: one test file at a time" run a.shader_test b.shader_test)
+  expect_usage_error("vgpu conformance: -j takes a whole number of at least 1, not '0'" conformance -j0)
+  expect_usage_error("vgpu render: unknown option '--bogus'" render --bogus)
+endif()
