@@ -10,6 +10,7 @@
 #include <sstream>
 #include <thread>
 
+#include "debugger/json.h"
 #include "tools/expectations.h"
 #include "tools/subprocess.h"
 #include "vgpu/runtime.h"
@@ -52,27 +53,6 @@ std::string directoryOf(const std::string& path) {
   return path.substr(0, pos - 1);
 }
 
-std::string jsonEscape(const std::string& s) {
-  std::string o;
-  for (unsigned char c : s) {
-    switch (c) {
-      case '"': o += "\\\""; break;
-      case '\\': o += "\\\\"; break;
-      case '\n': o += "\\n"; break;
-      case '\t': o += "\\t"; break;
-      case '\r': o += "\\r"; break;
-      default:
-        if (c < 0x20) {
-          char b[8];
-          std::snprintf(b, sizeof b, "\\u%04x", c);
-          o += b;
-        } else {
-          o += static_cast<char>(c);
-        }
-    }
-  }
-  return o;
-}
 
 std::string selfExecutable() {
   char buf[4096];
@@ -98,7 +78,7 @@ bool writeJson(const std::string& path, const ConformanceOptions& o, const std::
     *error = path + ": cannot write the JSON report";
     return false;
   }
-  f << "{\n  \"backend\": \"" << jsonEscape(o.backend) << "\",\n  \"seconds\": " << seconds << ",\n  \"totals\": {";
+  f << "{\n  \"backend\": " << debugger::jsonQuote(o.backend) << ",\n  \"seconds\": " << seconds << ",\n  \"totals\": {";
   bool first = true;
   for (auto& [k, v] : totals) {
     f << (first ? "" : ", ") << "\"" << k << "\": " << v;
@@ -107,9 +87,9 @@ bool writeJson(const std::string& path, const ConformanceOptions& o, const std::
   f << "},\n  \"tests\": [\n";
   for (size_t i = 0; i < runs.size(); ++i) {
     const TestRun& r = runs[i];
-    f << "    {\"path\": \"" << jsonEscape(r.path) << "\", \"result\": \"" << r.result << "\", \"expected\": \""
+    f << "    {\"path\": " << debugger::jsonQuote(r.path) << ", \"result\": \"" << r.result << "\", \"expected\": \""
       << r.expected << "\", \"seconds\": " << r.seconds;
-    if (!passed(r.result)) f << ", \"output\": \"" << jsonEscape(r.output) << "\"";
+    if (!passed(r.result)) f << ", \"output\": " << debugger::jsonQuote(r.output);
     f << "}" << (i + 1 < runs.size() ? "," : "") << "\n";
   }
   f << "  ]\n}\n";
