@@ -1,5 +1,6 @@
 // Debugger motions over the recorded steps, breakpoints and watches. A step's values are the
 // state before its line runs, so stopping at step i is stopping "at" line i as gdb does.
+#include <algorithm>
 #include <cctype>
 
 #include "debugger/session.h"
@@ -243,14 +244,20 @@ std::optional<Breakpoint> Session::addBreakpoint(const std::string& specIn, std:
   return b;
 }
 
-bool Session::deleteBreakpoint(int id) {
-  for (size_t i = 0; i < breakpoints_.size(); ++i)
-    if (breakpoints_[i].id == id) {
-      breakpoints_.erase(breakpoints_.begin() + long(i));
-      return true;
-    }
-  return false;
+namespace {
+
+// Removes the entry with this id (breakpoints and watches share the numbering).
+template <class T>
+bool eraseById(std::vector<T>& entries, int id) {
+  auto it = std::find_if(entries.begin(), entries.end(), [id](const T& e) { return e.id == id; });
+  if (it == entries.end()) return false;
+  entries.erase(it);
+  return true;
 }
+
+}  // namespace
+
+bool Session::deleteBreakpoint(int id) { return eraseById(breakpoints_, id); }
 
 std::optional<Watch> Session::addWatch(const std::string& expr, std::string* error) {
   Evaluated v = evaluate(expr, started_ && !finished_ ? pos_ : 0);
@@ -263,13 +270,6 @@ std::optional<Watch> Session::addWatch(const std::string& expr, std::string* err
   return w;
 }
 
-bool Session::deleteWatch(int id) {
-  for (size_t i = 0; i < watches_.size(); ++i)
-    if (watches_[i].id == id) {
-      watches_.erase(watches_.begin() + long(i));
-      return true;
-    }
-  return false;
-}
+bool Session::deleteWatch(int id) { return eraseById(watches_, id); }
 
 }  // namespace vgpu::debugger
