@@ -26,8 +26,6 @@ namespace {
 // vgpu's fixed-function vertex shader computes with the same expression.
 const char* kPreamble = "#define ftransform() (gl_ModelViewProjectionMatrix * gl_Vertex)\n";
 
-using Unit = glslang::TShader;
-
 // The unit's own pool allocator (a protected member; glslang has no accessor), so that
 // the frontend can add tree nodes that live as long as the unit. Never instantiated:
 // glslang is built without RTTI, so a class derived from TShader cannot be.
@@ -186,10 +184,10 @@ bool compileWithGlslang(Stage stage, const std::vector<Source>& sources, const O
                         integerBuiltinPreamble(t, sourceVersion(t, options.defaultVersion), &integerFamiliesDefined));
 
   // Parses unit i into shaders[i], its diagnostics into unitLogs[i].
-  std::vector<std::unique_ptr<Unit>> shaders(sources.size());
+  std::vector<std::unique_ptr<glslang::TShader>> shaders(sources.size());
   std::vector<std::vector<Diagnostic>> unitLogs(sources.size());
   auto parseUnit = [&](size_t i) {
-    std::unique_ptr<Unit> sh;
+    std::unique_ptr<glslang::TShader> sh;
     bool ok = false;
     std::set<int> demoted;  // lines whose `const` was dropped
     unitLogs[i].clear();
@@ -197,7 +195,7 @@ bool compileWithGlslang(Stage stage, const std::vector<Source>& sources, const O
     // matrixCompMult, ...) is a constant expression in GLSL 1.20 and for Mesa; such a
     // declaration is compiled again as a plain variable, which has the same value.
     for (int attempt = 0; attempt < kMaxConstRetries; ++attempt) {
-      sh = std::make_unique<Unit>(lang);
+      sh = std::make_unique<glslang::TShader>(lang);
       const char* text = texts[i].c_str();
       const int length = int(texts[i].size());
       const char* name = sources[i].name.c_str();
