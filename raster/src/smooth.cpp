@@ -23,25 +23,28 @@ struct Corner {
   const float* from;  // the vertex whose attributes it takes
 };
 
-// Sets up triangle (i, j, k) of the corners as clip-space records with the corners' window
-// positions, and gives the emitted primitive its coverage planes from `planes`.
+// The quad's two triangles, (t[0], t[1], t[2]) and (t[3], t[4], t[5]) of the corners, set up
+// from clip-space records that have the corners' window positions; each emitted primitive
+// gets its coverage planes from `planes`.
 template <class Planes>
-void triangle(DrawContext& ctx, const SetupParams& sp, const VertexLayout& layout, const Corner* c, int i, int j,
-              int k, bool front, const Planes& planes) {
+void quad(DrawContext& ctx, const SetupParams& sp, const VertexLayout& layout, const Corner (&c)[4],
+          const int (&t)[6], bool front, const Planes& planes) {
   const int stride = layout.stride();
-  std::vector<float> rows(size_t(3 * stride));
-  const int idx[3] = {i, j, k};
-  for (int n = 0; n < 3; ++n) {
+  std::vector<float> rows(size_t(4 * stride));
+  for (int n = 0; n < 4; ++n) {
     float* r = rows.data() + n * stride;
-    std::copy(c[idx[n]].from, c[idx[n]].from + stride, r);
-    r[0] = float((c[idx[n]].x - sp.offsetX) / sp.scaleX * double(r[3]));
-    r[1] = float((c[idx[n]].y - sp.offsetY) / sp.scaleY * double(r[3]));
+    std::copy(c[n].from, c[n].from + stride, r);
+    r[0] = float((c[n].x - sp.offsetX) / sp.scaleX * double(r[3]));
+    r[1] = float((c[n].y - sp.offsetY) / sp.scaleY * double(r[3]));
   }
-  const size_t before = ctx.prims.size();
-  setupTriangle(ctx, sp, layout, rows.data(), rows.data() + stride, rows.data() + 2 * stride, front, false);
-  if (ctx.prims.size() == before) return;
-  planes(ctx.prims.back());
-  ctx.anySmooth = true;
+  for (int tri = 0; tri < 2; ++tri) {
+    const size_t before = ctx.prims.size();
+    setupTriangle(ctx, sp, layout, rows.data() + t[3 * tri] * stride, rows.data() + t[3 * tri + 1] * stride,
+                  rows.data() + t[3 * tri + 2] * stride, front, false);
+    if (ctx.prims.size() == before) continue;
+    planes(ctx.prims.back());
+    ctx.anySmooth = true;
+  }
 }
 
 }  // namespace
@@ -79,8 +82,7 @@ void setupSmoothLine(DrawContext& ctx, const SetupParams& sp, const VertexLayout
     p.sb = hl;
     p.smooth = 1;
   };
-  triangle(ctx, sp, layout, k, 2, 1, 0, front, planes);
-  triangle(ctx, sp, layout, k, 3, 1, 2, front, planes);
+  quad(ctx, sp, layout, k, {2, 1, 0, 3, 1, 2}, front, planes);
 }
 
 void setupSmoothPoint(DrawContext& ctx, const SetupParams& sp, const VertexLayout& layout, const float* r,
@@ -102,8 +104,7 @@ void setupSmoothPoint(DrawContext& ctx, const SetupParams& sp, const VertexLayou
     p.sb = k;
     p.smooth = 2;
   };
-  triangle(ctx, sp, layout, q, 0, 1, 2, front, planes);
-  triangle(ctx, sp, layout, q, 0, 2, 3, front, planes);
+  quad(ctx, sp, layout, q, {0, 1, 2, 0, 2, 3}, front, planes);
 }
 
 }  // namespace vgpu::raster::detail
