@@ -48,15 +48,10 @@ std::string joinContinuations(const std::string& in) {
   return out;
 }
 
-struct Token {
-  enum Kind { Blank, Ident, Int, Float, Punct } kind;
-  size_t begin, end;     // [begin, end) in the text; a Float's end excludes its suffix
-  size_t suffix = 0;     // length of a float's f/F suffix
-  bool directive = false;  // on a preprocessor line
-};
+}  // namespace
 
-// Comments and white space are Blank; a number keeps its suffix apart.
-std::vector<Token> lex(const std::string& in) {
+std::vector<SourceToken> lexSource(const std::string& in) {
+  using Token = SourceToken;
   std::vector<Token> out;
   const size_t n = in.size();
   size_t i = 0;
@@ -123,6 +118,10 @@ std::vector<Token> lex(const std::string& in) {
   }
   return out;
 }
+
+namespace {
+
+using Token = SourceToken;
 
 // The literal spelled so that a double-precision reader gets its float value,
 // or empty when it already does (or does not fit a float).
@@ -200,7 +199,7 @@ int sourceVersion(const std::string& text, int defaultVersion) {
 std::string normalizeSource(const std::string& text, int defaultVersion) {
   std::string in = joinContinuations(text);
   const int version = sourceVersion(in, defaultVersion);
-  const std::vector<Token> toks = lex(in);
+  const std::vector<Token> toks = lexSource(in);
   std::vector<Edit> edits;
   for (const Token& t : toks) {
     if (t.kind != Token::Float) continue;

@@ -23,6 +23,16 @@ bool checkSource(const Source& source, std::vector<Diagnostic>* diagnostics);
 // `1.0f` before GLSL 1.20), keeping line numbers.
 std::string normalizeSource(const std::string& text, int defaultVersion);
 
+// GLSL source as tokens, each on the line it was on: comments and white space are Blank,
+// a float's f/F suffix is kept apart, tokens of preprocessor lines are marked.
+struct SourceToken {
+  enum Kind { Blank, Ident, Int, Float, Punct } kind;
+  size_t begin, end;       // [begin, end) in the text; a Float's end excludes its suffix
+  size_t suffix = 0;       // length of a float's f/F suffix
+  bool directive = false;  // on a preprocessor line
+};
+std::vector<SourceToken> lexSource(const std::string& text);
+
 // The #version a source declares, or defaultVersion.
 int sourceVersion(const std::string& text, int defaultVersion);
 

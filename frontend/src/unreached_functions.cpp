@@ -8,7 +8,6 @@
 #include <glslang/Include/intermediate.h>
 #include <glslang/MachineIndependent/localintermediate.h>
 
-#include <cctype>
 #include <map>
 #include <set>
 #include <string>
@@ -70,43 +69,27 @@ std::string glslType(const glslang::TType& t) {
   return t.getBasicType() == glslang::EbtFloat ? "float" : t.getBasicType() == glslang::EbtInt ? "int" : "bool";
 }
 
-size_t skipBlank(const std::string& s, size_t i) {
-  while (i < s.size()) {
-    if (std::isspace(static_cast<unsigned char>(s[i]))) ++i;
-    else if (s.compare(i, 2, "//") == 0) i = s.find('\n', i) == std::string::npos ? s.size() : s.find('\n', i);
-    else if (s.compare(i, 2, "/*") == 0) i = s.find("*/", i + 2) == std::string::npos ? s.size() : s.find("*/", i + 2) + 2;
-    else break;
-  }
-  return i;
-}
-
 // Offset of the `;` ending a prototype of `name` at global scope, or npos.
 size_t prototypeEnd(const std::string& s, const std::string& name) {
+  std::vector<SourceToken> toks;
+  for (const SourceToken& t : lexSource(s))
+    if (t.kind != SourceToken::Blank) toks.push_back(t);
+  auto is = [&](size_t k, char c) {
+    return k < toks.size() && toks[k].kind == SourceToken::Punct && s[toks[k].begin] == c;
+  };
   int depth = 0;
-  for (size_t i = 0; i < s.size();) {
-    const size_t next = skipBlank(s, i);
-    if (next != i) {
-      i = next;
+  for (size_t k = 0; k < toks.size(); ++k) {
+    if (is(k, '{')) ++depth;
+    if (is(k, '}')) --depth;
+    if (depth != 0 || toks[k].kind != SourceToken::Ident || s.compare(toks[k].begin, toks[k].end - toks[k].begin, name) ||
+        !is(k + 1, '('))
       continue;
+    size_t close = k + 2;
+    for (int parens = 1; close < toks.size(); ++close) {
+      if (is(close, '(')) ++parens;
+      if (is(close, ')') && --parens == 0) break;
     }
-    const char c = s[i];
-    if (c == '{') ++depth;
-    if (c == '}') --depth;
-    if (!(std::isalpha(static_cast<unsigned char>(c)) || c == '_')) {
-      ++i;
-      continue;
-    }
-    size_t end = i;
-    while (end < s.size() && (std::isalnum(static_cast<unsigned char>(s[end])) || s[end] == '_')) ++end;
-    if (depth == 0 && s.compare(i, end - i, name) == 0 && (i == 0 || !std::isalnum(static_cast<unsigned char>(s[i - 1])))) {
-      size_t p = skipBlank(s, end);
-      if (p < s.size() && s[p] == '(') {
-        const size_t close = s.find(')', p);
-        const size_t after = close == std::string::npos ? close : skipBlank(s, close + 1);
-        if (after < s.size() && s[after] == ';') return after;
-      }
-    }
-    i = end;
+    if (is(close + 1, ';')) return toks[close + 1].begin;
   }
   return std::string::npos;
 }
