@@ -19,6 +19,8 @@
 #include <string>
 #include <vector>
 
+#include "lighting_shader.h"
+
 namespace {
 
 const char* kVertex = R"(
@@ -31,21 +33,6 @@ void main() {
 }
 )";
 
-const char* kFragment = R"(
-varying vec3 n; varying vec3 v; uniform vec3 lpos[3]; uniform vec3 lcol[3];
-void main() {
-  vec3 N = normalize(n), E = normalize(-v), c = vec3(0.05);
-  for (int i = 0; i < 3; i++) {
-    vec3 L = lpos[i] - v; float d = length(L); L /= d;
-    float att = 1.0 / (1.0 + 0.1 * d + 0.01 * d * d);
-    float diff = max(dot(N, L), 0.0);
-    float spec = pow(max(dot(reflect(-L, N), E), 0.0), 32.0);
-    c += att * lcol[i] * (diff + spec);
-  }
-  if (c.r < -1.0) discard;
-  gl_FragColor = vec4(c, 1.0);
-}
-)";
 
 struct Result {
   bool ok = false;
@@ -108,7 +95,7 @@ bool readFile(const std::string& path, std::string* out) {
 
 int main(int argc, char** argv) {
   int w = 1024, h = 1024, draws = 100, threads = 0;
-  std::string vertex = kVertex, fragment = kFragment, what = "the per-pixel lighting shader";
+  std::string vertex = kVertex, fragment = lightingShader("  if (c.r < -1.0) discard;\n"), what = "the per-pixel lighting shader";
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--size" && i + 1 < argc && std::sscanf(argv[i + 1], "%dx%d", &w, &h) == 2) ++i;

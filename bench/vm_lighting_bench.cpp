@@ -7,8 +7,10 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <string>
 #include <vector>
 
+#include "lighting_shader.h"
 #include "vgpu/frontend.h"
 #include "vgpu/vm.h"
 
@@ -18,20 +20,7 @@ using vgpu::vm::kLanes;
 constexpr int kTotalLanes = 1 << 20;
 constexpr int kBatches = kTotalLanes / kLanes;
 
-const char* kShader = R"(
-varying vec3 n; varying vec3 v; uniform vec3 lpos[3]; uniform vec3 lcol[3];
-void main() {
-  vec3 N = normalize(n), E = normalize(-v), c = vec3(0.05);
-  for (int i = 0; i < 3; i++) {
-    vec3 L = lpos[i] - v; float d = length(L); L /= d;
-    float att = 1.0 / (1.0 + 0.1 * d + 0.01 * d * d);
-    float diff = max(dot(N, L), 0.0);
-    float spec = pow(max(dot(reflect(-L, N), E), 0.0), 32.0);
-    c += att * lcol[i] * (diff + spec);
-  }
-  gl_FragColor = vec4(c, 1.0);
-}
-)";
+const std::string kShader = lightingShader();
 
 const float kLpos[9] = {2, 3, 4, -3, 1, 2, 0, -2, 5};
 const float kLcol[9] = {1, 0.8f, 0.6f, 0.2f, 0.4f, 1, 0.5f, 0.5f, 0.5f};
