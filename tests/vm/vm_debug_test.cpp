@@ -1,9 +1,5 @@
 // The debug hook: source locations, call stacks, values by name, trace recording, abort.
 #include <cmath>
-#include <cstdlib>
-#include <cstring>
-#include <fstream>
-#include <iterator>
 
 #include "vm_test_util.h"
 
@@ -157,17 +153,8 @@ TEST(VmDebug, NonSemanticDebugInfoLocations) {
       "  for (int i = 0; i < 3; i++) acc = acc + twice(k);\n"
       "  color = vec4(acc);\n"
       "}\n";
-  std::string dir = ::testing::TempDir();
-  std::string frag = dir + "/vm_ns.frag", spv = dir + "/vm_ns.spv";
-  {
-    std::ofstream(frag) << src;
-  }
-  std::string cmd = "glslangValidator -G -gVS -o " + spv + " " + frag + " > /dev/null 2>&1";
-  if (std::system(cmd.c_str()) != 0) GTEST_SKIP() << "glslangValidator unavailable";
-  std::ifstream in(spv, std::ios::binary);
-  std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::vector<uint32_t> words(bytes.size() / 4);
-  std::memcpy(words.data(), bytes.data(), words.size() * 4);
+  std::vector<uint32_t> words;
+  if (!validatorSpirv(src, "-G -gVS", "vm_ns", &words)) GTEST_SKIP() << "glslangValidator unavailable";
   auto r = vgpu::vm::Program::load(words);
   ASSERT_TRUE(r.ok()) << r.error;
   vgpu::vm::Executor ex(r.program);

@@ -1,9 +1,5 @@
 // Bad input: mutated and truncated modules are rejected or, when still valid,
 // load and run without crashing; garbage gets a clear error.
-#include <cstdlib>
-#include <cstring>
-#include <fstream>
-#include <iterator>
 
 #include "vm_test_util.h"
 
@@ -108,17 +104,8 @@ TEST(VmRobust, SpecializationConstants) {
       "  for (int i = 0; i < M; i++) arr[i] = float(i) * 2.0;\n"
       "  color = vec4(float(M), arr[int(k)], B ? 1.0 : 0.0, float(N));\n"
       "}\n";
-  std::string dir = ::testing::TempDir();
-  std::string frag = dir + "/vm_sc.frag", spv = dir + "/vm_sc.spv";
-  {
-    std::ofstream(frag) << src;
-  }
-  if (std::system(("glslangValidator -G -o " + spv + " " + frag + " > /dev/null 2>&1").c_str()) != 0)
-    GTEST_SKIP() << "glslangValidator unavailable";
-  std::ifstream in(spv, std::ios::binary);
-  std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::vector<uint32_t> words(bytes.size() / 4);
-  std::memcpy(words.data(), bytes.data(), words.size() * 4);
+  std::vector<uint32_t> words;
+  if (!validatorSpirv(src, "-G", "vm_sc", &words)) GTEST_SKIP() << "glslangValidator unavailable";
   auto r = vgpu::vm::Program::load(words);
   ASSERT_TRUE(r.ok()) << r.error;
   vgpu::vm::Executor ex(r.program);

@@ -1,5 +1,10 @@
 #include "vm_test_util.h"
 
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+
 namespace vmtest {
 
 std::shared_ptr<const vgpu::vm::Program> load(vgpu::frontend::Stage stage, const std::string& source,
@@ -17,6 +22,20 @@ std::shared_ptr<const vgpu::vm::Program> load(vgpu::frontend::Stage stage, const
     return nullptr;
   }
   return r.program;
+}
+
+bool validatorSpirv(const std::string& source, const std::string& flags, const std::string& name,
+                    std::vector<uint32_t>* words) {
+  const std::string dir = ::testing::TempDir();
+  const std::string frag = dir + "/" + name + ".frag", spv = dir + "/" + name + ".spv";
+  std::ofstream(frag) << source;
+  const std::string cmd = "glslangValidator " + flags + " -o " + spv + " " + frag + " > /dev/null 2>&1";
+  if (std::system(cmd.c_str()) != 0) return false;
+  std::ifstream in(spv, std::ios::binary);
+  std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  words->assign(bytes.size() / 4, 0);
+  std::memcpy(words->data(), bytes.data(), words->size() * 4);
+  return !words->empty();
 }
 
 Runner::Runner(std::shared_ptr<const vgpu::vm::Program> p) : prog_(p), ex_(p) {

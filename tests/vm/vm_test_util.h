@@ -27,6 +27,12 @@ inline std::shared_ptr<const vgpu::vm::Program> loadVS(const std::string& src, s
   return load(vgpu::frontend::Stage::Vertex, src, err, version);
 }
 
+// SPIR-V from glslangValidator (for what the frontend's legacy path does not emit, such as
+// specialization constants or NonSemantic debug info): `flags` go before -o. False when the
+// validator cannot be run or fails; `name` names the temporary files.
+bool validatorSpirv(const std::string& source, const std::string& flags, const std::string& name,
+                    std::vector<uint32_t>* words);
+
 inline uint32_t bits(float f) { return std::bit_cast<uint32_t>(f); }
 inline float flt(uint32_t u) { return std::bit_cast<float>(u); }
 
