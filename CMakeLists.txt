@@ -9,6 +9,13 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 
+# A compiler cache, where one is installed, for rebuilds of several checkouts and build types.
+find_program(VGPU_CCACHE ccache)
+if(VGPU_CCACHE)
+  set(CMAKE_C_COMPILER_LAUNCHER ${VGPU_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${VGPU_CCACHE})
+endif()
+
 option(VGPU_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(VGPU_TESTS "Build the unit tests" ON)
 option(VGPU_BENCH "Build the benchmarks" ON)
@@ -41,17 +48,14 @@ if(VGPU_TESTS)
   find_package(GTest REQUIRED)
 endif()
 
-# VGPU_MODULES restricts the build to some modules (for working on one part while
-# another is unfinished); the default builds everything.
-set(VGPU_MODULES "frontend;vm;builtins;raster;runtime;cli" CACHE STRING "modules to build")
-foreach(module frontend vm builtins raster runtime cli)
-  if(module IN_LIST VGPU_MODULES AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
-  endif()
+# The modules, each a library with its public header in MODULE/include/vgpu/, in dependency
+# order: common and frontend know nothing of the others; cli links them into `vgpu`.
+foreach(module common frontend vm builtins raster device shader_test debugger tools cli)
+  add_subdirectory(${module})
 endforeach()
 if(VGPU_TESTS)
   add_subdirectory(tests)
 endif()
-if(VGPU_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+if(VGPU_BENCH)
   add_subdirectory(bench)
 endif()

@@ -5,7 +5,7 @@
 // time other shaders the same way (the vertex shader gets gl_Vertex in -1..1).
 //
 //   build/draw_speed [--size WxH] [--draws N] [--threads T] [--frag F.frag] [--vert V.vert]
-#include <vgpu/runtime.h>
+#include <vgpu/device.h>
 
 #include <GL/gl.h>
 #include <GL/glext.h>

@@ -1,5 +1,5 @@
 // The vgpu executable's subcommands. Each parses its own arguments and calls
-// into the runtime; it returns the process exit status.
+// into a library; it returns the process exit status.
 #pragma once
 
 namespace vgpu::cli {

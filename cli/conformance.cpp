@@ -7,7 +7,7 @@
 
 #include "args.h"
 #include "commands.h"
-#include "vgpu/runtime.h"
+#include "vgpu/tools.h"
 
 namespace vgpu::cli {
 

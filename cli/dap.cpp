@@ -4,7 +4,7 @@
 #include <string>
 
 #include "commands.h"
-#include "vgpu/runtime.h"
+#include "vgpu/debugger.h"
 
 namespace vgpu::cli {
 

@@ -8,7 +8,7 @@
 
 #include "args.h"
 #include "commands.h"
-#include "vgpu/runtime.h"
+#include "vgpu/debugger.h"
 
 namespace vgpu::cli {
 

@@ -13,27 +13,15 @@ struct Command {
   const char* summary;
 };
 
-// Subcommands that exist in this build. Weak references let the executable
-// link while a subcommand's file is absent.
 int usage(const Command* commands, size_t n, FILE* out) {
   std::fprintf(out, "usage: vgpu COMMAND [ARGS...]\n\ncommands:\n");
   for (size_t i = 0; i < n; ++i)
-    if (commands[i].fn) std::fprintf(out, "  %-12s %s\n", commands[i].name, commands[i].summary);
+    std::fprintf(out, "  %-12s %s\n", commands[i].name, commands[i].summary);
   std::fprintf(out, "\n'vgpu COMMAND --help' describes a command's arguments.\n");
   return out == stdout ? 0 : 2;
 }
 
 }  // namespace
-
-#define VGPU_WEAK __attribute__((weak))
-namespace vgpu::cli {
-VGPU_WEAK int run(int, char**);
-VGPU_WEAK int compare(int, char**);
-VGPU_WEAK int conformance(int, char**);
-VGPU_WEAK int render(int, char**);
-VGPU_WEAK int debug(int, char**);
-VGPU_WEAK int dap(int, char**);
-}  // namespace vgpu::cli
 
 int main(int argc, char** argv) {
   const Command commands[] = {
@@ -50,7 +38,7 @@ int main(int argc, char** argv) {
   if (!std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "help"))
     return usage(commands, n, stdout);
   for (size_t i = 0; i < n; ++i) {
-    if (std::strcmp(argv[1], commands[i].name) == 0 && commands[i].fn) return commands[i].fn(argc - 1, argv + 1);
+    if (std::strcmp(argv[1], commands[i].name) == 0) return commands[i].fn(argc - 1, argv + 1);
   }
   std::fprintf(stderr, "vgpu: unknown command '%s'\n", argv[1]);
   usage(commands, n, stderr);

@@ -6,7 +6,7 @@
 
 #include "args.h"
 #include "commands.h"
-#include "vgpu/runtime.h"
+#include "vgpu/shader_test.h"
 
 namespace vgpu::cli {
 

@@ -1,12 +1,6 @@
-# Unit tests mirror the modules: tests/<module>/ for each module being built.
+# Unit tests mirror the modules: tests/<module>/ for each library; tests/support/ holds the
+# helpers several of them share (a recording fake device, running a shader_test text).
 include(GoogleTest)
-foreach(module frontend vm builtins raster runtime cli)
-  if(module IN_LIST VGPU_MODULES AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
-  endif()
+foreach(module frontend vm builtins raster device shader_test debugger tools samples)
+  add_subdirectory(${module})
 endforeach()
-
-# Whole-program tests of the samples (need the vgpu executable).
-if("cli" IN_LIST VGPU_MODULES)
-  add_subdirectory(samples)
-endif()

@@ -8,16 +8,10 @@ namespace {
 FixedFunctionCache::Entry build(frontend::Stage stage, std::string source, const char* name) {
   FixedFunctionCache::Entry e;
   e.source = std::move(source);
-#ifdef VGPU_BUILTINS_NO_FRONTEND
-  (void)stage;
-  (void)name;
-  e.log = "internal error: vgpu_builtins was built without the frontend; cannot compile the fixed-function shader";
-#else
   frontend::CompileResult r = frontend::compile(stage, {frontend::Source{name, e.source, 1}});
   e.shader = r.shader;
   e.log = r.log();
   if (!r.ok() && e.log.empty()) e.log = std::string(name) + ": internal error: compilation failed without a message";
-#endif
   return e;
 }
 

@@ -8,16 +8,11 @@ add_executable(vgpu_builtins_tests
   lighting_reference_test.cpp
 )
 target_link_libraries(vgpu_builtins_tests PRIVATE vgpu_builtins GTest::gtest_main)
-if(TARGET vgpu_frontend)
-  target_compile_definitions(vgpu_builtins_tests PRIVATE VGPU_TEST_FRONTEND=1)
-endif()
 vgpu_target(vgpu_builtins_tests)
 gtest_discover_tests(vgpu_builtins_tests)
 
 # The generated fixed-function vertex stage run on the VM against the hand-computed lighting cases.
-if(TARGET vgpu_vm AND TARGET vgpu_frontend)
-  add_executable(vgpu_ff_lighting_vm_tests ff_lighting_vm_test.cpp)
-  target_link_libraries(vgpu_ff_lighting_vm_tests PRIVATE vgpu_builtins vgpu_vm vgpu_frontend GTest::gtest_main)
-  vgpu_target(vgpu_ff_lighting_vm_tests)
-  gtest_discover_tests(vgpu_ff_lighting_vm_tests)
-endif()
+add_executable(vgpu_ff_lighting_vm_tests ff_lighting_vm_test.cpp)
+target_link_libraries(vgpu_ff_lighting_vm_tests PRIVATE vgpu_builtins vgpu_vm vgpu_frontend GTest::gtest_main)
+vgpu_target(vgpu_ff_lighting_vm_tests)
+gtest_discover_tests(vgpu_ff_lighting_vm_tests)

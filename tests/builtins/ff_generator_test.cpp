@@ -121,8 +121,6 @@ TEST(FixedFunctionSource, FragmentShaderShape) {
   EXPECT_TRUE(contains(fs, "gl_FragColor = color;"));
 }
 
-#ifdef VGPU_TEST_FRONTEND
-
 // Compiles a generated stage; every gl_* uniform it reads must resolve.
 void expectCompiles(frontend::Stage stage, const std::string& source, const std::string& what) {
   frontend::CompileResult r = frontend::compile(stage, {frontend::Source{"ff", source, 1}});
@@ -225,7 +223,6 @@ TEST(FixedFunctionCompile, CacheCompilesOncePerKey) {
   EXPECT_EQ(cache.size(), 3u);
 }
 
-#endif
 
 }  // namespace
 }  // namespace vgpu::builtins

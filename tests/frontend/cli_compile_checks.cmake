@@ -42,10 +42,6 @@ endfunction()
 expect_usage_error("vgpu compile: --version takes a whole number of at least 100, not 'x'"
                    compile --version x ${SRC}/shaders/normals.vert)
 expect_usage_error("vgpu compile: -o needs a value" compile ${SRC}/shaders/normals.vert -o)
-# The other subcommands exist when the runtime is built.
-execute_process(COMMAND ${VGPU} run --help RESULT_VARIABLE have_run OUTPUT_QUIET ERROR_QUIET)
-if(have_run EQUAL 0)
-  expect_usage_error("vgpu run: one test file at a time" run a.shader_test b.shader_test)
-  expect_usage_error("vgpu conformance: -j takes a whole number of at least 1, not '0'" conformance -j0)
-  expect_usage_error("vgpu render: unknown option '--bogus'" render --bogus)
-endif()
+expect_usage_error("vgpu run: one test file at a time" run a.shader_test b.shader_test)
+expect_usage_error("vgpu conformance: -j takes a whole number of at least 1, not '0'" conformance -j0)
+expect_usage_error("vgpu render: unknown option '--bogus'" render --bogus)

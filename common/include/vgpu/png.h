@@ -1,0 +1,12 @@
+// PNG files: 8-bit RGBA images written with libpng.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace vgpu {
+
+// Writes 8-bit RGBA rows, top row first. False, with the reason in *error, on failure.
+bool writePng(const std::string& path, int width, int height, const uint8_t* rgba, std::string* error);
+
+}  // namespace vgpu

@@ -1,0 +1,14 @@
+# vgpu_debugger: `vgpu debug` (gdb-like console, JSON events) and `vgpu dap` (Debug Adapter
+# Protocol) over one recorded invocation of a shader_test draw on vgpu's device.
+add_library(vgpu_debugger STATIC
+  src/console.cpp
+  src/dap.cpp
+  src/debug_command.cpp
+  src/eval.cpp
+  src/line_editor.cpp
+  src/navigate.cpp
+  src/session.cpp
+)
+target_include_directories(vgpu_debugger PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(vgpu_debugger PUBLIC vgpu_device PRIVATE vgpu_shader_test vgpu_common)
+vgpu_target(vgpu_debugger)

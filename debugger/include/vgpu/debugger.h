@@ -1,0 +1,31 @@
+// vgpu debugger: `vgpu debug` and `vgpu dap`: one invocation of one draw of a shader_test,
+// recorded on vgpu's device and navigated with gdb's commands or the Debug Adapter Protocol.
+//
+// Errors: a session that cannot start returns 1 with the reason printed; a bad command prints
+// an error (as text, a JSON event or a DAP error response) and the session goes on.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+
+#include "vgpu/device.h"
+
+namespace vgpu {
+
+struct DebugOptions {
+  std::string path;    // the shader_test
+  DebugTarget target;  // a pixel (GL window coordinates) or a vertex index
+  int draw = 0;        // 1-based draw; 0: the last draw that covers the pixel / draws the vertex
+  bool json = false;   // one JSON object per event instead of gdb-like text
+  bool trace = false;  // print every executed line with the variables it changed, then exit
+};
+// Runs a session: commands from `in` (with line editing on the terminal when interactive), output
+// to `out`. Returns 1 when the session cannot start (bad file, pixel outside the window, no draw
+// covers it), else 0; bad commands print an error and the session goes on.
+int debugShaderTest(const DebugOptions& options, std::istream& in, std::ostream& out, bool interactive);
+
+// A Debug Adapter Protocol server (Content-Length framed JSON) on in/out until disconnect or end
+// of input. Returns 0 after a disconnect, 1 when the input ends or breaks the framing.
+int serveDebugAdapter(std::istream& in, std::ostream& out);
+
+}  // namespace vgpu

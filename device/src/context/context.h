@@ -1,0 +1,322 @@
+// vgpu's own GL 2.1 device: GL objects and state on top of the frontend, the
+// VM, the rasterizer and builtins' fixed-function state. Internal to runtime/.
+#pragma once
+
+#define GL_GLEXT_PROTOTYPES 0
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <vgpu/builtins.h>
+#include <vgpu/frontend.h>
+#include <vgpu/raster.h>
+#include <vgpu/device.h>
+#include <vgpu/vm.h>
+
+#include <array>
+#include <map>
+#include <mutex>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace vgpu::ctx {
+
+// A compiled stage bound to its uniform storage: the frontend's shader, the VM
+// program, one flat word buffer per UniformConstant variable, and the table
+// that keeps the gl_* leaves in step with the GL state.
+struct StageInstance {
+  std::shared_ptr<const frontend::Shader> shader;
+  std::shared_ptr<const vm::Program> program;
+  std::string generatedSource;  // fixed-function stages: the GLSL builtins wrote
+  struct UniformVar {
+    int var = -1;          // index into program->variables()
+    uint32_t id = 0;       // SPIR-V id (frontend::Uniform::variableId)
+    std::vector<uint32_t> words;
+  };
+  std::vector<UniformVar> uniforms;
+  std::unordered_map<uint32_t, size_t> uniformById;  // SPIR-V id -> index into uniforms
+  builtins::BuiltinUniformTable builtinTable;
+  uint64_t builtinsFor = 0;  // the GLState generation the table last wrote
+
+  uint32_t* storage(uint32_t id) {
+    auto it = uniformById.find(id);
+    return it == uniformById.end() ? nullptr : uniforms[it->second].words.data();
+  }
+};
+
+// Builds an instance; on failure returns null with the reason.
+std::unique_ptr<StageInstance> makeStageInstance(std::shared_ptr<const frontend::Shader> shader,
+                                                 std::string* error);
+
+struct ShaderObject {
+  GLenum type = 0;
+  std::vector<std::string> strings;
+  bool compiled = false;
+  bool deletePending = false;
+  std::string log;
+  std::shared_ptr<const frontend::Shader> shader;
+};
+
+// One GL uniform location: an element of a leaf, in each stage that has it.
+struct UniformSlot {
+  std::string name;  // the leaf's GL name
+  frontend::Type type;
+  int element = 0;
+  int arraySize = 1;
+  struct Target {
+    int stage;        // 0 vertex, 1 fragment
+    uint32_t id;      // SPIR-V variable id in that stage
+    uint32_t offset;  // scalar offset of this element
+  };
+  std::vector<Target> targets;
+};
+
+struct ActiveVariable {
+  std::string name;
+  GLenum type = 0;
+  GLint size = 1;
+  GLint location = -1;
+};
+
+struct ProgramObject {
+  std::vector<GLuint> attached;
+  std::map<std::string, GLuint> boundAttribs;
+  bool linked = false, validated = false, deletePending = false;
+  std::string log;
+  // Link results. A null stage is supplied by the fixed function at draw time.
+  std::unique_ptr<StageInstance> stage[2];
+  std::vector<UniformSlot> slots;  // index == location
+  std::map<std::string, int> locationByName;
+  std::vector<ActiveVariable> activeUniforms, activeAttribs;
+  std::map<std::string, int> attribLocation;
+};
+
+struct AttribArray {
+  bool enabled = false;
+  GLint size = 4;
+  GLenum type = GL_FLOAT;
+  bool normalized = false;
+  GLsizei stride = 0;
+  const void* pointer = nullptr;
+  GLuint buffer = 0;
+};
+
+struct TextureUnitBinding {
+  GLuint tex1D = 0, tex2D = 0, tex3D = 0, texCube = 0;
+};
+
+GLenum glTypeOf(const frontend::Type& t);
+
+struct DrawInputs;
+
+// The debugger's probe into one draw: which invocation to watch or hook, and what happened to it.
+// Filled from raster's worker threads under `mutex`.
+struct DebugProbe {
+  DebugTarget target;
+  vm::DebugHook* hook = nullptr;   // non-null: run the target's batch under it
+  int hookVertexBatch = -1;        // vertex target: the batch (of vm::kLanes) that holds it
+  int vertexSlot = -1;             // vertex target: its index among the shaded vertices
+  std::mutex mutex;
+  DebugOutcome outcome;
+};
+
+class Context final : public GLApi {
+ public:
+  explicit Context(const ContextOptions& options);
+  ~Context() override;
+
+  std::string deviceName() const override { return "vgpu"; }
+  void createFramebuffer(int width, int height, bool floatColor) override;
+  std::vector<std::string> takeDeviceMessages() override;
+
+  GLenum GetError() override;
+  void GetIntegerv(GLenum pname, GLint* data) override;
+  void GetFloatv(GLenum pname, GLfloat* data) override;
+  std::string GetString(GLenum name) override;
+  GLboolean IsEnabled(GLenum cap) override;
+  void Finish() override {}
+
+  GLuint CreateShader(GLenum type) override;
+  void ShaderSource(GLuint shader, const std::vector<std::string>& strings) override;
+  void CompileShader(GLuint shader) override;
+  void GetShaderiv(GLuint shader, GLenum pname, GLint* params) override;
+  std::string GetShaderInfoLog(GLuint shader) override;
+  void DeleteShader(GLuint shader) override;
+  GLuint CreateProgram() override;
+  void AttachShader(GLuint program, GLuint shader) override;
+  void DetachShader(GLuint program, GLuint shader) override;
+  void BindAttribLocation(GLuint program, GLuint index, const std::string& name) override;
+  void LinkProgram(GLuint program) override;
+  void ValidateProgram(GLuint program) override;
+  void GetProgramiv(GLuint program, GLenum pname, GLint* params) override;
+  std::string GetProgramInfoLog(GLuint program) override;
+  void UseProgram(GLuint program) override;
+  void DeleteProgram(GLuint program) override;
+  GLint GetUniformLocation(GLuint program, const std::string& name) override;
+  GLint GetAttribLocation(GLuint program, const std::string& name) override;
+  void GetActiveUniform(GLuint program, GLuint index, GLint* size, GLenum* type, std::string* name) override;
+  void GetActiveAttrib(GLuint program, GLuint index, GLint* size, GLenum* type, std::string* name) override;
+  void Uniformfv(GLint location, int components, GLsizei count, const GLfloat* v) override;
+  void Uniformiv(GLint location, int components, GLsizei count, const GLint* v) override;
+  void Uniformuiv(GLint location, int components, GLsizei count, const GLuint* v) override;
+  void UniformMatrixfv(GLint location, int columns, int rows, GLsizei count, GLboolean transpose,
+                       const GLfloat* v) override;
+
+  GLuint GenBuffer() override;
+  void BindBuffer(GLenum target, GLuint buffer) override;
+  void BufferData(GLenum target, GLsizeiptr size, const void* data, GLenum usage) override;
+  void BufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, const void* data) override;
+  void DeleteBuffer(GLuint buffer) override;
+  void VertexAttribPointer(GLuint index, GLint size, GLenum type, GLboolean normalized, GLsizei stride,
+                           const void* pointer) override;
+  void EnableVertexAttribArray(GLuint index) override;
+  void DisableVertexAttribArray(GLuint index) override;
+  void VertexAttrib4fv(GLuint index, const GLfloat* v) override;
+  void LegacyArrayPointer(GLenum array, GLint size, GLenum type, GLsizei stride, const void* pointer) override;
+  void EnableClientState(GLenum array) override;
+  void DisableClientState(GLenum array) override;
+  void ClientActiveTexture(GLenum texture) override;
+  void Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) override { ff_.Color4f(r, g, b, a); }
+  void SecondaryColor3f(GLfloat r, GLfloat g, GLfloat b) override { ff_.SecondaryColor3f(r, g, b); }
+  void Normal3f(GLfloat x, GLfloat y, GLfloat z) override { ff_.Normal3f(x, y, z); }
+  void MultiTexCoord4f(GLenum texture, GLfloat s, GLfloat t, GLfloat r, GLfloat q) override {
+    record(ff_.MultiTexCoord4f(texture, s, t, r, q));
+  }
+  void FogCoordf(GLfloat f) override { ff_.FogCoordf(f); }
+  void DrawArrays(GLenum mode, GLint first, GLsizei count) override;
+  void DrawElements(GLenum mode, GLsizei count, GLenum type, const void* indices) override;
+
+  void Enable(GLenum cap) override { setEnabled(cap, true); }
+  void Disable(GLenum cap) override { setEnabled(cap, false); }
+  void Viewport(GLint x, GLint y, GLsizei w, GLsizei h) override;
+  void Scissor(GLint x, GLint y, GLsizei w, GLsizei h) override;
+  void DepthRange(GLdouble n, GLdouble f) override;
+  void DepthFunc(GLenum func) override;
+  void DepthMask(GLboolean flag) override { draw_.depthWrite = flag != 0; }
+  void ColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) override;
+  void StencilFunc(GLenum func, GLint ref, GLuint mask) override;
+  void StencilOp(GLenum sfail, GLenum dpfail, GLenum dppass) override;
+  void StencilMask(GLuint mask) override;
+  void ClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) override { clearColor_ = {r, g, b, a}; }
+  void ClearDepth(GLdouble d) override { clearDepth_ = d < 0 ? 0 : d > 1 ? 1 : d; }
+  void ClearStencil(GLint s) override { clearStencil_ = s; }
+  void Clear(GLbitfield mask) override;
+  void BlendFuncSeparate(GLenum srcRGB, GLenum dstRGB, GLenum srcAlpha, GLenum dstAlpha) override;
+  void BlendEquationSeparate(GLenum modeRGB, GLenum modeAlpha) override;
+  void BlendColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) override;
+  void LogicOp(GLenum op) override;
+  void AlphaFunc(GLenum func, GLfloat ref) override { record(ff_.AlphaFunc(func, ref)); }
+  void CullFace(GLenum mode) override;
+  void FrontFace(GLenum mode) override;
+  void PolygonMode(GLenum face, GLenum mode) override;
+  void PolygonOffset(GLfloat factor, GLfloat units) override;
+  void PointSize(GLfloat size) override;
+  void LineWidth(GLfloat width) override;
+  void ShadeModel(GLenum mode) override { record(ff_.ShadeModel(mode)); }
+  void ProvokingVertex(GLenum mode) override;
+  void Hint(GLenum target, GLenum mode) override;
+  void ClipPlane(GLenum plane, const GLdouble* equation) override { record(ff_.ClipPlane(plane, equation)); }
+
+  void MatrixMode(GLenum mode) override { record(ff_.MatrixMode(mode)); }
+  void LoadIdentity() override { record(ff_.LoadIdentity()); }
+  void LoadMatrixf(const GLfloat* m) override { record(ff_.LoadMatrixf(m)); }
+  void MultMatrixf(const GLfloat* m) override { record(ff_.MultMatrixf(m)); }
+  void Translatef(GLfloat x, GLfloat y, GLfloat z) override { record(ff_.Translatef(x, y, z)); }
+  void Rotatef(GLfloat a, GLfloat x, GLfloat y, GLfloat z) override { record(ff_.Rotatef(a, x, y, z)); }
+  void Scalef(GLfloat x, GLfloat y, GLfloat z) override { record(ff_.Scalef(x, y, z)); }
+  void Ortho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) override {
+    record(ff_.Ortho(l, r, b, t, n, f));
+  }
+  void Frustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) override {
+    record(ff_.Frustum(l, r, b, t, n, f));
+  }
+  void PushMatrix() override { record(ff_.PushMatrix()); }
+  void PopMatrix() override { record(ff_.PopMatrix()); }
+  void Lightfv(GLenum light, GLenum pname, const GLfloat* p) override { record(ff_.Lightfv(light, pname, p)); }
+  void LightModelfv(GLenum pname, const GLfloat* p) override { record(ff_.LightModelfv(pname, p)); }
+  void Materialfv(GLenum face, GLenum pname, const GLfloat* p) override { record(ff_.Materialfv(face, pname, p)); }
+  void ColorMaterial(GLenum face, GLenum mode) override { record(ff_.ColorMaterial(face, mode)); }
+  void Fogfv(GLenum pname, const GLfloat* p) override { record(ff_.Fogfv(pname, p)); }
+  void TexEnvfv(GLenum target, GLenum pname, const GLfloat* p) override { record(ff_.TexEnvfv(target, pname, p)); }
+  void TexGenfv(GLenum coord, GLenum pname, const GLfloat* p) override { record(ff_.TexGenfv(coord, pname, p)); }
+  void PointParameterfv(GLenum pname, const GLfloat* p) override;
+
+  GLuint GenTexture() override;
+  void DeleteTexture(GLuint texture) override;
+  void ActiveTexture(GLenum unit) override;
+  void BindTexture(GLenum target, GLuint texture) override;
+  void TexImage(GLenum target, GLint level, GLint internalFormat, GLsizei width, GLsizei height, GLsizei depth,
+                GLint border, GLenum format, GLenum type, const void* pixels) override;
+  void TexParameteri(GLenum target, GLenum pname, GLint param) override;
+  void TexParameterfv(GLenum target, GLenum pname, const GLfloat* params) override;
+  void GenerateMipmap(GLenum target) override;
+
+  void ReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum type, void* data) override;
+
+  // --- for the debugger and tools ---
+  ProgramObject* currentProgram() { return program(current_); }
+  const builtins::GLState& fixedFunctionState() const { return ff_; }
+  raster::Framebuffer* framebuffer() { return fb_.get(); }
+  // The texture bound to `target` on `unit` (null when none or incomplete target).
+  const builtins::Texture* boundTexture(int unit, GLenum target) const;
+
+ private:
+  friend bool runDraw(Context&, const DrawInputs&, StageInstance&, StageInstance&,
+                      const raster::DrawState&, std::string*, DebugProbe*);
+  friend bool vgpu::setDebugObserver(GLApi&, DebugObserver*, const DebugTarget&);
+  void record(GLenum error) {
+    if (error && !error_) error_ = error;
+  }
+  void setEnabled(GLenum cap, bool on);
+  ProgramObject* program(GLuint id);
+  ShaderObject* shader(GLuint id);
+  builtins::Texture* textureFor(GLenum target, bool* isCubeFace = nullptr);
+  GLuint* bindingFor(GLenum target);
+  std::vector<uint8_t>* boundBuffer(GLenum target);
+  UniformSlot* slotFor(GLint location, GLsizei count);
+  void writeSlot(const UniformSlot& slot, GLsizei count, int components, const uint32_t* words);
+  StageInstance* fixedFunctionStage(int stage, bool userVertexShader, uint32_t texCoordsRead);
+  void draw(GLenum mode, GLsizei count, const uint32_t* indices, uint32_t maxIndex, uint32_t first);
+
+  ContextOptions options_;
+  DebugObserver* debugObserver_ = nullptr;
+  DebugTarget debugTarget_;
+  int drawCount_ = 0;
+  GLenum error_ = 0;
+  std::vector<std::string> messages_;
+  std::unique_ptr<raster::Framebuffer> fb_;
+  std::unique_ptr<raster::Pipeline> pipeline_;
+  raster::DrawState draw_;
+  builtins::GLState ff_;
+  builtins::FixedFunctionCache ffCache_;
+  std::unordered_map<const frontend::Shader*, std::unique_ptr<StageInstance>> ffInstances_;
+  bool vertexProgramTwoSide_ = false;
+  bool cullStateFace_ = false;
+  bool lineSmooth_ = false, polygonSmooth_ = false, dither_ = true, multisample_ = false;
+  std::array<float, 4> clearColor_{0, 0, 0, 0};
+  double clearDepth_ = 1.0;
+  GLint clearStencil_ = 0;
+  GLenum lastHint_[4] = {GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE};
+
+  GLuint nextName_ = 1;
+  std::map<GLuint, ShaderObject> shaders_;
+  std::map<GLuint, ProgramObject> programs_;
+  GLuint current_ = 0;
+
+  std::map<GLuint, std::vector<uint8_t>> buffers_;
+  GLuint arrayBuffer_ = 0, elementBuffer_ = 0;
+  std::array<AttribArray, 16> generic_;
+  std::array<std::array<float, 4>, 16> genericCurrent_{};
+  AttribArray vertexArray_, normalArray_, colorArray_, secondaryColorArray_, fogCoordArray_;
+  std::array<AttribArray, builtins::kMaxTextureUnits> texCoordArrays_;
+  int clientActiveTexture_ = 0;
+  int activeUnit_ = 0;
+  int unpackAlignment_ = 4;
+
+  std::map<GLuint, std::unique_ptr<builtins::Texture>> textures_;
+  std::array<TextureUnitBinding, 32> units_;
+  std::map<GLenum, std::unique_ptr<builtins::Texture>> defaultTextures_;  // texture object 0 per target
+};
+
+}  // namespace vgpu::ctx

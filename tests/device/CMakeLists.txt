@@ -1,0 +1,12 @@
+# vgpu's device on its own: GL state and its errors, programs, draws read back with ReadPixels
+# (context_*_test.cpp), and the fixed-function scenes (lighting, texture environments, texgen,
+# fog, alpha test, colour material, clip planes) by their probes and against Mesa.
+
+file(GLOB VGPU_FF_SCENES ${CMAKE_CURRENT_SOURCE_DIR}/fixed_function/*.shader_test)
+foreach(scene ${VGPU_FF_SCENES})
+  get_filename_component(name ${scene} NAME_WE)
+  add_test(NAME fixed_function.run.${name} COMMAND $<TARGET_FILE:vgpu> run ${scene})
+  add_test(NAME fixed_function.compare_with_mesa.${name}
+           COMMAND $<TARGET_FILE:vgpu> compare ${scene} --diff ${CMAKE_CURRENT_BINARY_DIR}/${name}-diff.png)
+  set_tests_properties(fixed_function.compare_with_mesa.${name} PROPERTIES LABELS mesa TIMEOUT 120)
+endforeach()

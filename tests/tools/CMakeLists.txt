@@ -1,0 +1,7 @@
+# The tools' parts: the conformance expectations file.
+add_executable(vgpu_tools_tests conformance_expectations_test.cpp)
+target_include_directories(vgpu_tools_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/src)
+target_link_libraries(vgpu_tools_tests PRIVATE vgpu_tools GTest::gtest_main)
+vgpu_target(vgpu_tools_tests)
+gtest_discover_tests(vgpu_tools_tests DISCOVERY_TIMEOUT 60)
+target_compile_definitions(vgpu_tools_tests PRIVATE VGPU_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,54 @@
+// vgpu tools: the commands built on the devices and the shader_test runner: compare (vgpu
+// against Mesa), conformance (the piglit corpus against the expectations), render (one
+// fragment shader on a full-window rectangle).
+//
+// Errors: each entry point prints what went wrong (file:line where there is one) to its output
+// stream and returns the process exit status; nothing is thrown.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace vgpu {
+
+struct CompareOptions {
+  std::string diffPath;  // when set: side by side vgpu | mesa | difference, as PNG
+  std::string first = "vgpu", second = "mesa";  // the two backends
+};
+// Renders the test with both backends and prints the largest channel difference, the number of
+// differing pixels and the PSNR. Returns 0 when every pixel agrees within the test's probe
+// tolerance, 1 when not, 2 when a backend cannot run it.
+int compareShaderTest(const std::string& path, const CompareOptions& options, std::ostream& out);
+
+struct ConformanceOptions {
+  std::string backend = "vgpu";
+  std::string list;          // test list (TSV, paths in the first column); default: the corpus list
+  std::string root;          // directory the listed paths are relative to; default: piglit's
+  std::string expectations;  // expectations TSV (path, mesa, vgpu); default: the project's
+  std::string jsonPath;      // when set, a JSON report of every test
+  std::vector<std::string> filters;  // run only paths containing one of these
+  int jobs = 0;                      // parallel tests; 0: one per core
+  double timeoutSeconds = 60;        // per test; a test that takes longer is a "timeout"
+  std::string executable;            // the vgpu binary that runs each test (default: this one)
+  int progress = -1;                 // progress bar: 1 on, 0 off, -1 when the output is a terminal
+  bool updateExpectations = false;   // write this run's results into the backend's column
+};
+// Runs the corpus, each test in its own process (a crash or hang ends only that test), prints a
+// summary by directory and, last, "N passed, N failed, N skipped". Returns 1 when a test the
+// expectations say passes did not, else 0.
+int runConformance(const ConformanceOptions& options, std::ostream& out);
+
+struct RenderOptions {
+  std::string fragmentPath;  // required
+  std::string vertexPath;    // optional: piglit's passthrough vertex shader otherwise
+  std::string outputPath;    // PNG
+  int width = 250, height = 250;
+  std::vector<std::pair<std::string, std::string>> uniforms;  // NAME=VALUE: "1.0", "0.5 0.5 1 1", "3"
+  std::string backend = "vgpu";
+};
+// Draws one full-window rectangle with the fragment shader and writes the image.
+int renderFragment(const RenderOptions& options, std::ostream& out);
+
+}  // namespace vgpu

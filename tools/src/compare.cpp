@@ -1,0 +1,108 @@
+// vgpu compare: one shader_test rendered by two backends, and how far apart the images are.
+#include <cmath>
+#include <cstdio>
+#include <ostream>
+#include <sstream>
+
+#include "vgpu/shader_test.h"
+#include "vgpu/png.h"
+#include "vgpu/device.h"
+#include "vgpu/tools.h"
+
+namespace vgpu {
+namespace {
+
+struct Rendering {
+  shader_test::Execution exec;
+  std::vector<uint8_t> pixels;  // RGBA, top row first
+  std::string log;
+};
+
+bool render(const std::string& backend, const std::string& path, Rendering* r, std::ostream& out) {
+  std::string err;
+  auto device = createDevice(backend, &err);
+  if (!device) {
+    out << err << "\n";
+    return false;
+  }
+  std::ostringstream log;
+  r->exec = shader_test::executeFile(path, *device, log);
+  r->log = log.str();
+  if (!r->exec.drew) {
+    out << backend << ": the test stopped before drawing (" << shader_test::resultName(r->exec.result) << ")\n"
+        << r->log;
+    return false;
+  }
+  r->pixels = readFramebuffer(*device, r->exec.width, r->exec.height);
+  return true;
+}
+
+}  // namespace
+
+int compareShaderTest(const std::string& path, const CompareOptions& o, std::ostream& out) {
+  Rendering a, b;
+  if (!render(o.first, path, &a, out) || !render(o.second, path, &b, out)) return 2;
+  const int w = a.exec.width, h = a.exec.height;
+  out << o.first << ": " << shader_test::resultName(a.exec.result) << "    " << o.second << ": "
+      << shader_test::resultName(b.exec.result) << "    (" << w << "x" << h << ")\n";
+
+  // The tolerance a probe of this test would allow, in bytes (piglit rounds it up).
+  int tol[4];
+  for (int k = 0; k < 4; ++k) tol[k] = static_cast<int>(std::ceil(a.exec.tolerance[k] * 255.0f));
+  int maxDiff = 0, maxChannel[4] = {0, 0, 0, 0};
+  size_t differing = 0, outside = 0;
+  double sq = 0;
+  const size_t n = static_cast<size_t>(w) * h;
+  std::vector<uint8_t> side(static_cast<size_t>(w) * 3 * h * 4);
+  for (size_t i = 0; i < n; ++i) {
+    bool differs = false, beyond = false;
+    int pixelMax = 0;
+    for (int k = 0; k < 4; ++k) {
+      int d = std::abs(int(a.pixels[i * 4 + k]) - int(b.pixels[i * 4 + k]));
+      sq += double(d) * d;
+      if (d) differs = true;
+      if (d > tol[k]) beyond = true;
+      if (d > maxChannel[k]) maxChannel[k] = d;
+      if (d > pixelMax) pixelMax = d;
+    }
+    if (pixelMax > maxDiff) maxDiff = pixelMax;
+    differing += differs;
+    outside += beyond;
+    // Side by side: first | second | difference (each channel's difference times 16, opaque).
+    size_t y = i / w, x = i % w;
+    uint8_t* row = &side[y * static_cast<size_t>(w) * 3 * 4];
+    for (int k = 0; k < 4; ++k) {
+      row[x * 4 + k] = k == 3 ? 255 : a.pixels[i * 4 + k];
+      row[(w + x) * 4 + k] = k == 3 ? 255 : b.pixels[i * 4 + k];
+      int d = std::abs(int(a.pixels[i * 4 + k]) - int(b.pixels[i * 4 + k]));
+      row[(2 * w + x) * 4 + k] = k == 3 ? 255 : static_cast<uint8_t>(std::min(255, d * 16));
+    }
+  }
+  double mse = sq / (double(n) * 4);
+  char line[256];
+  std::snprintf(line, sizeof line, "max channel difference: %d (r %d, g %d, b %d, a %d)\n", maxDiff, maxChannel[0],
+                maxChannel[1], maxChannel[2], maxChannel[3]);
+  out << line;
+  std::snprintf(line, sizeof line, "differing pixels: %zu of %zu (%.3f%%), %zu beyond the tolerance (%d %d %d %d)/255\n",
+                differing, n, 100.0 * differing / n, outside, tol[0], tol[1], tol[2], tol[3]);
+  out << line;
+  if (mse == 0) std::snprintf(line, sizeof line, "PSNR: inf dB (identical)\n");
+  else std::snprintf(line, sizeof line, "PSNR: %.2f dB\n", 10.0 * std::log10(255.0 * 255.0 / mse));
+  out << line;
+  if (!o.diffPath.empty()) {
+    std::string err;
+    if (!writePng(o.diffPath, w * 3, h, side.data(), &err)) {
+      out << err << "\n";
+      return 2;
+    }
+    out << "wrote " << o.diffPath << " (" << o.first << " | " << o.second << " | difference x16)\n";
+  }
+  if (outside) {
+    out << "the images differ beyond the test's tolerance\n";
+    return 1;
+  }
+  out << "the images agree within the test's tolerance\n";
+  return 0;
+}
+
+}  // namespace vgpu
