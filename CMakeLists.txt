@@ -50,7 +50,7 @@ endif()
 
 # The modules, each a library with its public header in MODULE/include/vgpu/, in dependency
 # order: common and frontend know nothing of the others; cli links them into `vgpu`.
-foreach(module common frontend vm builtins raster device shader_test debugger tools cli)
+foreach(module common trace frontend vm builtins raster device shader_test debugger tools cli)
   add_subdirectory(${module})
 endforeach()
 if(VGPU_TESTS)

@@ -10,6 +10,7 @@ packages=(
   libglm-dev libgtest-dev libgmock-dev libbenchmark-dev libpng-dev
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
   piglit
+  libsnappy-dev apitrace xvfb xauth mesa-utils xscreensaver-gl libosmesa6
 )
 missing=()
 for p in "${packages[@]}"; do
