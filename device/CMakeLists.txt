@@ -3,8 +3,11 @@
 add_library(vgpu_device STATIC
   src/backend.cpp
   src/context/create.cpp
+  src/context/display_list.cpp
   src/context/draw.cpp
   src/context/draw_pipeline.cpp
+  src/context/fixed_state.cpp
+  src/context/immediate.cpp
   src/context/program.cpp
   src/context/state.cpp
   src/context/texture_environment.cpp

@@ -13,6 +13,7 @@
 #include <vgpu/vm.h>
 
 #include <array>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <memory>
@@ -121,6 +122,53 @@ struct DebugProbe {
   DebugOutcome outcome;
 };
 
+// One vertex of glBegin/glEnd (or of an array draw compiled into a display list): every
+// attribute GL 2.1 gives a vertex, as floats.
+struct ImmediateVertex {
+  std::array<float, 4> position{0, 0, 0, 1};
+  std::array<float, 4> color{1, 1, 1, 1};
+  std::array<float, 4> secondaryColor{0, 0, 0, 1};
+  std::array<float, 4> normal{0, 0, 1, 0};
+  std::array<std::array<float, 4>, builtins::kMaxTextureUnits> texCoord{};
+  std::array<float, 4> fogCoord{0, 0, 0, 1};
+  std::array<std::array<float, 4>, 16> generic{};
+  bool edgeFlag = true;
+};
+
+// Which attributes of an ImmediateVertex an array supplied (the others take the current
+// values when the vertices are drawn).
+enum ImmediateAttrib : uint32_t {
+  kImmPosition = 1u << 0, kImmColor = 1u << 1, kImmSecondary = 1u << 2, kImmNormal = 1u << 3,
+  kImmFog = 1u << 4, kImmEdge = 1u << 5, kImmTexCoord0 = 1u << 6,  // + unit
+  kImmGeneric0 = 1u << 14,                                          // + index (0..15 -> bits 14..29)
+};
+
+struct DisplayList;
+using ListCommand = std::function<void(class Context&)>;
+
+// The prologue of a GL command that display lists compile (GL 2.1 section 5.4): while a list
+// is compiled it is recorded (and executed from the record in GL_COMPILE_AND_EXECUTE); executed between
+// glBegin and glEnd it is GL_INVALID_OPERATION. Arguments are captured by value.
+#define VGPU_COMPILED(call)                                            \
+  do {                                                                 \
+    if (listSave([=](Context& c_) { c_.call; })) return;               \
+    if (inBegin_) return record(GL_INVALID_OPERATION);                 \
+  } while (0)
+// The same for the commands GL allows between glBegin and glEnd (vertex attributes).
+#define VGPU_COMPILED_IN_BEGIN(call)                                   \
+  do {                                                                 \
+    if (listSave([=](Context& c_) { c_.call; })) return;               \
+  } while (0)
+// A command that is executed immediately even while a list is compiled; an error between
+// glBegin and glEnd.
+#define VGPU_NOT_IN_BEGIN(...)                                         \
+  do {                                                                 \
+    if (inBegin_) {                                                    \
+      record(GL_INVALID_OPERATION);                                    \
+      return __VA_ARGS__;                                              \
+    }                                                                  \
+  } while (0)
+
 class Context final : public GLApi {
  public:
   explicit Context(const ContextOptions& options);
@@ -177,69 +225,132 @@ class Context final : public GLApi {
   void EnableClientState(GLenum array) override;
   void DisableClientState(GLenum array) override;
   void ClientActiveTexture(GLenum texture) override;
-  void Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) override { ff_.Color4f(r, g, b, a); }
-  void SecondaryColor3f(GLfloat r, GLfloat g, GLfloat b) override { ff_.SecondaryColor3f(r, g, b); }
-  void Normal3f(GLfloat x, GLfloat y, GLfloat z) override { ff_.Normal3f(x, y, z); }
+  void Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) override {
+    VGPU_COMPILED_IN_BEGIN(Color4f(r, g, b, a));
+    ff_.Color4f(r, g, b, a);
+  }
+  void SecondaryColor3f(GLfloat r, GLfloat g, GLfloat b) override {
+    VGPU_COMPILED_IN_BEGIN(SecondaryColor3f(r, g, b));
+    ff_.SecondaryColor3f(r, g, b);
+  }
+  void Normal3f(GLfloat x, GLfloat y, GLfloat z) override {
+    VGPU_COMPILED_IN_BEGIN(Normal3f(x, y, z));
+    ff_.Normal3f(x, y, z);
+  }
   void MultiTexCoord4f(GLenum texture, GLfloat s, GLfloat t, GLfloat r, GLfloat q) override {
+    VGPU_COMPILED_IN_BEGIN(MultiTexCoord4f(texture, s, t, r, q));
     record(ff_.MultiTexCoord4f(texture, s, t, r, q));
   }
-  void FogCoordf(GLfloat f) override { ff_.FogCoordf(f); }
+  void FogCoordf(GLfloat f) override {
+    VGPU_COMPILED_IN_BEGIN(FogCoordf(f));
+    ff_.FogCoordf(f);
+  }
   void DrawArrays(GLenum mode, GLint first, GLsizei count) override;
   void DrawElements(GLenum mode, GLsizei count, GLenum type, const void* indices) override;
 
-  void Enable(GLenum cap) override { setEnabled(cap, true); }
-  void Disable(GLenum cap) override { setEnabled(cap, false); }
+  void Enable(GLenum cap) override {
+    VGPU_COMPILED(Enable(cap));
+    setEnabled(cap, true);
+  }
+  void Disable(GLenum cap) override {
+    VGPU_COMPILED(Disable(cap));
+    setEnabled(cap, false);
+  }
   void Viewport(GLint x, GLint y, GLsizei w, GLsizei h) override;
   void Scissor(GLint x, GLint y, GLsizei w, GLsizei h) override;
   void DepthRange(GLdouble n, GLdouble f) override;
   void DepthFunc(GLenum func) override;
-  void DepthMask(GLboolean flag) override { draw_.depthWrite = flag != 0; }
+  void DepthMask(GLboolean flag) override {
+    VGPU_COMPILED(DepthMask(flag));
+    draw_.depthWrite = flag != 0;
+  }
   void ColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) override;
   void StencilFunc(GLenum func, GLint ref, GLuint mask) override;
   void StencilOp(GLenum sfail, GLenum dpfail, GLenum dppass) override;
   void StencilMask(GLuint mask) override;
-  void ClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) override { clearColor_ = {r, g, b, a}; }
-  void ClearDepth(GLdouble d) override { clearDepth_ = d < 0 ? 0 : d > 1 ? 1 : d; }
-  void ClearStencil(GLint s) override { clearStencil_ = s; }
+  void ClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) override {
+    VGPU_COMPILED(ClearColor(r, g, b, a));
+    clearColor_ = {r, g, b, a};
+  }
+  void ClearDepth(GLdouble d) override {
+    VGPU_COMPILED(ClearDepth(d));
+    clearDepth_ = d < 0 ? 0 : d > 1 ? 1 : d;
+  }
+  void ClearStencil(GLint s) override {
+    VGPU_COMPILED(ClearStencil(s));
+    clearStencil_ = s;
+  }
   void Clear(GLbitfield mask) override;
   void BlendFuncSeparate(GLenum srcRGB, GLenum dstRGB, GLenum srcAlpha, GLenum dstAlpha) override;
   void BlendEquationSeparate(GLenum modeRGB, GLenum modeAlpha) override;
   void BlendColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) override;
   void LogicOp(GLenum op) override;
-  void AlphaFunc(GLenum func, GLfloat ref) override { record(ff_.AlphaFunc(func, ref)); }
+  void AlphaFunc(GLenum func, GLfloat ref) override {
+    VGPU_COMPILED(AlphaFunc(func, ref));
+    record(ff_.AlphaFunc(func, ref));
+  }
   void CullFace(GLenum mode) override;
   void FrontFace(GLenum mode) override;
   void PolygonMode(GLenum face, GLenum mode) override;
   void PolygonOffset(GLfloat factor, GLfloat units) override;
   void PointSize(GLfloat size) override;
   void LineWidth(GLfloat width) override;
-  void ShadeModel(GLenum mode) override { record(ff_.ShadeModel(mode)); }
+  void ShadeModel(GLenum mode) override {
+    VGPU_COMPILED(ShadeModel(mode));
+    record(ff_.ShadeModel(mode));
+  }
   void ProvokingVertex(GLenum mode) override;
   void Hint(GLenum target, GLenum mode) override;
-  void ClipPlane(GLenum plane, const GLdouble* equation) override { record(ff_.ClipPlane(plane, equation)); }
+  void ClipPlane(GLenum plane, const GLdouble* equation) override;
 
-  void MatrixMode(GLenum mode) override { record(ff_.MatrixMode(mode)); }
-  void LoadIdentity() override { record(ff_.LoadIdentity()); }
-  void LoadMatrixf(const GLfloat* m) override { record(ff_.LoadMatrixf(m)); }
-  void MultMatrixf(const GLfloat* m) override { record(ff_.MultMatrixf(m)); }
-  void Translatef(GLfloat x, GLfloat y, GLfloat z) override { record(ff_.Translatef(x, y, z)); }
-  void Rotatef(GLfloat a, GLfloat x, GLfloat y, GLfloat z) override { record(ff_.Rotatef(a, x, y, z)); }
-  void Scalef(GLfloat x, GLfloat y, GLfloat z) override { record(ff_.Scalef(x, y, z)); }
+  void MatrixMode(GLenum mode) override {
+    VGPU_COMPILED(MatrixMode(mode));
+    record(ff_.MatrixMode(mode));
+  }
+  void LoadIdentity() override {
+    VGPU_COMPILED(LoadIdentity());
+    record(ff_.LoadIdentity());
+  }
+  void LoadMatrixf(const GLfloat* m) override;
+  void MultMatrixf(const GLfloat* m) override;
+  void Translatef(GLfloat x, GLfloat y, GLfloat z) override {
+    VGPU_COMPILED(Translatef(x, y, z));
+    record(ff_.Translatef(x, y, z));
+  }
+  void Rotatef(GLfloat a, GLfloat x, GLfloat y, GLfloat z) override {
+    VGPU_COMPILED(Rotatef(a, x, y, z));
+    record(ff_.Rotatef(a, x, y, z));
+  }
+  void Scalef(GLfloat x, GLfloat y, GLfloat z) override {
+    VGPU_COMPILED(Scalef(x, y, z));
+    record(ff_.Scalef(x, y, z));
+  }
   void Ortho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) override {
+    VGPU_COMPILED(Ortho(l, r, b, t, n, f));
     record(ff_.Ortho(l, r, b, t, n, f));
   }
   void Frustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) override {
+    VGPU_COMPILED(Frustum(l, r, b, t, n, f));
     record(ff_.Frustum(l, r, b, t, n, f));
   }
-  void PushMatrix() override { record(ff_.PushMatrix()); }
-  void PopMatrix() override { record(ff_.PopMatrix()); }
-  void Lightfv(GLenum light, GLenum pname, const GLfloat* p) override { record(ff_.Lightfv(light, pname, p)); }
-  void LightModelfv(GLenum pname, const GLfloat* p) override { record(ff_.LightModelfv(pname, p)); }
-  void Materialfv(GLenum face, GLenum pname, const GLfloat* p) override { record(ff_.Materialfv(face, pname, p)); }
-  void ColorMaterial(GLenum face, GLenum mode) override { record(ff_.ColorMaterial(face, mode)); }
-  void Fogfv(GLenum pname, const GLfloat* p) override { record(ff_.Fogfv(pname, p)); }
-  void TexEnvfv(GLenum target, GLenum pname, const GLfloat* p) override { record(ff_.TexEnvfv(target, pname, p)); }
-  void TexGenfv(GLenum coord, GLenum pname, const GLfloat* p) override { record(ff_.TexGenfv(coord, pname, p)); }
+  void PushMatrix() override {
+    VGPU_COMPILED(PushMatrix());
+    record(ff_.PushMatrix());
+  }
+  void PopMatrix() override {
+    VGPU_COMPILED(PopMatrix());
+    record(ff_.PopMatrix());
+  }
+  void Lightfv(GLenum light, GLenum pname, const GLfloat* p) override;
+  void LightModelfv(GLenum pname, const GLfloat* p) override;
+  void Materialfv(GLenum face, GLenum pname, const GLfloat* p) override;
+  void ColorMaterial(GLenum face, GLenum mode) override {
+    VGPU_COMPILED(ColorMaterial(face, mode));
+    record(ff_.ColorMaterial(face, mode));
+  }
+  void Fogfv(GLenum pname, const GLfloat* p) override;
+  void TexEnvfv(GLenum target, GLenum pname, const GLfloat* p) override;
+  void TexGenfv(GLenum coord, GLenum pname, const GLfloat* p) override;
   void PointParameterfv(GLenum pname, const GLfloat* p) override;
 
   GLuint GenTexture() override;
@@ -253,6 +364,34 @@ class Context final : public GLApi {
   void GenerateMipmap(GLenum target) override;
 
   void ReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum type, void* data) override;
+
+  // --- GL 2.1 compatibility beyond GLApi (what the GL library's entry points reach) ---
+  // Immediate mode and array draws (immediate.cpp). Vertex4f emits a vertex with the current
+  // attributes between Begin and End (and is ignored outside, as GL leaves it undefined).
+  void Begin(GLenum mode);
+  void End();
+  void Vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w);
+  void EdgeFlag(GLboolean flag);
+  void ArrayElement(GLint i);
+  void Rectf(GLfloat x1, GLfloat y1, GLfloat x2, GLfloat y2);
+  void DrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type, const void* indices);
+  void MultiDrawArrays(GLenum mode, const GLint* first, const GLsizei* count, GLsizei drawcount);
+  void MultiDrawElements(GLenum mode, const GLsizei* count, GLenum type, const void* const* indices,
+                         GLsizei drawcount);
+  void InterleavedArrays(GLenum format, GLsizei stride, const void* pointer);
+  bool insideBeginEnd() const { return inBegin_; }
+  bool currentEdgeFlag() const { return edgeFlag_; }
+
+  // Display lists (display_list.cpp).
+  void NewList(GLuint list, GLenum mode);
+  void EndList();
+  void CallList(GLuint list);
+  void CallLists(GLsizei n, GLenum type, const void* lists);
+  void ListBase(GLuint base);
+  GLuint GenLists(GLsizei range);
+  void DeleteLists(GLuint list, GLsizei range);
+  GLboolean IsList(GLuint list);
+  static constexpr int kMaxListNesting = 64;  // GL_MAX_LIST_NESTING
 
   // --- for the debugger and tools ---
   ProgramObject* currentProgram() { return program(current_); }
@@ -278,6 +417,20 @@ class Context final : public GLApi {
   void writeSlot(const UniformSlot& slot, GLsizei count, int components, const uint32_t* words);
   StageInstance* fixedFunctionStage(int stage, bool userVertexShader, uint32_t texCoordsRead);
   void draw(GLenum mode, GLsizei count, const uint32_t* indices, uint32_t maxIndex, uint32_t first);
+  // Display lists: records `command` into the list being compiled; true when it must not
+  // also be executed now (GL_COMPILE). False when no list is being compiled.
+  bool listSave(ListCommand command);
+  bool recordingList() const { return compiling_ && replaying_ == 0; }
+  // Draws client vertices as one primitive batch through draw().
+  void drawVertices(GLenum mode, const std::vector<ImmediateVertex>& vertices);
+  // The attributes the enabled arrays give vertex `index` (the mask says which).
+  uint32_t fetchVertex(uint32_t index, ImmediateVertex* out);
+  // The current attribute values as a vertex (position 0,0,0,1).
+  ImmediateVertex currentVertex() const;
+  // Completes a vertex whose `mask` attributes came from arrays with the current values.
+  void fillFromCurrent(ImmediateVertex* v, uint32_t mask) const;
+  // Compiles an array draw into the open display list (the arrays are read now, as GL says).
+  void compileArrayDraw(GLenum mode, GLsizei count, const uint32_t* indices, uint32_t first);
 
   ContextOptions options_;
   DebugObserver* debugObserver_ = nullptr;
@@ -309,6 +462,7 @@ class Context final : public GLApi {
   std::array<AttribArray, 16> generic_;
   std::array<std::array<float, 4>, 16> genericCurrent_{};
   AttribArray vertexArray_, normalArray_, colorArray_, secondaryColorArray_, fogCoordArray_;
+  AttribArray edgeFlagArray_, indexArray_;
   std::array<AttribArray, builtins::kMaxTextureUnits> texCoordArrays_;
   int clientActiveTexture_ = 0;
   int activeUnit_ = 0;
@@ -317,6 +471,21 @@ class Context final : public GLApi {
   std::map<GLuint, std::unique_ptr<builtins::Texture>> textures_;
   std::array<TextureUnitBinding, 32> units_;
   std::map<GLenum, std::unique_ptr<builtins::Texture>> defaultTextures_;  // texture object 0 per target
+
+  // Immediate mode.
+  bool inBegin_ = false;
+  GLenum beginMode_ = 0;
+  std::vector<ImmediateVertex> immediate_;
+  bool edgeFlag_ = true;
+
+  // Display lists.
+  std::map<GLuint, std::shared_ptr<DisplayList>> lists_;
+  std::shared_ptr<DisplayList> compiling_;  // the list between NewList and EndList
+  GLuint compilingName_ = 0;
+  GLenum compileMode_ = 0;
+  int listNesting_ = 0;  // lists being executed (CallList inside CallList ...)
+  int replaying_ = 0;    // > 0: commands run from a list (or for COMPILE_AND_EXECUTE) are not recorded
+  GLuint listBase_ = 0;
 };
 
 }  // namespace vgpu::ctx

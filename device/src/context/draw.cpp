@@ -19,6 +19,13 @@ namespace {
 }  // namespace
 
 void Context::DrawArrays(GLenum mode, GLint first, GLsizei count) {
+  const bool valid = mode <= GL_POLYGON && first >= 0 && count >= 0;
+  if (recordingList()) {
+    if (valid) compileArrayDraw(mode, count, nullptr, uint32_t(first));
+    else listSave([=](Context& c) { c.DrawArrays(mode, first, count); });
+    return;
+  }
+  VGPU_NOT_IN_BEGIN();
   if (mode > GL_POLYGON) return record(GL_INVALID_ENUM);
   if (first < 0 || count < 0) return record(GL_INVALID_VALUE);
   if (count == 0) return;
@@ -26,20 +33,25 @@ void Context::DrawArrays(GLenum mode, GLint first, GLsizei count) {
 }
 
 void Context::DrawElements(GLenum mode, GLsizei count, GLenum type, const void* indices) {
-  if (mode > GL_POLYGON) return record(GL_INVALID_ENUM);
-  if (count < 0) return record(GL_INVALID_VALUE);
+  auto fail = [&](GLenum error) {
+    if (recordingList()) listSave([error](Context& c) { c.record(error); });
+    else record(error);
+  };
+  if (!recordingList() && inBegin_) return record(GL_INVALID_OPERATION);
+  if (mode > GL_POLYGON) return fail(GL_INVALID_ENUM);
+  if (count < 0) return fail(GL_INVALID_VALUE);
   if (type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT && type != GL_UNSIGNED_INT)
-    return record(GL_INVALID_ENUM);
+    return fail(GL_INVALID_ENUM);
   if (count == 0) return;
   const uint8_t* src = static_cast<const uint8_t*>(indices);
   const size_t elem = typeSize(type);
   if (elementBuffer_) {
     std::vector<uint8_t>* b = boundBuffer(GL_ELEMENT_ARRAY_BUFFER);
     size_t offset = reinterpret_cast<uintptr_t>(indices);
-    if (!b || offset + size_t(count) * elem > b->size()) return record(GL_INVALID_OPERATION);
+    if (!b || offset > b->size() || size_t(count) * elem > b->size() - offset) return fail(GL_INVALID_OPERATION);
     src = b->data() + offset;
   }
-  if (!src) return record(GL_INVALID_VALUE);
+  if (!src) return fail(GL_INVALID_VALUE);
   std::vector<uint32_t> idx(static_cast<size_t>(count));
   uint32_t maxIndex = 0;
   for (size_t i = 0; i < idx.size(); ++i) {
@@ -48,6 +60,7 @@ void Context::DrawElements(GLenum mode, GLsizei count, GLenum type, const void* 
     else std::memcpy(&idx[i], src + 4 * i, 4);
     maxIndex = std::max(maxIndex, idx[i]);
   }
+  if (recordingList()) return compileArrayDraw(mode, count, idx.data(), 0);
   draw(mode, count, idx.data(), maxIndex, 0);
 }
 

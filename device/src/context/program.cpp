@@ -116,6 +116,7 @@ ProgramObject* Context::program(GLuint id) {
 }
 
 GLuint Context::CreateShader(GLenum type) {
+  VGPU_NOT_IN_BEGIN(0);
   if (type != GL_VERTEX_SHADER && type != GL_FRAGMENT_SHADER) {
     record(GL_INVALID_ENUM);
     return 0;
@@ -126,12 +127,14 @@ GLuint Context::CreateShader(GLenum type) {
 }
 
 void Context::ShaderSource(GLuint id, const std::vector<std::string>& strings) {
+  VGPU_NOT_IN_BEGIN();
   ShaderObject* s = shader(id);
   if (!s) return record(program(id) ? GL_INVALID_OPERATION : GL_INVALID_VALUE);
   s->strings = strings;
 }
 
 void Context::CompileShader(GLuint id) {
+  VGPU_NOT_IN_BEGIN();
   ShaderObject* s = shader(id);
   if (!s) return record(program(id) ? GL_INVALID_OPERATION : GL_INVALID_VALUE);
   std::string text;
@@ -148,6 +151,7 @@ void Context::CompileShader(GLuint id) {
 }
 
 void Context::GetShaderiv(GLuint id, GLenum pname, GLint* params) {
+  VGPU_NOT_IN_BEGIN();
   ShaderObject* s = shader(id);
   if (!s) return record(program(id) ? GL_INVALID_OPERATION : GL_INVALID_VALUE);
   switch (pname) {
@@ -166,6 +170,7 @@ void Context::GetShaderiv(GLuint id, GLenum pname, GLint* params) {
 }
 
 std::string Context::GetShaderInfoLog(GLuint id) {
+  VGPU_NOT_IN_BEGIN("");
   ShaderObject* s = shader(id);
   if (!s) {
     record(GL_INVALID_VALUE);
@@ -175,6 +180,7 @@ std::string Context::GetShaderInfoLog(GLuint id) {
 }
 
 void Context::DeleteShader(GLuint id) {
+  VGPU_NOT_IN_BEGIN();
   if (id == 0) return;
   ShaderObject* s = shader(id);
   if (!s) return record(GL_INVALID_VALUE);
@@ -188,12 +194,14 @@ void Context::DeleteShader(GLuint id) {
 }
 
 GLuint Context::CreateProgram() {
+  VGPU_NOT_IN_BEGIN(0);
   GLuint id = nextName_++;
   programs_[id];
   return id;
 }
 
 void Context::AttachShader(GLuint pid, GLuint sid) {
+  VGPU_NOT_IN_BEGIN();
   ProgramObject* p = program(pid);
   ShaderObject* s = shader(sid);
   if (!p || !s) return record(GL_INVALID_VALUE);
@@ -202,6 +210,7 @@ void Context::AttachShader(GLuint pid, GLuint sid) {
 }
 
 void Context::DetachShader(GLuint pid, GLuint sid) {
+  VGPU_NOT_IN_BEGIN();
   ProgramObject* p = program(pid);
   if (!p) return record(GL_INVALID_VALUE);
   auto it = std::find(p->attached.begin(), p->attached.end(), sid);
@@ -212,6 +221,7 @@ void Context::DetachShader(GLuint pid, GLuint sid) {
 }
 
 void Context::BindAttribLocation(GLuint pid, GLuint index, const std::string& name) {
+  VGPU_NOT_IN_BEGIN();
   ProgramObject* p = program(pid);
   if (!p) return record(GL_INVALID_VALUE);
   if (index >= generic_.size()) return record(GL_INVALID_VALUE);
@@ -242,6 +252,7 @@ int attributeSlots(const fe::Variable& v) { return v.type.columns * std::max(1, 
 }  // namespace
 
 void Context::LinkProgram(GLuint pid) {
+  VGPU_NOT_IN_BEGIN();
   ProgramObject* p = program(pid);
   if (!p) return record(shader(pid) ? GL_INVALID_OPERATION : GL_INVALID_VALUE);
   p->linked = false;
@@ -382,12 +393,14 @@ void Context::LinkProgram(GLuint pid) {
 }
 
 void Context::ValidateProgram(GLuint pid) {
+  VGPU_NOT_IN_BEGIN();
   ProgramObject* p = program(pid);
   if (!p) return record(GL_INVALID_VALUE);
   p->validated = p->linked;
 }
 
 void Context::GetProgramiv(GLuint pid, GLenum pname, GLint* params) {
+  VGPU_NOT_IN_BEGIN();
   ProgramObject* p = program(pid);
   if (!p) return record(shader(pid) ? GL_INVALID_OPERATION : GL_INVALID_VALUE);
   switch (pname) {
@@ -415,6 +428,7 @@ void Context::GetProgramiv(GLuint pid, GLenum pname, GLint* params) {
 }
 
 std::string Context::GetProgramInfoLog(GLuint pid) {
+  VGPU_NOT_IN_BEGIN("");
   ProgramObject* p = program(pid);
   if (!p) {
     record(GL_INVALID_VALUE);
@@ -424,6 +438,7 @@ std::string Context::GetProgramInfoLog(GLuint pid) {
 }
 
 void Context::UseProgram(GLuint pid) {
+  VGPU_COMPILED(UseProgram(pid));
   if (pid == 0) {
     current_ = 0;
     return;
@@ -435,6 +450,7 @@ void Context::UseProgram(GLuint pid) {
 }
 
 void Context::DeleteProgram(GLuint pid) {
+  VGPU_NOT_IN_BEGIN();
   if (pid == 0) return;
   ProgramObject* p = program(pid);
   if (!p) return record(GL_INVALID_VALUE);
@@ -455,6 +471,7 @@ void Context::DeleteProgram(GLuint pid) {
 }
 
 GLint Context::GetUniformLocation(GLuint pid, const std::string& rawName) {
+  VGPU_NOT_IN_BEGIN(-1);
   ProgramObject* p = program(pid);
   if (!p) {
     record(shader(pid) ? GL_INVALID_OPERATION : GL_INVALID_VALUE);
@@ -486,6 +503,7 @@ GLint Context::GetUniformLocation(GLuint pid, const std::string& rawName) {
 }
 
 GLint Context::GetAttribLocation(GLuint pid, const std::string& name) {
+  VGPU_NOT_IN_BEGIN(-1);
   ProgramObject* p = program(pid);
   if (!p) {
     record(shader(pid) ? GL_INVALID_OPERATION : GL_INVALID_VALUE);
@@ -500,6 +518,7 @@ GLint Context::GetAttribLocation(GLuint pid, const std::string& name) {
 }
 
 void Context::GetActiveUniform(GLuint pid, GLuint index, GLint* size, GLenum* type, std::string* name) {
+  VGPU_NOT_IN_BEGIN();
   ProgramObject* p = program(pid);
   if (!p) return record(GL_INVALID_VALUE);
   if (index >= p->activeUniforms.size()) return record(GL_INVALID_VALUE);
@@ -510,6 +529,7 @@ void Context::GetActiveUniform(GLuint pid, GLuint index, GLint* size, GLenum* ty
 }
 
 void Context::GetActiveAttrib(GLuint pid, GLuint index, GLint* size, GLenum* type, std::string* name) {
+  VGPU_NOT_IN_BEGIN();
   ProgramObject* p = program(pid);
   if (!p) return record(GL_INVALID_VALUE);
   if (index >= p->activeAttribs.size()) return record(GL_INVALID_VALUE);
@@ -555,6 +575,15 @@ void Context::writeSlot(const UniformSlot& slot, GLsizei count, int components, 
 }
 
 void Context::Uniformfv(GLint location, int components, GLsizei count, const GLfloat* v) {
+  if (recordingList()) {
+    if (count < 0 || !v) return (void)listSave([=](Context& c) { c.record(GL_INVALID_VALUE); });
+    std::vector<GLfloat> copy(v, v + size_t(count) * size_t(components));
+    listSave([=, copy = std::move(copy)](Context& c) { c.Uniformfv(location, components, count, copy.data()); });
+    return;
+  }
+  VGPU_NOT_IN_BEGIN();
+  if (count < 0) return record(GL_INVALID_VALUE);
+  if (count > 0 && !v) return record(GL_INVALID_VALUE);
   UniformSlot* slot = slotFor(location, count);
   if (!slot) return;
   const fe::Type& t = slot->type;
@@ -570,6 +599,15 @@ void Context::Uniformfv(GLint location, int components, GLsizei count, const GLf
 }
 
 void Context::Uniformiv(GLint location, int components, GLsizei count, const GLint* v) {
+  if (recordingList()) {
+    if (count < 0 || !v) return (void)listSave([=](Context& c) { c.record(GL_INVALID_VALUE); });
+    std::vector<GLint> copy(v, v + size_t(count) * size_t(components));
+    listSave([=, copy = std::move(copy)](Context& c) { c.Uniformiv(location, components, count, copy.data()); });
+    return;
+  }
+  VGPU_NOT_IN_BEGIN();
+  if (count < 0) return record(GL_INVALID_VALUE);
+  if (count > 0 && !v) return record(GL_INVALID_VALUE);
   UniformSlot* slot = slotFor(location, count);
   if (!slot) return;
   const fe::Type& t = slot->type;
@@ -589,6 +627,15 @@ void Context::Uniformiv(GLint location, int components, GLsizei count, const GLi
 }
 
 void Context::Uniformuiv(GLint location, int components, GLsizei count, const GLuint* v) {
+  if (recordingList()) {
+    if (count < 0 || !v) return (void)listSave([=](Context& c) { c.record(GL_INVALID_VALUE); });
+    std::vector<GLuint> copy(v, v + size_t(count) * size_t(components));
+    listSave([=, copy = std::move(copy)](Context& c) { c.Uniformuiv(location, components, count, copy.data()); });
+    return;
+  }
+  VGPU_NOT_IN_BEGIN();
+  if (count < 0) return record(GL_INVALID_VALUE);
+  if (count > 0 && !v) return record(GL_INVALID_VALUE);
   UniformSlot* slot = slotFor(location, count);
   if (!slot) return;
   const fe::Type& t = slot->type;
@@ -602,6 +649,15 @@ void Context::Uniformuiv(GLint location, int components, GLsizei count, const GL
 
 void Context::UniformMatrixfv(GLint location, int columns, int rows, GLsizei count, GLboolean transpose,
                               const GLfloat* v) {
+  if (recordingList()) {
+    if (count < 0 || !v) return (void)listSave([=](Context& c) { c.record(GL_INVALID_VALUE); });
+    std::vector<GLfloat> copy(v, v + size_t(count) * size_t(columns * rows));
+    listSave([=, copy = std::move(copy)](Context& c) { c.UniformMatrixfv(location, columns, rows, count, transpose, copy.data()); });
+    return;
+  }
+  VGPU_NOT_IN_BEGIN();
+  if (count < 0) return record(GL_INVALID_VALUE);
+  if (count > 0 && !v) return record(GL_INVALID_VALUE);
   UniformSlot* slot = slotFor(location, count);
   if (!slot) return;
   const fe::Type& t = slot->type;

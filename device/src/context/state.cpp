@@ -62,6 +62,7 @@ std::vector<std::string> Context::takeDeviceMessages() {
 }
 
 GLenum Context::GetError() {
+  VGPU_NOT_IN_BEGIN(0);
   GLenum e = error_;
   error_ = 0;
   return e;
@@ -95,6 +96,7 @@ void Context::setEnabled(GLenum cap, bool on) {
 }
 
 GLboolean Context::IsEnabled(GLenum cap) {
+  VGPU_NOT_IN_BEGIN(0);
   switch (cap) {
     case GL_DEPTH_TEST: return draw_.depthTest;
     case GL_BLEND: return draw_.blend.enable;
@@ -119,31 +121,37 @@ GLboolean Context::IsEnabled(GLenum cap) {
 }
 
 void Context::Viewport(GLint x, GLint y, GLsizei w, GLsizei h) {
+  VGPU_COMPILED(Viewport(x, y, w, h));
   if (w < 0 || h < 0) return record(GL_INVALID_VALUE);
   draw_.viewport = {x, y, std::min(w, 16384), std::min(h, 16384)};
 }
 
 void Context::Scissor(GLint x, GLint y, GLsizei w, GLsizei h) {
+  VGPU_COMPILED(Scissor(x, y, w, h));
   if (w < 0 || h < 0) return record(GL_INVALID_VALUE);
   draw_.scissor = {x, y, w, h};
 }
 
 void Context::DepthRange(GLdouble n, GLdouble f) {
+  VGPU_COMPILED(DepthRange(n, f));
   draw_.depthNear = std::clamp(n, 0.0, 1.0);
   draw_.depthFar = std::clamp(f, 0.0, 1.0);
   record(ff_.DepthRange(n, f));
 }
 
 void Context::DepthFunc(GLenum func) {
+  VGPU_COMPILED(DepthFunc(func));
   if (!isCompareFunc(func)) return record(GL_INVALID_ENUM);
   draw_.depthFunc = raster::CompareFunc(func);
 }
 
 void Context::ColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) {
+  VGPU_COMPILED(ColorMask(r, g, b, a));
   for (auto& m : draw_.colorMask) m = {r != 0, g != 0, b != 0, a != 0};
 }
 
 void Context::StencilFunc(GLenum func, GLint ref, GLuint mask) {
+  VGPU_COMPILED(StencilFunc(func, ref, mask));
   if (!isCompareFunc(func)) return record(GL_INVALID_ENUM);
   for (raster::StencilFace* f : {&draw_.stencilFront, &draw_.stencilBack}) {
     f->func = raster::CompareFunc(func);
@@ -153,6 +161,7 @@ void Context::StencilFunc(GLenum func, GLint ref, GLuint mask) {
 }
 
 void Context::StencilOp(GLenum sfail, GLenum dpfail, GLenum dppass) {
+  VGPU_COMPILED(StencilOp(sfail, dpfail, dppass));
   if (!isStencilOp(sfail) || !isStencilOp(dpfail) || !isStencilOp(dppass)) return record(GL_INVALID_ENUM);
   for (raster::StencilFace* f : {&draw_.stencilFront, &draw_.stencilBack}) {
     f->sfail = raster::StencilOp(sfail);
@@ -162,11 +171,13 @@ void Context::StencilOp(GLenum sfail, GLenum dpfail, GLenum dppass) {
 }
 
 void Context::StencilMask(GLuint mask) {
+  VGPU_COMPILED(StencilMask(mask));
   draw_.stencilFront.writeMask = uint8_t(mask);
   draw_.stencilBack.writeMask = uint8_t(mask);
 }
 
 void Context::Clear(GLbitfield mask) {
+  VGPU_COMPILED(Clear(mask));
   if (mask & ~GLbitfield(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT))
     return record(GL_INVALID_VALUE);
   const raster::Rect* scissor = draw_.scissorEnable ? &draw_.scissor : nullptr;
@@ -180,6 +191,7 @@ void Context::Clear(GLbitfield mask) {
 }
 
 void Context::BlendFuncSeparate(GLenum srcRGB, GLenum dstRGB, GLenum srcAlpha, GLenum dstAlpha) {
+  VGPU_COMPILED(BlendFuncSeparate(srcRGB, dstRGB, srcAlpha, dstAlpha));
   if (!isBlendFactor(srcRGB) || !isBlendFactor(dstRGB) || !isBlendFactor(srcAlpha) || !isBlendFactor(dstAlpha))
     return record(GL_INVALID_ENUM);
   draw_.blend.srcRGB = raster::BlendFactor(srcRGB);
@@ -189,31 +201,37 @@ void Context::BlendFuncSeparate(GLenum srcRGB, GLenum dstRGB, GLenum srcAlpha, G
 }
 
 void Context::BlendEquationSeparate(GLenum modeRGB, GLenum modeAlpha) {
+  VGPU_COMPILED(BlendEquationSeparate(modeRGB, modeAlpha));
   if (!isBlendEquation(modeRGB) || !isBlendEquation(modeAlpha)) return record(GL_INVALID_ENUM);
   draw_.blend.eqRGB = raster::BlendEquation(modeRGB);
   draw_.blend.eqAlpha = raster::BlendEquation(modeAlpha);
 }
 
 void Context::BlendColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
+  VGPU_COMPILED(BlendColor(r, g, b, a));
   draw_.blendColor = {clamp01(r), clamp01(g), clamp01(b), clamp01(a)};
 }
 
 void Context::LogicOp(GLenum op) {
+  VGPU_COMPILED(LogicOp(op));
   if (op < GL_CLEAR || op > GL_SET) return record(GL_INVALID_ENUM);
   draw_.logicOp = raster::LogicOp(op);
 }
 
 void Context::CullFace(GLenum mode) {
+  VGPU_COMPILED(CullFace(mode));
   if (mode != GL_FRONT && mode != GL_BACK && mode != GL_FRONT_AND_BACK) return record(GL_INVALID_ENUM);
   draw_.cullFace = raster::Face(mode);
 }
 
 void Context::FrontFace(GLenum mode) {
+  VGPU_COMPILED(FrontFace(mode));
   if (mode != GL_CW && mode != GL_CCW) return record(GL_INVALID_ENUM);
   draw_.frontFace = raster::FrontFace(mode);
 }
 
 void Context::PolygonMode(GLenum face, GLenum mode) {
+  VGPU_COMPILED(PolygonMode(face, mode));
   if (face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) return record(GL_INVALID_ENUM);
   if (mode != GL_POINT && mode != GL_LINE && mode != GL_FILL) return record(GL_INVALID_ENUM);
   if (face != GL_BACK) draw_.polygonModeFront = raster::PolygonMode(mode);
@@ -221,27 +239,32 @@ void Context::PolygonMode(GLenum face, GLenum mode) {
 }
 
 void Context::PolygonOffset(GLfloat factor, GLfloat units) {
+  VGPU_COMPILED(PolygonOffset(factor, units));
   draw_.offsetFactor = factor;
   draw_.offsetUnits = units;
 }
 
 void Context::PointSize(GLfloat size) {
+  VGPU_COMPILED(PointSize(size));
   if (!(size > 0)) return record(GL_INVALID_VALUE);
   draw_.pointSize = size;
   record(ff_.PointSize(size));
 }
 
 void Context::LineWidth(GLfloat width) {
+  VGPU_COMPILED(LineWidth(width));
   if (!(width > 0)) return record(GL_INVALID_VALUE);
   draw_.lineWidth = width;
 }
 
 void Context::ProvokingVertex(GLenum mode) {
+  VGPU_COMPILED(ProvokingVertex(mode));
   if (mode != GL_FIRST_VERTEX_CONVENTION && mode != GL_LAST_VERTEX_CONVENTION) return record(GL_INVALID_ENUM);
   draw_.provoking = raster::ProvokingVertex(mode);
 }
 
 void Context::Hint(GLenum target, GLenum mode) {
+  VGPU_COMPILED(Hint(target, mode));
   if (mode != GL_FASTEST && mode != GL_NICEST && mode != GL_DONT_CARE) return record(GL_INVALID_ENUM);
   switch (target) {
     case GL_PERSPECTIVE_CORRECTION_HINT: lastHint_[0] = mode; break;
@@ -254,8 +277,12 @@ void Context::Hint(GLenum target, GLenum mode) {
   }
 }
 
-void Context::PointParameterfv(GLenum pname, const GLfloat* p) {
-  record(ff_.PointParameterfv(pname, p));
+void Context::PointParameterfv(GLenum pname, const GLfloat* params) {
+  if (!params) return record(GL_INVALID_VALUE);
+  std::array<GLfloat, 3> p{params[0], 0, 0};
+  if (pname == GL_POINT_DISTANCE_ATTENUATION) p = {params[0], params[1], params[2]};
+  VGPU_COMPILED(PointParameterfv(pname, p.data()));
+  record(ff_.PointParameterfv(pname, p.data()));
   if (pname == GL_POINT_SPRITE_COORD_ORIGIN && (GLenum(p[0]) == GL_LOWER_LEFT || GLenum(p[0]) == GL_UPPER_LEFT))
     draw_.pointSpriteOrigin = raster::PointSpriteOrigin(GLenum(p[0]));
 }
@@ -263,6 +290,7 @@ void Context::PointParameterfv(GLenum pname, const GLfloat* p) {
 // --- buffers and vertex arrays ----------------------------------------------
 
 GLuint Context::GenBuffer() {
+  VGPU_NOT_IN_BEGIN(0);
   GLuint id = nextName_++;
   buffers_[id];
   return id;
@@ -276,12 +304,14 @@ std::vector<uint8_t>* Context::boundBuffer(GLenum target) {
 }
 
 void Context::BindBuffer(GLenum target, GLuint buffer) {
+  VGPU_NOT_IN_BEGIN();
   if (target != GL_ARRAY_BUFFER && target != GL_ELEMENT_ARRAY_BUFFER) return record(GL_INVALID_ENUM);
   if (buffer) buffers_[buffer];  // glBindBuffer creates the object
   (target == GL_ARRAY_BUFFER ? arrayBuffer_ : elementBuffer_) = buffer;
 }
 
 void Context::BufferData(GLenum target, GLsizeiptr size, const void* data, GLenum) {
+  VGPU_NOT_IN_BEGIN();
   if (target != GL_ARRAY_BUFFER && target != GL_ELEMENT_ARRAY_BUFFER) return record(GL_INVALID_ENUM);
   if (size < 0) return record(GL_INVALID_VALUE);
   std::vector<uint8_t>* b = boundBuffer(target);
@@ -291,6 +321,7 @@ void Context::BufferData(GLenum target, GLsizeiptr size, const void* data, GLenu
 }
 
 void Context::BufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, const void* data) {
+  VGPU_NOT_IN_BEGIN();
   if (target != GL_ARRAY_BUFFER && target != GL_ELEMENT_ARRAY_BUFFER) return record(GL_INVALID_ENUM);
   std::vector<uint8_t>* b = boundBuffer(target);
   if (!b) return record(GL_INVALID_OPERATION);
@@ -299,6 +330,7 @@ void Context::BufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, con
 }
 
 void Context::DeleteBuffer(GLuint buffer) {
+  VGPU_NOT_IN_BEGIN();
   if (arrayBuffer_ == buffer) arrayBuffer_ = 0;
   if (elementBuffer_ == buffer) elementBuffer_ = 0;
   buffers_.erase(buffer);
@@ -318,6 +350,7 @@ bool isAttribType(GLenum t) {
 
 void Context::VertexAttribPointer(GLuint index, GLint size, GLenum type, GLboolean normalized, GLsizei stride,
                                   const void* pointer) {
+  VGPU_NOT_IN_BEGIN();
   if (index >= generic_.size() || size < 1 || size > 4 || stride < 0) return record(GL_INVALID_VALUE);
   if (!isAttribType(type)) return record(GL_INVALID_ENUM);
   AttribArray& a = generic_[index];
@@ -330,21 +363,29 @@ void Context::VertexAttribPointer(GLuint index, GLint size, GLenum type, GLboole
 }
 
 void Context::EnableVertexAttribArray(GLuint index) {
+  VGPU_NOT_IN_BEGIN();
   if (index >= generic_.size()) return record(GL_INVALID_VALUE);
   generic_[index].enabled = true;
 }
 
 void Context::DisableVertexAttribArray(GLuint index) {
+  VGPU_NOT_IN_BEGIN();
   if (index >= generic_.size()) return record(GL_INVALID_VALUE);
   generic_[index].enabled = false;
 }
 
-void Context::VertexAttrib4fv(GLuint index, const GLfloat* v) {
+void Context::VertexAttrib4fv(GLuint index, const GLfloat* values) {
+  if (!values) return record(GL_INVALID_VALUE);
+  const std::array<GLfloat, 4> v{values[0], values[1], values[2], values[3]};
+  VGPU_COMPILED_IN_BEGIN(VertexAttrib4fv(index, v.data()));
+  // Generic attribute 0 is the vertex position: between Begin and End it emits a vertex.
+  if (index == 0 && inBegin_) return Vertex4f(v[0], v[1], v[2], v[3]);
   if (index >= generic_.size()) return record(GL_INVALID_VALUE);
-  std::copy(v, v + 4, genericCurrent_[index].begin());
+  genericCurrent_[index] = v;
 }
 
 void Context::LegacyArrayPointer(GLenum array, GLint size, GLenum type, GLsizei stride, const void* pointer) {
+  VGPU_NOT_IN_BEGIN();
   AttribArray* a = nullptr;
   bool normalized = false;
   switch (array) {
@@ -354,6 +395,8 @@ void Context::LegacyArrayPointer(GLenum array, GLint size, GLenum type, GLsizei 
     case GL_SECONDARY_COLOR_ARRAY: a = &secondaryColorArray_; normalized = true; break;
     case GL_FOG_COORD_ARRAY: a = &fogCoordArray_; size = 1; break;
     case GL_TEXTURE_COORD_ARRAY: a = &texCoordArrays_[size_t(clientActiveTexture_)]; break;
+    case GL_EDGE_FLAG_ARRAY: a = &edgeFlagArray_; size = 1; break;
+    case GL_INDEX_ARRAY: a = &indexArray_; size = 1; break;
     default: return record(GL_INVALID_ENUM);
   }
   if (size < 1 || size > 4 || stride < 0) return record(GL_INVALID_VALUE);
@@ -367,6 +410,7 @@ void Context::LegacyArrayPointer(GLenum array, GLint size, GLenum type, GLsizei 
 }
 
 void Context::EnableClientState(GLenum array) {
+  VGPU_NOT_IN_BEGIN();
   switch (array) {
     case GL_VERTEX_ARRAY: vertexArray_.enabled = true; return;
     case GL_NORMAL_ARRAY: normalArray_.enabled = true; return;
@@ -374,11 +418,14 @@ void Context::EnableClientState(GLenum array) {
     case GL_SECONDARY_COLOR_ARRAY: secondaryColorArray_.enabled = true; return;
     case GL_FOG_COORD_ARRAY: fogCoordArray_.enabled = true; return;
     case GL_TEXTURE_COORD_ARRAY: texCoordArrays_[size_t(clientActiveTexture_)].enabled = true; return;
+    case GL_EDGE_FLAG_ARRAY: edgeFlagArray_.enabled = true; return;
+    case GL_INDEX_ARRAY: indexArray_.enabled = true; return;
     default: record(GL_INVALID_ENUM);
   }
 }
 
 void Context::DisableClientState(GLenum array) {
+  VGPU_NOT_IN_BEGIN();
   switch (array) {
     case GL_VERTEX_ARRAY: vertexArray_.enabled = false; return;
     case GL_NORMAL_ARRAY: normalArray_.enabled = false; return;
@@ -386,11 +433,14 @@ void Context::DisableClientState(GLenum array) {
     case GL_SECONDARY_COLOR_ARRAY: secondaryColorArray_.enabled = false; return;
     case GL_FOG_COORD_ARRAY: fogCoordArray_.enabled = false; return;
     case GL_TEXTURE_COORD_ARRAY: texCoordArrays_[size_t(clientActiveTexture_)].enabled = false; return;
+    case GL_EDGE_FLAG_ARRAY: edgeFlagArray_.enabled = false; return;
+    case GL_INDEX_ARRAY: indexArray_.enabled = false; return;
     default: record(GL_INVALID_ENUM);
   }
 }
 
 void Context::ClientActiveTexture(GLenum texture) {
+  VGPU_NOT_IN_BEGIN();
   int unit = int(texture) - GL_TEXTURE0;
   if (unit < 0 || unit >= builtins::kMaxTextureUnits) return record(GL_INVALID_ENUM);
   clientActiveTexture_ = unit;
@@ -398,9 +448,13 @@ void Context::ClientActiveTexture(GLenum texture) {
 
 // --- textures -----------------------------------------------------------------
 
-GLuint Context::GenTexture() { return nextName_++; }
+GLuint Context::GenTexture() {
+  VGPU_NOT_IN_BEGIN(0);
+  return nextName_++;
+}
 
 void Context::DeleteTexture(GLuint texture) {
+  VGPU_NOT_IN_BEGIN();
   if (!texture) return;
   for (auto& u : units_)
     for (GLuint* b : {&u.tex1D, &u.tex2D, &u.tex3D, &u.texCube})
@@ -409,6 +463,7 @@ void Context::DeleteTexture(GLuint texture) {
 }
 
 void Context::ActiveTexture(GLenum unit) {
+  VGPU_COMPILED(ActiveTexture(unit));
   int i = int(unit) - GL_TEXTURE0;
   if (i < 0 || i >= int(units_.size())) return record(GL_INVALID_ENUM);
   activeUnit_ = i;
@@ -428,6 +483,7 @@ GLuint* Context::bindingFor(GLenum target) {
 }
 
 void Context::BindTexture(GLenum target, GLuint texture) {
+  VGPU_COMPILED(BindTexture(target, texture));
   GLuint* binding = bindingFor(target);
   if (!binding) return record(GL_INVALID_ENUM);
   if (texture) {
@@ -479,18 +535,24 @@ void Context::TexImage(GLenum target, GLint level, GLint internalFormat, GLsizei
 }
 
 void Context::TexParameteri(GLenum target, GLenum pname, GLint param) {
+  VGPU_COMPILED(TexParameteri(target, pname, param));
   builtins::Texture* t = textureFor(target);
   if (!t || target != t->target()) return record(GL_INVALID_ENUM);
   record(t->parameteri(pname, param));
 }
 
-void Context::TexParameterfv(GLenum target, GLenum pname, const GLfloat* params) {
+void Context::TexParameterfv(GLenum target, GLenum pname, const GLfloat* values) {
+  if (!values) return record(GL_INVALID_VALUE);
+  std::array<GLfloat, 4> params{values[0], 0, 0, 0};
+  if (pname == GL_TEXTURE_BORDER_COLOR) params = {values[0], values[1], values[2], values[3]};
+  VGPU_COMPILED(TexParameterfv(target, pname, params.data()));
   builtins::Texture* t = textureFor(target);
   if (!t || target != t->target()) return record(GL_INVALID_ENUM);
-  record(t->parameterfv(pname, params));
+  record(t->parameterfv(pname, params.data()));
 }
 
 void Context::GenerateMipmap(GLenum target) {
+  VGPU_COMPILED(GenerateMipmap(target));
   builtins::Texture* t = textureFor(target);
   if (!t || target != t->target()) return record(GL_INVALID_ENUM);
   record(t->generateMipmap());
@@ -499,6 +561,7 @@ void Context::GenerateMipmap(GLenum target) {
 // --- queries ------------------------------------------------------------------
 
 void Context::GetIntegerv(GLenum pname, GLint* data) {
+  VGPU_NOT_IN_BEGIN();
   const frontend::Limits& l = frontend::limits();
   switch (pname) {
     case GL_MAX_LIGHTS: *data = l.maxLights; return;
@@ -546,11 +609,16 @@ void Context::GetIntegerv(GLenum pname, GLint* data) {
     case GL_MAJOR_VERSION: *data = 2; return;
     case GL_MINOR_VERSION: *data = 1; return;
     case GL_NUM_EXTENSIONS: *data = 0; return;
+    case GL_LIST_BASE: *data = GLint(listBase_); return;
+    case GL_LIST_INDEX: *data = GLint(compiling_ ? compilingName_ : 0); return;
+    case GL_LIST_MODE: *data = GLint(compiling_ ? compileMode_ : 0); return;
+    case GL_MAX_LIST_NESTING: *data = kMaxListNesting; return;
     default: record(GL_INVALID_ENUM);
   }
 }
 
 void Context::GetFloatv(GLenum pname, GLfloat* data) {
+  VGPU_NOT_IN_BEGIN();
   switch (pname) {
     case GL_COLOR_CLEAR_VALUE: std::copy(clearColor_.begin(), clearColor_.end(), data); return;
     case GL_DEPTH_CLEAR_VALUE: *data = float(clearDepth_); return;
@@ -576,6 +644,7 @@ void Context::GetFloatv(GLenum pname, GLfloat* data) {
 }
 
 std::string Context::GetString(GLenum name) {
+  VGPU_NOT_IN_BEGIN("");
   switch (name) {
     case GL_VENDOR: return "vgpu";
     case GL_RENDERER: return "vgpu (software SPIR-V interpreter)";
@@ -594,6 +663,7 @@ std::string Context::GetString(GLenum name) {
 // --- read back -------------------------------------------------------------------
 
 void Context::ReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum type, void* data) {
+  VGPU_NOT_IN_BEGIN();
   if (w < 0 || h < 0) return record(GL_INVALID_VALUE);
   const size_t n = size_t(w) * size_t(h);
   if (format == GL_DEPTH_COMPONENT) {
