@@ -1,5 +1,4 @@
-# vgpu's device on its own: GL state and its errors, programs, draws read back with ReadPixels
-# (context_*_test.cpp), and the fixed-function scenes (lighting, texture environments, texgen,
+# vgpu's device on its own: the fixed-function scenes (lighting, texture environments, texgen,
 # fog, alpha test, colour material, clip planes) by their probes and against Mesa.
 
 file(GLOB VGPU_FF_SCENES ${CMAKE_CURRENT_SOURCE_DIR}/fixed_function/*.shader_test)

@@ -24,6 +24,15 @@ inline std::unique_ptr<ctx::Context> makeContext(int w = 32, int h = 32) {
   return c;
 }
 
+// Object coordinates == window coordinates on a w x h window.
+inline void pixelSpace(ctx::Context& c, int w, int h) {
+  c.MatrixMode(GL_PROJECTION);
+  c.LoadIdentity();
+  c.Ortho(0, w, 0, h, -1, 1);
+  c.MatrixMode(GL_MODELVIEW);
+  c.LoadIdentity();
+}
+
 // The RGBA8 pixels of the window, bottom row first (GL order).
 inline std::vector<uint8_t> pixels(ctx::Context& c, int w, int h) {
   std::vector<uint8_t> out(size_t(w) * size_t(h) * 4);
@@ -180,5 +189,27 @@ class MesaGL {
  private:
   const OSMesaReference& r_;
 };
+
+}  // namespace vgpu::testing
+
+namespace vgpu::testing {
+
+// Runs `scene` (a generic callable taking the GL as MesaGL or ctx::Context) on Mesa and on
+// vgpu, both on a w x h window, and expects the same pixels (a step of 1 in 255 is rounding)
+// and at least `minDrawn` pixels other than `background`. Skips without libOSMesa.
+template <class Scene>
+void expectSameAsMesa(Scene scene, int w, int h, std::array<int, 4> background, int minDrawn) {
+  OSMesaReference mesa(w, h);
+  if (!mesa.available()) GTEST_SKIP() << "Mesa's libOSMesa is not installed";
+  MesaGL m(mesa);
+  scene(m);
+  ASSERT_EQ(m.GetError(), 0u);
+  auto c = makeContext(w, h);
+  scene(*c);
+  ASSERT_EQ(c->GetError(), 0u);
+  auto ours = pixels(*c, w, h);
+  EXPECT_EQ(countDifferent(ours, mesa.pixels(), 1), 0) << "against " << mesa.renderer();
+  EXPECT_GT(countNot(ours, background), minDrawn);
+}
 
 }  // namespace vgpu::testing

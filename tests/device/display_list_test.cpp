@@ -8,14 +8,6 @@ namespace {
 
 constexpr int W = 16, H = 16;
 
-void pixelSpace(ctx::Context& c) {
-  c.MatrixMode(GL_PROJECTION);
-  c.LoadIdentity();
-  c.Ortho(0, W, 0, H, -1, 1);
-  c.MatrixMode(GL_MODELVIEW);
-  c.LoadIdentity();
-}
-
 float modelViewX(ctx::Context& c) {
   GLfloat m[16];
   c.GetFloatv(GL_MODELVIEW_MATRIX, m);
@@ -70,7 +62,7 @@ TEST(DisplayList, QueriesAndClientStateRunImmediately) {
 
 TEST(DisplayList, DrawsTheListsPrimitives) {
   auto c = makeContext(W, H);
-  pixelSpace(*c);
+  pixelSpace(*c, W, H);
   c->NewList(7, GL_COMPILE);
   c->Color4f(1, 0, 0, 1);
   c->Begin(GL_TRIANGLE_STRIP);
@@ -93,7 +85,7 @@ TEST(DisplayList, DrawsTheListsPrimitives) {
 
 TEST(DisplayList, ArrayDrawsAreReadAtCompileTime) {
   auto c = makeContext(W, H);
-  pixelSpace(*c);
+  pixelSpace(*c, W, H);
   GLfloat pos[] = {0, 0, 4, 0, 4, 4, 0, 4};
   c->LegacyArrayPointer(GL_VERTEX_ARRAY, 2, GL_FLOAT, 0, pos);
   c->EnableClientState(GL_VERTEX_ARRAY);
@@ -290,17 +282,7 @@ void listScene(G& g) {
 }
 
 TEST(DisplayList, GearsLikeSceneMatchesMesa) {
-  OSMesaReference mesa(64, 64);
-  if (!mesa.available()) GTEST_SKIP() << "Mesa's libOSMesa is not installed";
-  MesaGL m(mesa);
-  listScene(m);
-  ASSERT_EQ(m.GetError(), 0u);
-  auto c = makeContext(64, 64);
-  listScene(*c);
-  ASSERT_EQ(c->GetError(), 0u);
-  auto ours = pixels(*c, 64, 64);
-  EXPECT_LE(countDifferent(ours, mesa.pixels(), 1), 0) << "against " << mesa.renderer();
-  EXPECT_GT(countNot(ours, {0, 0, 0, 255}), 300);
+  expectSameAsMesa([](auto& g) { listScene(g); }, 64, 64, {0, 0, 0, 255}, 300);
 }
 
 }  // namespace

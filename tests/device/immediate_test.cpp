@@ -8,15 +8,6 @@ namespace {
 
 constexpr int W = 16, H = 16;
 
-// Window coordinates == object coordinates.
-void pixelSpace(ctx::Context& c) {
-  c.MatrixMode(GL_PROJECTION);
-  c.LoadIdentity();
-  c.Ortho(0, W, 0, H, -1, 1);
-  c.MatrixMode(GL_MODELVIEW);
-  c.LoadIdentity();
-}
-
 // Pixels (x, y) with x0 <= x < x1, y0 <= y < y1 have colour `in`, the others `out`.
 void expectRect(const std::vector<uint8_t>& p, int x0, int y0, int x1, int y1, std::array<int, 4> in,
                 std::array<int, 4> out = {0, 0, 0, 0}) {
@@ -29,7 +20,7 @@ void expectRect(const std::vector<uint8_t>& p, int x0, int y0, int x1, int y1, s
 
 TEST(Immediate, QuadCoversItsPixelCentres) {
   auto c = makeContext(W, H);
-  pixelSpace(*c);
+  pixelSpace(*c, W, H);
   c->Color4f(1, 0, 0, 1);
   c->Begin(GL_QUADS);
   c->Vertex4f(2, 3, 0, 1);
@@ -44,7 +35,7 @@ TEST(Immediate, QuadCoversItsPixelCentres) {
 TEST(Immediate, EachVertexKeepsTheColourCurrentWhenItWasGiven) {
   // Flat shading takes the provoking vertex: the last of each triangle.
   auto c = makeContext(W, H);
-  pixelSpace(*c);
+  pixelSpace(*c, W, H);
   c->ShadeModel(GL_FLAT);
   c->Begin(GL_TRIANGLES);
   c->Color4f(1, 0, 0, 1);
@@ -69,7 +60,7 @@ TEST(Immediate, EachVertexKeepsTheColourCurrentWhenItWasGiven) {
 
 TEST(Immediate, QuadStripAndPolygon) {
   auto c = makeContext(W, H);
-  pixelSpace(*c);
+  pixelSpace(*c, W, H);
   c->ShadeModel(GL_FLAT);
   // Two quads of a strip: vertex 2i+3 provokes quad i (GL 2.1 table 2.2).
   c->Begin(GL_QUAD_STRIP);
@@ -101,7 +92,7 @@ TEST(Immediate, QuadStripAndPolygon) {
 
 TEST(Immediate, RectIsAPolygonOfItsCorners) {
   auto c = makeContext(W, H);
-  pixelSpace(*c);
+  pixelSpace(*c, W, H);
   c->Color4f(0, 1, 0, 1);
   c->Rectf(12, 10, 4, 2);  // corners in either order
   expectRect(pixels(*c, W, H), 4, 2, 12, 10, {0, 255, 0, 255});
@@ -109,7 +100,7 @@ TEST(Immediate, RectIsAPolygonOfItsCorners) {
 
 TEST(Immediate, GenericAttributeZeroIsTheVertex) {
   auto c = makeContext(W, H);
-  pixelSpace(*c);
+  pixelSpace(*c, W, H);
   c->Color4f(1, 1, 0, 1);
   const GLfloat v[4][4] = {{0, 0, 0, 1}, {4, 0, 0, 1}, {4, 4, 0, 1}, {0, 4, 0, 1}};
   c->Begin(GL_QUADS);
@@ -157,7 +148,7 @@ TEST(Immediate, ErrorsOfBeginAndEnd) {
 
 TEST(Immediate, ArrayElementReadsTheEnabledArrays) {
   auto c = makeContext(W, H);
-  pixelSpace(*c);
+  pixelSpace(*c, W, H);
   const GLfloat pos[] = {0, 0, 8, 0, 8, 8, 0, 8, 8, 8, 16, 8, 16, 16, 8, 16};
   const GLubyte col[] = {255, 0, 0, 255, 255, 0, 0, 255, 255, 0, 0, 255, 255, 0, 0, 255,
                          0, 0, 255, 255, 0, 0, 255, 255, 0, 0, 255, 255, 0, 0, 255, 255};
@@ -184,7 +175,7 @@ TEST(Immediate, ArrayElementReadsTheEnabledArrays) {
 
 TEST(Immediate, InterleavedArraysFollowTable2_5) {
   auto c = makeContext(W, H);
-  pixelSpace(*c);
+  pixelSpace(*c, W, H);
   // GL_C4UB_V2F: 4 colour bytes then 2 floats, stride 12.
   struct V {
     GLubyte c[4];
@@ -204,7 +195,7 @@ TEST(Immediate, InterleavedArraysFollowTable2_5) {
 
 TEST(Immediate, MultiDrawAndRangeElements) {
   auto c = makeContext(W, H);
-  pixelSpace(*c);
+  pixelSpace(*c, W, H);
   const GLfloat pos[] = {0, 0, 4, 0, 4, 4, 0, 4, 8, 8, 12, 8, 12, 12, 8, 12};
   c->LegacyArrayPointer(GL_VERTEX_ARRAY, 2, GL_FLOAT, 0, pos);
   c->EnableClientState(GL_VERTEX_ARRAY);
@@ -291,18 +282,7 @@ void litScene(G& g) {
 }
 
 TEST(Immediate, LitSceneMatchesMesa) {
-  OSMesaReference mesa(64, 64);
-  if (!mesa.available()) GTEST_SKIP() << "Mesa's libOSMesa is not installed";
-  MesaGL m(mesa);
-  litScene(m);
-  ASSERT_EQ(m.GetError(), 0u);
-  auto c = makeContext(64, 64);
-  litScene(*c);
-  ASSERT_EQ(c->GetError(), 0u);
-  auto ours = pixels(*c, 64, 64);
-  // Lighting is computed in float on both sides; a step of 1 in 255 is rounding.
-  EXPECT_LE(countDifferent(ours, mesa.pixels(), 1), 0) << "against " << mesa.renderer();
-  EXPECT_GT(countNot(ours, {26, 26, 51, 255}), 1000);  // something was drawn
+  expectSameAsMesa([](auto& g) { litScene(g); }, 64, 64, {26, 26, 51, 255}, 1000);
 }
 
 }  // namespace
