@@ -1,6 +1,7 @@
-# The tools' parts: the conformance expectations file.
-add_executable(vgpu_tools_tests conformance_expectations_test.cpp)
-target_include_directories(vgpu_tools_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/src)
+# The tools' parts: compare's verdict on given images, the conformance expectations file and the
+# conformance gate (on fake tests).
+add_executable(vgpu_tools_tests compare_test.cpp conformance_expectations_test.cpp conformance_gate_test.cpp)
+target_include_directories(vgpu_tools_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/src ${PROJECT_SOURCE_DIR}/tests/support)
 target_link_libraries(vgpu_tools_tests PRIVATE vgpu_tools GTest::gtest_main)
 vgpu_target(vgpu_tools_tests)
 gtest_discover_tests(vgpu_tools_tests DISCOVERY_TIMEOUT 60)

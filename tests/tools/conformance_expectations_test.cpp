@@ -2,7 +2,9 @@
 
 #include <cstdio>
 #include <fstream>
+#include <map>
 
+#include "dependencies.h"
 #include "expectations.h"
 
 namespace vgpu::tools {
@@ -37,14 +39,39 @@ TEST(Expectations, MalformedLineNamesItsNumber) {
   std::remove(path.c_str());
 }
 
+// The project's expectations list exactly the corpus (the default run is the expectations' own
+// list, so a test missing from them would never run), every test has a result for both backends,
+// and the mesa column is the one the corpus list records for llvmpipe.
 TEST(Expectations, TheProjectFileCoversTheCorpus) {
   Expectations e;
   std::string err;
   ASSERT_TRUE(readExpectations(std::string(VGPU_TEST_SOURCE_DIR) + "/conformance/expectations.tsv", &e, &err)) << err;
-  EXPECT_EQ(e.order.size(), 2927u);
-  size_t mesaPass = 0;
-  for (auto& p : e.order) mesaPass += e.expected(p, "mesa") == "pass";
-  EXPECT_EQ(mesaPass, 2922u);
+  const std::string corpusPath = std::string(VGPU_TEST_SOURCE_DIR) + "/../shared/conformance/piglit-legacy-glsl.tsv";
+  std::ifstream corpus(corpusPath);
+  if (!corpus) VGPU_MISSING_DEPENDENCY("the corpus list " << corpusPath << " is not readable");
+  std::map<std::string, std::string> llvmpipe;
+  std::vector<std::string> order;
+  std::string line;
+  while (std::getline(corpus, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    size_t tab = line.find('\t');
+    ASSERT_NE(tab, std::string::npos) << line;
+    order.push_back(line.substr(0, tab));
+    llvmpipe[order.back()] = line.substr(tab + 1);
+  }
+  ASSERT_GT(order.size(), 2000u);
+  EXPECT_EQ(e.order, order) << "the expectations list other tests, or in another order, than " << corpusPath;
+  for (const std::string& p : order) {
+    auto it = e.byPath.find(p);
+    if (it == e.byPath.end()) {
+      ADD_FAILURE() << p << " is in the corpus but not in the expectations";
+      continue;
+    }
+    EXPECT_EQ(it->second.mesa, llvmpipe[p]) << p;
+    EXPECT_NE(e.expected(p, "vgpu"), "") << p << " has no expected vgpu result";
+  }
+  for (const std::string& p : e.order)
+    EXPECT_TRUE(llvmpipe.count(p)) << p << " is in the expectations but not in the corpus";
 }
 
 }  // namespace

@@ -45,20 +45,28 @@ int compareShaderTest(const std::string& path, const CompareOptions& o, std::ost
   const int w = a.exec.width, h = a.exec.height;
   out << o.first << ": " << shader_test::resultName(a.exec.result) << "    " << o.second << ": "
       << shader_test::resultName(b.exec.result) << "    (" << w << "x" << h << ")\n";
+  return compareImages(a.pixels, b.pixels, w, h, a.exec.tolerance, o, out);
+}
 
+int compareImages(const std::vector<uint8_t>& first, const std::vector<uint8_t>& second, int w, int h,
+                  const float tolerance[4], const CompareOptions& o, std::ostream& out) {
+  const size_t n = static_cast<size_t>(w) * h;
+  if (first.size() != n * 4 || second.size() != n * 4) {
+    out << "the images are not both " << w << "x" << h << " RGBA\n";
+    return 2;
+  }
   // The tolerance a probe of this test would allow, in bytes (piglit rounds it up).
   int tol[4];
-  for (int k = 0; k < 4; ++k) tol[k] = static_cast<int>(std::ceil(a.exec.tolerance[k] * 255.0f));
+  for (int k = 0; k < 4; ++k) tol[k] = static_cast<int>(std::ceil(tolerance[k] * 255.0f));
   int maxDiff = 0, maxChannel[4] = {0, 0, 0, 0};
   size_t differing = 0, outside = 0;
   double sq = 0;
-  const size_t n = static_cast<size_t>(w) * h;
   std::vector<uint8_t> side(static_cast<size_t>(w) * 3 * h * 4);
   for (size_t i = 0; i < n; ++i) {
     bool differs = false, beyond = false;
     int pixelMax = 0;
     for (int k = 0; k < 4; ++k) {
-      int d = std::abs(int(a.pixels[i * 4 + k]) - int(b.pixels[i * 4 + k]));
+      int d = std::abs(int(first[i * 4 + k]) - int(second[i * 4 + k]));
       sq += double(d) * d;
       if (d) differs = true;
       if (d > tol[k]) beyond = true;
@@ -72,9 +80,9 @@ int compareShaderTest(const std::string& path, const CompareOptions& o, std::ost
     size_t y = i / w, x = i % w;
     uint8_t* row = &side[y * static_cast<size_t>(w) * 3 * 4];
     for (int k = 0; k < 4; ++k) {
-      row[x * 4 + k] = k == 3 ? 255 : a.pixels[i * 4 + k];
-      row[(w + x) * 4 + k] = k == 3 ? 255 : b.pixels[i * 4 + k];
-      int d = std::abs(int(a.pixels[i * 4 + k]) - int(b.pixels[i * 4 + k]));
+      row[x * 4 + k] = k == 3 ? 255 : first[i * 4 + k];
+      row[(w + x) * 4 + k] = k == 3 ? 255 : second[i * 4 + k];
+      int d = std::abs(int(first[i * 4 + k]) - int(second[i * 4 + k]));
       row[(2 * w + x) * 4 + k] = k == 3 ? 255 : static_cast<uint8_t>(std::min(255, d * 16));
     }
   }

@@ -22,21 +22,41 @@
 namespace vgpu {
 namespace {
 
-struct TestRun {
-  std::string path, result, expected, output;
-  double seconds = 0;
-};
+using tools::TestRun;
 
-std::string classify(const tools::ChildResult& r) {
+// The exit status "vgpu run" gives each result (see runShaderTest).
+int exitStatusOf(const std::string& result) {
+  if (result == "pass" || result == "warn") return 0;
+  if (result == "skip") return 77;
+  return 1;
+}
+
+// A test's result from its PIGLIT: line and its exit status: a signal, no PIGLIT: line, or an
+// exit status that disagrees with the line (a pass that then exits 1, as a sanitizer report or a
+// failing exit handler makes it) is a crash.
+std::string classify(const tools::ChildResult& r, std::string* note) {
   if (r.timedOut) return "timeout";
-  if (r.signal) return "crash";
+  if (r.signal) {
+    *note = "ended by signal " + std::to_string(r.signal);
+    return "crash";
+  }
   const std::string key = "PIGLIT: {\"result\": \"";
   size_t at = r.output.rfind(key);
-  if (at == std::string::npos) return "crash";
+  if (at == std::string::npos) {
+    *note = "no PIGLIT: result line (exit status " + std::to_string(r.exitCode) + ")";
+    return "crash";
+  }
   size_t end = r.output.find('"', at + key.size());
   std::string res = r.output.substr(at + key.size(), end - at - key.size());
-  if (res == "pass" || res == "fail" || res == "skip" || res == "warn") return res;
-  return "crash";
+  if (res != "pass" && res != "fail" && res != "skip" && res != "warn") {
+    *note = "unknown result '" + res + "'";
+    return "crash";
+  }
+  if (r.exitCode != exitStatusOf(res)) {
+    *note = "reported " + res + " but exited with status " + std::to_string(r.exitCode);
+    return "crash";
+  }
+  return res;
 }
 
 // piglit's "warn" (a probe that allows a miss) is counted on its own, not as a pass.
@@ -167,8 +187,10 @@ int runConformance(const ConformanceOptions& o, std::ostream& out) {
     tools::ChildResult r = s.child.finish();
     TestRun& t = runs[s.index];
     t.path = tests[s.index];
-    t.result = classify(r);
+    std::string note;
+    t.result = classify(r, &note);
     t.output = std::move(r.output);
+    if (!note.empty()) t.output += "vgpu conformance: " + note + "\n";
     t.seconds = r.seconds;
     t.expected = exp.expected(t.path, o.backend);
     if (passed(t.result)) ++npass;
@@ -225,21 +247,10 @@ int runConformance(const ConformanceOptions& o, std::ostream& out) {
     out << line;
   }
 
-  // What differs from the expectations.
-  std::vector<const TestRun*> regressions, fixed;
-  for (const TestRun& r : runs) {
-    if (r.expected.empty()) continue;
-    if (passed(r.expected) && !passed(r.result)) regressions.push_back(&r);
-    else if (!passed(r.expected) && passed(r.result)) fixed.push_back(&r);
-  }
-  if (!fixed.empty()) {
-    out << "\n" << fixed.size() << " tests pass that the expectations say do not (update them with --update-expectations):\n";
-    for (const TestRun* r : fixed) out << "  " << r->path << " (expected " << r->expected << ")\n";
-  }
-  if (!regressions.empty()) {
-    out << "\n" << regressions.size() << " tests expected to pass did not:\n";
-    for (const TestRun* r : regressions) out << "  " << r->result << "  " << r->path << "\n";
-  }
+  // What differs from the expectations: any change of result fails the run, an unexpected pass
+  // as much as a regression (the file must not go stale), and so does a test without an expected
+  // result for this backend; --update-expectations is the one way to accept a change.
+  size_t differences = tools::reportDifferences(runs, o.backend, out);
   std::snprintf(line, sizeof line, "\n%.1f s with -j%d\n", seconds, jobs);
   out << line;
 
@@ -252,12 +263,16 @@ int runConformance(const ConformanceOptions& o, std::ostream& out) {
       }
       (o.backend == "mesa" ? exp.byPath[r.path].mesa : exp.byPath[r.path].vgpu) = r.result;
     }
-    if (writeExpectations(expectationsPath, exp, &err)) out << "updated the " << o.backend << " column of " << expectationsPath << "\n";
-    else out << err << "\n";
+    if (!writeExpectations(expectationsPath, exp, &err)) {
+      out << err << "\n";
+      return 2;
+    }
+    out << "updated the " << o.backend << " column of " << expectationsPath << "\n";
+    differences = 0;
   }
   out << npass << " passed, " << nwarn << " warned, " << nfail << " failed, " << nskip << " skipped\n";
   out.flush();
-  return regressions.empty() ? 0 : 1;
+  return differences == 0 ? 0 : 1;
 }
 
 }  // namespace vgpu

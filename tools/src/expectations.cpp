@@ -1,6 +1,7 @@
 #include "expectations.h"
 
 #include <fstream>
+#include <ostream>
 #include <sstream>
 
 namespace vgpu::tools {
@@ -87,6 +88,42 @@ bool readTestList(const std::string& path, std::vector<std::string>* out, std::s
     out->push_back(line.substr(0, line.find('\t')));
   }
   return true;
+}
+
+Verdict verdictOf(const std::string& expected, const std::string& result) {
+  if (expected.empty()) return Verdict::Unlisted;
+  if (expected == result) return Verdict::AsExpected;
+  if (expected == "pass") return Verdict::Regressed;
+  if (result == "pass") return Verdict::NewlyPassed;
+  return Verdict::Changed;
+}
+
+size_t reportDifferences(const std::vector<TestRun>& runs, const std::string& backend, std::ostream& out) {
+  struct Group {
+    Verdict verdict;
+    const char* heading;
+  };
+  const Group groups[] = {
+      {Verdict::Regressed, "expected to pass did not"},
+      {Verdict::Changed, "changed from their expected result"},
+      {Verdict::NewlyPassed, "pass that the expectations say do not"},
+      {Verdict::Unlisted, "have no expected result for this backend"},
+  };
+  size_t total = 0;
+  for (const Group& g : groups) {
+    std::vector<const TestRun*> in;
+    for (const TestRun& r : runs)
+      if (verdictOf(r.expected, r.result) == g.verdict) in.push_back(&r);
+    if (in.empty()) continue;
+    out << "\n" << in.size() << (in.size() == 1 ? " test " : " tests ") << g.heading << " (on " << backend << "):\n";
+    for (const TestRun* r : in)
+      out << "  " << r->result << "  " << r->path << "  (expected " << (r->expected.empty() ? "-" : r->expected) << ")\n";
+    total += in.size();
+  }
+  if (total)
+    out << "\n" << total << (total == 1 ? " test differs" : " tests differ")
+        << " from the expectations: fix the change, or accept it with --update-expectations\n";
+  return total;
 }
 
 }  // namespace vgpu::tools

@@ -2,6 +2,7 @@
 // result is pass, fail, skip, warn, crash or timeout.
 #pragma once
 
+#include <iosfwd>
 #include <map>
 #include <string>
 #include <vector>
@@ -25,5 +26,25 @@ bool writeExpectations(const std::string& path, const Expectations& e, std::stri
 
 // The test paths of a list: the first column of each line, without comments or blank lines.
 bool readTestList(const std::string& path, std::vector<std::string>* out, std::string* error);
+
+// One test of a run: its result and the result the expectations give it ("" when they give none).
+struct TestRun {
+  std::string path, result, expected, output;
+  double seconds = 0;
+};
+
+// How a result stands against its expectation.
+enum class Verdict {
+  AsExpected,
+  Unlisted,    // no expected result for this backend (missing from the file, or "-")
+  Regressed,   // expected to pass, did not
+  Changed,     // expected to fail, skip, warn, crash or time out, and did something else
+  NewlyPassed  // passes where the expectations say it does not
+};
+Verdict verdictOf(const std::string& expected, const std::string& result);
+
+// Prints every run whose verdict is not AsExpected, grouped by verdict, and returns their number:
+// the gate fails on any of them.
+size_t reportDifferences(const std::vector<TestRun>& runs, const std::string& backend, std::ostream& out);
 
 }  // namespace vgpu::tools

@@ -6,6 +6,7 @@
 // stream and returns the process exit status; nothing is thrown.
 #pragma once
 
+#include <cstdint>
 #include <iosfwd>
 #include <string>
 #include <utility>
@@ -21,6 +22,12 @@ struct CompareOptions {
 // differing pixels and the PSNR. Returns 0 when every pixel agrees within the test's probe
 // tolerance, 1 when not, 2 when a backend cannot run it.
 int compareShaderTest(const std::string& path, const CompareOptions& options, std::ostream& out);
+// The comparison itself, of two w x h RGBA images (top row first) with a probe tolerance per
+// channel (as a fraction of 255, rounded up to bytes as piglit does): prints the same report and
+// returns 1 when a pixel differs beyond it, 0 when none does, 2 when the sizes are wrong or the
+// difference image cannot be written.
+int compareImages(const std::vector<uint8_t>& first, const std::vector<uint8_t>& second, int w, int h,
+                  const float tolerance[4], const CompareOptions& options, std::ostream& out);
 
 struct ConformanceOptions {
   std::string backend = "vgpu";
@@ -36,8 +43,12 @@ struct ConformanceOptions {
   bool updateExpectations = false;   // write this run's results into the backend's column
 };
 // Runs the corpus, each test in its own process (a crash or hang ends only that test), prints a
-// summary by directory and, last, "N passed, N failed, N skipped". Returns 1 when a test the
-// expectations say passes did not, else 0.
+// summary by directory, every test whose result differs from its expectation and, last,
+// "N passed, N warned, N failed, N skipped". A result comes from the test's PIGLIT: line and its
+// exit status together (one that disagrees with the line is a crash). Returns 1 when any test's
+// result differs from the expectations (a regression, any other change, an unexpected pass, or a
+// test with no expected result for the backend), 0 when none does or when updateExpectations
+// wrote this run's results into the file, 2 when the run cannot start.
 int runConformance(const ConformanceOptions& options, std::ostream& out);
 
 struct RenderOptions {
