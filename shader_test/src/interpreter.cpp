@@ -319,7 +319,8 @@ Execution Interpreter::run() {
       reportDeviceMessages();
       if (r != Result::Pass) {
         out_ << "Test failure on line " << l.number << "\n";
-        full = r;
+        // As piglit merges results: a failure stays, a warn replaces only a pass.
+        if (r == Result::Fail || full == Result::Pass) full = r;
       }
     }
     line_ = nullptr;

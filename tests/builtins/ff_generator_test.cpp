@@ -121,13 +121,20 @@ TEST(FixedFunctionSource, FragmentShaderShape) {
   EXPECT_TRUE(contains(fs, "gl_FragColor = color;"));
 }
 
-// Compiles a generated stage; every gl_* uniform it reads must resolve.
-void expectCompiles(frontend::Stage stage, const std::string& source, const std::string& what) {
+// Compiles a generated stage; every gl_* uniform it reads must resolve. True when both hold.
+bool compilesAndResolves(frontend::Stage stage, const std::string& source, const std::string& what) {
   frontend::CompileResult r = frontend::compile(stage, {frontend::Source{"ff", source, 1}});
-  ASSERT_TRUE(r.ok()) << what << "\n" << r.log() << "\n" << source;
+  if (!r.ok()) {
+    ADD_FAILURE() << what << "\n" << r.log() << "\n" << source;
+    return false;
+  }
   BuiltinUniformTable table;
   std::string error;
-  EXPECT_TRUE(table.build(r.shader->iface.uniforms, &error)) << what << ": " << error;
+  if (!table.build(r.shader->iface.uniforms, &error)) {
+    ADD_FAILURE() << what << ": " << error;
+    return false;
+  }
+  return true;
 }
 
 TEST(FixedFunctionCompile, VertexKeysCompile) {
@@ -161,9 +168,8 @@ TEST(FixedFunctionCompile, VertexKeysCompile) {
     k.fogCoordSource = variant & 1;
     k.pointAttenuation = variant & 2;
     k.clipVertex = variant & 4;
-    expectCompiles(frontend::Stage::Vertex, generateVertexShader(k), describe(k));
+    compiled += compilesAndResolves(frontend::Stage::Vertex, generateVertexShader(k), describe(k));
     hashes.insert(hashKey(k));
-    ++compiled;
   }
   EXPECT_EQ(compiled, 48);
   EXPECT_GT(hashes.size(), 40u);
@@ -178,6 +184,7 @@ TEST(FixedFunctionCompile, FragmentKeysCompile) {
   const GLenum sources[] = {GL_TEXTURE, GL_CONSTANT, GL_PRIMARY_COLOR, GL_PREVIOUS, GL_TEXTURE0};
   const GLenum opsRgb[] = {GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA};
   const GLenum fogs[] = {0, GL_LINEAR, GL_EXP, GL_EXP2};
+  int compiled = 0;
   for (int variant = 0; variant < 72; ++variant) {
     FragmentKey k;
     int units = 1 + variant % 3;
@@ -204,8 +211,9 @@ TEST(FixedFunctionCompile, FragmentKeysCompile) {
     }
     k.colorSum = variant & 1;
     k.fogMode = fogs[variant % 4];
-    expectCompiles(frontend::Stage::Fragment, generateFragmentShader(k), describe(k));
+    compiled += compilesAndResolves(frontend::Stage::Fragment, generateFragmentShader(k), describe(k));
   }
+  EXPECT_EQ(compiled, 72);
 }
 
 TEST(FixedFunctionCompile, CacheCompilesOncePerKey) {

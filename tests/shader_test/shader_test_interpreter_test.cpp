@@ -143,6 +143,27 @@ TEST(Interpreter, ProbesUsePiglitsTolerancesAndMessages) {
   EXPECT_NE(o.output.find("outside the 250x250 window"), std::string::npos) << o.output;
 }
 
+// The run's result is its worst line's, as piglit merges results: a failing probe stays a failure
+// whatever warns after it, and a warn is not undone by passing lines.
+TEST(Interpreter, TheWorstResultOfTheLinesIsKept) {
+  FakeDevice gl;
+  gl.fillOnDraw = true;
+  gl.drawColor[1] = 1.0f;
+  gl.drawColor[3] = 1.0f;  // draws (0, 1, 0, 1)
+  const std::string fail = "probe all rgba 1 0 0 1\n", warn = "probe warn all rgba 0 0 1 1\n",
+                    pass = "probe all rgba 0 1 0 1\n";
+  auto o = runText(std::string(kHeader) + "draw rect -1 -1 2 2\n" + fail + warn, gl);
+  EXPECT_EQ(o.result, Result::Fail) << o.output;
+  EXPECT_NE(o.output.find("Test failure on line 9"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("Test failure on line 10"), std::string::npos) << o.output;
+  o = runText(std::string(kHeader) + "draw rect -1 -1 2 2\n" + warn + fail + pass, gl);
+  EXPECT_EQ(o.result, Result::Fail) << o.output;
+  o = runText(std::string(kHeader) + "draw rect -1 -1 2 2\n" + warn + pass, gl);
+  EXPECT_EQ(o.result, Result::Warn) << o.output;
+  o = runText(std::string(kHeader) + "draw rect -1 -1 2 2\n" + pass + warn + pass, gl);
+  EXPECT_EQ(o.result, Result::Warn) << o.output;
+}
+
 TEST(Interpreter, DrawRectOrthoConvertsWindowCoordinates) {
   FakeDevice gl;
   auto o = runText(std::string(kHeader) + "draw rect ortho 0 125 125 125\n", gl);

@@ -13,7 +13,7 @@ varying vec3 n; uniform vec3 lpos[3];
 void main() {
   vec3 c = n;
   for (int i = 0; i < 3; i++) c += lpos[i];
-  if (c.x > 10.0) discard;
+  if (c.x > 20.0) discard;
   gl_FragColor = vec4(c, 1.0);
 })", &err);
   ASSERT_TRUE(p) << err;
@@ -23,9 +23,11 @@ void main() {
     for (int c = 0; c < 3; c++) r.input("n", c, l, float(l) * 0.25f + float(c));
   auto res = r.run();
   ASSERT_TRUE(res.ok) << res.error;
+  // c.x = l/4 + (1 + 4 + 7): lanes 0..32 keep their colour, lanes 33..63 are discarded.
+  EXPECT_EQ(res.killed, ~uint64_t(0) << 33);
   for (int l = 0; l < kLanes; l++) {
     float x = float(l) * 0.25f + 12.0f;
-    bool killed = x > 10.0f;
+    bool killed = l > 32;
     EXPECT_EQ(bool(res.killed >> l & 1), killed) << l;
     if (killed) continue;
     EXPECT_FLOAT_EQ(r.out("gl_FragColor", 0, l), x);

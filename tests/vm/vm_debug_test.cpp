@@ -25,13 +25,14 @@ struct StopAt : vgpu::vm::DebugHook {
   uint32_t line;
   int seen = 0;
   std::string yValue;
+  bool accVisible = false;
   std::vector<std::string> stack;
   bool onInstruction(const vgpu::vm::DebugView& v) override {
     if (v.location().line != line) return true;
     seen++;
     for (int f : v.callStack()) stack.push_back(v.program().functions()[f].name);
     auto acc = v.lookup("acc");  // main's local is not visible inside twice()
-    if (acc) yValue = "acc visible";
+    if (acc) accVisible = true;
     auto x = v.lookup("x");
     if (x) yValue = vgpu::vm::formatValue(v.program(), x, 1);
     return false;  // stop the batch here
@@ -112,6 +113,7 @@ TEST(VmDebug, HookCanStopAndSeesParameters) {
   ASSERT_EQ(hook.stack.size(), 2u);
   EXPECT_EQ(hook.stack[1], "twice");
   EXPECT_EQ(hook.yValue, "1.5");  // x of lane 1
+  EXPECT_FALSE(hook.accVisible) << "main's local acc is visible inside twice()";
   // The executor recovers: the next run without a hook completes.
   res = r.run();
   EXPECT_TRUE(res.ok) << res.error;

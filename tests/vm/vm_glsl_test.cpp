@@ -28,6 +28,14 @@ Tol relative(double e) {
   return [e](double, double, double, double r) { return e * std::fabs(r) + 1e-30; };
 }
 Tol exact() { return [](double, double, double, double) { return 0.0; }; }
+// round(): exact, except that GLSL lets a half round either way (so at 4a = n + 0.5, the
+// quarter-scaled result may be off by 0.25).
+Tol roundTol() {
+  return [](double a, double, double, double) {
+    double s = double(float(a * 4));
+    return s - std::floor(s) == 0.5 ? 0.25 : 0.0;
+  };
+}
 
 struct Case {
   const char* name;
@@ -128,7 +136,7 @@ const Case kCases[] = {
     {"floor", "floor(a)", {-9, 0, 0}, {9, 1, 1}, [](double a, double, double) { return std::floor(a); }, exact()},
     {"ceil", "ceil(a)", {-9, 0, 0}, {9, 1, 1}, [](double a, double, double) { return std::ceil(a); }, exact()},
     {"trunc", "trunc(a)", {-9, 0, 0}, {9, 1, 1}, [](double a, double, double) { return std::trunc(a); }, exact()},
-    {"round", "round(a * 4.0) / 4.0", {-9, 0, 0}, {9, 1, 1}, [](double a, double, double) { return std::round(double(float(a * 4))) / 4; }, absolute(0.25)},
+    {"round", "round(a * 4.0) / 4.0", {-9, 0, 0}, {9, 1, 1}, [](double a, double, double) { return std::round(double(float(a * 4))) / 4; }, roundTol()},
     {"roundEven", "roundEven(a)", {-9, 0, 0}, {9, 1, 1}, [](double a, double, double) { return std::nearbyint(a); }, exact()},
     {"fract", "fract(a)", {-9, 0, 0}, {9, 1, 1}, [](double a, double, double) { return a - std::floor(a); }, ulps(1)},
     {"mod", "mod(a, b)", {-50, 0.5, 0}, {50, 7, 1}, [](double a, double b, double) { return fmodGlsl(a, b); }, absolute(1e-5)},
@@ -166,7 +174,11 @@ const Case kCases[] = {
     {"bitCount", "float(bitCount(int(a)))", {-70000, 0, 0}, {70000, 1, 1}, [](double a, double, double) { return double(std::popcount(unsigned(int(a)))); }, exact(), 400},
     {"bitfieldExtract", "float(bitfieldExtract(int(a), 3, 7))", {-70000, 0, 0}, {70000, 1, 1}, [](double a, double, double) { int v = int(a); return double((v << (32 - 10)) >> (32 - 7)); }, exact(), 400},
     {"umulExtended", "float(hi) + float(lo % 1000u)", {0, 0, 0}, {4e9, 4e9, 1}, [](double a, double b, double) { uint64_t p = uint64_t(unsigned(a)) * unsigned(b); return double(float(float(unsigned(p >> 32)) + float(unsigned(p) % 1000u))); }, absolute(0.5), 1},
-    {"isnan", "float(isnan(a / b)) + 2.0 * float(isinf(a / b))", {-1, -1, 0}, {1, 1, 1}, [](double, double, double) { return 0.0; }, exact()},
+    // floor() of [-1, 1) is -1 or 0, so the quotients are 0/0 (NaN), +-1/0 (Inf) and finite ones.
+    {"isnan", "float(isnan(floor(a) / floor(b))) + 2.0 * float(isinf(floor(a) / floor(b)))", {-1, -1, 0}, {1, 1, 1}, [](double a, double b, double) {
+       double q = std::floor(a) / std::floor(b);
+       return double(std::isnan(q)) + 2.0 * double(std::isinf(q));
+     }, exact()},
 };
 
 }  // namespace

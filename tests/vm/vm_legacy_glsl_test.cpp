@@ -15,7 +15,9 @@ std::vector<float> fragColor(const std::string& src, int version, const std::map
   if (!p) return {};
   Runner r(p);
   for (const auto& [name, v] : ints) r.uniformI(name, {v});
-  r.run();
+  auto res = r.run();
+  EXPECT_TRUE(res.ok) << res.error << "\n" << src;
+  if (!res.ok) return {};
   return {r.out("gl_FragColor", 0, 0), r.out("gl_FragColor", 1, 0), r.out("gl_FragColor", 2, 0),
           r.out("gl_FragColor", 3, 0)};
 }
