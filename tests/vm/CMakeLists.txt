@@ -16,6 +16,7 @@ gtest_discover_tests(vm_tests)
 
 # The corpus coverage check is its own executable: it compiles ~5,700 stages.
 add_executable(vm_corpus_tests vm_corpus_test.cpp)
+target_include_directories(vm_corpus_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_link_libraries(vm_corpus_tests PRIVATE vgpu_vm vgpu_frontend GTest::gtest GTest::gtest_main)
 target_compile_definitions(vm_corpus_tests PRIVATE
   VGPU_CONFORMANCE_LIST="${CMAKE_SOURCE_DIR}/../shared/conformance/piglit-legacy-glsl.tsv")

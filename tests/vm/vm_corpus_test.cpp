@@ -1,23 +1,38 @@
-// Coverage over the piglit GLSL 1.10/1.20 corpus: every stage that the frontend
-// compiles must load into the VM without an "unsupported" error.
+// Coverage over the piglit GLSL 1.10/1.20 corpus: every stage must compile (but the few the
+// frontend is known to reject, listed below) and every compiled stage must load into the VM
+// without an "unsupported" error; a frontend crash on any file fails the test.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
 
+#include "dependencies.h"
 #include "vgpu/frontend.h"
 #include "vgpu/vm.h"
 
 namespace {
 
-const char* kPiglit = "/usr/lib/x86_64-linux-gnu/piglit";
 const char* kList = VGPU_CONFORMANCE_LIST;
+
+std::string piglitDir() {
+  const char* env = std::getenv("VGPU_PIGLIT_DIR");
+  return env && *env ? env : "/usr/lib/x86_64-linux-gnu/piglit";
+}
+
+// The stages (file:first line) the frontend does not compile today. A stage that stops
+// compiling fails the test, and so does one of these that compiles again (the list must
+// shrink with the fix).
+const std::set<std::string> kKnownNotCompiling = {
+#include "vm_corpus_nocompile.inc"
+};
 
 struct Stages {
   int version = 110;
@@ -56,47 +71,60 @@ Stages parseShaderTest(const std::string& path, const std::string& text) {
   return st;
 }
 
-}  // namespace
+// One line per stage: "loaded NAME", "nocompile NAME", "error NAME: MESSAGE" or
+// "unsupported NAME: OPCODE" (NAME is file:line of the stage's first line).
+std::string compileAndLoad(const Stages& st) {
+  std::string report;
+  for (int k = 0; k < 2; k++) {
+    auto& srcs = k == 0 ? st.vs : st.fs;
+    if (srcs.empty()) continue;
+    const std::string name = srcs[0].name + ":" + std::to_string(srcs[0].firstLine);
+    vgpu::frontend::Options opt;
+    opt.defaultVersion = st.version;
+    auto c = vgpu::frontend::compile(k == 0 ? vgpu::frontend::Stage::Vertex : vgpu::frontend::Stage::Fragment, srcs, opt);
+    if (!c.ok()) {
+      report += "nocompile " + name + "\n";
+      continue;
+    }
+    auto r = vgpu::vm::Program::load(c.shader->spirv);
+    if (r.ok()) report += "loaded " + name + "\n";
+    else if (r.unsupported.empty()) report += "error " + name + ": " + r.error + "\n";
+    else
+      for (const std::string& u : r.unsupported) report += "unsupported " + name + ": " + u + "\n";
+  }
+  return report;
+}
 
-TEST(VmCorpus, EveryCompiledStageLoads) {
-  std::ifstream list(kList);
-  if (!list || !std::ifstream(std::string(kPiglit) + "/generated_tests/spec/glsl-1.10/execution/built-in-functions/fs-abs-float.shader_test"))
-    GTEST_SKIP() << "piglit corpus not installed (" << kPiglit << ", " << kList << ")";
-  std::string line;
-  std::map<std::string, int> unsupported;
-  std::map<std::string, std::string> example;
-  int files = 0, stages = 0, compiled = 0, loaded = 0, otherErrors = 0, crashed = 0;
-  std::set<std::string> unsupportedStages;
-  while (std::getline(list, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::string rel = line.substr(0, line.find('\t'));
-    std::ifstream f(std::string(kPiglit) + "/" + rel);
-    if (!f) continue;
+struct Tally {
+  int files = 0, stages = 0, loaded = 0;
+  std::vector<std::string> crashed, errors, notCompiling;
+  std::map<std::string, std::vector<std::string>> unsupported;  // opcode -> stages
+};
+
+// Runs `stage` on each file's stages in a child process (glslang can crash on some inputs; a
+// crash must end only that file's check) and gathers the reports.
+Tally scanCorpus(const std::string& root, const std::vector<std::string>& files,
+                 const std::function<std::string(const Stages&)>& stage) {
+  Tally t;
+  for (const std::string& rel : files) {
+    std::ifstream f(root + "/" + rel);
+    if (!f) {
+      t.errors.push_back(rel + ": cannot read it");
+      continue;
+    }
     std::stringstream ss;
     ss << f.rdbuf();
-    files++;
+    t.files++;
     Stages st = parseShaderTest(rel, ss.str());
-    // glslang can crash on some inputs: each file is compiled in a child process
-    // that reports one line per stage.
+    t.stages += int(!st.vs.empty()) + int(!st.fs.empty());
+    std::fflush(stdout);
     int fds[2];
-    ASSERT_EQ(pipe(fds), 0);
+    if (pipe(fds) != 0) std::abort();
     pid_t pid = fork();
-    ASSERT_GE(pid, 0);
+    if (pid < 0) std::abort();
     if (pid == 0) {
       close(fds[0]);
-      std::string report;
-      for (int k = 0; k < 2; k++) {
-        auto& srcs = k == 0 ? st.vs : st.fs;
-        if (srcs.empty()) continue;
-        vgpu::frontend::Options opt;
-        opt.defaultVersion = st.version;
-        auto c = vgpu::frontend::compile(k == 0 ? vgpu::frontend::Stage::Vertex : vgpu::frontend::Stage::Fragment, srcs, opt);
-        if (!c.ok()) { report += "nocompile\n"; continue; }
-        auto r = vgpu::vm::Program::load(c.shader->spirv);
-        if (r.ok()) report += "loaded\n";
-        else if (r.unsupported.empty()) report += "error " + r.error + "\n";
-        else for (const std::string& u : r.unsupported) report += "unsupported " + u + "\n";
-      }
+      std::string report = stage(st);
       size_t off = 0;
       while (off < report.size()) {
         ssize_t n = write(fds[1], report.data() + off, report.size() - off);
@@ -112,38 +140,94 @@ TEST(VmCorpus, EveryCompiledStageLoads) {
     close(fds[0]);
     int status = 0;
     waitpid(pid, &status, 0);
-    stages += int(!st.vs.empty()) + int(!st.fs.empty());
-    if (!WIFEXITED(status)) {
-      crashed++;
-      std::printf("  frontend crashed on %s\n", rel.c_str());
-    }
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) t.crashed.push_back(rel);
     std::istringstream rs(out);
     std::string l;
-    bool stageDone = false;
-    (void)stageDone;
     while (std::getline(rs, l)) {
-      if (l == "nocompile") continue;
-      if (l == "loaded") { compiled++; loaded++; continue; }
-      if (l.rfind("error ", 0) == 0) {
-        compiled++;
-        otherErrors++;
-        ADD_FAILURE() << rel << ": " << l.substr(6);
-        continue;
-      }
-      if (l.rfind("unsupported ", 0) == 0) {
-        std::string u = l.substr(12);
-        unsupported[u]++;
-        example.emplace(u, rel);
-        unsupportedStages.insert(rel);
+      size_t sp = l.find(' ');
+      std::string kind = l.substr(0, sp), rest = l.substr(sp + 1);
+      if (kind == "loaded") t.loaded++;
+      else if (kind == "nocompile") t.notCompiling.push_back(rest);
+      else if (kind == "error") t.errors.push_back(rest);
+      else if (kind == "unsupported") {
+        size_t colon = rest.rfind(": ");
+        t.unsupported[rest.substr(colon + 2)].push_back(rest.substr(0, colon));
       }
     }
   }
-  compiled += int(unsupportedStages.size());
-  std::printf("corpus: %d files, %d stages, %d compiled, %d loaded, %d files with load errors, %d frontend crashes\n",
-              files, stages, compiled, loaded, compiled - loaded, crashed);
-  for (auto& [op, n] : unsupported) std::printf("  unsupported %-40s %5d  (e.g. %s)\n", op.c_str(), n, example[op].c_str());
-  EXPECT_GT(files, 2000);
-  EXPECT_TRUE(unsupported.empty());
-  EXPECT_EQ(otherErrors, 0);
-  EXPECT_EQ(compiled, loaded);
+  return t;
+}
+
+// What fails the check: crashes, load errors, unsupported instructions, a stage outside
+// `knownNotCompiling` that does not compile, or one inside it that does.
+std::vector<std::string> problems(const Tally& t, const std::set<std::string>& knownNotCompiling) {
+  std::vector<std::string> p;
+  for (const std::string& f : t.crashed) p.push_back("the frontend or the VM crashed on " + f);
+  for (const std::string& e : t.errors) p.push_back("load error: " + e);
+  for (auto& [op, stages] : t.unsupported)
+    p.push_back("unsupported " + op + " in " + std::to_string(stages.size()) + " stages (e.g. " + stages[0] + ")");
+  std::set<std::string> failing(t.notCompiling.begin(), t.notCompiling.end());
+  for (const std::string& s : failing)
+    if (!knownNotCompiling.count(s)) p.push_back("no longer compiles: " + s);
+  for (const std::string& s : knownNotCompiling)
+    if (!failing.count(s)) p.push_back("compiles now (remove it from the known list): " + s);
+  return p;
+}
+
+std::vector<std::string> corpusList() {
+  std::ifstream list(kList);
+  std::vector<std::string> files;
+  std::string line;
+  while (std::getline(list, line))
+    if (!line.empty() && line[0] != '#') files.push_back(line.substr(0, line.find('\t')));
+  return files;
+}
+
+}  // namespace
+
+TEST(VmCorpus, EveryStageCompilesAndLoads) {
+  const std::string root = piglitDir();
+  std::vector<std::string> files = corpusList();
+  if (files.empty()) VGPU_MISSING_DEPENDENCY("the corpus list " << kList << " is not readable");
+  if (!std::ifstream(root + "/" + files[0])) VGPU_MISSING_DEPENDENCY("the piglit corpus is not in " << root);
+  Tally t = scanCorpus(root, files, compileAndLoad);
+  std::printf("corpus: %d files, %d stages, %zu not compiled, %d loaded, %zu load errors, %zu crashes\n", t.files,
+              t.stages, t.notCompiling.size(), t.loaded, t.errors.size(), t.crashed.size());
+  EXPECT_EQ(size_t(t.files), files.size());
+  // Every stage is accounted for: loaded, rejected by the frontend, or failed to load.
+  size_t unsupportedStages = 0;
+  for (auto& kv : t.unsupported) unsupportedStages += kv.second.size();
+  EXPECT_LE(size_t(t.loaded) + t.notCompiling.size() + t.errors.size(), size_t(t.stages));
+  EXPECT_GE(t.loaded + int(t.notCompiling.size()) + int(t.errors.size()) + int(unsupportedStages), t.stages);
+  for (const std::string& p : problems(t, kKnownNotCompiling)) ADD_FAILURE() << p;
+}
+
+// The check itself, on a corpus of three files: one whose compile crashes, one that no longer
+// compiles, and one that loads.
+TEST(VmCorpus, ACrashOrANewCompileFailureFailsTheCheck) {
+  const std::string root = ::testing::TempDir() + "vgpu_corpus_check";
+  std::system(("mkdir -p '" + root + "'").c_str());
+  const std::string vs = "[vertex shader]\nvoid main() { gl_Position = gl_Vertex; }\n";
+  std::ofstream(root + "/crash.shader_test") << vs << "[fragment shader]\n// CRASH\nvoid main() {}\n";
+  std::ofstream(root + "/broken.shader_test") << vs << "[fragment shader]\nvoid main() { gl_FragColor = 1; }\n";
+  std::ofstream(root + "/good.shader_test") << vs << "[fragment shader]\nvoid main() { gl_FragColor = vec4(1.0); }\n";
+  auto crashing = [](const Stages& st) {
+    if (!st.fs.empty() && st.fs[0].text.find("CRASH") != std::string::npos) std::abort();
+    return compileAndLoad(st);
+  };
+  Tally t = scanCorpus(root, {"crash.shader_test", "broken.shader_test", "good.shader_test"}, crashing);
+  EXPECT_EQ(t.files, 3);
+  EXPECT_EQ(t.stages, 6);
+  EXPECT_EQ(t.loaded, 3);  // broken's and good's vertex shaders, good's fragment shader
+  EXPECT_EQ(t.crashed, std::vector<std::string>{"crash.shader_test"});
+  EXPECT_EQ(t.notCompiling, std::vector<std::string>{"broken.shader_test:4"});
+  std::vector<std::string> p = problems(t, {});
+  ASSERT_EQ(p.size(), 2u);
+  EXPECT_EQ(p[0], "the frontend or the VM crashed on crash.shader_test");
+  EXPECT_EQ(p[1], "no longer compiles: broken.shader_test:4");
+  // Known as not compiling, broken passes; a known stage that compiles is reported.
+  p = problems(t, {"broken.shader_test:4", "good.shader_test:4"});
+  ASSERT_EQ(p.size(), 2u);
+  EXPECT_EQ(p[1], "compiles now (remove it from the known list): good.shader_test:4");
+  std::system(("rm -rf '" + root + "'").c_str());
 }
