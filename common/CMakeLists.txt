@@ -1,8 +1,12 @@
+# vgpu_types (vgpu/types.h): the stage and GL's scalar types, for every layer.
+add_library(vgpu_types INTERFACE)
+target_include_directories(vgpu_types INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+
 # vgpu_common: what several libraries share and no GL knowledge: PNG files and JSON values.
 add_library(vgpu_common STATIC
   src/json.cpp
   src/png.cpp
 )
 target_include_directories(vgpu_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(vgpu_common PRIVATE PNG::PNG)
+target_link_libraries(vgpu_common PUBLIC vgpu_types PRIVATE PNG::PNG)
 vgpu_target(vgpu_common)

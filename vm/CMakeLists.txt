@@ -38,7 +38,7 @@ add_library(vgpu_vm
   src/debug.cpp
 )
 target_include_directories(vgpu_vm PUBLIC include PRIVATE src ${VM_GEN})
-target_link_libraries(vgpu_vm PRIVATE SPIRV-Tools-static)
+target_link_libraries(vgpu_vm PUBLIC vgpu_types PRIVATE SPIRV-Tools-static)
 # Registers are one array of 32-bit words read as float, int or uint by handlers.
 target_compile_options(vgpu_vm PRIVATE -fno-strict-aliasing -fno-math-errno $<$<NOT:$<CONFIG:Debug>>:-O3>)
 vgpu_target(vgpu_vm)

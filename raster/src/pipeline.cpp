@@ -28,12 +28,11 @@ void check(bool ok, const std::string& message) {
   if (!ok) throw std::invalid_argument("raster: " + message);
 }
 
-void checkArray(const VertexArray& a, int count, int minComponents, const char* name) {
+void checkArray(const VertexArray& a, int minComponents, const char* name) {
   if (!a.data) return;
   check(a.components >= minComponents, std::string(name) + " has " + std::to_string(a.components) +
                                            " components, needs at least " + std::to_string(minComponents));
   check(a.vertexStride >= 0 && a.componentStride >= 0 && a.block >= 0, std::string(name) + " has a negative stride");
-  (void)count;
 }
 
 }  // namespace
@@ -171,10 +170,10 @@ DrawStats Pipeline::draw(Framebuffer& fb, const DrawState& state, PrimitiveMode 
   check(v.count >= 0, "negative vertex count");
   if (indexCount == 0) return stats;
   check(v.position.data != nullptr, "vertices have no position");
-  checkArray(v.position, v.count, 4, "position");
-  checkArray(v.varyings, v.count, 0, "varyings");
-  checkArray(v.pointSize, v.count, 1, "point size");
-  checkArray(v.clipDistances, v.count, 0, "clip distances");
+  checkArray(v.position, 4, "position");
+  checkArray(v.varyings, 0, "varyings");
+  checkArray(v.pointSize, 1, "point size");
+  checkArray(v.clipDistances, 0, "clip distances");
   const int numVaryings = v.varyings.data ? v.varyings.components : 0;
   check(numVaryings <= kMaxVaryings,
         std::to_string(numVaryings) + " varying components, at most " + std::to_string(kMaxVaryings));

@@ -20,8 +20,8 @@ struct WorkerState {
   // gather, blend and scatter all lanes at once.
   uint32_t stamp[kTileQuads];
   uint32_t batchId = 1;
-  bool pointCoordZero = false;
-  uint32_t* fbDepth = nullptr;  // pointCoord holds zeros in every lane
+  bool pointCoordZero = false;   // pointCoord holds zeros in every lane
+  uint32_t* fbDepth = nullptr;  // the framebuffer's depth-stencil words, set by resolveBatch
   // x, y, z, w back to back: FragmentBatch::fragCoord points at x.
   alignas(64) float x[kMaxLanes], y[kMaxLanes], z[kMaxLanes], w[kMaxLanes];
   alignas(64) float pb1[kMaxLanes], pb2[kMaxLanes], sb1[kMaxLanes], sb2[kMaxLanes];

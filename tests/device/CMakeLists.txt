@@ -1,5 +1,14 @@
 # vgpu's device on its own: the fixed-function scenes (lighting, texture environments, texgen,
 # fog, alpha test, colour material, clip planes) by their probes and against Mesa.
+add_executable(vgpu_device_tests
+  context_state_test.cpp
+  context_program_test.cpp
+  context_draw_test.cpp
+)
+target_include_directories(vgpu_device_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_link_libraries(vgpu_device_tests PRIVATE vgpu_device GTest::gtest_main)
+vgpu_target(vgpu_device_tests)
+gtest_discover_tests(vgpu_device_tests DISCOVERY_TIMEOUT 60)
 
 file(GLOB VGPU_FF_SCENES ${CMAKE_CURRENT_SOURCE_DIR}/fixed_function/*.shader_test)
 foreach(scene ${VGPU_FF_SCENES})

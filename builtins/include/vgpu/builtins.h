@@ -19,14 +19,9 @@
 #include <glm/glm.hpp>
 
 #include "vgpu/frontend.h"
+#include "vgpu/types.h"
 
 namespace vgpu::builtins {
-
-using GLenum = uint32_t;
-using GLint = int32_t;
-using GLsizei = int32_t;
-using GLfloat = float;
-using GLdouble = double;
 
 // Implementation limits, as Mesa's llvmpipe reports them (GL_MAX_*).
 constexpr int kMaxLights = 8;
@@ -345,7 +340,7 @@ class BuiltinUniformTable {
 };
 
 // ===========================================================================
-// 4. Textures
+// 3. Textures
 // ===========================================================================
 
 // The internal format a TexImage internalFormat resolves to.
@@ -472,7 +467,7 @@ GLenum convertPixels(const InternalFormat& internal, int width, int height, int 
                      GLenum type, const void* pixels, const PixelUnpack& unpack, std::vector<float>* texels);
 
 // ===========================================================================
-// 3. Fixed-function pipeline as generated GLSL 1.10
+// 4. Fixed-function pipeline as generated GLSL 1.10
 // ===========================================================================
 
 // Only enables and modes: numeric state comes from the gl_* uniforms, so one

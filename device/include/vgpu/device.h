@@ -10,6 +10,7 @@
 #pragma once
 
 #include <vgpu/frontend.h>
+#include <vgpu/types.h>
 #include <vgpu/vm.h>
 
 #include <cstdint>
@@ -18,17 +19,6 @@
 #include <vector>
 
 namespace vgpu {
-
-using GLenum = uint32_t;
-using GLuint = uint32_t;
-using GLint = int32_t;
-using GLsizei = int32_t;
-using GLfloat = float;
-using GLdouble = double;
-using GLboolean = uint8_t;
-using GLbitfield = uint32_t;
-using GLsizeiptr = intptr_t;
-using GLintptr = intptr_t;
 
 class GLApi {
  public:

@@ -12,12 +12,6 @@
 
 namespace vgpu::ctx {
 
-namespace {
-
-
-
-}  // namespace
-
 void Context::DrawArrays(GLenum mode, GLint first, GLsizei count) {
   const bool valid = mode <= GL_POLYGON && first >= 0 && count >= 0;
   if (recordingList()) {

@@ -11,9 +11,11 @@
 #include <string>
 #include <vector>
 
+#include "vgpu/types.h"
+
 namespace vgpu::frontend {
 
-enum class Stage { Vertex, Fragment };
+using Stage = vgpu::Stage;
 
 const char* stageName(Stage s);  // "vertex" / "fragment"
 

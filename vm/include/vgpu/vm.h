@@ -26,13 +26,15 @@
 #include <string>
 #include <vector>
 
+#include "vgpu/types.h"
+
 namespace vgpu::vm {
 
 inline constexpr int kLanes = 64;  // lanes per batch; fragment lanes are whole 2x2 quads
 using LaneMask = uint64_t;         // bit l = lane l
 inline constexpr LaneMask kAllLanes = ~LaneMask(0);
 
-enum class Stage { Vertex, Fragment };
+using Stage = vgpu::Stage;
 
 enum class ScalarKind : uint8_t { Float, Int, UInt, Bool };
 

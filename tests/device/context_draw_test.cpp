@@ -1,0 +1,144 @@
+// vgpu's device on its own: draws read back with ReadPixels. Expected colours are derived by
+// hand from GL 2.1 (pixel centres at half-integers, colours to 8 bits with ties to even).
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <gtest/gtest.h>
+
+#include <array>
+#include <vector>
+
+#include "vgpu/device.h"
+
+namespace vgpu {
+namespace {
+
+using RGBA = std::array<int, 4>;
+
+class ContextDraw : public ::testing::Test {
+ protected:
+  static constexpr int kW = 8, kH = 8;
+  void SetUp() override {
+    gl = createContext();
+    ASSERT_NE(gl, nullptr);
+    gl->createFramebuffer(kW, kH);
+    gl->ClearColor(0, 0, 0, 0);
+    gl->Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  }
+  RGBA pixel(int x, int y) {
+    uint8_t p[4] = {};
+    gl->ReadPixels(x, y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p);
+    return {p[0], p[1], p[2], p[3]};
+  }
+  // Triangles from 3-component positions through the fixed-function vertex array.
+  void drawTriangles(const std::vector<float>& xyz) {
+    gl->LegacyArrayPointer(GL_VERTEX_ARRAY, 3, GL_FLOAT, 0, xyz.data());
+    gl->EnableClientState(GL_VERTEX_ARRAY);
+    gl->DrawArrays(GL_TRIANGLES, 0, GLsizei(xyz.size() / 3));
+  }
+  void drawQuad(float z) { drawTriangles({-1, -1, z, 1, -1, z, 1, 1, z, -1, -1, z, 1, 1, z, -1, 1, z}); }
+  std::unique_ptr<GLApi> gl;
+};
+
+TEST_F(ContextDraw, ClearRoundsToEightBitsWithTiesToEven) {
+  gl->ClearColor(0.25f, 0.5f, 0.75f, 1.0f);
+  gl->Clear(GL_COLOR_BUFFER_BIT);
+  // 63.75 -> 64, 127.5 -> 128 (even), 191.25 -> 191
+  EXPECT_EQ(pixel(0, 0), (RGBA{64, 128, 191, 255}));
+  EXPECT_EQ(pixel(7, 7), (RGBA{64, 128, 191, 255}));
+}
+
+TEST_F(ContextDraw, FixedFunctionTriangleCoversPixelsByTheirCentres) {
+  gl->Color4f(1, 0, 0, 1);
+  drawTriangles({-1, -1, 0, 1, -1, 0, -1, 1, 0});  // the lower-left half: covers x + y + 1 < 8
+  EXPECT_EQ(pixel(0, 0), (RGBA{255, 0, 0, 255}));
+  EXPECT_EQ(pixel(2, 3), (RGBA{255, 0, 0, 255}));
+  EXPECT_EQ(pixel(6, 0), (RGBA{255, 0, 0, 255}));
+  EXPECT_EQ(pixel(4, 4), (RGBA{0, 0, 0, 0}));
+  EXPECT_EQ(pixel(7, 7), (RGBA{0, 0, 0, 0}));
+  EXPECT_EQ(gl->GetError(), GLenum(GL_NO_ERROR));
+}
+
+TEST_F(ContextDraw, DepthTestKeepsTheNearerSurface) {
+  gl->Enable(GL_DEPTH_TEST);
+  gl->DepthFunc(GL_LESS);
+  gl->Color4f(0, 1, 0, 1);
+  drawQuad(-0.5f);
+  gl->Color4f(1, 0, 0, 1);
+  drawQuad(0.5f);  // farther: rejected everywhere
+  EXPECT_EQ(pixel(3, 3), (RGBA{0, 255, 0, 255}));
+  GLfloat depth = -1;
+  gl->ReadPixels(3, 3, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &depth);
+  EXPECT_NEAR(depth, 0.25f, 1e-6f);  // z = -0.5 maps to (z + 1) / 2 in the default depth range
+  gl->DepthFunc(GL_GREATER);
+  gl->Color4f(0, 0, 1, 1);
+  drawQuad(0.5f);  // now farther wins
+  EXPECT_EQ(pixel(3, 3), (RGBA{0, 0, 255, 255}));
+}
+
+TEST_F(ContextDraw, ScissorLimitsClearAndDraw) {
+  gl->Enable(GL_SCISSOR_TEST);
+  gl->Scissor(0, 0, 4, 8);
+  gl->ClearColor(1, 1, 1, 1);
+  gl->Clear(GL_COLOR_BUFFER_BIT);
+  EXPECT_EQ(pixel(3, 5), (RGBA{255, 255, 255, 255}));
+  EXPECT_EQ(pixel(4, 5), (RGBA{0, 0, 0, 0}));
+  gl->Scissor(6, 0, 2, 8);
+  gl->Color4f(0, 0, 1, 1);
+  drawQuad(0);
+  EXPECT_EQ(pixel(7, 1), (RGBA{0, 0, 255, 255}));
+  EXPECT_EQ(pixel(5, 1), (RGBA{0, 0, 0, 0}));
+  EXPECT_EQ(pixel(1, 1), (RGBA{255, 255, 255, 255}));
+}
+
+TEST_F(ContextDraw, BlendingMixesSourceAndDestination) {
+  gl->ClearColor(0, 0, 1, 1);
+  gl->Clear(GL_COLOR_BUFFER_BIT);
+  gl->Enable(GL_BLEND);
+  gl->BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ZERO);
+  gl->Color4f(1, 0, 0, 0.5f);
+  drawQuad(0);
+  const RGBA p = pixel(2, 2);
+  // 0.5 * 255 of red over 0.5 * 255 of blue: 127.5 each, within one step of 8-bit blending.
+  EXPECT_NEAR(p[0], 128, 1);
+  EXPECT_EQ(p[1], 0);
+  EXPECT_NEAR(p[2], 128, 1);
+  EXPECT_EQ(p[3], 128);  // GL_ONE, GL_ZERO: the source alpha, 127.5 -> 128
+}
+
+TEST_F(ContextDraw, GlslProgramWritesItsUniform) {
+  GLuint vs = gl->CreateShader(GL_VERTEX_SHADER);
+  gl->ShaderSource(vs, {"void main() { gl_Position = gl_Vertex; }\n"});
+  gl->CompileShader(vs);
+  GLuint fs = gl->CreateShader(GL_FRAGMENT_SHADER);
+  gl->ShaderSource(fs, {"uniform vec4 c;\nvoid main() { gl_FragColor = c * 2.0; }\n"});
+  gl->CompileShader(fs);
+  GLuint p = gl->CreateProgram();
+  gl->AttachShader(p, vs);
+  gl->AttachShader(p, fs);
+  gl->LinkProgram(p);
+  gl->UseProgram(p);
+  const GLfloat c[4] = {0.1f, 0.2f, 0.3f, 0.5f};
+  gl->Uniformfv(gl->GetUniformLocation(p, "c"), 4, 1, c);
+  drawQuad(0);
+  // 0.2 * 255 = 51, 0.4 * 255 = 102, 0.6 * 255 = 153, 1.0 * 255 = 255
+  EXPECT_EQ(pixel(5, 2), (RGBA{51, 102, 153, 255}));
+  EXPECT_EQ(gl->GetError(), GLenum(GL_NO_ERROR));
+}
+
+TEST_F(ContextDraw, BadDrawsRecordErrorsAndDrawNothing) {
+  gl->Color4f(1, 1, 1, 1);
+  std::vector<float> tri = {-1, -1, 0, 1, -1, 0, -1, 1, 0};
+  gl->LegacyArrayPointer(GL_VERTEX_ARRAY, 3, GL_FLOAT, 0, tri.data());
+  gl->EnableClientState(GL_VERTEX_ARRAY);
+  gl->DrawArrays(0x1234, 0, 3);
+  EXPECT_EQ(gl->GetError(), GLenum(GL_INVALID_ENUM));
+  gl->DrawArrays(GL_TRIANGLES, 0, -3);
+  EXPECT_EQ(gl->GetError(), GLenum(GL_INVALID_VALUE));
+  EXPECT_EQ(pixel(0, 0), (RGBA{0, 0, 0, 0}));
+  uint8_t p[4];
+  gl->ReadPixels(0, 0, -1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p);
+  EXPECT_EQ(gl->GetError(), GLenum(GL_INVALID_VALUE));
+}
+
+}  // namespace
+}  // namespace vgpu
