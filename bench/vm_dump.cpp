@@ -1,5 +1,6 @@
-// Development aid: compiles a fragment/vertex shader file, prints its SPIR-V
-// and how many VM instructions one full batch executes.
+// Development aid: compiles a fragment/vertex shader file, prints its SPIR-V, the
+// VM bytecode it lowers to (handler names and source lines) and how many VM
+// instructions one full batch executes.
 //   vm_dump FILE [vert|frag]
 #include <cstdio>
 #include <fstream>
@@ -38,6 +39,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s\n", r.error.c_str());
     return 1;
   }
+  std::printf("%s", vgpu::vm::formatBytecode(*r.program).c_str());
   vgpu::vm::Executor ex(r.program);
   Counter cnt;
   auto res = ex.run(vgpu::vm::kAllLanes, 0, &cnt);

@@ -11,5 +11,5 @@ add_executable(vgpu
   run.cpp
 )
 set_target_properties(vgpu PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-target_link_libraries(vgpu PRIVATE vgpu_frontend vgpu_shader_test vgpu_debugger vgpu_tools)
+target_link_libraries(vgpu PRIVATE vgpu_frontend vgpu_vm vgpu_shader_test vgpu_debugger vgpu_tools)
 vgpu_target(vgpu)

@@ -1,5 +1,6 @@
-// vgpu compile FILE [FILE...] [--stage vert|frag] [-o OUT.spv] [--dis]
+// vgpu compile FILE [FILE...] [--stage vert|frag] [-o OUT.spv] [--dis] [--bytecode]
 #include <vgpu/frontend.h>
+#include <vgpu/vm.h>
 
 #include <cstdio>
 #include <cstring>
@@ -19,12 +20,13 @@ namespace fe = vgpu::frontend;
 namespace {
 
 const char* kUsage =
-    "usage: vgpu compile FILE [FILE...] [--stage vert|frag] [-o OUT.spv] [--dis] [--version N]\n"
+    "usage: vgpu compile FILE [FILE...] [--stage vert|frag] [-o OUT.spv] [--dis] [--bytecode] [--version N]\n"
     "  Compiles GLSL (1.10 by default, 1.20, ES 1.00, 1.30) to validated SPIR-V and prints the\n"
     "  interface. Files of one stage are compilation units of that stage; a vertex and a fragment\n"
     "  stage are also linked. The stage comes from the extension (.vert .vs .frag .fs) or --stage.\n"
     "  -o OUT.spv   write the SPIR-V binary (one stage only)\n"
     "  --dis        print the SPIR-V disassembly\n"
+    "  --bytecode   print the VM's lowered bytecode: handler names, operands, source lines\n"
     "  --version N  the #version assumed by sources that have none (default 110)\n";
 
 bool endsWith(const std::string& s, const char* suffix) {
@@ -91,7 +93,7 @@ void printInterface(const fe::Shader& sh, std::ostream& out) {
 int compile(int argc, char** argv) {
   std::vector<std::string> files;
   std::string stageArg, outPath;
-  bool dis = false;
+  bool dis = false, bytecode = false;
   int version = 110;
   Args args("compile", argc, argv, kUsage);
   while (args.next()) {
@@ -99,6 +101,7 @@ int compile(int argc, char** argv) {
     if (args.value("--stage", &stageArg) || args.value("-o", &outPath) || args.integer("--version", 100, &version))
       continue;
     if (args.is("--dis")) dis = true;
+    else if (args.is("--bytecode")) bytecode = true;
     else if (args.operand()) files.push_back(args.arg());
     else args.unknown();
   }
@@ -151,6 +154,16 @@ int compile(int argc, char** argv) {
               << sh.spirv.size() << " words of valid SPIR-V\n";
     printInterface(sh, std::cout);
     if (dis) std::cout << fe::disassemble(sh.spirv);
+    if (bytecode) {
+      // The frontend validated the module already.
+      vgpu::vm::LoadResult lr = vgpu::vm::Program::load(sh.spirv, {.validate = false});
+      if (!lr.ok()) {
+        std::fprintf(stderr, "%s: %s\n", units[s][0].name.c_str(), lr.error.c_str());
+        failed = true;
+        continue;
+      }
+      std::cout << vgpu::vm::formatBytecode(*lr.program);
+    }
     if (!outPath.empty()) {
       std::ofstream o(outPath, std::ios::binary);
       o.write(reinterpret_cast<const char*>(sh.spirv.data()), std::streamsize(sh.spirv.size() * 4));

@@ -33,8 +33,10 @@ add_library(vgpu_vm
   src/ops_composite.cpp
   src/ops_memory.cpp
   src/ops_glsl.cpp
+  src/ops_derivative.cpp
   src/ops_image.cpp
-  src/ops_sample.cpp
+  src/handlers.cpp
+  src/bytecode.cpp
   src/debug.cpp
 )
 target_include_directories(vgpu_vm PUBLIC include PRIVATE src ${VM_GEN})

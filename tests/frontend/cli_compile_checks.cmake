@@ -45,3 +45,21 @@ expect_usage_error("vgpu compile: -o needs a value" compile ${SRC}/shaders/norma
 expect_usage_error("vgpu run: one test file at a time" run a.shader_test b.shader_test)
 expect_usage_error("vgpu conformance: -j takes a whole number of at least 1, not '0'" conformance -j0)
 expect_usage_error("vgpu render: unknown option '--bogus'" render --bogus)
+
+# --bytecode prints the VM's lowered instructions: handler names, operands, source lines.
+execute_process(COMMAND ${VGPU} compile ${SRC}/shaders/normals.vert --bytecode RESULT_VARIABLE rc OUTPUT_VARIABLE out
+                ERROR_VARIABLE err TIMEOUT 60)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "vgpu compile --bytecode failed (${rc}): ${err}")
+endif()
+foreach(pattern
+    "normals\\.vert:4 +FAdd +%[0-9]+ = %[0-9]+, %[0-9]+, n=3 +; OpFAdd"
+    "normals\\.vert:4 +FClamp +%[0-9]+ = %[0-9]+, %[0-9]+, %[0-9]+, n=3 +; OpExtInst"
+    "normals\\.vert:5 +LoadUniform +%[0-9]+ = gl_ModelViewProjectionMatrix, off=0, n=16"
+    "normals\\.vert:5 +MatrixTimesVector +%[0-9]+ = %[0-9]+, %[0-9]+, n=4, rows=4"
+    "normals\\.vert:5 +StoreStatic +gl_Position, off=0, %[0-9]+, n=4"
+    "function main \\(entry point\\)")
+  if(NOT out MATCHES "${pattern}")
+    message(FATAL_ERROR "vgpu compile --bytecode: expected '${pattern}' in:\n${out}")
+  endif()
+endforeach()

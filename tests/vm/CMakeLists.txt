@@ -9,8 +9,11 @@ add_executable(vm_tests
   vm_diff_test.cpp
   vm_robust_test.cpp
   vm_layout_test.cpp
+  vm_table_test.cpp
 )
 target_link_libraries(vm_tests PRIVATE vgpu_vm vgpu_frontend GTest::gtest GTest::gtest_main)
+# The table test expands vm/src/handlers.def itself.
+target_include_directories(vm_tests PRIVATE ${CMAKE_SOURCE_DIR}/vm/src)
 vgpu_target(vm_tests)
 gtest_discover_tests(vm_tests)
 

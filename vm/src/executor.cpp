@@ -1,8 +1,7 @@
 // The interpreter loop: min-pending-block scheduling over structured control
 // flow with lane masks, calls with static frames, the instruction budget.
-// run<Debug> is instantiated twice so that the hook costs nothing when absent.
-#include <xmmintrin.h>
-
+// runFunction<Debug> and doCall<Debug> exist twice: without a hook the loop has no
+// per-instruction debugger check at all.
 #include <algorithm>
 
 #include "debug.h"
@@ -215,6 +214,7 @@ Executor::Executor(std::shared_ptr<const Program> program) : state_(std::make_un
   s.pendBits.assign(m.bitWords, 0);
   s.callStack.reserve(m.funcs.size() + 1);
   if (!m.initCode.empty()) {
+    FlushDenormals ftz;
     setMask(s, kAllLanes);
     for (const Insn& i : m.initCode) i.fn(s, i);
   }
@@ -272,24 +272,6 @@ void Executor::setEnvironment(Environment* env) { state_->s.env = env; }
 void Executor::setBudget(uint64_t limit) { state_->s.budget = limit; }
 void Executor::resetBudget() { state_->s.used = 0; }
 uint64_t Executor::budgetUsed() const { return state_->s.used; }
-
-namespace {
-
-// Denormal floats are flushed to zero while shaders run, as GPUs and Mesa's
-// llvmpipe do (GLSL allows it; piglit's underflow tests expect it). The
-// caller's floating-point mode is restored afterwards.
-class FlushDenormals {
- public:
-  FlushDenormals() : saved_(_mm_getcsr()) { _mm_setcsr(saved_ | 0x8040); }  // FTZ | DAZ
-  ~FlushDenormals() { _mm_setcsr(saved_); }
-  FlushDenormals(const FlushDenormals&) = delete;
-  FlushDenormals& operator=(const FlushDenormals&) = delete;
-
- private:
-  unsigned saved_;
-};
-
-}  // namespace
 
 RunResult Executor::run(LaneMask active, LaneMask helper, DebugHook* hook) {
   FlushDenormals ftz;

@@ -12,6 +12,9 @@
 #include <unordered_set>
 #include <vector>
 
+#include <xmmintrin.h>
+
+#include "handlers.h"
 #include "vgpu/vm.h"
 
 namespace vgpu::vm {
@@ -19,18 +22,30 @@ namespace vgpu::vm {
 constexpr uint32_t W = kLanes;
 constexpr uint32_t kNone = ~0u;
 
-struct State;
-struct Insn;
-using Handler = void (*)(State&, const Insn&);
-
 // One decoded instruction. d/a/b/c are register word offsets (slot * W) unless
-// a handler documents otherwise; n is the component count the handler loops over.
+// its handler's row in handlers.def says otherwise; n is the component count the
+// handler loops over.
 struct Insn {
-  Handler fn = nullptr;  // null: a call (executed by the interpreter loop itself)
+  Handler fn = nullptr;  // kDispatch[op]; null: a call (executed by the interpreter loop itself)
   uint32_t d = 0, a = 0, b = 0, c = 0;
   uint32_t n = 0;
   uint32_t aux = 0;      // index into Module::aux for operand lists
   uint32_t src = 0;      // index into Module::srcs
+  HandlerId op = HandlerId::None;
+};
+
+// Denormal floats are flushed to zero while shaders run, as GPUs and Mesa's
+// llvmpipe do (GLSL allows it; piglit's underflow tests expect it). The
+// caller's floating-point mode is restored afterwards.
+class FlushDenormals {
+ public:
+  FlushDenormals() : saved_(_mm_getcsr()) { _mm_setcsr(saved_ | 0x8040); }  // FTZ | DAZ
+  ~FlushDenormals() { _mm_setcsr(saved_); }
+  FlushDenormals(const FlushDenormals&) = delete;
+  FlushDenormals& operator=(const FlushDenormals&) = delete;
+
+ private:
+  unsigned saved_;
 };
 
 // Debug information of a decoded instruction.
@@ -220,6 +235,28 @@ inline void apply(State& s, T* __restrict d, uint32_t n, F f) {
   }
 }
 
+// Element-wise handlers: d = Op::f(a[k]), Op::f(a[k], b[k]), Op::f(a[k], b[k], c[k]).
+template <class D, class A, class Op>
+void unary(State& s, const Insn& i) {
+  const A* __restrict a = R<A>(s, i.a);
+  apply(s, R<D>(s, i.d), i.n, [&](uint32_t k) { return Op::f(a[k]); });
+}
+
+template <class D, class A, class B, class Op>
+void binary(State& s, const Insn& i) {
+  const A* __restrict a = R<A>(s, i.a);
+  const B* __restrict b = R<B>(s, i.b);
+  apply(s, R<D>(s, i.d), i.n, [&](uint32_t k) { return Op::f(a[k], b[k]); });
+}
+
+template <class T, class Op>
+void ternary(State& s, const Insn& i) {
+  const T* __restrict a = R<T>(s, i.a);
+  const T* __restrict b = R<T>(s, i.b);
+  const T* __restrict c = R<T>(s, i.c);
+  apply(s, R<T>(s, i.d), i.n, [&](uint32_t k) { return Op::f(a[k], b[k], c[k]); });
+}
+
 // Writes lane-uniform words u[0..n) to every lane of d's n components.
 inline void broadcastMasked(State& s, uint32_t* __restrict d, const uint32_t* __restrict u, uint32_t n) {
   for (uint32_t c = 0; c < n; c++) {
@@ -239,19 +276,18 @@ struct SpvInst {
   uint32_t n;         // word count
 };
 
-struct Lowerer;
-// Each family returns true when it handled the opcode.
-bool lowerArith(Lowerer& L, const SpvInst& in);
-bool lowerComposite(Lowerer& L, const SpvInst& in);
-bool lowerMemory(Lowerer& L, const SpvInst& in);
-bool lowerGlsl(Lowerer& L, const SpvInst& in);
-bool lowerImage(Lowerer& L, const SpvInst& in);
-bool lowerImageOps(Lowerer& L, const SpvInst& in);  // sampling, fetch, queries
+const char* opName(uint32_t op);
+const char* capabilityName(uint32_t cap);
+std::string glslName(uint32_t inst);
 
 struct Lowerer {
   Module& m;
   std::vector<Insn>* out;
   uint32_t curSrc = 0;
+  // The instruction being decoded or lowered and its source location (Module::locs),
+  // which every error names.
+  uint32_t curOp = 0;
+  uint32_t curLoc = 0;
   uint32_t glslSet = kNone;   // GLSL.std.450 import id
   std::vector<std::string> errors;
   std::vector<std::string> unsupported;
@@ -276,16 +312,18 @@ struct Lowerer {
   uint32_t r(uint32_t id) {
     uint32_t x = reg(id);
     if (x != kNone) return x;
-    error("error: id " + std::to_string(id) + " is used as a value but has none");
+    error("id " + std::to_string(id) + " is used as a value but has none");
     return 0;
   }
   // Scalar kind of a scalar/vector/matrix type.
   ScalarKind scalarKind(uint32_t typeIndex) const;
   uint32_t components(uint32_t typeIndex) const { return m.types[typeIndex].scalars; }
   bool constU32(uint32_t id, uint32_t& v) const;
-  void emit(Handler fn, uint32_t d, uint32_t a = 0, uint32_t b = 0, uint32_t c = 0, uint32_t n = 0, uint32_t aux = 0) {
+  void emit(HandlerId h, uint32_t d, uint32_t a = 0, uint32_t b = 0, uint32_t c = 0, uint32_t n = 0, uint32_t aux = 0) {
     Insn i;
-    i.fn = fn; i.d = d; i.a = a; i.b = b; i.c = c; i.n = n; i.aux = aux; i.src = curSrc;
+    i.op = h;
+    i.fn = kDispatch[uint32_t(h)];
+    i.d = d; i.a = a; i.b = b; i.c = c; i.n = n; i.aux = aux; i.src = curSrc;
     out->push_back(i);
   }
   uint32_t auxPush(std::initializer_list<uint32_t> v) {
@@ -299,13 +337,11 @@ struct Lowerer {
     m.regWords += n * W;
     return r;
   }
-  void error(const std::string& msg) { errors.push_back(msg); }
+  // Records "file:line: error: OpName: msg" (the location when known, the opcode when
+  // an instruction is being decoded).
+  void error(const std::string& msg);
   void unsupportedOp(const std::string& what);
 };
-
-const char* opName(uint32_t op);
-const char* capabilityName(uint32_t cap);
-std::string glslName(uint32_t inst);
 
 // Emits a load / store of n scalars through pointer id `ptr` (used by families
 // whose instructions take pointer operands: Modf, Frexp, InterpolateAt*).

@@ -38,6 +38,8 @@ bool capabilitySupported(uint32_t c) {
   }
 }
 
+// OpSpecConstantOp on scalar constants folds at load (array lengths may depend on
+// it) by running the instruction's own handler on one set of operands.
 bool foldSpecOp(const Lowerer& lw, const SpvInst& in, uint32_t& out) {
   const uint32_t* w = in.w;
   uint32_t a[3] = {0, 0, 0};
@@ -45,43 +47,26 @@ bool foldSpecOp(const Lowerer& lw, const SpvInst& in, uint32_t& out) {
   if (n > 3) return false;
   for (uint32_t k = 0; k < n; k++)
     if (!lw.constU32(w[4 + k], a[k])) return false;
-  int32_t x = int32_t(a[0]), y = int32_t(a[1]);
-  switch (spv::Op(w[3])) {
-    case spv::OpIAdd: out = a[0] + a[1]; return true;
-    case spv::OpISub: out = a[0] - a[1]; return true;
-    case spv::OpIMul: out = a[0] * a[1]; return true;
-    case spv::OpUDiv: out = a[1] ? a[0] / a[1] : 0; return true;
-    case spv::OpSDiv: out = y == 0 ? 0 : (y == -1 ? 0u - a[0] : uint32_t(x / y)); return true;
-    case spv::OpUMod: out = a[1] ? a[0] % a[1] : a[0]; return true;
-    case spv::OpSRem: out = y == 0 ? a[0] : (y == -1 ? 0 : uint32_t(x % y)); return true;
-    case spv::OpSNegate: out = 0u - a[0]; return true;
-    case spv::OpNot: out = ~a[0]; return true;
-    case spv::OpShiftLeftLogical: out = a[0] << (a[1] & 31); return true;
-    case spv::OpShiftRightLogical: out = a[0] >> (a[1] & 31); return true;
-    case spv::OpShiftRightArithmetic: out = uint32_t(x >> (a[1] & 31)); return true;
-    case spv::OpBitwiseAnd: out = a[0] & a[1]; return true;
-    case spv::OpBitwiseOr: out = a[0] | a[1]; return true;
-    case spv::OpBitwiseXor: out = a[0] ^ a[1]; return true;
-    case spv::OpLogicalAnd: out = (a[0] && a[1]) ? 1 : 0; return true;
-    case spv::OpLogicalOr: out = (a[0] || a[1]) ? 1 : 0; return true;
-    case spv::OpLogicalNot: out = a[0] ? 0 : 1; return true;
-    case spv::OpLogicalEqual: out = (!a[0] == !a[1]) ? 1 : 0; return true;
-    case spv::OpLogicalNotEqual: out = (!a[0] != !a[1]) ? 1 : 0; return true;
-    case spv::OpIEqual: out = a[0] == a[1]; return true;
-    case spv::OpINotEqual: out = a[0] != a[1]; return true;
-    case spv::OpSLessThan: out = x < y; return true;
-    case spv::OpSGreaterThan: out = x > y; return true;
-    case spv::OpSLessThanEqual: out = x <= y; return true;
-    case spv::OpSGreaterThanEqual: out = x >= y; return true;
-    case spv::OpULessThan: out = a[0] < a[1]; return true;
-    case spv::OpUGreaterThan: out = a[0] > a[1]; return true;
-    case spv::OpSelect: out = a[0] ? a[1] : a[2]; return true;
-    case spv::OpUConvert: case spv::OpSConvert: out = a[0]; return true;
-    default: return false;
-  }
+  Route r = spirvRoute(w[3]);
+  uint32_t need = r.lowering == Lowering::Un ? 1 : r.lowering == Lowering::Bin ? 2
+                : r.lowering == Lowering::Tern || r.lowering == Lowering::Select ? 3 : 0;
+  if (need == 0 || need != n || (r.family != Family::Arith && r.family != Family::Composite)) return false;
+  out = evalScalar(r.handler, a, n);
+  return true;
 }
 
 }  // namespace
+
+void Lowerer::error(const std::string& msg) {
+  std::string s;
+  if (curLoc && curLoc < m.locs.size() && m.locs[curLoc].line) {
+    const Loc& l = m.locs[curLoc];
+    s = (m.files[l.file].empty() ? "<shader>" : m.files[l.file]) + ":" + std::to_string(l.line) + ": ";
+  }
+  s += "error: ";
+  if (curOp) s += std::string(opName(curOp)) + ": ";
+  errors.push_back(s + msg);
+}
 
 void Lowerer::unsupportedOp(const std::string& what) {
   if (std::find(unsupported.begin(), unsupported.end(), what) == unsupported.end()) unsupported.push_back(what);
@@ -141,19 +126,19 @@ void Loader::flatten(uint32_t t, std::vector<ScalarKind>& out) const {
 
 bool Loader::parse(std::span<const uint32_t> words) {
   if (words.size() < 5 || words[0] != 0x07230203u) {
-    L->error("error: not a SPIR-V module (bad magic number)");
+    L->error("not a SPIR-V module (bad magic number)");
     return false;
   }
   uint32_t bound = words[3];
   if (bound > (1u << 22)) {
-    L->error("error: SPIR-V id bound too large");
+    L->error("SPIR-V id bound too large");
     return false;
   }
   mod->bound = bound;
   for (size_t i = 5; i < words.size();) {
     uint32_t n = words[i] >> 16, op = words[i] & 0xffff;
     if (n == 0 || i + n > words.size()) {
-      L->error("error: truncated SPIR-V instruction at word " + std::to_string(i));
+      L->error("truncated SPIR-V instruction at word " + std::to_string(i));
       return false;
     }
     insts.push_back({op, &words[i], n});
@@ -164,12 +149,13 @@ bool Loader::parse(std::span<const uint32_t> words) {
     bool hasRes = false, hasType = false;
     spv::HasResultAndType(spv::Op(in.op), &hasRes, &hasType);
     uint32_t need = 1 + (hasType ? 1 : 0) + (hasRes ? 1 : 0);
+    L->curOp = in.op;
     if (in.n < need) {
-      L->error(std::string("error: ") + opName(in.op) + " has too few operands");
+      L->error("too few operands");
       return false;
     }
     if ((hasType && in.w[1] >= bound) || (hasRes && in.w[hasType ? 2 : 1] >= bound)) {
-      L->error(std::string("error: ") + opName(in.op) + " has an id beyond the bound");
+      L->error("an id beyond the bound");
       return false;
     }
   }
@@ -243,7 +229,7 @@ void Loader::moduleLevel() {
   auto ti = [&](uint32_t id) -> uint32_t {
     uint32_t t = id < m.typeIndexOfId.size() ? m.typeIndexOfId[id] : kNone;
     if (t == kNone) {
-      lw.error("error: id " + std::to_string(id) + " is not a type");
+      lw.error("id " + std::to_string(id) + " is not a type");
       return 0;
     }
     return t;
@@ -253,6 +239,7 @@ void Loader::moduleLevel() {
   bool haveEntry = false;
   for (const SpvInst& in : insts) {
     const uint32_t* w = in.w;
+    lw.curOp = in.op;
     switch (spv::Op(in.op)) {
       case spv::OpCapability:
         if (in.n >= 2 && !capabilitySupported(w[1])) lw.unsupportedOp(std::string("Capability") + capabilityName(w[1]));
@@ -324,9 +311,9 @@ void Loader::moduleLevel() {
       }
       case spv::OpTypeArray: {
         uint32_t e = ti(w[2]), len = 0;
-        if (!lw.constU32(w[3], len) || len == 0) lw.error("error: array length is not a positive constant");
+        if (!lw.constU32(w[3], len) || len == 0) lw.error("array length is not a positive constant");
         uint64_t sc = uint64_t(len) * m.types[e].scalars;
-        if (sc > (1u << 20)) { lw.error("error: array too large"); sc = 0; len = 0; }
+        if (sc > (1u << 20)) { lw.error("array too large"); sc = 0; len = 0; }
         addType(w[1], {.kind = TypeInfo::Kind::Array, .element = e, .count = len, .scalars = uint32_t(sc)});
         break;
       }
@@ -385,14 +372,14 @@ void Loader::moduleLevel() {
         lw.constWords[w[2]] = {in.op == spv::OpConstantTrue || in.op == spv::OpSpecConstantTrue ? 1u : 0u};
         break;
       case spv::OpConstant: case spv::OpSpecConstant:
-        if (in.n < 4) { lw.error("error: OpConstant without a value"); break; }
+        if (in.n < 4) { lw.error("no value"); break; }
         lw.constWords[w[2]] = {w[3]};
         break;
       case spv::OpConstantComposite: case spv::OpSpecConstantComposite: {
         std::vector<uint32_t> v;
         for (uint32_t k = 3; k < in.n; k++) {
           auto it = lw.constWords.find(w[k]);
-          if (it == lw.constWords.end()) { lw.error("error: composite constant of a non-constant"); break; }
+          if (it == lw.constWords.end()) { lw.error("composite constant of a non-constant"); break; }
           v.insert(v.end(), it->second.begin(), it->second.end());
         }
         lw.constWords[w[2]] = std::move(v);
@@ -428,7 +415,8 @@ void Loader::moduleLevel() {
     spv::HasResultAndType(spv::Op(in.op), &hasRes, &hasType);
     if (hasRes && hasType && m.typeIndexOfId[w[1]] != kNone) m.typeOfId[w[2]] = m.typeIndexOfId[w[1]];
   }
-  if (!haveEntry) lw.error("error: the module has no Vertex or Fragment entry point");
+  lw.curOp = 0;
+  if (!haveEntry) lw.error("the module has no Vertex or Fragment entry point");
   for (auto& [id, words] : lw.constWords) {
     m.regOf[id] = m.regWords;
     m.consts.push_back({m.regWords, words});
@@ -447,6 +435,7 @@ void Loader::assignRegisters() {
   for (size_t i = 0; i < insts.size(); i++) {
     const SpvInst& in = insts[i];
     const uint32_t* w = in.w;
+    L->curOp = in.op;
     switch (spv::Op(in.op)) {
       case spv::OpFunction:
         funcs.push_back({});
@@ -498,7 +487,7 @@ void Loader::assignRegisters() {
       if (in.op == spv::OpVariable) {
         Storage st;
         if (!storageOf(w[3], st) || st != Storage::Function) {
-          L->error("error: a function-scope OpVariable must have Function storage");
+          L->error("a function-scope variable must have Function storage");
           continue;
         }
         uint32_t v = newVariable(id, w[1], st, int(funcs.size() - 1));

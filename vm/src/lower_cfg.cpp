@@ -18,9 +18,8 @@ struct PhiInfo {
   std::vector<std::pair<uint32_t, uint32_t>> in;  // (value id, predecessor label)
 };
 
-bool lowerAny(Lowerer& L, const SpvInst& in) {
-  return lowerArith(L, in) || lowerComposite(L, in) || lowerMemory(L, in) || lowerGlsl(L, in) || lowerImage(L, in);
-}
+// Straight-line instructions go through their handlers.def route.
+bool lowerStraight(Lowerer& L, const SpvInst& in) { return lowerRouted(L, in, spirvRoute(in.op)); }
 
 }  // namespace
 
@@ -39,11 +38,14 @@ void Loader::lowerFunctions() {
     m.regWords += (t == kNone ? 1 : std::max(1u, m.types[t].scalars)) * W;
     L->out = &m.initCode;
     L->curSrc = uint32_t(m.srcs.size());
+    L->curOp = in.w[3];
+    L->curLoc = 0;
     m.srcs.push_back({in.w[3], in.w[2], 0});
-    if (!lowerAny(*L, {in.w[3], sw.data(), uint32_t(sw.size())}))
+    if (!lowerStraight(*L, {in.w[3], sw.data(), uint32_t(sw.size())}))
       L->unsupportedOp(std::string(opName(in.w[3])) + " in OpSpecConstantOp");
   }
   L->out = &m.code;
+  L->curOp = 0;
   m.funcs.resize(funcs.size());
   m.funcInfo.resize(funcs.size());
   for (uint32_t fi = 0; fi < funcs.size(); fi++) {
@@ -54,13 +56,14 @@ void Loader::lowerFunctions() {
   }
   for (uint32_t fi = 0; fi < funcs.size(); fi++) lowerFunction(fi);
   m.entry = entryId < m.funcOfId.size() ? m.funcOfId[entryId] : -1;
+  L->curOp = 0;
+  L->curLoc = 0;
   if (m.entry < 0) {
-    L->error("error: the entry point is not a function of the module");
+    L->error("the entry point is not a function of the module");
     return;
   }
   // Shaders cannot recurse; the executor relies on it (static frames).
   std::vector<std::vector<uint32_t>> callees(funcs.size());
-  for (const CallInfo& c : m.calls) (void)c;
   for (uint32_t fi = 0; fi < funcs.size(); fi++) {
     const Function& F = m.funcs[fi];
     for (uint32_t b = F.blockBegin; b < F.blockEnd; b++)
@@ -79,7 +82,7 @@ void Loader::lowerFunctions() {
   };
   for (uint32_t f = 0; f < funcs.size() && !cycle; f++)
     if (!color[f]) visit(f);
-  if (cycle) L->error("error: recursive function calls are not allowed in shaders");
+  if (cycle) L->error("recursive function calls are not allowed in shaders");
   for (Function& F : m.funcs) {
     F.pendBase = m.pendWords;
     m.pendWords += F.blockEnd - F.blockBegin;
@@ -147,7 +150,10 @@ void Loader::lowerFunction(uint32_t fi) {
       const SpvInst& in = insts[i];
       if (in.op != spv::OpPhi) continue;
       PhiInfo p{m.regOf[in.w[2]], m.types[m.typeOfId[in.w[2]]].scalars, {}};
-      if (p.dst == kNone) { L->unsupportedOp("OpPhi of pointers"); continue; }
+      if (p.dst == kNone) {
+        L->unsupportedOp("OpPhi of pointers");
+        continue;
+      }
       for (uint32_t k = 3; k + 1 < in.n; k += 2) p.in.push_back({in.w[k], in.w[k + 1]});
       phis[rb.label].push_back(std::move(p));
     }
@@ -155,7 +161,7 @@ void Loader::lowerFunction(uint32_t fi) {
     Edge e;
     auto it = index.find(to);
     if (it == index.end()) {
-      L->error("error: branch to a label outside the function");
+      L->error("branch to a label outside the function");
       return 0;
     }
     e.target = it->second;
@@ -165,7 +171,7 @@ void Loader::lowerFunction(uint32_t fi) {
       for (auto [val, pred] : p.in)
         if (pred == from) {
           uint32_t src = m.regOf[val];
-          if (src == kNone) { L->error("error: OpPhi operand without a value"); continue; }
+          if (src == kNone) { L->error("an OpPhi operand has no value"); continue; }
           for (const PhiInfo& q : ps) if (q.dst == src) e.viaTemp = true;
           m.phiCopies.push_back({p.dst, src, p.n});
         }
@@ -205,8 +211,10 @@ void Loader::lowerFunction(uint32_t fi) {
     L->fwd.clear();
     m.blocks[bi].first = uint32_t(m.code.size());
     uint32_t loc = 0;
+    L->curOp = spv::OpLabel;
+    L->curLoc = 0;
     if (rb.end == 0) {
-      L->error("error: a block without a terminator");
+      L->error("a block without a terminator");
       return;
     }
     for (size_t i = rb.begin; i < rb.end; i++) {
@@ -242,16 +250,18 @@ void Loader::lowerFunction(uint32_t fi) {
       bool hasRes = false, hasType = false;
       spv::HasResultAndType(spv::Op(in.op), &hasRes, &hasType);
       L->curSrc = uint32_t(m.srcs.size());
+      L->curOp = in.op;
+      L->curLoc = loc;
       m.srcs.push_back({in.op, hasRes ? w[hasType ? 2 : 1] : 0, loc});
       if (in.op == spv::OpFunctionCall) {
         int32_t callee = in.n >= 4 ? m.funcOfId[w[3]] : -1;
-        if (callee < 0) { L->error("error: OpFunctionCall of a non-function"); continue; }
+        if (callee < 0) { L->error("the callee is not a function"); continue; }
         CallInfo ci;
         ci.function = uint32_t(callee);
         ci.result = m.regOf[w[2]];
         ci.resultN = ci.result == kNone ? 0 : m.types[m.typeOfId[w[2]]].scalars;
         const RawFunc& g = funcs[callee];
-        if (g.params.size() != in.n - 4) { L->error("error: OpFunctionCall argument count mismatch"); continue; }
+        if (g.params.size() != in.n - 4) { L->error("the argument count does not match the callee"); continue; }
         for (uint32_t a = 0; a < g.params.size(); a++) {
           CallInfo::Arg arg{};
           uint32_t pid = g.params[a], aid = w[4 + a];
@@ -261,12 +271,12 @@ void Loader::lowerFunction(uint32_t fi) {
             arg.ptr = aid;
             arg.paramSlot = uint32_t(pp.var);
             arg.paramReg = pp.offReg;
-            if (m.ptrs[aid].var < 0) { L->error("error: pointer argument of unknown origin"); continue; }
+            if (m.ptrs[aid].var < 0) { L->error("pointer argument of unknown origin"); continue; }
           } else {
             arg.src = m.regOf[aid];
             arg.paramReg = m.regOf[pid];
             arg.n = m.types[m.typeOfId[pid]].scalars;
-            if (arg.src == kNone || arg.paramReg == kNone) { L->error("error: call argument without a value"); continue; }
+            if (arg.src == kNone || arg.paramReg == kNone) { L->error("call argument without a value"); continue; }
           }
           ci.args.push_back(arg);
         }
@@ -279,11 +289,13 @@ void Loader::lowerFunction(uint32_t fi) {
         L->fwd.clear();  // the callee may write any variable
         continue;
       }
-      if (!lowerAny(*L, in)) L->unsupportedOp(opName(in.op));
+      if (!lowerStraight(*L, in)) L->unsupportedOp(opName(in.op));
     }
     Block& B = m.blocks[bi];
     B.count = uint32_t(m.code.size()) - B.first;
     const SpvInst& t = insts[rb.end];
+    L->curOp = t.op;
+    L->curLoc = loc;
     B.src = uint32_t(m.srcs.size());
     m.srcs.push_back({t.op, 0, loc});
     switch (spv::Op(t.op)) {
@@ -291,14 +303,14 @@ void Loader::lowerFunction(uint32_t fi) {
       case spv::OpBranchConditional:
         B.term = Term::Cond;
         B.cond = m.regOf[t.w[1]];
-        if (B.cond == kNone) L->error("error: OpBranchConditional condition has no value");
+        if (B.cond == kNone) L->error("the condition has no value");
         B.edges[0] = makeEdge(rb.label, t.w[2]);
         B.edges[1] = makeEdge(rb.label, t.w[3]);
         break;
       case spv::OpSwitch: {
         B.term = Term::Switch;
         B.cond = m.regOf[t.w[1]];
-        if (B.cond == kNone) L->error("error: OpSwitch selector has no value");
+        if (B.cond == kNone) L->error("the selector has no value");
         B.edges[0] = makeEdge(rb.label, t.w[2]);
         B.caseBegin = uint32_t(m.cases.size());
         for (uint32_t c = 3; c + 1 < t.n; c += 2) m.cases.push_back({t.w[c], makeEdge(rb.label, t.w[c + 1])});
@@ -309,7 +321,7 @@ void Loader::lowerFunction(uint32_t fi) {
       case spv::OpReturnValue:
         B.term = Term::ReturnValue;
         B.cond = m.regOf[t.w[1]];
-        if (B.cond == kNone || F.retReg == kNone) L->error("error: OpReturnValue without a value");
+        if (B.cond == kNone || F.retReg == kNone) L->error("no value to return");
         break;
       case spv::OpKill: case spv::OpTerminateInvocation: B.term = Term::Kill; m.usesDiscard = true; break;
       default: B.term = Term::Unreachable; break;

@@ -1,7 +1,5 @@
-// Arithmetic, comparison, logical, conversion and bit instructions: element-wise
-// handlers over n*W lanes, specialised by scalar type at load.
-#include <spirv/unified1/spirv.hpp>
-
+// The Arith family (handlers.def): arithmetic, comparison, logical, conversion and
+// bit instructions, element-wise over n*W lanes and specialised by scalar type.
 #include <cmath>
 #include <limits>
 
@@ -22,25 +20,12 @@ inline u32 bitReverse(u32 x) {
   return (x >> 16) | (x << 16);
 }
 
-template <class D, class A, class B, class Op>
-void hBin(State& s, const Insn& i) {
-  const A* __restrict a = R<A>(s, i.a);
-  const B* __restrict b = R<B>(s, i.b);
-  apply(s, R<D>(s, i.d), i.n, [&](u32 k) { return Op::f(a[k], b[k]); });
-}
-
-// Second operand is a scalar per lane (OpVectorTimesScalar, OpMatrixTimesScalar).
+// Second operand is one component for all n (OpVectorTimesScalar, OpMatrixTimesScalar).
 template <class T, class Op>
-void hBinScalar(State& s, const Insn& i) {
+void timesScalar(State& s, const Insn& i) {
   const T* __restrict a = R<T>(s, i.a);
   const T* __restrict b = R<T>(s, i.b);
   apply(s, R<T>(s, i.d), i.n, [&](u32 k, u32 l) { return Op::f(a[k], b[l]); });
-}
-
-template <class D, class A, class Op>
-void hUn(State& s, const Insn& i) {
-  const A* __restrict a = R<A>(s, i.a);
-  apply(s, R<D>(s, i.d), i.n, [&](u32 k) { return Op::f(a[k]); });
 }
 
 // Element-wise select; c = 1 component broadcasts the condition.
@@ -133,7 +118,6 @@ OP1(IsInf, u32, float, u32(std::isinf(x)))
 OP1(IsFinite, u32, float, u32(std::isfinite(x)))
 OP1(IsNormal, u32, float, u32(std::isnormal(x)))
 OP1(SignBit, u32, float, u32(std::signbit(x)))
-OP1(Copy, u32, u32, x)
 OP1(SToF, float, i32, float(x))
 OP1(UToF, float, u32, float(x))
 OP1(BitCount, u32, u32, u32(std::popcount(x)))
@@ -177,7 +161,7 @@ void hBitFieldInsert(State& s, const Insn& i) {
   const u32* cnts = R<u32>(s, s.m->aux[i.aux]);
   apply(s, R<u32>(s, i.d), i.n, [&](u32 k, u32 l) {
     u32 o = offs[l] & 31, c = cnts[l];
-    if (c == 0 || o + c > 32) return c == 0 ? base[k] : base[k];
+    if (c == 0 || o + c > 32) return base[k];
     u32 mask = (c == 32 ? ~0u : ((1u << c) - 1)) << o;
     return (base[k] & ~mask) | ((ins[k] << o) & mask);
   });
@@ -218,110 +202,94 @@ void hExtended(State& s, const Insn& i) {
 
 }  // namespace
 
-bool lowerArith(Lowerer& L, const SpvInst& in) {
+VGPU_RUN(FAdd, binary<float, float, float, FAdd>)
+VGPU_RUN(FSub, binary<float, float, float, FSub>)
+VGPU_RUN(FMul, binary<float, float, float, FMul>)
+VGPU_RUN(FDiv, binary<float, float, float, FDiv>)
+VGPU_RUN(FRem, binary<float, float, float, FRem>)
+VGPU_RUN(FMod, binary<float, float, float, FMod>)
+VGPU_RUN(FNegate, unary<float, float, FNeg>)
+VGPU_RUN(IAdd, binary<u32, u32, u32, IAdd>)
+VGPU_RUN(ISub, binary<u32, u32, u32, ISub>)
+VGPU_RUN(IMul, binary<u32, u32, u32, IMul>)
+VGPU_RUN(UDiv, binary<u32, u32, u32, UDiv>)
+VGPU_RUN(UMod, binary<u32, u32, u32, UMod>)
+VGPU_RUN(SDiv, binary<i32, i32, i32, SDiv>)
+VGPU_RUN(SRem, binary<i32, i32, i32, SRem>)
+VGPU_RUN(SMod, binary<i32, i32, i32, SMod>)
+VGPU_RUN(SNegate, unary<u32, u32, SNeg>)
+VGPU_RUN(VectorTimesScalar, timesScalar<float, FMul>)
+VGPU_RUN(ShiftLeft, binary<u32, u32, u32, Shl>)
+VGPU_RUN(ShiftRight, binary<u32, u32, u32, Shr>)
+VGPU_RUN(ShiftRightArith, binary<i32, i32, i32, Sar>)
+VGPU_RUN(BitAnd, binary<u32, u32, u32, And>)
+VGPU_RUN(BitOr, binary<u32, u32, u32, Or>)
+VGPU_RUN(BitXor, binary<u32, u32, u32, Xor>)
+VGPU_RUN(BitNot, unary<u32, u32, BNot>)
+VGPU_RUN(BitCount, unary<u32, u32, BitCount>)
+VGPU_RUN(BitReverse, unary<u32, u32, BitRev>)
+VGPU_RUN(LogicalAnd, binary<u32, u32, u32, LAnd>)
+VGPU_RUN(LogicalOr, binary<u32, u32, u32, LOr>)
+VGPU_RUN(LogicalEqual, binary<u32, u32, u32, LEq>)
+VGPU_RUN(LogicalNotEqual, binary<u32, u32, u32, LNe>)
+VGPU_RUN(LogicalNot, unary<u32, u32, LNot>)
+VGPU_RUN(IEqual, binary<u32, u32, u32, IEq>)
+VGPU_RUN(INotEqual, binary<u32, u32, u32, INe>)
+VGPU_RUN(UGreater, binary<u32, u32, u32, UGt>)
+VGPU_RUN(UGreaterEqual, binary<u32, u32, u32, UGe>)
+VGPU_RUN(ULess, binary<u32, u32, u32, ULt>)
+VGPU_RUN(ULessEqual, binary<u32, u32, u32, ULe>)
+VGPU_RUN(SGreater, binary<u32, i32, i32, SGt>)
+VGPU_RUN(SGreaterEqual, binary<u32, i32, i32, SGe>)
+VGPU_RUN(SLess, binary<u32, i32, i32, SLt>)
+VGPU_RUN(SLessEqual, binary<u32, i32, i32, SLe>)
+VGPU_RUN(FOrdEqual, binary<u32, float, float, FOEq>)
+VGPU_RUN(FOrdNotEqual, binary<u32, float, float, FONe>)
+VGPU_RUN(FOrdLess, binary<u32, float, float, FOLt>)
+VGPU_RUN(FOrdGreater, binary<u32, float, float, FOGt>)
+VGPU_RUN(FOrdLessEqual, binary<u32, float, float, FOLe>)
+VGPU_RUN(FOrdGreaterEqual, binary<u32, float, float, FOGe>)
+VGPU_RUN(FUnordEqual, binary<u32, float, float, FUEq>)
+VGPU_RUN(FUnordNotEqual, binary<u32, float, float, FUNe>)
+VGPU_RUN(FUnordLess, binary<u32, float, float, FULt>)
+VGPU_RUN(FUnordGreater, binary<u32, float, float, FUGt>)
+VGPU_RUN(FUnordLessEqual, binary<u32, float, float, FULe>)
+VGPU_RUN(FUnordGreaterEqual, binary<u32, float, float, FUGe>)
+VGPU_RUN(Ordered, binary<u32, float, float, FOrd>)
+VGPU_RUN(Unordered, binary<u32, float, float, FUnord>)
+VGPU_RUN(IsNan, unary<u32, float, IsNan>)
+VGPU_RUN(IsInf, unary<u32, float, IsInf>)
+VGPU_RUN(IsFinite, unary<u32, float, IsFinite>)
+VGPU_RUN(IsNormal, unary<u32, float, IsNormal>)
+VGPU_RUN(SignBitSet, unary<u32, float, SignBit>)
+VGPU_RUN(ConvertFToS, unary<i32, float, FToS>)
+VGPU_RUN(ConvertFToU, unary<u32, float, FToU>)
+VGPU_RUN(ConvertSToF, unary<float, i32, SToF>)
+VGPU_RUN(ConvertUToF, unary<float, u32, UToF>)
+VGPU_RUN(QuantizeToF16, unary<float, float, QuantizeF16>)
+VGPU_RUN(Select, hSelect<false>)
+VGPU_RUN(SelectScalar, hSelect<true>)
+VGPU_RUN(Any, hAnyAll<false>)
+VGPU_RUN(All, hAnyAll<true>)
+VGPU_RUN(BitFieldInsert, hBitFieldInsert)
+VGPU_RUN(BitFieldSExtract, hBitFieldExtract<true>)
+VGPU_RUN(BitFieldUExtract, hBitFieldExtract<false>)
+VGPU_RUN(IAddCarry, hExtended<0>)
+VGPU_RUN(ISubBorrow, hExtended<1>)
+VGPU_RUN(UMulExtended, hExtended<2>)
+VGPU_RUN(SMulExtended, hExtended<3>)
+
+bool lowerSelect(Lowerer& L, const SpvInst& in, HandlerId) {
   const uint32_t* w = in.w;
-  using namespace spv;
-  auto res = [&]() { return L.r(w[2]); };
-  auto n = [&]() { return L.typeOfId(w[2]).scalars; };
-  auto bin = [&](Handler h) {
-    L.emit(h, res(), L.r(w[3]), L.r(w[4]), 0, n());
-    return true;
-  };
-  auto un = [&](Handler h) {
-    L.emit(h, res(), L.r(w[3]), 0, 0, n());
-    return true;
-  };
-  switch (Op(in.op)) {
-    case OpFAdd: return bin(hBin<float, float, float, FAdd>);
-    case OpFSub: return bin(hBin<float, float, float, FSub>);
-    case OpFMul: return bin(hBin<float, float, float, FMul>);
-    case OpFDiv: return bin(hBin<float, float, float, FDiv>);
-    case OpFRem: return bin(hBin<float, float, float, FRem>);
-    case OpFMod: return bin(hBin<float, float, float, FMod>);
-    case OpFNegate: return un(hUn<float, float, FNeg>);
-    case OpIAdd: return bin(hBin<u32, u32, u32, IAdd>);
-    case OpISub: return bin(hBin<u32, u32, u32, ISub>);
-    case OpIMul: return bin(hBin<u32, u32, u32, IMul>);
-    case OpUDiv: return bin(hBin<u32, u32, u32, UDiv>);
-    case OpUMod: return bin(hBin<u32, u32, u32, UMod>);
-    case OpSDiv: return bin(hBin<i32, i32, i32, SDiv>);
-    case OpSRem: return bin(hBin<i32, i32, i32, SRem>);
-    case OpSMod: return bin(hBin<i32, i32, i32, SMod>);
-    case OpSNegate: return un(hUn<u32, u32, SNeg>);
-    case OpVectorTimesScalar: case OpMatrixTimesScalar: return bin(hBinScalar<float, FMul>);
-    case OpShiftLeftLogical: return bin(hBin<u32, u32, u32, Shl>);
-    case OpShiftRightLogical: return bin(hBin<u32, u32, u32, Shr>);
-    case OpShiftRightArithmetic: return bin(hBin<i32, i32, i32, Sar>);
-    case OpBitwiseAnd: return bin(hBin<u32, u32, u32, And>);
-    case OpBitwiseOr: return bin(hBin<u32, u32, u32, Or>);
-    case OpBitwiseXor: return bin(hBin<u32, u32, u32, Xor>);
-    case OpNot: return un(hUn<u32, u32, BNot>);
-    case OpBitCount: return un(hUn<u32, u32, BitCount>);
-    case OpBitReverse: return un(hUn<u32, u32, BitRev>);
-    case OpLogicalAnd: return bin(hBin<u32, u32, u32, LAnd>);
-    case OpLogicalOr: return bin(hBin<u32, u32, u32, LOr>);
-    case OpLogicalEqual: return bin(hBin<u32, u32, u32, LEq>);
-    case OpLogicalNotEqual: return bin(hBin<u32, u32, u32, LNe>);
-    case OpLogicalNot: return un(hUn<u32, u32, LNot>);
-    case OpIEqual: return bin(hBin<u32, u32, u32, IEq>);
-    case OpINotEqual: return bin(hBin<u32, u32, u32, INe>);
-    case OpUGreaterThan: return bin(hBin<u32, u32, u32, UGt>);
-    case OpUGreaterThanEqual: return bin(hBin<u32, u32, u32, UGe>);
-    case OpULessThan: return bin(hBin<u32, u32, u32, ULt>);
-    case OpULessThanEqual: return bin(hBin<u32, u32, u32, ULe>);
-    case OpSGreaterThan: return bin(hBin<u32, i32, i32, SGt>);
-    case OpSGreaterThanEqual: return bin(hBin<u32, i32, i32, SGe>);
-    case OpSLessThan: return bin(hBin<u32, i32, i32, SLt>);
-    case OpSLessThanEqual: return bin(hBin<u32, i32, i32, SLe>);
-    case OpFOrdEqual: return bin(hBin<u32, float, float, FOEq>);
-    case OpFOrdNotEqual: return bin(hBin<u32, float, float, FONe>);
-    case OpFOrdLessThan: return bin(hBin<u32, float, float, FOLt>);
-    case OpFOrdGreaterThan: return bin(hBin<u32, float, float, FOGt>);
-    case OpFOrdLessThanEqual: return bin(hBin<u32, float, float, FOLe>);
-    case OpFOrdGreaterThanEqual: return bin(hBin<u32, float, float, FOGe>);
-    case OpFUnordEqual: return bin(hBin<u32, float, float, FUEq>);
-    case OpFUnordNotEqual: return bin(hBin<u32, float, float, FUNe>);
-    case OpFUnordLessThan: return bin(hBin<u32, float, float, FULt>);
-    case OpFUnordGreaterThan: return bin(hBin<u32, float, float, FUGt>);
-    case OpFUnordLessThanEqual: return bin(hBin<u32, float, float, FULe>);
-    case OpFUnordGreaterThanEqual: return bin(hBin<u32, float, float, FUGe>);
-    case OpOrdered: return bin(hBin<u32, float, float, FOrd>);
-    case OpUnordered: return bin(hBin<u32, float, float, FUnord>);
-    case OpIsNan: return un(hUn<u32, float, IsNan>);
-    case OpIsInf: return un(hUn<u32, float, IsInf>);
-    case OpIsFinite: return un(hUn<u32, float, IsFinite>);
-    case OpIsNormal: return un(hUn<u32, float, IsNormal>);
-    case OpSignBitSet: return un(hUn<u32, float, SignBit>);
-    case OpConvertFToS: return un(hUn<i32, float, FToS>);
-    case OpConvertFToU: return un(hUn<u32, float, FToU>);
-    case OpConvertSToF: return un(hUn<float, i32, SToF>);
-    case OpConvertUToF: return un(hUn<float, u32, UToF>);
-    case OpUConvert: case OpSConvert: case OpFConvert: case OpBitcast: case OpCopyObject: case OpCopyLogical:
-      return un(hUn<u32, u32, Copy>);
-    case OpQuantizeToF16: return un(hUn<float, float, QuantizeF16>);
-    case OpSelect: {
-      uint32_t cn = L.typeOfId(w[3]).scalars;
-      L.emit(cn == 1 && n() > 1 ? hSelect<true> : hSelect<false>, res(), L.r(w[3]), L.r(w[4]), L.r(w[5]), n());
-      return true;
-    }
-    case OpAny: case OpAll:
-      L.emit(in.op == OpAll ? hAnyAll<true> : hAnyAll<false>, res(), L.r(w[3]), 0, 0, L.typeOfId(w[3]).scalars);
-      return true;
-    case OpBitFieldInsert:
-      L.emit(hBitFieldInsert, res(), L.r(w[3]), L.r(w[4]), L.r(w[5]), n(), L.auxPush({L.r(w[6])}));
-      return true;
-    case OpBitFieldSExtract: case OpBitFieldUExtract:
-      L.emit(in.op == OpBitFieldSExtract ? hBitFieldExtract<true> : hBitFieldExtract<false>, res(), L.r(w[3]),
-             L.r(w[4]), L.r(w[5]), n());
-      return true;
-    case OpIAddCarry: case OpISubBorrow: case OpUMulExtended: case OpSMulExtended: {
-      Handler h = in.op == OpIAddCarry ? hExtended<0> : in.op == OpISubBorrow ? hExtended<1>
-                : in.op == OpUMulExtended ? hExtended<2> : hExtended<3>;
-      L.emit(h, res(), L.r(w[3]), L.r(w[4]), 0, L.typeOfId(w[3]).scalars);
-      return true;
-    }
-    default: return false;
-  }
+  uint32_t n = L.typeOfId(w[2]).scalars, cn = L.typeOfId(w[3]).scalars;
+  L.emit(cn == 1 && n > 1 ? HandlerId::SelectScalar : HandlerId::Select, L.r(w[2]), L.r(w[3]), L.r(w[4]), L.r(w[5]), n);
+  return true;
+}
+
+bool lowerBitFieldInsert(Lowerer& L, const SpvInst& in, HandlerId h) {
+  const uint32_t* w = in.w;
+  L.emit(h, L.r(w[2]), L.r(w[3]), L.r(w[4]), L.r(w[5]), L.typeOfId(w[2]).scalars, L.auxPush({L.r(w[6])}));
+  return true;
 }
 
 }  // namespace vgpu::vm

@@ -1,7 +1,5 @@
-// Composite and matrix instructions: construct/extract/insert/shuffle over the
+// The Composite family (handlers.def): construct/extract/insert/shuffle over the
 // flattened component layout, dynamic vector indexing (clamped), matrix products.
-#include <spirv/unified1/spirv.hpp>
-
 #include "internal.h"
 
 namespace vgpu::vm {
@@ -112,113 +110,123 @@ bool walkLiterals(Lowerer& L, uint32_t type, const uint32_t* idx, uint32_t count
   return true;
 }
 
+// Pieces (register, components) of a result, adjacent ones merged: one piece is a
+// Copy, more a Construct.
+void emitPieces(Lowerer& L, uint32_t d, const std::vector<uint32_t>& pieces) {
+  if (pieces.size() == 2) {
+    L.emit(HandlerId::Copy, d, pieces[0], 0, 0, pieces[1]);
+    return;
+  }
+  uint32_t at = uint32_t(L.m.aux.size());
+  L.m.aux.push_back(uint32_t(pieces.size() / 2));
+  L.m.aux.insert(L.m.aux.end(), pieces.begin(), pieces.end());
+  L.emit(HandlerId::Construct, d, 0, 0, 0, 0, at);
+}
+
+void addPiece(std::vector<uint32_t>& pieces, uint32_t src, uint32_t n) {
+  if (!pieces.empty() && pieces[pieces.size() - 2] + pieces.back() * W == src) pieces.back() += n;
+  else { pieces.push_back(src); pieces.push_back(n); }
+}
+
 }  // namespace
 
-bool lowerComposite(Lowerer& L, const SpvInst& in) {
+VGPU_RUN(Copy, hCopy)
+VGPU_RUN(Construct, hConstruct)
+VGPU_RUN(Insert, hInsert)
+VGPU_RUN(ExtractDynamic, hExtractDyn)
+VGPU_RUN(InsertDynamic, hInsertDyn)
+VGPU_RUN(Transpose, hTranspose)
+VGPU_RUN(Dot, hDot)
+VGPU_RUN(MatrixTimesVector, hMxV)
+VGPU_RUN(VectorTimesMatrix, hVxM)
+VGPU_RUN(MatrixTimesMatrix, hMxM)
+VGPU_RUN(OuterProduct, hOuter)
+
+bool lowerConstruct(Lowerer& L, const SpvInst& in, HandlerId) {
   const uint32_t* w = in.w;
-  using namespace spv;
-  switch (Op(in.op)) {
-    case OpCompositeConstruct: {
-      // glslang spells GLSL 1.10's vec4 shadow*() as the scalar comparison repeated four
-      // times; the comparison's register has the texel GL's depth texture mode gives.
-      if (in.n == 7 && w[3] == w[4] && w[3] == w[5] && w[3] == w[6] && L.m.shadowTexel.count(w[3]) &&
-          L.typeOfId(w[2]).scalars == 4) {
-        L.emit(hCopy, L.r(w[2]), L.r(w[3]), 0, 0, 4);
-        return true;
-      }
-      std::vector<uint32_t> pieces;
-      for (uint32_t k = 3; k < in.n; k++) {
-        uint32_t src = L.r(w[k]), n = L.typeOfId(w[k]).scalars;
-        if (!pieces.empty() && pieces[pieces.size() - 2] + pieces.back() * W == src) pieces.back() += n;
-        else { pieces.push_back(src); pieces.push_back(n); }
-      }
-      if (pieces.size() == 2) {
-        L.emit(hCopy, L.r(w[2]), pieces[0], 0, 0, pieces[1]);
-        return true;
-      }
-      uint32_t at = uint32_t(L.m.aux.size());
-      L.m.aux.push_back(uint32_t(pieces.size() / 2));
-      L.m.aux.insert(L.m.aux.end(), pieces.begin(), pieces.end());
-      L.emit(hConstruct, L.r(w[2]), 0, 0, 0, 0, at);
-      return true;
-    }
-    case OpCompositeExtract: {
-      uint32_t off, t;
-      if (!walkLiterals(L, L.m.typeOfId[w[3]], w + 4, in.n - 4, off, t)) {
-        L.error("error: OpCompositeExtract index out of range");
-        return true;
-      }
-      L.emit(hCopy, L.r(w[2]), L.r(w[3]) + off * W, 0, 0, L.type(t).scalars);
-      return true;
-    }
-    case OpCompositeInsert: {
-      uint32_t off, t;
-      if (!walkLiterals(L, L.m.typeOfId[w[4]], w + 5, in.n - 5, off, t)) {
-        L.error("error: OpCompositeInsert index out of range");
-        return true;
-      }
-      L.emit(hInsert, L.r(w[2]), L.r(w[3]), L.r(w[4]), off, L.typeOfId(w[2]).scalars, L.type(t).scalars);
-      return true;
-    }
-    case OpVectorShuffle: {
-      uint32_t n1 = L.typeOfId(w[3]).scalars, v1 = L.r(w[3]), v2 = L.r(w[4]);
-      std::vector<uint32_t> pieces;
-      uint32_t zero = kNone;
-      for (uint32_t k = 5; k < in.n; k++) {
-        uint32_t c = w[k], src;
-        if (c == 0xffffffffu) {
-          if (zero == kNone) zero = L.newReg(1);  // registers start zeroed and are never written
-          src = zero;
-        } else {
-          src = c < n1 ? v1 + c * W : v2 + (c - n1) * W;
-        }
-        if (!pieces.empty() && pieces[pieces.size() - 2] + pieces.back() * W == src) pieces.back() += 1;
-        else { pieces.push_back(src); pieces.push_back(1); }
-      }
-      if (pieces.size() == 2) {
-        L.emit(hCopy, L.r(w[2]), pieces[0], 0, 0, pieces[1]);
-        return true;
-      }
-      uint32_t at = uint32_t(L.m.aux.size());
-      L.m.aux.push_back(uint32_t(pieces.size() / 2));
-      L.m.aux.insert(L.m.aux.end(), pieces.begin(), pieces.end());
-      L.emit(hConstruct, L.r(w[2]), 0, 0, 0, 0, at);
-      return true;
-    }
-    case OpVectorExtractDynamic:
-      L.emit(hExtractDyn, L.r(w[2]), L.r(w[3]), L.r(w[4]), 0, L.typeOfId(w[3]).scalars);
-      return true;
-    case OpVectorInsertDynamic:
-      L.emit(hInsertDyn, L.r(w[2]), L.r(w[3]), L.r(w[4]), L.r(w[5]), L.typeOfId(w[2]).scalars);
-      return true;
-    case OpTranspose: {
-      const TypeInfo& t = L.typeOfId(w[3]);
-      L.emit(hTranspose, L.r(w[2]), L.r(w[3]), 0, 0, t.count, t.count ? t.scalars / t.count : 0);
-      return true;
-    }
-    case OpDot: L.emit(hDot, L.r(w[2]), L.r(w[3]), L.r(w[4]), 0, L.typeOfId(w[3]).scalars); return true;
-    case OpMatrixTimesVector: {
-      const TypeInfo& m = L.typeOfId(w[3]);
-      L.emit(hMxV, L.r(w[2]), L.r(w[3]), L.r(w[4]), 0, m.count, m.count ? m.scalars / m.count : 0);
-      return true;
-    }
-    case OpVectorTimesMatrix: {
-      const TypeInfo& m = L.typeOfId(w[4]);
-      L.emit(hVxM, L.r(w[2]), L.r(w[3]), L.r(w[4]), 0, m.count, m.count ? m.scalars / m.count : 0);
-      return true;
-    }
-    case OpMatrixTimesMatrix: {
-      const TypeInfo& a = L.typeOfId(w[3]);
-      const TypeInfo& b = L.typeOfId(w[4]);
-      uint32_t Rr = a.count ? a.scalars / a.count : 0;
-      L.emit(hMxM, L.r(w[2]), L.r(w[3]), L.r(w[4]), 0, 0, L.auxPush({Rr, a.count, b.count}));
-      return true;
-    }
-    case OpOuterProduct:
-      L.emit(hOuter, L.r(w[2]), L.r(w[3]), L.r(w[4]), 0, L.typeOfId(w[4]).scalars, L.typeOfId(w[3]).scalars);
-      return true;
-    default: return false;
+  // glslang spells GLSL 1.10's vec4 shadow*() as the scalar comparison repeated four
+  // times; the comparison's register has the texel GL's depth texture mode gives.
+  if (in.n == 7 && w[3] == w[4] && w[3] == w[5] && w[3] == w[6] && L.m.shadowTexel.count(w[3]) &&
+      L.typeOfId(w[2]).scalars == 4) {
+    L.emit(HandlerId::Copy, L.r(w[2]), L.r(w[3]), 0, 0, 4);
+    return true;
   }
+  std::vector<uint32_t> pieces;
+  for (uint32_t k = 3; k < in.n; k++) addPiece(pieces, L.r(w[k]), L.typeOfId(w[k]).scalars);
+  emitPieces(L, L.r(w[2]), pieces);
+  return true;
+}
+
+bool lowerShuffle(Lowerer& L, const SpvInst& in, HandlerId) {
+  const uint32_t* w = in.w;
+  uint32_t n1 = L.typeOfId(w[3]).scalars, v1 = L.r(w[3]), v2 = L.r(w[4]);
+  std::vector<uint32_t> pieces;
+  uint32_t zero = kNone;
+  for (uint32_t k = 5; k < in.n; k++) {
+    uint32_t c = w[k], src;
+    if (c == 0xffffffffu) {
+      if (zero == kNone) zero = L.newReg(1);  // registers start zeroed and are never written
+      src = zero;
+    } else {
+      src = c < n1 ? v1 + c * W : v2 + (c - n1) * W;
+    }
+    addPiece(pieces, src, 1);
+  }
+  emitPieces(L, L.r(w[2]), pieces);
+  return true;
+}
+
+bool lowerExtract(Lowerer& L, const SpvInst& in, HandlerId h) {
+  const uint32_t* w = in.w;
+  uint32_t off, t;
+  if (!walkLiterals(L, L.m.typeOfId[w[3]], w + 4, in.n - 4, off, t)) {
+    L.error("index out of range");
+    return true;
+  }
+  L.emit(h, L.r(w[2]), L.r(w[3]) + off * W, 0, 0, L.type(t).scalars);
+  return true;
+}
+
+bool lowerInsert(Lowerer& L, const SpvInst& in, HandlerId h) {
+  const uint32_t* w = in.w;
+  uint32_t off, t;
+  if (!walkLiterals(L, L.m.typeOfId[w[4]], w + 5, in.n - 5, off, t)) {
+    L.error("index out of range");
+    return true;
+  }
+  L.emit(h, L.r(w[2]), L.r(w[3]), L.r(w[4]), off, L.typeOfId(w[2]).scalars, L.type(t).scalars);
+  return true;
+}
+
+bool lowerTranspose(Lowerer& L, const SpvInst& in, HandlerId h) {
+  const TypeInfo& t = L.typeOfId(in.w[3]);
+  L.emit(h, L.r(in.w[2]), L.r(in.w[3]), 0, 0, t.count, t.count ? t.scalars / t.count : 0);
+  return true;
+}
+
+bool lowerMatrixTimesVector(Lowerer& L, const SpvInst& in, HandlerId h) {
+  const TypeInfo& m = L.typeOfId(in.w[3]);
+  L.emit(h, L.r(in.w[2]), L.r(in.w[3]), L.r(in.w[4]), 0, m.count, m.count ? m.scalars / m.count : 0);
+  return true;
+}
+
+bool lowerVectorTimesMatrix(Lowerer& L, const SpvInst& in, HandlerId h) {
+  const TypeInfo& m = L.typeOfId(in.w[4]);
+  L.emit(h, L.r(in.w[2]), L.r(in.w[3]), L.r(in.w[4]), 0, m.count, m.count ? m.scalars / m.count : 0);
+  return true;
+}
+
+bool lowerMatrixTimesMatrix(Lowerer& L, const SpvInst& in, HandlerId h) {
+  const TypeInfo& a = L.typeOfId(in.w[3]);
+  const TypeInfo& b = L.typeOfId(in.w[4]);
+  uint32_t Rr = a.count ? a.scalars / a.count : 0;
+  L.emit(h, L.r(in.w[2]), L.r(in.w[3]), L.r(in.w[4]), 0, 0, L.auxPush({Rr, a.count, b.count}));
+  return true;
+}
+
+bool lowerOuterProduct(Lowerer& L, const SpvInst& in, HandlerId h) {
+  L.emit(h, L.r(in.w[2]), L.r(in.w[3]), L.r(in.w[4]), 0, L.typeOfId(in.w[4]).scalars, L.typeOfId(in.w[3]).scalars);
+  return true;
 }
 
 }  // namespace vgpu::vm

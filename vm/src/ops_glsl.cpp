@@ -1,8 +1,7 @@
-// GLSL.std.450: every instruction GLSL can reach, in float32 with at least the
+// The Glsl family (handlers.def): every GLSL.std.450 instruction GLSL can reach, in float32 with at least the
 // precision GLSL 4.x specifies (the C++ library's float functions; pow/exp/log are
 // correctly rounded or within 1-2 ulp there, well inside GLSL's bounds).
 #include <spirv/unified1/GLSL.std.450.h>
-#include <spirv/unified1/spirv.hpp>
 
 #include <cmath>
 #include <limits>
@@ -15,25 +14,6 @@ namespace {
 
 using u32 = uint32_t;
 using i32 = int32_t;
-
-template <class D, class A, class Op>
-void hUn(State& s, const Insn& i) {
-  const A* __restrict a = R<A>(s, i.a);
-  apply(s, R<D>(s, i.d), i.n, [&](u32 k) { return Op::f(a[k]); });
-}
-template <class T, class B, class Op>
-void hBin(State& s, const Insn& i) {
-  const T* __restrict a = R<T>(s, i.a);
-  const B* __restrict b = R<B>(s, i.b);
-  apply(s, R<T>(s, i.d), i.n, [&](u32 k) { return Op::f(a[k], b[k]); });
-}
-template <class T, class Op>
-void hTern(State& s, const Insn& i) {
-  const T* __restrict a = R<T>(s, i.a);
-  const T* __restrict b = R<T>(s, i.b);
-  const T* __restrict c = R<T>(s, i.c);
-  apply(s, R<T>(s, i.d), i.n, [&](u32 k) { return Op::f(a[k], b[k], c[k]); });
-}
 
 inline float smooth(float e0, float e1, float x) {
   float t = (x - e0) / (e1 - e0);
@@ -362,109 +342,132 @@ void hAtOffset(State& s, const Insn& i) {
 
 }  // namespace
 
-bool lowerGlsl(Lowerer& L, const SpvInst& in) {
-  if (in.op != spv::OpExtInst || in.n < 5 || in.w[3] != L.glslSet) return false;
-  const uint32_t* w = in.w;
-  uint32_t inst = w[4], d = L.r(w[2]), n = L.typeOfId(w[2]).scalars;
-  uint32_t nargs = in.n - 5;
-  auto arg = [&](uint32_t k) { return k < nargs ? L.r(w[5 + k]) : (L.error("error: " + glslName(inst) + ": missing operand"), 0u); };
-  auto argN = [&](uint32_t k) { return k < nargs ? L.typeOfId(w[5 + k]).scalars : 0u; };
-  auto u = [&](Handler h) { L.emit(h, d, arg(0), 0, 0, n); };
-  auto b = [&](Handler h) { L.emit(h, d, arg(0), arg(1), 0, n); };
-  auto t = [&](Handler h) { L.emit(h, d, arg(0), arg(1), arg(2), n); };
-  switch (inst) {
-    case GLSLstd450Round: u(hUn<float, float, Round>); break;
-    case GLSLstd450RoundEven: u(hUn<float, float, RoundEven>); break;
-    case GLSLstd450Trunc: u(hUn<float, float, Trunc>); break;
-    case GLSLstd450FAbs: u(hUn<float, float, FAbs>); break;
-    case GLSLstd450SAbs: u(hUn<i32, i32, SAbs>); break;
-    case GLSLstd450FSign: u(hUn<float, float, FSign>); break;
-    case GLSLstd450SSign: u(hUn<i32, i32, SSign>); break;
-    case GLSLstd450Floor: u(hUn<float, float, Floor>); break;
-    case GLSLstd450Ceil: u(hUn<float, float, Ceil>); break;
-    case GLSLstd450Fract: u(hUn<float, float, Fract>); break;
-    case GLSLstd450Radians: u(hUn<float, float, Radians>); break;
-    case GLSLstd450Degrees: u(hUn<float, float, Degrees>); break;
-    case GLSLstd450Sin: u(hUn<float, float, Sin>); break;
-    case GLSLstd450Cos: u(hUn<float, float, Cos>); break;
-    case GLSLstd450Tan: u(hUn<float, float, Tan>); break;
-    case GLSLstd450Asin: u(hUn<float, float, Asin>); break;
-    case GLSLstd450Acos: u(hUn<float, float, Acos>); break;
-    case GLSLstd450Atan: u(hUn<float, float, Atan>); break;
-    case GLSLstd450Sinh: u(hUn<float, float, Sinh>); break;
-    case GLSLstd450Cosh: u(hUn<float, float, Cosh>); break;
-    case GLSLstd450Tanh: u(hUn<float, float, Tanh>); break;
-    case GLSLstd450Asinh: u(hUn<float, float, Asinh>); break;
-    case GLSLstd450Acosh: u(hUn<float, float, Acosh>); break;
-    case GLSLstd450Atanh: u(hUn<float, float, Atanh>); break;
-    case GLSLstd450Atan2: b(hBin<float, float, Atan2>); break;
-    case GLSLstd450Pow: b(hBin<float, float, Pow>); break;
-    case GLSLstd450Exp: u(hUn<float, float, Exp>); break;
-    case GLSLstd450Log: u(hUn<float, float, Log>); break;
-    case GLSLstd450Exp2: u(hUn<float, float, Exp2>); break;
-    case GLSLstd450Log2: u(hUn<float, float, Log2>); break;
-    case GLSLstd450Sqrt: u(hUn<float, float, Sqrt>); break;
-    case GLSLstd450InverseSqrt: u(hUn<float, float, InvSqrt>); break;
-    case GLSLstd450Determinant: L.emit(hDeterminant, d, arg(0), 0, 0, L.typeOfId(w[5]).count); break;
-    case GLSLstd450MatrixInverse: L.emit(hInverse, d, arg(0), 0, 0, L.typeOfId(w[5]).count); break;
-    case GLSLstd450Modf: case GLSLstd450Frexp: {
-      uint32_t whole = L.newReg(n);
-      L.emit(inst == GLSLstd450Modf ? hModf : hFrexp, d, arg(0), 0, whole, n);
-      if (nargs < 2 || !emitStore(L, w[6], whole)) L.error("error: " + glslName(inst) + ": bad pointer operand");
-      break;
-    }
-    case GLSLstd450ModfStruct: case GLSLstd450FrexpStruct: {
-      uint32_t k = argN(0);  // struct {T fract; T whole / int exp}
-      L.emit(inst == GLSLstd450ModfStruct ? hModf : hFrexp, d, arg(0), 0, d + k * W, k);
-      break;
-    }
-    case GLSLstd450FMin: b(hBin<float, float, FMin>); break;
-    case GLSLstd450FMax: b(hBin<float, float, FMax>); break;
-    case GLSLstd450NMin: b(hBin<float, float, NMin>); break;
-    case GLSLstd450NMax: b(hBin<float, float, NMax>); break;
-    case GLSLstd450UMin: b(hBin<u32, u32, UMin>); break;
-    case GLSLstd450UMax: b(hBin<u32, u32, UMax>); break;
-    case GLSLstd450SMin: b(hBin<i32, i32, SMin>); break;
-    case GLSLstd450SMax: b(hBin<i32, i32, SMax>); break;
-    case GLSLstd450FClamp: t(hTern<float, FClamp>); break;
-    case GLSLstd450NClamp: t(hTern<float, NClamp>); break;
-    case GLSLstd450UClamp: t(hTern<u32, UClamp>); break;
-    case GLSLstd450SClamp: t(hTern<i32, SClamp>); break;
-    case GLSLstd450FMix: t(hTern<float, FMix>); break;
-    case GLSLstd450Step: b(hBin<float, float, Step>); break;
-    case GLSLstd450SmoothStep: t(hTern<float, SmoothStep>); break;
-    case GLSLstd450Fma: t(hTern<float, Fma>); break;
-    case GLSLstd450Ldexp: b(hLdexp); break;
-    case GLSLstd450PackSnorm4x8: case GLSLstd450PackUnorm4x8: case GLSLstd450PackSnorm2x16:
-    case GLSLstd450PackUnorm2x16: case GLSLstd450PackHalf2x16:
-      L.emit(hPack, d, arg(0), 0, 0, 1, inst);
-      break;
-    case GLSLstd450UnpackSnorm4x8: case GLSLstd450UnpackUnorm4x8: case GLSLstd450UnpackSnorm2x16:
-    case GLSLstd450UnpackUnorm2x16: case GLSLstd450UnpackHalf2x16:
-      L.emit(hUnpack, d, arg(0), 0, 0, n, inst);
-      break;
-    case GLSLstd450Length: L.emit(hLength, d, arg(0), 0, 0, argN(0)); break;
-    case GLSLstd450Distance: L.emit(hDistance, d, arg(0), arg(1), 0, argN(0)); break;
-    case GLSLstd450Cross: b(hCross); break;
-    case GLSLstd450Normalize: u(hNormalize); break;
-    case GLSLstd450FaceForward: t(hFaceForward); break;
-    case GLSLstd450Reflect: b(hReflect); break;
-    case GLSLstd450Refract: t(hRefract); break;
-    case GLSLstd450FindILsb: u(hUn<u32, u32, FindILsb>); break;
-    case GLSLstd450FindUMsb: u(hUn<u32, u32, FindUMsb>); break;
-    case GLSLstd450FindSMsb: u(hUn<u32, u32, FindSMsb>); break;
-    case GLSLstd450InterpolateAtCentroid: case GLSLstd450InterpolateAtSample:
-      // Single-sample rasterization: the centroid and every sample are the pixel centre.
-      if (nargs < 1 || !emitLoad(L, w[5], d)) L.error("error: " + glslName(inst) + ": bad pointer operand");
-      break;
-    case GLSLstd450InterpolateAtOffset: {
-      uint32_t v = L.newReg(n);
-      if (nargs < 2 || !emitLoad(L, w[5], v)) L.error("error: " + glslName(inst) + ": bad pointer operand");
-      else L.emit(hAtOffset, d, v, arg(1), 0, n);
-      break;
-    }
-    default: L.unsupportedOp(glslName(inst)); break;
+VGPU_RUN(Round, unary<float, float, Round>)
+VGPU_RUN(RoundEven, unary<float, float, RoundEven>)
+VGPU_RUN(Trunc, unary<float, float, Trunc>)
+VGPU_RUN(FAbs, unary<float, float, FAbs>)
+VGPU_RUN(SAbs, unary<i32, i32, SAbs>)
+VGPU_RUN(FSign, unary<float, float, FSign>)
+VGPU_RUN(SSign, unary<i32, i32, SSign>)
+VGPU_RUN(Floor, unary<float, float, Floor>)
+VGPU_RUN(Ceil, unary<float, float, Ceil>)
+VGPU_RUN(Fract, unary<float, float, Fract>)
+VGPU_RUN(Radians, unary<float, float, Radians>)
+VGPU_RUN(Degrees, unary<float, float, Degrees>)
+VGPU_RUN(Sin, unary<float, float, Sin>)
+VGPU_RUN(Cos, unary<float, float, Cos>)
+VGPU_RUN(Tan, unary<float, float, Tan>)
+VGPU_RUN(Asin, unary<float, float, Asin>)
+VGPU_RUN(Acos, unary<float, float, Acos>)
+VGPU_RUN(Atan, unary<float, float, Atan>)
+VGPU_RUN(Sinh, unary<float, float, Sinh>)
+VGPU_RUN(Cosh, unary<float, float, Cosh>)
+VGPU_RUN(Tanh, unary<float, float, Tanh>)
+VGPU_RUN(Asinh, unary<float, float, Asinh>)
+VGPU_RUN(Acosh, unary<float, float, Acosh>)
+VGPU_RUN(Atanh, unary<float, float, Atanh>)
+VGPU_RUN(Atan2, binary<float, float, float, Atan2>)
+VGPU_RUN(Pow, binary<float, float, float, Pow>)
+VGPU_RUN(Exp, unary<float, float, Exp>)
+VGPU_RUN(Log, unary<float, float, Log>)
+VGPU_RUN(Exp2, unary<float, float, Exp2>)
+VGPU_RUN(Log2, unary<float, float, Log2>)
+VGPU_RUN(Sqrt, unary<float, float, Sqrt>)
+VGPU_RUN(InverseSqrt, unary<float, float, InvSqrt>)
+VGPU_RUN(Determinant, hDeterminant)
+VGPU_RUN(MatrixInverse, hInverse)
+VGPU_RUN(Modf, hModf)
+VGPU_RUN(Frexp, hFrexp)
+VGPU_RUN(FMin, binary<float, float, float, FMin>)
+VGPU_RUN(FMax, binary<float, float, float, FMax>)
+VGPU_RUN(NMin, binary<float, float, float, NMin>)
+VGPU_RUN(NMax, binary<float, float, float, NMax>)
+VGPU_RUN(UMin, binary<u32, u32, u32, UMin>)
+VGPU_RUN(UMax, binary<u32, u32, u32, UMax>)
+VGPU_RUN(SMin, binary<i32, i32, i32, SMin>)
+VGPU_RUN(SMax, binary<i32, i32, i32, SMax>)
+VGPU_RUN(FClamp, ternary<float, FClamp>)
+VGPU_RUN(NClamp, ternary<float, NClamp>)
+VGPU_RUN(UClamp, ternary<u32, UClamp>)
+VGPU_RUN(SClamp, ternary<i32, SClamp>)
+VGPU_RUN(FMix, ternary<float, FMix>)
+VGPU_RUN(Step, binary<float, float, float, Step>)
+VGPU_RUN(SmoothStep, ternary<float, SmoothStep>)
+VGPU_RUN(Fma, ternary<float, Fma>)
+VGPU_RUN(Ldexp, hLdexp)
+VGPU_RUN(Pack, hPack)
+VGPU_RUN(Unpack, hUnpack)
+VGPU_RUN(Length, hLength)
+VGPU_RUN(Distance, hDistance)
+VGPU_RUN(Cross, hCross)
+VGPU_RUN(Normalize, hNormalize)
+VGPU_RUN(FaceForward, hFaceForward)
+VGPU_RUN(Reflect, hReflect)
+VGPU_RUN(Refract, hRefract)
+VGPU_RUN(FindILsb, unary<u32, u32, FindILsb>)
+VGPU_RUN(FindUMsb, unary<u32, u32, FindUMsb>)
+VGPU_RUN(FindSMsb, unary<u32, u32, FindSMsb>)
+VGPU_RUN(InterpolateAtOffset, hAtOffset)
+
+bool lowerExtInst(Lowerer& L, const SpvInst& in, HandlerId) {
+  if (in.n < 5 || in.w[3] != L.glslSet) return false;
+  Route r = glslRoute(in.w[4]);
+  if (r.family == Family::None) {
+    L.unsupportedOp(glslName(in.w[4]));
+    return true;
   }
+  return lowerRouted(L, in, r);
+}
+
+namespace {
+
+// The value operand k of an extended instruction (an error when it is missing).
+uint32_t arg(Lowerer& L, const SpvInst& in, uint32_t k) {
+  if (5 + k < in.n) return L.r(in.w[5 + k]);
+  L.error(glslName(in.w[4]) + ": missing operand");
+  return 0;
+}
+
+}  // namespace
+
+bool lowerMatrixUn(Lowerer& L, const SpvInst& in, HandlerId h) {
+  L.emit(h, L.r(in.w[2]), arg(L, in, 0), 0, 0, in.n > 5 ? L.typeOfId(in.w[5]).count : 0);
+  return true;
+}
+
+bool lowerModfFrexp(Lowerer& L, const SpvInst& in, HandlerId h) {
+  uint32_t n = L.typeOfId(in.w[2]).scalars, whole = L.newReg(n);
+  L.emit(h, L.r(in.w[2]), arg(L, in, 0), 0, whole, n);
+  if (in.n < 7 || !emitStore(L, in.w[6], whole)) L.error(glslName(in.w[4]) + ": bad pointer operand");
+  return true;
+}
+
+bool lowerModfFrexpStruct(Lowerer& L, const SpvInst& in, HandlerId h) {
+  uint32_t k = in.n > 5 ? L.typeOfId(in.w[5]).scalars : 0;  // struct {T fract; T whole / int exp}
+  uint32_t d = L.r(in.w[2]);
+  L.emit(h, d, arg(L, in, 0), 0, d + k * W, k);
+  return true;
+}
+
+bool lowerPack(Lowerer& L, const SpvInst& in, HandlerId h) {
+  L.emit(h, L.r(in.w[2]), arg(L, in, 0), 0, 0, 1, in.w[4]);
+  return true;
+}
+
+bool lowerUnpack(Lowerer& L, const SpvInst& in, HandlerId h) {
+  L.emit(h, L.r(in.w[2]), arg(L, in, 0), 0, 0, L.typeOfId(in.w[2]).scalars, in.w[4]);
+  return true;
+}
+
+bool lowerInterpolateAt(Lowerer& L, const SpvInst& in, HandlerId) {
+  if (in.n < 6 || !emitLoad(L, in.w[5], L.r(in.w[2]))) L.error(glslName(in.w[4]) + ": bad pointer operand");
+  return true;
+}
+
+bool lowerInterpolateAtOffset(Lowerer& L, const SpvInst& in, HandlerId h) {
+  uint32_t n = L.typeOfId(in.w[2]).scalars, v = L.newReg(n);
+  if (in.n < 7 || !emitLoad(L, in.w[5], v)) L.error(glslName(in.w[4]) + ": bad pointer operand");
+  else L.emit(h, L.r(in.w[2]), v, arg(L, in, 1), 0, n);
   return true;
 }
 

@@ -1,5 +1,6 @@
-// Derivatives (differences inside each 2x2 quad) and the image instructions,
-// which gather their operands SoA and call the Environment.
+// The Image family (handlers.def): sampling, fetch and query instructions; operands are gathered SoA,
+// projected for Proj variants, implicit-LOD derivatives are taken inside each
+// quad, and the Environment computes the texels.
 #include <spirv/unified1/spirv.hpp>
 
 #include <cmath>
@@ -11,59 +12,194 @@ namespace vgpu::vm {
 namespace {
 
 using u32 = uint32_t;
+using i32 = int32_t;
 
-// Lane l of quad q: x = l&1, y = l>>1. Fine: per row / column; coarse: from the quad's first lane.
-template <bool X, bool Fine>
-void hDeriv(State& s, const Insn& i) {
-  const float* a = R<float>(s, i.a);
-  apply(s, R<float>(s, i.d), i.n, [&](u32 k, u32 l) {
-    u32 q = k - (l & 3), x = l & 1, y = (l >> 1) & 1;
-    if (X) {
-      u32 row = Fine ? (y << 1) : 0;
-      return a[q + row + 1] - a[q + row];
+// Layout of the aux descriptor of one image instruction.
+enum AuxField : u32 {
+  kOp, kDim, kArrayed, kShadow, kKind, kCoordN, kProj, kCoord, kDref, kLod, kGradX, kGradY,
+  kOffset, kOffsetN, kResultN, kImplicit, kFields
+};
+
+u32 dimCoords(ImageDim d) {
+  switch (d) {
+    case ImageDim::Dim1D: case ImageDim::Buffer: return 1;
+    case ImageDim::Dim2D: case ImageDim::Rect: return 2;
+    default: return 3;
+  }
+}
+
+void hImage(State& s, const Insn& i) {
+  const u32* a = &s.m->aux[i.aux];
+  TextureRequest q;
+  q.op = TexOp(a[kOp]);
+  q.dim = ImageDim(a[kDim]);
+  q.arrayed = a[kArrayed];
+  q.shadow = a[kShadow];
+  q.resultKind = ScalarKind(a[kKind]);
+  q.mask = s.mask;
+  q.unit = R<i32>(s, i.a);
+  u32 dc = dimCoords(q.dim);
+  u32 nc = dc + (q.arrayed ? 1 : 0);
+  // Scratch: [0,4) coords, [4,8) dPdx, [8,12) dPdy, [12] dref, [13] lod, [16,20) result.
+  float* t = reinterpret_cast<float*>(s.tmp);
+  float* coord = t;
+  float* ddx = t + 4 * W;
+  float* ddy = t + 8 * W;
+  float* dref = t + 12 * W;
+  float* lod = t + 13 * W;
+  u32* result = s.tmp + 16 * W;
+  std::memset(result, 0, 4 * W * 4);
+  if (a[kCoord] != kNone && q.op != TexOp::QuerySize && q.op != TexOp::QueryLevels) {
+    u32 have = a[kCoordN];
+    q.coordComponents = int(nc);
+    if (q.op == TexOp::Fetch) {
+      q.icoord = R<i32>(s, a[kCoord]);
+      q.coordComponents = int(std::min(nc, have));
+    } else {
+      const float* c = R<float>(s, a[kCoord]);
+      for (u32 k = 0; k < nc; k++) std::memcpy(coord + k * W, c + std::min(k, have - 1) * W, W * 4);
+      if (a[kProj]) {
+        const float* qq = c + std::min(nc, have - 1) * W;
+        for (u32 k = 0; k < nc; k++)
+          for (u32 l = 0; l < W; l++) coord[k * W + l] /= qq[l];
+      }
+      q.coord = coord;
+      if (a[kDref] != kNone) {
+        std::memcpy(dref, R<float>(s, a[kDref]), W * 4);
+        if (a[kProj]) {
+          const float* qq = c + std::min(nc, have - 1) * W;
+          for (u32 l = 0; l < W; l++) dref[l] /= qq[l];
+        }
+        q.dref = dref;
+      }
     }
-    u32 col = Fine ? x : 0;
-    return a[q + 2 + col] - a[q + col];
-  });
-}
-
-template <bool Fine>
-void hFwidth(State& s, const Insn& i) {
-  const float* a = R<float>(s, i.a);
-  apply(s, R<float>(s, i.d), i.n, [&](u32 k, u32 l) {
-    u32 q = k - (l & 3), x = l & 1, y = (l >> 1) & 1;
-    u32 row = Fine ? (y << 1) : 0, col = Fine ? x : 0;
-    float dx = a[q + row + 1] - a[q + row], dy = a[q + 2 + col] - a[q + col];
-    return std::fabs(dx) + std::fabs(dy);
-  });
-}
-
-void hZero(State& s, const Insn& i) {
-  apply(s, R<float>(s, i.d), i.n, [&](u32) { return 0.0f; });
+  }
+  q.derivComponents = int(dc);
+  if (a[kImplicit]) {
+    // Coarse derivatives of the (projected) coordinates inside each quad.
+    for (u32 k = 0; k < dc; k++)
+      for (u32 l = 0; l < W; l++) {
+        u32 b = k * W + (l & ~3u);
+        ddx[k * W + l] = coord[b + 1] - coord[b];
+        ddy[k * W + l] = coord[b + 2] - coord[b];
+      }
+    q.dPdx = ddx;
+    q.dPdy = ddy;
+  } else if (a[kGradX] != kNone) {
+    q.dPdx = R<float>(s, a[kGradX]);
+    q.dPdy = R<float>(s, a[kGradY]);
+  }
+  if (a[kLod] != kNone) {
+    if (q.op == TexOp::Fetch || q.op == TexOp::QuerySize) q.ilod = R<i32>(s, a[kLod]);
+    else q.lod = R<float>(s, a[kLod]);
+  } else if (q.op == TexOp::SampleLod) {
+    std::memset(lod, 0, W * 4);  // vertex-stage implicit LOD: the base level
+    q.lod = lod;
+  }
+  if (a[kOffset] != kNone) {
+    q.offset = R<i32>(s, a[kOffset]);
+    q.offsetComponents = int(a[kOffsetN]);
+  }
+  q.result = result;
+  if (s.env) s.env->texture(q);
+  copyMasked(s, R<u32>(s, i.d), result, a[kResultN]);
 }
 
 }  // namespace
 
-bool lowerImage(Lowerer& L, const SpvInst& in) {
+VGPU_RUN(Image, hImage)
+
+bool lowerImage(Lowerer& L, const SpvInst& in, HandlerId h) {
   using namespace spv;
   const uint32_t* w = in.w;
-  bool frag = L.m.stage == Stage::Fragment;
-  auto der = [&](Handler h) {
-    // Outside fragment shaders there are no quads: derivatives are 0.
-    L.emit(frag ? h : hZero, L.r(w[2]), L.r(w[3]), 0, 0, L.typeOfId(w[2]).scalars);
+  Op op = Op(in.op);
+  const TypeInfo& img = L.typeOfId(w[3]);
+  if (img.kind != TypeInfo::Kind::Image && img.kind != TypeInfo::Kind::SampledImage) {
+    L.error("the image operand is not an image");
     return true;
-  };
-  switch (Op(in.op)) {
-    // Plain dFdx/dFdy/fwidth are fine, per row and column, as llvmpipe computes
-    // them (piglit's fs-dfdx-accuracy expects an exact dFdx(x*y) == y).
-    case OpDPdxCoarse: return der(hDeriv<true, false>);
-    case OpDPdyCoarse: return der(hDeriv<false, false>);
-    case OpDPdx: case OpDPdxFine: return der(hDeriv<true, true>);
-    case OpDPdy: case OpDPdyFine: return der(hDeriv<false, true>);
-    case OpFwidthCoarse: return der(hFwidth<false>);
-    case OpFwidth: case OpFwidthFine: return der(hFwidth<true>);
-    default: return lowerImageOps(L, in);
   }
+  std::vector<u32> a(kFields, kNone);
+  a[kDim] = u32(img.dim);
+  a[kArrayed] = img.arrayed;
+  a[kShadow] = 0;
+  a[kKind] = u32(img.sampled);
+  a[kProj] = 0;
+  a[kImplicit] = 0;
+  a[kResultN] = L.m.shadowTexel.count(w[2]) ? 4 : L.typeOfId(w[2]).scalars;
+  a[kCoordN] = 0;
+  a[kOffsetN] = 0;
+  bool dref = op == OpImageSampleDrefImplicitLod || op == OpImageSampleDrefExplicitLod ||
+              op == OpImageSampleProjDrefImplicitLod || op == OpImageSampleProjDrefExplicitLod;
+  bool proj = op == OpImageSampleProjImplicitLod || op == OpImageSampleProjExplicitLod ||
+              op == OpImageSampleProjDrefImplicitLod || op == OpImageSampleProjDrefExplicitLod;
+  bool implicit = op == OpImageSampleImplicitLod || op == OpImageSampleDrefImplicitLod ||
+                  op == OpImageSampleProjImplicitLod || op == OpImageSampleProjDrefImplicitLod;
+  bool frag = L.m.stage == Stage::Fragment;
+  uint32_t next = 4;  // first operand after the coordinate (or after the image for queries)
+  if (op == OpImageQuerySize || op == OpImageQueryLevels) {
+    a[kOp] = u32(op == OpImageQuerySize ? TexOp::QuerySize : TexOp::QueryLevels);
+    next = 4;
+  } else if (op == OpImageQuerySizeLod) {
+    a[kOp] = u32(TexOp::QuerySize);
+    a[kLod] = L.r(w[4]);
+    next = 5;
+  } else {
+    a[kCoord] = L.r(w[4]);
+    a[kCoordN] = L.typeOfId(w[4]).scalars;
+    next = 5;
+    if (dref) {
+      a[kShadow] = 1;
+      a[kDref] = L.r(w[5]);
+      next = 6;
+    }
+    a[kProj] = proj;
+    if (op == OpImageFetch) a[kOp] = u32(TexOp::Fetch);
+    else if (op == OpImageQueryLod) { a[kOp] = u32(TexOp::QueryLod); a[kImplicit] = frag; }
+    else if (implicit && frag) { a[kOp] = u32(TexOp::Sample); a[kImplicit] = 1; }
+    else a[kOp] = u32(TexOp::SampleLod);  // explicit; or vertex-stage implicit (base level)
+  }
+  if (next < in.n) {
+    uint32_t mask = w[next++];
+    auto operand = [&]() -> uint32_t {
+      if (next >= in.n) {
+        L.error("missing image operand");
+        return 0;
+      }
+      return L.r(w[next++]);
+    };
+    if (mask & ImageOperandsBiasMask) {
+      a[kLod] = operand();
+      if (a[kOp] == u32(TexOp::Sample)) a[kOp] = u32(TexOp::SampleBias);
+      else a[kLod] = kNone;  // no bias outside fragment shaders: base level
+    }
+    if (mask & ImageOperandsLodMask) {
+      a[kLod] = operand();
+      if (a[kOp] == u32(TexOp::Sample)) { a[kOp] = u32(TexOp::SampleLod); a[kImplicit] = 0; }
+    }
+    if (mask & ImageOperandsGradMask) {
+      a[kGradX] = operand();
+      a[kGradY] = operand();
+      a[kOp] = u32(TexOp::SampleGrad);
+      a[kImplicit] = 0;
+    }
+    if (mask & (ImageOperandsConstOffsetMask | ImageOperandsOffsetMask)) {
+      uint32_t id = next < in.n ? w[next] : 0;
+      a[kOffset] = operand();
+      a[kOffsetN] = L.typeOfId(id).scalars;
+    }
+    if (mask & ImageOperandsConstOffsetsMask) L.unsupportedOp("image operand ConstOffsets");
+    if (mask & ImageOperandsSampleMask) L.unsupportedOp("image operand Sample");
+    if (mask & ImageOperandsMinLodMask) operand();  // the Environment clamps to the texture's own range
+    if (mask & ~u32(0xff)) L.unsupportedOp("image operands " + std::to_string(mask));
+  }
+  if (a[kResultN] > 4) {
+    L.error("result wider than vec4");
+    return true;
+  }
+  uint32_t at = uint32_t(L.m.aux.size());
+  L.m.aux.insert(L.m.aux.end(), a.begin(), a.end());
+  L.emit(h, L.r(w[2]), L.r(w[3]), 0, 0, 0, at);
+  return true;
 }
 
 }  // namespace vgpu::vm

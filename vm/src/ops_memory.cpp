@@ -1,8 +1,6 @@
-// Memory instructions: loads and stores through pointers resolved at load
+// The Memory family (handlers.def): loads and stores through pointers resolved at load
 // (static offsets), per-lane offsets (dynamic access chains, clamped into the
 // object) or pointer parameters; uniforms are lane-uniform flat words.
-#include <spirv/unified1/spirv.hpp>
-
 #include "internal.h"
 
 namespace vgpu::vm {
@@ -86,12 +84,21 @@ void hChain(State& s, const Insn& i) {
 
 }  // namespace
 
+VGPU_RUN(LoadStatic, hLoadS)
+VGPU_RUN(LoadUniform, hLoadSU)
+VGPU_RUN(LoadDynamic, hLoadD)
+VGPU_RUN(LoadParam, hLoadP)
+VGPU_RUN(StoreStatic, hStoreS)
+VGPU_RUN(StoreDynamic, hStoreD)
+VGPU_RUN(StoreParam, hStoreP)
+VGPU_RUN(AccessChain, hChain)
+
 bool emitLoad(Lowerer& L, uint32_t ptr, uint32_t d) {
   if (ptr >= L.m.ptrs.size() || L.m.ptrs[ptr].var < 0) return false;
   const Ptr& p = L.m.ptrs[ptr];
   uint32_t n = L.type(p.pointee).scalars;
-  if (p.kind == Ptr::Static) L.emit(p.uniform ? hLoadSU : hLoadS, d, uint32_t(p.var), p.off, 0, n);
-  else L.emit(p.kind == Ptr::Dynamic ? hLoadD : hLoadP, d, uint32_t(p.var), p.offReg, 0, n);
+  if (p.kind == Ptr::Static) L.emit(p.uniform ? HandlerId::LoadUniform : HandlerId::LoadStatic, d, uint32_t(p.var), p.off, 0, n);
+  else L.emit(p.kind == Ptr::Dynamic ? HandlerId::LoadDynamic : HandlerId::LoadParam, d, uint32_t(p.var), p.offReg, 0, n);
   return true;
 }
 
@@ -105,109 +112,117 @@ bool emitStore(Lowerer& L, uint32_t ptr, uint32_t v) {
     L.forgetVar(p.var);
     if (p.kind == Ptr::Static) L.fwd[{p.var, p.off, n}] = v;
   }
-  if (p.kind == Ptr::Static) L.emit(hStoreS, 0, uint32_t(p.var), p.off, v, n);
-  else L.emit(p.kind == Ptr::Dynamic ? hStoreD : hStoreP, 0, uint32_t(p.var), p.offReg, v, n);
+  if (p.kind == Ptr::Static) L.emit(HandlerId::StoreStatic, 0, uint32_t(p.var), p.off, v, n);
+  else L.emit(p.kind == Ptr::Dynamic ? HandlerId::StoreDynamic : HandlerId::StoreParam, 0, uint32_t(p.var), p.offReg, v, n);
   return true;
 }
 
-bool lowerMemory(Lowerer& L, const SpvInst& in) {
+namespace {
+
+const Ptr* pointer(Lowerer& L, uint32_t id) {
+  if (id >= L.m.ptrs.size() || L.m.ptrs[id].var < 0) {
+    L.error("id " + std::to_string(id) + " is not a pointer the VM can follow");
+    return nullptr;
+  }
+  return &L.m.ptrs[id];
+}
+
+}  // namespace
+
+bool lowerLoad(Lowerer& L, const SpvInst& in, HandlerId) {
+  const uint32_t* w = in.w;
+  const Ptr* p = pointer(L, w[3]);
+  if (!p) return true;
+  if (p->kind == Ptr::Static) {
+    auto key = std::make_tuple(p->var, p->off, L.type(p->pointee).scalars);
+    auto it = L.fwd.find(key);
+    if (it != L.fwd.end() && w[2] < L.blockLocal.size() && L.blockLocal[w[2]]) {
+      L.m.regOf[w[2]] = it->second;
+      return true;
+    }
+    emitLoad(L, w[3], L.r(w[2]));
+    L.fwd[key] = L.r(w[2]);
+    return true;
+  }
+  emitLoad(L, w[3], L.r(w[2]));
+  return true;
+}
+
+bool lowerStore(Lowerer& L, const SpvInst& in, HandlerId) {
+  const uint32_t* w = in.w;
+  const Ptr* p = pointer(L, w[1]);
+  if (!p) return true;
+  if (p->uniform) {
+    L.error("a store to a uniform");
+    return true;
+  }
+  if (p->kind != Ptr::Param && L.m.vars[p->var].builtIn == BuiltIn::FragDepth) L.m.writesDepth = true;
+  emitStore(L, w[1], L.r(w[2]));
+  return true;
+}
+
+bool lowerCopyMemory(Lowerer& L, const SpvInst& in, HandlerId) {
+  const uint32_t* w = in.w;
+  const Ptr* dst = pointer(L, w[1]);
+  const Ptr* src = pointer(L, w[2]);
+  if (!dst || !src) return true;
+  uint32_t t = L.newReg(L.type(src->pointee).scalars);
+  emitLoad(L, w[2], t);
+  if (!emitStore(L, w[1], t)) L.error("a copy to a uniform");
+  return true;
+}
+
+bool lowerAccessChain(Lowerer& L, const SpvInst& in, HandlerId h) {
   const uint32_t* w = in.w;
   Module& m = L.m;
-  using namespace spv;
-  auto ptrOf = [&](uint32_t id) -> const Ptr* {
-    if (id >= m.ptrs.size() || m.ptrs[id].var < 0) {
-      L.error("error: id " + std::to_string(id) + " is not a pointer the VM can follow");
-      return nullptr;
-    }
-    return &m.ptrs[id];
-  };
-  auto isDepth = [&](const Ptr& p) {
-    return p.kind != Ptr::Param && m.vars[p.var].builtIn == BuiltIn::FragDepth;
-  };
-  switch (Op(in.op)) {
-    case OpLoad: {
-      const Ptr* p = ptrOf(w[3]);
-      if (!p) return true;
-      if (p->kind == Ptr::Static) {
-        auto key = std::make_tuple(p->var, p->off, L.type(p->pointee).scalars);
-        auto it = L.fwd.find(key);
-        if (it != L.fwd.end() && w[2] < L.blockLocal.size() && L.blockLocal[w[2]]) {
-          m.regOf[w[2]] = it->second;
-          return true;
-        }
-        emitLoad(L, w[3], L.r(w[2]));
-        L.fwd[key] = L.r(w[2]);
+  const Ptr* bp = pointer(L, w[3]);
+  if (!bp) return true;
+  Ptr p = *bp;
+  uint32_t type = p.pointee, constOff = 0;
+  std::vector<uint32_t> dyn;
+  for (uint32_t k = 4; k < in.n; k++) {
+    const TypeInfo& t = L.type(type);
+    uint32_t idx;
+    bool isConst = L.constU32(w[k], idx);
+    if (t.kind == TypeInfo::Kind::Struct) {
+      if (!isConst || idx >= t.members.size()) {
+        L.error("struct index must be a constant in range");
         return true;
       }
-      emitLoad(L, w[3], L.r(w[2]));
-      return true;
-    }
-    case OpStore: {
-      const Ptr* p = ptrOf(w[1]);
-      if (!p) return true;
-      if (p->uniform) { L.error("error: OpStore to a uniform"); return true; }
-      if (isDepth(*p)) m.writesDepth = true;
-      emitStore(L, w[1], L.r(w[2]));
-      return true;
-    }
-    case OpCopyMemory: {
-      const Ptr* dst = ptrOf(w[1]);
-      const Ptr* src = ptrOf(w[2]);
-      if (!dst || !src) return true;
-      uint32_t t = L.newReg(L.type(src->pointee).scalars);
-      emitLoad(L, w[2], t);
-      if (!emitStore(L, w[1], t)) L.error("error: OpCopyMemory to a uniform");
-      return true;
-    }
-    case OpAccessChain: case OpInBoundsAccessChain: {
-      const Ptr* bp = ptrOf(w[3]);
-      if (!bp) return true;
-      Ptr p = *bp;
-      uint32_t type = p.pointee, constOff = 0;
-      std::vector<uint32_t> dyn;
-      for (uint32_t k = 4; k < in.n; k++) {
-        const TypeInfo& t = L.type(type);
-        uint32_t idx;
-        bool isConst = L.constU32(w[k], idx);
-        if (t.kind == TypeInfo::Kind::Struct) {
-          if (!isConst || idx >= t.members.size()) { L.error("error: struct index must be a constant in range"); return true; }
-          for (uint32_t mb = 0; mb < idx; mb++) constOff += L.type(t.members[mb]).scalars;
-          type = t.members[idx];
-        } else if (t.kind == TypeInfo::Kind::Vector || t.kind == TypeInfo::Kind::Matrix || t.kind == TypeInfo::Kind::Array) {
-          uint32_t stride = L.type(t.element).scalars;
-          if (isConst) {
-            uint32_t c = int32_t(idx) < 0 ? 0 : (idx >= t.count ? t.count - 1 : idx);  // clamped, as at run time
-            constOff += c * stride;
-          } else {
-            dyn.insert(dyn.end(), {L.r(w[k]), t.count, stride});
-          }
-          type = t.element;
-        } else {
-          L.error("error: OpAccessChain indexes a non-composite");
-          return true;
-        }
-      }
-      Ptr& out = m.ptrs[w[2]];
-      out = p;
-      out.pointee = type;
-      if (p.kind == Ptr::Static && dyn.empty()) {
-        out.off = p.off + constOff;
-        return true;
-      }
-      uint32_t at = uint32_t(m.aux.size());
-      m.aux.push_back(uint32_t(dyn.size() / 3));
-      m.aux.insert(m.aux.end(), dyn.begin(), dyn.end());
-      out.offReg = L.newReg(1);
-      if (p.kind == Ptr::Static) {
-        out.kind = Ptr::Dynamic;
-        L.emit(hChain, out.offReg, kNone, 0, p.off + constOff, 0, at);
+      for (uint32_t mb = 0; mb < idx; mb++) constOff += L.type(t.members[mb]).scalars;
+      type = t.members[idx];
+    } else if (t.kind == TypeInfo::Kind::Vector || t.kind == TypeInfo::Kind::Matrix || t.kind == TypeInfo::Kind::Array) {
+      uint32_t stride = L.type(t.element).scalars;
+      if (isConst) {
+        uint32_t c = int32_t(idx) < 0 ? 0 : (idx >= t.count ? t.count - 1 : idx);  // clamped, as at run time
+        constOff += c * stride;
       } else {
-        L.emit(hChain, out.offReg, p.offReg, 0, constOff, 0, at);
+        dyn.insert(dyn.end(), {L.r(w[k]), t.count, stride});
       }
+      type = t.element;
+    } else {
+      L.error("indexes a non-composite");
       return true;
     }
-    default: return false;
   }
+  Ptr& out = m.ptrs[w[2]];
+  out = p;
+  out.pointee = type;
+  if (p.kind == Ptr::Static && dyn.empty()) {
+    out.off = p.off + constOff;
+    return true;
+  }
+  uint32_t at = uint32_t(m.aux.size());
+  m.aux.push_back(uint32_t(dyn.size() / 3));
+  m.aux.insert(m.aux.end(), dyn.begin(), dyn.end());
+  out.offReg = L.newReg(1);
+  if (p.kind == Ptr::Static) {
+    out.kind = Ptr::Dynamic;
+    L.emit(h, out.offReg, kNone, 0, p.off + constOff, 0, at);
+  } else {
+    L.emit(h, out.offReg, p.offReg, 0, constOff, 0, at);
+  }
+  return true;
 }
 
 }  // namespace vgpu::vm

@@ -18,6 +18,18 @@
 // - integer x / 0 == 0 and x % 0 == x (signed and unsigned); INT_MIN / -1 == INT_MIN;
 // - shift counts are taken modulo 32; float->int conversion saturates, NaN -> 0;
 // - lanes that are inactive in a block keep their values (every write is masked).
+//
+// Errors: nothing here throws, and no input makes a handler fail.
+// - Program::load returns a LoadResult: every capability, opcode or feature without a
+//   handler is listed in `unsupported` and `error` is "unsupported: OpX[, ...]" (never
+//   skipped silently); otherwise the first malformed-input error is
+//   "[file:line: ]error: OpName: what is wrong" (the source line when the module has
+//   one, the SPIR-V instruction being decoded or lowered).
+// - Executor::run returns RunResult{ok = false, error = "file:line: error: ..."} when a
+//   batch is aborted (the instruction budget, or "stopped by the debugger"); the
+//   lanes' outputs are then unspecified.
+// - Out-of-range indices, division by zero and the like are defined behaviour (below),
+//   not errors.
 #pragma once
 
 #include <cstdint>
@@ -311,6 +323,11 @@ class TraceRecorder : public DebugHook {
   std::vector<TraceStep> steps_;
   std::vector<std::vector<uint32_t>> last_;  // by id: words at the last recorded step
 };
+
+// The lowered bytecode as text: each function's blocks with one VM instruction per
+// line (handler name, operands, source line, the SPIR-V instruction it came from) and
+// each block's terminator. Handlers are listed in vm/src/handlers.def.
+std::string formatBytecode(const Program& program);
 
 // Formats a value of a lane as GLSL-ish text: "vec3(1, 0.5, 0)", "{pos = vec4(...), ...}".
 std::string formatValue(const Program& program, const ValueRef& value, int lane);
