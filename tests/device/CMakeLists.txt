@@ -1,15 +1,21 @@
-# vgpu's device on its own: the fixed-function scenes (lighting, texture environments, texgen,
-# fog, alpha test, colour material, clip planes) by their probes and against Mesa.
+# vgpu's device on its own. context_*: GL state and its errors, programs, draws read back;
+# immediate mode, display lists, attribute stacks, queries, pixels: GL 2.1 compatibility
+# semantics. Expectations are hand-derived from the spec; the comparison cases run the same
+# calls on Mesa's libOSMesa (dlopen'ed; they skip where it is not installed).
 add_executable(vgpu_device_tests
   context_state_test.cpp
   context_program_test.cpp
   context_draw_test.cpp
+  immediate_test.cpp
+  display_list_test.cpp
 )
-target_include_directories(vgpu_device_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
-target_link_libraries(vgpu_device_tests PRIVATE vgpu_device GTest::gtest_main)
+target_include_directories(vgpu_device_tests PRIVATE ${PROJECT_SOURCE_DIR}/device/src ${PROJECT_SOURCE_DIR}/tests/support)
+target_link_libraries(vgpu_device_tests PRIVATE vgpu_device vgpu_builtins vgpu_raster GTest::gtest_main ${CMAKE_DL_LIBS})
 vgpu_target(vgpu_device_tests)
 gtest_discover_tests(vgpu_device_tests DISCOVERY_TIMEOUT 60)
 
+# The fixed-function scenes (lighting, texture environments, texgen, fog, alpha test, colour
+# material, clip planes) by their probes and against Mesa.
 file(GLOB VGPU_FF_SCENES ${CMAKE_CURRENT_SOURCE_DIR}/fixed_function/*.shader_test)
 foreach(scene ${VGPU_FF_SCENES})
   get_filename_component(name ${scene} NAME_WE)
@@ -18,15 +24,3 @@ foreach(scene ${VGPU_FF_SCENES})
            COMMAND $<TARGET_FILE:vgpu> compare ${scene} --diff ${CMAKE_CURRENT_BINARY_DIR}/${name}-diff.png)
   set_tests_properties(fixed_function.compare_with_mesa.${name} PROPERTIES LABELS mesa TIMEOUT 120)
 endforeach()
-
-# GL 2.1 compatibility semantics of vgpu's Context: immediate mode, display lists, attribute
-# stacks, queries, pixels. Expectations are hand-derived from the spec; the comparison cases
-# run the same calls on Mesa's libOSMesa (dlopen'ed; they skip where it is not installed).
-add_executable(vgpu_device_tests
-  immediate_test.cpp
-  display_list_test.cpp
-)
-target_include_directories(vgpu_device_tests PRIVATE ${PROJECT_SOURCE_DIR}/device/src)
-target_link_libraries(vgpu_device_tests PRIVATE vgpu_device vgpu_builtins vgpu_raster GTest::gtest_main ${CMAKE_DL_LIBS})
-vgpu_target(vgpu_device_tests)
-gtest_discover_tests(vgpu_device_tests DISCOVERY_TIMEOUT 60)
