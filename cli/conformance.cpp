@@ -25,7 +25,9 @@ int conformance(int argc, char** argv) {
       "  --filter TEXT           only tests whose path contains TEXT (repeatable)\n"
       "  --update-expectations   write this run's results into the backend's column\n"
       "  --progress / --no-progress  the progress bar (default: on a terminal)\n"
-      "  Last line: N passed, N warned, N failed, N skipped. Exit status 1 when a test expected to pass did not.\n";
+      "  Last line: N passed, N warned, N failed, N skipped. Exit status 1 when any test's result differs\n"
+      "  from its expectation (a regression, another change, an unexpected pass, a test without one);\n"
+      "  --update-expectations accepts the run's results (exit status 0 once written).\n";
   ConformanceOptions o;
   Args args("conformance", argc, argv, usage);
   while (args.next()) {

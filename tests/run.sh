@@ -1,20 +1,31 @@
 #!/usr/bin/env bash
-# The whole test suite: set-up, build (normal and sanitized), unit tests, the
-# unit tests again under AddressSanitizer/UndefinedBehaviorSanitizer, then the
-# piglit conformance corpus against the committed expectations.
+# The whole test suite: set-up, build (normal and sanitized), unit tests, the unit tests and the
+# corpus coverage test again under AddressSanitizer/UndefinedBehaviorSanitizer, then the piglit
+# conformance corpus against the committed expectations. A missing dependency (piglit, Mesa's
+# device, the corpus list in ../shared) is an error here, not a skipped test.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+export VGPU_REQUIRE_DEPENDENCIES=1
 VGPU_SANITIZE=1 ./setup.sh
+corpus=../shared/conformance/piglit-legacy-glsl.tsv
+piglit=${VGPU_PIGLIT_DIR:-/usr/lib/x86_64-linux-gnu/piglit}
+if [ ! -r "$corpus" ]; then
+  echo "tests/run.sh: $corpus is missing: the corpus list comes from the shared repository, checked out beside this one" >&2
+  exit 1
+fi
+if [ ! -d "$piglit/tests/spec" ] || [ ! -d "$piglit/generated_tests/spec" ]; then
+  echo "tests/run.sh: piglit's corpus is not in $piglit (setup.sh installs Debian's piglit package)" >&2
+  exit 1
+fi
 jobs=$(nproc)
 echo "== unit tests"
 ctest --test-dir build --output-on-failure -j"$jobs"
 echo "== unit tests under ASan+UBSan"
 # The Mesa-device cases are left to the run above: Mesa's driver is unloaded at exit, so
-# LeakSanitizer cannot name (or suppress) what it keeps; vgpu's own code is all covered here.
+# LeakSanitizer cannot name (or suppress) what it keeps; vgpu's own code is all covered here,
+# the corpus coverage test (every piglit stage through the frontend and the VM) included.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   LSAN_OPTIONS=suppressions="$PWD/tests/lsan.supp":print_suppressions=0 \
-  ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE "slow|mesa" -E "/mesa( |$)"
-if build/vgpu conformance --help >/dev/null 2>&1; then
-  echo "== conformance (piglit GLSL 1.10/1.20 corpus)"
-  build/vgpu conformance -j"$jobs" --expectations conformance/expectations.tsv --json build/conformance.json
-fi
+  ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE mesa -E "/mesa( |$)"
+echo "== conformance (piglit GLSL 1.10/1.20 corpus)"
+build/vgpu conformance -j"$jobs" --root "$piglit" --expectations conformance/expectations.tsv --json build/conformance.json

@@ -8,6 +8,8 @@
 #include <GL/glext.h>
 #include <gtest/gtest.h>
 
+#include "dependencies.h"
+
 #include <cmath>
 #include <random>
 
@@ -46,7 +48,7 @@ class Llvmpipe : public ::testing::Test {
     available_ = true;
   }
   void SetUp() override {
-    if (!available_) GTEST_SKIP() << "no llvmpipe device (EGL surfaceless)";
+    if (!available_) VGPU_MISSING_DEPENDENCY("no llvmpipe device (EGL surfaceless)");
   }
   static inline bool available_ = false;
 

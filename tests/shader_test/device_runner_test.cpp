@@ -1,11 +1,13 @@
 // End-to-end runs on each device (Mesa, then vgpu's own): the interpreter's commands reach the
-// device and the probes read what it drew. Skipped where a device cannot be created.
+// device and the probes read what it drew. Skipped where a device cannot be created (failed
+// under VGPU_REQUIRE_DEPENDENCIES=1).
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 
+#include "dependencies.h"
 #include "test_util.h"
 #include "vgpu/device.h"
 #include "vgpu/tools.h"
@@ -18,7 +20,7 @@ class DeviceRunner : public ::testing::TestWithParam<std::string> {};
 #define REQUIRE_DEVICE(gl)                       \
   std::string why_;                              \
   auto gl = createDevice(GetParam(), &why_);     \
-  if (!gl) GTEST_SKIP() << why_;
+  if (!gl) VGPU_MISSING_DEPENDENCY(why_);
 
 using shader_test::Result;
 
@@ -97,7 +99,7 @@ TEST_P(DeviceRunner, LegacyVertexDataColumnsFeedTheFixedFunction) {
 
 TEST_P(DeviceRunner, RunShaderTestPrintsPiglitsLastLine) {
   std::string why;
-  if (!createDevice(GetParam(), &why)) GTEST_SKIP() << why;
+  if (!createDevice(GetParam(), &why)) VGPU_MISSING_DEPENDENCY(why);
   const std::string path = ::testing::TempDir() + "vgpu_run_test_" + GetParam() + ".shader_test";
   std::ofstream(path) << "[require]\nGLSL >= 1.10\n[fragment shader]\nvoid main() { gl_FragColor = vec4(1); }\n"
                          "[test]\ndraw rect -1 -1 2 2\nprobe all rgba 1 1 1 1\n";
@@ -128,7 +130,7 @@ TEST_P(DeviceRunner, RunShaderTestPrintsPiglitsLastLine) {
 
 TEST_P(DeviceRunner, RenderSetsUniformsByTheirType) {
   std::string why;
-  if (!createDevice(GetParam(), &why)) GTEST_SKIP() << why;
+  if (!createDevice(GetParam(), &why)) VGPU_MISSING_DEPENDENCY(why);
   const std::string frag = ::testing::TempDir() + "vgpu_render_test_" + GetParam() + ".frag";
   std::ofstream(frag) << "uniform vec4 color;\nuniform int n;\nvoid main() { gl_FragColor = color * float(n); }\n";
   RenderOptions ro;

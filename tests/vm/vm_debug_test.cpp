@@ -1,6 +1,7 @@
 // The debug hook: source locations, call stacks, values by name, trace recording, abort.
 #include <cmath>
 
+#include "dependencies.h"
 #include "vm_test_util.h"
 
 using namespace vmtest;
@@ -156,7 +157,7 @@ TEST(VmDebug, NonSemanticDebugInfoLocations) {
       "  color = vec4(acc);\n"
       "}\n";
   std::vector<uint32_t> words;
-  if (!validatorSpirv(src, "-G -gVS", "vm_ns", &words)) GTEST_SKIP() << "glslangValidator unavailable";
+  if (!validatorSpirv(src, "-G -gVS", "vm_ns", &words)) VGPU_MISSING_DEPENDENCY("glslangValidator unavailable");
   auto r = vgpu::vm::Program::load(words);
   ASSERT_TRUE(r.ok()) << r.error;
   vgpu::vm::Executor ex(r.program);

@@ -1,6 +1,7 @@
 // Bad input: mutated and truncated modules are rejected or, when still valid,
 // load and run without crashing; garbage gets a clear error.
 
+#include "dependencies.h"
 #include "vm_test_util.h"
 
 using namespace vmtest;
@@ -105,7 +106,7 @@ TEST(VmRobust, SpecializationConstants) {
       "  color = vec4(float(M), arr[int(k)], B ? 1.0 : 0.0, float(N));\n"
       "}\n";
   std::vector<uint32_t> words;
-  if (!validatorSpirv(src, "-G", "vm_sc", &words)) GTEST_SKIP() << "glslangValidator unavailable";
+  if (!validatorSpirv(src, "-G", "vm_sc", &words)) VGPU_MISSING_DEPENDENCY("glslangValidator unavailable");
   auto r = vgpu::vm::Program::load(words);
   ASSERT_TRUE(r.ok()) << r.error;
   vgpu::vm::Executor ex(r.program);
