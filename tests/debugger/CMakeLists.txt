@@ -1,5 +1,6 @@
-# The debugger: scripted console sessions against golden transcripts, DAP sessions, JSON.
-add_executable(vgpu_debugger_tests debugger_test.cpp)
+# The debugger: scripted console sessions against golden transcripts, DAP sessions (request by
+# request in dap_protocol_test.cpp), JSON.
+add_executable(vgpu_debugger_tests debugger_test.cpp dap_protocol_test.cpp)
 target_include_directories(vgpu_debugger_tests PRIVATE ${PROJECT_SOURCE_DIR}/debugger/src)
 target_link_libraries(vgpu_debugger_tests PRIVATE vgpu_debugger vgpu_shader_test vgpu_common GTest::gtest_main)
 vgpu_target(vgpu_debugger_tests)
