@@ -1,4 +1,8 @@
-// Matrix stacks and set-time transformations of GLState against GLM.
+// Matrix stacks and set-time transformations of GLState: against the specification's formulas
+// (OperationsFollowTheSpecsFormulas) and, for the stacks and units, GLM.
+#include <array>
+#include <cmath>
+
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
@@ -18,33 +22,77 @@ TEST(Matrix, DefaultsAreIdentity) {
   EXPECT_EQ(s.matrixMode(), GLenum(GL_MODELVIEW));
 }
 
-TEST(Matrix, OperationsMatchGlm) {
+// The matrices of the GL 2.1 specification (section 2.11.2), in double and column-major, written
+// out from its formulas so that the expectations do not come from GLM, which GLState uses.
+using Spec = std::array<double, 16>;
+
+Spec specMul(const Spec& a, const Spec& b) {
+  Spec r{};
+  for (int c = 0; c < 4; ++c)
+    for (int row = 0; row < 4; ++row)
+      for (int k = 0; k < 4; ++k) r[c * 4 + row] += a[k * 4 + row] * b[c * 4 + k];
+  return r;
+}
+Spec specIdentity() { return {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}; }
+Spec specTranslate(double x, double y, double z) { return {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, x, y, z, 1}; }
+Spec specScale(double x, double y, double z) { return {x, 0, 0, 0, 0, y, 0, 0, 0, 0, z, 0, 0, 0, 0, 1}; }
+// R = u u^T + cos(a) (I - u u^T) + sin(a) S, u the unit axis, S its cross-product matrix.
+Spec specRotate(double degrees, double x, double y, double z) {
+  const double len = std::sqrt(x * x + y * y + z * z), u[3] = {x / len, y / len, z / len};
+  const double a = degrees * 3.14159265358979323846 / 180, c = std::cos(a), s = std::sin(a);
+  const double S[3][3] = {{0, -u[2], u[1]}, {u[2], 0, -u[0]}, {-u[1], u[0], 0}};
+  Spec r = specIdentity();
+  for (int row = 0; row < 3; ++row)
+    for (int col = 0; col < 3; ++col) {
+      double uu = u[row] * u[col];
+      r[col * 4 + row] = uu + c * ((row == col ? 1 : 0) - uu) + s * S[row][col];
+    }
+  return r;
+}
+Spec specFrustum(double l, double r, double b, double t, double n, double f) {
+  return {2 * n / (r - l), 0, 0, 0, 0, 2 * n / (t - b), 0, 0, (r + l) / (r - l), (t + b) / (t - b), -(f + n) / (f - n), -1,
+          0, 0, -2 * f * n / (f - n), 0};
+}
+Spec specOrtho(double l, double r, double b, double t, double n, double f) {
+  return {2 / (r - l), 0, 0, 0, 0, 2 / (t - b), 0, 0, 0, 0, -2 / (f - n), 0,
+          -(r + l) / (r - l), -(t + b) / (t - b), -(f + n) / (f - n), 1};
+}
+void expectSpec(const glm::mat4& got, const Spec& want, double eps = 1e-5) {
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) EXPECT_NEAR(got[c][r], want[c * 4 + r], eps * std::max(1.0, std::fabs(want[c * 4 + r]))) << "column " << c << " row " << r;
+}
+
+TEST(Matrix, OperationsFollowTheSpecsFormulas) {
   GLState s;
-  glm::mat4 expect(1);
   EXPECT_EQ(s.Translatef(1, 2, 3), GLenum(GL_NO_ERROR));
-  expect = glm::translate(expect, glm::vec3(1, 2, 3));
   s.Rotatef(30, 0, 1, 1);
-  expect = glm::rotate(expect, glm::radians(30.0f), glm::normalize(glm::vec3(0, 1, 1)));
   s.Scalef(2, -1, 0.5f);
-  expect = glm::scale(expect, glm::vec3(2, -1, 0.5f));
-  expectNear(s.modelView(), expect);
+  // Each operation multiplies the current matrix on the right.
+  const Spec mv = specMul(specMul(specTranslate(1, 2, 3), specRotate(30, 0, 1, 1)), specScale(2, -1, 0.5));
+  expectSpec(s.modelView(), mv);
+  // One entry by hand: the rotation about (0, 1, 1)/sqrt 2 by 30 degrees maps x to
+  // (cos 30, sin 30 / sqrt 2, -sin 30 / sqrt 2); scaled by 2, column 0 is (1.732051, 0.707107, -0.707107).
+  EXPECT_NEAR(s.modelView()[0][0], 1.7320508f, 1e-6f);
+  EXPECT_NEAR(s.modelView()[0][1], 0.7071068f, 1e-6f);
+  EXPECT_NEAR(s.modelView()[0][2], -0.7071068f, 1e-6f);
 
   s.MatrixMode(GL_PROJECTION);
   s.Frustum(-1, 1, -0.75, 0.75, 1, 100);
-  expectNear(s.projection(), glm::frustum(-1.0f, 1.0f, -0.75f, 0.75f, 1.0f, 100.0f));
+  expectSpec(s.projection(), specFrustum(-1, 1, -0.75, 0.75, 1, 100));
   s.LoadIdentity();
   s.Ortho(0, 640, 0, 480, -1, 1);
-  expectNear(s.projection(), glm::ortho(0.0f, 640.0f, 0.0f, 480.0f, -1.0f, 1.0f));
+  expectSpec(s.projection(), specOrtho(0, 640, 0, 480, -1, 1));
   // The modelview was not touched by projection operations.
-  expectNear(s.modelView(), expect);
+  expectSpec(s.modelView(), mv);
 
   float m[16];
-  for (int i = 0; i < 16; ++i) m[i] = float(i % 5) - 1.5f;
+  Spec md;
+  for (int i = 0; i < 16; ++i) md[i] = m[i] = float(i % 5) - 1.5f;
   s.MatrixMode(GL_MODELVIEW);
   s.MultMatrixf(m);
-  expectNear(s.modelView(), expect * glm::make_mat4(m));
+  expectSpec(s.modelView(), specMul(mv, md));
   s.LoadMatrixf(m);
-  expectNear(s.modelView(), glm::make_mat4(m));
+  expectSpec(s.modelView(), md, 0);
 }
 
 TEST(Matrix, TextureMatrixFollowsActiveUnit) {

@@ -41,30 +41,30 @@ TEST(Uniforms, NormalMatrixAndScale) {
   expectValues(eval(s, "gl_NormalScale"), {3});
 }
 
+// The expected matrices are worked out by hand (column-major, as GL stores them):
+// MV = T(1, 2, 3) S(2), P = glFrustum(-1, 1, -1, 1, 1, 10) = rows (1 0 0 0) (0 1 0 0)
+// (0 0 -11/9 -20/9) (0 0 -1 0). A transpose's column-major list is the matrix's rows.
 TEST(Uniforms, MatrixFamily) {
   GLState s;
   s.Translatef(1, 2, 3);
   s.Scalef(2, 2, 2);
   s.MatrixMode(GL_PROJECTION);
   s.Frustum(-1, 1, -1, 1, 1, 10);
-  glm::mat4 mv = s.modelView(), p = s.projection();
-  auto flat = [](const glm::mat4& m) {
-    return std::vector<float>(glm::value_ptr(m), glm::value_ptr(m) + 16);
-  };
-  expectValues(eval(s, "gl_ModelViewMatrix"), flat(mv));
-  expectValues(eval(s, "gl_ModelViewMatrixInverse"), flat(glm::inverse(mv)));
-  expectValues(eval(s, "gl_ModelViewMatrixTranspose"), flat(glm::transpose(mv)));
-  expectValues(eval(s, "gl_ModelViewMatrixInverseTranspose"), flat(glm::transpose(glm::inverse(mv))));
-  expectValues(eval(s, "gl_ProjectionMatrixInverse"), flat(glm::inverse(p)), 1e-4f);
-  expectValues(eval(s, "gl_ModelViewProjectionMatrix"), flat(p * mv));
+  expectValues(eval(s, "gl_ModelViewMatrix"), {2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 2, 0, 1, 2, 3, 1});
+  // MV^-1 = S(1/2) T(-1, -2, -3).
+  expectValues(eval(s, "gl_ModelViewMatrixInverse"), {0.5f, 0, 0, 0, 0, 0.5f, 0, 0, 0, 0, 0.5f, 0, -0.5f, -1, -1.5f, 1});
+  expectValues(eval(s, "gl_ModelViewMatrixTranspose"), {2, 0, 0, 1, 0, 2, 0, 2, 0, 0, 2, 3, 0, 0, 0, 1});
+  expectValues(eval(s, "gl_ModelViewMatrixInverseTranspose"),
+               {0.5f, 0, 0, -0.5f, 0, 0.5f, 0, -1, 0, 0, 0.5f, -1.5f, 0, 0, 0, 1});
+  // P^-1 rows: (1 0 0 0) (0 1 0 0) (0 0 0 -1) (0 0 -9/20 11/20).
+  expectValues(eval(s, "gl_ProjectionMatrixInverse"), {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, -0.45f, 0, 0, -1, 0.55f}, 1e-5f);
+  // P MV: columns P (2,0,0,0), P (0,2,0,0), P (0,0,2,0), P (1,2,3,1).
+  expectValues(eval(s, "gl_ModelViewProjectionMatrix"),
+               {2, 0, 0, 0, 0, 2, 0, 0, 0, 0, -22.0f / 9, -2, 1, 2, -53.0f / 9, -3}, 1e-5f);
+  // (P MV)^-1 = MV^-1 P^-1, rows (1/2 0 9/40 -11/40) (0 1/2 9/20 -11/20) (0 0 27/40 -53/40)
+  // (0 0 -9/20 11/20); its transpose lists them.
   expectValues(eval(s, "gl_ModelViewProjectionMatrixInverseTranspose"),
-               flat(glm::transpose(glm::inverse(p * mv))), 1e-4f);
-  // Hand check of one entry: the translation lands in column 3.
-  std::vector<float> m = eval(s, "gl_ModelViewMatrix");
-  EXPECT_EQ(m[12], 1.0f);
-  EXPECT_EQ(m[13], 2.0f);
-  EXPECT_EQ(m[14], 3.0f);
-  EXPECT_EQ(m[0], 2.0f);
+               {0.5f, 0, 0.225f, -0.275f, 0, 0.5f, 0.45f, -0.55f, 0, 0, 0.675f, -1.325f, 0, 0, -0.45f, 0.55f}, 1e-5f);
 }
 
 TEST(Uniforms, SingularInverseIsIdentity) {

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace fe = vgpu::frontend;
@@ -17,31 +18,55 @@ fe::CompileResult compileFile(const std::filesystem::path& p) {
   return fe::compile(fe::Stage::Fragment, {{p.filename().string(), ss.str()}});
 }
 
+// The line of each corpus file's first error, read off the file: where the bad byte, token or
+// end of input is. 0: the error is about the whole stage (it is empty or has no main), and names
+// the file alone.
+const std::map<std::string, int> kFirstErrorLine = {
+    {"binary_garbage.frag", 1},      // the first byte is not UTF-8
+    {"elf_header.frag", 1},          // \x7fELF then control bytes on line 1
+    {"empty.frag", 0},
+    {"invalid_utf8.frag", 1},
+    {"missing_semicolon.frag", 3},   // the '}' after line 2's statement without ';'
+    {"no_main.frag", 0},
+    {"syntax_error_line3.frag", 3},
+    {"trailing_nul.frag", 2},        // the NUL after line 1's newline
+    {"undeclared.frag", 2},
+    {"unterminated_block.frag", 3},  // the end of input after line 2's newline
+    {"unterminated_comment.frag", 3},
+    {"whitespace_only.frag", 0},
+};
+
 void expectError(const fe::CompileResult& r, const std::string& file) {
   ASSERT_FALSE(r.ok()) << file;
   ASSERT_FALSE(r.diagnostics.empty()) << file;
-  bool anyError = false;
+  auto line = kFirstErrorLine.find(file);
+  ASSERT_NE(line, kFirstErrorLine.end()) << file << ": give the line of its first error in kFirstErrorLine";
+  const fe::Diagnostic* first = nullptr;
   for (const fe::Diagnostic& d : r.diagnostics) {
     if (d.kind == fe::Diagnostic::Kind::Warning) continue;
-    anyError = true;
+    if (!first) first = &d;
     EXPECT_EQ(d.file, file) << d.str();
     EXPECT_FALSE(d.message.empty());
     EXPECT_EQ(d.kind, fe::Diagnostic::Kind::Error) << d.str();
   }
-  EXPECT_TRUE(anyError) << file;
+  ASSERT_TRUE(first) << file;
+  EXPECT_EQ(first->line, line->second) << first->str();
+  // The printed form leads with the location: "file:line: error: " (or "file: error: ").
+  const std::string where = line->second ? file + ":" + std::to_string(line->second) + ": error: " : file + ": error: ";
+  EXPECT_EQ(first->str().rfind(where, 0), 0u) << first->str();
 }
 
 }  // namespace
 
 TEST(BadInput, EveryCorpusFileIsRejectedWithALocation) {
   std::filesystem::path dir = std::filesystem::path(VGPU_FRONTEND_TEST_DIR) / "bad_input";
-  int count = 0;
+  size_t count = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     SCOPED_TRACE(entry.path().string());
     expectError(compileFile(entry.path()), entry.path().filename().string());
     ++count;
   }
-  EXPECT_GE(count, 10);
+  EXPECT_EQ(count, kFirstErrorLine.size());
 }
 
 TEST(BadInput, InvalidUtf8NamesTheLine) {

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "dependencies.h"
+#include "png_read.h"
 #include "test_util.h"
 #include "vgpu/device.h"
 #include "vgpu/tools.h"
@@ -142,6 +143,21 @@ TEST_P(DeviceRunner, RenderSetsUniformsByTheirType) {
   ro.uniforms = {{"color", "0.25 0.5 0 0.5"}, {"n", "2"}};
   std::ostringstream out;
   EXPECT_EQ(renderFragment(ro, out), 0) << out.str();
+  // color * float(n) = (0.5, 1, 0, 1) on every pixel: bytes (127.5 -> 128 or 127, 255, 0, 255).
+  Image img;
+  ASSERT_TRUE(readPng(ro.outputPath, &img)) << ro.outputPath;
+  ASSERT_EQ(img.width, 16);
+  ASSERT_EQ(img.height, 8);
+  int wrong = 0;
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 16; ++x) {
+      const uint8_t* p = img.at(x, y);
+      bool ok = (p[0] == 127 || p[0] == 128) && p[1] == 255 && p[2] == 0 && p[3] == 255;
+      if (!ok && wrong++ < 3)
+        ADD_FAILURE() << "pixel (" << x << ", " << y << ") is " << int(p[0]) << " " << int(p[1]) << " " << int(p[2]) << " "
+                      << int(p[3]);
+    }
+  EXPECT_EQ(wrong, 0);
   ro.uniforms = {{"color", "1 2"}};
   std::ostringstream bad;
   EXPECT_EQ(renderFragment(ro, bad), 1);
