@@ -1,4 +1,5 @@
 // PNG files: 8-bit RGBA images written with libpng.
+// Errors: false with "path: reason" in *error; nothing is thrown.
 #pragma once
 
 #include <cstdint>

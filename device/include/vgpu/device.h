@@ -5,8 +5,11 @@
 // GLApi is the one interface both devices implement. Its methods mirror the
 // GL 2.1 compatibility entry points one to one (same argument meaning, same
 // enum values as <GL/gl.h>), so the shader_test interpreter is written once
-// and a Mesa device is a thin forwarder. Errors follow GL: a bad call records
-// a GL error (GetError) and does nothing.
+// and a Mesa device is a thin forwarder.
+//
+// Errors follow GL: a bad call records a GL error (GetError) and does nothing; compile and link
+// errors are in the info logs; what a draw could not do (the instruction budget ran out, with
+// the shader's file:line) is a device message (takeDeviceMessages). Nothing is thrown.
 #pragma once
 
 #include <vgpu/frontend.h>

@@ -4,6 +4,10 @@
 // The frontend knows nothing about rasterization or GL state. Everything it
 // returns is plain data; the SPIR-V keeps OpLine/OpSource/OpName so the VM and
 // the debugger can map instructions back to source lines and names.
+//
+// Errors: values, never exceptions. A compile or link returns its Diagnostics (kind, file,
+// line, message: "FILE:LINE: error: ..."); user errors, unsupported features and internal
+// bugs are different kinds. No input crashes or hangs the frontend (limits are in the README).
 #pragma once
 
 #include <cstdint>

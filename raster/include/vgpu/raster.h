@@ -13,6 +13,12 @@
 //
 // Enumerations that mirror a GL token carry that token's value, so a GL
 // front end can static_cast from GLenum (after checking it is valid).
+//
+// Errors: raster's callers are the device, not users, so a broken contract (a framebuffer
+// size out of range, an array with negative strides, a shader factory that returns nothing)
+// throws std::invalid_argument / std::runtime_error with a "raster: ..." message, and an
+// exception from a fragment shader reaches draw()'s caller; the device turns them into GL
+// errors or device messages. Valid input never throws.
 #pragma once
 
 #include <array>
