@@ -126,6 +126,118 @@ SIZE 256 256
 """
 
 
+# --- probes: the colour of a few pixels, computed here from the GL 2.1 equations (not by vgpu) ---
+
+SIZE = 256
+MAT = dict(amb=(0.2, 0.2, 0.2), dif=(0.85, 0.45, 0.25), spec=(0.8, 0.8, 0.8), shin=24.0, scene=(0.05, 0.05, 0.08))
+LIGHT = {
+    "directional": dict(pos=(0.4, 0.5, 1.0, 0.0), dif=(1, 1, 1), spec=(1, 1, 1), att=(1, 0, 0), cut=180),
+    "point": dict(pos=(-0.3, 0.2, 0.45, 1.0), dif=(1, 0.95, 0.8), spec=(1, 1, 1), att=(0.3, 0.8, 2.5), cut=180),
+    "spot": dict(pos=(0.1, -0.1, 1.2, 1.0), dif=(1, 1, 1), spec=(1, 1, 1), att=(1, 0, 0), cut=28, exp=12,
+                 dir=(-0.1, 0.1, -1.0)),
+}
+
+
+def _norm(v):
+    l = math.sqrt(sum(c * c for c in v))
+    return [c / l for c in v]
+
+
+def _dot(a, b):
+    return sum(x * y for x, y in zip(a, b))
+
+
+def lit(P, N, light):
+    """GL 2.1's lighting of one point (eye space, infinite viewer, light ambient 0), unclamped."""
+    N = _norm(N)
+    pos = light["pos"]
+    if pos[3] == 0:
+        L, att = _norm(pos[:3]), 1.0
+    else:
+        d = [pos[k] - P[k] for k in range(3)]
+        dist = math.sqrt(_dot(d, d))
+        L = [c / dist for c in d]
+        c0, c1, c2 = light["att"]
+        att = 1.0 / (c0 + c1 * dist + c2 * dist * dist)
+        if light["cut"] != 180:
+            sp = _dot([-c for c in L], _norm(light["dir"]))
+            att *= sp ** light["exp"] if sp >= math.cos(math.radians(light["cut"])) else 0.0
+    diff = max(_dot(N, L), 0.0)
+    H = _norm([L[0], L[1], L[2] + 1.0])
+    spec = max(_dot(N, H), 0.0) ** MAT["shin"] if diff > 0 else 0.0
+    # The scene's ambient times the material's, then the light's diffuse and specular terms.
+    return [MAT["scene"][k] * MAT["amb"][k] + att * (diff * light["dif"][k] * MAT["dif"][k]
+            + spec * light["spec"][k] * MAT["spec"][k]) for k in range(3)]
+
+
+def _clamp(v):
+    return [min(1.0, max(0.0, c)) for c in v]
+
+
+def covering(tris, x, y, margin=0.03):
+    """The triangle (three vertices) that GL_LESS keeps at (x, y) and its weights, or None when the
+    point is near an edge of the nearest one (a probe there would test the fill rule)."""
+    best = None
+    for t in range(0, len(tris), 3):
+        (a, _), (b, _), (c, _) = tris[t:t + 3]
+        det = (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1])
+        if det == 0:
+            continue
+        wb = ((x - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (y - a[1])) / det
+        wc = ((b[0] - a[0]) * (y - a[1]) - (x - a[0]) * (b[1] - a[1])) / det
+        w = (1 - wb - wc, wb, wc)
+        if min(w) < 0:
+            continue
+        z = w[0] * a[2] + w[1] * b[2] + w[2] * c[2]
+        if best is None or z < best[0]:
+            best = (z, t, w)
+    if best is None or min(best[2]) < margin:
+        return None
+    return tris[best[1]:best[1] + 3], best[2]
+
+
+def probes(tris, colour, offset=0.0, pixels=((128, 128), (96, 160), (170, 90), (60, 60), (200, 200), (150, 40))):
+    """Up to four 'probe rgb' lines: colour(triangle, weights) at pixels clear of triangle edges."""
+    out = []
+    moved = [((p[0] + offset, p[1], p[2]), n) for p, n in tris]
+    for px, py in pixels:
+        x, y = (px + 0.5) / SIZE * 2 - 1, (py + 0.5) / SIZE * 2 - 1
+        hit = covering(moved, x, y)
+        if hit:
+            c = _clamp(colour(*hit))
+            out.append("probe rgb %d %d %.3f %.3f %.3f\n" % (px, py, c[0], c[1], c[2]))
+        if len(out) == 4:
+            break
+    return "".join(out)
+
+
+def gouraud(light):
+    def colour(tri, w):
+        cs = [_clamp(lit(p, n, light)) for p, n in tri]
+        return [sum(w[j] * cs[j][k] for j in range(3)) for k in range(3)]
+    return colour
+
+
+def flat(light):
+    return lambda tri, w: lit(tri[2][0], tri[2][1], light)  # the last vertex provokes
+
+
+def per_pixel(light):
+    def colour(tri, w):
+        P = [sum(w[j] * tri[j][0][k] for j in range(3)) for k in range(3)]
+        N = [sum(w[j] * tri[j][1][k] for j in range(3)) for k in range(3)]
+        return lit(P, N, light)
+    return colour
+
+
+def normal_colour(tri, w):
+    cs = [[(c + 1) * 0.5 for c in n] for _, n in tri]
+    return [sum(w[j] * cs[j][k] for j in range(3)) for k in range(3)]
+
+
+PROBES_NOTE = "# Probes computed by samples/generate.py from the GL 2.1 equations, at pixels clear of triangle edges.\n"
+
+
 def write(name, text):
     with open(os.path.join(HERE, name), "w") as f:
         f.write(text)
@@ -139,10 +251,11 @@ def main():
         test += MATERIAL + light + "draw arrays GL_TRIANGLES 0 %d\n" % count
         write("ff-%s.shader_test" % kind,
               HEADER % ("A %s light on a tessellated surface, fixed-function Gouraud shading (no shaders)." % kind)
-              + vertex_data(grid) + "\n" + test)
+              + vertex_data(grid) + "\n" + test + PROBES_NOTE + probes(grid, gouraud(LIGHT[kind])))
         write("pp-%s.shader_test" % kind,
               HEADER % ("The same %s light per pixel in GLSL, from gl_LightSource and gl_FrontMaterial." % kind)
-              + PER_PIXEL_VS + "\n" + PER_PIXEL_FS + "\n" + vertex_data(grid) + "\n" + test)
+              + PER_PIXEL_VS + "\n" + PER_PIXEL_FS + "\n" + vertex_data(grid) + "\n" + test + PROBES_NOTE
+              + probes(grid, per_pixel(LIGHT[kind])))
 
     # Flat vs Gouraud vs per-pixel: one program; the vertex stage lights per vertex into
     # gl_FrontColor, the fragment stage uses it or relights per pixel.
@@ -156,9 +269,14 @@ def main():
   gl_Position = ftransform();""")
     fs = PER_PIXEL_FS.replace("void main() {", "uniform int perPixel;\nvoid main() {\n  if (perPixel == 0) { gl_FragColor = gl_Color; return; }")
     test = "[test]\nclear color 0.02 0.02 0.05 1\nclear\nenable GL_DEPTH_TEST\n" + MATERIAL + LIGHTS["directional"]
+    checks = ""
     for x, model, pp in ((-0.66, "flat", 0), (0.0, "smooth", 0), (0.66, "smooth", 1)):
         test += "matrix GL_MODELVIEW identity\nmatrix GL_MODELVIEW translate %.2f 0 0\n" % x
         test += "shade model %s\nuniform int perPixel %d\ndraw arrays GL_TRIANGLES 0 %d\n" % (model, pp, len(small))
+        centre = int((x + 1) * SIZE / 2)
+        shade = (flat if model == "flat" else per_pixel if pp else gouraud)(LIGHT["directional"])
+        checks += probes(small, shade, x, ((centre, 128), (centre - 20, 150), (centre + 17, 110), (centre + 5, 100)))
+    test += PROBES_NOTE + checks
     write("shading-models.shader_test",
           HEADER % "Flat, Gouraud and per-pixel shading of one surface, side by side." + sides + "\n" + fs + "\n"
           + vertex_data(small) + "\n" + test)
@@ -178,7 +296,8 @@ void main() {
   gl_FragColor = color;
 }
 
-""" + vertex_data(ball) + "\n[test]\nclear color 0 0 0 1\nclear\nenable GL_DEPTH_TEST\ndraw arrays GL_TRIANGLES 0 %d\n" % len(ball))
+""" + vertex_data(ball) + "\n[test]\nclear color 0 0 0 1\nclear\nenable GL_DEPTH_TEST\ndraw arrays GL_TRIANGLES 0 %d\n" % len(ball)
+          + PROBES_NOTE + probes(ball, normal_colour))
 
 
 if __name__ == "__main__":
