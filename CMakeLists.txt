@@ -19,6 +19,9 @@ endif()
 option(VGPU_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(VGPU_TESTS "Build the unit tests" ON)
 option(VGPU_BENCH "Build the benchmarks" ON)
+# libFuzzer targets (tests/fuzz/): a separate configuration built with clang, every library
+# instrumented for coverage with ASan and UBSan; no unit tests, benchmarks or CLI.
+option(VGPU_FUZZ "Build the libFuzzer targets in tests/fuzz (CC=clang CXX=clang++)" OFF)
 
 # Project code: warnings are errors. Applied per target through vgpu_target().
 set(VGPU_WARNINGS -Wall -Wextra -Werror -Wno-missing-field-initializers)
@@ -29,6 +32,19 @@ if(VGPU_SANITIZE)
   # GCC's maybe-uninitialized analysis gives false positives in libstdc++ (std::regex) under ASan.
   list(APPEND VGPU_WARNINGS -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
+endif()
+
+if(VGPU_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "VGPU_FUZZ needs clang (CC=clang CXX=clang++): libFuzzer is clang's")
+  endif()
+  set(VGPU_TESTS OFF)
+  set(VGPU_BENCH OFF)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize=vptr
+                      -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
+  # The project's warnings are GCC's; clang's extra ones do not stop the fuzz build.
+  list(APPEND VGPU_WARNINGS -Wno-error)
 endif()
 
 find_package(Threads REQUIRED)
@@ -50,9 +66,16 @@ endif()
 
 # The modules, each a library with its public header in MODULE/include/vgpu/, in dependency
 # order: common and frontend know nothing of the others; cli links them into `vgpu`.
-foreach(module common trace frontend vm builtins raster device shader_test debugger tools cli)
+set(VGPU_MODULES common trace frontend vm builtins raster device shader_test debugger tools cli)
+if(VGPU_FUZZ)
+  set(VGPU_MODULES common trace frontend vm builtins raster device shader_test)
+endif()
+foreach(module ${VGPU_MODULES})
   add_subdirectory(${module})
 endforeach()
+if(VGPU_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 if(VGPU_TESTS)
   add_subdirectory(tests)
 endif()
