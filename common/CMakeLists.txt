@@ -2,9 +2,10 @@
 add_library(vgpu_types INTERFACE)
 target_include_directories(vgpu_types INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 
-# vgpu_common: what several libraries share and no GL knowledge: PNG files and JSON values.
+# vgpu_common: what several libraries share and no GL knowledge: PNG files, JSON values and the memory limit.
 add_library(vgpu_common STATIC
   src/json.cpp
+  src/memory.cpp
   src/png.cpp
 )
 target_include_directories(vgpu_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -13,7 +13,7 @@ add_library(vgpu_device STATIC
   src/context/texture_environment.cpp
 )
 target_include_directories(vgpu_device PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(vgpu_device PUBLIC vgpu_frontend vgpu_vm PRIVATE vgpu_builtins vgpu_raster Threads::Threads)
+target_link_libraries(vgpu_device PUBLIC vgpu_frontend vgpu_vm PRIVATE vgpu_builtins vgpu_raster vgpu_common Threads::Threads)
 vgpu_target(vgpu_device)
 
 # The Mesa device (EGL surfaceless + a GL compatibility context) is built where CMake finds EGL

@@ -55,7 +55,23 @@ void Interpreter::expectEnd(Cursor& c) {
 
 void Interpreter::checkGLError(const char* call) {
   GLenum e = gl_.GetError();
+  if (e == glc::OUT_OF_MEMORY) {
+    reportDeviceMessages();
+    error(std::string(call) + " raised GL_OUT_OF_MEMORY");
+  }
   if (e != glc::NO_ERROR) error(std::string(call) + " raised " + glEnumName(e) + ": a value is not valid here");
+}
+
+void Interpreter::checkOutOfMemory(const char* call) {
+  if (gl_.GetError() != glc::OUT_OF_MEMORY) return;
+  reportDeviceMessages();
+  error(std::string(call) + " raised GL_OUT_OF_MEMORY");
+}
+
+MemoryReservation Interpreter::reserve(uint64_t bytes, const std::string& what) {
+  MemoryReservation r;
+  if (!r.resize(bytes)) error(memoryLimitMessage(what, bytes));
+  return r;
 }
 
 Result Interpreter::programMustBeInUse() {
@@ -212,6 +228,7 @@ void Interpreter::drawArrays(Cursor& c) {
   if (vboPresent_ && (static_cast<size_t>(first) >= vboRows_ || static_cast<size_t>(count) > vboRows_ - first))
     error("draw arrays cannot draw beyond the " + std::to_string(vboRows_) + " rows of [vertex data]");
   gl_.DrawArrays(m, first, count);
+  checkOutOfMemory("glDrawArrays");
 }
 
 void Interpreter::enableDisable(Cursor& c, bool enable) {

@@ -104,6 +104,7 @@ constexpr GLenum RED = 0x1903;
 constexpr GLenum GREEN = 0x1904;
 constexpr GLenum BLUE = 0x1905;
 constexpr GLenum NO_ERROR = 0x0000;
+constexpr GLenum OUT_OF_MEMORY = 0x0505;
 constexpr GLenum INVALID_ENUM = 0x0500;
 constexpr GLenum INVALID_VALUE = 0x0501;
 constexpr GLenum INVALID_OPERATION = 0x0502;

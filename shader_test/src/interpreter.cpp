@@ -110,6 +110,7 @@ void Interpreter::readWindowConfig() {
     Cursor c(l.text);
     if (c.keyword("SIZE")) {
       line_ = &l;
+      sizeLine_ = &l;
       int w = integer(c, "window width"), h = integer(c, "window height");
       if (w <= 0 || h <= 0 || w > 16384 || h > 16384) error("bad window size " + std::to_string(w) + "x" + std::to_string(h));
       exec_.width = w;
@@ -298,6 +299,11 @@ Execution Interpreter::run() {
     }
     readWindowConfig();
     gl_.createFramebuffer(exec_.width, exec_.height, floatFramebuffer_);
+    if (gl_.GetError() != glc::NO_ERROR) {
+      line_ = sizeLine_;
+      reportDeviceMessages();
+      error("cannot create the " + std::to_string(exec_.width) + "x" + std::to_string(exec_.height) + " window");
+    }
     exec_.drew = true;
     glVersion_ = parseVersion(gl_.GetString(glc::VERSION), 10);
     glslVersion_ = parseVersion(gl_.GetString(glc::SHADING_LANGUAGE_VERSION), 100);

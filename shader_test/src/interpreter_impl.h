@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "vgpu/memory.h"
 #include "vgpu/shader_test.h"
 #include "gl_enums.h"
 
@@ -63,6 +64,9 @@ class Interpreter {
   GLenum enumName(Cursor& c, const char* what);
   void expectEnd(Cursor& c);
   void checkGLError(const char* call);  // a GL error from a state command is a bad value
+  void checkOutOfMemory(const char* call);  // GL_OUT_OF_MEMORY (vgpu's memory limit) fails the test
+  // Holds `bytes` of vgpu's memory limit for the interpreter's own copy of WHAT, or fails the test.
+  MemoryReservation reserve(uint64_t bytes, const std::string& what);
   void reportDeviceMessages();
 
   const Script& s_;
@@ -71,6 +75,7 @@ class Interpreter {
   ExecuteOptions options_;
   Execution exec_;
   const Line* line_ = nullptr;  // the line being run, for messages
+  const Line* sizeLine_ = nullptr;  // [require]'s SIZE line, when there is one
 
   int glVersion_ = 0;    // 21 for "2.1"
   int glslVersion_ = 0;  // 120 for "1.20"

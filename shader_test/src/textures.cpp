@@ -87,6 +87,7 @@ void Interpreter::texture(Cursor& c) {
     bindNew(unit, glc::TEXTURE_2D);
     basicParams(glc::TEXTURE_2D, glc::CLAMP_TO_EDGE);
     // Quadrants: red bottom left, green bottom right, blue top left, white top right.
+    MemoryReservation imgMemory = reserve(uint64_t(w) * uint64_t(h) * 16, "a " + std::to_string(w) + "x" + std::to_string(h) + " texture image");
     std::vector<float> img(static_cast<size_t>(w) * h * 4);
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) {
@@ -134,6 +135,7 @@ void Interpreter::texture(Cursor& c) {
     gl_.TexParameterfv(glc::TEXTURE_2D, glc::TEXTURE_BORDER_COLOR, border);
     // Squares of half the texture: the first colour at (0,0) and alternating.
     const int sw = w / 2 > 0 ? w / 2 : 1, sh = h / 2 > 0 ? h / 2 : 1;
+    MemoryReservation imgMemory = reserve(uint64_t(w) * uint64_t(h) * 16, "a " + std::to_string(w) + "x" + std::to_string(h) + " texture image");
     std::vector<float> img(static_cast<size_t>(w) * h * 4);
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) {
@@ -156,6 +158,7 @@ void Interpreter::texture(Cursor& c) {
     bindNew(unit, target);
     basicParams(target, glc::CLAMP_TO_EDGE);
     // Depth rises from 0 at the left column to 1 at the right one.
+    MemoryReservation imgMemory = reserve(uint64_t(w) * uint64_t(h) * 4, "a " + std::to_string(w) + "x" + std::to_string(h) + " depth texture image");
     std::vector<float> img(static_cast<size_t>(w) * h);
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) img[static_cast<size_t>(y) * w + x] = w > 1 ? float(x) / float(w - 1) : 0.0f;

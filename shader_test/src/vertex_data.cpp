@@ -1,6 +1,7 @@
 // [vertex data]: columns of attribute values put in one vertex buffer, as piglit-vbo.cpp reads
 // them ("name[index]/gltype/glsltype[/column]"). Columns named gl_Vertex, gl_Normal, gl_Color,
 // gl_SecondaryColor, gl_FogCoord and gl_MultiTexCoordN feed the legacy arrays.
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 
@@ -102,6 +103,7 @@ void Interpreter::setupVertexData() {
   std::vector<Column> columns;
   size_t stride = 0;
   std::vector<unsigned char> data;
+  MemoryReservation dataMemory;  // what data's capacity holds of vgpu's memory limit
   bool header = false;
   for (const Line& l : s_.vertexData) {
     line_ = &l;
@@ -155,6 +157,9 @@ void Interpreter::setupVertexData() {
       continue;
     }
     size_t old = data.size();
+    if (old + stride > dataMemory.bytes() &&
+        !dataMemory.resize(std::max<uint64_t>(2 * dataMemory.bytes(), old + stride)))
+      error(memoryLimitMessage("[vertex data] of " + std::to_string(vboRows_ + 1) + " rows", old + stride));
     data.resize(old + stride);
     unsigned char* p = data.data() + old;
     for (const Column& col : columns) {
@@ -189,6 +194,9 @@ void Interpreter::setupVertexData() {
   GLuint buffer = gl_.GenBuffer();
   gl_.BindBuffer(glc::ARRAY_BUFFER, buffer);
   gl_.BufferData(glc::ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size()), data.data(), glc::STATIC_DRAW);
+  if (!s_.vertexData.empty()) line_ = &s_.vertexData.front();
+  checkGLError("glBufferData");
+  line_ = nullptr;
   arrayBuffer_ = buffer;  // left bound for the draws, as shader_runner does
   size_t offset = 0;
   for (const Column& col : columns) {

@@ -10,6 +10,7 @@
 #include <vgpu/frontend.h>
 #include <vgpu/raster.h>
 #include <vgpu/device.h>
+#include <vgpu/memory.h>
 #include <vgpu/vm.h>
 
 #include <array>
@@ -408,6 +409,12 @@ class Context final : public GLApi {
     if (error && !error_) error_ = error;
   }
   void setEnabled(GLenum cap, bool on);
+  // The memory limit (vgpu/memory.h): the context's reservation becomes `held` bytes (what its
+  // framebuffer, buffers and textures hold); past the limit records GL_OUT_OF_MEMORY with a
+  // message on what needed `growth` bytes, and the caller allocates nothing.
+  bool holdMemory(uint64_t held, uint64_t growth, const std::string& what);
+  // A draw's working memory beyond what the context holds: a refused one is recorded likewise.
+  bool reserveTransient(MemoryReservation* r, uint64_t bytes, const std::string& what);
   ProgramObject* program(GLuint id);
   ShaderObject* shader(GLuint id);
   builtins::Texture* textureFor(GLenum target, bool* isCubeFace = nullptr);
@@ -438,6 +445,8 @@ class Context final : public GLApi {
   int drawCount_ = 0;
   GLenum error_ = 0;
   std::vector<std::string> messages_;
+  MemoryReservation memory_;  // held by fb_, buffers_ and textures_
+  uint64_t framebufferBytes_ = 0;
   std::unique_ptr<raster::Framebuffer> fb_;
   std::unique_ptr<raster::Pipeline> pipeline_;
   raster::DrawState draw_;

@@ -39,6 +39,9 @@ void Context::DrawElements(GLenum mode, GLsizei count, GLenum type, const void* 
   if (count == 0) return;
   const uint8_t* src = static_cast<const uint8_t*>(indices);
   const size_t elem = typeSize(type);
+  MemoryReservation indexMemory;
+  if (!reserveTransient(&indexMemory, uint64_t(count) * 4, "the indices of a draw of " + std::to_string(count) + " elements"))
+    return;
   if (elementBuffer_) {
     std::vector<uint8_t>* b = boundBuffer(GL_ELEMENT_ARRAY_BUFFER);
     size_t offset = reinterpret_cast<uintptr_t>(indices);
@@ -187,6 +190,26 @@ void Context::draw(GLenum mode, GLsizei count, const uint32_t* indices, uint32_t
 
   raster::DrawState state = draw_;
   if (state.viewport.width == 0 || state.viewport.height == 0) return;
+
+  // The draw's working memory: per vertex its index, inputs, output record, position, varyings,
+  // point size and clip distances, and what raster keeps per vertex and primitive; per executor
+  // (one per raster thread and the vertex stage's) the shaders' variables for a batch of lanes.
+  auto storage = [](const vm::Program& prog) {
+    uint64_t words = 0;
+    for (const vm::Variable& v : prog.variables())
+      words += uint64_t(std::max(1u, v.scalars)) * (v.storage == vm::Storage::Uniform ? 1 : vm::kLanes);
+    return words * 4;
+  };
+  uint64_t record = 0;
+  for (const vm::Variable& v : vars)
+    if (v.storage == vm::Storage::Output) record += v.scalars;
+  const uint64_t perVertex = 4 * (24 + 2 * record) + 64;
+  const uint64_t executors = uint64_t(std::max(1, pipeline_->threads())) + 1;
+  MemoryReservation drawMemory;
+  if (!reserveTransient(&drawMemory,
+                        uint64_t(count) * perVertex + executors * (storage(*vs->program) + storage(*fs->program)),
+                        "a draw of " + std::to_string(count) + " vertices"))
+    return;
   state.alphaTest = ff_.alphaTest();
   state.lineSmooth = lineSmooth_;
   state.pointSmooth = ff_.IsEnabled(GL_POINT_SMOOTH);

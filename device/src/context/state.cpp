@@ -47,10 +47,50 @@ Context::Context(const ContextOptions& options) : options_(options) {
 
 Context::~Context() = default;
 
+bool Context::holdMemory(uint64_t held, uint64_t growth, const std::string& what) {
+  if (memory_.resize(held)) return true;
+  record(GL_OUT_OF_MEMORY);
+  messages_.push_back("error: " + memoryLimitMessage(what, growth));
+  return false;
+}
+
+bool Context::reserveTransient(MemoryReservation* r, uint64_t bytes, const std::string& what) {
+  if (r->resize(bytes)) return true;
+  record(GL_OUT_OF_MEMORY);
+  messages_.push_back("error: " + memoryLimitMessage(what, bytes));
+  return false;
+}
+
+namespace {
+
+constexpr int kMaxFramebufferSize = 16384;  // raster::Framebuffer's limit
+
+// What a texture's levels hold (texels are expanded to RGBA floats).
+uint64_t textureBytes(const builtins::Texture& t) {
+  uint64_t n = 0;
+  for (int f = 0; f < t.faces(); ++f)
+    for (int l = 0; l < builtins::kMaxTextureLevels; ++l) n += t.level(f, l).texels.size() * sizeof(float);
+  return n;
+}
+
+}  // namespace
+
 void Context::createFramebuffer(int width, int height, bool floatColor) {
+  const std::string size = std::to_string(width) + "x" + std::to_string(height);
+  if (width < 1 || height < 1 || width > kMaxFramebufferSize || height > kMaxFramebufferSize) {
+    record(GL_INVALID_VALUE);
+    messages_.push_back("error: a " + size + " framebuffer is outside 1.." +
+                        std::to_string(kMaxFramebufferSize) + " in each direction");
+    return;
+  }
+  // Colour (RGBA8 or RGBA32F) and packed depth/stencil, 4 bytes.
+  const uint64_t bytes = uint64_t(width) * uint64_t(height) * ((floatColor ? 16 : 4) + 4);
+  if (!holdMemory(memory_.bytes() - framebufferBytes_ + bytes, bytes, "a " + size + " framebuffer")) return;
+  fb_.reset();
   fb_ = std::make_unique<raster::Framebuffer>(width, height,
                                               floatColor ? raster::ColorFormat::RGBA32F : raster::ColorFormat::RGBA8,
                                               1);
+  framebufferBytes_ = bytes;
   draw_.viewport = {0, 0, width, height};
   draw_.scissor = {0, 0, width, height};
 }
@@ -316,6 +356,9 @@ void Context::BufferData(GLenum target, GLsizeiptr size, const void* data, GLenu
   if (size < 0) return record(GL_INVALID_VALUE);
   std::vector<uint8_t>* b = boundBuffer(target);
   if (!b) return record(GL_INVALID_OPERATION);
+  const uint64_t held = memory_.bytes() - b->size();
+  if (!holdMemory(held + uint64_t(size), uint64_t(size), "a buffer of " + std::to_string(size) + " bytes")) return;
+  std::vector<uint8_t>().swap(*b);
   b->assign(size_t(size), 0);
   if (data && size) std::memcpy(b->data(), data, size_t(size));
 }
@@ -325,15 +368,19 @@ void Context::BufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, con
   if (target != GL_ARRAY_BUFFER && target != GL_ELEMENT_ARRAY_BUFFER) return record(GL_INVALID_ENUM);
   std::vector<uint8_t>* b = boundBuffer(target);
   if (!b) return record(GL_INVALID_OPERATION);
-  if (offset < 0 || size < 0 || size_t(offset + size) > b->size()) return record(GL_INVALID_VALUE);
-  if (size) std::memcpy(b->data() + offset, data, size_t(size));
+  if (offset < 0 || size < 0 || size_t(size) > b->size() || size_t(offset) > b->size() - size_t(size))
+    return record(GL_INVALID_VALUE);
+  if (size && data) std::memcpy(b->data() + offset, data, size_t(size));
 }
 
 void Context::DeleteBuffer(GLuint buffer) {
   VGPU_NOT_IN_BEGIN();
   if (arrayBuffer_ == buffer) arrayBuffer_ = 0;
   if (elementBuffer_ == buffer) elementBuffer_ = 0;
-  buffers_.erase(buffer);
+  auto it = buffers_.find(buffer);
+  if (it == buffers_.end()) return;
+  memory_.resize(memory_.bytes() - it->second.size());
+  buffers_.erase(it);
 }
 
 namespace {
@@ -459,7 +506,10 @@ void Context::DeleteTexture(GLuint texture) {
   for (auto& u : units_)
     for (GLuint* b : {&u.tex1D, &u.tex2D, &u.tex3D, &u.texCube})
       if (*b == texture) *b = 0;
-  textures_.erase(texture);
+  auto it = textures_.find(texture);
+  if (it == textures_.end()) return;
+  memory_.resize(memory_.bytes() - textureBytes(*it->second));
+  textures_.erase(it);
 }
 
 void Context::ActiveTexture(GLenum unit) {
@@ -531,7 +581,22 @@ void Context::TexImage(GLenum target, GLint level, GLint internalFormat, GLsizei
   if (!t) return record(GL_INVALID_ENUM);
   builtins::PixelUnpack unpack;
   unpack.alignment = unpackAlignment_;
-  record(t->image(target, level, internalFormat, width, height, depth, border, format, type, pixels, unpack));
+  // The image is converted to RGBA floats (16 bytes a texel; a border one is copied once more)
+  // that become the level. Sizes past GL_MAX_TEXTURE_SIZE are refused by the texture
+  // (GL_INVALID_VALUE) before anything is allocated.
+  const uint64_t before = textureBytes(*t);
+  MemoryReservation conversion;
+  if (width > 0 && height > 0 && depth > 0 && width <= 16386 && height <= 16386 && depth <= 16386) {
+    const uint64_t image = uint64_t(width) * uint64_t(height) * uint64_t(depth) * 16 * (border ? 2 : 1);
+    if (!reserveTransient(&conversion, image, "a " + std::to_string(width) + "x" + std::to_string(height) + "x" +
+                                                   std::to_string(depth) + " texture image"))
+      return;
+    record(t->image(target, level, internalFormat, width, height, depth, border, format, type, pixels, unpack));
+  } else {
+    record(t->image(target, level, internalFormat, width, height, depth, border, format, type, pixels, unpack));
+  }
+  conversion.resize(0);  // the converted image became the level
+  memory_.resize(memory_.bytes() - before + textureBytes(*t));
 }
 
 void Context::TexParameteri(GLenum target, GLenum pname, GLint param) {
@@ -555,7 +620,13 @@ void Context::GenerateMipmap(GLenum target) {
   VGPU_COMPILED(GenerateMipmap(target));
   builtins::Texture* t = textureFor(target);
   if (!t || target != t->target()) return record(GL_INVALID_ENUM);
+  // The levels below the base one take at most what the base level does (a third for 2D).
+  const uint64_t before = textureBytes(*t);
+  MemoryReservation levels;
+  if (!reserveTransient(&levels, before, "the mipmaps of a texture of " + std::to_string(before >> 20) + " MiB")) return;
   record(t->generateMipmap());
+  levels.resize(0);
+  memory_.resize(memory_.bytes() - before + textureBytes(*t));
 }
 
 // --- queries ------------------------------------------------------------------

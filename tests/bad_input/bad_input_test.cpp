@@ -1,0 +1,96 @@
+// Inputs the fuzzers of tests/fuzz/ found a fault with, run the way the normal build runs them:
+// SPIR-V (spirv/*.spv) through the VM loader with and without SPIRV-Tools' validator, GLSL
+// (glsl/*.vert, *.frag) through the frontend; what loads is run once under the instruction
+// budget. None may crash (the sanitized build checks memory too); each refusal has a message.
+#include <gtest/gtest.h>
+#include <vgpu/frontend.h>
+#include <vgpu/vm.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+namespace vm = vgpu::vm;
+namespace fe = vgpu::frontend;
+
+namespace {
+
+std::string readFile(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+class ZeroTextures : public vm::Environment {
+ public:
+  void texture(const vm::TextureRequest& r) override { std::memset(r.result, 0, sizeof(uint32_t) * 4 * vm::kLanes); }
+};
+
+// Runs a loaded program over one batch; a stopped run names its reason.
+void runOnce(const std::shared_ptr<const vm::Program>& p) {
+  vm::Executor ex(p);
+  ZeroTextures env;
+  ex.setEnvironment(&env);
+  ex.setBudget(1u << 20);
+  vm::RunResult r = ex.run(vm::kAllLanes);
+  if (!r.ok) {
+    EXPECT_FALSE(r.error.empty());
+  }
+}
+
+std::vector<fs::path> inputs(const char* sub, std::initializer_list<const char*> exts) {
+  std::vector<fs::path> out;
+  for (const auto& e : fs::directory_iterator(fs::path(VGPU_BAD_INPUT_DIR) / sub))
+    for (const char* x : exts)
+      if (e.path().extension() == x) out.push_back(e.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace
+
+TEST(BadInput, SpirvIsRefusedOrRuns) {
+  auto files = inputs("spirv", {".spv"});
+  ASSERT_FALSE(files.empty());
+  for (const fs::path& p : files) {
+    SCOPED_TRACE(p.filename().string());
+    std::string bytes = readFile(p);
+    std::vector<uint32_t> words(bytes.size() / 4);
+    std::memcpy(words.data(), bytes.data(), words.size() * 4);
+    for (bool validate : {true, false}) {
+      vm::LoadOptions o;
+      o.validate = validate;
+      vm::LoadResult r = vm::Program::load(words, o);
+      if (!r.ok()) {
+        EXPECT_FALSE(r.error.empty());
+        continue;
+      }
+      runOnce(r.program);
+    }
+  }
+}
+
+TEST(BadInput, GlslIsRefusedWithAMessageOrRuns) {
+  auto files = inputs("glsl", {".vert", ".frag"});
+  ASSERT_FALSE(files.empty());
+  for (const fs::path& p : files) {
+    SCOPED_TRACE(p.filename().string());
+    fe::Stage stage = p.extension() == ".vert" ? fe::Stage::Vertex : fe::Stage::Fragment;
+    fe::CompileResult r = fe::compile(stage, {{p.filename().string(), readFile(p)}});
+    if (!r.ok()) {
+      EXPECT_FALSE(r.diagnostics.empty());
+      continue;
+    }
+    vm::LoadOptions o;
+    o.validate = false;
+    vm::LoadResult lr = vm::Program::load(r.shader->spirv, o);
+    if (!lr.ok()) {
+      EXPECT_FALSE(lr.error.empty());
+      continue;
+    }
+    runOnce(lr.program);
+  }
+}
