@@ -285,10 +285,15 @@ void Interpreter::link() {
   shaders_.clear();
 }
 
-void Interpreter::reportDeviceMessages() {
+bool Interpreter::reportDeviceMessages() {
   // Devices may explain more than a GL error can (a draw stopped by vgpu's instruction budget,
   // with the shader's file:line); the test's line goes in front.
-  for (const std::string& m : gl_.takeDeviceMessages()) out_ << where() << ": " << m << "\n";
+  bool error = false;
+  for (const std::string& m : gl_.takeDeviceMessages()) {
+    out_ << where() << ": " << m << "\n";
+    error |= m.find("error:") != std::string::npos;
+  }
+  return error;
 }
 
 Execution Interpreter::run() {
@@ -322,7 +327,8 @@ Execution Interpreter::run() {
     for (const Line& l : s_.test) {
       line_ = &l;
       Result r = command(l);
-      reportDeviceMessages();
+      // A draw the device stopped (the instruction budget, the memory limit) fails its line.
+      if (reportDeviceMessages()) r = Result::Fail;
       if (r != Result::Pass) {
         out_ << "Test failure on line " << l.number << "\n";
         // As piglit merges results: a failure stays, a warn replaces only a pass.

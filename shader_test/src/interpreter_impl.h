@@ -67,7 +67,7 @@ class Interpreter {
   void checkOutOfMemory(const char* call);  // GL_OUT_OF_MEMORY (vgpu's memory limit) fails the test
   // Holds `bytes` of vgpu's memory limit for the interpreter's own copy of WHAT, or fails the test.
   MemoryReservation reserve(uint64_t bytes, const std::string& what);
-  void reportDeviceMessages();
+  bool reportDeviceMessages();  // true when one of them is an error
 
   const Script& s_;
   GLApi& gl_;

@@ -21,7 +21,7 @@ hours=""
 seconds=""
 build=build-fuzz
 jobs=$(nproc)
-targets="fuzz_frontend fuzz_spirv_validated fuzz_spirv_raw fuzz_shader_test"
+targets="fuzz_frontend fuzz_spirv_validated fuzz_spirv_raw fuzz_shader_test fuzz_trace"
 seeds=""
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -74,6 +74,15 @@ for t in $targets; do
   case $t in fuzz_spirv_*) src=spirv ;; *) src=${t#fuzz_} ;; esac
   [ -d tests/fuzz/corpus/$src ] && cp -n tests/fuzz/corpus/$src/* "$corpus/$t/"
 done
+# The project's own inputs: its scenes and fixed-function tests, and apitrace captures.
+if [ -d "$corpus/fuzz_shader_test" ]; then
+  for f in samples/*.shader_test tests/device/fixed_function/*.shader_test; do
+    [ -f "$f" ] && cp -n "$f" "$corpus/fuzz_shader_test/"
+  done
+fi
+if [ -d "$corpus/fuzz_trace" ]; then
+  for f in tests/trace/data/*.trace; do [ -f "$f" ] && cp -n "$f" "$corpus/fuzz_trace/"; done
+fi
 n=0
 while IFS= read -r f; do
   n=$((n + 1))
@@ -109,6 +118,7 @@ dict_of() {
     fuzz_frontend) echo tests/fuzz/dict/glsl.dict ;;
     fuzz_shader_test) echo tests/fuzz/dict/shader_test.dict ;;
     fuzz_spirv_*) echo tests/fuzz/dict/spirv.dict ;;
+    fuzz_trace) echo tests/fuzz/dict/trace.dict ;;
   esac
 }
 

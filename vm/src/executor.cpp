@@ -52,8 +52,11 @@ void takeEdge(State& s, const Module& m, uint64_t* pend, uint64_t* bits, uint32_
   bits[e.target >> 6] |= uint64_t(1) << (e.target & 63);
 }
 
-bool overBudget(State& s, const Module& m, const Block& b, LaneMask mask) {
-  uint64_t lanes = uint64_t(std::popcount(mask));
+// A block costs its instructions times the batch's width: the handlers work on every lane however
+// few are active, so the budget bounds the time a run takes (a loop on one lane costs as much as
+// on 64).
+bool overBudget(State& s, const Module& m, const Block& b) {
+  const uint64_t lanes = W;
   uint64_t cost = uint64_t(b.count + 1) * lanes;
   if (s.used + cost <= s.budget) {
     s.used += cost;
@@ -123,7 +126,7 @@ void runFunction(State& s, uint32_t fi, LaneMask entryMask) {
     pend[bi] = 0;
     if (!mask) continue;
     const Block& b = blocks[bi];
-    if (overBudget(s, m, b, mask)) return;
+    if (overBudget(s, m, b)) return;
     setMask(s, mask);
     const Insn* ip = m.code.data() + b.first;
     const Insn* end = ip + b.count;

@@ -272,8 +272,9 @@ class Executor {
 
   void setEnvironment(Environment* env);
 
-  // Instruction budget: counts lane-instructions (instructions x active lanes) across
-  // runs until resetBudget(). Exceeding it aborts the batch with an error naming the line.
+  // Instruction budget: counts lane-instructions (instructions x kLanes, whatever lanes are
+  // active: the work done) across runs until resetBudget(). Exceeding it aborts the batch with
+  // an error naming the line.
   void setBudget(uint64_t limit);
   void resetBudget();
   uint64_t budgetUsed() const;
