@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs every Debian package vgpu's build, tests and CI need, then builds
-# build/vgpu (and build-asan/ with VGPU_SANITIZE=1). Run as root on Debian 12.
+# build/vgpu (and build-asan/ with VGPU_SANITIZE=1, build-fuzz/ with VGPU_FUZZ=1: the libFuzzer
+# targets, built with clang). Run as root on Debian 12.
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -11,6 +12,7 @@ packages=(
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
   piglit
   libsnappy-dev apitrace xvfb xauth mesa-utils xscreensaver-gl libosmesa6
+  clang libclang-rt-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do
@@ -28,4 +30,8 @@ cmake --build build -j"$jobs"
 if [ "${VGPU_SANITIZE:-0}" = 1 ]; then
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DVGPU_SANITIZE=ON -DVGPU_BENCH=OFF >/dev/null
   cmake --build build-asan -j"$jobs"
+fi
+if [ "${VGPU_FUZZ:-0}" = 1 ]; then
+  CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVGPU_FUZZ=ON >/dev/null
+  cmake --build build-fuzz -j"$jobs"
 fi

@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # The whole test suite: set-up, build (normal and sanitized), unit tests, the unit tests and the
-# corpus coverage test again under AddressSanitizer/UndefinedBehaviorSanitizer, then the piglit
-# conformance corpus against the committed expectations. A missing dependency (piglit, Mesa's
+# corpus coverage test again under AddressSanitizer/UndefinedBehaviorSanitizer, every libFuzzer
+# target for 60 s on its corpus, then the piglit conformance corpus against the committed
+# expectations. A missing dependency (piglit, Mesa's
 # device, the corpus list in ../shared) is an error here, not a skipped test.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export VGPU_REQUIRE_DEPENDENCIES=1
-VGPU_SANITIZE=1 ./setup.sh
+VGPU_SANITIZE=1 VGPU_FUZZ=1 ./setup.sh
 corpus=../shared/conformance/piglit-legacy-glsl.tsv
 piglit=${VGPU_PIGLIT_DIR:-/usr/lib/x86_64-linux-gnu/piglit}
 if [ ! -r "$corpus" ]; then
@@ -27,5 +28,7 @@ echo "== unit tests under ASan+UBSan"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   LSAN_OPTIONS=suppressions="$PWD/tests/lsan.supp":print_suppressions=0 \
   ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE mesa -E "/mesa( |$)"
+echo "== fuzzing (tests/fuzz, 60 s a target)"
+tests/fuzz/run.sh --seconds 60
 echo "== conformance (piglit GLSL 1.10/1.20 corpus)"
 build/vgpu conformance -j"$jobs" --root "$piglit" --expectations conformance/expectations.tsv --json build/conformance.json

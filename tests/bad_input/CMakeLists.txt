@@ -8,6 +8,10 @@ foreach(input ${VGPU_BAD_INPUTS})
   add_test(NAME bad_input.${name}
            COMMAND ${CMAKE_COMMAND} -DVGPU=$<TARGET_FILE:vgpu> -DINPUT=${input}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_checks.cmake)
+  if(name MATCHES "infinite_loop")
+    # 2^32 lane-instructions: seconds in the optimized build, left out of the sanitized run.
+    set_tests_properties(bad_input.${name} PROPERTIES LABELS slow)
+  endif()
 endforeach()
 
 # SPIR-V and GLSL the fuzzers found, through the loader and the VM (spirv/, glsl/), and the memory

@@ -145,6 +145,32 @@ TEST(DisplayList, NestedAndSelfCallingListsStopAt64) {
   EXPECT_EQ(c->GetError(), 0u);
 }
 
+TEST(DisplayList, ListsThatCallThemselvesTwiceStopAfterTheCommandLimit) {
+  auto c = makeContext(W, H);
+  // List 1 translates, then calls itself twice: 2^64 translations at nesting 64.
+  c->NewList(1, GL_COMPILE);
+  c->Translatef(1, 0, 0);
+  c->CallList(1);
+  c->CallList(1);
+  c->EndList();
+  c->CallList(1);
+  EXPECT_EQ(c->GetError(), GLenum(GL_OUT_OF_MEMORY));
+  bool said = false;
+  for (const std::string& m : c->takeDeviceMessages()) said |= m.find("display list 1 ran 16777216 commands") != std::string::npos;
+  EXPECT_TRUE(said);
+  // Every list run is three commands (a translation by 1 and two calls), so about a third of the
+  // 2^24 commands are translations; the lists still open on the path (at most 64) are partial.
+  EXPECT_NEAR(modelViewX(*c), 16777216.0f / 3, 130.0f);
+  // The next outermost call counts anew.
+  c->LoadIdentity();
+  c->NewList(2, GL_COMPILE);
+  c->Translatef(2, 0, 0);
+  c->EndList();
+  c->CallList(2);
+  EXPECT_EQ(c->GetError(), 0u);
+  EXPECT_EQ(modelViewX(*c), 2.0f);
+}
+
 TEST(DisplayList, CallListsAddsTheListBase) {
   // The font idiom: one list per character, glListBase(first - ' '), glCallLists(string).
   auto c = makeContext(W, H);

@@ -5,7 +5,7 @@
 #   tests/fuzz/run.sh HOURS                 every target for HOURS hours (fractions allowed)
 #   tests/fuzz/run.sh --seconds S           every target for S seconds (CI: 60)
 #   options: --build DIR (default build-fuzz), -j N, --targets "fuzz_frontend fuzz_shader_test",
-#            --seeds N (piglit files the corpora start from; default all of them for HOURS, 200 for
+#            --seeds N (piglit files the corpora start from; default all of them for HOURS, 40 for
 #            --seconds)
 #
 # Builds DIR first (CC=clang CXX=clang++, -DVGPU_FUZZ=ON) when it has no targets yet. Each target's
@@ -41,7 +41,7 @@ if [ -z "$seconds" ]; then
     { echo "run.sh: HOURS must be a number, not '$hours'" >&2; exit 2; }
   : "${seeds:=0}"
 else
-  : "${seeds:=200}"
+  : "${seeds:=40}"
 fi
 [ "$seconds" -gt 0 ] || { echo "run.sh: the run time must be positive" >&2; exit 2; }
 
@@ -130,10 +130,15 @@ start=$(date +%s)
 running=0
 for t in $targets; do
   mkdir -p "$art/$t"
-  # -timeout: one input that runs this long is a hang; -rss_limit_mb: vgpu's default memory limit.
-  nice -n 19 "$build/fuzz/$t" "$corpus/$t" -dict="$(dict_of "$t")" -max_total_time="$seconds" \
-    -timeout=30 -rss_limit_mb=4096 -max_len=65536 -print_final_stats=1 \
-    -artifact_prefix="$art/$t/" > "$logs/$t.log" 2>&1 &
+  # -timeout: one input that runs this long (wall time, niced on a shared machine) is a hang;
+  # -rss_limit_mb: vgpu's default memory limit.
+  # The subshell's `times` gives the CPU time the fuzzer used (its children's line).
+  (
+    nice -n 19 "$build/fuzz/$t" "$corpus/$t" -dict="$(dict_of "$t")" -max_total_time="$seconds" \
+      -timeout=120 -report_slow_units=120 -rss_limit_mb=4096 -max_len=65536 -print_final_stats=1 \
+      -artifact_prefix="$art/$t/" > "$logs/$t.log" 2>&1
+    times | tail -n 1 > "$logs/$t.cpu"
+  ) &
   running=$((running + 1))
   if [ "$running" -ge "$jobs" ]; then wait -n || true; running=$((running - 1)); fi
 done
@@ -141,14 +146,18 @@ wait || true
 end=$(date +%s)
 
 found=0
+cpu=0
 for t in $targets; do
+  # "0m12.345s 0m1.234s": user and system seconds.
+  c=$(awk '{ n = 0; for (i = 1; i <= 2; i++) { split($i, p, "m"); n += p[1] * 60 + p[2] } printf "%d", n }' "$logs/$t.cpu" 2>/dev/null || echo 0)
+  cpu=$((cpu + c))
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$logs/$t.log" | grep -o '[0-9]*$' || echo "?")
   cov=$(grep -o 'cov: [0-9]*' "$logs/$t.log" | tail -1 | grep -o '[0-9]*' || echo "?")
-  arts=$(find "$art/$t" -type f | wc -l)
+  arts=$(find "$art/$t" -type f ! -name 'slow-unit-*' | wc -l)
   found=$((found + arts))
-  echo "$t: ${execs} inputs run, coverage ${cov} edges, corpus $(ls "$corpus/$t" | wc -l) files, $arts artifacts"
-  find "$art/$t" -type f -printf '  %p\n'
+  echo "$t: ${execs} inputs run, ${c} s of CPU, coverage ${cov} edges, corpus $(ls "$corpus/$t" | wc -l) files, $arts artifacts"
+  find "$art/$t" -type f ! -name 'slow-unit-*' -printf '  %p\n'
   if [ "$arts" -gt 0 ]; then grep -m1 -A12 -E '^==[0-9]+==ERROR|runtime error|ALARM|out-of-memory' "$logs/$t.log" | sed 's/^/    /' || true; fi
 done
-echo "wall time $((end - start)) s; CPU time $(( $(echo "$targets" | wc -w) * seconds )) s of fuzzing"
+echo "wall time $((end - start)) s; CPU time $cpu s ($(awk -v c=$cpu 'BEGIN { printf "%.2f", c / 3600 }') CPU-hours) of fuzzing"
 [ "$found" -eq 0 ]

@@ -111,9 +111,16 @@ void Loader::flatten(uint32_t t, std::vector<ScalarKind>& out) const {
     case TypeInfo::Kind::Int: out.push_back(ScalarKind::Int); break;
     case TypeInfo::Kind::UInt: out.push_back(ScalarKind::UInt); break;
     case TypeInfo::Kind::Float: out.push_back(ScalarKind::Float); break;
-    case TypeInfo::Kind::Vector: case TypeInfo::Kind::Matrix: case TypeInfo::Kind::Array:
-      for (uint32_t i = 0; i < ti.count; i++) flatten(ti.element, out);
+    case TypeInfo::Kind::Vector: case TypeInfo::Kind::Matrix: case TypeInfo::Kind::Array: {
+      // The first element, then copies of it: linear in the scalars, whatever the nesting.
+      const size_t first = out.size();
+      if (ti.count) flatten(ti.element, out);
+      const size_t n = out.size() - first;
+      out.reserve(first + n * ti.count);
+      for (uint32_t i = 1; i < ti.count; i++)
+        for (size_t k = 0; k < n; k++) out.push_back(out[first + k]);
       break;
+    }
     case TypeInfo::Kind::Struct:
       for (uint32_t mt : ti.members) flatten(mt, out);
       break;
@@ -300,20 +307,27 @@ void Loader::moduleLevel() {
         addType(w[1], {.kind = TypeInfo::Kind::Float, .scalars = 1});
         break;
       case spv::OpTypeVector: {
-        uint32_t e = ti(w[2]);
-        addType(w[1], {.kind = TypeInfo::Kind::Vector, .element = e, .count = w[3], .scalars = w[3]});
+        uint32_t e = ti(w[2]), n = w[3];
+        // An unvalidated module may give any count; the VM runs 2 to 4 components.
+        if (n < 2 || n > 4 || m.types[e].scalars != 1) { lw.error("bad vector type"); n = 0; }
+        addType(w[1], {.kind = TypeInfo::Kind::Vector, .element = e, .count = n, .scalars = n});
         break;
       }
       case spv::OpTypeMatrix: {
-        uint32_t e = ti(w[2]);
-        addType(w[1], {.kind = TypeInfo::Kind::Matrix, .element = e, .count = w[3], .scalars = w[3] * m.types[e].scalars});
+        uint32_t e = ti(w[2]), n = w[3];
+        if (n < 2 || n > 4 || m.types[e].kind != TypeInfo::Kind::Vector) { lw.error("bad matrix type"); n = 0; }
+        addType(w[1], {.kind = TypeInfo::Kind::Matrix, .element = e, .count = n, .scalars = n * m.types[e].scalars});
         break;
       }
       case spv::OpTypeArray: {
         uint32_t e = ti(w[2]), len = 0;
         if (!lw.constU32(w[3], len) || len == 0) lw.error("array length is not a positive constant");
         uint64_t sc = uint64_t(len) * m.types[e].scalars;
-        if (sc > (1u << 20)) { lw.error("array too large"); sc = 0; len = 0; }
+        if (sc > (1u << 20) || sc == 0) {
+          lw.error(sc ? "array too large" : "array of a type without a value");
+          sc = 0;
+          len = 0;
+        }
         addType(w[1], {.kind = TypeInfo::Kind::Array, .element = e, .count = len, .scalars = uint32_t(sc)});
         break;
       }
@@ -326,7 +340,12 @@ void Loader::moduleLevel() {
           t.members.push_back(e);
           sc += m.types[e].scalars;
         }
-        t.scalars = uint32_t(std::min<uint64_t>(sc, 1u << 20));
+        if (sc > (1u << 20)) {
+          lw.error("struct too large");
+          t.members.clear();
+          sc = 0;
+        }
+        t.scalars = uint32_t(sc);
         t.memberNames = memberNames[w[1]];
         t.memberNames.resize(t.members.size());
         addType(w[1], std::move(t));

@@ -393,6 +393,8 @@ class Context final : public GLApi {
   void DeleteLists(GLuint list, GLsizei range);
   GLboolean IsList(GLuint list);
   static constexpr int kMaxListNesting = 64;  // GL_MAX_LIST_NESTING
+  // Commands one outermost glCallList may run: a list that calls itself twice would run 2^64.
+  static constexpr uint64_t kMaxListCommands = uint64_t(1) << 24;
 
   // --- for the debugger and tools ---
   ProgramObject* currentProgram() { return program(current_); }
@@ -493,6 +495,7 @@ class Context final : public GLApi {
   GLuint compilingName_ = 0;
   GLenum compileMode_ = 0;
   int listNesting_ = 0;  // lists being executed (CallList inside CallList ...)
+  uint64_t listCommands_ = 0;  // commands run since the outermost CallList began
   int replaying_ = 0;    // > 0: commands run from a list (or for COMPILE_AND_EXECUTE) are not recorded
   GLuint listBase_ = 0;
 };

@@ -2,7 +2,8 @@
 // glNewList and glEndList, each a closure over its arguments (pointer arguments are copied
 // when the command is recorded, as GL dereferences them at compile time). Commands GL
 // executes immediately (queries, object creation, client state, pixel store) never reach
-// listSave. Lists run nested up to GL_MAX_LIST_NESTING deep; deeper calls are ignored.
+// listSave. Lists run nested up to GL_MAX_LIST_NESTING deep; deeper calls are ignored. One
+// outermost glCallList runs at most kMaxListCommands commands (GL_OUT_OF_MEMORY past them).
 #include <cstring>
 
 #include "context.h"
@@ -51,9 +52,18 @@ void Context::CallList(GLuint list) {
   if (it == lists_.end() || !it->second) return;
   // Held by a reference of its own: the list may delete or redefine itself while it runs.
   std::shared_ptr<DisplayList> keep = it->second;
+  if (listNesting_ == 0) listCommands_ = 0;
   ++listNesting_;
   ++replaying_;
-  for (const ListCommand& command : keep->commands) command(*this);
+  for (const ListCommand& command : keep->commands) {
+    if (listCommands_ >= kMaxListCommands) break;
+    if (++listCommands_ == kMaxListCommands) {
+      record(GL_OUT_OF_MEMORY);
+      messages_.push_back("error: display list " + std::to_string(list) + " ran " + std::to_string(kMaxListCommands) +
+                          " commands (lists that call themselves more than once run 2^64); the rest is not run");
+    }
+    command(*this);
+  }
   --replaying_;
   --listNesting_;
 }
