@@ -2,8 +2,8 @@
 # The whole test suite: set-up, build (normal and sanitized), unit tests, the unit tests and the
 # corpus coverage test again under AddressSanitizer/UndefinedBehaviorSanitizer, every libFuzzer
 # target for 60 s on its corpus, then the piglit conformance corpus against the committed
-# expectations. A missing dependency (piglit, Mesa's
-# device, the corpus list in ../shared) is an error here, not a skipped test.
+# expectations. A missing dependency (piglit, Mesa's device, the corpus list in ../shared) is an
+# error here, not a skipped test.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export VGPU_REQUIRE_DEPENDENCIES=1
