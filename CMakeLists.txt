@@ -17,6 +17,7 @@ if(VGPU_CCACHE)
 endif()
 
 option(VGPU_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(VGPU_TSAN "Build with ThreadSanitizer (tests/soak/run.sh)" OFF)
 option(VGPU_TESTS "Build the unit tests" ON)
 option(VGPU_BENCH "Build the benchmarks" ON)
 # libFuzzer targets (tests/fuzz/): a separate configuration built with clang, every library
@@ -45,6 +46,11 @@ if(VGPU_FUZZ)
   add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
   # The project's warnings are GCC's; clang's extra ones do not stop the fuzz build.
   list(APPEND VGPU_WARNINGS -Wno-error)
+endif()
+
+if(VGPU_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 find_package(Threads REQUIRED)
