@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# The whole test suite: set-up, build (normal and sanitized), unit tests, the unit tests and the
-# corpus coverage test again under AddressSanitizer/UndefinedBehaviorSanitizer, every libFuzzer
-# target for 60 s on its corpus, then the piglit conformance corpus against the committed
-# expectations. A missing dependency (piglit, Mesa's device, the corpus list in ../shared) is an
-# error here, not a skipped test.
+# The whole test suite: set-up, build (normal and sanitized), unit tests, the unit tests again
+# under AddressSanitizer/UndefinedBehaviorSanitizer, every libFuzzer target for 60 s on its
+# corpus, then the piglit conformance corpus against the committed expectations; tests/long.sh
+# adds the piglit corpus under the sanitizers. A missing dependency (piglit, Mesa's device, the
+# corpus list in ../shared) is an error here, not a skipped test.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export VGPU_REQUIRE_DEPENDENCIES=1
@@ -23,11 +23,11 @@ echo "== unit tests"
 ctest --test-dir build --output-on-failure -j"$jobs"
 echo "== unit tests under ASan+UBSan"
 # The Mesa-device cases are left to the run above: Mesa's driver is unloaded at exit, so
-# LeakSanitizer cannot name (or suppress) what it keeps; vgpu's own code is all covered here,
-# the corpus coverage test (every piglit stage through the frontend and the VM) included.
+# LeakSanitizer cannot name (or suppress) what it keeps; vgpu's own code is all covered here.
+# The corpus coverage test (label slow) takes minutes under the sanitizers: tests/long.sh runs it.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   LSAN_OPTIONS=suppressions="$PWD/tests/lsan.supp":print_suppressions=0 \
-  ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE mesa -E "/mesa( |$)"
+  ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE "slow|mesa" -E "/mesa( |$)"
 echo "== fuzzing (tests/fuzz, 60 s a target)"
 tests/fuzz/run.sh --seconds 60
 echo "== conformance (piglit GLSL 1.10/1.20 corpus)"

@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# The long suite, beyond CI's time: every piglit corpus stage through the frontend and the VM
+# under AddressSanitizer and UndefinedBehaviorSanitizer (the corpus coverage test of the
+# sanitized build). Needs build-asan (VGPU_SANITIZE=1 ./setup.sh); a missing corpus fails.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export VGPU_REQUIRE_DEPENDENCIES=1
+cmake --build build-asan -j"$(nproc)" --target vm_corpus_tests
+echo "== the piglit corpus through the frontend and the VM under ASan+UBSan"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  LSAN_OPTIONS=suppressions="$PWD/tests/lsan.supp":print_suppressions=0 \
+  build-asan/tests/vm/vm_corpus_tests
