@@ -7,13 +7,13 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export VGPU_REQUIRE_DEPENDENCIES=1
-VGPU_SANITIZE=1 VGPU_FUZZ=1 ./setup.sh
 corpus=../shared/conformance/piglit-legacy-glsl.tsv
-piglit=${VGPU_PIGLIT_DIR:-/usr/lib/x86_64-linux-gnu/piglit}
 if [ ! -r "$corpus" ]; then
   echo "tests/run.sh: $corpus is missing: the corpus list comes from the shared repository, checked out beside this one" >&2
   exit 1
 fi
+VGPU_SANITIZE=1 VGPU_FUZZ=1 ./setup.sh
+piglit=${VGPU_PIGLIT_DIR:-/usr/lib/x86_64-linux-gnu/piglit}
 if [ ! -d "$piglit/tests/spec" ] || [ ! -d "$piglit/generated_tests/spec" ]; then
   echo "tests/run.sh: piglit's corpus is not in $piglit (setup.sh installs Debian's piglit package)" >&2
   exit 1
