@@ -215,20 +215,22 @@ inline T* R(State& s, uint32_t off) {
 // f(k, l) when the handler needs the lane (the loop nest makes l a plain induction
 // variable, so per-lane operands vectorize).
 template <class T, class F>
-inline T call(F& f, uint32_t k, uint32_t l) {
-  if constexpr (std::is_invocable_v<F&, uint32_t, uint32_t>) return f(k, l);
+inline T call(F& f, size_t k, size_t l) {
+  if constexpr (std::is_invocable_v<F&, size_t, size_t>) return f(k, l);
   else return f(k);
 }
 
+// The loops index with size_t: 32-bit unsigned indices may wrap, which keeps the
+// compiler from treating lanes as contiguous (it then emits one lane at a time).
 template <class T, class F>
 inline void apply(State& s, T* __restrict d, uint32_t n, F f) {
   if (s.full) {
-    for (uint32_t c = 0; c < n; c++)
-      for (uint32_t l = 0; l < W; l++) d[c * W + l] = call<T>(f, c * W + l, l);
+    for (size_t c = 0; c < n; c++)
+      for (size_t l = 0; l < W; l++) d[c * W + l] = call<T>(f, c * W + l, l);
   } else {
-    for (uint32_t c = 0; c < n; c++)
-      for (uint32_t l = 0; l < W; l++) {
-        uint32_t k = c * W + l;
+    for (size_t c = 0; c < n; c++)
+      for (size_t l = 0; l < W; l++) {
+        size_t k = c * W + l;
         T r = call<T>(f, k, l);
         d[k] = s.lm[l] ? r : d[k];
       }
@@ -239,14 +241,14 @@ inline void apply(State& s, T* __restrict d, uint32_t n, F f) {
 template <class D, class A, class Op>
 void unary(State& s, const Insn& i) {
   const A* __restrict a = R<A>(s, i.a);
-  apply(s, R<D>(s, i.d), i.n, [&](uint32_t k) { return Op::f(a[k]); });
+  apply(s, R<D>(s, i.d), i.n, [&](size_t k) { return Op::f(a[k]); });
 }
 
 template <class D, class A, class B, class Op>
 void binary(State& s, const Insn& i) {
   const A* __restrict a = R<A>(s, i.a);
   const B* __restrict b = R<B>(s, i.b);
-  apply(s, R<D>(s, i.d), i.n, [&](uint32_t k) { return Op::f(a[k], b[k]); });
+  apply(s, R<D>(s, i.d), i.n, [&](size_t k) { return Op::f(a[k], b[k]); });
 }
 
 template <class T, class Op>
@@ -254,7 +256,7 @@ void ternary(State& s, const Insn& i) {
   const T* __restrict a = R<T>(s, i.a);
   const T* __restrict b = R<T>(s, i.b);
   const T* __restrict c = R<T>(s, i.c);
-  apply(s, R<T>(s, i.d), i.n, [&](uint32_t k) { return Op::f(a[k], b[k], c[k]); });
+  apply(s, R<T>(s, i.d), i.n, [&](size_t k) { return Op::f(a[k], b[k], c[k]); });
 }
 
 // Writes lane-uniform words u[0..n) to every lane of d's n components.
@@ -352,10 +354,10 @@ bool emitStore(Lowerer& L, uint32_t ptr, uint32_t value);
 // sizes (1-4 components) are a few vector moves, cheaper than a memcpy call.
 inline void copyMasked(State& s, uint32_t* __restrict d, const uint32_t* __restrict a, uint32_t n) {
   if (s.full) {
-    for (uint32_t k = 0; k < n * W; k++) d[k] = a[k];
+    for (size_t k = 0; k < size_t(n) * W; k++) d[k] = a[k];
     return;
   }
-  apply(s, d, n, [&](uint32_t k) { return a[k]; });
+  apply(s, d, n, [&](size_t k) { return a[k]; });
 }
 
 }  // namespace vgpu::vm

@@ -25,7 +25,7 @@ template <class T, class Op>
 void timesScalar(State& s, const Insn& i) {
   const T* __restrict a = R<T>(s, i.a);
   const T* __restrict b = R<T>(s, i.b);
-  apply(s, R<T>(s, i.d), i.n, [&](u32 k, u32 l) { return Op::f(a[k], b[l]); });
+  apply(s, R<T>(s, i.d), i.n, [&](size_t k, size_t l) { return Op::f(a[k], b[l]); });
 }
 
 // Element-wise select; c = 1 component broadcasts the condition.
@@ -34,7 +34,7 @@ void hSelect(State& s, const Insn& i) {
   const u32* __restrict c = R<u32>(s, i.a);
   const u32* __restrict x = R<u32>(s, i.b);
   const u32* __restrict y = R<u32>(s, i.c);
-  apply(s, R<u32>(s, i.d), i.n, [&](u32 k, u32 l) { return c[ScalarCond ? l : k] ? x[k] : y[k]; });
+  apply(s, R<u32>(s, i.d), i.n, [&](size_t k, size_t l) { return c[ScalarCond ? l : k] ? x[k] : y[k]; });
 }
 
 template <bool All>
@@ -44,7 +44,7 @@ void hAnyAll(State& s, const Insn& i) {
   for (u32 l = 0; l < W; l++) t[l] = All ? 1 : 0;
   for (u32 c = 0; c < i.n; c++)
     for (u32 l = 0; l < W; l++) t[l] = All ? (t[l] & (a[c * W + l] != 0)) : (t[l] | (a[c * W + l] != 0));
-  apply(s, R<u32>(s, i.d), 1, [&](u32 k) { return t[k]; });
+  apply(s, R<u32>(s, i.d), 1, [&](size_t k) { return t[k]; });
 }
 
 #define OP2(name, T, expr) \
@@ -159,7 +159,7 @@ void hBitFieldInsert(State& s, const Insn& i) {
   const u32* ins = R<u32>(s, i.b);
   const u32* offs = R<u32>(s, i.c);
   const u32* cnts = R<u32>(s, s.m->aux[i.aux]);
-  apply(s, R<u32>(s, i.d), i.n, [&](u32 k, u32 l) {
+  apply(s, R<u32>(s, i.d), i.n, [&](size_t k, size_t l) {
     u32 o = offs[l] & 31, c = cnts[l];
     if (c == 0 || o + c > 32) return base[k];
     u32 mask = (c == 32 ? ~0u : ((1u << c) - 1)) << o;
@@ -172,7 +172,7 @@ void hBitFieldExtract(State& s, const Insn& i) {
   const u32* base = R<u32>(s, i.a);
   const u32* offs = R<u32>(s, i.b);
   const u32* cnts = R<u32>(s, i.c);
-  apply(s, R<u32>(s, i.d), i.n, [&](u32 k, u32 l) {
+  apply(s, R<u32>(s, i.d), i.n, [&](size_t k, size_t l) {
     u32 o = offs[l], c = cnts[l];
     if (c == 0 || o > 31 || o + c > 32) return 0u;
     u32 v = (base[k] >> o) & (c == 32 ? ~0u : ((1u << c) - 1));

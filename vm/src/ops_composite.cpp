@@ -32,14 +32,14 @@ inline u32 clampIndex(u32 idx, u32 n) { return int32_t(idx) < 0 ? 0 : (idx >= n 
 void hExtractDyn(State& s, const Insn& i) {
   const u32* v = R<u32>(s, i.a);
   const u32* idx = R<u32>(s, i.b);
-  apply(s, R<u32>(s, i.d), 1, [&](u32 l) { return v[clampIndex(idx[l], i.n) * W + l]; });
+  apply(s, R<u32>(s, i.d), 1, [&](size_t l) { return v[clampIndex(idx[l], i.n) * W + l]; });
 }
 
 void hInsertDyn(State& s, const Insn& i) {
   const u32* v = R<u32>(s, i.a);
   const u32* comp = R<u32>(s, i.b);
   const u32* idx = R<u32>(s, i.c);
-  apply(s, R<u32>(s, i.d), i.n, [&](u32 k, u32 l) {
+  apply(s, R<u32>(s, i.d), i.n, [&](size_t k, size_t l) {
     return clampIndex(idx[l], i.n) == k / W ? comp[l] : v[k];
   });
 }
@@ -61,7 +61,7 @@ void hDot(State& s, const Insn& i) {
   for (u32 l = 0; l < W; l++) acc[l] = a[l] * b[l];
   for (u32 c = 1; c < i.n; c++)
     for (u32 l = 0; l < W; l++) acc[l] += a[c * W + l] * b[c * W + l];
-  apply(s, R<float>(s, i.d), 1, [&](u32 l) { return acc[l]; });
+  apply(s, R<float>(s, i.d), 1, [&](size_t l) { return acc[l]; });
 }
 
 // Generic product: d[c*Rr + r] = sum_k A[k*Rr + r] * B[c*K + k]   (A: K cols of Rr rows, B: C cols of K rows)

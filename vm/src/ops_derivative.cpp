@@ -14,7 +14,7 @@ using u32 = uint32_t;
 template <bool X, bool Fine>
 void hDeriv(State& s, const Insn& i) {
   const float* a = R<float>(s, i.a);
-  apply(s, R<float>(s, i.d), i.n, [&](u32 k, u32 l) {
+  apply(s, R<float>(s, i.d), i.n, [&](size_t k, size_t l) {
     u32 q = k - (l & 3), x = l & 1, y = (l >> 1) & 1;
     if (X) {
       u32 row = Fine ? (y << 1) : 0;
@@ -28,7 +28,7 @@ void hDeriv(State& s, const Insn& i) {
 template <bool Fine>
 void hFwidth(State& s, const Insn& i) {
   const float* a = R<float>(s, i.a);
-  apply(s, R<float>(s, i.d), i.n, [&](u32 k, u32 l) {
+  apply(s, R<float>(s, i.d), i.n, [&](size_t k, size_t l) {
     u32 q = k - (l & 3), x = l & 1, y = (l >> 1) & 1;
     u32 row = Fine ? (y << 1) : 0, col = Fine ? x : 0;
     float dx = a[q + row + 1] - a[q + row], dy = a[q + 2 + col] - a[q + col];

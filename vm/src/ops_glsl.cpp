@@ -93,7 +93,7 @@ void hLength(State& s, const Insn& i) {
   for (u32 l = 0; l < W; l++) acc[l] = a[l] * a[l];
   for (u32 c = 1; c < i.n; c++)
     for (u32 l = 0; l < W; l++) acc[l] += a[c * W + l] * a[c * W + l];
-  apply(s, R<float>(s, i.d), 1, [&](u32 l) { return std::sqrt(acc[l]); });
+  apply(s, R<float>(s, i.d), 1, [&](size_t l) { return std::sqrt(acc[l]); });
 }
 
 void hDistance(State& s, const Insn& i) {
@@ -106,7 +106,7 @@ void hDistance(State& s, const Insn& i) {
       float t = a[c * W + l] - b[c * W + l];
       acc[l] += t * t;
     }
-  apply(s, R<float>(s, i.d), 1, [&](u32 l) { return std::sqrt(acc[l]); });
+  apply(s, R<float>(s, i.d), 1, [&](size_t l) { return std::sqrt(acc[l]); });
 }
 
 void hNormalize(State& s, const Insn& i) {
@@ -116,7 +116,7 @@ void hNormalize(State& s, const Insn& i) {
   for (u32 c = 1; c < i.n; c++)
     for (u32 l = 0; l < W; l++) inv[l] += a[c * W + l] * a[c * W + l];
   for (u32 l = 0; l < W; l++) inv[l] = 1.0f / std::sqrt(inv[l]);
-  apply(s, R<float>(s, i.d), i.n, [&](u32 k, u32 l) { return a[k] * inv[l]; });
+  apply(s, R<float>(s, i.d), i.n, [&](size_t k, size_t l) { return a[k] * inv[l]; });
 }
 
 void hCross(State& s, const Insn& i) {
@@ -140,7 +140,7 @@ void hReflect(State& s, const Insn& i) {
   for (u32 l = 0; l < W; l++) d[l] = N[l] * I[l];
   for (u32 c = 1; c < i.n; c++)
     for (u32 l = 0; l < W; l++) d[l] += N[c * W + l] * I[c * W + l];
-  apply(s, R<float>(s, i.d), i.n, [&](u32 k, u32 l) { return I[k] - 2.0f * d[l] * N[k]; });
+  apply(s, R<float>(s, i.d), i.n, [&](size_t k, size_t l) { return I[k] - 2.0f * d[l] * N[k]; });
 }
 
 void hRefract(State& s, const Insn& i) {
@@ -155,7 +155,7 @@ void hRefract(State& s, const Insn& i) {
     kk[l] = 1.0f - eta[l] * eta[l] * (1.0f - d[l] * d[l]);
     f[l] = kk[l] < 0.0f ? 0.0f : eta[l] * d[l] + std::sqrt(kk[l]);
   }
-  apply(s, R<float>(s, i.d), i.n, [&](u32 k, u32 l) {
+  apply(s, R<float>(s, i.d), i.n, [&](size_t k, size_t l) {
     return kk[l] < 0.0f ? 0.0f : eta[l] * I[k] - f[l] * N[k];
   });
 }
@@ -168,26 +168,26 @@ void hFaceForward(State& s, const Insn& i) {
   for (u32 l = 0; l < W; l++) d[l] = Nr[l] * I[l];
   for (u32 c = 1; c < i.n; c++)
     for (u32 l = 0; l < W; l++) d[l] += Nr[c * W + l] * I[c * W + l];
-  apply(s, R<float>(s, i.d), i.n, [&](u32 k, u32 l) { return d[l] < 0.0f ? N[k] : -N[k]; });
+  apply(s, R<float>(s, i.d), i.n, [&](size_t k, size_t l) { return d[l] < 0.0f ? N[k] : -N[k]; });
 }
 
 // Fract part into d, whole part into register c (then stored or placed in the struct).
 void hModf(State& s, const Insn& i) {
   const float* a = R<float>(s, i.a);
   float* whole = R<float>(s, i.c);
-  apply(s, whole, i.n, [&](u32 k) { return std::trunc(a[k]); });
-  apply(s, R<float>(s, i.d), i.n, [&](u32 k) { return std::isinf(a[k]) ? std::copysign(0.0f, a[k]) : a[k] - std::trunc(a[k]); });
+  apply(s, whole, i.n, [&](size_t k) { return std::trunc(a[k]); });
+  apply(s, R<float>(s, i.d), i.n, [&](size_t k) { return std::isinf(a[k]) ? std::copysign(0.0f, a[k]) : a[k] - std::trunc(a[k]); });
 }
 
 void hFrexp(State& s, const Insn& i) {
   const float* a = R<float>(s, i.a);
   i32* e = R<i32>(s, i.c);
-  apply(s, e, i.n, [&](u32 k) {
+  apply(s, e, i.n, [&](size_t k) {
     int x = 0;
     if (std::isfinite(a[k])) std::frexp(a[k], &x);
     return i32(x);
   });
-  apply(s, R<float>(s, i.d), i.n, [&](u32 k) {
+  apply(s, R<float>(s, i.d), i.n, [&](size_t k) {
     int x;
     return std::isfinite(a[k]) ? std::frexp(a[k], &x) : a[k];
   });
@@ -196,7 +196,7 @@ void hFrexp(State& s, const Insn& i) {
 void hLdexp(State& s, const Insn& i) {
   const float* a = R<float>(s, i.a);
   const i32* e = R<i32>(s, i.b);
-  apply(s, R<float>(s, i.d), i.n, [&](u32 k) { return std::ldexp(a[k], e[k] < -300 ? -300 : (e[k] > 300 ? 300 : e[k])); });
+  apply(s, R<float>(s, i.d), i.n, [&](size_t k) { return std::ldexp(a[k], e[k] < -300 ? -300 : (e[k] > 300 ? 300 : e[k])); });
 }
 
 // Cofactor-based determinant of an n x n column-major matrix for one lane.
@@ -228,7 +228,7 @@ void hDeterminant(State& s, const Insn& i) {
   const u32 idx[4] = {0, 1, 2, 3};
   float out[W];
   for (u32 l = 0; l < W; l++) out[l] = detN(t, l, i.n, idx, idx);
-  apply(s, R<float>(s, i.d), 1, [&](u32 l) { return out[l]; });
+  apply(s, R<float>(s, i.d), 1, [&](size_t l) { return out[l]; });
 }
 
 void hInverse(State& s, const Insn& i) {
@@ -282,8 +282,8 @@ u32 floatToHalf(float f) {
 void hPack(State& s, const Insn& i) {
   const float* a = R<float>(s, i.a);
   u32 kind = i.aux;
-  apply(s, R<u32>(s, i.d), 1, [&](u32 l) {
-    auto c = [&](u32 k) { return a[k * W + l]; };
+  apply(s, R<u32>(s, i.d), 1, [&](size_t l) {
+    auto c = [&](size_t k) { return a[k * W + l]; };
     auto cl = [](float x, float lo, float hi) { return x < lo ? lo : (x > hi ? hi : x); };
     switch (kind) {
       case GLSLstd450PackSnorm4x8: {
@@ -332,7 +332,7 @@ void hUnpack(State& s, const Insn& i) {
 void hAtOffset(State& s, const Insn& i) {
   const float* v = R<float>(s, i.a);
   const float* off = R<float>(s, i.b);
-  apply(s, R<float>(s, i.d), i.n, [&](u32 k, u32 l) {
+  apply(s, R<float>(s, i.d), i.n, [&](size_t k, size_t l) {
     u32 q = k - (l & 3), x = l & 1, y = (l >> 1) & 1;
     float dx = v[q + (y << 1) + 1] - v[q + (y << 1)];
     float dy = v[q + 2 + x] - v[q + x];

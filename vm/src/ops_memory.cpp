@@ -30,10 +30,10 @@ void gather(State& s, const Insn& i, i32 var, const i32* off) {
       broadcastMasked(s, d, u + o0, i.n);
       return;
     }
-    apply(s, d, i.n, [&](u32 k, u32 l) { return u[u32(off[l]) + k / W]; });
+    apply(s, d, i.n, [&](size_t k, size_t l) { return u[u32(off[l]) + k / W]; });
   } else {
     const u32* mem = s.varMem[var];
-    apply(s, d, i.n, [&](u32 k, u32 l) { return mem[(u32(off[l]) + k / W) * W + l]; });
+    apply(s, d, i.n, [&](size_t k, size_t l) { return mem[(u32(off[l]) + k / W) * W + l]; });
   }
 }
 
@@ -79,7 +79,7 @@ void hChain(State& s, const Insn& i) {
       t[l] += x * stride;
     }
   }
-  apply(s, d, 1, [&](u32 l) { return t[l]; });
+  apply(s, d, 1, [&](size_t l) { return t[l]; });
 }
 
 }  // namespace
