@@ -23,6 +23,17 @@ endforeach()
 file(CONFIGURE OUTPUT ${VM_GEN}/spv_names.inc CONTENT
   "// Generated from ${SPV_HEADER}\nstatic const NameRow kOpNames[] = {\n${op_rows}};\nstatic const NameRow kCapNames[] = {\n${cap_rows}};\n")
 
+# The handlers again for AVX2 (see src/handlers.h): each family file is included by a
+# generated file that includes the library headers first (their inline functions stay
+# baseline code) and then switches the target for internal.h's helpers (in a namespace of
+# their own) and the family's handlers.
+set(VM_AVX2_SOURCES "")
+foreach(family arith composite memory glsl derivative image)
+  file(CONFIGURE OUTPUT ${VM_GEN}/avx2_ops_${family}.cpp CONTENT
+    "// Generated: vm/src/ops_${family}.cpp's handlers compiled for AVX2.\n#define VGPU_HANDLERS_ONLY\n#include <spirv/unified1/GLSL.std.450.h>\n#include <spirv/unified1/spirv.hpp>\n#include <algorithm>\n#include <cmath>\n#include <limits>\n#include <map>\n#include <tuple>\n#include <unordered_map>\n#include <unordered_set>\n#include <xmmintrin.h>\n#include \"handlers.h\"\n#include \"vgpu/vm.h\"\n#pragma GCC target(\"avx2\")\n#include \"internal.h\"\n#pragma GCC diagnostic ignored \"-Wunused-function\"\n#include \"ops_${family}.cpp\"\n")
+  list(APPEND VM_AVX2_SOURCES ${VM_GEN}/avx2_ops_${family}.cpp)
+endforeach()
+
 add_library(vgpu_vm
   src/names.cpp
   src/loader.cpp
@@ -38,9 +49,12 @@ add_library(vgpu_vm
   src/handlers.cpp
   src/bytecode.cpp
   src/debug.cpp
+  ${VM_AVX2_SOURCES}
 )
 target_include_directories(vgpu_vm PUBLIC include PRIVATE src ${VM_GEN})
 target_link_libraries(vgpu_vm PUBLIC vgpu_types PRIVATE SPIRV-Tools-static)
 # Registers are one array of 32-bit words read as float, int or uint by handlers.
-target_compile_options(vgpu_vm PRIVATE -fno-strict-aliasing -fno-math-errno $<$<NOT:$<CONFIG:Debug>>:-O3>)
+# No FMA contraction anywhere: every build of the handlers rounds each operation.
+target_compile_options(vgpu_vm PRIVATE -fno-strict-aliasing -fno-math-errno -ffp-contract=off
+                       $<$<NOT:$<CONFIG:Debug>>:-O3>)
 vgpu_target(vgpu_vm)

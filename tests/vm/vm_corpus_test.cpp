@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <bit>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -73,6 +74,90 @@ Stages parseShaderTest(const std::string& path, const std::string& text) {
 
 // One line per stage: "loaded NAME", "nocompile NAME", "error NAME: MESSAGE" or
 // "unsupported NAME: OPCODE" (NAME is file:line of the stage's first line).
+// Differential check of the handler builds: the stage runs on the reference (Baseline)
+// and on every other build with the same random inputs, uniforms and texels, once on
+// all lanes and once on a partial mask, and every output must be the same bits.
+// Returns "" or what differs.
+struct HashTextures : vgpu::vm::Environment {
+  void texture(const vgpu::vm::TextureRequest& q) override {
+    for (int l = 0; l < vgpu::vm::kLanes; l++) {
+      if (!(q.mask >> l & 1)) continue;
+      uint32_t h = 2166136261u ^ uint32_t(q.op);
+      auto mix = [&](uint32_t v) { h = (h ^ v) * 16777619u; };
+      for (int c = 0; c < q.coordComponents; c++) mix(q.coord ? std::bit_cast<uint32_t>(q.coord[c * 64 + l]) : uint32_t(q.icoord[c * 64 + l]));
+      if (q.lod) mix(std::bit_cast<uint32_t>(q.lod[l]));
+      if (q.dPdx) mix(std::bit_cast<uint32_t>(q.dPdx[l]) ^ std::bit_cast<uint32_t>(q.dPdy[l]));
+      if (q.dref) mix(std::bit_cast<uint32_t>(q.dref[l]));
+      for (int c = 0; c < 4; c++) {
+        mix(uint32_t(c));
+        q.result[c * 64 + l] = q.resultKind == vgpu::vm::ScalarKind::Float ? std::bit_cast<uint32_t>(float(h >> 8) / 16777216.0f) : h % 7;
+      }
+    }
+  }
+};
+
+std::string runBuilds(const std::vector<uint32_t>& spirv) {
+  using namespace vgpu::vm;
+  std::vector<std::shared_ptr<const Program>> builds;
+  for (Isa isa : {Isa::Baseline, Isa::Avx2}) {
+    LoadResult r = Program::load(spirv, {.validate = false, .isa = isa});
+    if (!r.ok()) return "does not load as a build of its own: " + r.error;
+    if (isa == Isa::Avx2 && r.program->isa() != Isa::Avx2) break;  // no AVX2 here: nothing to compare
+    builds.push_back(r.program);
+  }
+  if (builds.size() < 2) return "";
+  const Program& p = *builds[0];
+  uint32_t seed = 12345;
+  auto rnd = [&]() { return seed = seed * 1664525u + 1013904223u; };
+  std::map<int, std::vector<uint32_t>> inputs, uniforms;
+  for (size_t v = 0; v < p.variables().size(); v++) {
+    const Variable& var = p.variables()[v];
+    if (var.storage != Storage::Input && var.storage != Storage::Uniform) continue;
+    uint32_t lanes = var.storage == Storage::Input ? kLanes : 1;
+    std::vector<uint32_t>& words = (var.storage == Storage::Input ? inputs : uniforms)[int(v)];
+    words.resize(size_t(var.scalars) * lanes);
+    for (uint32_t s = 0; s < var.scalars; s++)
+      for (uint32_t l = 0; l < lanes; l++) {
+        uint32_t x = rnd() >> 8;
+        uint32_t w;
+        switch (var.kinds[s]) {
+          case ScalarKind::Float: w = std::bit_cast<uint32_t>(float(int32_t(x % 2001) - 1000) / 250.0f); break;
+          case ScalarKind::Bool: w = x & 1; break;
+          default: w = var.storage == Storage::Uniform && var.type < p.types().size() &&
+                               p.types()[var.type].kind == TypeInfo::Kind::SampledImage ? 0 : uint32_t(int32_t(x % 9) - 2);
+        }
+        words[size_t(s) * lanes + l] = w;
+      }
+  }
+  std::string diff;
+  for (LaneMask active : {kAllLanes, LaneMask(0x0ff00f0f0ff0f00full)}) {
+    std::vector<std::vector<uint32_t>> outputs;
+    std::vector<std::string> results;
+    for (const auto& prog : builds) {
+      Executor ex(prog);
+      HashTextures env;
+      ex.setEnvironment(&env);
+      ex.setBudget(uint64_t(1) << 22);
+      for (auto& [v, w] : inputs) ex.bindInput(v, w.data());
+      for (auto& [v, w] : uniforms) ex.bindUniform(v, w.data(), uint32_t(w.size()));
+      RunResult rr = ex.run(active);
+      std::vector<uint32_t> out;
+      for (size_t v = 0; v < p.variables().size(); v++) {
+        if (p.variables()[v].storage != Storage::Output) continue;
+        ValueRef val = ex.variableValue(int(v));
+        for (uint32_t s = 0; s < val.scalars; s++)
+          for (int l = 0; l < kLanes; l++) out.push_back(active >> l & 1 ? val.at(s, l) : 0);
+      }
+      outputs.push_back(std::move(out));
+      results.push_back((rr.ok ? "ok" : rr.error) + " killed " + std::to_string(rr.killed));
+    }
+    for (size_t b = 1; b < builds.size(); b++)
+      if (outputs[b] != outputs[0] || results[b] != results[0])
+        diff = std::string("the AVX2 build differs from the reference") + (active == kAllLanes ? "" : " (partial mask)");
+  }
+  return diff;
+}
+
 std::string compileAndLoad(const Stages& st) {
   std::string report;
   for (int k = 0; k < 2; k++) {
@@ -87,7 +172,12 @@ std::string compileAndLoad(const Stages& st) {
       continue;
     }
     auto r = vgpu::vm::Program::load(c.shader->spirv);
-    if (r.ok()) report += "loaded " + name + "\n";
+    if (r.ok()) {
+      report += "loaded " + name + "\n";
+      std::string d = runBuilds(c.shader->spirv);
+      if (!d.empty()) report += "differs " + name + ": " + d + "\n";
+      else report += "compared " + name + "\n";
+    }
     else if (r.unsupported.empty()) report += "error " + name + ": " + r.error + "\n";
     else
       for (const std::string& u : r.unsupported) report += "unsupported " + name + ": " + u + "\n";
@@ -96,7 +186,8 @@ std::string compileAndLoad(const Stages& st) {
 }
 
 struct Tally {
-  int files = 0, stages = 0, loaded = 0;
+  int files = 0, stages = 0, loaded = 0, compared = 0;
+  std::vector<std::string> differs;  // stages whose handler builds compute different bits
   std::vector<std::string> crashed, errors, notCompiling;
   std::map<std::string, std::vector<std::string>> unsupported;  // opcode -> stages
 };
@@ -147,6 +238,8 @@ Tally scanCorpus(const std::string& root, const std::vector<std::string>& files,
       size_t sp = l.find(' ');
       std::string kind = l.substr(0, sp), rest = l.substr(sp + 1);
       if (kind == "loaded") t.loaded++;
+      else if (kind == "compared") t.compared++;
+      else if (kind == "differs") t.differs.push_back(rest);
       else if (kind == "nocompile") t.notCompiling.push_back(rest);
       else if (kind == "error") t.errors.push_back(rest);
       else if (kind == "unsupported") {
@@ -164,6 +257,7 @@ std::vector<std::string> problems(const Tally& t, const std::set<std::string>& k
   std::vector<std::string> p;
   for (const std::string& f : t.crashed) p.push_back("the frontend or the VM crashed on " + f);
   for (const std::string& e : t.errors) p.push_back("load error: " + e);
+  for (const std::string& d : t.differs) p.push_back("handler builds differ: " + d);
   for (auto& [op, stages] : t.unsupported)
     p.push_back("unsupported " + op + " in " + std::to_string(stages.size()) + " stages (e.g. " + stages[0] + ")");
   std::set<std::string> failing(t.notCompiling.begin(), t.notCompiling.end());
@@ -191,8 +285,9 @@ TEST(VmCorpus, EveryStageCompilesAndLoads) {
   if (files.empty()) VGPU_MISSING_DEPENDENCY("the corpus list " << kList << " is not readable");
   if (!std::ifstream(root + "/" + files[0])) VGPU_MISSING_DEPENDENCY("the piglit corpus is not in " << root);
   Tally t = scanCorpus(root, files, compileAndLoad);
-  std::printf("corpus: %d files, %d stages, %zu not compiled, %d loaded, %zu load errors, %zu crashes\n", t.files,
-              t.stages, t.notCompiling.size(), t.loaded, t.errors.size(), t.crashed.size());
+  std::printf("corpus: %d files, %d stages, %zu not compiled, %d loaded, %zu load errors, %zu crashes; "
+              "%d run on every handler build with the same bits, %zu differing\n", t.files, t.stages,
+              t.notCompiling.size(), t.loaded, t.errors.size(), t.crashed.size(), t.compared, t.differs.size());
   EXPECT_EQ(size_t(t.files), files.size());
   // Every stage is accounted for: loaded, rejected by the frontend, or failed to load.
   size_t unsupportedStages = 0;
@@ -200,6 +295,10 @@ TEST(VmCorpus, EveryStageCompilesAndLoads) {
   EXPECT_LE(size_t(t.loaded) + t.notCompiling.size() + t.errors.size(), size_t(t.stages));
   EXPECT_GE(t.loaded + int(t.notCompiling.size()) + int(t.errors.size()) + int(unsupportedStages), t.stages);
   for (const std::string& p : problems(t, kKnownNotCompiling)) ADD_FAILURE() << p;
+  // Where the CPU has AVX2, every loaded stage was run on both builds.
+  if (__builtin_cpu_supports("avx2")) {
+    EXPECT_EQ(size_t(t.compared) + t.differs.size(), size_t(t.loaded));
+  }
 }
 
 // The check itself, on a corpus of three files: one whose compile crashes, one that no longer

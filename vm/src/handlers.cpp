@@ -17,6 +17,11 @@ const Handler kDispatch[] = {
 #include "handlers.def"
 };
 
+const Handler kDispatchAvx2[] = {
+#define VGPU_HANDLER(name, family, operands, meaning) isa_avx2::run_##name,
+#include "handlers.def"
+};
+
 static_assert(sizeof kHandlerInfo / sizeof kHandlerInfo[0] == size_t(HandlerId::Count));
 
 const char* familyName(Family f) {

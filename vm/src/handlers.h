@@ -61,10 +61,28 @@ uint32_t evalScalar(HandlerId h, const uint32_t* args, uint32_t count);
 
 // Handler definitions: each family file defines its rows with VGPU_RUN(Name, impl),
 // impl being a function (often a template instance) of (State&, const Insn&).
+// The family files are compiled twice: once for the x86-64 baseline (SSE2, the
+// reference: run_Name, kDispatch) and once with VGPU_HANDLERS_ONLY for AVX2
+// (isa_avx2::run_Name, kDispatchAvx2; without FMA, and the same operations in the
+// same order, so the results are the same bits). The AVX2 build sees its headers
+// before it switches the target, so inline functions shared with the rest of the VM
+// stay baseline code.
 #define VGPU_HANDLER(name, family, operands, meaning) void run_##name(State& s, const Insn& i);
 #include "handlers.def"
+namespace isa_avx2 {
+#define VGPU_HANDLER(name, family, operands, meaning) void run_##name(State& s, const Insn& i);
+#include "handlers.def"
+}  // namespace isa_avx2
+extern const Handler kDispatchAvx2[];
+#ifdef VGPU_HANDLERS_ONLY
+#define VGPU_RUN(name, ...) \
+  namespace isa_avx2 {      \
+  void run_##name(State& s, const Insn& i) { __VA_ARGS__(s, i); } \
+  }
+#else
 #define VGPU_RUN(name, ...) \
   void run_##name(State& s, const Insn& i) { __VA_ARGS__(s, i); }
+#endif
 
 // Lowerings with code of their own (VGPU_LOWERING rows), defined in the family files.
 #define VGPU_LOWERING(name, family) bool lower##name(Lowerer& L, const SpvInst& in, HandlerId h);

@@ -162,6 +162,7 @@ struct Module {
   uint32_t pendWords = 0, bitWords = 0;
   int entry = 0;
   bool writesDepth = false, usesDiscard = false;
+  Isa isa = Isa::Baseline;
   uint32_t bound = 0;
   std::string empty;
 };
@@ -198,6 +199,15 @@ struct State {
   alignas(64) int32_t lm[W];          // mask as 0 / -1 per lane
   alignas(64) uint32_t tmp[4 * W * 8];
 };
+
+// The helpers the handlers inline live in a namespace of each handler build (see
+// handlers.h), so that the AVX2 build's copies never stand in for the baseline's.
+#ifdef VGPU_HANDLERS_ONLY
+#define VGPU_BUILD_NAMESPACE build_avx2
+#else
+#define VGPU_BUILD_NAMESPACE build_baseline
+#endif
+inline namespace VGPU_BUILD_NAMESPACE {
 
 inline void setMask(State& s, LaneMask m) {
   s.mask = m;
@@ -271,6 +281,8 @@ inline void broadcastMasked(State& s, uint32_t* __restrict d, const uint32_t* __
   }
 }
 
+}  // inline namespace VGPU_BUILD_NAMESPACE
+
 // Lowering interface the per-family files use.
 struct SpvInst {
   uint32_t op;
@@ -279,12 +291,14 @@ struct SpvInst {
 };
 
 const char* opName(uint32_t op);
+Isa resolveIsa(Isa requested);
 const char* capabilityName(uint32_t cap);
 std::string glslName(uint32_t inst);
 
 struct Lowerer {
   Module& m;
   std::vector<Insn>* out;
+  const Handler* dispatch = kDispatch;  // the handler build the program runs
   uint32_t curSrc = 0;
   // The instruction being decoded or lowered and its source location (Module::locs),
   // which every error names.
@@ -324,7 +338,7 @@ struct Lowerer {
   void emit(HandlerId h, uint32_t d, uint32_t a = 0, uint32_t b = 0, uint32_t c = 0, uint32_t n = 0, uint32_t aux = 0) {
     Insn i;
     i.op = h;
-    i.fn = kDispatch[uint32_t(h)];
+    i.fn = dispatch[uint32_t(h)];
     i.d = d; i.a = a; i.b = b; i.c = c; i.n = n; i.aux = aux; i.src = curSrc;
     out->push_back(i);
   }
@@ -350,6 +364,8 @@ struct Lowerer {
 bool emitLoad(Lowerer& L, uint32_t ptr, uint32_t dst);
 bool emitStore(Lowerer& L, uint32_t ptr, uint32_t value);
 
+inline namespace VGPU_BUILD_NAMESPACE {
+
 // Copies n components (n*W words) under the current mask. Inline: the common
 // sizes (1-4 components) are a few vector moves, cheaper than a memcpy call.
 inline void copyMasked(State& s, uint32_t* __restrict d, const uint32_t* __restrict a, uint32_t n) {
@@ -359,5 +375,7 @@ inline void copyMasked(State& s, uint32_t* __restrict d, const uint32_t* __restr
   }
   apply(s, d, n, [&](size_t k) { return a[k]; });
 }
+
+}  // inline namespace VGPU_BUILD_NAMESPACE
 
 }  // namespace vgpu::vm

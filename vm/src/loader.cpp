@@ -6,6 +6,7 @@
 #include <spirv-tools/libspirv.hpp>
 
 #include <algorithm>
+#include <cstdlib>
 
 #include "loader.h"
 
@@ -532,6 +533,12 @@ void Loader::assignRegisters() {
   }
 }
 
+Isa resolveIsa(Isa requested) {
+  if (requested != Isa::Auto) return requested == Isa::Avx2 && !__builtin_cpu_supports("avx2") ? Isa::Baseline : requested;
+  if (const char* e = std::getenv("VGPU_ISA"); e && std::string(e) == "baseline") return Isa::Baseline;
+  return __builtin_cpu_supports("avx2") ? Isa::Avx2 : Isa::Baseline;
+}
+
 LoadResult Program::load(std::span<const uint32_t> spirv, const LoadOptions& options) {
   LoadResult r;
   if (options.validate) {
@@ -548,6 +555,8 @@ LoadResult Program::load(std::span<const uint32_t> spirv, const LoadOptions& opt
   Loader ld;
   ld.mod = std::make_unique<Program::Impl>();
   ld.L = std::make_unique<Lowerer>(Lowerer{*ld.mod, &ld.mod->code});
+  ld.mod->isa = resolveIsa(options.isa);
+  ld.L->dispatch = ld.mod->isa == Isa::Avx2 ? kDispatchAvx2 : kDispatch;
   if (ld.parse(spirv)) {
     ld.moduleLevel();
     if (ld.L->errors.empty()) {

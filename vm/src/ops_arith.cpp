@@ -279,6 +279,8 @@ VGPU_RUN(ISubBorrow, hExtended<1>)
 VGPU_RUN(UMulExtended, hExtended<2>)
 VGPU_RUN(SMulExtended, hExtended<3>)
 
+#ifndef VGPU_HANDLERS_ONLY  // the lowering is compiled once (handlers.h)
+
 bool lowerSelect(Lowerer& L, const SpvInst& in, HandlerId) {
   const uint32_t* w = in.w;
   uint32_t n = L.typeOfId(w[2]).scalars, cn = L.typeOfId(w[3]).scalars;
@@ -291,5 +293,7 @@ bool lowerBitFieldInsert(Lowerer& L, const SpvInst& in, HandlerId h) {
   L.emit(h, L.r(w[2]), L.r(w[3]), L.r(w[4]), L.r(w[5]), L.typeOfId(w[2]).scalars, L.auxPush({L.r(w[6])}));
   return true;
 }
+
+#endif  // VGPU_HANDLERS_ONLY
 
 }  // namespace vgpu::vm

@@ -142,6 +142,8 @@ VGPU_RUN(VectorTimesMatrix, hVxM)
 VGPU_RUN(MatrixTimesMatrix, hMxM)
 VGPU_RUN(OuterProduct, hOuter)
 
+#ifndef VGPU_HANDLERS_ONLY  // the lowering is compiled once (handlers.h)
+
 bool lowerConstruct(Lowerer& L, const SpvInst& in, HandlerId) {
   const uint32_t* w = in.w;
   // glslang spells GLSL 1.10's vec4 shadow*() as the scalar comparison repeated four
@@ -228,5 +230,7 @@ bool lowerOuterProduct(Lowerer& L, const SpvInst& in, HandlerId h) {
   L.emit(h, L.r(in.w[2]), L.r(in.w[3]), L.r(in.w[4]), 0, L.typeOfId(in.w[4]).scalars, L.typeOfId(in.w[3]).scalars);
   return true;
 }
+
+#endif  // VGPU_HANDLERS_ONLY
 
 }  // namespace vgpu::vm

@@ -53,11 +53,15 @@ VGPU_RUN(FwidthFine, hFwidth<true>)
 VGPU_RUN(FwidthCoarse, hFwidth<false>)
 VGPU_RUN(DerivativeZero, hZero)
 
+#ifndef VGPU_HANDLERS_ONLY  // the lowering is compiled once (handlers.h)
+
 bool lowerDerivative(Lowerer& L, const SpvInst& in, HandlerId h) {
   // Outside fragment shaders there are no quads: derivatives are 0.
   bool frag = L.m.stage == Stage::Fragment;
   L.emit(frag ? h : HandlerId::DerivativeZero, L.r(in.w[2]), L.r(in.w[3]), 0, 0, L.typeOfId(in.w[2]).scalars);
   return true;
 }
+
+#endif  // VGPU_HANDLERS_ONLY
 
 }  // namespace vgpu::vm

@@ -409,6 +409,8 @@ VGPU_RUN(FindUMsb, unary<u32, u32, FindUMsb>)
 VGPU_RUN(FindSMsb, unary<u32, u32, FindSMsb>)
 VGPU_RUN(InterpolateAtOffset, hAtOffset)
 
+#ifndef VGPU_HANDLERS_ONLY  // the lowering is compiled once (handlers.h)
+
 bool lowerExtInst(Lowerer& L, const SpvInst& in, HandlerId) {
   if (in.n < 5 || in.w[3] != L.glslSet) return false;
   Route r = glslRoute(in.w[4]);
@@ -470,5 +472,7 @@ bool lowerInterpolateAtOffset(Lowerer& L, const SpvInst& in, HandlerId h) {
   else L.emit(h, L.r(in.w[2]), v, arg(L, in, 1), 0, n);
   return true;
 }
+
+#endif  // VGPU_HANDLERS_ONLY
 
 }  // namespace vgpu::vm

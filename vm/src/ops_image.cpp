@@ -109,6 +109,8 @@ void hImage(State& s, const Insn& i) {
 
 VGPU_RUN(Image, hImage)
 
+#ifndef VGPU_HANDLERS_ONLY  // the lowering is compiled once (handlers.h)
+
 bool lowerImage(Lowerer& L, const SpvInst& in, HandlerId h) {
   using namespace spv;
   const uint32_t* w = in.w;
@@ -201,5 +203,7 @@ bool lowerImage(Lowerer& L, const SpvInst& in, HandlerId h) {
   L.emit(h, L.r(w[2]), L.r(w[3]), 0, 0, 0, at);
   return true;
 }
+
+#endif  // VGPU_HANDLERS_ONLY
 
 }  // namespace vgpu::vm

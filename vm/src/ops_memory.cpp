@@ -93,6 +93,8 @@ VGPU_RUN(StoreDynamic, hStoreD)
 VGPU_RUN(StoreParam, hStoreP)
 VGPU_RUN(AccessChain, hChain)
 
+#ifndef VGPU_HANDLERS_ONLY  // the lowering is compiled once (handlers.h)
+
 bool emitLoad(Lowerer& L, uint32_t ptr, uint32_t d) {
   if (ptr >= L.m.ptrs.size() || L.m.ptrs[ptr].var < 0) return false;
   const Ptr& p = L.m.ptrs[ptr];
@@ -224,5 +226,7 @@ bool lowerAccessChain(Lowerer& L, const SpvInst& in, HandlerId h) {
   }
   return true;
 }
+
+#endif  // VGPU_HANDLERS_ONLY
 
 }  // namespace vgpu::vm

@@ -13,6 +13,7 @@ const std::vector<FunctionInfo>& Program::functions() const { return impl_->func
 int Program::entryFunction() const { return impl_->entry; }
 bool Program::writesDepth() const { return impl_->writesDepth; }
 bool Program::usesDiscard() const { return impl_->usesDiscard; }
+Isa Program::isa() const { return impl_->isa; }
 uint32_t Program::idBound() const { return impl_->bound; }
 
 int Program::findVariable(std::string_view name, Storage storage) const {

@@ -108,10 +108,19 @@ struct SourceLocation {
 
 struct LoadResult;
 
+// Which build of the VM's handlers a program runs. Both compute the same bits (the
+// differential test in tests/vm checks it over the piglit corpus).
+enum class Isa : uint8_t {
+  Auto,      // Avx2 where the CPU has it, unless the environment sets VGPU_ISA=baseline
+  Baseline,  // x86-64 (SSE2): the reference
+  Avx2,      // the same handlers compiled for AVX2 (no FMA); Baseline on CPUs without it
+};
+
 struct LoadOptions {
   // Run SPIRV-Tools' validator (OpenGL 4.5 environment) first; the decoder relies on a
   // valid module. Only skip it for modules validated already (frontend::compile output).
   bool validate = true;
+  Isa isa = Isa::Auto;
 };
 
 // A decoded module. Immutable after load; share it between threads freely.
@@ -132,6 +141,7 @@ class Program {
   int variableById(uint32_t id) const;
   bool writesDepth() const;   // an OpStore to FragDepth exists
   bool usesDiscard() const;   // an OpKill exists
+  Isa isa() const;            // the handler build it runs (never Auto)
   // Name of an id from OpName ("" when absent); the name glslang gives a type, variable, function, or value.
   const std::string& name(uint32_t id) const;
   uint32_t idBound() const;
