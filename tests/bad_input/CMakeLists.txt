@@ -9,7 +9,8 @@ foreach(input ${VGPU_BAD_INPUTS})
            COMMAND ${CMAKE_COMMAND} -DVGPU=$<TARGET_FILE:vgpu> -DINPUT=${input}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_checks.cmake)
   if(name MATCHES "infinite_loop")
-    # 2^32 lane-instructions: seconds in the optimized build, left out of the sanitized run.
+    # 2^32 lane-instructions: seconds in the optimized build, minutes unoptimized, so left out
+    # of the sanitized run (BadInput.BudgetStopsALoopOnOneLaneInEveryTier covers it there).
     set_tests_properties(bad_input.${name} PROPERTIES LABELS slow)
   endif()
 endforeach()
