@@ -23,9 +23,15 @@ option(VGPU_BENCH "Build the benchmarks" ON)
 # libFuzzer targets (tests/fuzz/): a separate configuration built with clang, every library
 # instrumented for coverage with ASan and UBSan; no unit tests, benchmarks or CLI.
 option(VGPU_FUZZ "Build the libFuzzer targets in tests/fuzz (CC=clang CXX=clang++)" OFF)
+# Off for users, so that a newer compiler's new (or false) warning never breaks their build;
+# tests/run.sh turns it on for CI and development.
+option(VGPU_WERROR "Treat warnings in vgpu's own code as errors" OFF)
 
-# Project code: warnings are errors. Applied per target through vgpu_target().
-set(VGPU_WARNINGS -Wall -Wextra -Werror -Wno-missing-field-initializers)
+# Project code: all warnings. Applied per target through vgpu_target().
+set(VGPU_WARNINGS -Wall -Wextra -Wno-missing-field-initializers)
+if(VGPU_WERROR)
+  list(APPEND VGPU_WARNINGS -Werror)
+endif()
 if(VGPU_SANITIZE)
   # vptr checks need RTTI from every library an object passes through; Debian's glslang has none.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer

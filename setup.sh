@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs every Debian package vgpu's build, tests and CI need, then builds
 # build/vgpu (and build-asan/ with VGPU_SANITIZE=1, build-fuzz/ with VGPU_FUZZ=1: the libFuzzer
-# targets, built with clang). Run as root on Debian 12.
+# targets, built with clang; VGPU_WERROR=1 makes warnings errors, as tests/run.sh does for CI
+# and development). Run as root on Debian 12.
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -25,10 +26,11 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 jobs=$(nproc)
-cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+werror=-DVGPU_WERROR=$([ "${VGPU_WERROR:-0}" = 1 ] && echo ON || echo OFF)
+cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo "$werror" >/dev/null
 cmake --build build -j"$jobs"
 if [ "${VGPU_SANITIZE:-0}" = 1 ]; then
-  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DVGPU_SANITIZE=ON -DVGPU_BENCH=OFF >/dev/null
+  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DVGPU_SANITIZE=ON -DVGPU_BENCH=OFF "$werror" >/dev/null
   cmake --build build-asan -j"$jobs"
 fi
 if [ "${VGPU_FUZZ:-0}" = 1 ]; then

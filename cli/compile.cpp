@@ -1,4 +1,4 @@
-// vgpu compile FILE [FILE...] [--stage vert|frag] [-o OUT.spv] [--dis] [--bytecode]
+// vgpu compile [-c] FILE [FILE...] [--stage vert|frag] [-o OUT.spv] [--dis] [--bytecode]
 #include <vgpu/frontend.h>
 #include <vgpu/vm.h>
 
@@ -20,10 +20,12 @@ namespace fe = vgpu::frontend;
 namespace {
 
 const char* kUsage =
-    "usage: vgpu compile FILE [FILE...] [--stage vert|frag] [-o OUT.spv] [--dis] [--bytecode] [--version N]\n"
+    "usage: vgpu compile [-c] FILE [FILE...] [--stage vert|frag] [-o OUT.spv] [--dis] [--bytecode] [--version N]\n"
     "  Compiles GLSL (1.10 by default, 1.20, ES 1.00, 1.30) to validated SPIR-V and prints the\n"
     "  interface. Files of one stage are compilation units of that stage; a vertex and a fragment\n"
     "  stage are also linked. The stage comes from the extension (.vert .vs .frag .fs) or --stage.\n"
+    "  -c           compile each file as a unit on its own without linking (as glCompileShader and\n"
+    "               cc -c): a unit may lack main() or call functions other units define\n"
     "  -o OUT.spv   write the SPIR-V binary (one stage only)\n"
     "  --dis        print the SPIR-V disassembly\n"
     "  --bytecode   print the VM's lowered bytecode: handler names, operands, source lines\n"
@@ -88,12 +90,30 @@ void printInterface(const fe::Shader& sh, std::ostream& out) {
   if (sh.iface.usesDiscard) out << "  uses discard\n";
 }
 
+// -c: every file is checked alone, as glCompileShader checks one shader object.
+int compileUnits(const std::vector<fe::Source> (&units)[2], fe::Options options) {
+  options.compileOnly = true;
+  bool failed = false;
+  for (int s = 0; s < 2; ++s)
+    for (const fe::Source& unit : units[s]) {
+      fe::CompileResult r = fe::compile(fe::Stage(s), {unit}, options);
+      for (const fe::Diagnostic& d : r.diagnostics) std::cerr << d.str() << "\n";
+      if (!r.ok()) {
+        failed = true;
+        continue;
+      }
+      std::cout << unit.name << ": " << fe::stageName(fe::Stage(s)) << " shader unit, GLSL " << r.shader->version
+                << (r.shader->es ? " es" : "") << ", compiled (not linked)\n";
+    }
+  return failed ? 1 : 0;
+}
+
 }  // namespace
 
 int compile(int argc, char** argv) {
   std::vector<std::string> files;
   std::string stageArg, outPath;
-  bool dis = false, bytecode = false;
+  bool dis = false, bytecode = false, compileOnly = false;
   int version = 110;
   Args args("compile", argc, argv, kUsage);
   while (args.next()) {
@@ -102,6 +122,7 @@ int compile(int argc, char** argv) {
       continue;
     if (args.is("--dis")) dis = true;
     else if (args.is("--bytecode")) bytecode = true;
+    else if (args.is("-c")) compileOnly = true;
     else if (args.operand()) files.push_back(args.arg());
     else args.unknown();
   }
@@ -129,13 +150,19 @@ int compile(int argc, char** argv) {
     }
     units[int(stage)].push_back(std::move(src));
   }
+  if (compileOnly && (dis || bytecode || !outPath.empty())) {
+    std::fprintf(stderr, "vgpu compile: -c makes no SPIR-V (a unit becomes a module when linked); drop %s\n",
+                 dis ? "--dis" : bytecode ? "--bytecode" : "-o");
+    return 2;
+  }
+  fe::Options options;
+  options.defaultVersion = version;
+  if (compileOnly) return compileUnits(units, options);
   int stages = !units[0].empty() + !units[1].empty();
   if (!outPath.empty() && stages != 1) {
     std::fprintf(stderr, "vgpu compile: -o writes one stage's SPIR-V, but %d stages were given\n", stages);
     return 2;
   }
-  fe::Options options;
-  options.defaultVersion = version;
   std::shared_ptr<const fe::Shader> shaders[2];
   bool failed = false;
   for (int s = 0; s < 2; ++s) {

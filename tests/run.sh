@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The whole test suite: set-up, build (normal and sanitized), unit tests, the unit tests again
+# The whole test suite: set-up, build (normal and sanitized, warnings as errors), a Release build
+# of the vgpu executable as a user makes it (no -Werror) with a smoke test, unit tests, the unit tests again
 # under AddressSanitizer/UndefinedBehaviorSanitizer, every libFuzzer target for 60 s on its
 # corpus, then the piglit conformance corpus against the committed expectations; tests/long.sh
 # adds the piglit corpus under the sanitizers. A missing dependency (piglit, Mesa's device, the
@@ -12,13 +13,17 @@ if [ ! -r "$corpus" ]; then
   echo "tests/run.sh: $corpus is missing: the corpus list comes from the shared repository, checked out beside this one" >&2
   exit 1
 fi
-VGPU_SANITIZE=1 VGPU_FUZZ=1 ./setup.sh
+VGPU_SANITIZE=1 VGPU_FUZZ=1 VGPU_WERROR=1 ./setup.sh
 piglit=${VGPU_PIGLIT_DIR:-/usr/lib/x86_64-linux-gnu/piglit}
 if [ ! -d "$piglit/tests/spec" ] || [ ! -d "$piglit/generated_tests/spec" ]; then
   echo "tests/run.sh: piglit's corpus is not in $piglit (setup.sh installs Debian's piglit package)" >&2
   exit 1
 fi
 jobs=$(nproc)
+echo "== Release build (as a user builds it) and a smoke test"
+cmake -S . -B build-rel -DCMAKE_BUILD_TYPE=Release -DVGPU_TESTS=OFF -DVGPU_BENCH=OFF >/dev/null
+cmake --build build-rel -j"$jobs" --target vgpu
+build-rel/vgpu run samples/normals.shader_test
 echo "== unit tests"
 ctest --test-dir build --output-on-failure -j"$jobs"
 echo "== unit tests under ASan+UBSan"

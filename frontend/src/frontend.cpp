@@ -123,6 +123,8 @@ CompileResult compile(Stage stage, const std::vector<Source>& sources, const Opt
   if (options.compileOnly) {
     auto shader = std::make_shared<Shader>();
     shader->stage = stage;
+    shader->version = out.version;
+    shader->es = out.es;
     shader->sources = sources;
     result.shader = std::move(shader);
     return result;

@@ -68,6 +68,7 @@ void parseLog(const std::string& log, const std::vector<Source>& sources, std::v
   static const std::regex plain(R"(^(ERROR|WARNING|UNIMPLEMENTED|INTERNAL ERROR): (.*)$)");
   std::istringstream in(log);
   std::string line;
+  bool sawError = false;
   while (std::getline(in, line)) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     std::smatch m;
@@ -104,6 +105,10 @@ void parseLog(const std::string& log, const std::vector<Source>& sources, std::v
     if (d.message.rfind("'': ", 0) == 0) d.message.erase(0, 4);
     while (!d.message.empty() && d.message.front() == ' ') d.message.erase(0, 1);
     while (!d.message.empty() && d.message.back() == ' ') d.message.pop_back();
+    // glslang stops parsing at its first error, inside any open #if, and then reports
+    // that #if as unterminated: only the first error is the user's.
+    if (d.message == "missing #endif" && sawError) continue;
+    sawError = sawError || d.kind == Diagnostic::Kind::Error;
     out->push_back(std::move(d));
   }
 }
@@ -226,7 +231,11 @@ bool compileWithGlslang(Stage stage, const std::vector<Source>& sources, const O
   }
   for (auto& log : unitLogs) diagnostics->insert(diagnostics->end(), log.begin(), log.end());
   if (!parsed) return false;
-  if (options.compileOnly) return true;
+  if (options.compileOnly) {
+    out->version = shaders[0]->getIntermediate()->getVersion();
+    out->es = shaders[0]->getIntermediate()->getProfile() == EEsProfile;
+    return true;
+  }
 
   std::vector<const glslang::TIntermediate*> units;
   for (auto& sh : shaders) units.push_back(sh->getIntermediate());

@@ -7,6 +7,13 @@
 // be a duplicate at link time). A unit that defines its own integer overload
 // of a family keeps it. The functions are small so that the VM's debugger
 // steps over them like built-ins.
+//
+// Declared functions hide the built-ins of their name from glslang's search
+// with implicit conversions (only exact matches still find a built-in), so in
+// 1.20 `min(x, 1)` or `clamp(v, 0, 1)` would find no overload. For 1.20 each
+// family therefore also gets the mixed float/int signatures, each converting
+// its int arguments and calling the float built-in, as GLSL 1.20's implicit
+// conversions would. Only called functions reach the SPIR-V.
 #include <regex>
 #include <string>
 
@@ -40,12 +47,39 @@ std::string params(const std::string& type, const std::string& rest, int args) {
   return p;
 }
 
-// Declarations (or definitions) of every integer overload of one family.
-std::string familyText(const Family& f, bool define) {
+// Signatures with some arguments of an int type where the float built-in takes a float
+// type (`first` for the first argument, `rest` for the others); each argument is of the
+// float or the int type. The all-float signature is the built-in, the all-int one is
+// the integer overload: both are left out.
+void addMixed(const Family& f, const std::string& first, const std::string& firstInt, const std::string& rest,
+              const std::string& restInt, bool define, std::string* out) {
+  for (int mask = 1; mask + 1 < (1 << f.args); ++mask) {
+    std::string sig = first + " " + f.name + "(", call = std::string("{ return ") + f.name + "(";
+    for (int i = 0; i < f.args; ++i) {
+      const bool isInt = (mask >> i) & 1;
+      const std::string& floatType = i ? rest : first;
+      sig += std::string(i ? ", " : "") + (isInt ? (i ? restInt : firstInt) : floatType) + " " + kArgNames[i];
+      call += std::string(i ? ", " : "") + (isInt ? floatType + "(" + kArgNames[i] + ")" : kArgNames[i]);
+    }
+    *out += sig + ")" + (define ? " " + call + "); }" : ";") + "\n";
+  }
+}
+
+// Declarations (or definitions) of every integer overload of one family, and for
+// GLSL 1.20 the mixed float/int ones its implicit conversions allow.
+std::string familyText(const Family& f, bool define, int version) {
   std::string out;
   auto add = [&](const std::string& type, const std::string& rest, const std::string& body) {
     out += type + " " + f.name + "(" + params(type, rest, f.args) + ")" + (define ? " " + body : ";") + "\n";
   };
+  if (version >= 120 && f.args > 1) {
+    for (int n = 1; n <= 4; ++n) {
+      const std::string v = n == 1 ? "float" : "vec" + std::to_string(n);
+      const std::string iv = n == 1 ? "int" : "ivec" + std::to_string(n);
+      addMixed(f, v, iv, v, iv, define, &out);
+      if (n > 1 && f.scalarForm) addMixed(f, v, iv, "float", "int", define, &out);
+    }
+  }
   add("int", "int", f.scalar);
   for (int n = 2; n <= 4; ++n) {
     const std::string v = "ivec" + std::to_string(n);
@@ -91,7 +125,7 @@ std::string integerBuiltinPreamble(const std::string& text, int version, std::se
         needed = true;
     if (!needed) continue;
     const bool define = defined->insert(f.name).second;
-    out += familyText(f, define);
+    out += familyText(f, define, version);
   }
   return out;
 }

@@ -17,6 +17,27 @@ expect_failure(${SRC}/bad_input/missing.frag "missing.frag: error: cannot read f
 expect_failure(${SRC}/bad_input/binary_garbage.frag "binary_garbage.frag:[0-9]+: error: ")
 expect_failure(${SRC}/bad_input/empty.frag "empty.frag: error: .*empty")
 
+# -c compiles each unit on its own without linking: a unit with no main() compiles,
+# its errors still fail, and linking it (no -c) reports the missing entry point.
+execute_process(COMMAND ${VGPU} compile -c ${SRC}/shaders/helper_unit.frag RESULT_VARIABLE rc OUTPUT_VARIABLE out
+                ERROR_VARIABLE err TIMEOUT 60)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "helper_unit.frag: fragment shader unit, GLSL 110, compiled \\(not linked\\)")
+  message(FATAL_ERROR "vgpu compile -c helper_unit.frag: exit ${rc}\n${out}${err}")
+endif()
+execute_process(COMMAND ${VGPU} compile ${SRC}/shaders/helper_unit.frag RESULT_VARIABLE rc OUTPUT_VARIABLE out
+                ERROR_VARIABLE err TIMEOUT 60)
+if(rc EQUAL 0 OR NOT err MATCHES "entry point")
+  message(FATAL_ERROR "vgpu compile helper_unit.frag (linked) should fail on the missing main: ${rc}\n${err}")
+endif()
+function(expect_failure_c file pattern)
+  execute_process(COMMAND ${VGPU} compile -c ${file} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
+                  TIMEOUT 60)
+  if(NOT rc EQUAL 1 OR NOT err MATCHES "${pattern}")
+    message(FATAL_ERROR "vgpu compile -c ${file}: exit ${rc}, expected '${pattern}' in:\n${err}")
+  endif()
+endfunction()
+expect_failure_c(${SRC}/bad_input/syntax_error_line3.frag "syntax_error_line3.frag:3: error: ")
+
 # -o writes SPIR-V that SPIRV-Tools' validator accepts for OpenGL 4.5.
 set(out ${CMAKE_CURRENT_BINARY_DIR}/normals_cli_test.spv)
 execute_process(COMMAND ${VGPU} compile ${SRC}/shaders/normals.vert -o ${out} RESULT_VARIABLE rc)
@@ -45,6 +66,7 @@ expect_usage_error("vgpu compile: -o needs a value" compile ${SRC}/shaders/norma
 expect_usage_error("vgpu run: one test file at a time" run a.shader_test b.shader_test)
 expect_usage_error("vgpu conformance: -j takes a whole number of at least 1, not '0'" conformance -j0)
 expect_usage_error("vgpu render: unknown option '--bogus'" render --bogus)
+expect_usage_error("vgpu compile: -c makes no SPIR-V" compile -c ${SRC}/shaders/normals.vert --dis)
 
 # --bytecode prints the VM's lowered instructions: handler names, operands, source lines.
 execute_process(COMMAND ${VGPU} compile ${SRC}/shaders/normals.vert --bytecode RESULT_VARIABLE rc OUTPUT_VARIABLE out

@@ -279,3 +279,21 @@ TEST(ConstInitializers, DemotedConstStaysReadOnly) {
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.log().find("c.frag:6: error: 't': cannot assign to a const variable"), std::string::npos) << r.log();
 }
+
+TEST(Frontend, MixedIntFloatBuiltInCallsIn120OnlyAndNoSpuriousEndif) {
+  const std::string body =
+      "varying float x;\nvarying vec3 v;\nvoid main() {\n"
+      "  gl_FragColor = vec4(min(x, 1), max(v, 0).x, clamp(x, 0, 1), clamp(v, 0.0, 1).y);\n}\n";
+  auto ok = compileText(fe::Stage::Fragment, "#version 120\n" + body);
+  EXPECT_TRUE(ok.ok()) << ok.log();
+  // GLSL 1.10 has no implicit conversions: an error, as Mesa gives.
+  auto old = compileText(fe::Stage::Fragment, "#version 110\n" + body);
+  EXPECT_FALSE(old.ok());
+  EXPECT_NE(old.log().find("test.glsl:5: error: 'min': no matching overloaded function"), std::string::npos)
+      << old.log();
+  // An error inside an #if block is the only one reported (no "missing #endif" after it).
+  auto inIf = compileText(fe::Stage::Fragment, "#version 120\n#if 1\nvoid main() { gl_FragColor = vec4(y); }\n#endif\n");
+  EXPECT_FALSE(inIf.ok());
+  EXPECT_NE(inIf.log().find("test.glsl:3: error: 'y': undeclared identifier"), std::string::npos) << inIf.log();
+  EXPECT_EQ(inIf.log().find("#endif"), std::string::npos) << inIf.log();
+}

@@ -97,6 +97,23 @@ TEST(LegacyGlsl, IntegerMinMaxClampAbsSignBefore130) {
   }
 }
 
+TEST(LegacyGlsl, IntArgumentsConvertInFloatBuiltInCalls120) {
+  // GLSL 1.20's implicit int-to-float conversion applies to built-in calls; the integer
+  // overloads declared for shaders before 1.30 must not hide the float built-ins.
+  auto c = fragColor(
+      "#version 120\nuniform int u;\nvoid main() {\n  float x = float(u) * 0.75;\n  vec3 v = vec3(-x, x, 2.0 * x);\n"
+      "  vec3 cl = clamp(v, 0, 2) + min(v, 1) * 10.0 + max(v, ivec3(1, 2, 3)) * 100.0;\n"
+      "  float s = min(x, 1) + max(0, x) * 10.0 + clamp(x, 0.0, 2) * 100.0 + float(min(u, 4)) * 1000.0;\n"
+      "  gl_FragColor = vec4(cl, s);\n}\n",
+      120, {{"u", 2}});
+  ASSERT_EQ(c.size(), 4u);
+  // x = 1.5, v = (-1.5, 1.5, 3.0)
+  EXPECT_EQ(c[0], 0.0f - 15.0f + 100.0f);
+  EXPECT_EQ(c[1], 1.5f + 10.0f + 200.0f);
+  EXPECT_EQ(c[2], 2.0f + 10.0f + 300.0f);
+  EXPECT_EQ(c[3], 1.0f + 15.0f + 150.0f + 2000.0f);
+}
+
 TEST(LegacyGlsl, OwnIntegerOverloadIsKept) {
   auto c = fragColor(
       "uniform int u;\nint min(int a, int b) { return a + b; }\n"
