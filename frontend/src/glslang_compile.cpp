@@ -178,9 +178,15 @@ bool compileWithGlslang(Stage stage, const std::vector<Source>& sources, const O
   // Lines of a source that starts at line N of its file are padded with N-1
   // newlines, so every location glslang reports (and every OpLine) is a file line.
   std::vector<std::string> texts;
-  for (const Source& s : sources)
-    texts.push_back(std::string(size_t(std::max(0, s.firstLine - 1)), '\n') +
-                    normalizeSource(s.text, options.defaultVersion));
+  std::vector<std::vector<Diagnostic>> foldErrors(sources.size());
+  std::vector<std::set<int>> unaryPlusLines(sources.size());
+  for (size_t i = 0; i < sources.size(); ++i) {
+    const Source& s = sources[i];
+    std::string text = std::string(size_t(std::max(0, s.firstLine - 1)), '\n') +
+                       normalizeSource(s.text, options.defaultVersion);
+    texts.push_back(foldConstantExpressions(text, sourceVersion(text, options.defaultVersion), s.name, &foldErrors[i],
+                                            &unaryPlusLines[i]));
+  }
 
   std::vector<std::string> preambles;
   std::set<std::string> integerFamiliesDefined;
@@ -195,7 +201,8 @@ bool compileWithGlslang(Stage stage, const std::vector<Source>& sources, const O
     std::unique_ptr<glslang::TShader> sh;
     bool ok = false;
     std::set<int> demoted;  // lines whose `const` was dropped
-    unitLogs[i].clear();
+    unitLogs[i] = foldErrors[i];
+    if (!foldErrors[i].empty()) return false;
     // A `const` whose initializer calls a built-in glslang cannot fold (transpose,
     // matrixCompMult, ...) is a constant expression in GLSL 1.20 and for Mesa; such a
     // declaration is compiled again as a plain variable, which has the same value.
@@ -215,6 +222,20 @@ bool compileWithGlslang(Stage stage, const std::vector<Source>& sources, const O
       demoted.insert(line);
     }
     parseLog(sh->getInfoLog(), {sources[i]}, &unitLogs[i]);
+    // A unary `+` was compiled as `- -`: its errors speak of the `+` written.
+    for (Diagnostic& d : unitLogs[i])
+      if (unaryPlusLines[i].count(d.line) && d.message.rfind("'-':", 0) == 0 &&
+          d.message.find("wrong operand type") != std::string::npos) {
+        std::smatch m;
+        static const std::regex type(R"(of type +(?:global |const |temp )?(.*?) \(or there)");
+        std::string given = std::regex_search(d.message, m, type) ? ", not " + m[1].str() : "";
+        d.message = "'+': unary + takes a number, a vector or a matrix" + given;
+      }
+    unitLogs[i].erase(std::unique(unitLogs[i].begin(), unitLogs[i].end(),
+                                  [](const Diagnostic& a, const Diagnostic& b) {
+                                    return a.line == b.line && a.message == b.message && a.file == b.file;
+                                  }),
+                      unitLogs[i].end());
     if (ok) ok = checkDemotedConsts(*sh->getIntermediate(), demoted, sources[i].name, &unitLogs[i]);
     if (ok) hoistOutArgumentIndexes(*sh->getIntermediate(), PoolOf::of(*sh));
     shaders[i] = std::move(sh);

@@ -6,6 +6,8 @@
 // - float literals are given their single-precision value: glslang keeps
 //   literals and folds constants in double, so `int(degrees(3.1415926535))`
 //   would fold to 179 where GLSL (and Mesa) give 180;
+// - `defined __VERSION__` (and __LINE__, __FILE__) is true, as GLSL's
+//   preprocessor defines them; glslang's `defined` sees only #define'd names;
 // - a do-while body that is a single statement gets braces, because glslang
 //   lets a declaration in it shadow names in the `while` condition, which
 //   GLSL scopes outside the body.
@@ -208,6 +210,35 @@ std::string normalizeSource(const std::string& text, int defaultVersion) {
     if (t.suffix && version < 120) edits.push_back({t.end, t.suffix, ""});
   }
   braceDoWhileBodies(in, toks, &edits);
+  // glslang's `defined` knows only macros #defined in the text, not __VERSION__, __LINE__
+  // or __FILE__, which GLSL's preprocessor defines.
+  for (size_t k = 0; k < toks.size(); ++k) {
+    if (!toks[k].directive || toks[k].kind != Token::Ident || in.compare(toks[k].begin, 7, "defined") != 0 ||
+        toks[k].end - toks[k].begin != 7)
+      continue;
+    size_t j = k + 1, last;
+    auto skipBlank = [&] {
+      while (j < toks.size() && toks[j].kind == Token::Blank && toks[j].directive && in[toks[j].begin] != '\n') ++j;
+    };
+    skipBlank();
+    bool paren = j < toks.size() && toks[j].directive && in[toks[j].begin] == '(' && toks[j].kind == Token::Punct;
+    if (paren) {
+      ++j;
+      skipBlank();
+    }
+    if (j >= toks.size() || toks[j].kind != Token::Ident || !toks[j].directive) continue;
+    const std::string name = in.substr(toks[j].begin, toks[j].end - toks[j].begin);
+    if (name != "__VERSION__" && name != "__LINE__" && name != "__FILE__") continue;
+    last = j;
+    if (paren) {
+      ++j;
+      skipBlank();
+      if (j >= toks.size() || in[toks[j].begin] != ')') continue;
+      last = j;
+    }
+    edits.push_back({toks[k].begin, toks[last].end - toks[k].begin, "1"});
+    k = last;
+  }
   if (edits.empty()) return in;
   std::stable_sort(edits.begin(), edits.end(), [](const Edit& a, const Edit& b) { return a.at < b.at; });
   std::string out;

@@ -23,6 +23,19 @@ bool checkSource(const Source& source, std::vector<Diagnostic>* diagnostics);
 // `1.0f` before GLSL 1.20), keeping line numbers.
 std::string normalizeSource(const std::string& text, int defaultVersion);
 
+// GLSL 1.20 constant expressions folded in single precision as Mesa folds them: array
+// sizes and the initializers of `const` (and 1.20 `uniform`) declarations that are
+// constant expressions are replaced by their values, each token kept on its line. An
+// array size that is a constant of a type other than int is an error (appended, naming
+// `file`); what is not a constant expression is left for glslang. The same scan checks
+// the declaration rules glslang leaves out (reserved gl_ struct names, samplers in out
+// parameters and returned structs, arrays sized smaller than an index used before, 1.10's
+// out arrays, gl_TexCoord past its limit, gl_FragColor with gl_FragData, `#` in macros)
+// and turns unary `+` into a double negation so that its operand is type-checked (the
+// lines where it did are added to *unaryPlusLines, for messages).
+std::string foldConstantExpressions(const std::string& text, int version, const std::string& file,
+                                    std::vector<Diagnostic>* diagnostics, std::set<int>* unaryPlusLines);
+
 // GLSL source as tokens, each on the line it was on: comments and white space are Blank,
 // a float's f/F suffix is kept apart, tokens of preprocessor lines are marked.
 struct SourceToken {

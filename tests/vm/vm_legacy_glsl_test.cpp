@@ -114,6 +114,21 @@ TEST(LegacyGlsl, IntArgumentsConvertInFloatBuiltInCalls120) {
   EXPECT_EQ(c[3], 1.0f + 15.0f + 150.0f + 2000.0f);
 }
 
+TEST(LegacyGlsl, ConstInitializersFoldInSinglePrecision) {
+  // 2^24 + 1 rounds to 2^24 in single precision (Mesa's folding); in double it would not.
+  auto c = fragColor(
+      "#version 120\nconst float big = 16777216.0;\nconst float x = big + 1.0 - big;\n"
+      "const vec2 v = vec2(1.0, 3.0) / 3.0;\nconst mat2 t = transpose(mat2(1.0, 2.0, 3.0, 4.0));\n"
+      "const bool same = (v == vec2(1.0 / 3.0, 1.0)) == true;\n"
+      "void main() { gl_FragColor = vec4(x, v.y, t[0][1], float(same)); }\n",
+      120);
+  ASSERT_EQ(c.size(), 4u);
+  EXPECT_EQ(c[0], 0.0f);
+  EXPECT_EQ(c[1], 1.0f);
+  EXPECT_EQ(c[2], 3.0f);
+  EXPECT_EQ(c[3], 1.0f);
+}
+
 TEST(LegacyGlsl, OwnIntegerOverloadIsKept) {
   auto c = fragColor(
       "uniform int u;\nint min(int a, int b) { return a + b; }\n"
