@@ -6,6 +6,7 @@ add_executable(vgpu
   conformance.cpp
   dap.cpp
   debug.cpp
+  glslparsertest.cpp
   main.cpp
   render.cpp
   run.cpp

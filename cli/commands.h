@@ -8,6 +8,7 @@ int compile(int argc, char** argv);
 int run(int argc, char** argv);
 int compare(int argc, char** argv);
 int conformance(int argc, char** argv);
+int glslparsertest(int argc, char** argv);
 int render(int argc, char** argv);
 int debug(int argc, char** argv);
 int dap(int argc, char** argv);

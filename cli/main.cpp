@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
       {"run", vgpu::cli::run, "run a piglit shader_test file"},
       {"compare", vgpu::cli::compare, "render a shader_test with vgpu and Mesa and compare the images"},
       {"conformance", vgpu::cli::conformance, "run the piglit conformance corpus"},
+      {"glslparsertest", vgpu::cli::glslparsertest, "run one piglit compiler test (glslparser) as piglit's glslparsertest"},
       {"render", vgpu::cli::render, "draw one full-window rectangle with a fragment shader to a PNG"},
       {"debug", vgpu::cli::debug, "debug one pixel or vertex of a shader_test step by step"},
       {"dap", vgpu::cli::dap, "Debug Adapter Protocol server on standard input/output"},

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates the mesa column of conformance/expectations.tsv by running Mesa's own piglit
-# shader_runner on every test (EGL surfaceless, -auto -fbo), in parallel, with a per-test timeout.
+# shader_runner on every shader_test (EGL surfaceless, -auto -fbo) and piglit's glslparsertest
+# on every compiler test (.vert/.frag, with the arguments its [config] block gives, as piglit's
+# framework passes them), in parallel, with a per-test timeout.
 #
 #   scripts/mesa-expectations.sh [LIST.tsv]
 #
@@ -15,20 +17,40 @@ piglit=${VGPU_PIGLIT_DIR:-/usr/lib/x86_64-linux-gnu/piglit}
 jobs=${JOBS:-$(nproc)}
 timeout=${TIMEOUT:-120}
 runner=$piglit/bin/shader_runner
+parser=$piglit/bin/glslparsertest
 list=${1:-$expectations}
 
 [ -x "$runner" ] || { echo "mesa-expectations: no shader_runner at $runner (install Debian's piglit package)" >&2; exit 2; }
 [ -r "$list" ] || { echo "mesa-expectations: cannot read $list" >&2; exit 2; }
-export PIGLIT_PLATFORM=surfaceless_egl RUNNER=$runner TIMEOUT=$timeout
+export PIGLIT_PLATFORM=surfaceless_egl RUNNER=$runner PARSER=$parser TIMEOUT=$timeout
 
 results=$(mktemp)
 trap 'rm -f "$results" "$results.new"' EXIT
 
 # One line per test: path<TAB>result. shader_runner's last line names the result; no line
 # means it crashed; the timeout is reported as such.
+# The arguments of glslparsertest from a compiler test's [config] block:
+# FILE expect_result glsl_version [--check-link] require_extensions...
+parser_args() {
+  local expect version link extensions
+  expect=$(sed -n 's#^\s*\(//\|/\*\|\*\)\s*expect_result:\s*\(\S*\).*#\2#p' "$1" | head -n 1)
+  version=$(sed -n 's#^\s*\(//\|/\*\|\*\)\s*glsl_version:\s*\(\S*\).*#\2#p' "$1" | head -n 1)
+  link=$(sed -n 's#^\s*\(//\|/\*\|\*\)\s*check_link:\s*\(\S*\).*#\2#p' "$1" | head -n 1)
+  extensions=$(sed -n 's#^\s*\(//\|/\*\|\*\)\s*require_extensions:\s*\(.*\)#\2#p' "$1" | head -n 1)
+  printf '%s\n' "$1" "$expect" "$version"
+  case "$link" in true | True | TRUE) echo --check-link ;; esac
+  for e in $extensions; do echo "$e"; done
+}
+export -f parser_args
+
 run_one() {
   local out rc result
-  out=$(timeout -s KILL "$TIMEOUT" "$RUNNER" "$1" -auto -fbo 2>&1) && rc=0 || rc=$?
+  case "$1" in
+    *.vert | *.frag)
+      mapfile -t args < <(parser_args "$1")
+      out=$(timeout -s KILL "$TIMEOUT" "$PARSER" "${args[@]}" 2>&1) && rc=0 || rc=$? ;;
+    *) out=$(timeout -s KILL "$TIMEOUT" "$RUNNER" "$1" -auto -fbo 2>&1) && rc=0 || rc=$? ;;
+  esac
   result=$(printf '%s\n' "$out" | sed -n 's/^PIGLIT: {"result": "\([a-z]*\)" }$/\1/p' | tail -n 1)
   if [ "$rc" = 137 ] || [ "$rc" = 124 ]; then result=timeout; fi
   [ -n "$result" ] || result=crash
@@ -51,7 +73,8 @@ awk -F'\t' -v OFS='\t' '
 {
   echo "# path	mesa	vgpu"
   echo "# Expected result of each piglit test (paths relative to piglit's directory) on each backend."
-  echo "# The mesa column comes from Mesa's own shader_runner (scripts/mesa-expectations.sh);"
+  echo "# The mesa column comes from Mesa's own shader_runner (shader_test files) and glslparsertest"
+  echo "# (the .vert/.frag compiler tests) through scripts/mesa-expectations.sh;"
   echo "# the vgpu column from 'vgpu conformance --update-expectations'."
   grep -v '^#' "$results.new"
 } > "$expectations"

@@ -106,6 +106,7 @@ bool demoteUnfoldableConst(const std::string& log, std::string* text, int* line)
   static const std::regex refused(R"(ERROR: [^\n]*?:(\d+): 'non-constant initializer')");
   std::smatch m;
   if (!std::regex_search(log, m, refused)) return false;
+  if (m[1].length() > 9) return false;
   *line = std::stoi(m[1]);
   size_t begin = 0;
   for (int l = 1; l < *line && begin != std::string::npos; ++l) {

@@ -77,7 +77,9 @@ void parseLog(const std::string& log, const std::vector<Source>& sources, std::v
     if (std::regex_match(line, m, located)) {
       kind = m[1];
       d.file = m[2];
-      d.line = std::stoi(m[3]);
+      // A line past INT_MAX (`#line 4294967295`) is reported as unknown rather than wrapped.
+      const std::string digits = m[3];
+      d.line = digits.size() > 9 ? 0 : std::stoi(digits);
       d.message = m[4];
     } else if (std::regex_match(line, m, plain)) {
       kind = m[1];
@@ -88,8 +90,9 @@ void parseLog(const std::string& log, const std::vector<Source>& sources, std::v
       if (sources.size() == 1) d.file = sources[0].name;
     } else {
       // glslang continues some link errors on indented lines ("found:\n    never(").
-      if (!out->empty() && !line.empty() && (line[0] == ' ' || line[0] == '\t')) {
-        std::string more = line.substr(line.find_first_not_of(" \t"));
+      const size_t text = line.find_first_not_of(" \t");
+      if (!out->empty() && text != std::string::npos && text > 0) {
+        std::string more = line.substr(text);
         if (!more.empty() && more.back() == '(') more += ")";
         out->back().message += (out->back().message.empty() ? "" : " ") + more;
       }

@@ -192,7 +192,10 @@ int sourceVersion(const std::string& text, int defaultVersion) {
     size_t end = text.find('\n', start);
     if (end == std::string::npos) end = text.size();
     std::string line = text.substr(start, end - start);
-    if (std::regex_search(line, m, version)) return std::stoi(m[1]);
+    if (std::regex_search(line, m, version)) {
+      const std::string digits = m[1];
+      return digits.size() > 6 ? 999999 : std::stoi(digits);  // no such version: glslang says so
+    }
     start = end + 1;
   }
   return defaultVersion;

@@ -26,6 +26,8 @@ const std::map<std::string, int> kFirstErrorLine = {
     {"elf_header.frag", 1},          // \x7fELF then control bytes on line 1
     {"empty.frag", 0},
     {"invalid_utf8.frag", 1},
+    {"invariant_struct_member.frag", 4},  // glslang continues this error on a blank line
+    {"line_overflow.frag", 0},            // #line 4294967295: a line past int is unknown
     {"missing_semicolon.frag", 3},   // the '}' after line 2's statement without ';'
     {"no_main.frag", 0},
     {"syntax_error_line3.frag", 3},
@@ -33,6 +35,7 @@ const std::map<std::string, int> kFirstErrorLine = {
     {"undeclared.frag", 2},
     {"unterminated_block.frag", 3},  // the end of input after line 2's newline
     {"unterminated_comment.frag", 3},
+    {"version_overflow.frag", 0},         // glslang gives the #version error no line
     {"whitespace_only.frag", 0},
 };
 

@@ -85,3 +85,21 @@ foreach(pattern
     message(FATAL_ERROR "vgpu compile --bytecode: expected '${pattern}' in:\n${out}")
   endif()
 endforeach()
+# glslparsertest: the unit compiled alone; --check-link also links it alone; a GLSL version
+# above 1.20 or a required extension is a skip (77). The result line is piglit's.
+function(expect_parser_result code result)
+  execute_process(COMMAND ${VGPU} glslparsertest ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
+                  TIMEOUT 60)
+  if(NOT rc EQUAL ${code} OR NOT out MATCHES "PIGLIT: {\"result\": \"${result}\" }")
+    message(FATAL_ERROR "vgpu glslparsertest ${ARGN}: exit ${rc}, expected ${code} and ${result}:\n${out}${err}")
+  endif()
+endfunction()
+set(unit ${SRC}/shaders/parser_unit.frag)
+expect_parser_result(0 pass ${unit} pass 1.20)
+expect_parser_result(1 fail ${unit} fail 1.20)
+expect_parser_result(1 fail ${unit} pass 1.20 --check-link)
+expect_parser_result(0 pass ${unit} fail 1.20 --check-link)
+expect_parser_result(77 skip ${unit} pass 1.30)
+expect_parser_result(77 skip ${unit} pass 1.20 GL_ARB_gpu_shader5)
+expect_parser_result(0 pass ${unit} pass 1.20 !GL_ARB_gpu_shader5)
+expect_parser_result(0 pass ${SRC}/bad_input/syntax_error_line3.frag fail)

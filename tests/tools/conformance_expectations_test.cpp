@@ -60,7 +60,25 @@ TEST(Expectations, TheProjectFileCoversTheCorpus) {
     llvmpipe[order.back()] = line.substr(tab + 1);
   }
   ASSERT_GT(order.size(), 2000u);
-  EXPECT_EQ(e.order, order) << "the expectations list other tests, or in another order, than " << corpusPath;
+  // The shader_test files are the corpus list's; the compiler tests (.vert/.frag, piglit's
+  // glslparser tests, which that list does not hold) follow them, 1,678 for GLSL 1.10/1.20.
+  auto isParser = [](const std::string& p) {
+    return p.size() > 5 && (p.compare(p.size() - 5, 5, ".vert") == 0 || p.compare(p.size() - 5, 5, ".frag") == 0);
+  };
+  std::vector<std::string> shaderTests;
+  size_t parser = 0, mesaParserPass = 0;
+  for (const std::string& p : e.order) {
+    if (!isParser(p)) {
+      shaderTests.push_back(p);
+      continue;
+    }
+    ++parser;
+    mesaParserPass += e.expected(p, "mesa") == "pass";
+    EXPECT_NE(e.expected(p, "vgpu"), "") << p << " has no expected vgpu result";
+  }
+  EXPECT_EQ(parser, 1678u);
+  EXPECT_EQ(mesaParserPass, 1677u);
+  EXPECT_EQ(shaderTests, order) << "the expectations list other tests, or in another order, than " << corpusPath;
   for (const std::string& p : order) {
     auto it = e.byPath.find(p);
     if (it == e.byPath.end()) {
@@ -70,7 +88,7 @@ TEST(Expectations, TheProjectFileCoversTheCorpus) {
     EXPECT_EQ(it->second.mesa, llvmpipe[p]) << p;
     EXPECT_NE(e.expected(p, "vgpu"), "") << p << " has no expected vgpu result";
   }
-  for (const std::string& p : e.order)
+  for (const std::string& p : shaderTests)
     EXPECT_TRUE(llvmpipe.count(p)) << p << " is in the expectations but not in the corpus";
 }
 

@@ -249,7 +249,8 @@ TEST(VmControl, CallChainBehindUntakenBranchCostsNothing) {
 }
 
 TEST(VmControl, PointerParametersArraysStructsAndSamplers) {
-  auto p = mustFS(R"(
+  // GLSL 1.20: before it an array cannot be an inout parameter.
+  auto p = mustFS(R"(#version 120
 struct S { vec2 v; float w[3]; };
 uniform sampler2D tex[2];
 varying float k;

@@ -1,9 +1,11 @@
-// vgpu conformance: the piglit corpus, each test in its own "vgpu run" process, -j N at a time.
+// vgpu conformance: the piglit corpus, each test in its own process ("vgpu run" for a
+// shader_test, a glslparsertest for a compiler test), -j N at a time.
 #include <poll.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <ostream>
@@ -12,6 +14,7 @@
 
 #include "vgpu/json.h"
 #include "expectations.h"
+#include "glslparser.h"
 #include "subprocess.h"
 #include "vgpu/tools.h"
 
@@ -73,6 +76,27 @@ std::string directoryOf(const std::string& path) {
   return path.substr(0, pos - 1);
 }
 
+
+// The process that runs one test: a shader_test through `vgpu run`, a glslparser test
+// (.vert, .frag) through vgpu's glslparsertest or Mesa's (piglit's bin/glslparsertest on EGL).
+bool commandFor(const std::string& test, const std::string& root, const std::string& exe,
+                const std::string& backend, std::vector<std::string>* argv, std::string* error) {
+  const std::string path = root + "/" + test;
+  auto endsWith = [&](const char* s) {
+    std::string x = s;
+    return test.size() >= x.size() && test.compare(test.size() - x.size(), x.size(), x) == 0;
+  };
+  if (!endsWith(".vert") && !endsWith(".frag")) {
+    *argv = {exe, "run", path, "--backend", backend};
+    return true;
+  }
+  tools::ParserTestConfig config;
+  if (!tools::readParserTestConfig(path, &config, error)) return false;
+  if (backend == "mesa") *argv = {root + "/bin/glslparsertest"};
+  else *argv = {exe, "glslparsertest"};
+  for (const std::string& a : tools::parserTestArguments(path, config)) argv->push_back(a);
+  return true;
+}
 
 std::string selfExecutable() {
   char buf[4096];
@@ -168,6 +192,8 @@ int runConformance(const ConformanceOptions& o, std::ostream& out) {
            "/usr/lib/x86_64-linux-gnu/piglit)\n";
     return 2;
   }
+  // piglit's own glslparsertest (the mesa backend of the compiler tests) runs on EGL.
+  setenv("PIGLIT_PLATFORM", "surfaceless_egl", 0);
   int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   bool progress = o.progress == 1 || (o.progress == -1 && isatty(STDERR_FILENO));
   out << "vgpu conformance: " << tests.size() << " tests on the " << o.backend << " backend, " << jobs
@@ -203,7 +229,14 @@ int runConformance(const ConformanceOptions& o, std::ostream& out) {
     while (static_cast<int>(running.size()) < jobs && next < tests.size()) {
       Slot s;
       s.index = next++;
-      std::vector<std::string> argv = {exe, "run", root + "/" + tests[s.index], "--backend", o.backend};
+      std::vector<std::string> argv;
+      if (!commandFor(tests[s.index], root, exe, o.backend, &argv, &err)) {
+        // A glslparser test whose [config] cannot be read fails on its own.
+        runs[s.index] = {tests[s.index], "fail", exp.expected(tests[s.index], o.backend), err + "\n", 0};
+        ++nfail;
+        ++done;
+        continue;
+      }
       if (!s.child.start(argv, o.timeoutSeconds, &err)) {
         out << "vgpu conformance: cannot start a test: " << err << "\n";
         return 2;

@@ -1,6 +1,7 @@
 // vgpu tools: the commands built on the devices and the shader_test runner: compare (vgpu
-// against Mesa), conformance (the piglit corpus against the expectations), render (one
-// fragment shader on a full-window rectangle).
+// against Mesa), conformance (the piglit corpus against the expectations, shader_tests and
+// glslparser tests), glslparsertest (one compiler test), render (one fragment shader on a
+// full-window rectangle).
 //
 // Errors: each entry point prints what went wrong (file:line where there is one) to its output
 // stream and returns the process exit status; nothing is thrown.
@@ -50,6 +51,12 @@ struct ConformanceOptions {
 // test with no expected result for the backend), 0 when none does or when updateExpectations
 // wrote this run's results into the file, 2 when the run cannot start.
 int runConformance(const ConformanceOptions& options, std::ostream& out);
+
+// piglit's glslparsertest on vgpu: ARGS are FILE pass|fail [GLSL_VERSION] [--check-link]
+// [EXTENSION...]. Compiles the unit alone (and links it alone with --check-link), prints the
+// log and piglit's result line; returns 0 pass, 1 fail, 77 skip (a GLSL version above 1.20 or
+// a required extension), 2 for bad arguments.
+int runParserTest(const std::vector<std::string>& args, std::ostream& out);
 
 struct RenderOptions {
   std::string fragmentPath;  // required

@@ -1,0 +1,2 @@
+#line 4294967295
+void main() { undeclared; }
