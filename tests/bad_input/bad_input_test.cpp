@@ -95,28 +95,32 @@ TEST(BadInput, GlslIsRefusedWithAMessageOrRuns) {
   }
 }
 
-// The budget stops a runaway loop in both execution tiers (plain and under a debug hook), on a
-// batch with one active lane as soon as on a full one: a block costs the batch's width.
+// The budget stops a runaway loop in every execution tier (the baseline and AVX2 handler builds,
+// each plain and under a debug hook), on a batch with one active lane as soon as on a full one:
+// a block costs the batch's width.
 TEST(BadInput, BudgetStopsALoopOnOneLaneInEveryTier) {
   fe::CompileResult c = fe::compile(fe::Stage::Fragment, {{"loop.frag", "uniform float stop;\nvoid main() {\n"
                                                                          "  float x = 0.0;\n  while (x >= stop) x += 1.0;\n"
                                                                          "  gl_FragColor = vec4(x);\n}\n"}});
   ASSERT_TRUE(c.ok()) << c.log();
-  vm::LoadOptions o;
-  o.validate = false;
-  vm::LoadResult lr = vm::Program::load(c.shader->spirv, o);
-  ASSERT_TRUE(lr.ok()) << lr.error;
-  for (bool debug : {false, true}) {
-    SCOPED_TRACE(debug ? "debug hook" : "plain");
-    vm::Executor ex(lr.program);
-    ZeroTextures env;
-    ex.setEnvironment(&env);
-    const uint64_t budget = 64 * 100000;
-    ex.setBudget(budget);
-    vm::TraceRecorder trace(1000);
-    vm::RunResult r = ex.run(0xf, 0xe, debug ? &trace : nullptr);  // one quad, one lane not a helper
-    EXPECT_FALSE(r.ok);
-    EXPECT_NE(r.error.find("loop.frag:4: error: instruction budget exceeded"), std::string::npos) << r.error;
-    EXPECT_EQ(ex.budgetUsed(), budget);
+  for (vm::Isa isa : {vm::Isa::Baseline, vm::Isa::Avx2}) {
+    for (bool debug : {false, true}) {
+      SCOPED_TRACE(std::string(isa == vm::Isa::Baseline ? "baseline" : "avx2") + (debug ? ", debug hook" : ""));
+      vm::LoadOptions o;
+      o.validate = false;
+      o.isa = isa;
+      vm::LoadResult lr = vm::Program::load(c.shader->spirv, o);
+      ASSERT_TRUE(lr.ok()) << lr.error;
+      vm::Executor ex(lr.program);
+      ZeroTextures env;
+      ex.setEnvironment(&env);
+      const uint64_t budget = 64 * 100000;
+      ex.setBudget(budget);
+      vm::TraceRecorder trace(1000);
+      vm::RunResult r = ex.run(0xf, 0xe, debug ? &trace : nullptr);  // one quad, one lane not a helper
+      EXPECT_FALSE(r.ok);
+      EXPECT_NE(r.error.find("loop.frag:4: error: instruction budget exceeded"), std::string::npos) << r.error;
+      EXPECT_EQ(ex.budgetUsed(), budget);
+    }
   }
 }
