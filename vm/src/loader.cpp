@@ -196,7 +196,11 @@ uint32_t Loader::newVariable(uint32_t id, uint32_t ptrType, Storage st, int func
   v.flat = flatOf[id];
   v.noPerspective = noPerspOf[id];
   v.centroid = centroidOf[id];
-  uint32_t pt = m.typeIndexOfId[ptrType];
+  uint32_t pt = ptrType < m.typeIndexOfId.size() ? m.typeIndexOfId[ptrType] : kNone;
+  if (pt == kNone) {
+    L->error("variable " + std::to_string(id) + " has no pointer type");
+    if (m.types.empty()) m.types.push_back({});
+  }
   v.type = pt == kNone ? 0 : m.types[pt].element;
   v.scalars = m.types[v.type].scalars;
   flatten(v.type, v.kinds);
@@ -238,6 +242,8 @@ void Loader::moduleLevel() {
     uint32_t t = id < m.typeIndexOfId.size() ? m.typeIndexOfId[id] : kNone;
     if (t == kNone) {
       lw.error("id " + std::to_string(id) + " is not a type");
+      // The load fails; type 0 stands in meanwhile, so it must exist (a module without types).
+      if (m.types.empty()) m.types.push_back({});
       return 0;
     }
     return t;
