@@ -137,7 +137,8 @@ for t in $targets; do
     nice -n 19 "$build/fuzz/$t" "$corpus/$t" -dict="$(dict_of "$t")" -max_total_time="$seconds" \
       -timeout=120 -report_slow_units=120 -rss_limit_mb=4096 -max_len=65536 -print_final_stats=1 \
       -artifact_prefix="$art/$t/" > "$logs/$t.log" 2>&1
-    times | tail -n 1 > "$logs/$t.cpu"
+    times > "$logs/$t.times"  # not in a pipeline: its subshell would have no children
+    tail -n 1 "$logs/$t.times" > "$logs/$t.cpu"
   ) &
   running=$((running + 1))
   if [ "$running" -ge "$jobs" ]; then wait -n || true; running=$((running - 1)); fi
