@@ -70,6 +70,15 @@ std::vector<NamedValue> DebugCtx::visible() const {
   return out;
 }
 
+bool DebugCtx::write(uint32_t id, int lane, std::span<const uint32_t> scalars) const {
+  ValueRef r = value(id);
+  if (!r || r.stride != W || lane < 0 || uint32_t(lane) >= W || scalars.size() != r.scalars) return false;
+  // value() hands out read-only views of the batch's own (writable) storage.
+  uint32_t* words = const_cast<uint32_t*>(r.words);
+  for (size_t i = 0; i < scalars.size(); ++i) words[i * W + size_t(lane)] = scalars[i];
+  return true;
+}
+
 ValueRef DebugCtx::lookup(std::string_view name) const {
   for (const NamedValue& v : visible())
     if (v.name == name) return v.value;

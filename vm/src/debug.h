@@ -22,6 +22,7 @@ struct DebugCtx final : DebugView {
   ValueRef value(uint32_t id) const override;
   ValueRef lookup(std::string_view name) const override;
   std::vector<NamedValue> visible() const override;
+  bool write(uint32_t id, int lane, std::span<const uint32_t> scalars) const override;
 };
 
 // Called before each instruction when a hook is attached; false aborts the batch.

@@ -242,6 +242,10 @@ class DebugView {
   // Lookup by source name: locals/parameters of the current function first, then globals.
   virtual ValueRef lookup(std::string_view name) const = 0;
   virtual std::vector<NamedValue> visible() const = 0;    // every named value in scope
+  // The debugger's `set var`: replaces lane `lane`'s flattened scalars of a per-lane value (a
+  // variable, or what a parameter points at) before the instruction runs. False for lane-uniform
+  // values (uniforms), ids without storage, or a scalar count that is not the value's.
+  virtual bool write(uint32_t id, int lane, std::span<const uint32_t> scalars) const = 0;
 };
 
 class DebugHook {
