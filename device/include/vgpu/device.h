@@ -199,6 +199,10 @@ struct DebugOutcome {
   bool depthFailed = false;  // pixel: the depth test rejected it (depth test enabled)
   float fragmentColor[4] = {0, 0, 0, 0};  // the fragment shader's output 0 (before blending)
   float fragmentDepth = 0;                // the fragment's window depth
+  float fragCoord[4] = {0, 0, 0, 0};      // pixel: gl_FragCoord of the fragment (x, y, z, 1/w)
+  bool frontFacing = true;                // pixel: gl_FrontFacing
+  float pointCoord[2] = {0, 0};           // pixel: gl_PointCoord (0, 0 unless a point sprite)
+  unsigned quadCovered = 0;               // pixel: bit i: lane i of the pixel's quad is covered (else a helper)
   float before[4] = {0, 0, 0, 0};         // the framebuffer pixel before the draw
   float after[4] = {0, 0, 0, 0};          // ... and after it (what was written)
   int vertexCount = 0;                    // vertices the draw shaded

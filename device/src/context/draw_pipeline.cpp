@@ -126,6 +126,13 @@ class FragmentRunner final : public raster::FragmentShader {
       o.discarded = r.killed >> target & 1;
       for (int c = 0; c < 4; ++c) o.fragmentColor[c] = out.color[size_t(c) * W + size_t(target)];
       o.fragmentDepth = writesDepth_ && out.depth ? out.depth[target] : b.z[target];
+      o.fragCoord[0] = b.x[target];
+      o.fragCoord[1] = b.y[target];
+      o.fragCoord[2] = b.z[target];
+      o.fragCoord[3] = b.w[target];
+      o.frontFacing = b.frontFacing >> target & 1;
+      if (b.pointCoord) o.pointCoord[0] = b.pointCoord[target], o.pointCoord[1] = b.pointCoord[W + target];
+      o.quadCovered = unsigned(b.coverage >> (target & ~3) & 0xF);
     }
   }
   bool writesDepth_ = false;
