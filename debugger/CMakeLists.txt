@@ -4,11 +4,13 @@ add_library(vgpu_debugger STATIC
   src/console.cpp
   src/dap.cpp
   src/debug_command.cpp
-  src/eval.cpp
+  src/expression.cpp
   src/line_editor.cpp
   src/navigate.cpp
   src/session.cpp
+  src/values.cpp
 )
 target_include_directories(vgpu_debugger PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(vgpu_debugger PUBLIC vgpu_device PRIVATE vgpu_shader_test vgpu_common)
+target_link_libraries(vgpu_debugger PUBLIC vgpu_device PRIVATE vgpu_shader_test vgpu_common vgpu_frontend vgpu_vm
+  glslang::glslang glslang::glslang-default-resource-limits)
 vgpu_target(vgpu_debugger)

@@ -16,18 +16,76 @@ std::string trim(const std::string& s) {
   return s.substr(b, e - b);
 }
 
-// A repeat count ("step 3"); -1 when the argument is not a positive count.
-int count(const std::string& arg) {
-  if (arg.empty()) return 1;
+// A positive whole number ("step 3"); -1 when the argument is not one.
+int number(const std::string& arg) {
+  if (arg.empty()) return -1;
   int n = 0;
   for (char c : arg) {
     if (!std::isdigit(static_cast<unsigned char>(c)) || n > 1000000) return -1;
     n = n * 10 + (c - '0');
   }
-  return n > 0 ? n : -1;
+  return n;
+}
+
+// Splits "WORD REST" at the first blank.
+std::pair<std::string, std::string> firstWord(const std::string& s) {
+  size_t sp = s.find_first_of(" \t");
+  if (sp == std::string::npos) return {s, ""};
+  return {s.substr(0, sp), trim(s.substr(sp))};
 }
 
 }  // namespace
+
+const std::vector<Command>& Console::commands() {
+  static const std::vector<Command> table = {
+      {"break", {"b", "br"}, "LINE | STAGE:LINE | FUNCTION [if EXPR]", "stop there (when the GLSL condition holds)", false, &Console::cmdBreak},
+      {"tbreak", {}, "LINE | FUNCTION [if EXPR]", "a breakpoint deleted when it stops", false, &Console::cmdTbreak},
+      {"dprintf", {}, "LINE,\"FORMAT\",EXPR...", "print (each % takes the next value) when the line runs, without stopping", false, &Console::cmdDprintf},
+      {"condition", {}, "N [EXPR]", "breakpoint N stops only when EXPR holds (no EXPR: always)", false, &Console::cmdCondition},
+      {"ignore", {}, "N COUNT", "breakpoint N passes its next COUNT hits", false, &Console::cmdIgnore},
+      {"delete", {"d"}, "[N]", "delete breakpoint, watchpoint or dprintf N (all without N)", false, &Console::cmdDelete},
+      {"watch", {}, "EXPR", "stop when the value of EXPR changes", false, &Console::cmdWatch},
+      {"display", {}, "[EXPR]", "print EXPR at every stop (no EXPR: print them now)", false, &Console::cmdDisplay},
+      {"undisplay", {}, "[N]", "stop displaying N (all without N)", false, &Console::cmdUndisplay},
+      {"run", {"r"}, "", "run from the start to the first breakpoint", false, &Console::cmdRun},
+      {"start", {}, "", "stop before the first line", false, &Console::cmdStart},
+      {"continue", {"c", "cont"}, "[N]", "run to the next breakpoint (the Nth)", true, &Console::cmdContinue},
+      {"step", {"s", "stepi", "si"}, "[N]", "the next line, into calls", true, &Console::cmdStep},
+      {"next", {"n", "nexti", "ni"}, "[N]", "the next line, over calls", true, &Console::cmdNext},
+      {"finish", {"fin"}, "", "run until the selected frame returns", true, &Console::cmdFinish},
+      {"reverse-step", {"rs", "reverse-stepi"}, "[N]", "the previous line, into calls", false, &Console::cmdReverseStep},
+      {"reverse-next", {"rn", "reverse-nexti"}, "[N]", "the previous line, over calls", false, &Console::cmdReverseNext},
+      {"reverse-continue", {"rc"}, "", "back to the previous breakpoint", false, &Console::cmdReverseContinue},
+      {"up", {}, "[N]", "select the caller's frame", false, &Console::cmdUp},
+      {"down", {}, "[N]", "select the callee's frame", false, &Console::cmdDown},
+      {"frame", {"f"}, "[N]", "select frame N (show the selected one)", false, &Console::cmdFrame},
+      {"print", {"p", "inspect", "output"}, "EXPR", "a GLSL expression over the names in scope", false, &Console::cmdPrint},
+      {"quad", {}, "EXPR", "EXPR in the four lanes of the quad (helpers marked)", false, &Console::cmdQuad},
+      {"set", {}, "var NAME = EXPR | precision N", "change a value and recompute the invocation | digits printed", false, &Console::cmdSet},
+      {"info", {"i"}, "locals | args | uniforms | varyings | inputs | outputs | globals | frame | breakpoints | display | program", "what is in scope, the frame, breakpoints", false, &Console::cmdInfo},
+      {"backtrace", {"bt", "where"}, "", "the call stack", false, &Console::cmdBacktrace},
+      {"list", {"l"}, "[LINE | FUNCTION]", "source lines", false, &Console::cmdList},
+      {"help", {"h"}, "[COMMAND]", "this list, or one command", false, &Console::cmdHelp},
+      {"quit", {"q", "exit"}, "", "end the session", false, &Console::cmdQuit},
+  };
+  return table;
+}
+
+const Command* Console::find(const std::string& name) {
+  for (const Command& c : commands()) {
+    if (name == c.name) return &c;
+    for (const char* a : c.aliases)
+      if (name == a) return &c;
+  }
+  return nullptr;
+}
+
+Console::Console(Session& session, std::ostream& out, bool json) : s_(session), out_(out), json_(json) {
+  s_.onLog = [this](const std::string& line) {
+    if (json_) emit(Json::object().set("event", "log").set("text", line));
+    else out_ << line << "\n";
+  };
+}
 
 void Console::emit(Json event) { out_ << event.dump() << "\n"; }
 
@@ -41,15 +99,19 @@ void Console::error(const std::string& message) {
   else out_ << message << "\n";
 }
 
-size_t Console::here() const {
-  // Once the invocation has finished, values are those it ended with.
-  return s_.finished() && s_.hasFinalState() ? s_.stepCount() : s_.position();
+std::string Console::frameName(size_t step) const { return s_.functionName(s_.functionAt(step)); }
+
+bool Console::stopped(const char* what) {
+  if (s_.started() && !s_.finished()) return true;
+  error(std::string("error: ") + what + ": the invocation is not stopped at a line (try 'start')");
+  return false;
 }
 
-std::string Console::frameName(size_t step) const {
-  const vm::TraceStep& st = s_.step(step);
-  int fn = st.callStack.empty() ? s_.program().entryFunction() : st.callStack.back();
-  return s_.functionName(fn);
+int Console::repeat(const std::string& arg) {
+  if (arg.empty()) return 1;
+  int n = number(arg);
+  if (n <= 0) error("error: '" + arg + "' is not a repeat count");
+  return n > 0 ? n : -1;
 }
 
 void Console::banner() {
@@ -69,55 +131,318 @@ void Console::printFrameLine(size_t step) {
   text(std::to_string(loc.line) + "\t" + loc.text);
 }
 
-void Console::reportStop(const std::string& reason) {
-  if (reason == "end") {
-    lastFn_ = -2;
+void Console::showDisplays() {
+  for (const Display& d : displays_) {
+    Evaluated v = s_.evaluate(d.expr, s_.here());
+    std::string value = v.ok() ? s_.format(v) : v.error;
+    if (json_) emit(Json::object().set("event", "display").set("id", d.id).set("expr", d.expr).set("value", value));
+    else text(std::to_string(d.id) + ": " + d.expr + " = " + value);
+  }
+}
+
+void Console::reportStop(const Stop& stop) {
+  if (stop.reason == Stop::Reason::End) {
     std::string msg = std::string("[the ") + s_.stageName() + " shader finished] " + s_.summary();
     if (json_) emit(Json::object().set("event", "exited").set("summary", s_.summary()));
     else text(msg);
     return;
   }
+  if (stop.reason == Stop::Reason::History) text("No more reverse-execution history.");
   size_t p = s_.position();
   UserLocation loc = s_.location(p);
   std::string fn = frameName(p);
   if (json_) {
-    Json e = Json::object().set("event", "stopped").set("reason", reason).set("file", loc.file).set("line", loc.line);
-    e.set("function", fn).set("source", loc.text).set("step", int(p));
-    if (reason.rfind("watch", 0) == 0) e.set("old", s_.watchOld()).set("new", s_.watchNew());
+    static const char* names[] = {"step", "entry", "breakpoint", "function breakpoint", "watch", "history", "end"};
+    Json e = Json::object().set("event", "stopped").set("reason", names[int(stop.reason)]).set("file", loc.file);
+    e.set("line", loc.line).set("function", fn).set("source", loc.text).set("step", int(p));
+    if (stop.id) e.set("id", stop.id);
+    if (stop.reason == Stop::Reason::Watch) e.set("old", stop.oldValue).set("new", stop.newValue);
+    emit(e);
+  } else {
+    if (stop.reason == Stop::Reason::Watch) {
+      for (const Watch& w : s_.watches())
+        if (w.id == stop.id) text("Watchpoint " + std::to_string(stop.id) + ": " + w.expr);
+      text("Old value = " + stop.oldValue);
+      text("New value = " + stop.newValue);
+    }
+    std::string head = stop.breakpoint() ? "Breakpoint " + std::to_string(stop.id) + ", " : "";
+    text(head + fn + " () at " + loc.file + ":" + std::to_string(loc.line));
+    printFrameLine(p);
+  }
+  listFile_ = loc.file;
+  listNext_ = 0;
+  showDisplays();
+}
+
+// --- breakpoints ---
+
+void Console::addBreakpoint(const std::string& argIn, bool temporary) {
+  std::string arg = argIn, condition;
+  // "SPEC if EXPR"
+  for (size_t p = arg.find("if"); p != std::string::npos; p = arg.find("if", p + 1)) {
+    bool before = p > 0 && std::isspace(static_cast<unsigned char>(arg[p - 1]));
+    bool after = p + 2 == arg.size() || std::isspace(static_cast<unsigned char>(arg[p + 2])) || arg[p + 2] == '(';
+    if (before && after) {
+      condition = trim(arg.substr(p + 2));
+      arg = trim(arg.substr(0, p));
+      if (condition.empty()) return error("error: 'if' needs a condition");
+      break;
+    }
+  }
+  if (arg.empty()) return error(std::string("error: ") + cmd_ + " needs a line, STAGE:LINE or a function");
+  if (!condition.empty()) {
+    std::string err = s_.checkCondition(condition);
+    if (!err.empty()) return error(err);
+  }
+  std::string err;
+  auto b = s_.addBreakpoint(arg, &err);
+  if (!b) return error(err);
+  Breakpoint* made = s_.breakpoint(b->id);
+  made->condition = condition;
+  made->temporary = temporary;
+  std::string where = b->kind == Breakpoint::Kind::Line ? s_.path() + ", line " + std::to_string(b->line)
+                                                         : "function " + b->function;
+  if (json_) {
+    emit(Json::object().set("event", "breakpoint").set("id", b->id).set("spec", b->spec).set("otherStage", b->otherStage)
+             .set("condition", condition).set("temporary", temporary));
+    return;
+  }
+  text(std::string(temporary ? "Temporary breakpoint " : "Breakpoint ") + std::to_string(b->id) + " at " + where +
+       (b->otherStage ? std::string(" (in the ") + (s_.fragment() ? "vertex" : "fragment") +
+                            " shader, which this session does not debug: debug it with " +
+                            (s_.fragment() ? "--vertex N" : "--pixel X,Y") + ")"
+        : !b->reached ? " (this invocation runs no code on that line)"
+                      : ""));
+}
+
+void Console::cmdBreak(const std::string& arg) { addBreakpoint(arg, false); }
+void Console::cmdTbreak(const std::string& arg) { addBreakpoint(arg, true); }
+
+void Console::cmdDprintf(const std::string& arg) {
+  size_t comma = arg.find(',');
+  if (comma == std::string::npos) return error("error: dprintf needs LINE,\"FORMAT\",EXPR...");
+  std::string err;
+  auto msg = LogMessage::printf(trim(arg.substr(comma + 1)), &err);
+  if (!msg) return error(err);
+  auto b = s_.addBreakpoint(trim(arg.substr(0, comma)), &err);
+  if (!b) return error(err);
+  s_.breakpoint(b->id)->log = *msg;
+  if (json_) emit(Json::object().set("event", "dprintf").set("id", b->id).set("spec", b->spec).set("format", msg->spec));
+  else text("Dprintf " + std::to_string(b->id) + " at " + s_.path() + ", line " + std::to_string(b->line));
+}
+
+void Console::cmdCondition(const std::string& arg) {
+  auto [n, expr] = firstWord(arg);
+  Breakpoint* b = s_.breakpoint(number(n));
+  if (!b) return error("error: no breakpoint number " + (n.empty() ? std::string("given") : n));
+  if (!expr.empty()) {
+    std::string err = s_.checkCondition(expr);
+    if (!err.empty()) return error(err);
+  }
+  b->condition = expr;
+  if (expr.empty()) text("Breakpoint " + n + " now unconditional.");
+}
+
+void Console::cmdIgnore(const std::string& arg) {
+  auto [n, count] = firstWord(arg);
+  Breakpoint* b = s_.breakpoint(number(n));
+  if (!b) return error("error: no breakpoint number " + (n.empty() ? std::string("given") : n));
+  int c = number(count);
+  if (c < 0) return error("error: ignore needs a count: ignore N COUNT");
+  b->ignore = c;
+  if (c == 0) text("Will stop next time breakpoint " + n + " is reached.");
+  else if (c == 1) text("Will ignore next crossing of breakpoint " + n + ".");
+  else text("Will ignore next " + count + " crossings of breakpoint " + n + ".");
+}
+
+void Console::cmdDelete(const std::string& arg) {
+  if (arg.empty()) {
+    s_.clearBreakpoints();
+    while (!s_.watches().empty()) s_.deleteWatch(s_.watches().front().id);
+    return text("Deleted all breakpoints and watchpoints.");
+  }
+  int id = number(arg);
+  if (id < 0 || !(s_.deleteBreakpoint(id) || s_.deleteWatch(id))) error("error: no breakpoint number " + arg);
+}
+
+void Console::cmdWatch(const std::string& arg) {
+  if (arg.empty()) return error("error: watch needs an expression");
+  std::string err;
+  auto w = s_.addWatch(arg, &err);
+  if (!w) return error(err);
+  if (json_) emit(Json::object().set("event", "watchpoint").set("id", w->id).set("expr", w->expr));
+  else text("Watchpoint " + std::to_string(w->id) + ": " + w->expr);
+}
+
+void Console::cmdDisplay(const std::string& arg) {
+  if (arg.empty()) return showDisplays();
+  Evaluated v = s_.evaluate(arg, s_.here());
+  if (!v.ok() && s_.started()) return error(v.error);
+  displays_.push_back({nextDisplay_++, arg});
+  if (s_.started() && !s_.finished()) {
+    Display d = displays_.back();
+    if (json_) emit(Json::object().set("event", "display").set("id", d.id).set("expr", d.expr).set("value", s_.format(v)));
+    else text(std::to_string(d.id) + ": " + d.expr + " = " + s_.format(v));
+  }
+}
+
+void Console::cmdUndisplay(const std::string& arg) {
+  if (arg.empty()) return displays_.clear();
+  int id = number(arg);
+  size_t before = displays_.size();
+  std::erase_if(displays_, [&](const Display& d) { return d.id == id; });
+  if (displays_.size() == before) error("error: no display number " + arg);
+}
+
+// --- motion ---
+
+void Console::cmdRun(const std::string&) { reportStop(s_.run()); }
+void Console::cmdStart(const std::string&) { reportStop(s_.start()); }
+
+void Console::cmdContinue(const std::string& arg) {
+  int n = repeat(arg);
+  if (n < 0) return;
+  Stop r;
+  for (int k = 0; k < n; ++k) {
+    r = s_.continueForward();
+    if (r.reason == Stop::Reason::End) break;
+  }
+  reportStop(r);
+}
+
+void Console::cmdStep(const std::string& arg) {
+  if (int n = repeat(arg); n > 0) reportStop(s_.stepInto(n));
+}
+
+void Console::cmdNext(const std::string& arg) {
+  if (int n = repeat(arg); n > 0) reportStop(s_.stepOver(n));
+}
+
+void Console::cmdFinish(const std::string&) {
+  if (s_.started() && !s_.finished()) {
+    size_t at = s_.frameStep(s_.selectedFrame());
+    if (s_.depth(at) <= 1) text("\"finish\" not meaningful in the outermost frame: running to the end.");
+    else text("Run till exit from " + frameName(at) + " ()");
+  }
+  reportStop(s_.stepOut());
+}
+
+void Console::cmdReverseStep(const std::string& arg) {
+  int n = repeat(arg);
+  if (n < 0) return;
+  if (!s_.started()) return error("error: the invocation is not started (try 'start' or 'run')");
+  reportStop(s_.reverseStep(n));
+}
+
+void Console::cmdReverseNext(const std::string& arg) {
+  int n = repeat(arg);
+  if (n < 0) return;
+  if (!s_.started()) return error("error: the invocation is not started (try 'start' or 'run')");
+  reportStop(s_.reverseNext(n));
+}
+
+void Console::cmdReverseContinue(const std::string&) {
+  if (!s_.started()) return error("error: the invocation is not started (try 'start' or 'run')");
+  reportStop(s_.continueBackward());
+}
+
+// --- frames ---
+
+void Console::selectFrame(int frame) {
+  if (!s_.selectFrame(frame)) {
+    return error(frame < 0 ? "error: Bottom (innermost) frame selected; you cannot go down."
+                           : "error: Initial frame selected; you cannot go up.");
+  }
+  size_t at = s_.frameStep(frame);
+  UserLocation loc = s_.location(at);
+  if (json_) {
+    emit(Json::object().set("event", "frame").set("level", frame).set("function", frameName(at)).set("file", loc.file)
+             .set("line", loc.line).set("source", loc.text));
+    return;
+  }
+  text("#" + std::to_string(frame) + "  " + frameName(at) + " () at " + loc.file + ":" + std::to_string(loc.line));
+  printFrameLine(at);
+}
+
+void Console::cmdUp(const std::string& arg) {
+  int n = repeat(arg);
+  if (n < 0 || !stopped(cmd_.c_str())) return;
+  int target = s_.selectedFrame() + n;
+  if (target >= s_.frameCount()) {
+    if (s_.selectedFrame() == s_.frameCount() - 1) return error("error: Initial frame selected; you cannot go up.");
+    target = s_.frameCount() - 1;
+  }
+  selectFrame(target);
+}
+
+void Console::cmdDown(const std::string& arg) {
+  int n = repeat(arg);
+  if (n < 0 || !stopped(cmd_.c_str())) return;
+  int target = s_.selectedFrame() - n;
+  if (target < 0) {
+    if (s_.selectedFrame() == 0) return error("error: Bottom (innermost) frame selected; you cannot go down.");
+    target = 0;
+  }
+  selectFrame(target);
+}
+
+void Console::cmdFrame(const std::string& arg) {
+  if (!stopped("frame")) return;
+  if (arg.empty()) return selectFrame(s_.selectedFrame());
+  int n = number(arg);
+  if (n < 0 || n >= s_.frameCount())
+    return error("error: no frame " + arg + " (frames 0.." + std::to_string(s_.frameCount() - 1) + ")");
+  selectFrame(n);
+}
+
+void Console::infoFrame() {
+  if (!stopped("info frame")) return;
+  int f = s_.selectedFrame();
+  size_t at = s_.frameStep(f);
+  UserLocation loc = s_.location(at);
+  if (json_) {
+    Json e = Json::object().set("event", "frame").set("level", f).set("function", frameName(at)).set("file", loc.file).set("line", loc.line);
+    if (f + 1 < s_.frameCount()) e.set("caller", frameName(s_.frameStep(f + 1)));
+    if (f > 0) e.set("callee", frameName(s_.frameStep(f - 1)));
     emit(e);
     return;
   }
-  if (reason.rfind("watch ", 0) == 0) {
-    int id = std::atoi(reason.c_str() + 6);
-    for (const Watch& w : s_.watches())
-      if (w.id == id) text("Watchpoint " + std::to_string(id) + ": " + w.expr);
-    text("Old value = " + s_.watchOld());
-    text("New value = " + s_.watchNew());
+  text("Stack level " + std::to_string(f) + ", frame of " + frameName(at) + " () at " + loc.file + ":" +
+       std::to_string(loc.line) + " (" + s_.stageName() + " shader, lane " + std::to_string(s_.lane()) + ")");
+  if (f + 1 < s_.frameCount()) {
+    size_t c = s_.frameStep(f + 1);
+    text(" called by frame " + std::to_string(f + 1) + ": " + frameName(c) + " () at " + s_.location(c).file + ":" +
+         std::to_string(s_.location(c).line));
   }
-  std::string head = reason.rfind("breakpoint ", 0) == 0 ? "Breakpoint " + reason.substr(11) + ", " : "";
-  text(head + fn + " () at " + loc.file + ":" + std::to_string(loc.line));
-  printFrameLine(p);
-  listFile_ = loc.file;
-  listNext_ = 0;
+  if (f > 0) text(" caller of frame " + std::to_string(f - 1) + ": " + frameName(s_.frameStep(f - 1)) + " ()");
+  std::string args;
+  for (const auto* v : s_.scope(at, Session::Scope::Args)) args += (args.empty() ? "" : ", ") + v->name;
+  text(" arguments: " + (args.empty() ? std::string("none") : args));
 }
 
-void Console::printValue(const std::string& expr) {
+// --- values ---
+
+void Console::cmdPrint(const std::string& arg) {
+  if (arg.empty()) return error("error: " + cmd_ + " needs an expression");
+  if (arg[0] == '/') return error("error: print formats (/x ...) are not supported; use print EXPR");
   if (s_.stepCount() == 0) return error("error: the invocation executed no source line");
-  Evaluated v = s_.evaluate(expr, here());
+  Evaluated v = s_.evaluate(arg, s_.here());
   if (!v.ok()) return error(v.error);
-  std::string value = s_.format(v, s_.lane());
-  if (json_) emit(Json::object().set("event", "value").set("expr", trim(expr)).set("value", value));
-  else text(trim(expr) + " = " + value);
+  std::string value = s_.format(v);
+  if (json_) emit(Json::object().set("event", "value").set("expr", arg).set("value", value).set("type", s_.typeName(v)));
+  else text(arg + " = " + value);
 }
 
-void Console::printQuad(const std::string& expr) {
+void Console::cmdQuad(const std::string& arg) {
+  if (arg.empty()) return error("error: quad needs an expression");
   if (s_.stepCount() == 0) return error("error: the invocation executed no source line");
-  Evaluated v = s_.evaluate(expr, here());
-  if (!v.ok()) return error(v.error);
-  const vm::TraceStep& st = s_.step(s_.position());
+  size_t at = s_.here();
+  const vm::TraceStep& st = s_.step(std::min(at, s_.stepCount() - 1));
   int base = s_.lane() & ~3;
   Json lanes = Json::array();
   for (int l = base; l < base + 4; ++l) {
+    Evaluated v = s_.evaluate(arg, at, l);
+    if (!v.ok()) return error(v.error);
     std::string who;
     if (s_.fragment()) {
       int x = (s_.target().x & ~1) + (l & 1), y = (s_.target().y & ~1) + ((l >> 1) & 1);
@@ -125,27 +450,66 @@ void Console::printQuad(const std::string& expr) {
     } else {
       who = "vertex " + std::to_string(s_.target().vertex - s_.lane() + l);
     }
-    bool active = st.active >> l & 1;
-    std::string value = s_.format(v, l);
+    bool active = st.active >> l & 1, helper = s_.helperLane(l);
+    std::string value = s_.format(v);
     if (json_) {
-      lanes.push(Json::object().set("lane", l).set("at", who).set("active", active).set("value", value));
+      lanes.push(Json::object().set("lane", l).set("at", who).set("active", active).set("helper", helper).set("value", value));
     } else {
-      text(std::string(l == s_.lane() ? "* " : "  ") + "lane " + std::to_string(l) + " " + who + ": " + trim(expr) +
-           " = " + value + (active ? "" : "  (inactive here)"));
+      text(std::string(l == s_.lane() ? "* " : "  ") + "lane " + std::to_string(l) + " " + who + ": " + arg + " = " +
+           value + (helper ? "  (helper: outside the primitive, runs for derivatives)" : "") +
+           (active ? "" : "  (inactive here)"));
     }
   }
-  if (json_) emit(Json::object().set("event", "quad").set("expr", trim(expr)).set("lanes", lanes));
+  if (json_) emit(Json::object().set("event", "quad").set("expr", arg).set("lanes", lanes));
 }
 
-void Console::info(const std::string& what) {
-  if (what == "breakpoints" || what == "break" || what == "b" || what == "watchpoints") {
-    if (s_.breakpoints().empty() && s_.watches().empty()) return text("No breakpoints or watchpoints.");
-    for (const Breakpoint& b : s_.breakpoints())
-      text(std::to_string(b.id) + "\tbreakpoint\t" + b.spec + (b.otherStage ? "\t(the other stage: never hit here)" : ""));
-    for (const Watch& w : s_.watches()) text(std::to_string(w.id) + "\twatchpoint\t" + w.expr);
+void Console::cmdSet(const std::string& arg) {
+  auto [what, rest] = firstWord(arg);
+  if (what == "precision") {
+    int n = number(rest);
+    if (n >= 1 && n <= 17) return s_.setPrecision(n);
+    return error("error: set precision needs 1..17 significant digits");
+  }
+  std::string assignment = what == "var" || what == "variable" ? rest : arg;
+  size_t eq = assignment.find('=');
+  if (eq == std::string::npos || (eq + 1 < assignment.size() && assignment[eq + 1] == '='))
+    return error("error: set supports 'set var NAME = EXPR' and 'set precision N'");
+  std::string name = trim(assignment.substr(0, eq)), expr = trim(assignment.substr(eq + 1));
+  if (expr.empty()) return error("error: set var needs a value after '='");
+  std::string err = s_.setVariable(name, expr);
+  if (!err.empty()) return error(err);
+  Evaluated v = s_.evaluate(name, s_.here());
+  if (json_) {
+    emit(Json::object().set("event", "set").set("name", name).set("value", s_.format(v)).set("summary", s_.summary()));
     return;
   }
+  text(name + " = " + s_.format(v));
+  text("Recomputed from line " + std::to_string(s_.location(s_.position()).line) + ": " + s_.summary());
+}
+
+void Console::infoBreakpoints() {
+  if (s_.breakpoints().empty() && s_.watches().empty()) return text("No breakpoints or watchpoints.");
+  for (const Breakpoint& b : s_.breakpoints()) {
+    std::string kind = b.log ? "dprintf" : b.temporary ? "tbreak" : "breakpoint";
+    text(std::to_string(b.id) + "\t" + kind + "\t" + b.spec + (b.otherStage ? "\t(the other stage: never hit here)" : ""));
+    if (!b.condition.empty()) text("\tstop only if " + b.condition);
+    if (b.log) text("\tprintf " + b.log->spec);
+    if (b.hits) text("\tbreakpoint already hit " + std::to_string(b.hits) + (b.hits == 1 ? " time" : " times"));
+    if (b.ignore) text("\tWill ignore next " + std::to_string(b.ignore) + " crossings of breakpoint.");
+  }
+  for (const Watch& w : s_.watches()) text(std::to_string(w.id) + "\twatchpoint\t" + w.expr);
+}
+
+void Console::cmdInfo(const std::string& what) {
+  if (what.empty()) return error("error: info needs a subject (locals, args, uniforms, varyings, frame, breakpoints ...)");
+  if (what == "breakpoints" || what == "break" || what == "b" || what == "watchpoints") return infoBreakpoints();
   if (what == "program" || what == "draw") return text(s_.summary());
+  if (what == "frame" || what == "f") return infoFrame();
+  if (what == "display") {
+    if (displays_.empty()) return text("There are no auto-display expressions now.");
+    for (const Display& d : displays_) text(std::to_string(d.id) + ":   " + d.expr);
+    return;
+  }
   Session::Scope scope;
   const char* none;
   if (what == "locals") scope = Session::Scope::Locals, none = "No locals.";
@@ -157,46 +521,42 @@ void Console::info(const std::string& what) {
   else if (what == "globals") scope = Session::Scope::Globals, none = "No globals.";
   else
     return error("error: unknown info command '" + what +
-                 "' (try: locals, args, uniforms, varyings, inputs, outputs, globals, breakpoints, program)");
+                 "' (try: locals, args, uniforms, varyings, inputs, outputs, globals, frame, breakpoints, display, program)");
   if (s_.stepCount() == 0) return text(none);
-  auto values = s_.scope(here(), scope);
-  if (values.empty()) return text(none);
+  auto values = s_.scope(s_.here(), scope);
   Json list = Json::array();
+  int shown = 0;
   for (const auto* v : values) {
     // glslang's copies of call arguments, not variables the user wrote.
     if (scope == Session::Scope::Locals && compilerTemporary(v->name)) continue;
+    ++shown;
     std::string value = s_.formatValue(*v, s_.lane());
-    if (json_) list.push(Json::object().set("name", v->name).set("value", value));
+    if (json_) list.push(Json::object().set("name", v->name).set("value", value).set("type", s_.typeName(v->type)));
     else text(v->name + " = " + value);
   }
+  if (!shown && !json_) return text(none);
   if (json_) emit(Json::object().set("event", "info").set("what", what).set("values", list));
 }
 
-void Console::backtrace() {
+void Console::cmdBacktrace(const std::string&) {
   if (!s_.started() || s_.finished()) return error("error: no frames: the invocation is not stopped (try 'start')");
-  size_t p = s_.position();
-  int d = s_.depth(p);
   Json frames = Json::array();
-  int n = 0;
-  for (int depth = d; depth >= 1; --depth) {
-    // The frame at `depth` is where the latest step at that depth was (for a caller: the call).
-    size_t j = p;
-    while (j > 0 && s_.depth(j) != depth) --j;
+  for (int f = 0; f < s_.frameCount(); ++f) {
+    size_t j = s_.frameStep(f);
     UserLocation loc = s_.location(j);
     std::string fn = frameName(j);
     if (json_) frames.push(Json::object().set("function", fn).set("file", loc.file).set("line", loc.line));
-    else text("#" + std::to_string(n) + "  " + fn + " () at " + loc.file + ":" + std::to_string(loc.line));
-    ++n;
+    else text("#" + std::to_string(f) + "  " + fn + " () at " + loc.file + ":" + std::to_string(loc.line));
   }
   if (json_) emit(Json::object().set("event", "backtrace").set("frames", frames));
 }
 
-void Console::list(const std::string& arg) {
+void Console::cmdList(const std::string& arg) {
   std::string file = listFile_;
   int center = 0;
   if (file.empty() && s_.stepCount()) file = s_.location(s_.started() ? s_.position() : 0).file;
   if (!arg.empty()) {
-    int n = count(arg);
+    int n = number(arg);
     if (n > 0) {
       center = n;
     } else {
@@ -209,7 +569,7 @@ void Console::list(const std::string& arg) {
   } else if (listNext_ > 0) {
     center = listNext_ + 5;
   } else if (s_.stepCount()) {
-    center = s_.location(s_.started() && !s_.finished() ? s_.position() : 0).line;
+    center = s_.location(s_.started() && !s_.finished() ? s_.frameStep(s_.selectedFrame()) : 0).line;
   }
   auto lines = s_.sourceLines(file, center - 5, center + 4);
   if (lines.empty()) return error("error: line " + std::to_string(center) + " is outside " + file);
@@ -218,164 +578,46 @@ void Console::list(const std::string& arg) {
   listFile_ = file;
 }
 
-void Console::help() {
-  const char* lines[] = {
-      "break LINE | break vertex:LINE | break FUNCTION (b)   delete [N] (d)   watch EXPR",
-      "run (r) | start | continue (c) | step (s) [N] | next (n) [N] | finish",
-      "reverse-step (rs) | reverse-next (rn) | reverse-continue (rc)",
-      "print EXPR (p): a variable, swizzle (.xyz/.rgba), element [i] or member; quad EXPR: all four lanes",
-      "info locals | args | uniforms | varyings | inputs | outputs | globals | breakpoints | program",
-      "backtrace (bt) | list (l) [LINE|FUNCTION] | set precision N | quit (q)",
-  };
-  for (const char* l : lines) text(l);
+void Console::cmdHelp(const std::string& arg) {
+  if (!arg.empty()) {
+    const Command* c = find(arg);
+    if (!c) return error("error: no command '" + arg + "' (try 'help')");
+    std::string aliases;
+    for (const char* a : c->aliases) aliases += std::string(aliases.empty() ? " (" : ", ") + a;
+    if (!aliases.empty()) aliases += ")";
+    text(std::string(c->name) + aliases + " " + c->usage);
+    text(std::string("  ") + c->help);
+    return;
+  }
+  for (const Command& c : commands()) {
+    std::string head = c.name;
+    for (const char* a : c.aliases) head += std::string(", ") + a;
+    std::string usage = c.usage;
+    text(head + (usage.empty() ? "" : " " + usage) + "\n    " + c.help);
+  }
+  text("Expressions are GLSL over the names in scope (locals, arguments, globals, uniforms, varyings, gl_*).");
 }
+
+void Console::cmdQuit(const std::string&) { quit_ = true; }
 
 bool Console::execute(const std::string& lineIn) {
   std::string line = trim(lineIn);
   if (line.empty() || line[0] == '#') return true;
   size_t sp = line.find_first_of(" \t/");
-  std::string cmd = line.substr(0, sp), arg = sp == std::string::npos ? "" : trim(line.substr(sp));
-  if (sp != std::string::npos && line[sp] == '/') {
-    return error("error: print formats (/x ...) are not supported; use print EXPR"), true;
+  std::string name = line.substr(0, sp), arg = sp == std::string::npos ? "" : trim(line.substr(sp));
+  const Command* c = find(name);
+  if (!c) {
+    error("error: unknown command '" + name + "' (try 'help')");
+    return true;
   }
-  auto needArg = [&](const char* what) {
-    if (!arg.empty()) return true;
-    error(std::string("error: ") + cmd + " needs " + what);
-    return false;
-  };
-  auto motion = [&](const std::string& reason) { reportStop(reason); };
-  bool forwardMotion = cmd == "continue" || cmd == "c" || cmd == "cont" || cmd == "step" || cmd == "s" ||
-                       cmd == "stepi" || cmd == "si" || cmd == "next" || cmd == "n" || cmd == "nexti" || cmd == "ni" ||
-                       cmd == "finish" || cmd == "fin";
-  if (forwardMotion && s_.finished()) {
+  if (c->forward && s_.finished()) {
     error(std::string("error: the ") + s_.stageName() +
           " shader has finished ('run' or 'start' restarts it, 'reverse-step' goes back)");
     return true;
   }
-  auto repeat = [&]() {
-    int n = count(arg);
-    if (n < 0) error("error: '" + arg + "' is not a repeat count");
-    return n;
-  };
-
-  if (cmd == "quit" || cmd == "q" || cmd == "exit") return false;
-  if (cmd == "help" || cmd == "h") help();
-  else if (cmd == "break" || cmd == "b" || cmd == "br" || cmd == "tbreak") {
-    if (!needArg("a line, STAGE:LINE or a function")) return true;
-    std::string err;
-    auto b = s_.addBreakpoint(arg, &err);
-    if (!b) return error(err), true;
-    std::string where = b->kind == Breakpoint::Kind::Line ? s_.path() + ", line " + std::to_string(b->line)
-                                                           : "function " + b->function;
-    if (json_) {
-      emit(Json::object().set("event", "breakpoint").set("id", b->id).set("spec", b->spec).set("otherStage", b->otherStage));
-    } else {
-      text("Breakpoint " + std::to_string(b->id) + " at " + where +
-           (b->otherStage ? std::string(" (in the ") + (s_.fragment() ? "vertex" : "fragment") +
-                                " shader, which this session does not debug: debug it with " +
-                                (s_.fragment() ? "--vertex N" : "--pixel X,Y") + ")"
-                          : !b->reached ? " (this invocation runs no code on that line)" : ""));
-    }
-  } else if (cmd == "delete" || cmd == "d") {
-    if (arg.empty()) {
-      s_.clearBreakpoints();
-      while (!s_.watches().empty()) s_.deleteWatch(s_.watches().front().id);
-      text("Deleted all breakpoints and watchpoints.");
-    } else {
-      int id = count(arg);
-      if (id < 0 || !(s_.deleteBreakpoint(id) || s_.deleteWatch(id)))
-        error("error: no breakpoint number " + arg);
-    }
-  } else if (cmd == "watch") {
-    if (!needArg("an expression")) return true;
-    std::string err;
-    auto w = s_.addWatch(arg, &err);
-    if (!w) return error(err), true;
-    if (json_) emit(Json::object().set("event", "watchpoint").set("id", w->id).set("expr", w->expr));
-    else text("Watchpoint " + std::to_string(w->id) + ": " + w->expr);
-  } else if (cmd == "run" || cmd == "r") {
-    s_.restart();
-    std::string r = s_.stepCount() ? "" : "end";
-    if (r.empty()) {
-      // The first line can itself hold a breakpoint.
-      bool atFirst = false;
-      for (const Breakpoint& b : s_.breakpoints())
-        atFirst = atFirst || (!b.otherStage && b.kind == Breakpoint::Kind::Line && b.line == s_.location(0).line) ||
-                  (!b.otherStage && b.kind == Breakpoint::Kind::Function && b.function == frameName(0));
-      if (atFirst) {
-        for (const Breakpoint& b : s_.breakpoints())
-          if (!b.otherStage && ((b.kind == Breakpoint::Kind::Line && b.line == s_.location(0).line) ||
-                                (b.kind == Breakpoint::Kind::Function && b.function == frameName(0)))) {
-            r = "breakpoint " + std::to_string(b.id);
-            break;
-          }
-      } else {
-        r = s_.continueForward();
-      }
-    }
-    motion(r);
-  } else if (cmd == "start") {
-    s_.restart();
-    motion(s_.stepCount() ? "start" : "end");
-  } else if (cmd == "continue" || cmd == "c" || cmd == "cont") {
-    int n = repeat();
-    std::string r;
-    for (int k = 0; k < n && r != "end"; ++k) r = s_.continueForward();
-    if (n > 0) motion(r);
-  } else if (cmd == "step" || cmd == "s" || cmd == "stepi" || cmd == "si") {
-    if (int n = repeat(); n > 0) motion(s_.stepInto(n));
-  } else if (cmd == "next" || cmd == "n" || cmd == "nexti" || cmd == "ni") {
-    if (int n = repeat(); n > 0) motion(s_.stepOver(n));
-  } else if (cmd == "finish" || cmd == "fin") {
-    if (s_.started() && !s_.finished() && s_.depth(s_.position()) <= 1) {
-      text("\"finish\" not meaningful in the outermost frame: running to the end.");
-    } else if (s_.started() && !s_.finished()) {
-      text("Run till exit from " + frameName(s_.position()) + " ()");
-    }
-    motion(s_.stepOut());
-  } else if (cmd == "reverse-step" || cmd == "rs" || cmd == "reverse-stepi") {
-    if (int n = repeat(); n > 0) {
-      std::string r = s_.reverseStep(n);
-      if (r == "start" && !s_.started()) error("error: the invocation is not started (try 'start' or 'run')");
-      else {
-        if (r == "start") text("No more reverse-execution history.");
-        motion(r == "start" ? "step" : r);
-      }
-    }
-  } else if (cmd == "reverse-next" || cmd == "rn" || cmd == "reverse-nexti") {
-    if (int n = repeat(); n > 0) {
-      std::string r = s_.reverseNext(n);
-      if (r == "start" && !s_.started()) error("error: the invocation is not started (try 'start' or 'run')");
-      else {
-        if (r == "start") text("No more reverse-execution history.");
-        motion(r == "start" ? "step" : r);
-      }
-    }
-  } else if (cmd == "reverse-continue" || cmd == "rc") {
-    if (!s_.started()) return error("error: the invocation is not started (try 'start' or 'run')"), true;
-    std::string r = s_.continueBackward();
-    if (r == "start") text("No more reverse-execution history.");
-    motion(r == "start" ? "step" : r);
-  } else if (cmd == "print" || cmd == "p" || cmd == "inspect" || cmd == "output") {
-    if (needArg("an expression")) printValue(arg);
-  } else if (cmd == "quad") {
-    if (needArg("an expression")) printQuad(arg);
-  } else if (cmd == "info" || cmd == "i") {
-    if (needArg("a subject (locals, args, uniforms, varyings, breakpoints ...)")) info(arg);
-  } else if (cmd == "backtrace" || cmd == "bt" || cmd == "where") {
-    backtrace();
-  } else if (cmd == "list" || cmd == "l") {
-    list(arg);
-  } else if (cmd == "set") {
-    std::istringstream in(arg);
-    std::string what;
-    int n = 0;
-    if (in >> what && what == "precision" && in >> n && n >= 1 && n <= 17) s_.setPrecision(n);
-    else error("error: set supports 'set precision N' (1..17 significant digits)");
-  } else {
-    error("error: unknown command '" + cmd + "' (try 'help')");
-  }
-  return true;
+  cmd_ = name;
+  (this->*(c->run))(arg);
+  return !quit_;
 }
 
 void Console::trace() {
@@ -410,7 +652,9 @@ void Console::trace() {
       for (const auto& c : changed) text("    " + c);
     }
   }
-  reportStop("end");
+  Stop end;
+  end.reason = Stop::Reason::End;
+  reportStop(end);
 }
 
 }  // namespace vgpu::debugger

@@ -1,17 +1,30 @@
 // The gdb-style command interpreter over a Session, with text or JSON (one object per event) output.
+// Its command table serves the console, its help, the line editor's completion and DAP's repl.
 #pragma once
 
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "vgpu/json.h"
 #include "session.h"
 
 namespace vgpu::debugger {
 
+class Console;
+
+struct Command {
+  const char* name;
+  std::vector<const char*> aliases;  // gdb's short forms and synonyms
+  const char* usage;                 // arguments, for help
+  const char* help;                  // one line
+  bool forward;                      // moves forward (refused once the invocation finished)
+  void (Console::*run)(const std::string& arg);
+};
+
 class Console {
  public:
-  Console(Session& session, std::ostream& out, bool json) : s_(session), out_(out), json_(json) {}
+  Console(Session& session, std::ostream& out, bool json);
 
   void banner();
   // Runs one command line; false when the user asked to quit.
@@ -19,27 +32,69 @@ class Console {
   // --trace: every executed source line with the variables it changed.
   void trace();
 
+  static const std::vector<Command>& commands();
+  static const Command* find(const std::string& name);  // by name or alias
+
  private:
   void emit(Json event);                 // JSON mode: one line per event
   void text(const std::string& line);    // a line of output (an "output" event in JSON mode)
   void error(const std::string& message);
-  void reportStop(const std::string& reason);
+  void reportStop(const Stop& stop);
   void printFrameLine(size_t step);
-  void printValue(const std::string& expr);
-  void printQuad(const std::string& expr);
-  void info(const std::string& what);
-  void backtrace();
-  void list(const std::string& arg);
-  void help();
+  void showDisplays();
   std::string frameName(size_t step) const;
-  size_t here() const;  // the step whose values print shows
+  bool stopped(const char* what);        // the invocation stands at a line, else an error
+  int repeat(const std::string& arg);    // a repeat count, -1 (with an error) when bad
+  void addBreakpoint(const std::string& arg, bool temporary);
+
+  // The commands (arguments as typed after the name).
+  void cmdHelp(const std::string& arg);
+  void cmdBreak(const std::string& arg);
+  void cmdTbreak(const std::string& arg);
+  void cmdDprintf(const std::string& arg);
+  void cmdCondition(const std::string& arg);
+  void cmdIgnore(const std::string& arg);
+  void cmdDelete(const std::string& arg);
+  void cmdWatch(const std::string& arg);
+  void cmdDisplay(const std::string& arg);
+  void cmdUndisplay(const std::string& arg);
+  void cmdRun(const std::string& arg);
+  void cmdStart(const std::string& arg);
+  void cmdContinue(const std::string& arg);
+  void cmdStep(const std::string& arg);
+  void cmdNext(const std::string& arg);
+  void cmdFinish(const std::string& arg);
+  void cmdReverseStep(const std::string& arg);
+  void cmdReverseNext(const std::string& arg);
+  void cmdReverseContinue(const std::string& arg);
+  void cmdUp(const std::string& arg);
+  void cmdDown(const std::string& arg);
+  void cmdFrame(const std::string& arg);
+  void cmdPrint(const std::string& arg);
+  void cmdQuad(const std::string& arg);
+  void cmdSet(const std::string& arg);
+  void cmdInfo(const std::string& arg);
+  void cmdBacktrace(const std::string& arg);
+  void cmdList(const std::string& arg);
+  void cmdQuit(const std::string& arg);
+
+  void infoFrame();
+  void infoBreakpoints();
+  void selectFrame(int frame);
 
   Session& s_;
   std::ostream& out_;
   bool json_;
+  bool quit_ = false;
+  std::string cmd_;   // the name the current command was invoked by
   int listNext_ = 0;  // where a plain `list` continues
   std::string listFile_;
-  int lastFn_ = -2;   // function of the last stop (frame lines are printed when it changes)
+  struct Display {
+    int id;
+    std::string expr;
+  };
+  std::vector<Display> displays_;
+  int nextDisplay_ = 1;
 };
 
 }  // namespace vgpu::debugger

@@ -1,13 +1,16 @@
 // vgpu dap: the Debug Adapter Protocol over Content-Length framed JSON. Threads are the lanes of
-// the debugged quad; frames the recorded call stack; motions navigate the recorded trace.
+// the debugged quad (or batch); frames the recorded call stack; motions navigate the recorded
+// trace. Every id a client sends (thread, frame, variablesReference, sourceReference) is checked.
+#include <filesystem>
 #include <istream>
 #include <memory>
 #include <ostream>
 #include <sstream>
 
-#include "vgpu/json.h"
+#include "console.h"
 #include "session.h"
 #include "vgpu/debugger.h"
+#include "vgpu/json.h"
 
 namespace vgpu::debugger {
 
@@ -45,6 +48,17 @@ bool readMessage(std::istream& in, std::string* body, std::string* error) {
   return true;
 }
 
+std::string absolute(const std::string& path) {
+  std::error_code ec;
+  std::filesystem::path p = std::filesystem::weakly_canonical(std::filesystem::absolute(path, ec), ec);
+  return ec ? path : p.string();
+}
+
+// A request the client made that cannot be answered: the message goes back as the error response.
+struct RequestError {
+  std::string message;
+};
+
 class Server {
  public:
   Server(std::istream& in, std::ostream& out) : in_(in), out_(out) {}
@@ -64,50 +78,105 @@ class Server {
   void fail(const Json& req, const std::string& message) {
     send(Json::object().set("type", "response").set("request_seq", req["seq"]).set("success", false)
              .set("command", req["command"]).set("message", message)
-             .set("body", Json::object().set("error", Json::object().set("id", 1).set("format", message))));
+             .set("body", Json::object().set("error", Json::object().set("id", 1).set("format", message)
+                                                           .set("showUser", false))));
   }
   void event(const std::string& name, Json body = Json::object()) {
     send(Json::object().set("type", "event").set("event", name).set("body", std::move(body)));
   }
-  void output(const std::string& text) {
-    event("output", Json::object().set("category", "console").set("output", text + "\n"));
+  void output(const std::string& text, const char* category = "console") {
+    event("output", Json::object().set("category", category).set("output", text + "\n"));
   }
 
+  void handle(const Json& req);
+  void initialize(const Json& req);
   void launch(const Json& req);
+  bool openSession(std::string* error);
   void setBreakpoints(const Json& req);
+  void setFunctionBreakpoints(const Json& req);
+  void dataBreakpointInfo(const Json& req);
+  void setDataBreakpoints(const Json& req);
   void applyBreakpoints();
-  void stopped(const std::string& reason);
+  void begin();  // after configurationDone or restart: stop on entry, at a breakpoint, or finish
+  void stopped(const Stop& stop);
+  void finished();
+  void motion(const Json& req, const std::string& cmd);
   void stackTrace(const Json& req);
   void scopes(const Json& req);
   void variables(const Json& req);
+  void setVariable(const Json& req);
   void evaluate(const Json& req);
+  void source(const Json& req);
   Json threads();
+
+  // Checked ids.
   int laneOf(const Json& threadId) const;
-  size_t frameStep(int frame) const;  // the step a frame (0 = innermost) shows
+  struct Frame {
+    int lane = 0;
+    int index = 0;  // 0 = innermost
+    size_t step = 0;
+  };
+  Frame frameOf(const Json& frameId) const;
+  int frameId(int lane, int index) const { return (lane & 3) * 1000 + index + 1; }
+  int lineOut(int line) const { return linesStartAt1_ ? line : line - 1; }
+  int lineIn(int line) const { return linesStartAt1_ ? line : line + 1; }
+  Json sourceOf(const std::string& file);
+
   Json variable(const std::string& name, const std::string& expr, int lane, size_t step);
-  int reference(const std::string& expr, int lane, size_t step, int scope = -1);
+  int reference(const std::string& expr, int lane, size_t step, int frame, int scope = -1);
 
   std::istream& in_;
   std::ostream& out_;
   long seq_ = 1;
   std::unique_ptr<Session> session_;
-  bool stopOnEntry_ = false, configured_ = false, launched_ = false, running_ = false;
-  std::vector<int> lines_;              // requested line breakpoints
-  std::vector<std::string> functions_;  // requested function breakpoints
+  std::unique_ptr<std::ostringstream> consoleOut_;
+  std::unique_ptr<Console> console_;
+  Json launchArgs_;
+  std::string program_;  // absolute path of the launched file
+  bool stopOnEntry_ = false, noDebug_ = false, configured_ = false, launched_ = false, running_ = false;
+  bool linesStartAt1_ = true;
+  struct LineRequest {
+    int line = 0;
+    std::string condition, hitCondition, logMessage;
+  };
+  std::map<std::string, std::vector<LineRequest>> lines_;  // by absolute source path
+  struct FunctionRequest {
+    std::string name, condition, hitCondition;
+  };
+  std::vector<FunctionRequest> functions_;
+  std::vector<std::string> dataBreakpoints_;  // expressions watched
   // variablesReference -> what it expands; rebuilt at each stop.
   struct Ref {
     std::string expr;
     int lane = 0;
     size_t step = 0;
-    int scope = -1;  // >= 0: a Session::Scope (or 100 for built-ins)
+    int frame = 0;
+    int scope = -1;  // >= 0: a Session::Scope (or kBuiltins)
   };
+  static constexpr int kBuiltins = 100;
   std::vector<Ref> refs_;
+  std::vector<std::string> generated_;  // sourceReference - 1 -> the name of a generated source
 };
 
 int Server::laneOf(const Json& threadId) const {
-  int base = session_->lane() & ~3;
-  int t = int(threadId.asNumber(0));
-  return t >= 1 && t <= 4 ? base + t - 1 : session_->lane();
+  if (!threadId.isNumber()) throw RequestError{"a threadId is required"};
+  int t = int(threadId.asNumber());
+  if (t < 1 || t > 4 || double(t) != threadId.asNumber())
+    throw RequestError{"unknown threadId " + threadId.dump() + " (threads are 1 to 4, the lanes of the quad)"};
+  return (session_->lane() & ~3) + t - 1;
+}
+
+Server::Frame Server::frameOf(const Json& id) const {
+  if (!id.isNumber()) throw RequestError{"a frameId is required"};
+  int f = int(id.asNumber());
+  Frame fr;
+  fr.lane = (session_->lane() & ~3) + f / 1000;
+  fr.index = f % 1000 - 1;
+  if (!running_ || double(f) != id.asNumber() || f < 1 || f / 1000 > 3 || fr.index < 0 ||
+      fr.index >= session_->frameCount())
+    throw RequestError{"unknown frameId " + id.dump() + (running_ ? "" : " (the invocation is not stopped)")};
+  fr.step = session_->frameStep(fr.index);
+  return fr;
 }
 
 Json Server::threads() {
@@ -118,6 +187,7 @@ Json Server::threads() {
     if (session_->fragment()) {
       int x = (session_->target().x & ~1) + (l & 1), y = (session_->target().y & ~1) + ((l >> 1) & 1);
       name = "lane " + std::to_string(l) + " pixel (" + std::to_string(x) + ", " + std::to_string(y) + ")";
+      if (session_->helperLane(l)) name += " helper";
     } else {
       name = "lane " + std::to_string(l) + " vertex " + std::to_string(session_->target().vertex - session_->lane() + l);
     }
@@ -127,9 +197,26 @@ Json Server::threads() {
   return list;
 }
 
-void Server::launch(const Json& req) {
-  const Json& a = req["arguments"];
-  if (!a["program"].isString()) return fail(req, "launch needs \"program\": the shader_test path");
+void Server::initialize(const Json& req) {
+  linesStartAt1_ = req["arguments"]["linesStartAt1"].asBool(true);
+  respond(req, Json::object()
+                   .set("supportsConfigurationDoneRequest", true)
+                   .set("supportsStepBack", true)
+                   .set("supportsFunctionBreakpoints", true)
+                   .set("supportsConditionalBreakpoints", true)
+                   .set("supportsHitConditionalBreakpoints", true)
+                   .set("supportsLogPoints", true)
+                   .set("supportsDataBreakpoints", true)
+                   .set("supportsSetVariable", true)
+                   .set("supportsRestartRequest", true)
+                   .set("supportsTerminateRequest", true)
+                   .set("supportsEvaluateForHovers", true)
+                   .set("supportsSingleThreadExecutionRequests", false));
+  event("initialized");
+}
+
+bool Server::openSession(std::string* error) {
+  const Json& a = launchArgs_;
   DebugTarget target;
   if (a["pixel"].isArray() && a["pixel"].items().size() == 2 && a["pixel"].items()[0].isNumber() &&
       a["pixel"].items()[1].isNumber()) {
@@ -140,154 +227,283 @@ void Server::launch(const Json& req) {
     target.kind = DebugTarget::Kind::Vertex;
     target.vertex = int(a["vertex"].asNumber());
   } else {
-    return fail(req, "launch needs \"pixel\": [x, y] or \"vertex\": N");
+    *error = "launch needs \"pixel\": [x, y] or \"vertex\": N";
+    return false;
   }
   int draw = a["draw"].isNumber() ? int(a["draw"].asNumber()) : 0;
-  stopOnEntry_ = a["stopOnEntry"].asBool(false);
-  std::string error;
-  session_ = Session::open(a["program"].asString(), target, draw, &error);
-  if (!session_) return fail(req, error);
-  launched_ = true;
+  session_ = Session::open(program_, target, draw, error);
+  if (!session_) return false;
+  consoleOut_ = std::make_unique<std::ostringstream>();
+  console_ = std::make_unique<Console>(*session_, *consoleOut_, false);
+  session_->onLog = [this](const std::string& line) { output(line); };
+  refs_.clear();
+  generated_.clear();
+  running_ = false;
   applyBreakpoints();
+  return true;
+}
+
+void Server::launch(const Json& req) {
+  const Json& a = req["arguments"];
+  if (!a["program"].isString()) return fail(req, "launch needs \"program\": the shader_test path");
+  launchArgs_ = a;
+  program_ = absolute(a["program"].asString());
+  stopOnEntry_ = a["stopOnEntry"].asBool(false);
+  noDebug_ = a["noDebug"].asBool(false);
+  std::string error;
+  if (!openSession(&error)) return fail(req, error);
+  launched_ = true;
   respond(req);
   output("vgpu: " + session_->path() + ", " + session_->summary());
-  if (configured_) stopped("");
+  if (configured_) begin();
 }
 
 void Server::applyBreakpoints() {
   if (!session_) return;
   session_->clearBreakpoints();
+  while (!session_->watches().empty()) session_->deleteWatch(session_->watches().front().id);
+  if (noDebug_) return;
   std::string err;
-  for (int l : lines_) session_->addBreakpoint(std::to_string(l), &err);
-  for (const auto& f : functions_) session_->addBreakpoint(f, &err);
+  auto it = lines_.find(program_);
+  if (it != lines_.end())
+    for (const LineRequest& l : it->second) {
+      auto b = session_->addBreakpoint(std::to_string(l.line), &err);
+      if (!b) continue;
+      Breakpoint* made = session_->breakpoint(b->id);
+      made->condition = l.condition;
+      made->hitCondition = l.hitCondition;
+      if (!l.logMessage.empty()) made->log = LogMessage::braces(l.logMessage);
+    }
+  for (const auto& f : functions_) {
+    auto b = session_->addBreakpoint(f.name, &err);
+    if (!b) continue;
+    session_->breakpoint(b->id)->condition = f.condition;
+    session_->breakpoint(b->id)->hitCondition = f.hitCondition;
+  }
+  for (const std::string& e : dataBreakpoints_) session_->addWatch(e, &err);
 }
 
 void Server::setBreakpoints(const Json& req) {
   const Json& a = req["arguments"];
-  bool functions = req["command"].asString() == "setFunctionBreakpoints";
-  if (functions) functions_.clear();
-  else lines_.clear();
+  if (!a["source"]["path"].isString()) return fail(req, "setBreakpoints needs source.path");
+  std::string path = absolute(a["source"]["path"].asString());
+  bool ours = !launched_ || path == program_;
+  std::vector<LineRequest>& list = lines_[path];
+  list.clear();
   Json result = Json::array();
   for (const Json& b : a["breakpoints"].items()) {
-    Json r = Json::object();
-    if (functions) {
-      std::string name = b["name"].asString();
-      functions_.push_back(name);
-      bool ok = true;
-      if (session_) {
-        ok = session_->hasFunction(name);
-        if (!ok) r.set("message", "no function '" + name + "' in the " + session_->stageName() + " shader");
+    LineRequest l;
+    l.line = lineIn(int(b["line"].asNumber(0)));
+    l.condition = b["condition"].asString();
+    l.hitCondition = b["hitCondition"].asString();
+    l.logMessage = b["logMessage"].asString();
+    list.push_back(l);
+    Json r = Json::object().set("line", lineOut(l.line));
+    bool ok = true;
+    if (session_ && !ours) {
+      ok = false;
+      r.set("message", "this session debugs " + program_ + ", not this file");
+    } else if (session_) {
+      ok = session_->lineRuns(l.line);
+      if (!ok) r.set("message", "this invocation executes no code on line " + std::to_string(l.line));
+      if (ok && !l.condition.empty()) {
+        std::string err = session_->checkCondition(l.condition);
+        if (!err.empty()) ok = false, r.set("message", err);
       }
-      r.set("verified", ok);
-    } else {
-      int line = int(b["line"].asNumber(0));
-      lines_.push_back(line);
-      bool ok = true;
-      if (session_) {
-        ok = false;
-        for (size_t i = 0; i < session_->stepCount() && !ok; ++i) ok = session_->location(i).line == line;
-        if (!ok) r.set("message", "this invocation executes no code on line " + std::to_string(line));
-      }
-      r.set("verified", ok).set("line", line);
     }
+    result.push(r.set("verified", ok));
+  }
+  applyBreakpoints();
+  respond(req, Json::object().set("breakpoints", result));
+}
+
+void Server::setFunctionBreakpoints(const Json& req) {
+  functions_.clear();
+  Json result = Json::array();
+  for (const Json& b : req["arguments"]["breakpoints"].items()) {
+    FunctionRequest f{b["name"].asString(), b["condition"].asString(), b["hitCondition"].asString()};
+    functions_.push_back(f);
+    Json r = Json::object();
+    bool ok = true;
+    if (session_) {
+      ok = session_->hasFunction(f.name);
+      if (!ok) r.set("message", "no function '" + f.name + "' in the " + session_->stageName() + " shader");
+    }
+    result.push(r.set("verified", ok));
+  }
+  applyBreakpoints();
+  respond(req, Json::object().set("breakpoints", result));
+}
+
+void Server::dataBreakpointInfo(const Json& req) {
+  const Json& a = req["arguments"];
+  std::string name = a["name"].asString();
+  std::string expr = name;
+  if (a["variablesReference"].isNumber() && a["variablesReference"].asNumber() != 0) {
+    int id = int(a["variablesReference"].asNumber());
+    if (id < 1 || size_t(id) > refs_.size()) return fail(req, "unknown variablesReference " + std::to_string(id));
+    const Ref& ref = refs_[size_t(id - 1)];
+    if (ref.scope < 0) {
+      bool index = !name.empty() && name[0] == '[';
+      expr = ref.expr + (index ? "" : ".") + name;
+    }
+  }
+  Evaluated v = session_->evaluate(expr, session_->here());
+  if (!v.ok()) {
+    return respond(req, Json::object().set("dataId", nullptr).set("description", v.error));
+  }
+  respond(req, Json::object().set("dataId", expr).set("description", "when " + expr + " changes")
+                   .set("accessTypes", Json::array().push("write")).set("canPersist", true));
+}
+
+void Server::setDataBreakpoints(const Json& req) {
+  dataBreakpoints_.clear();
+  Json result = Json::array();
+  for (const Json& b : req["arguments"]["breakpoints"].items()) {
+    std::string expr = b["dataId"].asString();
+    std::string err;
+    Evaluated v = session_->evaluate(expr, session_->here());
+    if (v.ok()) dataBreakpoints_.push_back(expr);
+    Json r = Json::object().set("verified", v.ok());
+    if (!v.ok()) r.set("message", v.error);
     result.push(r);
   }
   applyBreakpoints();
   respond(req, Json::object().set("breakpoints", result));
 }
 
-void Server::stopped(const std::string& reasonIn) {
-  refs_.clear();
-  std::string reason = reasonIn;
-  if (reason.empty()) {
-    // configurationDone after launch: begin.
-    if (stopOnEntry_) {
-      session_->restart();
-      reason = "entry";
-    } else {
-      reason = session_->continueForward();
-    }
+void Server::begin() {
+  if (noDebug_) {
+    // Run without stopping: the invocation's result, then the end.
+    return finished();
   }
-  if (reason == "end") {
-    output(std::string("[the ") + session_->stageName() + " shader finished] " + session_->summary());
-    event("terminated");
-    running_ = false;
-    return;
-  }
-  running_ = true;
-  std::string r = reason.rfind("breakpoint", 0) == 0 ? "breakpoint" : reason.rfind("watch", 0) == 0 ? "data breakpoint" : reason == "entry" ? "entry" : "step";
-  event("stopped", Json::object().set("reason", r).set("threadId", session_->lane() % 4 + 1).set("allThreadsStopped", true));
+  stopped(stopOnEntry_ ? session_->start() : session_->run());
 }
 
-size_t Server::frameStep(int frame) const {
-  size_t p = session_->position();
-  int depth = session_->depth(p) - frame;
-  size_t j = p;
-  while (j > 0 && session_->depth(j) != depth) --j;
-  return j;
+void Server::finished() {
+  running_ = false;
+  output(std::string("[the ") + session_->stageName() + " shader finished] " + session_->summary());
+  event("exited", Json::object().set("exitCode", 0));
+  event("terminated");
+}
+
+void Server::stopped(const Stop& stop) {
+  refs_.clear();
+  if (stop.reason == Stop::Reason::End) return finished();
+  running_ = true;
+  const char* reason = "step";
+  switch (stop.reason) {
+    case Stop::Reason::Entry: reason = "entry"; break;
+    case Stop::Reason::Breakpoint: reason = "breakpoint"; break;
+    case Stop::Reason::Function: reason = "function breakpoint"; break;
+    case Stop::Reason::Watch: reason = "data breakpoint"; break;
+    default: break;
+  }
+  Json body = Json::object().set("reason", reason).set("threadId", session_->lane() % 4 + 1).set("allThreadsStopped", true);
+  if (stop.breakpoint()) body.set("hitBreakpointIds", Json::array().push(stop.id));
+  if (stop.reason == Stop::Reason::Watch) body.set("description", stop.oldValue + " -> " + stop.newValue);
+  if (stop.reason == Stop::Reason::History) body.set("description", "no more reverse-execution history");
+  event("stopped", body);
+}
+
+void Server::motion(const Json& req, const std::string& cmd) {
+  laneOf(req["arguments"]["threadId"]);
+  if (!running_) throw RequestError{"the invocation is not stopped"};
+  respond(req, cmd == "continue" ? Json::object().set("allThreadsContinued", true) : Json::object());
+  Stop r = cmd == "next" ? session_->stepOver() : cmd == "stepIn" ? session_->stepInto()
+           : cmd == "stepOut" ? session_->stepOut() : cmd == "continue" ? session_->continueForward()
+           : cmd == "stepBack" ? session_->reverseStep() : session_->continueBackward();
+  stopped(r);
+}
+
+Json Server::sourceOf(const std::string& file) {
+  size_t slash = file.rfind('/');
+  Json source = Json::object().set("name", slash == std::string::npos ? file : file.substr(slash + 1));
+  if (file == session_->path()) return source.set("path", program_);
+  // A generated source (fixed function, passthrough): the client asks for it by reference.
+  size_t ref = 0;
+  while (ref < generated_.size() && generated_[ref] != file) ++ref;
+  if (ref == generated_.size()) generated_.push_back(file);
+  return source.set("sourceReference", int(ref + 1)).set("presentationHint", "deemphasize");
 }
 
 void Server::stackTrace(const Json& req) {
+  const Json& a = req["arguments"];
+  int lane = laneOf(a["threadId"]);
   if (!running_) return respond(req, Json::object().set("stackFrames", Json::array()).set("totalFrames", 0));
-  int lane = laneOf(req["arguments"]["threadId"]);
+  int total = session_->frameCount();
+  int first = std::max(0, int(a["startFrame"].asNumber(0)));
+  int levels = int(a["levels"].asNumber(0));
+  int last = levels > 0 ? std::min(total, first + levels) : total;
   Json frames = Json::array();
-  size_t p = session_->position();
-  int depth = session_->depth(p);
-  for (int f = 0; f < depth; ++f) {
-    size_t j = frameStep(f);
+  for (int f = first; f < last; ++f) {
+    size_t j = session_->frameStep(f);
     UserLocation loc = session_->location(j);
-    const vm::TraceStep& st = session_->step(j);
-    int fn = st.callStack.empty() ? session_->program().entryFunction() : st.callStack.back();
-    std::string file = loc.file;
-    size_t slash = file.rfind('/');
-    Json source = Json::object().set("name", slash == std::string::npos ? file : file.substr(slash + 1));
-    if (file == session_->path()) source.set("path", file);
-    frames.push(Json::object().set("id", (lane & 3) * 1000 + f + 1).set("name", session_->functionName(fn))
-                    .set("source", source).set("line", loc.line).set("column", 1));
+    frames.push(Json::object().set("id", frameId(lane, f)).set("name", session_->functionName(session_->functionAt(j)))
+                    .set("source", sourceOf(loc.file)).set("line", lineOut(loc.line)).set("column", linesStartAt1_ ? 1 : 0));
   }
-  respond(req, Json::object().set("stackFrames", frames).set("totalFrames", depth));
+  respond(req, Json::object().set("stackFrames", frames).set("totalFrames", total));
 }
 
-int Server::reference(const std::string& expr, int lane, size_t step, int scope) {
-  refs_.push_back({expr, lane, step, scope});
+void Server::source(const Json& req) {
+  const Json& a = req["arguments"];
+  int ref = int(a["sourceReference"].asNumber(a["source"]["sourceReference"].asNumber(0)));
+  std::string file;
+  if (ref > 0) {
+    if (size_t(ref) > generated_.size()) throw RequestError{"unknown sourceReference " + std::to_string(ref)};
+    file = generated_[size_t(ref - 1)];
+  } else if (a["source"]["path"].isString() && absolute(a["source"]["path"].asString()) == program_) {
+    file = session_->path();
+  } else {
+    throw RequestError{"no such source in this session"};
+  }
+  std::string content;
+  for (const auto& [n, line] : session_->sourceLines(file, 1, 1 << 30)) content += line + "\n";
+  respond(req, Json::object().set("content", content).set("mimeType", "text/x-glsl"));
+}
+
+int Server::reference(const std::string& expr, int lane, size_t step, int frame, int scope) {
+  refs_.push_back({expr, lane, step, frame, scope});
   return int(refs_.size());
 }
 
 void Server::scopes(const Json& req) {
-  if (!running_) return fail(req, "not stopped");
-  int frameId = int(req["arguments"]["frameId"].asNumber(1));
-  int lane = (session_->lane() & ~3) + (frameId / 1000) % 4;
-  size_t step = frameStep(std::max(0, frameId % 1000 - 1));
+  Frame f = frameOf(req["arguments"]["frameId"]);
   Json list = Json::array();
-  auto add = [&](const char* name, int scope, bool expensive) {
-    list.push(Json::object().set("name", name).set("variablesReference", reference("", lane, step, scope))
-                  .set("expensive", expensive));
+  auto add = [&](const char* name, int scope, const char* hint) {
+    Json s = Json::object().set("name", name).set("variablesReference", reference("", f.lane, f.step, f.index, scope))
+                 .set("expensive", false);
+    if (hint) s.set("presentationHint", hint);
+    list.push(s);
   };
-  add("Locals", int(Session::Scope::Locals), false);
-  add("Arguments", int(Session::Scope::Args), false);
-  add("Uniforms", int(Session::Scope::Uniforms), false);
-  add(session_->fragment() ? "Varyings" : "Attributes", int(Session::Scope::Inputs), false);
-  add("Outputs", int(Session::Scope::Outputs), false);
-  add("Built-ins", 100, false);
+  add("Locals", int(Session::Scope::Locals), "locals");
+  add("Arguments", int(Session::Scope::Args), "arguments");
+  add("Uniforms", int(Session::Scope::Uniforms), nullptr);
+  add(session_->fragment() ? "Varyings" : "Attributes", int(Session::Scope::Inputs), nullptr);
+  add("Outputs", int(Session::Scope::Outputs), nullptr);
+  add("Built-ins", kBuiltins, nullptr);
   respond(req, Json::object().set("scopes", list));
 }
 
 Json Server::variable(const std::string& name, const std::string& expr, int lane, size_t step) {
-  Evaluated v = session_->evaluate(expr, step);
-  std::string value = session_->format(v, lane);
+  Evaluated v = session_->evaluate(expr, step, lane);
+  std::string value = session_->format(v);
   int ref = 0;
+  std::string type;
   if (v.ok()) {
     using K = vm::TypeInfo::Kind;
-    K k = session_->program().types()[v.type].kind;
-    if (v.swizzle == 0 && (k == K::Vector || k == K::Matrix || k == K::Array || k == K::Struct))
-      ref = reference(expr, lane, step);
+    K k = v.program->types()[v.type].kind;
+    type = session_->typeName(v);
+    if (k == K::Vector || k == K::Matrix || k == K::Array || k == K::Struct) ref = reference(expr, lane, step, 0);
   }
-  return Json::object().set("name", name).set("value", value).set("evaluateName", expr).set("variablesReference", ref);
+  return Json::object().set("name", name).set("value", value).set("type", type).set("evaluateName", expr)
+      .set("variablesReference", ref);
 }
 
 void Server::variables(const Json& req) {
-  int id = int(req["arguments"]["variablesReference"].asNumber(0));
-  if (id < 1 || size_t(id) > refs_.size()) return fail(req, "unknown variablesReference " + std::to_string(id));
+  const Json& idJson = req["arguments"]["variablesReference"];
+  int id = int(idJson.asNumber(0));
+  if (id < 1 || size_t(id) > refs_.size()) throw RequestError{"unknown variablesReference " + idJson.dump()};
   Ref ref = refs_[size_t(id - 1)];
   Json list = Json::array();
   if (ref.scope >= 0) {
@@ -298,48 +514,145 @@ void Server::variables(const Json& req) {
         if (gl == builtins) list.push(variable(v->name, v->name, ref.lane, ref.step));
       }
     };
-    if (ref.scope == 100) {
+    if (ref.scope == kBuiltins) {
       pick(Session::Scope::Inputs, true);
       pick(Session::Scope::Outputs, true);
       pick(Session::Scope::Uniforms, true);
+      if (session_->fragment()) {
+        // Known for the pixel whether or not the shader reads them.
+        for (const char* b : {"gl_FragCoord", "gl_FrontFacing", "gl_PointCoord"}) {
+          bool listed = false;
+          for (const Json& v : list.items()) listed = listed || v["name"].asString() == b;
+          if (!listed) list.push(variable(b, b, ref.lane, ref.step));
+        }
+      }
     } else {
       pick(Session::Scope(ref.scope), false);
       if (ref.scope == int(Session::Scope::Locals)) pick(Session::Scope::Globals, false);
     }
   } else {
-    Evaluated v = session_->evaluate(ref.expr, ref.step);
+    Evaluated v = session_->evaluate(ref.expr, ref.step, ref.lane);
     using K = vm::TypeInfo::Kind;
-    const vm::TypeInfo& t = session_->program().types()[v.type];
+    const vm::TypeInfo& t = v.program->types()[v.type];
+    std::string base = "(" + ref.expr + ")";
     if (t.kind == K::Struct) {
-      for (const std::string& m : t.memberNames) list.push(variable(m, ref.expr + "." + m, ref.lane, ref.step));
+      for (const std::string& m : t.memberNames) list.push(variable(m, base + "." + m, ref.lane, ref.step));
     } else if (t.kind == K::Vector) {
       for (uint32_t c = 0; c < t.count && c < 4; ++c) {
         std::string comp(1, "xyzw"[c]);
-        list.push(variable(comp, ref.expr + "." + comp, ref.lane, ref.step));
+        list.push(variable(comp, base + "." + comp, ref.lane, ref.step));
       }
     } else {
       for (uint32_t i = 0; i < t.count; ++i)
-        list.push(variable("[" + std::to_string(i) + "]", ref.expr + "[" + std::to_string(i) + "]", ref.lane, ref.step));
+        list.push(variable("[" + std::to_string(i) + "]", base + "[" + std::to_string(i) + "]", ref.lane, ref.step));
     }
   }
   respond(req, Json::object().set("variables", list));
 }
 
+void Server::setVariable(const Json& req) {
+  const Json& a = req["arguments"];
+  int id = int(a["variablesReference"].asNumber(0));
+  if (id < 1 || size_t(id) > refs_.size()) throw RequestError{"unknown variablesReference " + a["variablesReference"].dump()};
+  Ref ref = refs_[size_t(id - 1)];
+  std::string name = a["name"].asString();
+  if (ref.scope < 0) name = ref.expr + (name.rfind('[', 0) == 0 ? "" : ".") + name;
+  if (ref.lane != session_->lane())
+    throw RequestError{"values change in the debugged lane only (thread " + std::to_string(session_->lane() % 4 + 1) + ")"};
+  if (ref.scope < 0 || name.find_first_of(".[") != std::string::npos)
+    throw RequestError{"set a whole variable ('" + name + "' is part of one): its new value is a GLSL expression"};
+  session_->selectFrame(ref.frame);
+  std::string err = session_->setVariable(name, a["value"].asString());
+  if (!err.empty()) throw RequestError{err};
+  Evaluated v = session_->evaluate(name, session_->here());
+  refs_.clear();
+  respond(req, Json::object().set("value", session_->format(v)).set("type", session_->typeName(v)).set("variablesReference", 0));
+  output("vgpu: " + name + " = " + session_->format(v) + "; recomputed from here: " + session_->summary());
+}
+
 void Server::evaluate(const Json& req) {
-  if (!session_) return fail(req, "no session: launch first");
   const Json& a = req["arguments"];
   std::string expr = a["expression"].asString();
   int lane = session_->lane();
-  size_t step = session_->started() ? session_->position() : 0;
-  if (a["frameId"].isNumber()) {
-    int frameId = int(a["frameId"].asNumber());
-    lane = (session_->lane() & ~3) + (frameId / 1000) % 4;
-    if (running_) step = frameStep(std::max(0, frameId % 1000 - 1));
+  size_t step = session_->here();
+  if (a.has("frameId")) {
+    Frame f = frameOf(a["frameId"]);
+    lane = f.lane;
+    step = f.step;
   }
-  Evaluated v = session_->evaluate(expr, step);
-  if (!v.ok()) return fail(req, v.error);
+  // In the debug console a line that starts with a console command runs it (break 41 if k > 0.5,
+  // info locals, quad c, set var k = 1.0, next ...); anything else is a GLSL expression.
+  if (a["context"].asString() == "repl") {
+    size_t sp = expr.find_first_of(" \t");
+    std::string word = expr.substr(0, sp);
+    if (const Command* c = Console::find(word); c && std::string(c->name) != "print") {
+      size_t before = session_->position();
+      bool wasRunning = running_ && !session_->finished();
+      consoleOut_->str("");
+      console_->execute(expr);
+      std::string text = consoleOut_->str();
+      if (!text.empty() && text.back() == '\n') text.pop_back();
+      respond(req, Json::object().set("result", text).set("variablesReference", 0));
+      if (session_->finished() && wasRunning) finished();
+      else if (session_->started() && !session_->finished() && (session_->position() != before || !wasRunning)) {
+        Stop s;
+        stopped(s);
+      }
+      return;
+    }
+    if (const Command* c = Console::find(word); c) expr = sp == std::string::npos ? "" : expr.substr(sp + 1);
+  }
+  Evaluated v = session_->evaluate(expr, step, lane);
+  if (!v.ok()) throw RequestError{v.error};
   Json var = variable(expr, expr, lane, step);
-  respond(req, Json::object().set("result", var["value"]).set("variablesReference", var["variablesReference"]));
+  respond(req, Json::object().set("result", var["value"]).set("type", var["type"]).set("variablesReference", var["variablesReference"]));
+}
+
+void Server::handle(const Json& req) {
+  const std::string cmd = req["command"].asString();
+  if (cmd == "initialize") return initialize(req);
+  if (cmd == "launch") return launch(req);
+  if (cmd == "setBreakpoints") return setBreakpoints(req);
+  if (cmd == "setFunctionBreakpoints") return setFunctionBreakpoints(req);
+  if (cmd == "setExceptionBreakpoints") return respond(req, Json::object().set("breakpoints", Json::array()));
+  if (cmd == "configurationDone") {
+    respond(req);
+    configured_ = true;
+    if (launched_) begin();
+    return;
+  }
+  if (cmd == "threads") return respond(req, Json::object().set("threads", session_ ? threads() : Json::array()));
+  if (cmd == "disconnect" || cmd == "terminate") {
+    respond(req);
+    if (cmd == "terminate") event("terminated");
+    return;
+  }
+  if (!session_) return fail(req, "no session: '" + cmd + "' needs a successful launch first");
+  if (cmd == "restart") {
+    // New arguments may come with it (DAP 1.47); the breakpoints stay.
+    if (req["arguments"]["arguments"].isObject()) {
+      launchArgs_ = req["arguments"]["arguments"];
+      if (launchArgs_["program"].isString()) program_ = absolute(launchArgs_["program"].asString());
+    }
+    std::string error;
+    if (!openSession(&error)) return fail(req, error);
+    respond(req);
+    output("vgpu: restarted: " + session_->path() + ", " + session_->summary());
+    return begin();
+  }
+  if (cmd == "stackTrace") return stackTrace(req);
+  if (cmd == "scopes") return scopes(req);
+  if (cmd == "variables") return variables(req);
+  if (cmd == "setVariable") return setVariable(req);
+  if (cmd == "evaluate") return evaluate(req);
+  if (cmd == "source") return source(req);
+  if (cmd == "dataBreakpointInfo") return dataBreakpointInfo(req);
+  if (cmd == "setDataBreakpoints") return setDataBreakpoints(req);
+  if (cmd == "next" || cmd == "stepIn" || cmd == "stepOut" || cmd == "stepBack" || cmd == "continue" ||
+      cmd == "reverseContinue")
+    return motion(req, cmd);
+  if (cmd == "pause") return respond(req);  // a recorded invocation never runs on its own
+  fail(req, "unsupported request '" + cmd + "'");
 }
 
 int Server::run() {
@@ -347,62 +660,20 @@ int Server::run() {
   while (readMessage(in_, &body, &error)) {
     Json req;
     if (!Json::parse(body, &req, &error) || !req.isObject()) {
-      output("vgpu dap: bad message: " + (error.empty() ? std::string("not a JSON object") : error));
+      output("vgpu dap: bad message: " + (error.empty() ? std::string("not a JSON object") : error), "stderr");
       error.clear();
       continue;
     }
     if (req["type"].asString() != "request") continue;
-    const std::string cmd = req["command"].asString();
-    if (cmd == "initialize") {
-      respond(req, Json::object().set("supportsConfigurationDoneRequest", true).set("supportsStepBack", true)
-                       .set("supportsFunctionBreakpoints", true).set("supportsEvaluateForHovers", true)
-                       .set("supportsSingleThreadExecutionRequests", false));
-      event("initialized");
-    } else if (cmd == "launch") {
-      launch(req);
-    } else if (cmd == "setBreakpoints" || cmd == "setFunctionBreakpoints") {
-      setBreakpoints(req);
-    } else if (cmd == "setExceptionBreakpoints") {
-      respond(req, Json::object().set("breakpoints", Json::array()));
-    } else if (cmd == "configurationDone") {
-      respond(req);
-      configured_ = true;
-      if (launched_) stopped("");
-    } else if (cmd == "threads") {
-      respond(req, Json::object().set("threads", session_ ? threads() : Json::array()));
-    } else if (cmd == "disconnect" || cmd == "terminate") {
-      respond(req);
-      if (cmd == "terminate") event("terminated");
-      return 0;
-    } else if (!session_) {
-      fail(req, "no session: '" + cmd + "' needs a successful launch first");
-    } else if (cmd == "stackTrace") {
-      stackTrace(req);
-    } else if (cmd == "scopes") {
-      scopes(req);
-    } else if (cmd == "variables") {
-      variables(req);
-    } else if (cmd == "evaluate") {
-      evaluate(req);
-    } else if (cmd == "next" || cmd == "stepIn" || cmd == "stepOut" || cmd == "stepBack" || cmd == "continue" ||
-               cmd == "reverseContinue") {
-      if (!running_) {
-        fail(req, "the invocation is not stopped");
-        continue;
-      }
-      respond(req, cmd == "continue" ? Json::object().set("allThreadsContinued", true) : Json::object());
-      std::string r = cmd == "next" ? session_->stepOver() : cmd == "stepIn" ? session_->stepInto()
-                      : cmd == "stepOut" ? session_->stepOut() : cmd == "continue" ? session_->continueForward()
-                      : cmd == "stepBack" ? session_->reverseStep() : session_->continueBackward();
-      if (r == "start") r = "step";
-      stopped(r);
-    } else if (cmd == "pause") {
-      respond(req);
-    } else {
-      fail(req, "unsupported request '" + cmd + "'");
+    try {
+      handle(req);
+    } catch (const RequestError& e) {
+      fail(req, e.message);
     }
+    const std::string cmd = req["command"].asString();
+    if (cmd == "disconnect" || cmd == "terminate") return 0;
   }
-  if (!error.empty()) output("vgpu dap: " + error);
+  if (!error.empty()) output("vgpu dap: " + error, "stderr");
   return 1;
 }
 

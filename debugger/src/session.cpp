@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "expression.h"
 #include "vgpu/shader_test.h"
 
 namespace vgpu::debugger {
@@ -37,14 +38,15 @@ int countLines(const std::string& s) {
 // pixel, so the frame costs almost nothing) and keeps the trace of the draw being debugged.
 class DrawRecorder : public DebugObserver {
  public:
-  DrawRecorder(const DebugTarget& target, int wantDraw) : target_(target), want_(wantDraw) {}
+  DrawRecorder(const DebugTarget& target, int wantDraw, const std::vector<Patch>& patches)
+      : target_(target), want_(wantDraw), patches_(patches) {}
 
   vm::DebugHook* beginDraw(int draw, const DebugStage& vertex, const DebugStage& fragment) override {
     if (want_ && draw != want_) return nullptr;
     const DebugStage& s = target_.kind == DebugTarget::Kind::Pixel ? fragment : vertex;
     current_.reset();
     if (!s.program) return nullptr;
-    current_ = std::make_shared<InvocationRecorder>();
+    current_ = std::make_shared<InvocationRecorder>(patches_);
     currentStage_ = s;
     return current_.get();
   }
@@ -64,6 +66,7 @@ class DrawRecorder : public DebugObserver {
 
   DebugTarget target_;
   int want_ = 0;
+  std::vector<Patch> patches_;
   int draws_ = 0, hits_ = 0;
   bool wantSeen_ = false, wantHit_ = false;
   std::shared_ptr<InvocationRecorder> current_, best_;
@@ -72,6 +75,9 @@ class DrawRecorder : public DebugObserver {
 };
 
 }  // namespace
+
+Session::Session() : expressions_(std::make_unique<ExpressionCache>()) {}
+Session::~Session() = default;
 
 std::unique_ptr<Session> Session::open(const std::string& path, const DebugTarget& target, int draw,
                                        std::string* error) {
@@ -82,13 +88,29 @@ std::unique_ptr<Session> Session::open(const std::string& path, const DebugTarge
   }
   std::stringstream ss;
   ss << in.rdbuf();
-  std::string text = ss.str();
-  shader_test::Script script;
-  if (!shader_test::parseScript(path, text, &script, error)) return nullptr;
-  if (!script.unsupported.empty()) {
-    *error = path + ": error: " + script.unsupported;
+  auto script = std::make_shared<shader_test::Script>();
+  if (!shader_test::parseScript(path, ss.str(), script.get(), error)) return nullptr;
+  if (!script->unsupported.empty()) {
+    *error = path + ": error: " + script->unsupported;
     return nullptr;
   }
+  DrawSource src;
+  src.path = path;
+  src.text = ss.str();
+  for (const auto& sec : script->shaders)
+    src.sections.push_back({sec.stage == 0x8B31 /*GL_VERTEX_SHADER*/, sec.passthrough, sec.firstLine, sec.source});
+  src.replay = [script](GLApi& gl, int* width, int* height, std::string* log, std::string*) {
+    std::ostringstream out;
+    shader_test::Execution exec = shader_test::execute(*script, gl, out);
+    *width = exec.width;
+    *height = exec.height;
+    *log = out.str();
+    return true;
+  };
+  return open(std::move(src), target, draw, error);
+}
+
+std::unique_ptr<Session> Session::open(DrawSource source, const DebugTarget& target, int draw, std::string* error) {
   if (target.kind == DebugTarget::Kind::Vertex && target.vertex < 0) {
     *error = "error: vertex " + std::to_string(target.vertex) + " is not a vertex index (0 is the first vertex drawn)";
     return nullptr;
@@ -97,35 +119,49 @@ std::unique_ptr<Session> Session::open(const std::string& path, const DebugTarge
     *error = "error: --draw " + std::to_string(draw) + ": draws are numbered from 1";
     return nullptr;
   }
+  std::unique_ptr<Session> s(new Session);
+  s->source_ = std::move(source);
+  s->fileLines_ = splitLines(s->source_.text);
+  s->target_ = target;
+  s->wantDraw_ = draw;
+  s->lane_ = target.kind == DebugTarget::Kind::Pixel ? (target.y & 1) * 2 + (target.x & 1) : target.vertex % vm::kLanes;
+  if (!s->load(error)) return nullptr;
+  return s;
+}
 
+bool Session::load(std::string* error) {
+  const DebugTarget& target = target_;
+  const std::string& path = source_.path;
   std::unique_ptr<GLApi> gl = createContext();
   if (!gl) {
     *error = "error: vgpu's device is not available in this build";
-    return nullptr;
+    return false;
   }
-  DrawRecorder rec(target, draw);
+  DrawRecorder rec(target, wantDraw_, patches_);
   if (!setDebugObserver(*gl, &rec, target)) {
     *error = "error: this device cannot be debugged";
-    return nullptr;
+    return false;
   }
-  std::ostringstream log;
-  shader_test::Execution exec = shader_test::execute(script, *gl, log);
+  std::string log;
+  int width = 0, height = 0;
+  bool ran = source_.replay(*gl, &width, &height, &log, error);
   setDebugObserver(*gl, nullptr, target);
+  if (!ran) return false;
 
   std::string where = path + ": error: ";
   if (target.kind == DebugTarget::Kind::Pixel &&
-      (target.x < 0 || target.y < 0 || target.x >= exec.width || target.y >= exec.height)) {
+      (target.x < 0 || target.y < 0 || target.x >= width || target.y >= height)) {
     *error = where + "pixel (" + std::to_string(target.x) + ", " + std::to_string(target.y) + ") is outside the " +
-             std::to_string(exec.width) + "x" + std::to_string(exec.height) + " window";
-    return nullptr;
+             std::to_string(width) + "x" + std::to_string(height) + " window";
+    return false;
   }
   std::string what = target.kind == DebugTarget::Kind::Pixel
                          ? "covers pixel (" + std::to_string(target.x) + ", " + std::to_string(target.y) + ")"
                          : "has a vertex " + std::to_string(target.vertex);
+  int draw = wantDraw_;
   if (!rec.best_) {
     if (rec.draws_ == 0) {
-      std::string out = log.str();
-      *error = where + "the test made no draw" + (out.empty() ? std::string() : ":\n" + out);
+      *error = where + "the test made no draw" + (log.empty() ? std::string() : ":\n" + log);
     } else if (draw && !rec.wantSeen_) {
       *error = where + "there is no draw " + std::to_string(draw) + " (the test made " + std::to_string(rec.draws_) +
                (rec.draws_ == 1 ? " draw)" : " draws)");
@@ -135,40 +171,46 @@ std::unique_ptr<Session> Session::open(const std::string& path, const DebugTarge
       *error = where + "no draw " + what + " (the test made " + std::to_string(rec.draws_) +
                (rec.draws_ == 1 ? " draw)" : " draws)");
     }
-    return nullptr;
+    return false;
+  }
+  if (rec.best_->patchFailed) {
+    *error = "error: the new value could not be stored in the replayed invocation";
+    return false;
   }
 
-  std::unique_ptr<Session> s(new Session);
-  s->path_ = path;
-  s->fileLines_ = splitLines(text);
-  s->target_ = target;
-  s->stage_ = rec.stage_;
-  s->outcome_ = rec.outcome_;
-  s->recorder_ = rec.best_;
-  s->truncated_ = rec.best_->trace.truncated();
+  width_ = width;
+  height_ = height;
+  frame_ = readFramebuffer(*gl, width, height);
+  stage_ = rec.stage_;
+  outcome_ = rec.outcome_;
+  recorder_ = rec.best_;
+  truncated_ = rec.best_->trace.truncated();
+  final_.clear();
   for (const auto& f : rec.best_->finals)
-    if (f.lanes >> s->lane_ & 1) s->final_ = f.values;
-  s->lane_ = target.kind == DebugTarget::Kind::Pixel ? (target.y & 1) * 2 + (target.x & 1) : target.vertex % vm::kLanes;
+    if (f.lanes >> lane_ & 1) final_ = f.values;
+  stateAt_ = ~size_t(0);
+  state_.clear();
+  stateIndex_.clear();
 
-  // Source units: what the device compiled for this stage, matched to the test's sections.
-  GLenum glStage = target.kind == DebugTarget::Kind::Pixel ? 0x8B30 : 0x8B31;  // GL_FRAGMENT_SHADER / GL_VERTEX_SHADER
-  for (const auto& sec : script.shaders)
-    if (!sec.passthrough)
-      s->sections_.push_back({sec.stage == 0x8B31, sec.firstLine + 1, sec.firstLine + countLines(sec.source)});
-  std::vector<const shader_test::ShaderSection*> sections;
-  for (const auto& sec : script.shaders)
-    if (sec.stage == glStage) sections.push_back(&sec);
-  if (s->stage_.fixedFunction || !s->stage_.shader) {
+  // Source units: what the device compiled for this stage, matched to the file's sections.
+  sections_.clear();
+  units_.clear();
+  for (const auto& sec : source_.sections)
+    if (!sec.passthrough) sections_.push_back({sec.vertex, sec.firstLine + 1, sec.firstLine + countLines(sec.source)});
+  std::vector<const SourceSection*> sections;
+  for (const auto& sec : source_.sections)
+    if (sec.vertex == !fragment()) sections.push_back(&sec);
+  if (stage_.fixedFunction || !stage_.shader) {
     Unit u;
-    u.display = std::string("fixed-function ") + s->stageName() + " shader";
-    u.lines = splitLines(s->stage_.generatedSource);
-    s->units_.push_back(u);
+    u.display = std::string("fixed-function ") + stageName() + " shader";
+    u.lines = splitLines(stage_.generatedSource);
+    units_.push_back(u);
   } else {
-    const auto& sources = s->stage_.shader->sources;
+    const auto& sources = stage_.shader->sources;
     for (size_t i = 0; i < sources.size(); ++i) {
       Unit u;
       u.opFile = sources[i].name;
-      const shader_test::ShaderSection* sec = i < sections.size() ? sections[i] : nullptr;
+      const SourceSection* sec = i < sections.size() ? sections[i] : nullptr;
       const std::string& t = sources[i].text;
       if (sec && !sec->passthrough && t.size() >= sec->source.size() &&
           t.compare(t.size() - sec->source.size(), sec->source.size(), sec->source) == 0) {
@@ -178,29 +220,37 @@ std::unique_ptr<Session> Session::open(const std::string& path, const DebugTarge
         u.display = sec && sec->passthrough ? "vertex shader passthrough" : sources[i].name;
         u.lines = splitLines(t);
       }
-      s->units_.push_back(u);
+      units_.push_back(u);
     }
   }
 
   // The steps the target lane takes part in, one per arrival at a line.
+  steps_.clear();
+  recIndex_.clear();
   const auto& recorded = rec.best_->trace.steps();
   for (size_t k = 0; k < recorded.size(); ++k) {
     const vm::TraceStep& st = recorded[k];
-    if (!(st.active >> s->lane_ & 1)) continue;
-    if (!s->steps_.empty()) {
-      const vm::TraceStep& last = *s->steps_.back();
+    if (!(st.active >> lane_ & 1)) continue;
+    if (!steps_.empty()) {
+      const vm::TraceStep& last = *steps_.back();
       if (last.location.line == st.location.line && last.location.file == st.location.file &&
           last.callStack == st.callStack)
         continue;
     }
-    s->steps_.push_back(&st);
-    s->recIndex_.push_back(k);
+    steps_.push_back(&st);
+    recIndex_.push_back(k);
   }
-  return s;
+  return true;
 }
 
 bool InvocationRecorder::onInstruction(const vm::DebugView& view) {
+  // A patch applies when the recording reaches its step: after the step's state is recorded (the
+  // session shows the new value through its own copy of the patch), before its line runs.
+  size_t before = trace.steps().size();
   bool go = trace.onInstruction(view);
+  if (trace.steps().size() != before)
+    for (const Patch& p : patches_)
+      if (p.step == trace.steps().size() - 1 && !view.write(p.id, p.lane, p.words)) patchFailed = true;
   uint32_t op = view.opcode();
   // OpReturn / OpReturnValue in main, OpKill, OpTerminateInvocation: the lanes end here.
   bool end = (op == 253 || op == 254) && view.callStack().size() <= 1;
@@ -253,7 +303,7 @@ std::vector<const vm::TraceStep::Value*> Session::values(size_t i) const {
     state_.clear();
     stateIndex_.clear();
   }
-  for (size_t k = from; k <= target; ++k)
+  for (size_t k = from; k <= target; ++k) {
     for (const vm::TraceStep::Value& v : recordedValues(rec[k])) {
       auto it = stateIndex_.find(v.id);
       if (it == stateIndex_.end()) {
@@ -263,6 +313,17 @@ std::vector<const vm::TraceStep::Value*> Session::values(size_t i) const {
         state_[it->second] = v;
       }
     }
+    // A patch was written after its step was recorded: the step shows the new value.
+    for (const Patch& patch : patches_) {
+      auto it = stateIndex_.find(patch.id);
+      if (patch.step != k || it == stateIndex_.end()) continue;
+      vm::TraceStep::Value& v = state_[it->second];
+      for (size_t c = 0; c < patch.words.size(); ++c) {
+        size_t at = v.stride ? c * v.stride + size_t(patch.lane) : c;
+        if (at < v.words.size()) v.words[at] = patch.words[c];
+      }
+    }
+  }
   stateAt_ = target;
   // In scope: the current function's parameters and locals, then module-scope values.
   const vm::Program& p = program();
@@ -313,7 +374,7 @@ UserLocation Session::location(size_t i) const {
 
 std::vector<std::pair<int, std::string>> Session::sourceLines(const std::string& file, int first, int last) const {
   const std::vector<std::string>* lines = nullptr;
-  if (file == path_) lines = &fileLines_;
+  if (file == path()) lines = &fileLines_;
   for (const Unit& u : units_)
     if (u.display == file && !u.lines.empty()) lines = &u.lines;
   std::vector<std::pair<int, std::string>> out;
@@ -322,6 +383,44 @@ std::vector<std::pair<int, std::string>> Session::sourceLines(const std::string&
   if (last > int(lines->size())) last = int(lines->size());
   for (int l = first; l <= last; ++l) out.emplace_back(l, (*lines)[size_t(l - 1)]);
   return out;
+}
+
+int Session::functionAt(size_t i) const {
+  if (i >= steps_.size() || steps_[i]->callStack.empty()) return program().entryFunction();
+  return steps_[i]->callStack.back();
+}
+
+bool Session::lineRuns(int line) const {
+  for (size_t i = 0; i < steps_.size(); ++i)
+    if (location(i).line == line) return true;
+  return false;
+}
+
+int Session::frameCount() const {
+  if (!started_ || finished_ || steps_.empty()) return 0;
+  return depth(pos_);
+}
+
+size_t Session::frameStep(int frame) const {
+  // The frame at depth d is where the latest step at that depth was (for a caller: the call).
+  size_t p = pos_;
+  int d = depth(p) - frame;
+  size_t j = p;
+  while (j > 0 && depth(j) != d) --j;
+  return j;
+}
+
+bool Session::selectFrame(int frame) {
+  if (frame < 0 || frame >= frameCount()) return false;
+  frame_sel_ = frame;
+  return true;
+}
+
+size_t Session::here() const {
+  // Once the invocation has finished, values are those it ended with.
+  if (finished_ && hasFinalState()) return steps_.size();
+  if (!started_ || finished_) return pos_;
+  return frameStep(frame_sel_);
 }
 
 std::string Session::functionName(int fn) const {

@@ -1,12 +1,15 @@
-// A debugging session over one invocation of one draw of a shader_test: the test runs on vgpu's
-// device with the target invocation recorded (vm::TraceRecorder), and every debugger motion
-// (step, next, finish, continue, the reverse ones, watch) is navigation over the recorded steps.
+// A debugging session over one invocation of one draw: the draws run on vgpu's device with the
+// target invocation recorded (vm::TraceRecorder), and every debugger motion (step, next, finish,
+// continue, the reverse ones, watch) is navigation over the recorded steps. Expressions are GLSL,
+// compiled by the frontend and run on the VM (expression.cpp).
 #pragma once
 
+#include <functional>
+#include <map>
 #include <memory>
-#include <unordered_map>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "vgpu/device.h"
@@ -27,10 +30,21 @@ struct UserLocation {
   std::string text;  // that source line ("" when unknown)
 };
 
+// A change `set var` makes: before recorder step `step` (the first step of the line the session
+// stands on), lane `lane`'s value `id` becomes `words`.
+struct Patch {
+  size_t step = 0;
+  uint32_t id = 0;
+  int lane = 0;
+  std::vector<uint32_t> words;  // flattened scalars of the value
+};
+
 // Records the invocation's lines (vm::TraceRecorder) and, since a trace step holds the state
-// before its line, the state when main returns or discards: what the last line did.
+// before its line, the state when main returns or discards: what the last line did. Applies the
+// session's patches as the recording reaches them.
 class InvocationRecorder : public vm::DebugHook {
  public:
+  explicit InvocationRecorder(std::vector<Patch> patches = {}) : patches_(std::move(patches)) {}
   bool onInstruction(const vm::DebugView& view) override;
   vm::TraceRecorder trace;
   struct Final {
@@ -38,6 +52,61 @@ class InvocationRecorder : public vm::DebugHook {
     std::vector<vm::TraceStep::Value> values;
   };
   std::vector<Final> finals;  // in execution order
+  bool patchFailed = false;
+
+ private:
+  std::vector<Patch> patches_;
+};
+
+// A source section of what the session replays (a shader_test's [vertex shader] ...).
+struct SourceSection {
+  bool vertex = false;
+  bool passthrough = false;  // [vertex shader passthrough]: generated, no lines in the file
+  int firstLine = 0;         // file line of the section header (its source starts on the next line)
+  std::string source;        // the section's text
+};
+
+// What a session debugs: a file to list and set breakpoints in, and a replay that runs its draws
+// on a device (with the debug observer attached). A shader_test is one; a recorded trace of GL
+// calls can be another.
+struct DrawSource {
+  std::string path;                     // what listings and breakpoints name
+  std::string text;                     // that file's text ("" when it has none)
+  std::vector<SourceSection> sections;  // its shader sources
+  // Runs the draws; returns false with *error when they cannot run. Sets *width, *height to the
+  // window's size and *log to what the run printed.
+  std::function<bool(GLApi& device, int* width, int* height, std::string* log, std::string* error)> replay;
+};
+
+// Why a motion stopped.
+struct Stop {
+  enum class Reason {
+    Step,        // the motion's own end (a step, next or finish completed)
+    Entry,       // `start`: before the first line
+    Breakpoint,  // a line breakpoint (id)
+    Function,    // a function breakpoint (id)
+    Watch,       // a watchpoint's value changed (id, oldValue, newValue)
+    History,     // a reverse motion reached the first step: no more history
+    End,         // the invocation ran past its last line
+  };
+  Reason reason = Reason::Step;
+  int id = 0;
+  std::string oldValue, newValue;
+  bool breakpoint() const { return reason == Reason::Breakpoint || reason == Reason::Function; }
+};
+
+// A logpoint's message: text with GLSL expressions in it.
+struct LogMessage {
+  struct Piece {
+    bool expression = false;
+    std::string text;  // literal text, or the expression
+  };
+  std::vector<Piece> pieces;
+  std::string spec;  // as written
+  // DAP's "x is {x}" form.
+  static LogMessage braces(const std::string& text);
+  // gdb's dprintf form: "FORMAT",EXPR,... (every % conversion prints the next value in GLSL notation).
+  static std::optional<LogMessage> printf(const std::string& text, std::string* error);
 };
 
 struct Breakpoint {
@@ -46,8 +115,14 @@ struct Breakpoint {
   bool otherStage = false;  // names the stage this session does not debug (never hits)
   int line = 0;
   std::string function;
-  std::string spec;  // as the user wrote it
-  bool reached = true;  // the recorded invocation runs code there
+  std::string spec;         // as the user wrote it
+  bool reached = true;      // the recorded invocation runs code there
+  std::string condition;    // a GLSL bool expression ("": always)
+  int ignore = 0;           // crossings still to pass (gdb's ignore count)
+  std::string hitCondition; // DAP's: "N" (the Nth hit), ">= N", "> N", "== N", "% N"
+  int hits = 0;             // crossings where the condition held
+  bool temporary = false;   // tbreak: deleted when it stops
+  std::optional<LogMessage> log;  // dprintf / logpoint: prints and does not stop
 };
 
 struct Watch {
@@ -55,23 +130,26 @@ struct Watch {
   std::string expr;
 };
 
-// The result of evaluating an expression at a step.
+// A value computed for one lane: flattened 32-bit scalars of a type of `program`.
 struct Evaluated {
-  std::string error;     // non-empty: the expression does not evaluate
-  uint32_t type = ~0u;   // vm::Program type index of the value (for a swizzle: its component type)
-  int swizzle = 0;       // > 0: a vector of this many components of `type`
-  std::vector<uint32_t> scalars;  // flattened scalar indices into the source value
-  std::vector<uint32_t> words;  // a copy of the whole source value
-  uint32_t stride = 0;
+  std::string error;                         // non-empty: the expression does not evaluate
+  std::shared_ptr<const vm::Program> program;  // whose types() `type` indexes
+  uint32_t type = ~0u;
+  std::vector<uint32_t> words;
   bool ok() const { return error.empty(); }
-  uint32_t word(size_t i, int lane) const { return stride ? words[scalars[i] * stride + uint32_t(lane)] : words[scalars[i]]; }
+  uint32_t word(size_t i) const { return words[i]; }
 };
+
+class ExpressionCache;
 
 class Session {
  public:
-  // Runs the test with the target recorded. On failure returns null with a message in *error.
+  // Runs the draws with the target recorded. On failure returns null with a message in *error.
+  static std::unique_ptr<Session> open(DrawSource source, const DebugTarget& target, int draw, std::string* error);
+  // A shader_test file.
   static std::unique_ptr<Session> open(const std::string& path, const DebugTarget& target, int draw,
                                        std::string* error);
+  ~Session();
 
   // --- what was debugged ---
   const DebugTarget& target() const { return target_; }
@@ -82,9 +160,15 @@ class Session {
   int lane() const { return lane_; }
   const vm::Program& program() const { return *stage_.program; }
   const DebugStage& stage() const { return stage_; }
-  const std::string& path() const { return path_; }
+  const std::string& path() const { return source_.path; }
   std::string summary() const;  // one line: which draw, invocation and what it wrote
   bool truncated() const { return truncated_; }
+  // The quad's lanes (fragment sessions): lane l of the quad is a helper (not covered).
+  bool helperLane(int lane) const { return fragment() && !(outcome_.quadCovered >> (lane & 3) & 1); }
+  // The framebuffer after the replay (RGBA8, top row first) and its size.
+  const std::vector<uint8_t>& frame() const { return frame_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
 
   // --- position ---
   size_t stepCount() const { return steps_.size(); }
@@ -94,63 +178,94 @@ class Session {
   const vm::TraceStep& step(size_t i) const { return *steps_[i]; }
   UserLocation location(size_t i) const;
   int depth(size_t i) const { return int(steps_[i]->callStack.size()); }
+  int functionAt(size_t i) const;  // function index of step i's innermost frame
   std::string functionName(int fn) const;
   bool hasFunction(const std::string& name) const;
+  // Where the step at `line` first runs (for a breakpoint's verification), -1 when never.
+  bool lineRuns(int line) const;
 
-  // --- motion; each returns why it stopped ("breakpoint 1", "watch 2", "end") ---
-  void restart() { pos_ = 0; started_ = true; finished_ = false; }
-  std::string stepInto(int count = 1);
-  std::string stepOver(int count = 1);
-  std::string stepOut();
-  std::string reverseStep(int count = 1);
-  std::string reverseNext(int count = 1);
-  std::string continueForward();
-  std::string continueBackward();
-  // Old and new values of the watch that stopped the last motion.
-  const std::string& watchOld() const { return watchOld_; }
-  const std::string& watchNew() const { return watchNew_; }
+  // --- frames of the current stop (0 = innermost) ---
+  int frameCount() const;
+  size_t frameStep(int frame) const;  // the step the frame stands at (a caller: its call)
+  int selectedFrame() const { return frame_sel_; }
+  bool selectFrame(int frame);  // false when out of range
+  // The step whose values print shows: the selected frame's, or the end state once finished.
+  size_t here() const;
+
+  // --- motion; each returns why it stopped ---
+  Stop run();    // from the start to the first breakpoint (which may be on the first line)
+  Stop start();  // to the first line, stopping there
+  Stop stepInto(int count = 1);
+  Stop stepOver(int count = 1);
+  Stop stepOut();
+  Stop reverseStep(int count = 1);
+  Stop reverseNext(int count = 1);
+  Stop continueForward();
+  Stop continueBackward();
+  // Logpoints that fire during a motion print through this.
+  std::function<void(const std::string&)> onLog;
 
   // --- breakpoints and watches ---
-  // Parses LINE, STAGE:LINE or FUNCTION; returns the new breakpoint or an error.
+  // Parses LINE, STAGE:LINE, FILE:LINE or FUNCTION; returns the new breakpoint or an error.
   std::optional<Breakpoint> addBreakpoint(const std::string& spec, std::string* error);
+  Breakpoint* breakpoint(int id);
   bool deleteBreakpoint(int id);
   void clearBreakpoints() { breakpoints_.clear(); }
   const std::vector<Breakpoint>& breakpoints() const { return breakpoints_; }
+  // Checks a condition (a GLSL bool expression) where the session stands; "" when it compiles.
+  std::string checkCondition(const std::string& expr) const;
   std::optional<Watch> addWatch(const std::string& expr, std::string* error);
   bool deleteWatch(int id);
   const std::vector<Watch>& watches() const { return watches_; }
 
   // --- values ---
-  Evaluated evaluate(const std::string& expr, size_t step) const;
-  std::string format(const Evaluated& v, int lane) const;
+  // A GLSL expression over what is in scope at `step`, for one lane of the quad / batch.
+  Evaluated evaluate(const std::string& expr, size_t step, int lane) const;
+  Evaluated evaluate(const std::string& expr, size_t step) const { return evaluate(expr, step, lane_); }
+  std::string format(const Evaluated& v) const;
+  std::string typeName(const Evaluated& v) const;
   // The named values of a step: the current function's parameters, its locals, and globals by storage.
   enum class Scope { Args, Locals, Uniforms, Inputs, Outputs, Globals };
   std::vector<const vm::TraceStep::Value*> scope(size_t step, Scope scope) const;
   std::string formatValue(const vm::TraceStep::Value& v, int lane) const;
+  std::string typeName(uint32_t type) const;
   // Every named value in scope at step i (parameters, locals, then globals), valid until the next
   // call; i == stepCount() is the state at the end, when hasFinalState().
   bool hasFinalState() const { return !final_.empty(); }
   std::vector<const vm::TraceStep::Value*> values(size_t i) const;
   void setPrecision(int digits) { precision_ = digits; }
+  // `set var NAME = EXPR`: the named value in the selected frame becomes EXPR (converted to its
+  // type) for the debugged lane from the current line on; the draws are replayed with it, and the
+  // session stays at the same step with the new trace. Returns "" or an error.
+  std::string setVariable(const std::string& name, const std::string& expr);
+  const std::vector<Patch>& patches() const { return patches_; }
 
   // --- sources ---
-  // Source lines around `line` of the file that step `i` is in; [first, last] clamped.
+  // Source lines of `file` in [first, last] clamped.
   std::vector<std::pair<int, std::string>> sourceLines(const std::string& file, int first, int last) const;
 
  private:
-  Session() = default;
-  bool lineHit(size_t i) const;  // a breakpoint stops at step i
-  bool watchHit(size_t i);       // a watch changes between step i-1 and i
-  std::string stopReason(size_t i);
+  Session();
+  bool load(std::string* error);  // (re)runs the replay and records the target
+  bool lineMatches(size_t i, const Breakpoint& b) const;
+  // The first breakpoint that stops at step i (conditions, counts and logpoints applied).
+  const Breakpoint* breakpointAt(size_t i, bool count);
+  bool watchHit(size_t i, Stop* stop);
+  std::optional<Stop> stopAt(size_t i);
   template <class Pred>
-  std::string forward(Pred stop, bool honourBreakpoints);
+  Stop forward(Pred stop, bool honourBreakpoints);
+  Stop stopped(Stop s);  // selects frame 0, removes a temporary breakpoint that stopped
   int mapLine(const std::string& opFile, int opLine, std::string* file) const;
+  std::string logText(const LogMessage& m, size_t step) const;
 
-  std::string path_;
-  std::vector<std::string> fileLines_;  // the shader_test's lines
+  DrawSource source_;
+  std::vector<std::string> fileLines_;  // the source file's lines
   DebugTarget target_;
+  int wantDraw_ = 0;
   DebugStage stage_;
   DebugOutcome outcome_;
+  std::vector<uint8_t> frame_;
+  int width_ = 0, height_ = 0;
   std::shared_ptr<InvocationRecorder> recorder_;
   std::vector<vm::TraceStep::Value> final_;  // the target lane's state at the end (empty: unknown)
   std::vector<const vm::TraceStep*> steps_;  // recorder steps where the target lane is active
@@ -158,11 +273,13 @@ class Session {
   int lane_ = 0;
   size_t pos_ = 0;
   bool started_ = false, finished_ = false;
+  int frame_sel_ = 0;
   std::vector<Breakpoint> breakpoints_;
   std::vector<Watch> watches_;
-  int nextBreakpoint_ = 1, nextWatch_ = 1, lastWatch_ = 0;
-  std::string watchOld_, watchNew_;
+  int nextBreakpoint_ = 1;
   int precision_ = 6;
+  std::vector<Patch> patches_;
+  std::unique_ptr<ExpressionCache> expressions_;
   // OpLine file name -> (display file, line offset into it); built at open.
   struct Unit {
     std::string opFile, display;

@@ -27,8 +27,6 @@ std::string readFile(const std::string& path) {
   return ss.str();
 }
 
-bool vgpuAvailable() { return createContext() != nullptr; }
-
 // Runs a .cmds file: its first line "# vgpu debug FILE ARGS..." gives the session's arguments.
 std::string runScript(const std::string& name) {
   std::string cmds = readFile(kDir + name + ".cmds");
@@ -76,18 +74,16 @@ void expectGolden(const std::string& name) {
 class DebuggerGolden : public testing::TestWithParam<const char*> {};
 
 TEST_P(DebuggerGolden, MatchesTranscript) {
-  if (!vgpuAvailable()) GTEST_SKIP() << "vgpu's device is not in this build";
   expectGolden(GetParam());
 }
 
 INSTANTIATE_TEST_SUITE_P(Sessions, DebuggerGolden,
                          testing::Values("break_step_print", "watch_reverse_finish", "quad_info_list", "discard",
-                                         "vertex", "trace", "json", "errors", "pixel_outside", "no_such_draw", "not_covered", "passthrough", "fixed_function"));
+                                         "vertex", "trace", "json", "errors", "expressions", "breakpoints", "pixel_outside", "no_such_draw", "not_covered", "passthrough", "fixed_function"));
 
 // --- the written value equals what an undebugged run leaves in the framebuffer ---
 
 TEST(Debugger, WrittenValueMatchesReadPixels) {
-  if (!vgpuAvailable()) GTEST_SKIP();
   for (std::string test : {"lighting.shader_test", "discard.shader_test"}) {
     std::unique_ptr<GLApi> gl = createContext();
     std::ostringstream log;
@@ -109,7 +105,7 @@ TEST(Debugger, WrittenValueMatchesReadPixels) {
         ASSERT_TRUE(v.ok()) << v.error;
         for (int c = 0; c < 4; ++c) {
           float f;
-          uint32_t w = v.word(size_t(c), s->lane());
+          uint32_t w = v.word(size_t(c));
           std::memcpy(&f, &w, 4);
           EXPECT_NEAR(std::clamp(f, 0.f, 1.f), px[c], 0.5 / 255 + 1e-6) << test << " (" << x << "," << y << ")";
         }
@@ -138,7 +134,6 @@ std::vector<Json> parseFrames(const std::string& stream) {
 }
 
 TEST(Debugger, DapSession) {
-  if (!vgpuAvailable()) GTEST_SKIP();
   std::string program = kDir + "lighting.shader_test";
   const char* requests[] = {
       R"({"seq":1,"type":"request","command":"initialize","arguments":{"adapterID":"vgpu"}})",

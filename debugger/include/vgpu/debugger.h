@@ -1,8 +1,15 @@
 // vgpu debugger: `vgpu debug` and `vgpu dap`: one invocation of one draw of a shader_test,
 // recorded on vgpu's device and navigated with gdb's commands or the Debug Adapter Protocol.
 //
-// Errors: a session that cannot start returns 1 with the reason printed; a bad command prints
-// an error (as text, a JSON event or a DAP error response) and the session goes on.
+// Errors (one convention for the whole debugger): nothing throws across a function of this layer.
+// - Opening a session returns null with the message in *error ("FILE: error: ...").
+// - Operations that can fail on user input (a breakpoint spec, an expression, set var) return an
+//   empty optional / an Evaluated or string holding the message; every message starts "error: ".
+// - Motions cannot fail: they return a typed Stop (step, entry, breakpoint, function breakpoint,
+//   watch, history, end).
+// - The console prints each message (text, or a JSON "error" event) and goes on; the debug adapter
+//   answers the request with success false and the message, and goes on.
+// - The programs below return 1 when the session cannot start or the input breaks, else 0.
 #pragma once
 
 #include <iosfwd>
