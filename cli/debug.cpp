@@ -1,4 +1,4 @@
-// vgpu debug FILE.shader_test (--pixel X,Y | --vertex N) [--draw K] [--script FILE] [--json] [--trace]
+// vgpu debug FILE.shader_test (--pixel X,Y | --vertex N) [--draw K] [--script FILE] [--json] [--trace] [--png OUT]
 #include <unistd.h>
 
 #include <cstdio>
@@ -28,11 +28,12 @@ bool parseInt(const std::string& s, int* out) {
 
 int debug(int argc, char** argv) {
   const char* usage =
-      "usage: vgpu debug FILE.shader_test (--pixel X,Y | --vertex N) [--draw K] [--script FILE] [--json] [--trace]\n"
+      "usage: vgpu debug FILE.shader_test (--pixel X,Y | --vertex N) [--draw K] [--script FILE] [--json] [--trace] [--png OUT]\n"
       "  Runs the test up to draw K (default: the last draw that covers the pixel / draws the vertex) and\n"
       "  debugs that fragment (pixel in GL window coordinates, origin bottom-left) or vertex with gdb's\n"
       "  commands (type 'help'). Commands come from the terminal, --script FILE or standard input.\n"
-      "  --json prints one JSON object per event; --trace prints every executed line and what it changed.\n";
+      "  --json prints one JSON object per event; --trace prints every executed line and what it changed.\n"
+      "  --png OUT writes the rendered frame with the pixel's 2x2 quad outlined.\n";
   DebugOptions options;
   std::string script;
   bool haveTarget = false;
@@ -61,6 +62,7 @@ int debug(int argc, char** argv) {
       if (args.failed()) break;
       if (!parseInt(v, &options.draw) || options.draw < 1)
         args.fail("--draw expects a draw number (1 is the first draw), got '" + v + "'");
+    } else if (args.value("--png", &options.png)) {
     } else if (args.value("--script", &script)) {
     } else if (args.is("--json")) {
       options.json = true;

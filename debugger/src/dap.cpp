@@ -564,8 +564,8 @@ void Server::setVariable(const Json& req) {
   session_->selectFrame(ref.frame);
   std::string err = session_->setVariable(name, a["value"].asString());
   if (!err.empty()) throw RequestError{err};
+  // The references of this stop stay valid: they name steps, which the new trace keeps.
   Evaluated v = session_->evaluate(name, session_->here());
-  refs_.clear();
   respond(req, Json::object().set("value", session_->format(v)).set("type", session_->typeName(v)).set("variablesReference", 0));
   output("vgpu: " + name + " = " + session_->format(v) + "; recomputed from here: " + session_->summary());
 }

@@ -6,8 +6,41 @@
 #include "console.h"
 #include "line_editor.h"
 #include "vgpu/debugger.h"
+#include "vgpu/png.h"
+
+#include <algorithm>
+#include <cstdlib>
 
 namespace vgpu {
+
+namespace {
+
+// The frame as the replay left it, with a ring around the debugged pixel's 2x2 quad (yellow,
+// cyan where it touches the debugged pixel) drawn just outside it, so no shaded pixel is hidden.
+bool writeMarkedFrame(const debugger::Session& s, const std::string& path, std::string* error) {
+  int w = s.width(), h = s.height();
+  std::vector<uint8_t> rgba = s.renderFrame(error);
+  if (rgba.size() != size_t(w) * size_t(h) * 4) {
+    if (error->empty()) *error = "error: the frame could not be read back";
+    return false;
+  }
+  if (s.fragment()) {
+    int qx = s.target().x & ~1, qy = s.target().y & ~1;
+    for (int y = qy - 1; y <= qy + 2; ++y)
+      for (int x = qx - 1; x <= qx + 2; ++x) {
+        bool ring = x == qx - 1 || x == qx + 2 || y == qy - 1 || y == qy + 2;
+        if (!ring || x < 0 || y < 0 || x >= w || y >= h) continue;
+        bool touches = (x == s.target().x && std::abs(y - s.target().y) == 1) ||
+                       (y == s.target().y && std::abs(x - s.target().x) == 1);
+        uint8_t* p = &rgba[(size_t(h - 1 - y) * size_t(w) + size_t(x)) * 4];  // GL rows go up
+        const uint8_t colour[4] = {uint8_t(touches ? 0 : 255), 255, uint8_t(touches ? 255 : 0), 255};
+        std::copy(colour, colour + 4, p);
+      }
+  }
+  return writePng(path, w, h, rgba.data(), error);
+}
+
+}  // namespace
 
 int debugShaderTest(const DebugOptions& options, std::istream& in, std::ostream& out, bool interactive) {
   std::string error;
@@ -16,6 +49,13 @@ int debugShaderTest(const DebugOptions& options, std::istream& in, std::ostream&
     if (options.json) out << Json::object().set("event", "error").set("message", error).dump() << "\n";
     else out << error << "\n";
     return 1;
+  }
+  if (!options.png.empty()) {
+    std::string pngError;
+    if (!writeMarkedFrame(*session, options.png, &pngError)) {
+      out << pngError << "\n";
+      return 1;
+    }
   }
   debugger::Console console(*session, out, options.json);
   console.banner();

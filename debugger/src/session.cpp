@@ -180,7 +180,6 @@ bool Session::load(std::string* error) {
 
   width_ = width;
   height_ = height;
-  frame_ = readFramebuffer(*gl, width, height);
   stage_ = rec.stage_;
   outcome_ = rec.outcome_;
   recorder_ = rec.best_;
@@ -383,6 +382,14 @@ std::vector<std::pair<int, std::string>> Session::sourceLines(const std::string&
   if (last > int(lines->size())) last = int(lines->size());
   for (int l = first; l <= last; ++l) out.emplace_back(l, (*lines)[size_t(l - 1)]);
   return out;
+}
+
+std::vector<uint8_t> Session::renderFrame(std::string* error) const {
+  std::unique_ptr<GLApi> gl = createContext();
+  std::string log;
+  int width = 0, height = 0;
+  if (!gl || !source_.replay(*gl, &width, &height, &log, error)) return {};
+  return readFramebuffer(*gl, width, height);
 }
 
 int Session::functionAt(size_t i) const {

@@ -165,8 +165,9 @@ class Session {
   bool truncated() const { return truncated_; }
   // The quad's lanes (fragment sessions): lane l of the quad is a helper (not covered).
   bool helperLane(int lane) const { return fragment() && !(outcome_.quadCovered >> (lane & 3) & 1); }
-  // The framebuffer after the replay (RGBA8, top row first) and its size.
-  const std::vector<uint8_t>& frame() const { return frame_; }
+  // The frame the draws render (replayed without the debugger: a debugged draw shades only the
+  // pixel's quad), RGBA8, top row first; empty with *error when it cannot be rendered.
+  std::vector<uint8_t> renderFrame(std::string* error) const;
   int width() const { return width_; }
   int height() const { return height_; }
 
@@ -264,7 +265,6 @@ class Session {
   int wantDraw_ = 0;
   DebugStage stage_;
   DebugOutcome outcome_;
-  std::vector<uint8_t> frame_;
   int width_ = 0, height_ = 0;
   std::shared_ptr<InvocationRecorder> recorder_;
   std::vector<vm::TraceStep::Value> final_;  // the target lane's state at the end (empty: unknown)

@@ -2,6 +2,7 @@
 // with *.expected next to them; VGPU_UPDATE_GOLDEN=1 rewrites them), a whole DAP session, the
 // written value against an undebugged run, and bad input.
 #include <gtest/gtest.h>
+#include <png.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -112,6 +113,55 @@ TEST(Debugger, WrittenValueMatchesReadPixels) {
       }
     }
   }
+}
+
+// --- --png: the frame with the debugged quad outlined ---
+
+std::vector<uint8_t> readPng(const std::string& path, int* w, int* h) {
+  png_image img{};
+  img.version = PNG_IMAGE_VERSION;
+  std::vector<uint8_t> px;
+  if (!png_image_begin_read_from_file(&img, path.c_str())) return px;
+  img.format = PNG_FORMAT_RGBA;
+  px.resize(PNG_IMAGE_SIZE(img));
+  if (!png_image_finish_read(&img, nullptr, px.data(), 0, nullptr)) px.clear();
+  *w = int(img.width);
+  *h = int(img.height);
+  return px;
+}
+
+TEST(Debugger, PngMarksThePixelsQuad) {
+  DebugOptions o;
+  o.path = kDir + "expressions.shader_test";
+  o.target.x = 124;
+  o.target.y = 124;
+  o.png = testing::TempDir() + "debug_frame.png";
+  std::istringstream in("");
+  std::ostringstream out;
+  ASSERT_EQ(debugShaderTest(o, in, out, false), 0) << out.str();
+  int w = 0, h = 0;
+  std::vector<uint8_t> px = readPng(o.png, &w, &h);
+  ASSERT_EQ(w, 250);
+  ASSERT_EQ(h, 250);
+  auto at = [&](int x, int y) {  // GL window coordinates: rows of the file go down
+    const uint8_t* p = &px[(size_t(h - 1 - y) * size_t(w) + size_t(x)) * 4];
+    return std::vector<int>{p[0], p[1], p[2], p[3]};
+  };
+  // The ring around the quad (124..125, 124..125): yellow, cyan beside the debugged pixel.
+  EXPECT_EQ(at(123, 126), (std::vector<int>{255, 255, 0, 255}));
+  EXPECT_EQ(at(126, 123), (std::vector<int>{255, 255, 0, 255}));
+  EXPECT_EQ(at(123, 124), (std::vector<int>{0, 255, 255, 255}));
+  EXPECT_EQ(at(124, 123), (std::vector<int>{0, 255, 255, 255}));
+  // The debugged pixel keeps its colour: color.rgb * k, alpha sum / 6 (k = 0.797587 by hand:
+  // dot(normalize(-0.004, -0.004, 1), (0, 0.6, 0.8))), as RGBA8.
+  EXPECT_EQ(at(124, 124), (std::vector<int>{203, 102, 51, 203}));
+  // Outside the ring, the frame as drawn: the triangle's lower-left half is lit, the rest clear.
+  EXPECT_EQ(at(10, 10)[3] > 0, true);
+  EXPECT_EQ(at(240, 240), (std::vector<int>{0, 0, 0, 0}));
+  o.png = "/nonexistent-dir/frame.png";
+  std::ostringstream out2;
+  EXPECT_EQ(debugShaderTest(o, in, out2, false), 1);
+  EXPECT_NE(out2.str().find("frame.png"), std::string::npos) << out2.str();
 }
 
 // --- a whole DAP session ---

@@ -25,6 +25,7 @@ struct DebugOptions {
   int draw = 0;        // 1-based draw; 0: the last draw that covers the pixel / draws the vertex
   bool json = false;   // one JSON object per event instead of gdb-like text
   bool trace = false;  // print every executed line with the variables it changed, then exit
+  std::string png;     // non-empty: write the frame there, the pixel's quad outlined (pixel sessions)
 };
 // Runs a session: commands from `in` (with line editing on the terminal when interactive), output
 // to `out`. Returns 1 when the session cannot start (bad file, pixel outside the window, no draw
