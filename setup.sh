@@ -15,6 +15,9 @@ packages=(
   libsnappy-dev apitrace xvfb xauth mesa-utils xscreensaver-gl libosmesa6
   clang libclang-rt-14-dev
 )
+# The VS Code extension's tests and packaging (editors/vscode) run on Node.js and npm; a machine
+# that has them from elsewhere keeps its own.
+if ! command -v npm >/dev/null 2>&1; then packages+=(nodejs npm); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

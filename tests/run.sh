@@ -2,9 +2,10 @@
 # The whole test suite: set-up, build (normal and sanitized, warnings as errors), a Release build
 # of the vgpu executable as a user makes it (no -Werror) with a smoke test, unit tests, the unit tests again
 # under AddressSanitizer/UndefinedBehaviorSanitizer, every libFuzzer target for 60 s on its
-# corpus, then the piglit conformance corpus against the committed expectations; tests/long.sh
-# adds the piglit corpus under the sanitizers. A missing dependency (piglit, Mesa's device, the
-# corpus list in ../shared) is an error here, not a skipped test.
+# corpus, the VS Code extension's debug adapter tests and its package, then the piglit
+# conformance corpus against the committed expectations; tests/long.sh adds the piglit corpus
+# under the sanitizers. A missing dependency (piglit, Mesa's device, Node.js, the corpus list in
+# ../shared) is an error here, not a skipped test.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export VGPU_REQUIRE_DEPENDENCIES=1
@@ -35,5 +36,8 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:ha
   ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE "slow|mesa" -E "/mesa( |$)"
 echo "== fuzzing (tests/fuzz, 60 s a target)"
 tests/fuzz/run.sh --seconds 60
+echo "== VS Code extension: vgpu dap under @vscode/debugadapter-testsupport, and the .vsix"
+(cd editors/vscode && npm ci --no-audit --no-fund --loglevel=error && VGPU="$PWD/../../build/vgpu" npm test &&
+  npm run package --silent)
 echo "== conformance (piglit GLSL 1.10/1.20 corpus)"
 build/vgpu conformance -j"$jobs" --root "$piglit" --expectations conformance/expectations.tsv --json build/conformance.json
