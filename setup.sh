@@ -11,6 +11,7 @@ packages=(
   glslang-dev glslang-tools spirv-tools spirv-headers
   libglm-dev libgtest-dev libgmock-dev libbenchmark-dev libpng-dev
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
+  libedit-dev nlohmann-json3-dev
   piglit
   libsnappy-dev apitrace xvfb xauth mesa-utils xscreensaver-gl libosmesa6
   clang libclang-rt-14-dev

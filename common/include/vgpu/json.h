@@ -1,5 +1,5 @@
-// A small JSON value with a parser and a writer, for the debugger's --json events and the Debug
-// Adapter Protocol (no JSON package is assumed to be installed).
+// A small JSON value for the debugger's --json events and the Debug Adapter Protocol, built with
+// chained set()/push() calls; nlohmann-json reads and writes it (json.cpp converts).
 #pragma once
 
 #include <map>
@@ -48,7 +48,7 @@ class Json {
 
   std::string dump() const;  // compact, members in insertion order
 
-  // Parses one JSON text; on failure returns false with "offset N: expected ..." in *error.
+  // Parses one JSON text; on failure returns false with "offset N: what is wrong" in *error.
   static bool parse(const std::string& text, Json* out, std::string* error);
 
  private:
@@ -58,9 +58,9 @@ class Json {
   std::string string_;
   std::vector<Json> items_;
   std::vector<std::pair<std::string, Json>> members_;
-  friend class JsonParser;
 };
 
+// A string as a JSON string literal, quotes included.
 std::string jsonQuote(const std::string& s);
 
 }  // namespace vgpu
