@@ -64,6 +64,20 @@ int debugShaderTest(const DebugOptions& options, std::istream& in, std::ostream&
     return 0;
   }
   debugger::LineEditor editor;
+  if (interactive) {
+    std::vector<std::string> commands, words = {"locals", "args", "uniforms", "varyings", "inputs", "outputs",
+                                                "globals", "frame", "breakpoints", "display", "program", "var",
+                                                "precision"};
+    for (const auto& c : debugger::Console::commands()) {
+      commands.push_back(c.name);
+      for (const char* a : c.aliases) commands.push_back(a);
+    }
+    for (size_t i = 0; i <= session->stepCount(); ++i)
+      for (const auto* v : session->values(i))
+        if (!debugger::compilerTemporary(v->name) && std::find(words.begin(), words.end(), v->name) == words.end())
+          words.push_back(v->name);
+    editor.setCompletions(commands, words);
+  }
   std::string line, last;
   for (;;) {
     out.flush();

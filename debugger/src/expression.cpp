@@ -72,6 +72,8 @@ std::string glslType(const glslang::TType& t, std::string* error) {
   return out;
 }
 
+// Only the limits that size built-in arrays (gl_LightSource[], gl_TexCoord[] ...) change the
+// type of an expression; they are the frontend's.
 TBuiltInResource resources() {
   TBuiltInResource r = *GetDefaultResources();
   const frontend::Limits& l = frontend::limits();
@@ -79,9 +81,7 @@ TBuiltInResource resources() {
   r.maxClipPlanes = l.maxClipPlanes;
   r.maxTextureUnits = l.maxTextureUnits;
   r.maxTextureCoords = l.maxTextureCoords;
-  r.maxVertexAttribs = l.maxVertexAttribs;
   r.maxDrawBuffers = l.maxDrawBuffers;
-  r.maxClipDistances = l.maxClipPlanes;
   return r;
 }
 

@@ -1,6 +1,6 @@
-// A minimal line editor for the interactive debugger (raw termios): left/right, home/end,
-// backspace/delete, up/down through the history, Ctrl-C clears, Ctrl-D on an empty line ends.
-// Used only when standard input is a terminal; scripts and pipes read plain lines.
+// The interactive debugger's line editor: libedit (its readline interface), so the keys people
+// know work: emacs editing, up/down and Ctrl-R through the history, Tab completion. Used only
+// when standard input is a terminal; scripts and pipes read plain lines.
 #pragma once
 
 #include <string>
@@ -10,12 +10,12 @@ namespace vgpu::debugger {
 
 class LineEditor {
  public:
-  // False at end of input.
+  LineEditor();
+  ~LineEditor();
+  // False at end of input (Ctrl-D on an empty line).
   bool read(const std::string& prompt, std::string* line);
-  const std::vector<std::string>& history() const { return history_; }
-
- private:
-  std::vector<std::string> history_;
+  // What Tab completes: the first word from `commands`, later words from `words` (names in scope).
+  void setCompletions(std::vector<std::string> commands, std::vector<std::string> words);
 };
 
 }  // namespace vgpu::debugger
