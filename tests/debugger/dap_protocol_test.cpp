@@ -240,7 +240,7 @@ TEST(DapProtocol, FunctionBreakpointsStopInTheFunction) {
   EXPECT_TRUE(bps[0]["verified"].asBool());
   EXPECT_FALSE(bps[1]["verified"].asBool());
   EXPECT_NE(bps[1]["message"].asString().find("nosuch"), std::string::npos);
-  EXPECT_EQ(d.stopReason(config), "breakpoint");
+  EXPECT_EQ(d.stopReason(config), "function breakpoint");  // DAP's reason for a function breakpoint
   EXPECT_EQ(top(d.body(st)), "diffuse:32");
   // diffuse's n is normalize(normal): its z is k itself.
   ASSERT_TRUE(d.response(evalD)["success"].asBool()) << d.response(evalD).dump();
