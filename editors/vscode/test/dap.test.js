@@ -66,6 +66,21 @@ describe('capabilities', () => {
   });
 });
 
+describe('session', () => {
+  test('setExceptionBreakpoints, pause; unknown requests are errors', async () => {
+    await dc.initializeRequest({ adapterID: 'vgpu' });
+    await assert.rejects(dc.stackTraceRequest({ threadId: 1 }), /needs a successful launch/);
+    await dc.launchRequest({ program, pixel: [124, 124], stopOnEntry: true });
+    const ex = await dc.setExceptionBreakpointsRequest({ filters: [] });
+    assert.deepStrictEqual(ex.body.breakpoints, []);
+    const stopped = dc.waitForEvent('stopped');
+    await dc.configurationDoneRequest();
+    await stopped;
+    await dc.pauseRequest({ threadId: 1 });  // a recorded invocation is always paused
+    await assert.rejects(dc.send('goto', { threadId: 1, targetId: 1 }), /unsupported request 'goto'/);
+  });
+});
+
 describe('launch and sources', () => {
   test('a relative program gives absolute source paths, and the source request answers', async () => {
     await dc.initializeRequest({ adapterID: 'vgpu' });
