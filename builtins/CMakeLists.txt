@@ -2,6 +2,7 @@ add_library(vgpu_builtins
   src/matrix_stack.cpp
   src/gl_state.cpp
   src/gl_state_fixed.cpp
+  src/gl_state_attrib.cpp
   src/derived.cpp
   src/uniforms.cpp
   src/pixel_convert.cpp

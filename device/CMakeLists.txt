@@ -2,6 +2,7 @@
 # VM, raster and builtins) and Mesa's device through EGL.
 add_library(vgpu_device STATIC
   src/backend.cpp
+  src/context/attrib_stack.cpp
   src/context/create.cpp
   src/context/display_list.cpp
   src/context/draw.cpp
@@ -9,6 +10,7 @@ add_library(vgpu_device STATIC
   src/context/fixed_state.cpp
   src/context/immediate.cpp
   src/context/program.cpp
+  src/context/queries.cpp
   src/context/state.cpp
   src/context/texture_environment.cpp
 )

@@ -228,6 +228,11 @@ class GLState {
   bool alphaTest() const { return alphaTest_; }
   bool colorSum() const { return colorSum_; }
 
+  // --- glPopAttrib ---
+  // Copies back from `saved` the state of the attribute groups in `mask` (GL_*_BIT values as
+  // glPushAttrib takes them); matrices and the change counters are not part of any group.
+  void restoreAttribs(const GLState& saved, uint32_t mask);
+
   // --- change tracking ---
   uint64_t generation() const { return generation_; }  // bumps on every change
   uint64_t version(StateGroup g) const { return versions_[g]; }

@@ -144,7 +144,16 @@ enum ImmediateAttrib : uint32_t {
   kImmGeneric0 = 1u << 14,                                          // + index (0..15 -> bits 14..29)
 };
 
+// GL_PACK_* / GL_UNPACK_* (glPixelStore).
+struct PixelStoreState {
+  GLint alignment = 4, rowLength = 0, imageHeight = 0, skipPixels = 0, skipRows = 0, skipImages = 0;
+  bool swapBytes = false, lsbFirst = false;
+};
+
 struct DisplayList;
+struct AttribSnapshot;
+struct ClientAttribSnapshot;
+struct StateValue;  // one glGet value (queries.cpp)
 using ListCommand = std::function<void(class Context&)>;
 
 // The prologue of a GL command that display lists compile (GL 2.1 section 5.4): while a list
@@ -366,6 +375,30 @@ class Context final : public GLApi {
 
   void ReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum type, void* data) override;
 
+  // The glGet family over the GL 2.1 state tables (queries.cpp), with GL's conversions between
+  // booleans, integers (colours mapped to the full integer range) and floats.
+  void GetBooleanv(GLenum pname, GLboolean* data);
+  void GetDoublev(GLenum pname, GLdouble* data);
+  void GetPointerv(GLenum pname, void** data);
+  void GetLightfv(GLenum light, GLenum pname, GLfloat* data);
+  void GetLightiv(GLenum light, GLenum pname, GLint* data);
+  void GetMaterialfv(GLenum face, GLenum pname, GLfloat* data);
+  void GetMaterialiv(GLenum face, GLenum pname, GLint* data);
+  void GetTexEnvfv(GLenum target, GLenum pname, GLfloat* data);
+  void GetTexEnviv(GLenum target, GLenum pname, GLint* data);
+  void GetTexGendv(GLenum coord, GLenum pname, GLdouble* data);
+  void GetTexGenfv(GLenum coord, GLenum pname, GLfloat* data);
+  void GetTexGeniv(GLenum coord, GLenum pname, GLint* data);
+  void GetTexParameterfv(GLenum target, GLenum pname, GLfloat* data);
+  void GetTexParameteriv(GLenum target, GLenum pname, GLint* data);
+  void GetTexLevelParameterfv(GLenum target, GLint level, GLenum pname, GLfloat* data);
+  void GetTexLevelParameteriv(GLenum target, GLint level, GLenum pname, GLint* data);
+  void GetClipPlane(GLenum plane, GLdouble* equation);
+  void GetVertexAttribdv(GLuint index, GLenum pname, GLdouble* data);
+  void GetVertexAttribfv(GLuint index, GLenum pname, GLfloat* data);
+  void GetVertexAttribiv(GLuint index, GLenum pname, GLint* data);
+  void GetVertexAttribPointerv(GLuint index, GLenum pname, void** pointer);
+
   // --- GL 2.1 compatibility beyond GLApi (what the GL library's entry points reach) ---
   // Immediate mode and array draws (immediate.cpp). Vertex4f emits a vertex with the current
   // attributes between Begin and End (and is ignored outside, as GL leaves it undefined).
@@ -396,6 +429,17 @@ class Context final : public GLApi {
   // Commands one outermost glCallList may run: a list that calls itself twice would run 2^64.
   static constexpr uint64_t kMaxListCommands = uint64_t(1) << 24;
 
+  // Attribute stacks (attrib_stack.cpp), 16 deep each (GL_MAX_[CLIENT_]ATTRIB_STACK_DEPTH).
+  void PushAttrib(GLbitfield mask);
+  void PopAttrib();
+  void PushClientAttrib(GLbitfield mask);
+  void PopClientAttrib();
+  static constexpr int kMaxAttribStackDepth = 16;
+  // glPixelStore{i,f}.
+  void PixelStorei(GLenum pname, GLint param);
+  const PixelStoreState& packState() const { return pack_; }
+  const PixelStoreState& unpackState() const { return unpack_; }
+
   // --- for the debugger and tools ---
   ProgramObject* currentProgram() { return program(current_); }
   const builtins::GLState& fixedFunctionState() const { return ff_; }
@@ -417,6 +461,15 @@ class Context final : public GLApi {
   bool holdMemory(uint64_t held, uint64_t growth, const std::string& what);
   // A draw's working memory beyond what the context holds: a refused one is recorded likewise.
   bool reserveTransient(MemoryReservation* r, uint64_t bytes, const std::string& what);
+  // The value of an enable; false when `cap` is not one.
+  bool capability(GLenum cap, bool* on);
+  static bool isStoredCapability(GLenum cap);
+  // One GL state variable for the glGet* family (queries.cpp); false for unknown names.
+  bool stateValue(GLenum pname, StateValue* out);
+  template <class T>
+  void getState(GLenum pname, T* data);
+  template <class T>
+  void getTexParameter(GLenum target, GLenum pname, T* data);
   ProgramObject* program(GLuint id);
   ShaderObject* shader(GLuint id);
   builtins::Texture* textureFor(GLenum target, bool* isCubeFace = nullptr);
@@ -461,7 +514,14 @@ class Context final : public GLApi {
   std::array<float, 4> clearColor_{0, 0, 0, 0};
   double clearDepth_ = 1.0;
   GLint clearStencil_ = 0;
-  GLenum lastHint_[4] = {GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE};
+  // glHint: perspective, point, line, polygon, fog, mipmap, derivative, compression.
+  std::array<GLenum, 8> hints_ = [] {
+    std::array<GLenum, 8> h;
+    h.fill(GL_DONT_CARE);
+    return h;
+  }();
+  // Capabilities kept as state whose effect vgpu does not implement (see isStoredCapability).
+  std::map<GLenum, bool> storedCaps_;
 
   GLuint nextName_ = 1;
   std::map<GLuint, ShaderObject> shaders_;
@@ -477,7 +537,7 @@ class Context final : public GLApi {
   std::array<AttribArray, builtins::kMaxTextureUnits> texCoordArrays_;
   int clientActiveTexture_ = 0;
   int activeUnit_ = 0;
-  int unpackAlignment_ = 4;
+  PixelStoreState pack_, unpack_;
 
   std::map<GLuint, std::unique_ptr<builtins::Texture>> textures_;
   std::array<TextureUnitBinding, 32> units_;
@@ -498,6 +558,10 @@ class Context final : public GLApi {
   uint64_t listCommands_ = 0;  // commands run since the outermost CallList began
   int replaying_ = 0;    // > 0: commands run from a list (or for COMPILE_AND_EXECUTE) are not recorded
   GLuint listBase_ = 0;
+
+  // Attribute stacks.
+  std::vector<std::shared_ptr<AttribSnapshot>> attribStack_;
+  std::vector<std::shared_ptr<ClientAttribSnapshot>> clientAttribStack_;
 };
 
 }  // namespace vgpu::ctx

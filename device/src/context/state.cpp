@@ -132,33 +132,13 @@ void Context::setEnabled(GLenum cap, bool on) {
     default: break;
   }
   if (builtins::GLState::isCapability(cap)) return record(ff_.setEnabled(cap, on));
+  if (isStoredCapability(cap)) {
+    storedCaps_[cap] = on;
+    return;
+  }
   record(GL_INVALID_ENUM);
 }
 
-GLboolean Context::IsEnabled(GLenum cap) {
-  VGPU_NOT_IN_BEGIN(0);
-  switch (cap) {
-    case GL_DEPTH_TEST: return draw_.depthTest;
-    case GL_BLEND: return draw_.blend.enable;
-    case GL_CULL_FACE: return draw_.cullEnable;
-    case GL_SCISSOR_TEST: return draw_.scissorEnable;
-    case GL_STENCIL_TEST: return draw_.stencilTest;
-    case GL_POLYGON_OFFSET_FILL: return draw_.offsetFill;
-    case GL_POLYGON_OFFSET_LINE: return draw_.offsetLine;
-    case GL_POLYGON_OFFSET_POINT: return draw_.offsetPoint;
-    case GL_DEPTH_CLAMP: return draw_.depthClamp;
-    case GL_COLOR_LOGIC_OP: return draw_.logicOpEnable;
-    case GL_VERTEX_PROGRAM_TWO_SIDE: return vertexProgramTwoSide_;
-    case GL_LINE_SMOOTH: return lineSmooth_;
-    case GL_POLYGON_SMOOTH: return polygonSmooth_;
-    case GL_DITHER: return dither_;
-    case GL_MULTISAMPLE: return multisample_;
-    default: break;
-  }
-  if (builtins::GLState::isCapability(cap)) return ff_.IsEnabled(cap);
-  record(GL_INVALID_ENUM);
-  return 0;
-}
 
 void Context::Viewport(GLint x, GLint y, GLsizei w, GLsizei h) {
   VGPU_COMPILED(Viewport(x, y, w, h));
@@ -307,12 +287,14 @@ void Context::Hint(GLenum target, GLenum mode) {
   VGPU_COMPILED(Hint(target, mode));
   if (mode != GL_FASTEST && mode != GL_NICEST && mode != GL_DONT_CARE) return record(GL_INVALID_ENUM);
   switch (target) {
-    case GL_PERSPECTIVE_CORRECTION_HINT: lastHint_[0] = mode; break;
-    case GL_POINT_SMOOTH_HINT: case GL_LINE_SMOOTH_HINT: case GL_POLYGON_SMOOTH_HINT: lastHint_[1] = mode; break;
-    case GL_FOG_HINT: lastHint_[2] = mode; break;
-    case GL_GENERATE_MIPMAP_HINT: case GL_FRAGMENT_SHADER_DERIVATIVE_HINT: case GL_TEXTURE_COMPRESSION_HINT:
-      lastHint_[3] = mode;
-      break;
+    case GL_PERSPECTIVE_CORRECTION_HINT: hints_[0] = mode; break;
+    case GL_POINT_SMOOTH_HINT: hints_[1] = mode; break;
+    case GL_LINE_SMOOTH_HINT: hints_[2] = mode; break;
+    case GL_POLYGON_SMOOTH_HINT: hints_[3] = mode; break;
+    case GL_FOG_HINT: hints_[4] = mode; break;
+    case GL_GENERATE_MIPMAP_HINT: hints_[5] = mode; break;
+    case GL_FRAGMENT_SHADER_DERIVATIVE_HINT: hints_[6] = mode; break;
+    case GL_TEXTURE_COMPRESSION_HINT: hints_[7] = mode; break;
     default: record(GL_INVALID_ENUM);
   }
 }
@@ -580,7 +562,7 @@ void Context::TexImage(GLenum target, GLint level, GLint internalFormat, GLsizei
   builtins::Texture* t = textureFor(target, &face);
   if (!t) return record(GL_INVALID_ENUM);
   builtins::PixelUnpack unpack;
-  unpack.alignment = unpackAlignment_;
+  unpack.alignment = unpack_.alignment;
   // The image is converted to RGBA floats (16 bytes a texel; a border one is copied once more)
   // that become the level. Sizes past GL_MAX_TEXTURE_SIZE are refused by the texture
   // (GL_INVALID_VALUE) before anything is allocated.
@@ -630,89 +612,6 @@ void Context::GenerateMipmap(GLenum target) {
 }
 
 // --- queries ------------------------------------------------------------------
-
-void Context::GetIntegerv(GLenum pname, GLint* data) {
-  VGPU_NOT_IN_BEGIN();
-  const frontend::Limits& l = frontend::limits();
-  switch (pname) {
-    case GL_MAX_LIGHTS: *data = l.maxLights; return;
-    case GL_MAX_CLIP_PLANES: *data = l.maxClipPlanes; return;
-    case GL_MAX_TEXTURE_UNITS: *data = l.maxTextureUnits; return;
-    case GL_MAX_TEXTURE_COORDS: *data = l.maxTextureCoords; return;
-    case GL_MAX_VERTEX_ATTRIBS: *data = l.maxVertexAttribs; return;
-    case GL_MAX_VERTEX_UNIFORM_COMPONENTS: *data = l.maxVertexUniformComponents; return;
-    case GL_MAX_FRAGMENT_UNIFORM_COMPONENTS: *data = l.maxFragmentUniformComponents; return;
-    case GL_MAX_VARYING_FLOATS: *data = l.maxVaryingFloats; return;
-    case GL_MAX_VERTEX_TEXTURE_IMAGE_UNITS: *data = l.maxVertexTextureImageUnits; return;
-    case GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS: *data = l.maxCombinedTextureImageUnits; return;
-    case GL_MAX_TEXTURE_IMAGE_UNITS: *data = l.maxTextureImageUnits; return;
-    case GL_MAX_DRAW_BUFFERS: *data = l.maxDrawBuffers; return;
-    case GL_MAX_TEXTURE_SIZE: *data = 16384; return;
-    case GL_MAX_3D_TEXTURE_SIZE: *data = 2048; return;
-    case GL_MAX_CUBE_MAP_TEXTURE_SIZE: *data = 16384; return;
-    case GL_MAX_VIEWPORT_DIMS: data[0] = data[1] = 16384; return;
-    case GL_MAX_MODELVIEW_STACK_DEPTH: *data = builtins::kModelViewStackDepth; return;
-    case GL_MAX_PROJECTION_STACK_DEPTH: *data = builtins::kProjectionStackDepth; return;
-    case GL_MAX_TEXTURE_STACK_DEPTH: *data = builtins::kTextureStackDepth; return;
-    case GL_MAX_ELEMENTS_VERTICES: case GL_MAX_ELEMENTS_INDICES: *data = 1 << 20; return;
-    case GL_VIEWPORT:
-      data[0] = draw_.viewport.x, data[1] = draw_.viewport.y, data[2] = draw_.viewport.width,
-      data[3] = draw_.viewport.height;
-      return;
-    case GL_SCISSOR_BOX:
-      data[0] = draw_.scissor.x, data[1] = draw_.scissor.y, data[2] = draw_.scissor.width,
-      data[3] = draw_.scissor.height;
-      return;
-    case GL_CURRENT_PROGRAM: *data = GLint(current_); return;
-    case GL_ACTIVE_TEXTURE: *data = GL_TEXTURE0 + activeUnit_; return;
-    case GL_RED_BITS: case GL_GREEN_BITS: case GL_BLUE_BITS: case GL_ALPHA_BITS:
-      *data = fb_->format() == raster::ColorFormat::RGBA8 ? 8 : 32;
-      return;
-    case GL_DEPTH_BITS: *data = 24; return;
-    case GL_STENCIL_BITS: *data = 8; return;
-    case GL_SUBPIXEL_BITS: *data = raster::kSubpixelBits; return;
-    case GL_MATRIX_MODE: *data = GLint(ff_.matrixMode()); return;
-    case GL_SHADE_MODEL: *data = GLint(ff_.shadeModel()); return;
-    case GL_DEPTH_FUNC: *data = GLint(draw_.depthFunc); return;
-    case GL_UNPACK_ALIGNMENT: *data = unpackAlignment_; return;
-    case GL_ARRAY_BUFFER_BINDING: *data = GLint(arrayBuffer_); return;
-    case GL_ELEMENT_ARRAY_BUFFER_BINDING: *data = GLint(elementBuffer_); return;
-    case GL_MAJOR_VERSION: *data = 2; return;
-    case GL_MINOR_VERSION: *data = 1; return;
-    case GL_NUM_EXTENSIONS: *data = 0; return;
-    case GL_LIST_BASE: *data = GLint(listBase_); return;
-    case GL_LIST_INDEX: *data = GLint(compiling_ ? compilingName_ : 0); return;
-    case GL_LIST_MODE: *data = GLint(compiling_ ? compileMode_ : 0); return;
-    case GL_MAX_LIST_NESTING: *data = kMaxListNesting; return;
-    default: record(GL_INVALID_ENUM);
-  }
-}
-
-void Context::GetFloatv(GLenum pname, GLfloat* data) {
-  VGPU_NOT_IN_BEGIN();
-  switch (pname) {
-    case GL_COLOR_CLEAR_VALUE: std::copy(clearColor_.begin(), clearColor_.end(), data); return;
-    case GL_DEPTH_CLEAR_VALUE: *data = float(clearDepth_); return;
-    case GL_DEPTH_RANGE: data[0] = float(draw_.depthNear), data[1] = float(draw_.depthFar); return;
-    case GL_POINT_SIZE: *data = draw_.pointSize; return;
-    case GL_LINE_WIDTH: *data = draw_.lineWidth; return;
-    case GL_ALIASED_POINT_SIZE_RANGE: case GL_SMOOTH_POINT_SIZE_RANGE:
-      data[0] = 1, data[1] = builtins::kMaxPointSize;
-      return;
-    case GL_ALIASED_LINE_WIDTH_RANGE: case GL_SMOOTH_LINE_WIDTH_RANGE: data[0] = 1, data[1] = 255; return;
-    case GL_MODELVIEW_MATRIX: std::memcpy(data, &ff_.modelView()[0][0], 64); return;
-    case GL_PROJECTION_MATRIX: std::memcpy(data, &ff_.projection()[0][0], 64); return;
-    case GL_TEXTURE_MATRIX: std::memcpy(data, &ff_.textureMatrix(ff_.activeTexture())[0][0], 64); return;
-    case GL_CURRENT_COLOR: std::memcpy(data, &ff_.currentColor()[0], 16); return;
-    case GL_MAX_TEXTURE_LOD_BIAS: *data = builtins::kMaxTextureLodBias; return;
-    default: break;
-  }
-  GLint tmp[4] = {};
-  GLenum before = error_;
-  GetIntegerv(pname, tmp);
-  if (error_ && !before) return;
-  for (int i = 0; i < 4; ++i) data[i] = float(tmp[i]);
-}
 
 std::string Context::GetString(GLenum name) {
   VGPU_NOT_IN_BEGIN("");

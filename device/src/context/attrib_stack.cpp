@@ -1,0 +1,263 @@
+// glPushAttrib/glPopAttrib and glPushClientAttrib/glPopClientAttrib (GL 2.1 section 6.1.14):
+// a push saves the context's state whole; a pop puts back the groups its mask named, per
+// the "attribute" column of the state tables (6.5-6.36). glPixelStore lives here too, as
+// the client pixel-store group.
+#include <algorithm>
+
+#include "context.h"
+
+namespace vgpu::ctx {
+
+struct TextureSnapshot {
+  GLuint id = 0;
+  builtins::SamplerState sampler;
+};
+
+struct AttribSnapshot {
+  GLbitfield mask = 0;
+  builtins::GLState ff;
+  raster::DrawState draw;
+  std::array<float, 4> clearColor{};
+  double clearDepth = 1;
+  GLint clearStencil = 0;
+  bool lineSmooth = false, polygonSmooth = false, dither = true, multisample = false, vertexProgramTwoSide = false;
+  std::array<GLenum, 8> hints{};
+  std::map<GLenum, bool> storedCaps;
+  int activeUnit = 0;
+  std::array<std::array<TextureSnapshot, 4>, 32> textures;  // unit x (1D, 2D, 3D, cube)
+  GLuint listBase = 0;
+  bool edgeFlag = true;
+};
+
+struct ClientAttribSnapshot {
+  GLbitfield mask = 0;
+  PixelStoreState pack, unpack;
+  AttribArray vertex, normal, color, secondaryColor, fogCoord, edgeFlag, index;
+  std::array<AttribArray, builtins::kMaxTextureUnits> texCoords;
+  std::array<AttribArray, 16> generic;
+  int clientActiveTexture = 0;
+  GLuint arrayBuffer = 0, elementBuffer = 0;
+};
+
+namespace {
+
+constexpr GLenum kTargets[4] = {GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP};
+
+GLuint* bindingOf(TextureUnitBinding& u, int target) {
+  GLuint* b[4] = {&u.tex1D, &u.tex2D, &u.tex3D, &u.texCube};
+  return b[target];
+}
+
+// Puts a texture object's parameters back (GL_TEXTURE_BIT saves those of the bound objects).
+void restoreSampler(builtins::Texture& t, const builtins::SamplerState& s) {
+  auto f = [&t](GLenum pname, float v) {
+    float p[4] = {v, 0, 0, 0};
+    t.parameterfv(pname, p);
+  };
+  f(GL_TEXTURE_MIN_FILTER, float(s.minFilter));
+  f(GL_TEXTURE_MAG_FILTER, float(s.magFilter));
+  f(GL_TEXTURE_WRAP_S, float(s.wrapS));
+  f(GL_TEXTURE_WRAP_T, float(s.wrapT));
+  f(GL_TEXTURE_WRAP_R, float(s.wrapR));
+  const float border[4] = {s.borderColor.r, s.borderColor.g, s.borderColor.b, s.borderColor.a};
+  t.parameterfv(GL_TEXTURE_BORDER_COLOR, border);
+  f(GL_TEXTURE_MIN_LOD, s.minLod);
+  f(GL_TEXTURE_MAX_LOD, s.maxLod);
+  f(GL_TEXTURE_LOD_BIAS, s.lodBias);
+  t.parameteri(GL_TEXTURE_BASE_LEVEL, s.baseLevel);
+  t.parameteri(GL_TEXTURE_MAX_LEVEL, s.maxLevel);
+  f(GL_TEXTURE_COMPARE_MODE, float(s.compareMode));
+  f(GL_TEXTURE_COMPARE_FUNC, float(s.compareFunc));
+  f(GL_DEPTH_TEXTURE_MODE, float(s.depthMode));
+  f(GL_GENERATE_MIPMAP, s.generateMipmap ? 1.0f : 0.0f);
+}
+
+}  // namespace
+
+void Context::PushAttrib(GLbitfield mask) {
+  VGPU_COMPILED(PushAttrib(mask));
+  if (attribStack_.size() >= size_t(kMaxAttribStackDepth)) return record(GL_STACK_OVERFLOW);
+  auto s = std::make_shared<AttribSnapshot>();
+  s->mask = mask;
+  s->ff = ff_;
+  s->draw = draw_;
+  s->clearColor = clearColor_;
+  s->clearDepth = clearDepth_;
+  s->clearStencil = clearStencil_;
+  s->lineSmooth = lineSmooth_, s->polygonSmooth = polygonSmooth_, s->dither = dither_;
+  s->multisample = multisample_, s->vertexProgramTwoSide = vertexProgramTwoSide_;
+  s->hints = hints_;
+  s->storedCaps = storedCaps_;
+  s->activeUnit = activeUnit_;
+  if (mask & GL_TEXTURE_BIT) {
+    for (size_t u = 0; u < units_.size(); ++u)
+      for (int t = 0; t < 4; ++t) {
+        TextureSnapshot& snap = s->textures[u][size_t(t)];
+        snap.id = *bindingOf(units_[u], t);
+        const builtins::Texture* tex = boundTexture(int(u), kTargets[t]);
+        if (tex) snap.sampler = tex->sampler();
+      }
+  }
+  s->listBase = listBase_;
+  s->edgeFlag = edgeFlag_;
+  attribStack_.push_back(std::move(s));
+}
+
+void Context::PopAttrib() {
+  VGPU_COMPILED(PopAttrib());
+  if (attribStack_.empty()) return record(GL_STACK_UNDERFLOW);
+  std::shared_ptr<AttribSnapshot> s = std::move(attribStack_.back());
+  attribStack_.pop_back();
+  const GLbitfield m = s->mask;
+  const raster::DrawState& d = s->draw;
+  ff_.restoreAttribs(s->ff, m);
+  if (m & GL_CURRENT_BIT) edgeFlag_ = s->edgeFlag;
+  if (m & GL_POINT_BIT) {
+    draw_.pointSize = d.pointSize;
+    draw_.pointSpriteOrigin = d.pointSpriteOrigin;
+  }
+  if (m & GL_LINE_BIT) {
+    draw_.lineWidth = d.lineWidth;
+    lineSmooth_ = s->lineSmooth;
+  }
+  if (m & GL_POLYGON_BIT) {
+    draw_.cullFace = d.cullFace;
+    draw_.frontFace = d.frontFace;
+    draw_.polygonModeFront = d.polygonModeFront;
+    draw_.polygonModeBack = d.polygonModeBack;
+    draw_.offsetFactor = d.offsetFactor;
+    draw_.offsetUnits = d.offsetUnits;
+  }
+  if (m & (GL_POLYGON_BIT | GL_ENABLE_BIT)) {
+    draw_.cullEnable = d.cullEnable;
+    draw_.offsetFill = d.offsetFill, draw_.offsetLine = d.offsetLine, draw_.offsetPoint = d.offsetPoint;
+    polygonSmooth_ = s->polygonSmooth;
+  }
+  if (m & (GL_LINE_BIT | GL_ENABLE_BIT)) lineSmooth_ = s->lineSmooth;
+  if (m & (GL_POINT_BIT | GL_ENABLE_BIT)) draw_.pointSprite = d.pointSprite;
+  if (m & GL_VIEWPORT_BIT) {
+    draw_.viewport = d.viewport;
+    draw_.depthNear = d.depthNear;
+    draw_.depthFar = d.depthFar;
+  }
+  if (m & GL_TRANSFORM_BIT) draw_.depthClamp = d.depthClamp;
+  if (m & GL_SCISSOR_BIT) draw_.scissor = d.scissor;
+  if (m & (GL_SCISSOR_BIT | GL_ENABLE_BIT)) draw_.scissorEnable = d.scissorEnable;
+  if (m & GL_STENCIL_BUFFER_BIT) {
+    draw_.stencilFront = d.stencilFront;
+    draw_.stencilBack = d.stencilBack;
+    clearStencil_ = s->clearStencil;
+  }
+  if (m & (GL_STENCIL_BUFFER_BIT | GL_ENABLE_BIT)) draw_.stencilTest = d.stencilTest;
+  if (m & GL_DEPTH_BUFFER_BIT) {
+    draw_.depthFunc = d.depthFunc;
+    draw_.depthWrite = d.depthWrite;
+    clearDepth_ = s->clearDepth;
+  }
+  if (m & (GL_DEPTH_BUFFER_BIT | GL_ENABLE_BIT)) draw_.depthTest = d.depthTest;
+  if (m & GL_COLOR_BUFFER_BIT) {
+    const bool blendOn = draw_.blend.enable;
+    draw_.blend = d.blend;
+    draw_.blend.enable = blendOn;
+    draw_.blendColor = d.blendColor;
+    draw_.logicOp = d.logicOp;
+    draw_.colorMask = d.colorMask;
+    clearColor_ = s->clearColor;
+  }
+  if (m & (GL_COLOR_BUFFER_BIT | GL_ENABLE_BIT)) {
+    draw_.blend.enable = d.blend.enable;
+    draw_.logicOpEnable = d.logicOpEnable;
+    dither_ = s->dither;
+  }
+  if (m & GL_ENABLE_BIT) vertexProgramTwoSide_ = s->vertexProgramTwoSide;
+  if (m & (GL_MULTISAMPLE_BIT | GL_ENABLE_BIT)) multisample_ = s->multisample;
+  if (m & GL_HINT_BIT) hints_ = s->hints;
+  if (m & GL_ENABLE_BIT) storedCaps_ = s->storedCaps;
+  if (m & GL_LIST_BIT) listBase_ = s->listBase;
+  if (m & GL_TEXTURE_BIT) {
+    activeUnit_ = s->activeUnit;
+    for (size_t u = 0; u < units_.size(); ++u)
+      for (int t = 0; t < 4; ++t) {
+        const TextureSnapshot& snap = s->textures[u][size_t(t)];
+        // A texture deleted since the push is not brought back: the binding reverts to 0.
+        GLuint id = snap.id && textures_.count(snap.id) ? snap.id : 0;
+        *bindingOf(units_[u], t) = id;
+        if (id == 0 && snap.id) continue;
+        builtins::Texture* tex = id ? textures_[id].get() : nullptr;
+        if (!tex) {
+          auto it = defaultTextures_.find(kTargets[t]);
+          if (it != defaultTextures_.end()) tex = it->second.get();
+        }
+        if (tex) restoreSampler(*tex, snap.sampler);
+      }
+  }
+}
+
+void Context::PushClientAttrib(GLbitfield mask) {
+  VGPU_NOT_IN_BEGIN();
+  if (clientAttribStack_.size() >= size_t(kMaxAttribStackDepth)) return record(GL_STACK_OVERFLOW);
+  auto s = std::make_shared<ClientAttribSnapshot>();
+  s->mask = mask;
+  s->pack = pack_, s->unpack = unpack_;
+  s->vertex = vertexArray_, s->normal = normalArray_, s->color = colorArray_;
+  s->secondaryColor = secondaryColorArray_, s->fogCoord = fogCoordArray_;
+  s->edgeFlag = edgeFlagArray_, s->index = indexArray_;
+  s->texCoords = texCoordArrays_;
+  s->generic = generic_;
+  s->clientActiveTexture = clientActiveTexture_;
+  s->arrayBuffer = arrayBuffer_, s->elementBuffer = elementBuffer_;
+  clientAttribStack_.push_back(std::move(s));
+}
+
+void Context::PopClientAttrib() {
+  VGPU_NOT_IN_BEGIN();
+  if (clientAttribStack_.empty()) return record(GL_STACK_UNDERFLOW);
+  std::shared_ptr<ClientAttribSnapshot> s = std::move(clientAttribStack_.back());
+  clientAttribStack_.pop_back();
+  if (s->mask & GL_CLIENT_PIXEL_STORE_BIT) pack_ = s->pack, unpack_ = s->unpack;
+  if (s->mask & GL_CLIENT_VERTEX_ARRAY_BIT) {
+    vertexArray_ = s->vertex, normalArray_ = s->normal, colorArray_ = s->color;
+    secondaryColorArray_ = s->secondaryColor, fogCoordArray_ = s->fogCoord;
+    edgeFlagArray_ = s->edgeFlag, indexArray_ = s->index;
+    texCoordArrays_ = s->texCoords;
+    generic_ = s->generic;
+    clientActiveTexture_ = s->clientActiveTexture;
+    // Buffers deleted since the push are not brought back.
+    arrayBuffer_ = buffers_.count(s->arrayBuffer) ? s->arrayBuffer : 0;
+    elementBuffer_ = buffers_.count(s->elementBuffer) ? s->elementBuffer : 0;
+  }
+}
+
+void Context::PixelStorei(GLenum pname, GLint param) {
+  VGPU_NOT_IN_BEGIN();
+  const bool pack = pname >= GL_PACK_SWAP_BYTES && pname <= GL_PACK_ALIGNMENT;
+  PixelStoreState& s = pack || pname == GL_PACK_SKIP_IMAGES || pname == GL_PACK_IMAGE_HEIGHT ? pack_ : unpack_;
+  switch (pname) {
+    case GL_PACK_SWAP_BYTES: case GL_UNPACK_SWAP_BYTES: s.swapBytes = param != 0; return;
+    case GL_PACK_LSB_FIRST: case GL_UNPACK_LSB_FIRST: s.lsbFirst = param != 0; return;
+    case GL_PACK_ALIGNMENT: case GL_UNPACK_ALIGNMENT:
+      if (param != 1 && param != 2 && param != 4 && param != 8) return record(GL_INVALID_VALUE);
+      s.alignment = param;
+      return;
+    default: break;
+  }
+  if (param < 0) {
+    switch (pname) {
+      case GL_PACK_ROW_LENGTH: case GL_UNPACK_ROW_LENGTH: case GL_PACK_SKIP_ROWS: case GL_UNPACK_SKIP_ROWS:
+      case GL_PACK_SKIP_PIXELS: case GL_UNPACK_SKIP_PIXELS: case GL_PACK_SKIP_IMAGES: case GL_UNPACK_SKIP_IMAGES:
+      case GL_PACK_IMAGE_HEIGHT: case GL_UNPACK_IMAGE_HEIGHT:
+        return record(GL_INVALID_VALUE);
+      default: return record(GL_INVALID_ENUM);
+    }
+  }
+  switch (pname) {
+    case GL_PACK_ROW_LENGTH: case GL_UNPACK_ROW_LENGTH: s.rowLength = param; return;
+    case GL_PACK_SKIP_ROWS: case GL_UNPACK_SKIP_ROWS: s.skipRows = param; return;
+    case GL_PACK_SKIP_PIXELS: case GL_UNPACK_SKIP_PIXELS: s.skipPixels = param; return;
+    case GL_PACK_SKIP_IMAGES: case GL_UNPACK_SKIP_IMAGES: s.skipImages = param; return;
+    case GL_PACK_IMAGE_HEIGHT: case GL_UNPACK_IMAGE_HEIGHT: s.imageHeight = param; return;
+    default: return record(GL_INVALID_ENUM);
+  }
+}
+
+}  // namespace vgpu::ctx
