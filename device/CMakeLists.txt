@@ -9,6 +9,8 @@ add_library(vgpu_device STATIC
   src/context/draw_pipeline.cpp
   src/context/fixed_state.cpp
   src/context/immediate.cpp
+  src/context/pixel_pack.cpp
+  src/context/pixels.cpp
   src/context/program.cpp
   src/context/queries.cpp
   src/context/state.cpp

@@ -12,13 +12,16 @@
 #include <vector>
 
 #include "context/context.h"
+#include "dependencies.h"
 
 namespace vgpu::testing {
 
-// vgpu's own device, one thread (the image does not depend on it), a w x h window.
+// vgpu's own device as the GL library makes it (GL's pixel-store defaults), one thread (the
+// image does not depend on it), a w x h window.
 inline std::unique_ptr<ctx::Context> makeContext(int w = 32, int h = 32) {
   ContextOptions o;
   o.threads = 1;
+  o.glPixelStoreDefaults = true;
   auto c = std::make_unique<ctx::Context>(o);
   c->createFramebuffer(w, h, false);
   return c;
@@ -215,6 +218,18 @@ class MesaGL {
   VGPU_MESA_FN(void, SecondaryColor3f, "glSecondaryColor3f", (GLfloat r, GLfloat g, GLfloat b), (r, g, b))
   VGPU_MESA_FN(void, FogCoordf, "glFogCoordf", (GLfloat f), (f))
   VGPU_MESA_FN(void, PointParameterfv, "glPointParameterfv", (GLenum p, const GLfloat* v), (p, v))
+  VGPU_MESA_FN(void, RasterPos4f, "glRasterPos4f", (GLfloat x, GLfloat y, GLfloat z, GLfloat w), (x, y, z, w))
+  VGPU_MESA_FN(void, WindowPos3f, "glWindowPos3f", (GLfloat x, GLfloat y, GLfloat z), (x, y, z))
+  VGPU_MESA_FN(void, Bitmap, "glBitmap",
+               (GLsizei w, GLsizei h, GLfloat xo, GLfloat yo, GLfloat xm, GLfloat ym, const GLubyte* b),
+               (w, h, xo, yo, xm, ym, b))
+  VGPU_MESA_FN(void, DrawPixels, "glDrawPixels", (GLsizei w, GLsizei h, GLenum f, GLenum t, const void* p),
+               (w, h, f, t, p))
+  VGPU_MESA_FN(void, ReadPixels, "glReadPixels", (GLint x, GLint y, GLsizei w, GLsizei h, GLenum f, GLenum t, void* p),
+               (x, y, w, h, f, t, p))
+  VGPU_MESA_FN(void, CopyPixels, "glCopyPixels", (GLint x, GLint y, GLsizei w, GLsizei h, GLenum t), (x, y, w, h, t))
+  VGPU_MESA_FN(void, PixelTransferf, "glPixelTransferf", (GLenum p, GLfloat v), (p, v))
+  VGPU_MESA_FN(void, PixelZoom, "glPixelZoom", (GLfloat x, GLfloat y), (x, y))
 #undef VGPU_MESA_FN
   void LegacyArrayPointer(GLenum array, GLint size, GLenum type, GLsizei stride, const void* p) {
     using V = void (*)(GLint, GLenum, GLsizei, const void*);
@@ -242,7 +257,7 @@ namespace vgpu::testing {
 template <class Scene>
 void expectSameAsMesa(Scene scene, int w, int h, std::array<int, 4> background, int minDrawn) {
   OSMesaReference mesa(w, h);
-  if (!mesa.available()) GTEST_SKIP() << "Mesa's libOSMesa is not installed";
+  if (!mesa.available()) VGPU_MISSING_DEPENDENCY("Mesa's libOSMesa (Debian libosmesa6)");
   MesaGL m(mesa);
   scene(m);
   ASSERT_EQ(m.GetError(), 0u);

@@ -174,7 +174,7 @@ void compareState(G& mesa, ctx::Context& vgpu, const char* when) {
 
 TEST(StateQuery, TablesMatchMesaByDefaultAndAfterChanges) {
   OSMesaReference ref(32, 32);
-  if (!ref.available()) GTEST_SKIP() << "Mesa's libOSMesa is not installed";
+  if (!ref.available()) VGPU_MISSING_DEPENDENCY("Mesa's libOSMesa (Debian libosmesa6)");
   MesaGL mesa(ref);
   auto c = makeContext(32, 32);
   compareState(mesa, *c, "defaults");
@@ -376,7 +376,7 @@ void pushPopScene(G& g) {
 
 TEST(AttribStack, AllAttribBitsRoundTripLikeMesa) {
   OSMesaReference ref(32, 32);
-  if (!ref.available()) GTEST_SKIP() << "Mesa's libOSMesa is not installed";
+  if (!ref.available()) VGPU_MISSING_DEPENDENCY("Mesa's libOSMesa (Debian libosmesa6)");
   MesaGL mesa(ref);
   auto c = makeContext(32, 32);
   pushPopScene(mesa);

@@ -177,6 +177,9 @@ class GLApi {
 struct ContextOptions {
   int threads = 0;                       // 0: one per core
   uint64_t instructionBudget = 1ull << 32;  // per draw, all lanes together; exceeded -> the draw stops with an error
+  // GL's initial GL_PACK_ALIGNMENT / GL_UNPACK_ALIGNMENT of 4, for a GL library over the context.
+  // False: 1, the tightly packed client memory GLApi's callers pass (as the Mesa device sets).
+  bool glPixelStoreDefaults = false;
 };
 std::unique_ptr<GLApi> createContext(const ContextOptions& options = {});
 

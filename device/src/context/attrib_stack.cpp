@@ -27,6 +27,8 @@ struct AttribSnapshot {
   std::array<std::array<TextureSnapshot, 4>, 32> textures;  // unit x (1D, 2D, 3D, cube)
   GLuint listBase = 0;
   bool edgeFlag = true;
+  RasterPosState rasterPos;
+  PixelTransferState transfer;
 };
 
 struct ClientAttribSnapshot {
@@ -100,6 +102,8 @@ void Context::PushAttrib(GLbitfield mask) {
   }
   s->listBase = listBase_;
   s->edgeFlag = edgeFlag_;
+  s->rasterPos = rasterPos_;
+  s->transfer = transfer_;
   attribStack_.push_back(std::move(s));
 }
 
@@ -111,7 +115,11 @@ void Context::PopAttrib() {
   const GLbitfield m = s->mask;
   const raster::DrawState& d = s->draw;
   ff_.restoreAttribs(s->ff, m);
-  if (m & GL_CURRENT_BIT) edgeFlag_ = s->edgeFlag;
+  if (m & GL_CURRENT_BIT) {
+    edgeFlag_ = s->edgeFlag;
+    rasterPos_ = s->rasterPos;
+  }
+  if (m & GL_PIXEL_MODE_BIT) transfer_ = s->transfer;
   if (m & GL_POINT_BIT) {
     draw_.pointSize = d.pointSize;
     draw_.pointSpriteOrigin = d.pointSpriteOrigin;

@@ -154,6 +154,28 @@ struct DisplayList;
 struct AttribSnapshot;
 struct ClientAttribSnapshot;
 struct StateValue;  // one glGet value (queries.cpp)
+
+// GL_CURRENT_RASTER_* (GL 2.1 section 2.13).
+struct RasterPosState {
+  std::array<float, 4> window{0, 0, 0, 1};
+  bool valid = true;
+  float distance = 0;
+  std::array<float, 4> color{1, 1, 1, 1}, secondaryColor{0, 0, 0, 1};
+  std::array<std::array<float, 4>, builtins::kMaxTextureUnits> texCoord = [] {
+    std::array<std::array<float, 4>, builtins::kMaxTextureUnits> t{};
+    for (auto& c : t) c = {0, 0, 0, 1};
+    return t;
+  }();
+};
+
+// GL_RED_SCALE ... GL_DEPTH_BIAS, GL_INDEX_SHIFT/OFFSET, GL_MAP_COLOR/STENCIL, GL_ZOOM_X/Y.
+struct PixelTransferState {
+  std::array<float, 4> scale{1, 1, 1, 1}, bias{0, 0, 0, 0};
+  float depthScale = 1, depthBias = 0;
+  GLint indexShift = 0, indexOffset = 0;
+  bool mapColor = false, mapStencil = false;
+  float zoomX = 1, zoomY = 1;
+};
 using ListCommand = std::function<void(class Context&)>;
 
 // The prologue of a GL command that display lists compile (GL 2.1 section 5.4): while a list
@@ -375,6 +397,17 @@ class Context final : public GLApi {
 
   void ReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum type, void* data) override;
 
+  // Pixel rectangles (pixels.cpp): the raster position, glBitmap, glDrawPixels, glCopyPixels
+  // and glReadPixels with the pixel-store and pixel-transfer state.
+  void RasterPos4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w);
+  void WindowPos3f(GLfloat x, GLfloat y, GLfloat z);
+  void Bitmap(GLsizei w, GLsizei h, GLfloat xorig, GLfloat yorig, GLfloat xmove, GLfloat ymove, const GLubyte* bitmap);
+  void DrawPixels(GLsizei w, GLsizei h, GLenum format, GLenum type, const void* pixels);
+  void CopyPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum type);
+  void PixelTransferf(GLenum pname, GLfloat value);
+  void PixelZoom(GLfloat xfactor, GLfloat yfactor);
+  const RasterPosState& rasterPos() const { return rasterPos_; }
+
   // The glGet family over the GL 2.1 state tables (queries.cpp), with GL's conversions between
   // booleans, integers (colours mapped to the full integer range) and floats.
   void GetBooleanv(GLenum pname, GLboolean* data);
@@ -491,6 +524,19 @@ class Context final : public GLApi {
   ImmediateVertex currentVertex() const;
   // Completes a vertex whose `mask` attributes came from arrays with the current values.
   void fillFromCurrent(ImmediateVertex* v, uint32_t mask) const;
+  // Pixel rectangles: fragments on the window rectangle [x0,x1) x [y0,y1) go through raster's
+  // per-fragment operations; `fragment` gives each one's colour and depth (false: none there).
+  using PixelFragment = std::function<bool(int x, int y, float rgba[4], float* depth)>;
+  void drawWindowRect(float x0, float y0, float x1, float y1, const PixelFragment& fragment);
+  void bitmapWith(const PixelStoreState& store, GLsizei w, GLsizei h, GLfloat xorig, GLfloat yorig, GLfloat xmove,
+                  GLfloat ymove, const GLubyte* bitmap);
+  void drawPixelsWith(const PixelStoreState& store, GLsizei w, GLsizei h, GLenum format, GLenum type,
+                      const void* pixels);
+  // Draws unpacked values (RGBA, or depth / stencil in the first of each four) at the raster position.
+  void drawPixelValues(GLsizei w, GLsizei h, GLenum format, std::vector<float> values);
+  // Reads the framebuffer rectangle as values (RGBA, or depth / stencil first of four), clipped
+  // pixels left as 0.
+  std::vector<float> readValues(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format);
   // Compiles an array draw into the open display list (the arrays are read now, as GL says).
   void compileArrayDraw(GLenum mode, GLsizei count, const uint32_t* indices, uint32_t first);
 
@@ -558,6 +604,10 @@ class Context final : public GLApi {
   uint64_t listCommands_ = 0;  // commands run since the outermost CallList began
   int replaying_ = 0;    // > 0: commands run from a list (or for COMPILE_AND_EXECUTE) are not recorded
   GLuint listBase_ = 0;
+
+  // Pixel rectangles.
+  RasterPosState rasterPos_;
+  PixelTransferState transfer_;
 
   // Attribute stacks.
   std::vector<std::shared_ptr<AttribSnapshot>> attribStack_;

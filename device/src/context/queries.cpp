@@ -197,6 +197,33 @@ bool Context::stateValue(GLenum pname, StateValue* s) {
     case GL_CURRENT_FOG_COORD: s->set(F, ff_.currentFogCoord()); return true;
     case GL_CURRENT_INDEX: s->set(F, 1); return true;
     case GL_EDGE_FLAG: s->set(B, edgeFlag_); return true;
+    case GL_CURRENT_RASTER_POSITION: s->setVec(F, rasterPos_.window.data(), 4); return true;
+    case GL_CURRENT_RASTER_POSITION_VALID: s->set(B, rasterPos_.valid); return true;
+    case GL_CURRENT_RASTER_DISTANCE: s->set(F, rasterPos_.distance); return true;
+    case GL_CURRENT_RASTER_COLOR: s->setVec(C, rasterPos_.color.data(), 4); return true;
+    case GL_CURRENT_RASTER_SECONDARY_COLOR: s->setVec(C, rasterPos_.secondaryColor.data(), 4); return true;
+    case GL_CURRENT_RASTER_TEXTURE_COORDS:
+      s->setVec(F, rasterPos_.texCoord[size_t(ff_.activeTexture())].data(), 4);
+      return true;
+    case GL_CURRENT_RASTER_INDEX: s->set(F, 1); return true;
+
+    // --- pixel transfer (table 6.28) ---
+    case GL_RED_SCALE: s->set(F, transfer_.scale[0]); return true;
+    case GL_GREEN_SCALE: s->set(F, transfer_.scale[1]); return true;
+    case GL_BLUE_SCALE: s->set(F, transfer_.scale[2]); return true;
+    case GL_ALPHA_SCALE: s->set(F, transfer_.scale[3]); return true;
+    case GL_RED_BIAS: s->set(F, transfer_.bias[0]); return true;
+    case GL_GREEN_BIAS: s->set(F, transfer_.bias[1]); return true;
+    case GL_BLUE_BIAS: s->set(F, transfer_.bias[2]); return true;
+    case GL_ALPHA_BIAS: s->set(F, transfer_.bias[3]); return true;
+    case GL_DEPTH_SCALE: s->set(F, transfer_.depthScale); return true;
+    case GL_DEPTH_BIAS: s->set(F, transfer_.depthBias); return true;
+    case GL_INDEX_SHIFT: s->set(I, transfer_.indexShift); return true;
+    case GL_INDEX_OFFSET: s->set(I, transfer_.indexOffset); return true;
+    case GL_MAP_COLOR: s->set(B, transfer_.mapColor); return true;
+    case GL_MAP_STENCIL: s->set(B, transfer_.mapStencil); return true;
+    case GL_ZOOM_X: s->set(F, transfer_.zoomX); return true;
+    case GL_ZOOM_Y: s->set(F, transfer_.zoomY); return true;
 
     // --- vertex arrays (tables 6.6-6.9) ---
     case GL_CLIENT_ACTIVE_TEXTURE: s->set(I, GL_TEXTURE0 + clientActiveTexture_); return true;

@@ -42,6 +42,7 @@ float clamp01(float v) { return v < 0 ? 0 : v > 1 ? 1 : v; }
 Context::Context(const ContextOptions& options) : options_(options) {
   pipeline_ = std::make_unique<raster::Pipeline>(options.threads);
   for (auto& g : genericCurrent_) g = {0, 0, 0, 1};
+  if (!options.glPixelStoreDefaults) pack_.alignment = unpack_.alignment = 1;
   createFramebuffer(250, 250, false);  // piglit's default window size
 }
 
@@ -627,39 +628,6 @@ std::string Context::GetString(GLenum name) {
              "GL_EXT_blend_equation_separate GL_EXT_stencil_wrap GL_EXT_secondary_color GL_EXT_fog_coord "
              "GL_ARB_depth_clamp GL_EXT_provoking_vertex GL_ARB_texture_float";
     default: record(GL_INVALID_ENUM); return "";
-  }
-}
-
-// --- read back -------------------------------------------------------------------
-
-void Context::ReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum type, void* data) {
-  VGPU_NOT_IN_BEGIN();
-  if (w < 0 || h < 0) return record(GL_INVALID_VALUE);
-  const size_t n = size_t(w) * size_t(h);
-  if (format == GL_DEPTH_COMPONENT) {
-    if (type != GL_FLOAT) return record(GL_INVALID_ENUM);
-    fb_->readDepth(x, y, w, h, static_cast<float*>(data));
-    return;
-  }
-  if (format == GL_STENCIL_INDEX) {
-    if (type != GL_UNSIGNED_BYTE) return record(GL_INVALID_ENUM);
-    fb_->readStencil(x, y, w, h, static_cast<uint8_t*>(data));
-    return;
-  }
-  if (format != GL_RGBA && format != GL_RGB) return record(GL_INVALID_ENUM);
-  if (type != GL_FLOAT && type != GL_UNSIGNED_BYTE) return record(GL_INVALID_ENUM);
-  std::vector<float> rgba(n * 4, 0.0f);
-  fb_->readColor(0, x, y, w, h, rgba.data());
-  const int channels = format == GL_RGBA ? 4 : 3;
-  for (size_t i = 0; i < n; ++i) {
-    for (int c = 0; c < channels; ++c) {
-      float v = rgba[i * 4 + size_t(c)];
-      if (type == GL_FLOAT) {
-        static_cast<float*>(data)[i * size_t(channels) + size_t(c)] = v;
-      } else {
-        static_cast<uint8_t*>(data)[i * size_t(channels) + size_t(c)] = uint8_t(std::lround(clamp01(v) * 255.0f));
-      }
-    }
   }
 }
 
