@@ -2,6 +2,7 @@
 # VM, raster and builtins) and Mesa's device through EGL.
 add_library(vgpu_device STATIC
   src/backend.cpp
+  src/context/accum.cpp
   src/context/attrib_stack.cpp
   src/context/create.cpp
   src/context/display_list.cpp

@@ -230,6 +230,8 @@ class MesaGL {
   VGPU_MESA_FN(void, CopyPixels, "glCopyPixels", (GLint x, GLint y, GLsizei w, GLsizei h, GLenum t), (x, y, w, h, t))
   VGPU_MESA_FN(void, PixelTransferf, "glPixelTransferf", (GLenum p, GLfloat v), (p, v))
   VGPU_MESA_FN(void, PixelZoom, "glPixelZoom", (GLfloat x, GLfloat y), (x, y))
+  VGPU_MESA_FN(void, Accum, "glAccum", (GLenum o, GLfloat v), (o, v))
+  VGPU_MESA_FN(void, ClearAccum, "glClearAccum", (GLfloat r, GLfloat g, GLfloat b, GLfloat a), (r, g, b, a))
 #undef VGPU_MESA_FN
   void LegacyArrayPointer(GLenum array, GLint size, GLenum type, GLsizei stride, const void* p) {
     using V = void (*)(GLint, GLenum, GLsizei, const void*);

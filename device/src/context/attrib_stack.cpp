@@ -29,6 +29,7 @@ struct AttribSnapshot {
   bool edgeFlag = true;
   RasterPosState rasterPos;
   PixelTransferState transfer;
+  std::array<float, 4> accumClear{};
 };
 
 struct ClientAttribSnapshot {
@@ -104,6 +105,7 @@ void Context::PushAttrib(GLbitfield mask) {
   s->edgeFlag = edgeFlag_;
   s->rasterPos = rasterPos_;
   s->transfer = transfer_;
+  s->accumClear = accumClear_;
   attribStack_.push_back(std::move(s));
 }
 
@@ -120,6 +122,7 @@ void Context::PopAttrib() {
     rasterPos_ = s->rasterPos;
   }
   if (m & GL_PIXEL_MODE_BIT) transfer_ = s->transfer;
+  if (m & GL_ACCUM_BUFFER_BIT) accumClear_ = s->accumClear;
   if (m & GL_POINT_BIT) {
     draw_.pointSize = d.pointSize;
     draw_.pointSpriteOrigin = d.pointSpriteOrigin;

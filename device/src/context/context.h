@@ -408,6 +408,10 @@ class Context final : public GLApi {
   void PixelZoom(GLfloat xfactor, GLfloat yfactor);
   const RasterPosState& rasterPos() const { return rasterPos_; }
 
+  // The accumulation buffer (accum.cpp); glClear's GL_ACCUM_BUFFER_BIT clears it.
+  void Accum(GLenum op, GLfloat value);
+  void ClearAccum(GLfloat r, GLfloat g, GLfloat b, GLfloat a);
+
   // The glGet family over the GL 2.1 state tables (queries.cpp), with GL's conversions between
   // booleans, integers (colours mapped to the full integer range) and floats.
   void GetBooleanv(GLenum pname, GLboolean* data);
@@ -532,6 +536,17 @@ class Context final : public GLApi {
                   GLfloat ymove, const GLubyte* bitmap);
   void drawPixelsWith(const PixelStoreState& store, GLsizei w, GLsizei h, GLenum format, GLenum type,
                       const void* pixels);
+  // Proxy textures (GL_PROXY_TEXTURE_*): only the level state of the image that would be made.
+  struct ProxyLevel {
+    GLint width = 0, height = 0, depth = 0;
+    GLenum internalFormat = 0;
+    builtins::InternalFormat format;
+  };
+  static bool isProxyTarget(GLenum target);
+  void proxyImage(GLenum target, GLint level, GLint internalFormat, GLsizei width, GLsizei height, GLsizei depth,
+                  GLint border);
+  void texImageWith(const PixelStoreState& store, GLenum target, GLint level, GLint internalFormat, GLsizei width,
+                    GLsizei height, GLsizei depth, GLint border, GLenum format, GLenum type, const void* pixels);
   // Draws unpacked values (RGBA, or depth / stencil in the first of each four) at the raster position.
   void drawPixelValues(GLsizei w, GLsizei h, GLenum format, std::vector<float> values);
   // Reads the framebuffer rectangle as values (RGBA, or depth / stencil first of four), clipped
@@ -604,6 +619,13 @@ class Context final : public GLApi {
   uint64_t listCommands_ = 0;  // commands run since the outermost CallList began
   int replaying_ = 0;    // > 0: commands run from a list (or for COMPILE_AND_EXECUTE) are not recorded
   GLuint listBase_ = 0;
+
+  std::map<GLenum, std::array<ProxyLevel, builtins::kMaxTextureLevels>> proxies_;
+
+  // The accumulation buffer (empty until used).
+  std::vector<float> accum_;
+  std::array<float, 4> accumClear_{0, 0, 0, 0};
+  void clearAccumBuffer();
 
   // Pixel rectangles.
   RasterPosState rasterPos_;

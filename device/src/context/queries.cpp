@@ -185,6 +185,10 @@ bool Context::stateValue(GLenum pname, StateValue* s) {
       return true;
     case GL_DEPTH_BITS: s->set(I, 24); return true;
     case GL_STENCIL_BITS: s->set(I, 8); return true;
+    case GL_ACCUM_RED_BITS: case GL_ACCUM_GREEN_BITS: case GL_ACCUM_BLUE_BITS: case GL_ACCUM_ALPHA_BITS:
+      s->set(I, 16);  // stored as floats; 16 is what a 16-bit accumulation buffer reports
+      return true;
+    case GL_ACCUM_CLEAR_VALUE: s->setVec(C, accumClear_.data(), 4); return true;
     case GL_INDEX_BITS: case GL_AUX_BUFFERS: case GL_SAMPLE_BUFFERS: case GL_SAMPLES: s->set(I, 0); return true;
     case GL_RGBA_MODE: s->set(B, 1); return true;
     case GL_INDEX_MODE: case GL_DOUBLEBUFFER: case GL_STEREO: s->set(B, 0); return true;
@@ -605,6 +609,26 @@ void Context::GetTexParameteriv(GLenum target, GLenum pname, GLint* data) { getT
 
 void Context::GetTexLevelParameteriv(GLenum target, GLint level, GLenum pname, GLint* data) {
   VGPU_NOT_IN_BEGIN();
+  if (isProxyTarget(target)) {
+    if (level < 0 || level >= builtins::kMaxTextureLevels) return record(GL_INVALID_VALUE);
+    const ProxyLevel& p = proxies_[target][size_t(level)];
+    const bool defined = p.width > 0;
+    GLint v = 0;
+    switch (pname) {
+      case GL_TEXTURE_WIDTH: v = p.width; break;
+      case GL_TEXTURE_HEIGHT: v = p.height; break;
+      case GL_TEXTURE_DEPTH: v = p.depth; break;
+      case GL_TEXTURE_BORDER: case GL_TEXTURE_COMPRESSED: v = 0; break;
+      case GL_TEXTURE_INTERNAL_FORMAT: v = GLint(p.internalFormat); break;
+      case GL_TEXTURE_RED_SIZE: case GL_TEXTURE_GREEN_SIZE: case GL_TEXTURE_BLUE_SIZE: case GL_TEXTURE_ALPHA_SIZE:
+      case GL_TEXTURE_LUMINANCE_SIZE: case GL_TEXTURE_INTENSITY_SIZE: case GL_TEXTURE_DEPTH_SIZE:
+        v = defined ? componentBits(p.format, pname) : 0;
+        break;
+      default: return record(GL_INVALID_ENUM);
+    }
+    if (data) *data = v;
+    return;
+  }
   bool face = false;
   builtins::Texture* t = textureFor(target, &face);
   if (!t || (t->target() == GL_TEXTURE_CUBE_MAP && !face)) return record(GL_INVALID_ENUM);

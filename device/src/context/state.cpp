@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "context.h"
+#include "pixel_pack.h"
 
 namespace vgpu::ctx {
 
@@ -209,6 +210,7 @@ void Context::Clear(GLbitfield mask) {
   if ((mask & GL_DEPTH_BUFFER_BIT) && draw_.depthWrite) fb_->clearDepth(clearDepth_, scissor);
   if (mask & GL_STENCIL_BUFFER_BIT)
     fb_->clearStencil(uint8_t(clearStencil_), draw_.stencilFront.writeMask, scissor);
+  if (mask & GL_ACCUM_BUFFER_BIT) clearAccumBuffer();
 }
 
 void Context::BlendFuncSeparate(GLenum srcRGB, GLenum dstRGB, GLenum srcAlpha, GLenum dstAlpha) {
@@ -557,13 +559,72 @@ const builtins::Texture* Context::boundTexture(int unit, GLenum target) const {
   return it == textures_.end() ? nullptr : it->second.get();
 }
 
+bool Context::isProxyTarget(GLenum target) {
+  return target == GL_PROXY_TEXTURE_1D || target == GL_PROXY_TEXTURE_2D || target == GL_PROXY_TEXTURE_3D ||
+         target == GL_PROXY_TEXTURE_CUBE_MAP;
+}
+
+void Context::proxyImage(GLenum target, GLint level, GLint internalFormat, GLsizei width, GLsizei height,
+                         GLsizei depth, GLint border) {
+  // GL 2.1 section 3.8.1: a proxy image checks what a real one would and, when it could not be
+  // created, sets its level state to zero instead of generating an error.
+  builtins::InternalFormat f;
+  const bool threeD = target == GL_PROXY_TEXTURE_3D;
+  const int maxLevels = threeD ? builtins::kMax3DTextureLevels : builtins::kMaxTextureLevels;
+  if (level < 0 || level >= maxLevels) return record(GL_INVALID_VALUE);
+  if (!builtins::lookupInternalFormat(internalFormat, &f)) return record(GL_INVALID_VALUE);
+  if (width < 0 || height < 0 || depth < 0 || (border != 0 && border != 1)) return record(GL_INVALID_VALUE);
+  ProxyLevel& p = proxies_[target][size_t(level)];
+  const int64_t maxSize = int64_t(threeD ? 2048 : 16384) >> level;
+  const bool oneD = target == GL_PROXY_TEXTURE_1D;
+  const int64_t w = width - 2 * border, h = oneD ? 1 : height - 2 * border, d = threeD ? depth - 2 * border : 1;
+  // Each texel is stored as four floats: refuse images over 4 GiB as too large to allocate.
+  const bool fits = w >= 0 && h >= 0 && d >= 0 && w <= maxSize && h <= maxSize && d <= maxSize &&
+                    (target != GL_PROXY_TEXTURE_CUBE_MAP || w == h) && w * h * std::max<int64_t>(d, 1) * 16 < (int64_t(1) << 32);
+  if (!fits) {
+    p = ProxyLevel{};
+    return;
+  }
+  p.width = GLint(w), p.height = GLint(h), p.depth = GLint(d), p.internalFormat = GLenum(internalFormat);
+  p.format = f;
+}
+
 void Context::TexImage(GLenum target, GLint level, GLint internalFormat, GLsizei width, GLsizei height,
                        GLsizei depth, GLint border, GLenum format, GLenum type, const void* pixels) {
+  if (recordingList() && !isProxyTarget(target)) {
+    // The image is unpacked when the list is compiled: keep its bytes and the unpack state.
+    std::vector<uint8_t> bytes;
+    if (pixels && width > 0 && height > 0 && depth > 0 && checkFormatType(format, type) == 0) {
+      const uint8_t* p = static_cast<const uint8_t*>(pixels);
+      bytes.assign(p, p + imageSpan(unpack_, format, type, width, height, depth));
+    }
+    const PixelStoreState store = unpack_;
+    const bool none = !pixels;
+    listSave([=, bytes = std::move(bytes)](Context& c) {
+      c.texImageWith(store, target, level, internalFormat, width, height, depth, border, format, type,
+                     none ? nullptr : bytes.data());
+    });
+    return;
+  }
+  texImageWith(unpack_, target, level, internalFormat, width, height, depth, border, format, type, pixels);
+}
+
+void Context::texImageWith(const PixelStoreState& store, GLenum target, GLint level, GLint internalFormat,
+                           GLsizei width, GLsizei height, GLsizei depth, GLint border, GLenum format, GLenum type,
+                           const void* pixels) {
+  if (inBegin_) return record(GL_INVALID_OPERATION);
+  if (isProxyTarget(target)) return proxyImage(target, level, internalFormat, width, height, depth, border);
   bool face = false;
   builtins::Texture* t = textureFor(target, &face);
   if (!t) return record(GL_INVALID_ENUM);
   builtins::PixelUnpack unpack;
-  unpack.alignment = unpack_.alignment;
+  unpack.alignment = store.alignment;
+  unpack.rowLength = store.rowLength;
+  unpack.imageHeight = store.imageHeight;
+  unpack.swapBytes = store.swapBytes;
+  // The skips move the start of the image (GL 2.1 section 3.6.4).
+  if (pixels && width > 0 && height > 0 && checkFormatType(format, type) == 0)
+    pixels = static_cast<const uint8_t*>(pixels) + addressOf(store, format, type, width, height).start;
   // The image is converted to RGBA floats (16 bytes a texel; a border one is copied once more)
   // that become the level. Sizes past GL_MAX_TEXTURE_SIZE are refused by the texture
   // (GL_INVALID_VALUE) before anything is allocated.
