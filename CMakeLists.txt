@@ -5,6 +5,8 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Every library's code goes into the shared libOSMesa.so.8 too (gl/).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
@@ -78,7 +80,7 @@ endif()
 
 # The modules, each a library with its public header in MODULE/include/vgpu/, in dependency
 # order: common and frontend know nothing of the others; cli links them into `vgpu`.
-set(VGPU_MODULES common trace frontend vm builtins raster device shader_test debugger tools cli)
+set(VGPU_MODULES common trace frontend vm builtins raster device gl shader_test debugger tools cli)
 if(VGPU_FUZZ)
   set(VGPU_MODULES common trace frontend vm builtins raster device shader_test)
 endif()
