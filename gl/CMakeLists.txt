@@ -17,7 +17,9 @@ add_library(vgpu_gl OBJECT
   src/api/state.cpp
   src/api/textures.cpp
 )
-target_include_directories(vgpu_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# The implementations reach vgpu's Context (device/src/context/context.h) for what GLApi lacks.
+target_include_directories(vgpu_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/device/src)
 target_link_libraries(vgpu_gl PUBLIC vgpu_device)
 set_target_properties(vgpu_gl PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden
                       VISIBILITY_INLINES_HIDDEN ON)
@@ -43,7 +45,8 @@ target_link_libraries(vgpu_libgl PRIVATE vgpu_osmesa)
 set_target_properties(vgpu_libgl PROPERTIES
   OUTPUT_NAME GL VERSION 1.7.0 SOVERSION 1
   LIBRARY_OUTPUT_DIRECTORY ${VGPU_GL_OUTPUT_DIR}
-  CXX_VISIBILITY_PRESET hidden LINK_DEPENDS ${VGPU_GL_MAP})
+  CXX_VISIBILITY_PRESET hidden LINK_DEPENDS ${VGPU_GL_MAP}
+  INSTALL_RPATH "$ORIGIN")  # finds libOSMesa.so.8 beside it
 target_link_options(vgpu_libgl PRIVATE -Wl,--version-script=${VGPU_GL_MAP} -Wl,--no-undefined)
 vgpu_target(vgpu_libgl)
 
@@ -51,3 +54,10 @@ vgpu_target(vgpu_libgl)
 add_executable(vgpu_gl_functions list_functions.cpp)
 target_link_libraries(vgpu_gl_functions PRIVATE vgpu_gl)
 vgpu_target(vgpu_gl_functions)
+
+# Installed under PREFIX/lib/vgpu/, so that they never shadow Mesa's libraries by accident
+# (`vgpu exec` finds them from PREFIX/bin/vgpu), with a pkg-config file for the directory.
+include(GNUInstallDirs)
+install(TARGETS vgpu_osmesa vgpu_libgl LIBRARY DESTINATION lib/vgpu COMPONENT runtime)
+configure_file(vgpu-gl.pc.in ${CMAKE_CURRENT_BINARY_DIR}/vgpu-gl.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/vgpu-gl.pc DESTINATION lib/pkgconfig COMPONENT runtime)

@@ -112,10 +112,14 @@ HEADER = """\
 // area, e.g. buffers.cpp, textures.cpp; make a new one and list it in gl/CMakeLists.txt),
 // define the row's function with the prefix vgpu_ and exactly the row's signature:
 //
-//     #include "api.h"
+//     #include "../context.h"
 //     VGPU_GL_IMPL void vgpu_glClearColor(GLfloat red, GLfloat green, GLfloat blue, GLfloat alpha) {
 //       if (vgpu::GLApi* gl = vgpu::gl::device()) gl->ClearColor(red, green, blue, alpha);
 //     }
+//
+// vgpu::gl::device() is the current context's GLApi; vgpu::gl::vgpuContext() the same device as
+// vgpu's Context (include "context/context.h") for what GLApi lacks; vgpu::gl::recordError()
+// records an error the library finds itself. With no current context both are null: do nothing.
 //
 // Nothing else is needed: the definition replaces the default (a weak symbol) at link time,
 // and a signature that differs from the row is a compile error (conflicting C declaration).

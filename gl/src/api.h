@@ -24,6 +24,10 @@
 #undef VGPU_GL_FUNCTION
 #undef VGPU_GL_ALIAS
 
+namespace vgpu::ctx {
+class Context;
+}
+
 namespace vgpu::gl {
 
 struct Context;
@@ -33,6 +37,9 @@ Context* current();
 // The device of the calling thread's current context, or null (a GL call with no current
 // context then does nothing, as with Mesa).
 GLApi* device();
+// The same device as vgpu's Context (device/src/context/context.h), for the GL 2.1
+// compatibility calls beyond GLApi (immediate mode, display lists, ...); null with no context.
+ctx::Context* vgpuContext();
 // A zero of type T (null pointer, 0, or nothing for void): the return of a call that fails.
 template <class T>
 T zero() {

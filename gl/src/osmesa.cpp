@@ -13,6 +13,7 @@
 #include <exception>
 
 #include "context.h"
+#include "context/context.h"
 #include "vgpu/gl.h"
 
 namespace vgpu::gl {
@@ -100,6 +101,8 @@ Context* create(GLenum format, GLint depthBits, GLint stencilBits, GLint accumBi
 Context* current() { return tCurrent; }
 
 GLApi* device() { return tCurrent ? tCurrent->device.get() : nullptr; }
+
+ctx::Context* vgpuContext() { return tCurrent ? static_cast<ctx::Context*>(tCurrent->device.get()) : nullptr; }
 
 void recordError(GLenum error) {
   if (tCurrent && !tCurrent->error) tCurrent->error = error;

@@ -21,6 +21,8 @@ if(VGPU_SYSTEM_OSMESA)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_program.sh $<TARGET_FILE:vgpu> ${CMAKE_CURRENT_BINARY_DIR}/programs
                    lecture_scenes "--allow 0.05" $<TARGET_FILE:lecture_scenes>)
   set_tests_properties(gl.program.lecture_scenes PROPERTIES LABELS mesa TIMEOUT 120)
+elseif("$ENV{VGPU_REQUIRE_DEPENDENCIES}" STREQUAL "1")
+  message(FATAL_ERROR "vgpu: Mesa's libOSMesa (libosmesa6-dev) not found: the GL program tests need it")
 else()
   message(STATUS "vgpu: Mesa's libOSMesa not found, the GL program tests are not built")
 endif()
