@@ -20,7 +20,7 @@ add_library(vgpu_gl OBJECT
 # The implementations reach vgpu's Context (device/src/context/context.h) for what GLApi lacks.
 target_include_directories(vgpu_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/device/src)
-target_link_libraries(vgpu_gl PUBLIC vgpu_device)
+target_link_libraries(vgpu_gl PUBLIC vgpu_device PRIVATE vgpu_builtins vgpu_raster)
 set_target_properties(vgpu_gl PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden
                       VISIBILITY_INLINES_HIDDEN ON)
 vgpu_target(vgpu_gl)
