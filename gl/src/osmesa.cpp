@@ -313,7 +313,7 @@ GLAPI GLboolean GLAPIENTRY OSMesaGetDepthBuffer(OSMesaContext ctx, GLint* width,
   std::vector<float> depth(n);
   std::vector<uint8_t> stencil(n);
   GLenum pending = c->device->GetError();
-  TightPack tight(*c->device);
+  vgpu::gl::TightPack tight(*c->device);
   c->device->ReadPixels(0, 0, c->width, c->height, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
   c->device->ReadPixels(0, 0, c->width, c->height, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, stencil.data());
   c->device->GetError();
