@@ -1,7 +1,9 @@
 // [test] commands: uniforms, draws, clears, state, and the dispatch of every command.
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <initializer_list>
+#include <sstream>
 
 #include "gl_constants.h"
 #include "interpreter_impl.h"
@@ -27,6 +29,16 @@ int Interpreter::integer(Cursor& c, const char* what) {
           (rest.empty() ? ", got the end of the line" : ", got '" + rest + "'"));
   }
   return v;
+}
+
+int Interpreter::pixels(float v, const char* what) {
+  constexpr float limit = float(1 << 30);
+  if (!std::isfinite(v) || v >= limit || v <= -limit) {
+    std::ostringstream m;
+    m << what << " " << v << " is out of range (pixel values lie within +-2^30)";
+    error(m.str());
+  }
+  return static_cast<int>(v);
 }
 
 std::vector<float> Interpreter::numbers(Cursor& c, size_t count, const char* what, bool tuple) {

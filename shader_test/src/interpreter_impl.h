@@ -61,6 +61,9 @@ class Interpreter {
   float number(Cursor& c, const char* what);
   int integer(Cursor& c, const char* what);
   std::vector<float> numbers(Cursor& c, size_t count, const char* what, bool tuple = false);
+  // A pixel coordinate or size given as a number: truncated toward zero like piglit's (int) cast;
+  // one that is not finite or lies past +-2^30 is an error naming WHAT.
+  int pixels(float v, const char* what);
   GLenum enumName(Cursor& c, const char* what);
   void expectEnd(Cursor& c);
   void checkGLError(const char* call);  // a GL error from a state command is a bad value

@@ -139,7 +139,7 @@ Result Interpreter::probe(Cursor& c, bool relative) {
   if (depth) {
     auto v = numbers(c, 3, "a depth probe value");
     expectEnd(c);
-    ok = probeDepth(static_cast<int>(v[0]), static_cast<int>(v[1]), v[2]);
+    ok = probeDepth(pixels(v[0], "a probe coordinate"), pixels(v[1], "a probe coordinate"), v[2]);
   } else if (all) {
     auto e = numbers(c, components, "an expected colour component", true);
     expectEnd(c);
@@ -150,10 +150,12 @@ Result Interpreter::probe(Cursor& c, bool relative) {
     expectEnd(c);
     int x, y, w, h;
     if (relative) {
-      x = static_cast<int>(r[0] * W), y = static_cast<int>(r[1] * H);
-      w = static_cast<int>(r[2] * W), h = static_cast<int>(r[3] * H);
+      const char* what = "a relative rectangle coordinate times the window size";
+      x = pixels(r[0] * W, what), y = pixels(r[1] * H, what);
+      w = pixels(r[2] * W, what), h = pixels(r[3] * H, what);
     } else {
-      x = static_cast<int>(r[0]), y = static_cast<int>(r[1]), w = static_cast<int>(r[2]), h = static_cast<int>(r[3]);
+      const char* what = "a rectangle coordinate";
+      x = pixels(r[0], what), y = pixels(r[1], what), w = pixels(r[2], what), h = pixels(r[3], what);
     }
     ok = probeRect(x, y, w, h, e.data(), components);
   } else {
@@ -162,11 +164,12 @@ Result Interpreter::probe(Cursor& c, bool relative) {
     expectEnd(c);
     int x, y;
     if (relative) {
-      x = static_cast<int>(p[0] * W), y = static_cast<int>(p[1] * H);
+      const char* what = "a relative probe coordinate times the window size";
+      x = pixels(p[0] * W, what), y = pixels(p[1] * H, what);
       if (x >= W) x = W - 1;
       if (y >= H) y = H - 1;
     } else {
-      x = static_cast<int>(p[0]), y = static_cast<int>(p[1]);
+      x = pixels(p[0], "a probe coordinate"), y = pixels(p[1], "a probe coordinate");
     }
     ok = probePixel(x, y, e.data(), components);
   }

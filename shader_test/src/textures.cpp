@@ -82,7 +82,7 @@ void Interpreter::texture(Cursor& c) {
     GLenum internal = glc::RGBA;
     if (!c.atEnd()) internal = enumName(c, "an internal format");
     expectEnd(c);
-    int w = static_cast<int>(size[0]), h = static_cast<int>(size[1]);
+    int w = pixels(size[0], "a texture size"), h = pixels(size[1], "a texture size");
     checkSize(w, h);
     bindNew(unit, glc::TEXTURE_2D);
     basicParams(glc::TEXTURE_2D, glc::CLAMP_TO_EDGE);
@@ -123,7 +123,7 @@ void Interpreter::texture(Cursor& c) {
     auto size = numbers(c, 2, "a texture size", true);
     auto colours = numbers(c, 8, "a colour component", true);
     expectEnd(c);
-    int w = static_cast<int>(size[0]), h = static_cast<int>(size[1]);
+    int w = pixels(size[0], "a texture size"), h = pixels(size[1], "a texture size");
     checkSize(w, h);
     if (level < 0) error("bad mipmap level");
     bindNew(unit, glc::TEXTURE_2D);
@@ -153,7 +153,7 @@ void Interpreter::texture(Cursor& c) {
     int unit = integer(c, "a texture unit");
     auto size = numbers(c, shadow1D ? 1 : 2, "a texture size", true);
     expectEnd(c);
-    int w = static_cast<int>(size[0]), h = shadow1D ? 1 : static_cast<int>(size[1]);
+    int w = pixels(size[0], "a texture size"), h = shadow1D ? 1 : pixels(size[1], "a texture size");
     checkSize(w, h);
     bindNew(unit, target);
     basicParams(target, glc::CLAMP_TO_EDGE);

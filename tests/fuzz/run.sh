@@ -3,7 +3,10 @@
 # and tests come first, two at a time (or -j N).
 #
 #   tests/fuzz/run.sh HOURS                 every target for HOURS hours (fractions allowed)
-#   tests/fuzz/run.sh --seconds S           every target for S seconds (CI: 60)
+#   tests/fuzz/run.sh --seconds S           every target for S seconds
+#   tests/fuzz/run.sh --replay              every target once over its committed inputs (CI): the
+#                                           seeds of tests/fuzz/corpus/ and the inputs the fuzzers
+#                                           found (tests/bad_input/, tests/fuzz/regressions/)
 #   options: --build DIR (default build-fuzz), -j N, --targets "fuzz_frontend fuzz_shader_test",
 #            --seeds N (piglit files the corpora start from; default all of them for HOURS, 40 for
 #            --seconds)
@@ -23,19 +26,23 @@ build=build-fuzz
 jobs=$(nproc)
 targets="fuzz_frontend fuzz_spirv_validated fuzz_spirv_raw fuzz_shader_test fuzz_trace"
 seeds=""
+replay=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --seconds) seconds=$2; shift 2 ;;
+    --replay) replay=1; shift ;;
     --build) build=$2; shift 2 ;;
     -j) jobs=$2; shift 2 ;;
     --targets) targets=$2; shift 2 ;;
     --seeds) seeds=$2; shift 2 ;;
-    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
     -*) echo "run.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
     *) hours=$1; shift ;;
   esac
 done
-if [ -z "$seconds" ]; then
+if [ "$replay" = 1 ]; then
+  :
+elif [ -z "$seconds" ]; then
   [ -n "$hours" ] || { echo "run.sh: give HOURS or --seconds S (see --help)" >&2; exit 2; }
   seconds=$(awk -v h="$hours" 'BEGIN { if (h !~ /^[0-9]*\.?[0-9]+$/) exit 1; printf "%d", h * 3600 }') ||
     { echo "run.sh: HOURS must be a number, not '$hours'" >&2; exit 2; }
@@ -43,12 +50,42 @@ if [ -z "$seconds" ]; then
 else
   : "${seeds:=40}"
 fi
-[ "$seconds" -gt 0 ] || { echo "run.sh: the run time must be positive" >&2; exit 2; }
+[ "$replay" = 1 ] || [ "$seconds" -gt 0 ] || { echo "run.sh: the run time must be positive" >&2; exit 2; }
 
 if [ ! -x "$build/fuzz/fuzz_frontend" ]; then
-  CC=clang CXX=clang++ cmake -S . -B "$build" -DVGPU_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+  CC=clang CXX=clang++ cmake -S . -B "$build" -DVGPU_FUZZ=ON -DVGPU_TESTS=OFF -DVGPU_BENCH=OFF \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 fi
-nice -n 19 cmake --build "$build" -j"$jobs" >/dev/null
+# shellcheck disable=SC2086
+nice -n 19 cmake --build "$build" -j"$jobs" --target $targets >/dev/null
+
+# The replay: each target runs every committed input once (libFuzzer with files as arguments);
+# a crash, leak, sanitizer report or an input past the time or memory limit fails it.
+if [ "$replay" = 1 ]; then
+  failed=0
+  for t in $targets; do
+    case $t in
+      fuzz_spirv_*) inputs=$(ls tests/fuzz/corpus/spirv/* tests/bad_input/spirv/*.spv 2>/dev/null) ;;
+      fuzz_shader_test) inputs=$(ls tests/fuzz/corpus/shader_test/* tests/bad_input/*.shader_test samples/*.shader_test 2>/dev/null) ;;
+      fuzz_frontend) inputs=$(ls tests/fuzz/corpus/frontend/* 2>/dev/null) ;;
+      fuzz_trace) inputs=$(ls tests/trace/data/*.trace 2>/dev/null) ;;
+      *) inputs="" ;;
+    esac
+    [ -d "tests/fuzz/regressions/$t" ] && inputs="$inputs $(ls "tests/fuzz/regressions/$t"/* 2>/dev/null)"
+    n=$(echo $inputs | wc -w)
+    [ "$n" -gt 0 ] || { echo "$t: no committed inputs to replay" >&2; failed=1; continue; }
+    log=$build/replay-$t.log
+    # shellcheck disable=SC2086
+    if "$build/fuzz/$t" -timeout=120 -rss_limit_mb=4096 $inputs > "$log" 2>&1; then
+      echo "$t: $n committed inputs replayed, none failed"
+    else
+      echo "$t: an input failed (whole log: $log):"
+      grep -m1 -B2 -A12 -E '^==[0-9]+==ERROR|runtime error|ALARM|out-of-memory|Running: ' "$log" | tail -n 16 | sed 's/^/    /' || true
+      failed=1
+    fi
+  done
+  exit "$failed"
+fi
 
 # The piglit corpus: the conformance list from the checkout's shared/ (beside it in CI).
 piglit=/usr/lib/x86_64-linux-gnu/piglit

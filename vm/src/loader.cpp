@@ -285,7 +285,9 @@ void Loader::moduleLevel() {
         if (in.n >= 3 && w[1] < m.bound) m.names[w[1]] = literalString(w + 2, in.n - 2);
         break;
       case spv::OpMemberName:
-        if (in.n >= 4 && w[1] < m.bound) {
+        // A struct has fewer members than an instruction has words (65535), so a larger member
+        // index names no member: the name is dropped rather than grown into.
+        if (in.n >= 4 && w[1] < m.bound && w[2] < 0xFFFFu) {
           auto& v = memberNames[w[1]];
           if (v.size() <= w[2]) v.resize(w[2] + 1);
           v[w[2]] = literalString(w + 3, in.n - 3);
