@@ -1,10 +1,12 @@
 cmake_minimum_required(VERSION 3.20)
-project(vgpu LANGUAGES C CXX)
+project(vgpu VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Every library's code goes into the shared libOSMesa.so.8 too (gl/).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
@@ -78,7 +80,7 @@ endif()
 
 # The modules, each a library with its public header in MODULE/include/vgpu/, in dependency
 # order: common and frontend know nothing of the others; cli links them into `vgpu`.
-set(VGPU_MODULES common trace frontend vm builtins raster device shader_test debugger tools cli)
+set(VGPU_MODULES common trace frontend vm builtins raster device gl shader_test debugger tools cli)
 if(VGPU_FUZZ)
   set(VGPU_MODULES common trace frontend vm builtins raster device shader_test)
 endif()
@@ -94,3 +96,16 @@ endif()
 if(VGPU_BENCH)
   add_subdirectory(bench)
 endif()
+
+# cmake --install build --prefix P: P/bin/vgpu, P/lib/vgpu/libOSMesa.so.8 and libGL.so.1, and
+# P/lib/pkgconfig/vgpu-gl.pc; `cpack --config build/CPackConfig.cmake` makes a .deb of the same.
+include(GNUInstallDirs)
+install(TARGETS vgpu RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME vgpu)
+set(CPACK_PACKAGE_CONTACT "vgpu maintainers")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "GLSL shader interpreter and virtual GPU, also as an OpenGL 2.1 library")
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+include(CPack)

@@ -13,8 +13,9 @@ packages=(
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
   libedit-dev nlohmann-json3-dev
   piglit
-  libsnappy-dev apitrace xvfb xauth mesa-utils xscreensaver-gl libosmesa6
+  libsnappy-dev apitrace xvfb xauth mesa-utils xscreensaver-gl
   clang libclang-rt-14-dev
+  libosmesa6 libosmesa6-dev libglu1-mesa-dev python3-opengl libmujoco-dev
 )
 # The VS Code extension's tests and packaging (editors/vscode) run on Node.js and npm; a machine
 # that has them from elsewhere keeps its own.

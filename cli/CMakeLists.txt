@@ -6,6 +6,7 @@ add_executable(vgpu
   conformance.cpp
   dap.cpp
   debug.cpp
+  exec.cpp
   glslparsertest.cpp
   main.cpp
   render.cpp
@@ -14,3 +15,4 @@ add_executable(vgpu
 set_target_properties(vgpu PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_link_libraries(vgpu PRIVATE vgpu_frontend vgpu_vm vgpu_shader_test vgpu_debugger vgpu_tools)
 vgpu_target(vgpu)
+add_dependencies(vgpu vgpu_osmesa vgpu_libgl)  # vgpu exec runs programs on them

@@ -12,5 +12,6 @@ int glslparsertest(int argc, char** argv);
 int render(int argc, char** argv);
 int debug(int argc, char** argv);
 int dap(int argc, char** argv);
+int exec(int argc, char** argv);
 
 }  // namespace vgpu::cli

@@ -1,5 +1,7 @@
 // vgpu compare FILE.shader_test [--diff OUT.png] [--backends A,B]
+// vgpu compare A.png B.png [--tolerance N] [--allow P] [--diff OUT.png]
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <string>
 
@@ -9,36 +11,68 @@
 
 namespace vgpu::cli {
 
+namespace {
+
+bool isPng(const std::string& path) { return path.size() > 4 && path.compare(path.size() - 4, 4, ".png") == 0; }
+
+}  // namespace
+
 int compare(int argc, char** argv) {
   const char* usage =
       "usage: vgpu compare FILE.shader_test [--diff OUT.png] [--backends vgpu,mesa]\n"
-      "  Renders the test with both backends; prints the largest channel difference, the number of\n"
-      "  differing pixels and the PSNR; --diff writes first | second | difference side by side.\n"
-      "  Exit status: 0 when the images agree within the test's tolerance, 1 when not, 2 on errors.\n";
+      "       vgpu compare A.png B.png [--tolerance N] [--allow PERCENT] [--diff OUT.png]\n"
+      "  Renders the test with both backends (or reads the two images); prints the largest channel\n"
+      "  difference, the number of differing pixels and the PSNR; --diff writes first | second |\n"
+      "  difference side by side. Images agree when every channel is within the tolerance (the\n"
+      "  test's, or N/255 for images, default 3) on all pixels but PERCENT% of them (default 0).\n"
+      "  Exit status: 0 when the images agree, 1 when not, 2 on errors.\n";
   CompareOptions options;
-  std::string path;
+  int tolerance = 3;
+  std::string allow;
+  std::vector<std::string> paths;
   Args args("compare", argc, argv, usage);
   while (args.next()) {
     std::string b;
     if (args.help()) return 0;
     if (args.value("--diff", &options.diffPath)) continue;
+    if (args.integer("--tolerance", 0, &tolerance)) continue;
+    if (args.value("--allow", &allow)) {
+      char* end = nullptr;
+      options.allowedPercent = std::strtod(allow.c_str(), &end);
+      if (allow.empty() || *end || options.allowedPercent < 0 || options.allowedPercent > 100)
+        args.fail("--allow takes a percentage from 0 to 100, got '" + allow + "'");
+      continue;
+    }
     if (args.value("--backends", &b)) {
       size_t comma = b.find(',');
       if (args.failed()) break;
       if (comma == std::string::npos) args.fail("--backends takes two names, like vgpu,mesa");
       options.first = b.substr(0, comma);
       options.second = comma == std::string::npos ? "" : b.substr(comma + 1);
-    } else if (args.operand() && path.empty()) {
-      path = args.arg();
+    } else if (args.operand() && paths.size() < 2) {
+      paths.push_back(args.arg());
     } else if (args.operand()) {
-      args.fail("one test file at a time", true);
+      args.fail("one test file or two images at a time", true);
     } else {
       args.unknown();
     }
   }
   if (args.failed()) return 2;
-  if (path.empty()) return args.usageError();
-  return compareShaderTest(path, options, std::cout);
+  if (paths.empty()) return args.usageError();
+  if (paths.size() == 2 || isPng(paths[0])) {
+    if (paths.size() != 2 || !isPng(paths[0]) || !isPng(paths[1])) {
+      std::cerr << "vgpu compare: two PNG images, or one shader_test file\n";
+      return 2;
+    }
+    if (tolerance > 255) {
+      std::cerr << "vgpu compare: --tolerance is at most 255\n";
+      return 2;
+    }
+    options.first = paths[0];
+    options.second = paths[1];
+    return comparePngFiles(paths[0], paths[1], float(tolerance) / 255.0f, options, std::cout);
+  }
+  return compareShaderTest(paths[0], options, std::cout);
 }
 
 }  // namespace vgpu::cli

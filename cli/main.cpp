@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
       {"render", vgpu::cli::render, "draw one full-window rectangle with a fragment shader to a PNG"},
       {"debug", vgpu::cli::debug, "debug one pixel or vertex of a shader_test step by step"},
       {"dap", vgpu::cli::dap, "Debug Adapter Protocol server on standard input/output"},
+      {"exec", vgpu::cli::exec, "run an OpenGL program on vgpu's libOSMesa.so.8 and libGL.so.1"},
   };
   const size_t n = sizeof(commands) / sizeof(commands[0]);
   if (argc < 2) return usage(commands, n, stderr);

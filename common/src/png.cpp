@@ -36,4 +36,24 @@ bool writePng(const std::string& path, int width, int height, const uint8_t* rgb
   return true;
 }
 
+bool readPng(const std::string& path, int* width, int* height, std::vector<uint8_t>* rgba, std::string* error) {
+  png_image image;
+  std::memset(&image, 0, sizeof image);
+  image.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&image, path.c_str())) {
+    if (error) *error = path + ": cannot read the PNG: " + image.message;
+    return false;
+  }
+  image.format = PNG_FORMAT_RGBA;
+  rgba->assign(PNG_IMAGE_SIZE(image), 0);
+  if (!png_image_finish_read(&image, nullptr, rgba->data(), 0, nullptr)) {
+    if (error) *error = path + ": cannot read the PNG: " + image.message;
+    png_image_free(&image);
+    return false;
+  }
+  *width = int(image.width);
+  *height = int(image.height);
+  return true;
+}
+
 }  // namespace vgpu

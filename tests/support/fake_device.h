@@ -125,6 +125,7 @@ class FakeDevice : public GLApi {
   void TexParameteri(GLenum target, GLenum pname, GLint param) override { log("TexParameteri " + std::to_string(target) + " " + std::to_string(pname) + " " + std::to_string(param)); }
   void TexParameterfv(GLenum target, GLenum pname, const GLfloat* params) override { (void)target; (void)pname; (void)params; }
   void GenerateMipmap(GLenum target) override { (void)target; }
+  void PixelStorei(GLenum pname, GLint param) override { (void)pname; (void)param; }
   void ReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum type, void* data) override { readPixels(x, y, w, h, format, type, data); }
 
   // --- what the tests set and read ---

@@ -38,7 +38,7 @@ TEST(Compare, ADifferenceWithinTheToleranceAgrees) {
       << report;
   // MSE = 3^2 / (8 pixels * 4 channels) = 0.28125; PSNR = 10 log10(255^2 / 0.28125) = 53.64 dB.
   EXPECT_NE(report.find("PSNR: 53.64 dB"), std::string::npos) << report;
-  EXPECT_NE(report.find("the images agree within the test's tolerance"), std::string::npos) << report;
+  EXPECT_NE(report.find("the images agree within the tolerance"), std::string::npos) << report;
 }
 
 TEST(Compare, TwoDifferentImagesExitOne) {
@@ -51,7 +51,7 @@ TEST(Compare, TwoDifferentImagesExitOne) {
   EXPECT_NE(report.find("differing pixels: 2 of 8 (25.000%), 1 beyond the tolerance"), std::string::npos) << report;
   // MSE = (9 + 16) / 32; PSNR = 10 log10(65025 * 32 / 25) = 49.20 dB.
   EXPECT_NE(report.find("PSNR: 49.20 dB"), std::string::npos) << report;
-  EXPECT_NE(report.find("the images differ beyond the test's tolerance"), std::string::npos) << report;
+  EXPECT_NE(report.find("the images differ beyond the tolerance"), std::string::npos) << report;
   // Alpha counts as much as colour.
   std::vector<uint8_t> c = a;
   c[7 * 4 + 3] = 255;

@@ -105,12 +105,30 @@ int compareImages(const std::vector<uint8_t>& first, const std::vector<uint8_t>&
     }
     out << "wrote " << o.diffPath << " (" << o.first << " | " << o.second << " | difference x16)\n";
   }
-  if (outside) {
-    out << "the images differ beyond the test's tolerance\n";
+  if (double(outside) > o.allowedPercent / 100.0 * double(n)) {
+    out << "the images differ beyond the tolerance\n";
     return 1;
   }
-  out << "the images agree within the test's tolerance\n";
+  out << "the images agree within the tolerance\n";
   return 0;
+}
+
+int comparePngFiles(const std::string& firstPath, const std::string& secondPath, float tolerance,
+                    const CompareOptions& options, std::ostream& out) {
+  int w1 = 0, h1 = 0, w2 = 0, h2 = 0;
+  std::vector<uint8_t> a, b;
+  std::string err;
+  if (!readPng(firstPath, &w1, &h1, &a, &err) || !readPng(secondPath, &w2, &h2, &b, &err)) {
+    out << err << "\n";
+    return 2;
+  }
+  if (w1 != w2 || h1 != h2) {
+    out << secondPath << " is " << w2 << "x" << h2 << ", " << firstPath << " " << w1 << "x" << h1 << "\n";
+    return 2;
+  }
+  out << firstPath << " | " << secondPath << "    (" << w1 << "x" << h1 << ")\n";
+  const float tol[4] = {tolerance, tolerance, tolerance, tolerance};
+  return compareImages(a, b, w1, h1, tol, options, out);
 }
 
 }  // namespace vgpu

@@ -166,6 +166,9 @@ class GLApi {
   virtual void TexParameteri(GLenum target, GLenum pname, GLint param) = 0;
   virtual void TexParameterfv(GLenum target, GLenum pname, const GLfloat* params) = 0;
   virtual void GenerateMipmap(GLenum target) = 0;
+  // glPixelStorei: GL_UNPACK_* shape the client memory TexImage reads; GL_PACK_* are kept for
+  // GetIntegerv (ReadPixels below writes tightly packed rows whatever they say).
+  virtual void PixelStorei(GLenum pname, GLint param) = 0;
 
   // --- read back ------------------------------------------------------------
   // format GL_RGBA/GL_RGB with type GL_FLOAT or GL_UNSIGNED_BYTE; GL_DEPTH_COMPONENT with GL_FLOAT;

@@ -473,7 +473,7 @@ class Context final : public GLApi {
   void PopClientAttrib();
   static constexpr int kMaxAttribStackDepth = 16;
   // glPixelStore{i,f}.
-  void PixelStorei(GLenum pname, GLint param);
+  void PixelStorei(GLenum pname, GLint param) override;
   const PixelStoreState& packState() const { return pack_; }
   const PixelStoreState& unpackState() const { return unpack_; }
 

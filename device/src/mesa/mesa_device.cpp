@@ -285,6 +285,10 @@ class MesaDevice final : public GLApi {
   void TexParameterfv(GLenum t, GLenum p, const GLfloat* v) override { glTexParameterfv(t, p, v); }
   void GenerateMipmap(GLenum t) override { glGenerateMipmap(t); }
 
+  void PixelStorei(GLenum pname, GLint param) override {
+    // ReadPixels' rows stay tightly packed, as GLApi says.
+    if (pname < GL_PACK_SWAP_BYTES || pname > GL_PACK_ALIGNMENT) glPixelStorei(pname, param);
+  }
   void ReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum f, GLenum t, void* d) override {
     glReadPixels(x, y, w, h, f, t, d);
   }

@@ -18,6 +18,7 @@ namespace vgpu {
 struct CompareOptions {
   std::string diffPath;  // when set: side by side vgpu | mesa | difference, as PNG
   std::string first = "vgpu", second = "mesa";  // the two backends
+  double allowedPercent = 0;  // the share of pixels (percent) that may differ beyond the tolerance
 };
 // Renders the test with both backends and prints the largest channel difference, the number of
 // differing pixels and the PSNR. Returns 0 when every pixel agrees within the test's probe
@@ -29,6 +30,10 @@ int compareShaderTest(const std::string& path, const CompareOptions& options, st
 // difference image cannot be written.
 int compareImages(const std::vector<uint8_t>& first, const std::vector<uint8_t>& second, int w, int h,
                   const float tolerance[4], const CompareOptions& options, std::ostream& out);
+// compareImages on two PNG files (first and second name them in the report) with one tolerance
+// for every channel; 2 when one cannot be read or their sizes differ.
+int comparePngFiles(const std::string& firstPath, const std::string& secondPath, float tolerance,
+                    const CompareOptions& options, std::ostream& out);
 
 struct ConformanceOptions {
   std::string backend = "vgpu";

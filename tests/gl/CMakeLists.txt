@@ -1,0 +1,28 @@
+# The GL library: its table inside the project (vgpu_gl objects) and the C API of the built
+# libOSMesa.so.8 called as a program calls it, bad input included (under ASan+UBSan in CI).
+add_executable(vgpu_gl_table_tests gl_table_test.cpp)
+target_link_libraries(vgpu_gl_table_tests PRIVATE vgpu_gl GTest::gtest_main)
+vgpu_target(vgpu_gl_table_tests)
+gtest_discover_tests(vgpu_gl_table_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(vgpu_osmesa_api_tests osmesa_api_test.cpp)
+target_link_libraries(vgpu_osmesa_api_tests PRIVATE vgpu_osmesa GTest::gtest_main Threads::Threads)
+vgpu_target(vgpu_osmesa_api_tests)
+gtest_discover_tests(vgpu_osmesa_api_tests DISCOVERY_TIMEOUT 60)
+
+# Real programs, each run unchanged on Mesa's libOSMesa and on vgpu's, images compared.
+find_library(VGPU_SYSTEM_OSMESA OSMesa)
+if(VGPU_SYSTEM_OSMESA)
+  add_executable(lecture_scenes programs/lecture_scenes.c)
+  target_link_libraries(lecture_scenes PRIVATE ${VGPU_SYSTEM_OSMESA} PNG::PNG m)
+  target_compile_options(lecture_scenes PRIVATE -Wall -Wextra)
+  # The highlight of the per-pixel Phong tile differs by a few pixels (pow near its peak).
+  add_test(NAME gl.program.lecture_scenes
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_program.sh $<TARGET_FILE:vgpu> ${CMAKE_CURRENT_BINARY_DIR}/programs
+                   lecture_scenes "--allow 0.05" $<TARGET_FILE:lecture_scenes>)
+  set_tests_properties(gl.program.lecture_scenes PROPERTIES LABELS mesa TIMEOUT 120)
+elseif("$ENV{VGPU_REQUIRE_DEPENDENCIES}" STREQUAL "1")
+  message(FATAL_ERROR "vgpu: Mesa's libOSMesa (libosmesa6-dev) not found: the GL program tests need it")
+else()
+  message(STATUS "vgpu: Mesa's libOSMesa not found, the GL program tests are not built")
+endif()
