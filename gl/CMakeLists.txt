@@ -9,9 +9,13 @@ add_library(vgpu_gl OBJECT
   src/lookup.cpp
   src/osmesa.cpp
   src/api/arrays.cpp
+  src/api/attribute_variants.cpp
   src/api/buffers.cpp
+  src/api/attrib.cpp
   src/api/fixed_function.cpp
   src/api/get.cpp
+  src/api/immediate.cpp
+  src/api/lists.cpp
   src/api/pixels.cpp
   src/api/shaders.cpp
   src/api/state.cpp

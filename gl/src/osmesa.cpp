@@ -83,7 +83,9 @@ Context* create(GLenum format, GLint depthBits, GLint stencilBits, GLint accumBi
   std::unique_ptr<Context> c;
   try {
     c = std::make_unique<Context>();
-    c->device = createContext();
+    ContextOptions options;
+    options.glPixelStoreDefaults = true;  // GL_PACK_ALIGNMENT and GL_UNPACK_ALIGNMENT start at 4
+    c->device = createContext(options);
   } catch (const std::exception&) {
     return nullptr;  // out of memory or threads: no context
   }

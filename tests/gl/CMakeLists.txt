@@ -21,6 +21,15 @@ if(VGPU_SYSTEM_OSMESA)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_program.sh $<TARGET_FILE:vgpu> ${CMAKE_CURRENT_BINARY_DIR}/programs
                    lecture_scenes "--allow 0.05" $<TARGET_FILE:lecture_scenes>)
   set_tests_properties(gl.program.lecture_scenes PROPERTIES LABELS mesa TIMEOUT 120)
+  # PyOpenGL (python3-opengl) over OSMesa: GLU's quadrics draw in immediate mode.
+  if(EXISTS /usr/lib/python3/dist-packages/OpenGL)
+    add_test(NAME gl.program.pyopengl_scene
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_program.sh $<TARGET_FILE:vgpu> ${CMAKE_CURRENT_BINARY_DIR}/programs
+                     pyopengl_scene "" /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/programs/pyopengl_scene.py)
+    set_tests_properties(gl.program.pyopengl_scene PROPERTIES LABELS mesa TIMEOUT 120)
+  elseif("$ENV{VGPU_REQUIRE_DEPENDENCIES}" STREQUAL "1")
+    message(FATAL_ERROR "vgpu: PyOpenGL (python3-opengl) not found: the PyOpenGL program test needs it")
+  endif()
 elseif("$ENV{VGPU_REQUIRE_DEPENDENCIES}" STREQUAL "1")
   message(FATAL_ERROR "vgpu: Mesa's libOSMesa (libosmesa6-dev) not found: the GL program tests need it")
 else()

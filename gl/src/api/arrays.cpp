@@ -1,10 +1,9 @@
 // Vertex arrays (generic and legacy) and the array draws.
-#include <vector>
-
 #include "../context.h"
+#include "context/context.h"
 
 using vgpu::gl::device;
-using vgpu::gl::recordError;
+using vgpu::gl::vgpuContext;
 
 VGPU_GL_IMPL void vgpu_glVertexAttribPointer(GLuint index, GLint size, GLenum type, GLboolean normalized,
                                              GLsizei stride, const void* pointer) {
@@ -53,21 +52,12 @@ VGPU_GL_IMPL void vgpu_glDrawElements(GLenum mode, GLsizei count, GLenum type, c
 }
 VGPU_GL_IMPL void vgpu_glDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type,
                                            const void* indices) {
-  vgpu::GLApi* gl = device();
-  if (!gl) return;
-  if (end < start) return recordError(GL_INVALID_VALUE);
-  gl->DrawElements(mode, count, type, indices);
+  if (vgpu::ctx::Context* c = vgpuContext()) c->DrawRangeElements(mode, start, end, count, type, indices);
 }
 VGPU_GL_IMPL void vgpu_glMultiDrawArrays(GLenum mode, const GLint* first, const GLsizei* count, GLsizei drawcount) {
-  vgpu::GLApi* gl = device();
-  if (!gl) return;
-  if (drawcount < 0 || (drawcount && (!first || !count))) return recordError(GL_INVALID_VALUE);
-  for (GLsizei i = 0; i < drawcount; ++i) gl->DrawArrays(mode, first[i], count[i]);
+  if (vgpu::ctx::Context* c = vgpuContext()) c->MultiDrawArrays(mode, first, count, drawcount);
 }
 VGPU_GL_IMPL void vgpu_glMultiDrawElements(GLenum mode, const GLsizei* count, GLenum type,
                                            const void* const* indices, GLsizei drawcount) {
-  vgpu::GLApi* gl = device();
-  if (!gl) return;
-  if (drawcount < 0 || (drawcount && (!count || !indices))) return recordError(GL_INVALID_VALUE);
-  for (GLsizei i = 0; i < drawcount; ++i) gl->DrawElements(mode, count[i], type, indices[i]);
+  if (vgpu::ctx::Context* c = vgpuContext()) c->MultiDrawElements(mode, count, type, indices, drawcount);
 }
