@@ -38,7 +38,10 @@ class FrontEnd {
       for (int c = 0; c < layout_.numVaryings; ++c) r[layout_.varyingOffset() + c] = v.varyings.at(i, c);
     }
     codes_.resize(v.count);
-    for (int i = 0; i < v.count; ++i) codes_[i] = outcode(planes_, layout_, &records_[size_t(i) * stride]);
+    for (int i = 0; i < v.count; ++i) {
+      codes_[i] = outcode(planes_, layout_, &records_[size_t(i) * stride]);
+      anyOutside_ = anyOutside_ || codes_[i] != 0;
+    }
 
     // Flat slots: a back slot of a two-sided pair is flat when its front slot is.
     flat_.assign(layout_.numVaryings, false);
@@ -73,6 +76,9 @@ class FrontEnd {
     sp_.vpMaxY = int(std::min<int64_t>(int64_t(vp.y) + vp.height - 1, INT32_MAX));
   }
 
+  // Some vertex of the draw lies outside a clip plane: llvmpipe then sends the whole draw
+  // through its draw module's clipping pipeline, which splits quads its own way.
+  bool anyOutside() const { return anyOutside_; }
   void point(uint32_t a) {
     ++stats_.primitives;
     pointRecord(rec(a), codes_[a] & planes_.linePlanes(), true, 0.0);
@@ -194,6 +200,7 @@ class FrontEnd {
   SetupParams sp_;
   std::vector<float>& records_;
   std::vector<uint32_t>& codes_;
+  bool anyOutside_ = false;
   std::vector<bool> flat_;
   std::vector<uint16_t> flatList_;
   float poly_[kMaxPolyVerts * kMaxRecord];
@@ -239,13 +246,14 @@ void buildPrimitives(DrawContext& ctx, PrimitiveMode mode, const Vertices& verti
       break;
     case PrimitiveMode::Quads:
       // Quads ignore the provoking-vertex convention: the last vertex is always provoking.
-      // Split as Mesa's llvmpipe splits them: along v1-v3 under the first-vertex convention or
-      // when a varying is flat, else along v0-v2. Edge flags hide the diagonal in line mode.
+      // Split as Mesa's llvmpipe splits them: along v1-v3 under the first-vertex convention,
+      // when a varying is flat or when a vertex of the draw is outside the clip volume (its
+      // clipping pipeline splits so), else along v0-v2. Edge flags hide the diagonal in line mode.
       for (int i = 0; i + 3 < n; i += 4) {
         if (first) {
           fe->triangle(idx(i + 3), idx(i), idx(i + 1), idx(i + 3), 0b011);
           fe->triangle(idx(i + 3), idx(i + 1), idx(i + 2), idx(i + 3), 0b110);
-        } else if (!ctx.flatVaryings.empty()) {
+        } else if (!ctx.flatVaryings.empty() || fe->anyOutside()) {
           fe->triangle(idx(i), idx(i + 1), idx(i + 3), idx(i + 3), 0b101);
           fe->triangle(idx(i + 1), idx(i + 2), idx(i + 3), idx(i + 3), 0b011);
         } else {

@@ -21,6 +21,13 @@ if(VGPU_SYSTEM_OSMESA)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_program.sh $<TARGET_FILE:vgpu> ${CMAKE_CURRENT_BINARY_DIR}/programs
                    lecture_scenes "--allow 0.05" $<TARGET_FILE:lecture_scenes>)
   set_tests_properties(gl.program.lecture_scenes PROPERTIES LABELS mesa TIMEOUT 120)
+  add_executable(classic_scenes programs/classic_scenes.c)
+  target_link_libraries(classic_scenes PRIVATE ${VGPU_SYSTEM_OSMESA} PNG::PNG m)
+  target_compile_options(classic_scenes PRIVATE -Wall -Wextra)
+  add_test(NAME gl.program.classic_scenes
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_program.sh $<TARGET_FILE:vgpu> ${CMAKE_CURRENT_BINARY_DIR}/programs
+                   classic_scenes "" $<TARGET_FILE:classic_scenes>)
+  set_tests_properties(gl.program.classic_scenes PROPERTIES LABELS mesa TIMEOUT 120)
   # PyOpenGL (python3-opengl) over OSMesa: GLU's quadrics draw in immediate mode.
   if(EXISTS /usr/lib/python3/dist-packages/OpenGL)
     add_test(NAME gl.program.pyopengl_scene

@@ -59,7 +59,19 @@ void Context::End() {
   inBegin_ = false;
   std::vector<ImmediateVertex> vertices;
   vertices.swap(immediate_);
-  drawVertices(beginMode_, vertices);
+  // Quads from a display list: Mesa compiles them into triangles (v0 v1 v3, v1 v2 v3), so
+  // their colours and coordinates interpolate across the v1-v3 diagonal. Done here in fill
+  // mode under the last-vertex convention, where the triangles draw what the quads would.
+  if (listNesting_ > 0 && beginMode_ == GL_QUADS && draw_.polygonModeFront == raster::PolygonMode::Fill &&
+      draw_.polygonModeBack == raster::PolygonMode::Fill && draw_.provoking == raster::ProvokingVertex::Last) {
+    std::vector<ImmediateVertex> triangles;
+    triangles.reserve(vertices.size() / 4 * 6);
+    for (size_t i = 0; i + 3 < vertices.size(); i += 4)
+      for (size_t k : {0, 1, 3, 1, 2, 3}) triangles.push_back(vertices[i + k]);
+    drawVertices(GL_TRIANGLES, triangles);
+  } else {
+    drawVertices(beginMode_, vertices);
+  }
   immediate_.swap(vertices);  // keeps the capacity for the next batch
   immediate_.clear();
 }

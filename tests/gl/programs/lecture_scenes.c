@@ -8,13 +8,13 @@
 #include <GL/osmesa.h>
 #include <GL/glext.h>
 #include <math.h>
-#include <png.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 enum { TILE = 128, COLS = 4, ROWS = 2, W = TILE * COLS, H = TILE * ROWS };
 enum { SLICES = 24, STACKS = 16 };
+#include "osmesa_program.h"
 
 static GLfloat sphereVertices[(SLICES + 1) * (STACKS + 1) * 3];
 static GLuint sphereIndices[SLICES * STACKS * 6];
@@ -167,38 +167,14 @@ static const char* phongFS =
     "  gl_FragColor = vec4(color * (0.1 + d) + vec3(s), 1.0);\n"
     "}\n";
 
-static int writePng(const char* path, const unsigned char* rgba) {
-  FILE* f = fopen(path, "wb");
-  if (!f) return 0;
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
-  png_infop info = png_create_info_struct(png);
-  if (setjmp(png_jmpbuf(png))) {
-    fclose(f);
-    return 0;
-  }
-  png_init_io(png, f);
-  png_set_IHDR(png, info, W, H, 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-               PNG_FILTER_TYPE_DEFAULT);
-  png_write_info(png, info);
-  for (int y = 0; y < H; ++y) png_write_row(png, (png_bytep)(rgba + (size_t)(H - 1 - y) * W * 4));
-  png_write_end(png, NULL);
-  png_destroy_write_struct(&png, &info);
-  fclose(f);
-  return 1;
-}
-
 int main(int argc, char** argv) {
   if (argc != 2) {
     fprintf(stderr, "usage: %s OUT.png\n", argv[0]);
     return 2;
   }
-  OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
-  unsigned char* buffer = malloc((size_t)W * H * 4);
-  if (!ctx || !buffer || !OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, W, H)) {
-    fprintf(stderr, "no OSMesa context\n");
-    return 1;
-  }
-  fprintf(stderr, "GL_RENDERER: %s\n", (const char*)glGetString(GL_RENDERER));
+  OSMesaContext ctx;
+  unsigned char* buffer = startContext(&ctx, 0);
+  if (!buffer) return 1;
   makeSphere();
   static const GLfloat floorQuad[] = {-2, -1, -2, 0, 1, 0, -2, -1, 2, 0, 1, 0,
                                       2, -1, -2, 0, 1, 0, 2, -1, 2, 0, 1, 0};
@@ -264,14 +240,5 @@ int main(int argc, char** argv) {
   glUseProgram(0);
   glDisable(GL_BLEND);
 
-  glFinish();
-  GLenum err = glGetError();
-  if (err != GL_NO_ERROR) fprintf(stderr, "GL error 0x%x\n", err);
-  if (!writePng(argv[1], buffer)) {
-    fprintf(stderr, "cannot write %s\n", argv[1]);
-    return 1;
-  }
-  OSMesaDestroyContext(ctx);
-  free(buffer);
-  return err == GL_NO_ERROR ? 0 : 1;
+  return finish(ctx, buffer, argv[1]);
 }

@@ -1,0 +1,54 @@
+/* What the OSMesa test programs share: a context of W x H RGBA pixels made current on a buffer
+ * of the program's, GL_RENDERER on stderr (run_program.sh checks which library ran), and the
+ * buffer written as a PNG (bottom row last). Each program defines W and H first. */
+#include <GL/osmesa.h>
+#include <png.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+/* A current context over a new buffer, or null (and a message). */
+static unsigned char* startContext(OSMesaContext* ctx, GLint accumBits) {
+  *ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, accumBits, NULL);
+  unsigned char* buffer = malloc((size_t)W * H * 4);
+  if (!*ctx || !buffer || !OSMesaMakeCurrent(*ctx, buffer, GL_UNSIGNED_BYTE, W, H)) {
+    fprintf(stderr, "no OSMesa context\n");
+    free(buffer);
+    return NULL;
+  }
+  fprintf(stderr, "GL_RENDERER: %s\n", (const char*)glGetString(GL_RENDERER));
+  return buffer;
+}
+
+static int writePng(const char* path, const unsigned char* rgba) {
+  FILE* f = fopen(path, "wb");
+  if (!f) return 0;
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
+  png_infop info = png_create_info_struct(png);
+  if (setjmp(png_jmpbuf(png))) {
+    fclose(f);
+    return 0;
+  }
+  png_init_io(png, f);
+  png_set_IHDR(png, info, W, H, 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  for (int y = 0; y < H; ++y) png_write_row(png, (png_bytep)(rgba + (size_t)(H - 1 - y) * W * 4));
+  png_write_end(png, NULL);
+  png_destroy_write_struct(&png, &info);
+  fclose(f);
+  return 1;
+}
+
+/* glFinish, the GL error check, the PNG and the context's end: the program's exit status. */
+static int finish(OSMesaContext ctx, unsigned char* buffer, const char* path) {
+  glFinish();
+  GLenum err = glGetError();
+  if (err != GL_NO_ERROR) fprintf(stderr, "GL error 0x%x\n", err);
+  if (!writePng(path, buffer)) {
+    fprintf(stderr, "cannot write %s\n", path);
+    return 1;
+  }
+  OSMesaDestroyContext(ctx);
+  free(buffer);
+  return err == GL_NO_ERROR ? 0 : 1;
+}
