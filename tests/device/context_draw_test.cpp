@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <string>
 #include <vector>
 
 #include "vgpu/device.h"
@@ -36,6 +37,21 @@ class ContextDraw : public ::testing::Test {
     gl->DrawArrays(GL_TRIANGLES, 0, GLsizei(xyz.size() / 3));
   }
   void drawQuad(float z) { drawTriangles({-1, -1, z, 1, -1, z, 1, 1, z, -1, -1, z, 1, 1, z, -1, 1, z}); }
+  // Compiles and links a vertex and a fragment shader and makes the program current.
+  GLuint useProgram(const char* vsText, const char* fsText) {
+    GLuint vs = gl->CreateShader(GL_VERTEX_SHADER);
+    gl->ShaderSource(vs, {vsText});
+    gl->CompileShader(vs);
+    GLuint fs = gl->CreateShader(GL_FRAGMENT_SHADER);
+    gl->ShaderSource(fs, {fsText});
+    gl->CompileShader(fs);
+    GLuint p = gl->CreateProgram();
+    gl->AttachShader(p, vs);
+    gl->AttachShader(p, fs);
+    gl->LinkProgram(p);
+    gl->UseProgram(p);
+    return p;
+  }
   std::unique_ptr<GLApi> gl;
 };
 
@@ -106,22 +122,44 @@ TEST_F(ContextDraw, BlendingMixesSourceAndDestination) {
 }
 
 TEST_F(ContextDraw, GlslProgramWritesItsUniform) {
-  GLuint vs = gl->CreateShader(GL_VERTEX_SHADER);
-  gl->ShaderSource(vs, {"void main() { gl_Position = gl_Vertex; }\n"});
-  gl->CompileShader(vs);
-  GLuint fs = gl->CreateShader(GL_FRAGMENT_SHADER);
-  gl->ShaderSource(fs, {"uniform vec4 c;\nvoid main() { gl_FragColor = c * 2.0; }\n"});
-  gl->CompileShader(fs);
-  GLuint p = gl->CreateProgram();
-  gl->AttachShader(p, vs);
-  gl->AttachShader(p, fs);
-  gl->LinkProgram(p);
-  gl->UseProgram(p);
+  GLuint p = useProgram("void main() { gl_Position = gl_Vertex; }\n",
+                         "uniform vec4 c;\nvoid main() { gl_FragColor = c * 2.0; }\n");
   const GLfloat c[4] = {0.1f, 0.2f, 0.3f, 0.5f};
   gl->Uniformfv(gl->GetUniformLocation(p, "c"), 4, 1, c);
   drawQuad(0);
   // 0.2 * 255 = 51, 0.4 * 255 = 102, 0.6 * 255 = 153, 1.0 * 255 = 255
   EXPECT_EQ(pixel(5, 2), (RGBA{51, 102, 153, 255}));
+  EXPECT_EQ(gl->GetError(), GLenum(GL_NO_ERROR));
+}
+
+// GL_CLAMP_VERTEX_COLOR is TRUE in GL 2.1: vertex colours are clamped to [0, 1] before they
+// are interpolated. Left vertices (0, 1, 0.5), right ones (4, -3, 0.5): at the centre of pixel
+// x = 5 (t = (2 * 5.5 / 8 - 1 + 1) / 2 = 0.6875 across), red is 0.6875 -> 175 and green
+// 0.3125 -> 80 when clamped first; unclamped they would be 2.75 -> 255 and -1.75 -> 0.
+TEST_F(ContextDraw, VertexColoursAreClampedBeforeInterpolation) {
+  const std::vector<float> xyz = {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, -1, 0, 1, 1, 0, -1, 1, 0};
+  std::vector<float> rgba;
+  for (size_t v = 0; v < 6; ++v) {
+    const bool right = xyz[v * 3] > 0;
+    for (float c : {right ? 4.0f : 0.0f, right ? -3.0f : 1.0f, 0.5f, 1.0f}) rgba.push_back(c);
+  }
+  const RGBA expected{175, 80, 128, 255};
+  // The fixed-function stage.
+  gl->LegacyArrayPointer(GL_COLOR_ARRAY, 4, GL_FLOAT, 0, rgba.data());
+  gl->EnableClientState(GL_COLOR_ARRAY);
+  drawTriangles(xyz);
+  EXPECT_EQ(pixel(5, 3), expected);
+  // A GLSL vertex shader writing gl_FrontColor, and one writing the secondary colour.
+  for (const char* vsText :
+       {"void main() { gl_Position = gl_Vertex; gl_FrontColor = gl_Color; }\n",
+        "void main() { gl_Position = gl_Vertex; gl_FrontSecondaryColor = gl_Color; gl_FrontColor = vec4(0.0); }\n"}) {
+    SCOPED_TRACE(vsText);
+    useProgram(vsText, "void main() { gl_FragColor = gl_Color + gl_SecondaryColor; }\n");
+    gl->Clear(GL_COLOR_BUFFER_BIT);
+    drawTriangles(xyz);
+    EXPECT_EQ(pixel(5, 3), expected);
+    gl->UseProgram(0);
+  }
   EXPECT_EQ(gl->GetError(), GLenum(GL_NO_ERROR));
 }
 

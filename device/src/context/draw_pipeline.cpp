@@ -253,8 +253,12 @@ bool runDraw(Context& c, const DrawInputs& in, StageInstance& vs, StageInstance&
   }
 
   // Fragment inputs: special built-ins, or a range of varying components fed by a vertex output.
+  // GL 2.1 clamps the vertex colours to [0, 1] before interpolation (GL_CLAMP_VERTEX_COLOR,
+  // TRUE unless ARB_color_buffer_float changes it; vgpu does not offer that extension), for
+  // shaders and for the fixed-function stage alike; a NaN becomes 0.
   struct Copy {
     uint32_t from, to, count;
+    bool clampColor = false;
   };
   std::vector<Copy> copies;
   std::vector<raster::Interpolation> interpolation;
@@ -290,13 +294,13 @@ bool runDraw(Context& c, const DrawInputs& in, StageInstance& vs, StageInstance&
     }
     interpolation.insert(interpolation.end(), v.scalars, mode);
     if (const OutputSlot* src = findOutput(outs, vp, sourceOf(v.name, false)))
-      copies.push_back({src->offset, uint32_t(fi.slot), std::min(src->scalars, v.scalars)});
+      copies.push_back({src->offset, uint32_t(fi.slot), std::min(src->scalars, v.scalars), color});
     if (color && in.twoSide) {
       const int back = varyings;
       varyings += int(v.scalars);
       interpolation.insert(interpolation.end(), v.scalars, mode);
       if (const OutputSlot* src = findOutput(outs, vp, sourceOf(v.name, true)))
-        copies.push_back({src->offset, uint32_t(back), std::min(src->scalars, v.scalars)});
+        copies.push_back({src->offset, uint32_t(back), std::min(src->scalars, v.scalars), true});
       twoSided.push_back({fi.slot, back, int(v.scalars)});
     }
     fragInputs.push_back(fi);
@@ -312,7 +316,12 @@ bool runDraw(Context& c, const DrawInputs& in, StageInstance& vs, StageInstance&
   for (size_t v = 0; v < nv; ++v) {
     const float* rec = &vout[v * record];
     if (pos) std::copy(rec + pos->offset, rec + pos->offset + 4, &position[v * 4]);
-    for (const Copy& cp : copies) std::copy(rec + cp.from, rec + cp.from + cp.count, &varying[v * size_t(varyings) + cp.to]);
+    for (const Copy& cp : copies) {
+      float* dst = &varying[v * size_t(varyings) + cp.to];
+      std::copy(rec + cp.from, rec + cp.from + cp.count, dst);
+      if (cp.clampColor)
+        for (uint32_t k = 0; k < cp.count; ++k) dst[k] = dst[k] > 0.0f ? (dst[k] < 1.0f ? dst[k] : 1.0f) : 0.0f;
+    }
   }
   raster::Vertices vertices;
   vertices.count = int(nv);
