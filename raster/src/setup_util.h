@@ -25,6 +25,19 @@ inline Win toWindow(const SetupParams& sp, const float* r) {
 
 inline int64_t snap(double v) { return std::llrint(v * kSubpixel); }
 
+// A triangle vertex's window x and y snapped as llvmpipe snaps them: its draw module takes 1/w,
+// multiplies, then scales and offsets with a fused multiply-add, all in single precision. A
+// centre within a subpixel of an edge is inside or outside as the rounding of these decides,
+// so rounding them in double instead loses pixels Mesa covers (where two faces meet on a
+// silhouette) and covers others.
+inline void snapWindowXY(const SetupParams& sp, const float* r, int64_t* x, int64_t* y) {
+  const float iw = 1.0f / r[3];
+  const float wx = std::fma(r[0] * iw, float(sp.scaleX), float(sp.offsetX));
+  const float wy = std::fma(r[1] * iw, float(sp.scaleY), float(sp.offsetY));
+  *x = std::llrint(double(wx) * kSubpixel);
+  *y = std::llrint(double(wy) * kSubpixel);
+}
+
 // Clipping keeps finite vertices inside the guard band; NaN or infinite input is dropped here.
 inline bool usable(const Win& w) {
   return std::fabs(w.x) <= kGuardBand + 1.0 && std::fabs(w.y) <= kGuardBand + 1.0 && std::isfinite(w.z) &&

@@ -130,6 +130,23 @@ TEST_F(Llvmpipe, TrianglesCoverTheSamePixels) {
   EXPECT_EQ(bad, 0);
 }
 
+// Vertices with w != 1 land between subpixels: llvmpipe computes window coordinates in single
+// precision (1/w, then the viewport's scale and offset), and snapping what double precision
+// gives instead moves some edges across pixel centres that lie within a subpixel of them.
+TEST_F(Llvmpipe, PerspectiveTrianglesCoverTheSamePixels) {
+  int bad = 0;
+  std::uniform_real_distribution<float> clip(-0.95f, 0.95f), depth(0.3f, 4.0f);  // inside the viewport: no clipping
+  for (int t = 0; t < 400; ++t) {
+    std::vector<Vertex> v;
+    for (int k = 0; k < 3; ++k) {
+      const float w = depth(rng);
+      v.push_back({{clip(rng) * w, clip(rng) * w, 0, w}});
+    }
+    bad += coverageDiff(mesa(GL_TRIANGLES, v), ours(PrimitiveMode::Triangles, v));
+  }
+  EXPECT_EQ(bad, 0);
+}
+
 TEST_F(Llvmpipe, LinesCoverTheSamePixels) {
   int bad = 0;
   for (int t = 0; t < 300; ++t) {
