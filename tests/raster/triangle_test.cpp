@@ -131,6 +131,72 @@ TEST(Triangle, FanAroundCentreVertexHasNoGaps) {
   for (size_t i = 0; i < count.hits.size(); ++i) ASSERT_EQ(count.hits[i].load(), 1) << "pixel " << i % W << "," << i / W;
 }
 
+// Two triangles sharing the edge PQ, drawn from clip-space vertices with w != 1: every pixel
+// along the edge belongs to exactly one of them. The far vertices lie 20 pixels either side of
+// the edge's midpoint, so every centre within 1.5 pixels of the edge, away from its ends, is
+// inside one triangle or on the edge. Edges with `exact` set have dyadic window coordinates
+// and power-of-two w (projection is exact in float), and pass through pixel centres: there the
+// fill rule alone decides. GL's window origin is the lower left, and Mesa applies the top-left
+// rule to memory rows, which run upwards in GL: a centre on a shared edge belongs to the
+// triangle to its right (larger x), or above it (larger y) where the edge is horizontal.
+TEST(Triangle, SharedEdgeCoveredOncePerspective) {
+  const int W = 64, H = 64;
+  struct Edge {
+    double px, py, qx, qy;  // window coordinates of P and Q
+    float wp, wq, wr, ws;   // clip w of P, Q and of the far vertices R, S
+    bool exact;
+  };
+  const Edge edges[] = {
+      {0.5, 0.5, 60.5, 20.5, 2, 4, 0.5, 8, true},    // slope 1/3 through every third centre
+      {0.5, 20.5, 63.5, 20.5, 2, 8, 4, 0.25, true},  // horizontal on a row of centres
+      {31.5, 0.5, 31.5, 63.5, 0.5, 4, 2, 1, true},   // vertical on a column of centres
+      {2.5, 2.5, 60.5, 60.5, 4, 0.5, 8, 2, true},    // 45 degrees through the diagonal centres
+      {10.5, 1.5, 15.5, 61.5, 2, 0.25, 1, 4, true},  // steep: dx/dy = 1/12
+      {60.5, 3.5, 3.5, 22.5, 8, 2, 0.5, 4, true},    // slope -1/3, right to left
+      {3.25, 60.75, 61.125, 2.375, 3, 0.7f, 1.9f, 5.3f, false},
+      {1.3, 30.5, 62.7, 30.515625, 1.5f, 2.5f, 0.35f, 6, false},  // nearly horizontal
+      {10.1, 1.0, 10.6, 62.9, 5, 1.25f, 3.7f, 0.9f, false},       // nearly vertical
+      {5.0 / 3, 1.1, 47.0 / 3, 58.9, 0.3f, 7, 2.2f, 1.1f, false},  // thirds, no centre on it
+  };
+  Framebuffer fb(W, H);
+  Pipeline p(1);
+  for (const Edge& e : edges) {
+    SCOPED_TRACE(::testing::Message() << "edge (" << e.px << "," << e.py << ")-(" << e.qx << "," << e.qy << ")");
+    const double dx = e.qx - e.px, dy = e.qy - e.py, len = std::hypot(dx, dy);
+    const double mx = (e.px + e.qx) / 2, my = (e.py + e.qy) / 2, nx = -dy / len * 20, ny = dx / len * 20;
+    auto vertex = [&](Mesh& m, double x, double y, float w) {
+      m.add(float(x / W * 2 - 1) * w, float(y / H * 2 - 1) * w, 0.0f, w);
+    };
+    Mesh a, b;  // A = P Q R, B = Q P S: the same orientation, R and S on opposite sides
+    vertex(a, e.px, e.py, e.wp), vertex(a, e.qx, e.qy, e.wq), vertex(a, mx + nx, my + ny, e.wr);
+    vertex(b, e.qx, e.qy, e.wq), vertex(b, e.px, e.py, e.wp), vertex(b, mx - nx, my - ny, e.ws);
+    Counter ca(W, H), cb(W, H);
+    draw(p, fb, stateFor(fb), PrimitiveMode::Triangles, a, ca.shader());
+    draw(p, fb, stateFor(fb), PrimitiveMode::Triangles, b, cb.shader());
+    // The triangle that owns centres on the edge: A's far vertex R is at +n.
+    const bool ownerA = dy == 0 ? ny > 0 : nx > 0;
+    int band = 0, onEdge = 0;
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) {
+        const int ha = ca.hits[size_t(y) * W + x].load(), hb = cb.hits[size_t(y) * W + x].load();
+        EXPECT_LE(ha + hb, 1) << "pixel " << x << "," << y << " covered twice";
+        const double cx = x + 0.5 - e.px, cy = y + 0.5 - e.py;
+        const double t = (cx * dx + cy * dy) / (len * len), dist = (cx * dy - cy * dx) / len;
+        if (t < 0.2 || t > 0.8 || std::fabs(dist) > 1.5) continue;
+        ++band;
+        EXPECT_EQ(ha + hb, 1) << "pixel " << x << "," << y << " at " << dist << " from the edge";
+        if (e.exact && cx * dy - cy * dx == 0.0) {
+          ++onEdge;
+          EXPECT_EQ(ha, ownerA ? 1 : 0) << "centre " << x << "," << y << " on the edge";
+        }
+      }
+    EXPECT_GT(band, 40);
+    if (e.exact) {
+      EXPECT_GE(onEdge, 3);
+    }
+  }
+}
+
 TEST(Triangle, PerspectiveCorrectInterpolation) {
   Framebuffer fb(32, 32, ColorFormat::RGBA32F);
   Pipeline p(1);
