@@ -29,7 +29,7 @@ void setupTriangle(DrawContext& ctx, const SetupParams& sp, const VertexLayout& 
   for (int i = 0; i < 3; ++i) {
     w[i] = toWindow(sp, r[i]);
     if (!usable(w[i])) return;
-    snapWindowXY(sp, r[i], &X[i], &Y[i]);
+    snapWindowXY(sp, r[i], w[i], &X[i], &Y[i]);
   }
   int64_t area = (X[1] - X[0]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[1] - Y[0]);
   if (area == 0) return;

@@ -29,13 +29,16 @@ inline int64_t snap(double v) { return std::llrint(v * kSubpixel); }
 // multiplies, then scales and offsets with a fused multiply-add, all in single precision. A
 // centre within a subpixel of an edge is inside or outside as the rounding of these decides,
 // so rounding them in double instead loses pixels Mesa covers (where two faces meet on a
-// silhouette) and covers others.
-inline void snapWindowXY(const SetupParams& sp, const float* r, int64_t* x, int64_t* y) {
+// silhouette) and covers others. `w` is the same vertex in double precision, already checked
+// by usable(). Clipping only keeps w > 0: below 2^-128, 1/w overflows single precision (inf,
+// or NaN times 0), and the double-precision coordinates are snapped instead.
+inline void snapWindowXY(const SetupParams& sp, const float* r, const Win& w, int64_t* x, int64_t* y) {
   const float iw = 1.0f / r[3];
   const float wx = std::fma(r[0] * iw, float(sp.scaleX), float(sp.offsetX));
   const float wy = std::fma(r[1] * iw, float(sp.scaleY), float(sp.offsetY));
-  *x = std::llrint(double(wx) * kSubpixel);
-  *y = std::llrint(double(wy) * kSubpixel);
+  const bool inRange = std::fabs(wx) <= kGuardBand + 1.0f && std::fabs(wy) <= kGuardBand + 1.0f;  // false for NaN
+  *x = inRange ? std::llrint(double(wx) * kSubpixel) : snap(w.x);
+  *y = inRange ? std::llrint(double(wy) * kSubpixel) : snap(w.y);
 }
 
 // Clipping keeps finite vertices inside the guard band; NaN or infinite input is dropped here.

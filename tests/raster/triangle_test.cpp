@@ -197,6 +197,28 @@ TEST(Triangle, SharedEdgeCoveredOncePerspective) {
   }
 }
 
+// Clipping keeps w > 0, however small: a vertex at w = 1e-39 (1/w beyond single precision's
+// range) still lands on its window position, here the viewport's centre, so the triangle
+// covers what the same triangle with that vertex at w = 1 covers.
+TEST(Triangle, VertexWithTinyWStillProjects) {
+  const int W = 32, H = 32;
+  Framebuffer fb(W, H);
+  Pipeline p(1);
+  Counter tiny(W, H), unit(W, H);
+  Mesh a, b;
+  a.add(-0.6f, -0.7f).add(0.55f, -0.45f).add(0.0f, 0.0f, 0.0f, 1e-39f);
+  b.add(-0.6f, -0.7f).add(0.55f, -0.45f).add(0.0f, 0.0f, 0.0f, 1.0f);
+  draw(p, fb, stateFor(fb), PrimitiveMode::Triangles, a, tiny.shader());
+  draw(p, fb, stateFor(fb), PrimitiveMode::Triangles, b, unit.shader());
+  int covered = 0;
+  for (size_t i = 0; i < tiny.hits.size(); ++i) {
+    EXPECT_EQ(tiny.hits[i].load(), unit.hits[i].load()) << "pixel " << i % W << "," << i / W;
+    covered += unit.hits[i].load();
+  }
+  EXPECT_GT(covered, 30);
+  EXPECT_EQ(tiny.hits[15 * W + 16].load(), 1);  // just below the apex at (16, 16)
+}
+
 TEST(Triangle, PerspectiveCorrectInterpolation) {
   Framebuffer fb(32, 32, ColorFormat::RGBA32F);
   Pipeline p(1);
