@@ -100,7 +100,9 @@ endif()
 # cmake --install build --prefix P: P/bin/vgpu, P/lib/vgpu/libOSMesa.so.8 and libGL.so.1, and
 # P/lib/pkgconfig/vgpu-gl.pc; `cpack --config build/CPackConfig.cmake` makes a .deb of the same.
 include(GNUInstallDirs)
-install(TARGETS vgpu RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
+if(TARGET vgpu)  # not in the fuzz build, which builds only the libFuzzer targets' modules
+  install(TARGETS vgpu RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
+endif()
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME vgpu)
 set(CPACK_PACKAGE_CONTACT "vgpu maintainers")
