@@ -80,7 +80,7 @@ endif()
 
 # The modules, each a library with its public header in MODULE/include/vgpu/, in dependency
 # order: common and frontend know nothing of the others; cli links them into `vgpu`.
-set(VGPU_MODULES common trace frontend vm builtins raster device gl shader_test debugger tools cli)
+set(VGPU_MODULES common trace frontend vm builtins raster device gl replay capture shader_test debugger tools cli)
 if(VGPU_FUZZ)
   set(VGPU_MODULES common trace frontend vm builtins raster device shader_test)
 endif()

@@ -13,5 +13,7 @@ int render(int argc, char** argv);
 int debug(int argc, char** argv);
 int dap(int argc, char** argv);
 int exec(int argc, char** argv);
+int replay(int argc, char** argv);
+int capture(int argc, char** argv);
 
 }  // namespace vgpu::cli

@@ -1,5 +1,6 @@
 // vgpu compare FILE.shader_test [--diff OUT.png] [--backends A,B]
 // vgpu compare A.png B.png [--tolerance N] [--allow P] [--diff OUT.png]
+// vgpu compare FILE.trace [--diff DIR] [--frames A-B] [--tolerance N] [--backends A,B]
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -7,6 +8,7 @@
 
 #include "args.h"
 #include "commands.h"
+#include "vgpu/replay.h"
 #include "vgpu/tools.h"
 
 namespace vgpu::cli {
@@ -25,11 +27,18 @@ int compare(int argc, char** argv) {
       "  difference, the number of differing pixels and the PSNR; --diff writes first | second |\n"
       "  difference side by side. Images agree when every channel is within the tolerance (the\n"
       "  test's, or N/255 for images, default 3) on all pixels but PERCENT% of them (default 0).\n"
-      "  Exit status: 0 when the images agree, 1 when not, 2 on errors.\n";
+      "  Exit status: 0 when the images agree, 1 when not, 2 on errors.\n"
+      "usage: vgpu compare FILE.trace [--diff DIR] [--frames A-B] [--tolerance N] [--backends vgpu,mesa]\n"
+      "  Replays an apitrace trace on both GL libraries; prints per frame the largest channel\n"
+      "  difference, the differing pixels and the PSNR; --diff writes DIR/frame-NNNN.png (first |\n"
+      "  second | difference) for the frames that differ. Exit status: 0 when every frame agrees\n"
+      "  within N/255 per channel (default 3) and replayed completely, 1 when not, 2 on errors.\n";
   CompareOptions options;
   int tolerance = 3;
   std::string allow;
   std::vector<std::string> paths;
+  TraceCompareOptions traceOptions;
+  std::string frames;
   Args args("compare", argc, argv, usage);
   while (args.next()) {
     std::string b;
@@ -41,6 +50,11 @@ int compare(int argc, char** argv) {
       options.allowedPercent = std::strtod(allow.c_str(), &end);
       if (allow.empty() || *end || options.allowedPercent < 0 || options.allowedPercent > 100)
         args.fail("--allow takes a percentage from 0 to 100, got '" + allow + "'");
+      continue;
+    }
+    if (args.value("--frames", &frames)) {
+      if (!args.failed() && !replay::parseFrameRange(frames, &traceOptions.firstFrame, &traceOptions.lastFrame))
+        args.fail("--frames takes A-B, A- or A (frame numbers from 0), not '" + frames + "'");
       continue;
     }
     if (args.value("--backends", &b)) {
@@ -59,6 +73,14 @@ int compare(int argc, char** argv) {
   }
   if (args.failed()) return 2;
   if (paths.empty()) return args.usageError();
+  const std::string& path = paths[0];
+  if (paths.size() == 1 && path.size() > 6 && path.compare(path.size() - 6, 6, ".trace") == 0) {
+    traceOptions.diffDir = options.diffPath;
+    traceOptions.first = options.first;
+    traceOptions.second = options.second;
+    traceOptions.tolerance = tolerance;
+    return compareTrace(path, traceOptions, std::cout);
+  }
   if (paths.size() == 2 || isPng(paths[0])) {
     if (paths.size() != 2 || !isPng(paths[0]) || !isPng(paths[1])) {
       std::cerr << "vgpu compare: two PNG images, or one shader_test file\n";

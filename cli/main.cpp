@@ -32,6 +32,8 @@ int main(int argc, char** argv) {
       {"glslparsertest", vgpu::cli::glslparsertest, "run one piglit compiler test (glslparser) as piglit's glslparsertest"},
       {"render", vgpu::cli::render, "draw one full-window rectangle with a fragment shader to a PNG"},
       {"debug", vgpu::cli::debug, "debug one pixel or vertex of a shader_test step by step"},
+      {"replay", vgpu::cli::replay, "replay an apitrace trace of a GL program, one PNG per frame"},
+      {"capture", vgpu::cli::capture, "run an OSMesa program on vgpu and write its GL calls as an apitrace trace"},
       {"dap", vgpu::cli::dap, "Debug Adapter Protocol server on standard input/output"},
       {"exec", vgpu::cli::exec, "run an OpenGL program on vgpu's libOSMesa.so.8 and libGL.so.1"},
   };

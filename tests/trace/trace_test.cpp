@@ -4,6 +4,8 @@
 #include <vgpu/trace.h>
 
 #include <gtest/gtest.h>
+
+#include "dependencies.h"
 #include <snappy.h>
 
 #include <cstdio>
@@ -296,7 +298,8 @@ TEST(TraceWriter, RoundTripsThroughTheReader) {
   EXPECT_EQ(r.error(), "");
 
   // apitrace's own reader, where installed (CI installs it).
-  if (access("/usr/bin/apitrace", X_OK) == 0) {
+  if (access("/usr/bin/apitrace", X_OK) != 0) VGPU_MISSING_DEPENDENCY("apitrace (Debian package apitrace)");
+  {
     std::string cmd = std::string("apitrace dump --color=never ") + path + " 2>&1";
     FILE* p = popen(cmd.c_str(), "r");
     ASSERT_NE(p, nullptr);
@@ -316,7 +319,7 @@ TEST(TraceWriter, RoundTripsThroughTheReader) {
 }
 
 TEST(TraceReader, ReadsApitraceCapturesAsApitraceDumpListsThem) {
-  if (access("/usr/bin/apitrace", X_OK) != 0) GTEST_SKIP() << "apitrace is not installed";
+  if (access("/usr/bin/apitrace", X_OK) != 0) VGPU_MISSING_DEPENDENCY("apitrace (Debian package apitrace)");
   for (const char* name : {"glxgears", "superquadrics", "morph3d"}) {
     std::string path = std::string(VGPU_TEST_SOURCE_DIR) + "/tests/trace/data/" + name + ".trace";
     std::string cmd = "apitrace dump -v --color=never --arg-names=no " + path + " 2>&1";

@@ -48,6 +48,43 @@ int compareShaderTest(const std::string& path, const CompareOptions& o, std::ost
   return compareImages(a.pixels, b.pixels, w, h, a.exec.tolerance, o, out);
 }
 
+ImageDifference measureImages(const uint8_t* a, const uint8_t* b, int w, int h, const int tol[4], int channels,
+                              std::vector<uint8_t>* sideBySide) {
+  ImageDifference r;
+  double sq = 0;
+  const size_t n = static_cast<size_t>(w) * h;
+  r.pixels = n;
+  if (sideBySide) sideBySide->assign(n * 3 * 4, 0);
+  for (size_t i = 0; i < n; ++i) {
+    bool differs = false, beyond = false;
+    int pixelMax = 0;
+    for (int k = 0; k < channels; ++k) {
+      int d = std::abs(int(a[i * 4 + k]) - int(b[i * 4 + k]));
+      sq += double(d) * d;
+      if (d) differs = true;
+      if (d > tol[k]) beyond = true;
+      if (d > r.maxChannel[k]) r.maxChannel[k] = d;
+      if (d > pixelMax) pixelMax = d;
+    }
+    if (pixelMax > r.maxDiff) r.maxDiff = pixelMax;
+    r.differing += differs;
+    r.beyond += beyond;
+    if (!sideBySide) continue;
+    // Side by side: a | b | difference (each channel's difference times 16, opaque).
+    size_t y = i / w, x = i % w;
+    uint8_t* row = &(*sideBySide)[y * static_cast<size_t>(w) * 3 * 4];
+    for (int k = 0; k < 4; ++k) {
+      row[x * 4 + k] = k == 3 ? 255 : a[i * 4 + k];
+      row[(w + x) * 4 + k] = k == 3 ? 255 : b[i * 4 + k];
+      int d = std::abs(int(a[i * 4 + k]) - int(b[i * 4 + k]));
+      row[(2 * w + x) * 4 + k] = k == 3 ? 255 : static_cast<uint8_t>(std::min(255, d * 16));
+    }
+  }
+  double mse = n ? sq / (double(n) * channels) : 0;
+  r.psnr = mse == 0 ? INFINITY : 10.0 * std::log10(255.0 * 255.0 / mse);
+  return r;
+}
+
 int compareImages(const std::vector<uint8_t>& first, const std::vector<uint8_t>& second, int w, int h,
                   const float tolerance[4], const CompareOptions& o, std::ostream& out) {
   const size_t n = static_cast<size_t>(w) * h;
@@ -58,44 +95,17 @@ int compareImages(const std::vector<uint8_t>& first, const std::vector<uint8_t>&
   // The tolerance a probe of this test would allow, in bytes (piglit rounds it up).
   int tol[4];
   for (int k = 0; k < 4; ++k) tol[k] = static_cast<int>(std::ceil(tolerance[k] * 255.0f));
-  int maxDiff = 0, maxChannel[4] = {0, 0, 0, 0};
-  size_t differing = 0, outside = 0;
-  double sq = 0;
-  std::vector<uint8_t> side(static_cast<size_t>(w) * 3 * h * 4);
-  for (size_t i = 0; i < n; ++i) {
-    bool differs = false, beyond = false;
-    int pixelMax = 0;
-    for (int k = 0; k < 4; ++k) {
-      int d = std::abs(int(first[i * 4 + k]) - int(second[i * 4 + k]));
-      sq += double(d) * d;
-      if (d) differs = true;
-      if (d > tol[k]) beyond = true;
-      if (d > maxChannel[k]) maxChannel[k] = d;
-      if (d > pixelMax) pixelMax = d;
-    }
-    if (pixelMax > maxDiff) maxDiff = pixelMax;
-    differing += differs;
-    outside += beyond;
-    // Side by side: first | second | difference (each channel's difference times 16, opaque).
-    size_t y = i / w, x = i % w;
-    uint8_t* row = &side[y * static_cast<size_t>(w) * 3 * 4];
-    for (int k = 0; k < 4; ++k) {
-      row[x * 4 + k] = k == 3 ? 255 : first[i * 4 + k];
-      row[(w + x) * 4 + k] = k == 3 ? 255 : second[i * 4 + k];
-      int d = std::abs(int(first[i * 4 + k]) - int(second[i * 4 + k]));
-      row[(2 * w + x) * 4 + k] = k == 3 ? 255 : static_cast<uint8_t>(std::min(255, d * 16));
-    }
-  }
-  double mse = sq / (double(n) * 4);
+  std::vector<uint8_t> side;
+  ImageDifference d = measureImages(first.data(), second.data(), w, h, tol, 4, &side);
   char line[256];
-  std::snprintf(line, sizeof line, "max channel difference: %d (r %d, g %d, b %d, a %d)\n", maxDiff, maxChannel[0],
-                maxChannel[1], maxChannel[2], maxChannel[3]);
+  std::snprintf(line, sizeof line, "max channel difference: %d (r %d, g %d, b %d, a %d)\n", d.maxDiff, d.maxChannel[0],
+                d.maxChannel[1], d.maxChannel[2], d.maxChannel[3]);
   out << line;
   std::snprintf(line, sizeof line, "differing pixels: %zu of %zu (%.3f%%), %zu beyond the tolerance (%d %d %d %d)/255\n",
-                differing, n, 100.0 * differing / n, outside, tol[0], tol[1], tol[2], tol[3]);
+                d.differing, n, 100.0 * d.differing / n, d.beyond, tol[0], tol[1], tol[2], tol[3]);
   out << line;
-  if (mse == 0) std::snprintf(line, sizeof line, "PSNR: inf dB (identical)\n");
-  else std::snprintf(line, sizeof line, "PSNR: %.2f dB\n", 10.0 * std::log10(255.0 * 255.0 / mse));
+  if (std::isinf(d.psnr)) std::snprintf(line, sizeof line, "PSNR: inf dB (identical)\n");
+  else std::snprintf(line, sizeof line, "PSNR: %.2f dB\n", d.psnr);
   out << line;
   if (!o.diffPath.empty()) {
     std::string err;
@@ -105,7 +115,7 @@ int compareImages(const std::vector<uint8_t>& first, const std::vector<uint8_t>&
     }
     out << "wrote " << o.diffPath << " (" << o.first << " | " << o.second << " | difference x16)\n";
   }
-  if (double(outside) > o.allowedPercent / 100.0 * double(n)) {
+  if (double(d.beyond) > o.allowedPercent / 100.0 * double(n)) {
     out << "the images differ beyond the tolerance\n";
     return 1;
   }

@@ -37,6 +37,7 @@ struct Reader::Impl {
   std::string memory;     // openBytes: the whole (compressed) file
   size_t memoryPos = 0;
   uint64_t fileOffset = 0;  // bytes of the compressed file consumed
+  uint64_t fileSize = 0;
   std::string chunk;      // the current decompressed chunk
   size_t pos = 0;
   std::string compressed;
@@ -355,13 +356,24 @@ bool Reader::open(const std::string& path) {
     error_ = path + ": error: cannot open: " + strerror(errno);
     return false;
   }
+  if (fseek(impl_->file, 0, SEEK_END) == 0) {
+    long size = ftell(impl_->file);
+    impl_->fileSize = size > 0 ? uint64_t(size) : 0;
+  }
+  rewind(impl_->file);
   return start();
+}
+
+double Reader::progress() const {
+  if (!impl_ || impl_->fileSize == 0) return 0;
+  return std::min(1.0, double(impl_->fileOffset) / double(impl_->fileSize));
 }
 
 bool Reader::openBytes(std::string bytes, const std::string& name) {
   impl_ = std::make_unique<Impl>();
   impl_->name = name;
   impl_->memory = std::move(bytes);
+  impl_->fileSize = impl_->memory.size();
   return start();
 }
 

@@ -7,6 +7,7 @@
 // stream and returns the process exit status; nothing is thrown.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <iosfwd>
 #include <string>
@@ -34,6 +35,33 @@ int compareImages(const std::vector<uint8_t>& first, const std::vector<uint8_t>&
 // for every channel; 2 when one cannot be read or their sizes differ.
 int comparePngFiles(const std::string& firstPath, const std::string& secondPath, float tolerance,
                     const CompareOptions& options, std::ostream& out);
+
+// How far two RGBA images of one size are apart (what compareImages reports): the largest channel
+// difference, the pixels that differ at all and beyond the tolerance, the PSNR over the compared
+// channels.
+struct ImageDifference {
+  int maxDiff = 0;
+  int maxChannel[4] = {0, 0, 0, 0};
+  size_t differing = 0, beyond = 0, pixels = 0;
+  double psnr = 0;  // infinity when identical
+};
+// Compares a and b (width x height, RGBA8) channel by channel, the first `channels` of each pixel
+// (3 ignores alpha); tolerance[k] is in 1/255. When sideBySide is given it receives a | b |
+// difference x16 (opaque, 3*width x height).
+ImageDifference measureImages(const uint8_t* a, const uint8_t* b, int width, int height, const int tolerance[4],
+                              int channels = 4, std::vector<uint8_t>* sideBySide = nullptr);
+
+struct TraceCompareOptions {
+  std::string diffDir;  // when set: DIR/frame-0000.png ... side by side for the frames that differ
+  std::string first = "vgpu", second = "mesa";
+  int firstFrame = 0, lastFrame = -1;
+  int tolerance = 3;  // per channel, in 1/255
+  int progress = -1;
+};
+// Replays the trace on both libraries and prints, per frame, the largest channel difference, the
+// differing pixels and the PSNR. Returns 0 when every frame agrees within the tolerance and
+// replayed completely on both, 1 when not, 2 when a replay fails.
+int compareTrace(const std::string& path, const TraceCompareOptions& options, std::ostream& out);
 
 struct ConformanceOptions {
   std::string backend = "vgpu";

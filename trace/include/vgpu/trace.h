@@ -117,6 +117,8 @@ class Reader {
   // The next call; false at the end of the trace (error() empty) or on bad input (error() set).
   bool next(Call& call);
   const std::string& error() const { return error_; }
+  // How far the reading is, from 0 to 1 (bytes of the file read), for a progress bar.
+  double progress() const;
   unsigned version() const { return version_; }
   unsigned semanticVersion() const { return semanticVersion_; }
   const std::map<std::string, std::string>& properties() const { return properties_; }

@@ -1,0 +1,239 @@
+// The replayer on Mesa's libOSMesa against apitrace's own retracer (eglretrace on llvmpipe) for
+// the captured programs, and on traces written here: window-system calls, object names mapped
+// from the trace's to the library's, calls beyond GL 2.1, unknown calls, bad traces.
+#include <vgpu/png.h>
+#include <vgpu/replay.h>
+#include <vgpu/trace.h>
+
+#include <gtest/gtest.h>
+
+#include "dependencies.h"
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <sstream>
+
+using namespace vgpu;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string tempDir() {
+  char dir[] = "/tmp/vgpu-replay-XXXXXX";
+  return mkdtemp(dir) ? dir : "/tmp";
+}
+
+struct Frames {
+  std::vector<replay::FrameReport> reports;
+  std::vector<replay::Image> images;
+  replay::Result result;
+  std::string log;
+};
+
+Frames replayOn(const std::string& backend, const std::string& path) {
+  Frames f;
+  std::string err;
+  auto lib = replay::openLibrary(backend, &err);
+  EXPECT_NE(lib, nullptr) << err;
+  if (!lib) return f;
+  replay::Options o;
+  o.progress = 0;
+  o.onFrame = [&](const replay::FrameReport& r, const replay::Image& img) {
+    f.reports.push_back(r);
+    f.images.push_back(img);
+  };
+  std::ostringstream log;
+  f.result = replay::replay(path, *lib, o, log);
+  f.log = log.str();
+  return f;
+}
+
+// GL enums used below, from <GL/gl.h>.
+enum : int64_t {
+  kColorBufferBit = 0x4000, kQuads = 0x0007, kVertexShader = 0x8B31, kFragmentShader = 0x8B30,
+};
+
+// Writes a trace as a GLX program would: a context, made current on an 8x8 drawable, the
+// calls `body` writes, and a swap.
+std::string writeTrace(const std::string& dir, const std::function<void(trace::Writer&)>& body) {
+  std::string path = dir + "/t.trace";
+  trace::Writer w;
+  EXPECT_TRUE(w.open(path));
+  trace::Value ctx = trace::Value::pointer(0x1000);
+  w.write(w.function("glXCreateContext", {"dpy", "vis", "shareList", "direct"}),
+          {trace::Value::pointer(0x10), trace::Value::pointer(0x20), trace::Value::null(), trace::Value::boolean(true)},
+          &ctx);
+  w.write(w.function("glXMakeCurrent", {"dpy", "drawable", "ctx"}),
+          {trace::Value::pointer(0x10), trace::Value::uint(77), ctx});
+  w.write(w.function("glViewport", {"x", "y", "width", "height"}),
+          {trace::Value::sint(0), trace::Value::sint(0), trace::Value::sint(8), trace::Value::sint(8)}, nullptr,
+          trace::kFake);
+  body(w);
+  w.write(w.function("glXSwapBuffers", {"dpy", "drawable"}), {trace::Value::pointer(0x10), trace::Value::uint(77)});
+  EXPECT_TRUE(w.close());
+  return path;
+}
+
+void clearTo(trace::Writer& w, float r, float g, float b) {
+  w.write(w.function("glClearColor", {"red", "green", "blue", "alpha"}),
+          {trace::Value::real(r), trace::Value::real(g), trace::Value::real(b), trace::Value::real(1.0f)});
+  w.write(w.function("glClear", {"mask"}), {trace::Value::uint(kColorBufferBit)});
+}
+
+void quad(trace::Writer& w) {
+  auto* v = w.function("glVertex2f", {"x", "y"});
+  w.write(w.function("glBegin", {"mode"}), {trace::Value::uint(kQuads)});
+  for (auto [x, y] : {std::pair{-1.f, -1.f}, {1.f, -1.f}, {1.f, 1.f}, {-1.f, 1.f}})
+    w.write(v, {trace::Value::real(x), trace::Value::real(y)});
+  w.write(w.function("glEnd", {}), {});
+}
+
+bool haveMesa() {
+  std::string err;
+  return replay::openLibrary("mesa", &err) != nullptr;
+}
+
+}  // namespace
+
+TEST(Replay, CapturedProgramsOnMesaMatchApitracesOwnRetracerExactly) {
+  if (access("/usr/bin/eglretrace", X_OK) != 0 || !haveMesa())
+    VGPU_MISSING_DEPENDENCY("eglretrace (apitrace) and libOSMesa.so.8 (libosmesa6)");
+  for (const char* name : {"glxgears", "superquadrics", "morph3d"}) {
+    std::string trace = std::string(VGPU_TEST_SOURCE_DIR) + "/tests/trace/data/" + name + ".trace";
+    std::string dir = tempDir();
+    std::string cmd = "WAFFLE_PLATFORM=surfaceless_egl eglretrace -s " + dir + "/ref- " + trace + " >/dev/null 2>&1";
+    ASSERT_EQ(system(cmd.c_str()), 0) << cmd;
+    std::vector<std::string> refs;
+    for (auto& e : fs::directory_iterator(dir)) refs.push_back(e.path());
+    std::sort(refs.begin(), refs.end());  // named by call number, zero-padded
+    Frames f = replayOn("mesa", trace);
+    ASSERT_EQ(f.result.error, "") << name;
+    ASSERT_EQ(f.images.size(), refs.size()) << name;
+    for (size_t i = 0; i < refs.size(); ++i) {
+      int w = 0, h = 0;
+      std::vector<uint8_t> ref;
+      std::string err;
+      ASSERT_TRUE(readPng(refs[i], &w, &h, &ref, &err)) << err;
+      ASSERT_EQ(w, f.images[i].width) << name << " frame " << i;
+      ASSERT_EQ(h, f.images[i].height) << name << " frame " << i;
+      // The swap's call number names apitrace's snapshot.
+      EXPECT_NE(refs[i].find(std::to_string(f.reports[i].lastCall) + ".png"), std::string::npos) << refs[i];
+      size_t differing = 0;
+      for (size_t p = 0; p < ref.size(); p += 4)
+        for (int k = 0; k < 3; ++k) differing += ref[p + k] != f.images[i].rgba[p + k];
+      EXPECT_EQ(differing, 0u) << name << " frame " << i;
+      EXPECT_TRUE(f.reports[i].incomplete.empty()) << name << " frame " << i;
+    }
+    fs::remove_all(dir);
+  }
+}
+
+TEST(Replay, ObjectNamesAndUniformLocationsAreMappedFromTheTraces) {
+  if (!haveMesa()) VGPU_MISSING_DEPENDENCY("libOSMesa.so.8 (Debian package libosmesa6)");
+  std::string dir = tempDir();
+  // Names no GL would choose on a fresh context: only a mapped replay draws blue.
+  std::string path = writeTrace(dir, [](trace::Writer& w) {
+    clearTo(w, 1, 0, 0);
+    trace::Value vs = trace::Value::uint(1234), fsh = trace::Value::uint(1235), prog = trace::Value::uint(5678);
+    auto* create = w.function("glCreateShader", {"type"});
+    auto* source = w.function("glShaderSource", {"shader", "count", "string", "length"});
+    auto* compile = w.function("glCompileShader", {"shader"});
+    auto* attach = w.function("glAttachShader", {"program", "shader"});
+    w.write(create, {trace::Value::uint(kVertexShader)}, &vs);
+    w.write(source, {vs, trace::Value::sint(1),
+                     trace::Value::array({trace::Value::string("void main() { gl_Position = gl_Vertex; }")}),
+                     trace::Value::null()});
+    w.write(compile, {vs});
+    w.write(create, {trace::Value::uint(kFragmentShader)}, &fsh);
+    w.write(source, {fsh, trace::Value::sint(1),
+                     trace::Value::array({trace::Value::string("uniform vec4 c; void main() { gl_FragColor = c; }")}),
+                     trace::Value::null()});
+    w.write(compile, {fsh});
+    w.write(w.function("glCreateProgram", {}), {}, &prog);
+    w.write(attach, {prog, vs});
+    w.write(attach, {prog, fsh});
+    w.write(w.function("glLinkProgram", {"program"}), {prog});
+    w.write(w.function("glUseProgram", {"program"}), {prog});
+    trace::Value loc = trace::Value::sint(99);
+    w.write(w.function("glGetUniformLocation", {"program", "name"}), {prog, trace::Value::string("c")}, &loc);
+    w.write(w.function("glUniform4f", {"location", "v0", "v1", "v2", "v3"}),
+            {loc, trace::Value::real(0.f), trace::Value::real(0.f), trace::Value::real(1.f), trace::Value::real(1.f)});
+    quad(w);
+  });
+  Frames f = replayOn("mesa", path);
+  ASSERT_EQ(f.result.error, "");
+  ASSERT_EQ(f.images.size(), 1u);
+  ASSERT_EQ(f.images[0].width, 8);
+  const uint8_t* px = &f.images[0].rgba[(4 * 8 + 4) * 4];
+  EXPECT_EQ(px[0], 0);
+  EXPECT_EQ(px[1], 0);
+  EXPECT_EQ(px[2], 255);
+  fs::remove_all(dir);
+}
+
+TEST(Replay, CallsBeyondGL21AreSkippedAndMarkTheFrameIncomplete) {
+  if (!haveMesa()) VGPU_MISSING_DEPENDENCY("libOSMesa.so.8 (Debian package libosmesa6)");
+  std::string dir = tempDir();
+  std::string path = writeTrace(dir, [](trace::Writer& w) {
+    clearTo(w, 0, 1, 0);
+    auto* vao = w.function("glGenVertexArrays", {"n", "arrays"});
+    w.write(vao, {trace::Value::sint(1), trace::Value::array({trace::Value::uint(1)})});
+    w.write(vao, {trace::Value::sint(1), trace::Value::array({trace::Value::uint(2)})});
+    w.write(w.function("myOwnFunction", {"x"}), {trace::Value::sint(1)});
+    w.write(w.function("myOwnFunction", {"x"}), {trace::Value::sint(2)});
+  });
+  Frames f = replayOn("mesa", path);
+  ASSERT_EQ(f.result.error, "");
+  ASSERT_EQ(f.reports.size(), 1u);
+  ASSERT_EQ(f.reports[0].incomplete.size(), 1u);
+  EXPECT_EQ(f.reports[0].incomplete[0], "glGenVertexArrays beyond GL 2.1 (2 calls)");
+  // Said once per function, with the first call's number.
+  EXPECT_EQ(f.log,
+            "call 5: glGenVertexArrays is beyond OpenGL 2.1 and the extensions vgpu offers; skipped\n"
+            "call 7: warning: unknown function myOwnFunction; skipped\n");
+  EXPECT_EQ(f.images[0].rgba[1], 255);  // the clear before still happened
+  fs::remove_all(dir);
+}
+
+TEST(Replay, ATruncatedTraceEndsWithAnErrorNamingTheCall) {
+  if (!haveMesa()) VGPU_MISSING_DEPENDENCY("libOSMesa.so.8 (Debian package libosmesa6)");
+  std::string dir = tempDir();
+  // A 1.5 MiB texture: the trace spans two compressed chunks, the second holding the end of
+  // call 3's pixels.
+  std::string path = writeTrace(dir, [](trace::Writer& w) {
+    std::vector<uint8_t> pixels(1536 * 256 * 4, 0x80);
+    w.write(w.function("glTexImage2D", {"target", "level", "internalformat", "width", "height", "border", "format",
+                                        "type", "pixels"}),
+            {trace::Value::uint(0x0DE1), trace::Value::sint(0), trace::Value::sint(0x1908), trace::Value::sint(1536),
+             trace::Value::sint(256), trace::Value::sint(0), trace::Value::uint(0x1908), trace::Value::uint(0x1401),
+             trace::Value::blob(pixels.data(), pixels.size())});
+    clearTo(w, 0, 0, 1);
+  });
+  // Cut the second chunk short.
+  fs::resize_file(path, fs::file_size(path) - 3);
+  Frames f = replayOn("mesa", path);
+  EXPECT_NE(f.result.error.find("t.trace: call 3: error: truncated trace: the file ends inside the compressed chunk"),
+            std::string::npos)
+      << f.result.error;
+  EXPECT_EQ(f.images.size(), 0u);
+  Frames missing = replayOn("mesa", dir + "/none.trace");
+  EXPECT_NE(missing.result.error.find("none.trace: error: cannot open"), std::string::npos) << missing.result.error;
+  fs::remove_all(dir);
+}
+
+TEST(Replay, FrameRanges) {
+  int a = 0, b = 0;
+  EXPECT_TRUE(replay::parseFrameRange("2-5", &a, &b));
+  EXPECT_EQ(a, 2);
+  EXPECT_EQ(b, 5);
+  EXPECT_TRUE(replay::parseFrameRange("3-", &a, &b));
+  EXPECT_EQ(b, -1);
+  EXPECT_TRUE(replay::parseFrameRange("4", &a, &b));
+  EXPECT_EQ(a, 4);
+  EXPECT_EQ(b, 4);
+  EXPECT_FALSE(replay::parseFrameRange("5-2", &a, &b));
+  EXPECT_FALSE(replay::parseFrameRange("x", &a, &b));
+  EXPECT_FALSE(replay::parseFrameRange("1-2x", &a, &b));
+  EXPECT_FALSE(replay::parseFrameRange("-1", &a, &b));
+}
