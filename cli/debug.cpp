@@ -9,6 +9,7 @@
 #include "args.h"
 #include "commands.h"
 #include "vgpu/debugger.h"
+#include "vgpu/replay.h"
 
 namespace vgpu::cli {
 
@@ -24,6 +25,54 @@ bool parseInt(const std::string& s, int* out) {
   return true;
 }
 
+std::string color(const float* c) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "(%.3f, %.3f, %.3f, %.3f)", c[0], c[1], c[2], c[3]);
+  return buf;
+}
+
+// vgpu debug FILE.trace --frame F --pixel X,Y [--call N]: the pixel's history in the frame and
+// the draw it selects.
+int debugTrace(const std::string& path, int frame, int x, int y, int call) {
+  std::string error;
+  std::vector<replay::PixelEvent> events = replay::pixelHistory(path, frame, x, y, &error, std::cerr);
+  if (!error.empty()) {
+    std::cerr << error << "\n";
+    return 1;
+  }
+  std::cout << "history of pixel (" << x << ", " << y << ") in frame " << frame << ": " << events.size()
+            << " draws cover it\n";
+  const replay::PixelEvent* chosen = nullptr;
+  for (const auto& e : events) {
+    std::cout << "  call " << e.call << " " << e.function << " (draw " << e.draw << ", "
+              << (e.fixedFunctionVertex ? "fixed-function" : "GLSL") << " vertex, "
+              << (e.fixedFunctionFragment ? "fixed-function" : "GLSL") << " fragment): ";
+    bool same = true;
+    for (int k = 0; k < 4; ++k) same = same && e.before[k] == e.after[k];
+    if (e.discarded) std::cout << "discarded by the fragment shader";
+    else if (e.depthFailed) std::cout << "depth test failed (fragment depth " << e.depth << ")";
+    else if (same) std::cout << "fragment " << color(e.fragment) << " left the pixel " << color(e.before)
+                             << " (alpha or stencil test, masks, or blending to the same colour)";
+    else std::cout << "written: fragment " << color(e.fragment) << ", pixel " << color(e.before) << " -> "
+                   << color(e.after);
+    std::cout << "\n";
+    if (call >= 0 ? e.call == unsigned(call) : true) chosen = &e;
+  }
+  if (call >= 0 && !chosen) {
+    std::cerr << path << ": error: call " << call << " does not draw pixel (" << x << ", " << y << ") in frame "
+              << frame << "\n";
+    return 1;
+  }
+  if (!chosen) {
+    std::cerr << path << ": error: no draw of frame " << frame << " covers pixel (" << x << ", " << y << ")\n";
+    return 1;
+  }
+  std::cout << "selected: call " << chosen->call << " " << chosen->function << " (draw " << chosen->draw << ")\n";
+  std::cout << "stepping through a trace's shaders is not available yet: debug the draw's shaders from a "
+               "shader_test\n";
+  return 0;
+}
+
 }  // namespace
 
 int debug(int argc, char** argv) {
@@ -33,9 +82,14 @@ int debug(int argc, char** argv) {
       "  debugs that fragment (pixel in GL window coordinates, origin bottom-left) or vertex with gdb's\n"
       "  commands (type 'help'). Commands come from the terminal, --script FILE or standard input.\n"
       "  --json prints one JSON object per event; --trace prints every executed line and what it changed.\n"
-      "  --png OUT writes the rendered frame with the pixel's 2x2 quad outlined.\n";
+      "  --png OUT writes the rendered frame with the pixel's 2x2 quad outlined.\n"
+      "usage: vgpu debug FILE.trace --frame F --pixel X,Y [--call N]\n"
+      "  Replays an apitrace trace on vgpu up to frame F and prints the pixel's history: every draw of\n"
+      "  the frame that covers it, with what became of its fragment (discarded, depth-failed, written\n"
+      "  with the colour before and after), and the draw selected (the last, or call N).\n";
   DebugOptions options;
   std::string script;
+  int frame = -1, call = -1;
   bool haveTarget = false;
   Args args("debug", argc, argv, usage);
   while (args.next()) {
@@ -63,6 +117,12 @@ int debug(int argc, char** argv) {
       if (!parseInt(v, &options.draw) || options.draw < 1)
         args.fail("--draw expects a draw number (1 is the first draw), got '" + v + "'");
     } else if (args.value("--png", &options.png)) {
+    } else if (args.value("--frame", &v)) {
+      if (args.failed()) break;
+      if (!parseInt(v, &frame) || frame < 0) args.fail("--frame expects a frame number (0 is the first), got '" + v + "'");
+    } else if (args.value("--call", &v)) {
+      if (args.failed()) break;
+      if (!parseInt(v, &call) || call < 0) args.fail("--call expects a call number, got '" + v + "'");
     } else if (args.value("--script", &script)) {
     } else if (args.is("--json")) {
       options.json = true;
@@ -78,6 +138,14 @@ int debug(int argc, char** argv) {
   }
   if (args.failed()) return 2;
   if (options.path.empty() || !haveTarget) return args.usageError();
+  const std::string& p = options.path;
+  if (p.size() > 6 && p.compare(p.size() - 6, 6, ".trace") == 0) {
+    if (options.target.kind != DebugTarget::Kind::Pixel || frame < 0) {
+      std::cerr << "vgpu debug: a trace is debugged at a pixel of a frame: --frame F --pixel X,Y\n";
+      return 2;
+    }
+    return debugTrace(p, frame, options.target.x, options.target.y, call);
+  }
   if (!script.empty()) {
     std::ifstream in(script);
     if (!in) {

@@ -3,6 +3,7 @@
 # libOSMesa.so.8 (dlopen).
 add_library(vgpu_replay STATIC
   src/dispatch.cpp
+  src/history.cpp
   src/library.cpp
   src/library_vgpu.cpp
   src/replay.cpp
