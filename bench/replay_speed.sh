@@ -12,14 +12,14 @@ traces=("$@")
 command -v eglretrace >/dev/null || { echo "eglretrace (Debian package apitrace) is not installed" >&2; exit 2; }
 
 seconds_of_replay() {  # vgpu replay's "... replayed on B in S s"
-  "$build/vgpu" replay --no-progress --backend "$1" "$2" 2>/dev/null | sed -n 's/.* in \([0-9.]*\) s$/\1/p' | tail -1
+  "$build/vgpu" replay --no-progress --backend "$1" "$2" 2>/dev/null | sed -n 's/.* in \([0-9.]*\) s$/\1/p' | tail -1 || true
 }
 printf "%-22s %7s %12s %12s %12s %10s\n" trace frames "vgpu (s)" "mesa (s)" "eglretrace" "vgpu/egl"
 for t in "${traces[@]}"; do
-  frames=$("$build/vgpu" replay --no-progress --backend mesa "$t" 2>/dev/null | sed -n 's/.*: \([0-9]*\) frames.*/\1/p')
+  frames=$("$build/vgpu" replay --no-progress --backend mesa "$t" 2>/dev/null | sed -n 's/.*: \([0-9]*\) frames.*/\1/p' || true)
   v=$(seconds_of_replay vgpu "$t")
   m=$(seconds_of_replay mesa "$t")
-  e=$(WAFFLE_PLATFORM=surfaceless_egl eglretrace "$t" 2>/dev/null | sed -n 's/^Rendered [0-9]* frames in \([0-9.]*\) secs.*/\1/p')
+  e=$(WAFFLE_PLATFORM=surfaceless_egl eglretrace "$t" 2>/dev/null | sed -n 's/^Rendered [0-9]* frames in \([0-9.]*\) secs.*/\1/p' || true)
   ratio=$(awk -v a="$v" -v b="$e" 'BEGIN { if (b > 0 && a != "") printf "%.2f", a / b; else print "-" }')
   printf "%-22s %7s %12s %12s %12s %10s\n" "$(basename "$t")" "$frames" "${v:--}" "${m:--}" "${e:--}" "$ratio"
 done
