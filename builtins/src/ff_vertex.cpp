@@ -38,7 +38,8 @@ void emitLightGeometry(GlslWriter& w, const VertexKey& k) {
     w.line();
     w.line(std::string("// Light ") + n + ": " + (spot ? "spot" : positional ? "point" : "directional") + " light");
     if (positional) {
-      w.line("vec3 VP" + n + " = " + L + ".position.xyz - ecPosition.xyz;  // vertex to light");
+      // A homogeneous position: the light is at xyz / w (w = 1 for most programs).
+      w.line("vec3 VP" + n + " = " + L + ".position.xyz / " + L + ".position.w - ecPosition.xyz;  // vertex to light");
       w.line("float d" + n + " = length(VP" + n + ");");
       w.line("VP" + n + " /= d" + n + ";");
       w.line("// attenuation = 1 / (k0 + k1 d + k2 d^2)");

@@ -135,6 +135,7 @@ void blendColor(const DrawState& st, const float s[4], const float d[4], const f
 }
 
 void writeColor32f(const DrawState& st, int attachment, float* dst, const float src[4]) {
+  if (!st.colorWrites) return;
   const auto& mask = st.colorMask[attachment];
   float s[4], o[4];
   for (int c = 0; c < 4; ++c) s[c] = st.clampFloatColor ? clamp01(src[c]) : src[c];

@@ -31,7 +31,7 @@ void writeRgba8(const DrawContext& ctx, WorkerState& w, int attachment, const fl
   uint32_t keep = 0;
   for (int c = 0; c < 4; ++c)
     if (!st.colorMask[attachment][c]) keep |= 0xffu << (8 * c);
-  if (keep == 0xffffffffu) return;
+  if (keep == 0xffffffffu || !st.colorWrites) return;
   if (st.blend.enable && !st.logicOpEnable) {  // a logic op replaces blending
     alignas(64) uint32_t dst[kMaxLanes];
     for (int l = 0; l < n; ++l) dst[l] = ((live >> l) & 1) ? base[w.pixel[l]] : 0;

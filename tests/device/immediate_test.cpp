@@ -285,5 +285,44 @@ TEST(Immediate, LitSceneMatchesMesa) {
   expectSameAsMesa([](auto& g) { litScene(g); }, 64, 64, {26, 26, 51, 255}, 1000);
 }
 
+// A point light given with w != 1 is at xyz / w (superquadrics places it at (10, 1, 1, 10)),
+// lit with specular highlights, smooth-shaded on a sphere-like fan of normals.
+template <class G>
+void homogeneousLightScene(G& g) {
+  g.Viewport(0, 0, 64, 64);
+  g.ClearColor(0, 0, 0, 1);
+  g.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  g.MatrixMode(GL_PROJECTION);
+  g.LoadIdentity();
+  g.Frustum(-0.2, 0.2, -0.2, 0.2, 1, 20);
+  g.MatrixMode(GL_MODELVIEW);
+  g.LoadIdentity();
+  g.Enable(GL_LIGHTING);
+  g.Enable(GL_LIGHT0);
+  g.Enable(GL_NORMALIZE);
+  const GLfloat pos[4] = {10, 1, 1, 10};
+  g.Lightfv(GL_LIGHT0, GL_POSITION, pos);
+  const GLfloat spec[4] = {0.8f, 0.8f, 0.8f, 1}, shininess = 50;
+  g.Materialfv(GL_FRONT_AND_BACK, GL_SPECULAR, spec);
+  g.Materialfv(GL_FRONT_AND_BACK, GL_SHININESS, &shininess);
+  g.Translatef(0, 0, -5);
+  g.Scalef(0.7f, 0.7f, 0.7f);
+  g.Begin(GL_QUADS);
+  for (int i = 0; i < 8; ++i)
+    for (int j = 0; j < 8; ++j) {
+      for (int k = 0; k < 4; ++k) {
+        const float x = -1 + 0.25f * float(i + (k == 1 || k == 2)), y = -1 + 0.25f * float(j + (k >= 2));
+        g.Normal3f(x, y, 1.2f);
+        g.Vertex4f(x, y, 0, 1);
+      }
+    }
+  g.End();
+  g.Finish();
+}
+
+TEST(Immediate, HomogeneousPointLightMatchesMesa) {
+  expectSameAsMesa([](auto& g) { homogeneousLightScene(g); }, 64, 64, {0, 0, 0, 255}, 1000);
+}
+
 }  // namespace
 }  // namespace vgpu::testing

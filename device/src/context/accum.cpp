@@ -55,7 +55,7 @@ void Context::Accum(GLenum op, GLfloat value) {
         a[k] = std::clamp(a[k], -1.0f, 1.0f);
       }
     }
-  if (op != GL_RETURN) return;
+  if (op != GL_RETURN || !draw_.colorWrites) return;
   // GL_RETURN: the values are clamped to [0,1] for a fixed-point colour buffer and written
   // where the colour mask allows.
   for (int y = 0; y < ch; ++y)

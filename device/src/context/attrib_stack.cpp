@@ -18,6 +18,7 @@ struct AttribSnapshot {
   builtins::GLState ff;
   raster::DrawState draw;
   std::array<float, 4> clearColor{};
+  GLenum drawBuffer = GL_FRONT;
   double clearDepth = 1;
   GLint clearStencil = 0;
   bool lineSmooth = false, polygonSmooth = false, dither = true, multisample = false, vertexProgramTwoSide = false;
@@ -85,6 +86,7 @@ void Context::PushAttrib(GLbitfield mask) {
   s->ff = ff_;
   s->draw = draw_;
   s->clearColor = clearColor_;
+  s->drawBuffer = drawBuffer_;
   s->clearDepth = clearDepth_;
   s->clearStencil = clearStencil_;
   s->lineSmooth = lineSmooth_, s->polygonSmooth = polygonSmooth_, s->dither = dither_;
@@ -173,6 +175,8 @@ void Context::PopAttrib() {
     draw_.blendColor = d.blendColor;
     draw_.logicOp = d.logicOp;
     draw_.colorMask = d.colorMask;
+    draw_.colorWrites = d.colorWrites;
+    drawBuffer_ = s->drawBuffer;
     clearColor_ = s->clearColor;
   }
   if (m & (GL_COLOR_BUFFER_BIT | GL_ENABLE_BIT)) {

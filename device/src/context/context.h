@@ -324,6 +324,10 @@ class Context final : public GLApi {
   void CullFace(GLenum mode) override;
   void FrontFace(GLenum mode) override;
   void PolygonMode(GLenum face, GLenum mode) override;
+  // The one colour buffer is the front and the back buffer (as for Mesa's OSMesa contexts):
+  // GL_NONE writes no colour; right and auxiliary buffers do not exist.
+  void DrawBuffer(GLenum buffer);
+  void ReadBuffer(GLenum buffer);
   void PolygonOffset(GLfloat factor, GLfloat units) override;
   void PointSize(GLfloat size) override;
   void LineWidth(GLfloat width) override;
@@ -560,6 +564,7 @@ class Context final : public GLApi {
   DebugTarget debugTarget_;
   int drawCount_ = 0;
   GLenum error_ = 0;
+  GLenum drawBuffer_ = GL_FRONT, readBuffer_ = GL_FRONT;
   std::vector<std::string> messages_;
   MemoryReservation memory_;  // held by fb_, buffers_ and textures_
   uint64_t framebufferBytes_ = 0;

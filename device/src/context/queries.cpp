@@ -357,7 +357,8 @@ bool Context::stateValue(GLenum pname, StateValue* s) {
     case GL_DEPTH_CLEAR_VALUE: s->set(C, clearDepth_); return true;
     case GL_STENCIL_CLEAR_VALUE: s->set(I, clearStencil_); return true;
     case GL_INDEX_CLEAR_VALUE: case GL_INDEX_WRITEMASK: s->set(I, 0); return true;
-    case GL_DRAW_BUFFER: case GL_READ_BUFFER: s->set(I, GL_FRONT); return true;
+    case GL_DRAW_BUFFER: s->set(I, drawBuffer_); return true;
+    case GL_READ_BUFFER: s->set(I, readBuffer_); return true;
 
     // --- pixel store (table 6.27) ---
     case GL_UNPACK_SWAP_BYTES: s->set(B, unpack_.swapBytes); return true;

@@ -203,7 +203,7 @@ void Context::Clear(GLbitfield mask) {
   if (mask & ~GLbitfield(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT))
     return record(GL_INVALID_VALUE);
   const raster::Rect* scissor = draw_.scissorEnable ? &draw_.scissor : nullptr;
-  if (mask & GL_COLOR_BUFFER_BIT) {
+  if ((mask & GL_COLOR_BUFFER_BIT) && draw_.colorWrites) {
     bool m[4] = {draw_.colorMask[0][0], draw_.colorMask[0][1], draw_.colorMask[0][2], draw_.colorMask[0][3]};
     for (int i = 0; i < fb_->colorCount(); ++i) fb_->clearColor(i, clearColor_.data(), m, scissor);
   }
@@ -259,6 +259,37 @@ void Context::PolygonMode(GLenum face, GLenum mode) {
   if (mode != GL_POINT && mode != GL_LINE && mode != GL_FILL) return record(GL_INVALID_ENUM);
   if (face != GL_BACK) draw_.polygonModeFront = raster::PolygonMode(mode);
   if (face != GL_FRONT) draw_.polygonModeBack = raster::PolygonMode(mode);
+}
+
+namespace {
+
+// GL_INVALID_ENUM for a name that is no buffer, GL_INVALID_OPERATION for one the context lacks
+// (right and auxiliary buffers), 0 for one it has (GL_NONE included).
+GLenum checkColorBuffer(GLenum buffer) {
+  switch (buffer) {
+    case GL_NONE: case GL_FRONT: case GL_BACK: case GL_LEFT: case GL_FRONT_LEFT: case GL_BACK_LEFT:
+    case GL_FRONT_AND_BACK:
+      return 0;
+    case GL_RIGHT: case GL_FRONT_RIGHT: case GL_BACK_RIGHT: case GL_AUX0: case GL_AUX1: case GL_AUX2: case GL_AUX3:
+      return GL_INVALID_OPERATION;
+    default: return GL_INVALID_ENUM;
+  }
+}
+
+}  // namespace
+
+void Context::DrawBuffer(GLenum buffer) {
+  VGPU_COMPILED(DrawBuffer(buffer));
+  if (GLenum e = checkColorBuffer(buffer)) return record(e);
+  drawBuffer_ = buffer;
+  draw_.colorWrites = buffer != GL_NONE;
+}
+
+void Context::ReadBuffer(GLenum buffer) {
+  VGPU_NOT_IN_BEGIN();
+  if (GLenum e = checkColorBuffer(buffer)) return record(e);
+  if (buffer == GL_NONE || buffer == GL_FRONT_AND_BACK) return record(GL_INVALID_OPERATION);
+  readBuffer_ = buffer;
 }
 
 void Context::PolygonOffset(GLfloat factor, GLfloat units) {

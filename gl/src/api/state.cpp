@@ -1,5 +1,6 @@
-// Enables, per-fragment and rasterization state, clears, flush and finish.
+// Enables, per-fragment and rasterization state, the draw and read buffers, clears, flush and finish.
 #include "../context.h"
+#include "context/context.h"
 
 using vgpu::gl::device;
 
@@ -116,4 +117,11 @@ VGPU_GL_IMPL void vgpu_glFinish(void) {
     c->device->Finish();
     c->writeBack();
   }
+}
+
+VGPU_GL_IMPL void vgpu_glDrawBuffer(GLenum buf) {
+  if (vgpu::ctx::Context* c = vgpu::gl::vgpuContext()) c->DrawBuffer(buf);
+}
+VGPU_GL_IMPL void vgpu_glReadBuffer(GLenum src) {
+  if (vgpu::ctx::Context* c = vgpu::gl::vgpuContext()) c->ReadBuffer(src);
 }

@@ -201,6 +201,8 @@ struct DrawState {
     for (auto& a : m) a = {true, true, true, true};
     return m;
   }();
+  // False: no colour buffer is written (glDrawBuffer(GL_NONE)); depth and stencil still are.
+  bool colorWrites = true;
   // RGBA8 attachments always clamp. Float attachments clamp only when this is set
   // (GL_CLAMP_FRAGMENT_COLOR = TRUE).
   bool clampFloatColor = false;
