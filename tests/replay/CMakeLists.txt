@@ -19,3 +19,12 @@ add_test(NAME replay.cli.compare_mesa_with_itself
          COMMAND $<TARGET_FILE:vgpu> compare ${PROJECT_SOURCE_DIR}/tests/trace/data/glxgears.trace --backends mesa,mesa)
 set_tests_properties(replay.cli.compare_mesa_with_itself PROPERTIES LABELS mesa
                      PASS_REGULAR_EXPRESSION "5 frames;.*every frame agrees within the tolerance")
+
+# Each capture replayed on vgpu's library and on Mesa's: every frame complete and within the
+# tolerance (exit status 0).
+foreach(trace glxgears morph3d superquadrics)
+  add_test(NAME replay.vgpu_matches_mesa.${trace}
+           COMMAND $<TARGET_FILE:vgpu> compare ${PROJECT_SOURCE_DIR}/tests/trace/data/${trace}.trace)
+  set_tests_properties(replay.vgpu_matches_mesa.${trace} PROPERTIES LABELS mesa TIMEOUT 300
+                       FAIL_REGULAR_EXPRESSION "incomplete|not implemented")
+endforeach()
