@@ -9,7 +9,6 @@
 #include "args.h"
 #include "commands.h"
 #include "vgpu/debugger.h"
-#include "vgpu/replay.h"
 
 namespace vgpu::cli {
 
@@ -25,54 +24,6 @@ bool parseInt(const std::string& s, int* out) {
   return true;
 }
 
-std::string color(const float* c) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "(%.3f, %.3f, %.3f, %.3f)", c[0], c[1], c[2], c[3]);
-  return buf;
-}
-
-// vgpu debug FILE.trace --frame F --pixel X,Y [--call N]: the pixel's history in the frame and
-// the draw it selects.
-int debugTrace(const std::string& path, int frame, int x, int y, int call) {
-  std::string error;
-  std::vector<replay::PixelEvent> events = replay::pixelHistory(path, frame, x, y, &error, std::cerr);
-  if (!error.empty()) {
-    std::cerr << error << "\n";
-    return 1;
-  }
-  std::cout << "history of pixel (" << x << ", " << y << ") in frame " << frame << ": " << events.size()
-            << " draws cover it\n";
-  const replay::PixelEvent* chosen = nullptr;
-  for (const auto& e : events) {
-    std::cout << "  call " << e.call << " " << e.function << " (draw " << e.draw << ", "
-              << (e.fixedFunctionVertex ? "fixed-function" : "GLSL") << " vertex, "
-              << (e.fixedFunctionFragment ? "fixed-function" : "GLSL") << " fragment): ";
-    bool same = true;
-    for (int k = 0; k < 4; ++k) same = same && e.before[k] == e.after[k];
-    if (e.discarded) std::cout << "discarded by the fragment shader";
-    else if (e.depthFailed) std::cout << "depth test failed (fragment depth " << e.depth << ")";
-    else if (same) std::cout << "fragment " << color(e.fragment) << " left the pixel " << color(e.before)
-                             << " (alpha or stencil test, masks, or blending to the same colour)";
-    else std::cout << "written: fragment " << color(e.fragment) << ", pixel " << color(e.before) << " -> "
-                   << color(e.after);
-    std::cout << "\n";
-    if (call >= 0 ? e.call == unsigned(call) : true) chosen = &e;
-  }
-  if (call >= 0 && !chosen) {
-    std::cerr << path << ": error: call " << call << " does not draw pixel (" << x << ", " << y << ") in frame "
-              << frame << "\n";
-    return 1;
-  }
-  if (!chosen) {
-    std::cerr << path << ": error: no draw of frame " << frame << " covers pixel (" << x << ", " << y << ")\n";
-    return 1;
-  }
-  std::cout << "selected: call " << chosen->call << " " << chosen->function << " (draw " << chosen->draw << ")\n";
-  std::cout << "stepping through a trace's shaders is not available yet: debug the draw's shaders from a "
-               "shader_test\n";
-  return 0;
-}
-
 }  // namespace
 
 int debug(int argc, char** argv) {
@@ -83,14 +34,16 @@ int debug(int argc, char** argv) {
       "  commands (type 'help'). Commands come from the terminal, --script FILE or standard input.\n"
       "  --json prints one JSON object per event; --trace prints every executed line and what it changed.\n"
       "  --png OUT writes the rendered frame with the pixel's 2x2 quad outlined.\n"
-      "usage: vgpu debug FILE.trace --frame F --pixel X,Y [--call N]\n"
-      "  Replays an apitrace trace on vgpu up to frame F and prints the pixel's history: every draw of\n"
-      "  the frame that covers it, with what became of its fragment (discarded, depth-failed, written\n"
-      "  with the colour before and after), and the draw selected (the last, or call N).\n";
+      "usage: vgpu debug FILE.trace --frame F --pixel X,Y [--call N] [--vertex N] [--script FILE] [--json] [--trace] [--png OUT]\n"
+      "  Replays an apitrace trace on vgpu up to frame F, prints the pixel's history (every draw of the\n"
+      "  frame that covers it, with what became of its fragment: discarded, depth-failed, or written with\n"
+      "  the colour before and after), then debugs the last of those draws (or the last of call N): its\n"
+      "  fragment at the pixel, or its vertex N, in its GLSL or generated fixed-function shader, with the\n"
+      "  same commands and options.\n";
   DebugOptions options;
   std::string script;
   int frame = -1, call = -1;
-  bool haveTarget = false;
+  bool haveTarget = false, havePixel = false, haveVertex = false;
   Args args("debug", argc, argv, usage);
   while (args.next()) {
     std::string v;
@@ -101,17 +54,15 @@ int debug(int argc, char** argv) {
       if (args.failed()) break;
       if (comma == std::string::npos || !parseInt(v.substr(0, comma), &x) || !parseInt(v.substr(comma + 1), &y))
         args.fail("--pixel expects X,Y (two integers), got '" + v + "'");
-      options.target.kind = DebugTarget::Kind::Pixel;
-      options.target.x = x;
-      options.target.y = y;
-      haveTarget = true;
+      options.pixelX = x;
+      options.pixelY = y;
+      havePixel = haveTarget = true;
     } else if (args.value("--vertex", &v)) {
       int n = 0;
       if (args.failed()) break;
       if (!parseInt(v, &n) || n < 0) args.fail("--vertex expects a vertex index (0, 1, ...), got '" + v + "'");
-      options.target.kind = DebugTarget::Kind::Vertex;
       options.target.vertex = n;
-      haveTarget = true;
+      haveVertex = haveTarget = true;
     } else if (args.value("--draw", &v)) {
       if (args.failed()) break;
       if (!parseInt(v, &options.draw) || options.draw < 1)
@@ -138,24 +89,43 @@ int debug(int argc, char** argv) {
   }
   if (args.failed()) return 2;
   if (options.path.empty() || !haveTarget) return args.usageError();
-  const std::string& p = options.path;
-  if (p.size() > 6 && p.compare(p.size() - 6, 6, ".trace") == 0) {
-    if (options.target.kind != DebugTarget::Kind::Pixel || frame < 0) {
+  // --vertex debugs a vertex (of the draw the pixel selects, for a trace), else the pixel's fragment.
+  options.target.kind = haveVertex ? DebugTarget::Kind::Vertex : DebugTarget::Kind::Pixel;
+  options.target.x = options.pixelX;
+  options.target.y = options.pixelY;
+  const bool trace = isTracePath(options.path);
+  if (trace) {
+    if (!havePixel || frame < 0) {
       std::cerr << "vgpu debug: a trace is debugged at a pixel of a frame: --frame F --pixel X,Y\n";
       return 2;
     }
-    return debugTrace(p, frame, options.target.x, options.target.y, call);
+    if (options.draw) {
+      std::cerr << "vgpu debug: --draw is for a shader_test; a trace's draw is chosen by --call N\n";
+      return 2;
+    }
+    options.frame = frame;
+    options.call = call;
+  } else if (havePixel && haveVertex) {
+    std::cerr << "vgpu debug: --pixel and --vertex together are for a trace; a shader_test debugs one of them\n";
+    return 2;
+  } else if (frame >= 0 || call >= 0) {
+    std::cerr << "vgpu debug: --frame and --call are for a trace (FILE.trace)\n";
+    return 2;
   }
+  auto session = [&](std::istream& in, bool interactive) {
+    return trace ? debugTrace(options, in, std::cout, std::cerr, interactive)
+                 : debugShaderTest(options, in, std::cout, interactive);
+  };
   if (!script.empty()) {
     std::ifstream in(script);
     if (!in) {
       std::fprintf(stderr, "vgpu debug: cannot read the script '%s'\n", script.c_str());
       return 2;
     }
-    return debugShaderTest(options, in, std::cout, false);
+    return session(in, false);
   }
   bool tty = isatty(STDIN_FILENO) && isatty(STDOUT_FILENO) && !options.json;
-  return debugShaderTest(options, std::cin, std::cout, tty);
+  return session(std::cin, tty);
 }
 
 }  // namespace vgpu::cli

@@ -200,7 +200,7 @@ void Console::addBreakpoint(const std::string& argIn, bool temporary) {
   Breakpoint* made = s_.breakpoint(b->id);
   made->condition = condition;
   made->temporary = temporary;
-  std::string where = b->kind == Breakpoint::Kind::Line ? s_.path() + ", line " + std::to_string(b->line)
+  std::string where = b->kind == Breakpoint::Kind::Line ? s_.lineFile() + ", line " + std::to_string(b->line)
                                                          : "function " + b->function;
   if (json_) {
     emit(Json::object().set("event", "breakpoint").set("id", b->id).set("spec", b->spec).set("otherStage", b->otherStage)
@@ -228,7 +228,7 @@ void Console::cmdDprintf(const std::string& arg) {
   if (!b) return error(err);
   s_.breakpoint(b->id)->log = *msg;
   if (json_) emit(Json::object().set("event", "dprintf").set("id", b->id).set("spec", b->spec).set("format", msg->spec));
-  else text("Dprintf " + std::to_string(b->id) + " at " + s_.path() + ", line " + std::to_string(b->line));
+  else text("Dprintf " + std::to_string(b->id) + " at " + s_.lineFile() + ", line " + std::to_string(b->line));
 }
 
 void Console::cmdCondition(const std::string& arg) {

@@ -9,6 +9,7 @@
 
 #include "console.h"
 #include "session.h"
+#include "trace_source.h"
 #include "vgpu/debugger.h"
 #include "vgpu/json.h"
 
@@ -158,6 +159,11 @@ class Server {
   std::vector<std::string> generated_;  // sourceReference - 1 -> the name of a generated source
 };
 
+// The file a launch names: the trace, else the shader_test.
+std::string launched(const Json& args) {
+  return args["trace"].isString() ? args["trace"].asString() : args["program"].asString();
+}
+
 int Server::laneOf(const Json& threadId) const {
   if (!threadId.isNumber()) throw RequestError{"a threadId is required"};
   int t = int(threadId.asNumber());
@@ -218,20 +224,44 @@ void Server::initialize(const Json& req) {
 bool Server::openSession(std::string* error) {
   const Json& a = launchArgs_;
   DebugTarget target;
-  if (a["pixel"].isArray() && a["pixel"].items().size() == 2 && a["pixel"].items()[0].isNumber() &&
-      a["pixel"].items()[1].isNumber()) {
-    target.kind = DebugTarget::Kind::Pixel;
+  const bool pixel = a["pixel"].isArray() && a["pixel"].items().size() == 2 && a["pixel"].items()[0].isNumber() &&
+                     a["pixel"].items()[1].isNumber();
+  if (pixel) {
     target.x = int(a["pixel"].items()[0].asNumber());
     target.y = int(a["pixel"].items()[1].asNumber());
-  } else if (a["vertex"].isNumber()) {
+  }
+  const bool trace = a["trace"].isString();
+  // A trace's pixel selects the draw; "vertex" then debugs a vertex of it.
+  if (a["vertex"].isNumber() && (trace || !pixel)) {
     target.kind = DebugTarget::Kind::Vertex;
     target.vertex = int(a["vertex"].asNumber());
-  } else {
-    *error = "launch needs \"pixel\": [x, y] or \"vertex\": N";
+  } else if (!pixel || (trace && a.has("vertex"))) {
+    *error = trace ? "launch on a trace needs \"pixel\": [x, y] (and \"vertex\": N to debug a vertex of its draw)"
+                   : "launch needs \"pixel\": [x, y] or \"vertex\": N";
     return false;
   }
-  int draw = a["draw"].isNumber() ? int(a["draw"].asNumber()) : 0;
-  session_ = Session::open(program_, target, draw, error);
+  if (trace) {
+    if (!a["frame"].isNumber() || a["frame"].asNumber() < 0 || !pixel) {
+      *error = "launch on a trace needs \"frame\": F and \"pixel\": [x, y]";
+      return false;
+    }
+    if (a.has("call") && (!a["call"].isNumber() || a["call"].asNumber() < 0)) {
+      *error = "\"call\" is a call number of the trace";
+      return false;
+    }
+    int frame = int(a["frame"].asNumber()), call = a["call"].isNumber() ? int(a["call"].asNumber()) : -1;
+    TraceSelection selection;
+    std::ostringstream log;
+    bool selected = selectTraceDraw(program_, frame, target.x, target.y, call, &selection, error, log);
+    if (!log.str().empty()) output(log.str(), "stderr");
+    if (selection.read)
+      for (const std::string& line : historyLines(selection)) output(line);
+    if (!selected) return false;
+    session_ = Session::open(traceSource(program_, frame, selection.draw().call), target, selection.draw().draw, error);
+  } else {
+    int draw = a["draw"].isNumber() ? int(a["draw"].asNumber()) : 0;
+    session_ = Session::open(program_, target, draw, error);
+  }
   if (!session_) return false;
   consoleOut_ = std::make_unique<std::ostringstream>();
   console_ = std::make_unique<Console>(*session_, *consoleOut_, false);
@@ -245,9 +275,10 @@ bool Server::openSession(std::string* error) {
 
 void Server::launch(const Json& req) {
   const Json& a = req["arguments"];
-  if (!a["program"].isString()) return fail(req, "launch needs \"program\": the shader_test path");
+  if (!a["program"].isString() && !a["trace"].isString())
+    return fail(req, "launch needs \"program\": the shader_test path, or \"trace\": an apitrace trace");
   launchArgs_ = a;
-  program_ = absolute(a["program"].asString());
+  program_ = absolute(launched(a));
   stopOnEntry_ = a["stopOnEntry"].asBool(false);
   noDebug_ = a["noDebug"].asBool(false);
   std::string error;
@@ -285,8 +316,21 @@ void Server::applyBreakpoints() {
 
 void Server::setBreakpoints(const Json& req) {
   const Json& a = req["arguments"];
-  if (!a["source"]["path"].isString()) return fail(req, "setBreakpoints needs source.path");
-  std::string path = absolute(a["source"]["path"].asString());
+  int ref = int(a["source"]["sourceReference"].asNumber(0));
+  std::string path;
+  if (ref > 0 && session_) {
+    // A listing the adapter gave by reference: the debugged stage's, when the file has no text of
+    // its own (a trace), is what plain line numbers name.
+    if (size_t(ref) > generated_.size()) return fail(req, "unknown sourceReference " + std::to_string(ref));
+    if (generated_[size_t(ref - 1)] != session_->lineFile() || session_->lineFile() == session_->path())
+      return fail(req, "breakpoints cannot be set in " + generated_[size_t(ref - 1)] + " (it is generated for " +
+                           session_->path() + ")");
+    path = program_;
+  } else if (a["source"]["path"].isString()) {
+    path = absolute(a["source"]["path"].asString());
+  } else {
+    return fail(req, "setBreakpoints needs source.path or source.sourceReference");
+  }
   bool ours = !launched_ || path == program_;
   std::vector<LineRequest>& list = lines_[path];
   list.clear();
@@ -632,7 +676,7 @@ void Server::handle(const Json& req) {
     // New arguments may come with it (DAP 1.47); the breakpoints stay.
     if (req["arguments"]["arguments"].isObject()) {
       launchArgs_ = req["arguments"]["arguments"];
-      if (launchArgs_["program"].isString()) program_ = absolute(launchArgs_["program"].asString());
+      if (launchArgs_["program"].isString() || launchArgs_["trace"].isString()) program_ = absolute(launched(launchArgs_));
     }
     std::string error;
     if (!openSession(&error)) return fail(req, error);

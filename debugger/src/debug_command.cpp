@@ -4,6 +4,7 @@
 #include <ostream>
 
 #include "console.h"
+#include "trace_source.h"
 #include "line_editor.h"
 #include "vgpu/debugger.h"
 #include "vgpu/png.h"
@@ -40,14 +41,15 @@ bool writeMarkedFrame(const debugger::Session& s, const std::string& path, std::
   return writePng(path, w, h, rgba.data(), error);
 }
 
-}  // namespace
+void printError(const DebugOptions& options, const std::string& error, std::ostream& out) {
+  if (options.json) out << Json::object().set("event", "error").set("message", error).dump() << "\n";
+  else out << error << "\n";
+}
 
-int debugShaderTest(const DebugOptions& options, std::istream& in, std::ostream& out, bool interactive) {
-  std::string error;
-  auto session = debugger::Session::open(options.path, options.target, options.draw, &error);
+int runSession(std::unique_ptr<debugger::Session> session, const std::string& error, const DebugOptions& options,
+               std::istream& in, std::ostream& out, bool interactive) {
   if (!session) {
-    if (options.json) out << Json::object().set("event", "error").set("message", error).dump() << "\n";
-    else out << error << "\n";
+    printError(options, error, out);
     return 1;
   }
   if (!options.png.empty()) {
@@ -95,6 +97,38 @@ int debugShaderTest(const DebugOptions& options, std::istream& in, std::ostream&
   }
   out.flush();
   return 0;
+}
+
+}  // namespace
+
+int debugShaderTest(const DebugOptions& options, std::istream& in, std::ostream& out, bool interactive) {
+  std::string error;
+  auto session = debugger::Session::open(options.path, options.target, options.draw, &error);
+  return runSession(std::move(session), error, options, in, out, interactive);
+}
+
+int debugTrace(const DebugOptions& options, std::istream& in, std::ostream& out, std::ostream& log, bool interactive) {
+  std::string error;
+  debugger::TraceSelection selection;
+  bool selected = debugger::selectTraceDraw(options.path, options.frame, options.pixelX, options.pixelY, options.call,
+                                            &selection, &error, log);
+  if (!selection.read) {
+    printError(options, error, out);  // the trace, frame or pixel: no history to show
+    return 1;
+  }
+  if (options.json) {
+    out << debugger::historyJson(selection).dump() << "\n";
+  } else {
+    for (const std::string& line : debugger::historyLines(selection)) out << line << "\n";
+  }
+  if (!selected) {
+    printError(options, error, out);
+    return 1;
+  }
+  const replay::PixelEvent& e = selection.draw();
+  auto session = debugger::Session::open(debugger::traceSource(options.path, options.frame, e.call), options.target,
+                                         e.draw, &error);
+  return runSession(std::move(session), error, options, in, out, interactive);
 }
 
 }  // namespace vgpu

@@ -282,7 +282,7 @@ std::optional<Breakpoint> Session::addBreakpoint(const std::string& specIn, std:
     if (stage == "frag" || stage == "fs") stage = "fragment";
     if (stage != "vertex" && stage != "fragment") {
       // FILE:LINE, as editors send it: the file must be the one being debugged.
-      if (stage != path() && !(path().size() > stage.size() && path().compare(path().size() - stage.size(), stage.size(), stage) == 0) &&
+      if (stage != path() && stage != lineFile() && !(path().size() > stage.size() && path().compare(path().size() - stage.size(), stage.size(), stage) == 0) &&
           !(stage.size() > path().size() && stage.compare(stage.size() - path().size(), path().size(), path()) == 0)) {
         *error = "error: no source file named '" + stage + "' (this session debugs " + path() + ")";
         return std::nullopt;

@@ -99,12 +99,24 @@ std::unique_ptr<Session> Session::open(const std::string& path, const DebugTarge
   src.text = ss.str();
   for (const auto& sec : script->shaders)
     src.sections.push_back({sec.stage == 0x8B31 /*GL_VERTEX_SHADER*/, sec.passthrough, sec.firstLine, sec.source});
-  src.replay = [script](GLApi& gl, int* width, int* height, std::string* log, std::string*) {
-    std::ostringstream out;
-    shader_test::Execution exec = shader_test::execute(*script, gl, out);
-    *width = exec.width;
-    *height = exec.height;
-    *log = out.str();
+  src.replay = [script](DebugObserver* observer, const DebugTarget& target, bool wantFrame, Replayed* out,
+                         std::string* error) {
+    std::unique_ptr<GLApi> gl = createContext();
+    if (!gl) {
+      *error = "error: vgpu's device is not available in this build";
+      return false;
+    }
+    if (observer && !setDebugObserver(*gl, observer, target)) {
+      *error = "error: this device cannot be debugged";
+      return false;
+    }
+    std::ostringstream log;
+    shader_test::Execution exec = shader_test::execute(*script, *gl, log);
+    if (observer) setDebugObserver(*gl, nullptr, target);
+    out->width = exec.width;
+    out->height = exec.height;
+    out->log = log.str();
+    if (wantFrame) out->frame = readFramebuffer(*gl, exec.width, exec.height);
     return true;
   };
   return open(std::move(src), target, draw, error);
@@ -132,21 +144,11 @@ std::unique_ptr<Session> Session::open(DrawSource source, const DebugTarget& tar
 bool Session::load(std::string* error) {
   const DebugTarget& target = target_;
   const std::string& path = source_.path;
-  std::unique_ptr<GLApi> gl = createContext();
-  if (!gl) {
-    *error = "error: vgpu's device is not available in this build";
-    return false;
-  }
   DrawRecorder rec(target, wantDraw_, patches_);
-  if (!setDebugObserver(*gl, &rec, target)) {
-    *error = "error: this device cannot be debugged";
-    return false;
-  }
-  std::string log;
-  int width = 0, height = 0;
-  bool ran = source_.replay(*gl, &width, &height, &log, error);
-  setDebugObserver(*gl, nullptr, target);
-  if (!ran) return false;
+  Replayed run;
+  if (!source_.replay(&rec, target, false, &run, error)) return false;
+  const std::string& log = run.log;
+  int width = run.width, height = run.height;
 
   std::string where = path + ": error: ";
   if (target.kind == DebugTarget::Kind::Pixel &&
@@ -385,11 +387,9 @@ std::vector<std::pair<int, std::string>> Session::sourceLines(const std::string&
 }
 
 std::vector<uint8_t> Session::renderFrame(std::string* error) const {
-  std::unique_ptr<GLApi> gl = createContext();
-  std::string log;
-  int width = 0, height = 0;
-  if (!gl || !source_.replay(*gl, &width, &height, &log, error)) return {};
-  return readFramebuffer(*gl, width, height);
+  Replayed run;
+  if (!source_.replay(nullptr, target_, true, &run, error)) return {};
+  return std::move(run.frame);
 }
 
 int Session::functionAt(size_t i) const {

@@ -66,16 +66,27 @@ struct SourceSection {
   std::string source;        // the section's text
 };
 
+// What a replay of a source's draws leaves.
+struct Replayed {
+  int width = 0, height = 0;   // the window's size
+  std::string log;             // what the run printed
+  std::vector<uint8_t> frame;  // when asked for: the window's image, RGBA8, top row first
+};
+
 // What a session debugs: a file to list and set breakpoints in, and a replay that runs its draws
-// on a device (with the debug observer attached). A shader_test is one; a recorded trace of GL
-// calls can be another.
+// on vgpu's device with the debug observer attached. A shader_test is one (one device); a trace
+// of GL calls is another (traceSource: a device per GL context, the observer on the context of
+// the debugged call).
 struct DrawSource {
   std::string path;                     // what listings and breakpoints name
   std::string text;                     // that file's text ("" when it has none)
-  std::vector<SourceSection> sections;  // its shader sources
-  // Runs the draws; returns false with *error when they cannot run. Sets *width, *height to the
-  // window's size and *log to what the run printed.
-  std::function<bool(GLApi& device, int* width, int* height, std::string* log, std::string* error)> replay;
+  std::vector<SourceSection> sections;  // its shader sources (none: each source is listed on its own)
+  // Runs the draws with `observer` (null: none) attached for `target` to the device(s) that make
+  // the draws to debug; fills *out (the frame when `wantFrame`). Returns false with *error when
+  // they cannot run.
+  std::function<bool(DebugObserver* observer, const DebugTarget& target, bool wantFrame, Replayed* out,
+                     std::string* error)>
+      replay;
 };
 
 // Why a motion stopped.
@@ -161,6 +172,9 @@ class Session {
   const vm::Program& program() const { return *stage_.program; }
   const DebugStage& stage() const { return stage_; }
   const std::string& path() const { return source_.path; }
+  // What a plain line number names: the file, or (a source with no text of its own, as a trace)
+  // the debugged stage's listing.
+  const std::string& lineFile() const { return source_.text.empty() && !units_.empty() ? units_[0].display : path(); }
   std::string summary() const;  // one line: which draw, invocation and what it wrote
   bool truncated() const { return truncated_; }
   // The quad's lanes (fragment sessions): lane l of the quad is a helper (not covered).

@@ -79,14 +79,45 @@ std::vector<PixelEvent> pixelHistory(const std::string& path, int frame, int x, 
             "'s " + std::to_string(img.width) + "x" + std::to_string(img.height) + " drawable";
     ++observer.frames;
   };
+  // The contexts, and their devices, are gone when the replay returns: nothing to detach.
   Result r = replay(path, *lib, o, log);
-  if (attached) setDebugObserver(*attached, nullptr, target);
   if (!r.error.empty()) *error = r.error;
   else if (!err.empty()) *error = path + ": error: " + err;
   else if (observer.frames <= frame)
     *error = path + ": error: the trace has " + std::to_string(observer.frames) + " frames (0 to " +
              std::to_string(observer.frames - 1) + "), not frame " + std::to_string(frame);
   return observer.events;
+}
+
+Result replayCall(const std::string& path, int lastFrame, unsigned call, DebugObserver* observer,
+                  const DebugTarget& target, std::ostream& log, bool* seen,
+                  const std::function<void(const FrameReport&, const Image&)>& onFrame) {
+  *seen = false;
+  std::string err;
+  auto lib = openLibrary("vgpu", &err);
+  if (!lib) {
+    Result r;
+    r.error = err;
+    return r;
+  }
+  GLApi* attached = nullptr;
+  Options o;
+  o.progress = 0;
+  o.lastFrame = lastFrame;
+  o.onFrame = onFrame;
+  o.beforeCall = [&](const trace::Call& c) {
+    if (c.no == call) {
+      *seen = true;
+      // The device of the context the call draws in (each context has its own).
+      if (GLApi* dev = gl::device(); dev && observer && setDebugObserver(*dev, observer, target)) attached = dev;
+    }
+    return true;
+  };
+  o.afterCall = [&](const trace::Call& c) {
+    if (c.no == call && attached) setDebugObserver(*attached, nullptr, target);
+    attached = nullptr;
+  };
+  return replay(path, *lib, o, log);
 }
 
 }  // namespace vgpu::replay

@@ -343,6 +343,7 @@ void Replayer::glCall(const trace::Call& c, const Entry& e) {
 
   Invocation inv(c, e, *this, isArrayPointer(n));
   e.thunk(p, inv);
+  if (o_.afterCall) o_.afterCall(c);
 
   // Names the library chose for the trace's names, and the state the conversions need.
   if (startsWith(n, "glGen") && n != "glGenLists" && n != "glGenerateMipmap" && n != "glGenerateMipmapEXT") {

@@ -19,6 +19,10 @@
 namespace vgpu::trace {
 struct Call;
 }
+namespace vgpu {
+class DebugObserver;
+struct DebugTarget;
+}  // namespace vgpu
 
 namespace vgpu::replay {
 
@@ -60,6 +64,8 @@ struct Options {
   std::function<void(const FrameReport&, const Image&)> onFrame;
   // Called before each GL call is made (after its names are mapped): return false to skip it.
   std::function<bool(const trace::Call&)> beforeCall;
+  // Called after each GL call that was made.
+  std::function<void(const trace::Call&)> afterCall;
 };
 
 struct Result {
@@ -88,6 +94,15 @@ struct PixelEvent {
 // returns what it has) when the trace cannot be read or the frame does not exist.
 std::vector<PixelEvent> pixelHistory(const std::string& path, int frame, int x, int y, std::string* error,
                                      std::ostream& log);
+
+// Replays frames 0..lastFrame of the trace on vgpu's library with `observer` (null: none)
+// attached for `target` to the device of the context current at call `call`, from just before
+// that call to just after it: the observer sees exactly the draws the call makes, numbered in
+// their context's life. `onFrame` gets each frame's report and image. Sets *seen when the call
+// was made (it may be past the last frame or not exist).
+Result replayCall(const std::string& path, int lastFrame, unsigned call, DebugObserver* observer,
+                  const DebugTarget& target, std::ostream& log, bool* seen,
+                  const std::function<void(const FrameReport&, const Image&)>& onFrame = {});
 
 // Parses "A-B", "A-" or "A" into firstFrame/lastFrame; false on a malformed range.
 bool parseFrameRange(const std::string& text, int* first, int* last);
