@@ -347,5 +347,85 @@ TEST(DapProtocol, AVertexTarget) {
   EXPECT_FALSE(d.response(next3)["success"].asBool());
 }
 
+
+// A draw of an apitrace trace: glxgears' red gear (call 1357) at pixel (60, 100) of frame 0,
+// vertex 0 of it, in the generated fixed-function vertex shader. The light's position is what
+// call 9 set with the identity modelview; vertex 0's normal (0, 0, 1), rotated by the gear's
+// Rx(20) Ry(30), has z = cos 20 cos 30.
+const std::string kGears = std::string(VGPU_TEST_SOURCE_DIR) + "/tests/trace/data/glxgears.trace";
+
+TEST(DapProtocol, ALaunchOnATraceDebugsTheDrawThePixelSelects) {
+  Dap d;
+  int init = d.request("initialize", R"({"adapterID":"vgpu"})");
+  int launch = d.request("launch", "{\"trace\":\"" + kGears +
+                                       "\",\"frame\":0,\"pixel\":[60,100],\"vertex\":0,\"stopOnEntry\":true}");
+  int config = d.request("configurationDone");
+  int st0 = d.request("stackTrace", thread(1));
+  int src = d.request("source", R"({"source":{"sourceReference":1},"sourceReference":1})");
+  int bp = d.request("setBreakpoints",
+                     R"({"source":{"name":"fixed-function vertex shader","sourceReference":1},"breakpoints":[{"line":35},{"line":2}]})");
+  int cont = d.request("continue", thread(1));
+  int st1 = d.request("stackTrace", thread(1));
+  int light = d.request("evaluate", R"({"expression":"gl_LightSource[0].position","frameId":1})");
+  int normal = d.request("evaluate", R"({"expression":"normal.z","frameId":1})");
+  int back = d.request("stepBack", thread(1));
+  int st2 = d.request("stackTrace", thread(1));
+  d.serve();
+  ASSERT_TRUE(d.response(launch)["success"].asBool()) << d.response(launch).dump();
+  // The pixel's history comes as output before the launch's response.
+  std::string history;
+  for (const Json& e : d.events(init, "output")) history += e["body"]["output"].asString();
+  EXPECT_NE(history.find("history of pixel (60, 100) in frame 0: 1 draw covers it\n"), std::string::npos) << history;
+  EXPECT_NE(history.find("debugging call 1357 glCallList (draw 1)\n"), std::string::npos) << history;
+  EXPECT_EQ(d.stopReason(config), "entry");
+  EXPECT_EQ(top(d.body(st0)), "main:14");
+  // The generated shader is a source by reference; its text comes from the source request.
+  ASSERT_EQ(d.body(st0)["stackFrames"].items().size(), 1u);
+  const Json& source = d.body(st0)["stackFrames"].items()[0]["source"];
+  EXPECT_EQ(source["name"].asString(), "fixed-function vertex shader");
+  EXPECT_EQ(source["sourceReference"].asNumber(), 1);
+  EXPECT_FALSE(source.has("path"));
+  ASSERT_TRUE(d.response(src)["success"].asBool()) << d.response(src).dump();
+  EXPECT_NE(d.body(src)["content"].asString().find("gl_Position = gl_ModelViewProjectionMatrix * gl_Vertex;"),
+            std::string::npos);
+  // A breakpoint in it: line 35 runs, line 2 is a comment.
+  const auto& bps = d.body(bp)["breakpoints"].items();
+  ASSERT_EQ(bps.size(), 2u) << d.response(bp).dump();
+  EXPECT_TRUE(bps[0]["verified"].asBool());
+  EXPECT_FALSE(bps[1]["verified"].asBool());
+  EXPECT_EQ(d.stopReason(cont), "breakpoint");
+  EXPECT_EQ(top(d.body(st1)), "main:35");
+  ASSERT_TRUE(d.response(light)["success"].asBool()) << d.response(light).dump();
+  EXPECT_EQ(d.body(light)["result"].asString(), "vec4(5, 5, 10, 0)");
+  ASSERT_TRUE(d.response(normal)["success"].asBool()) << d.response(normal).dump();
+  const double pi = std::acos(-1.0);
+  EXPECT_NEAR(std::stod(d.body(normal)["result"].asString()), std::cos(20 * pi / 180) * std::cos(30 * pi / 180), 1e-5);
+  EXPECT_EQ(d.stopReason(back), "step");
+  EXPECT_EQ(top(d.body(st2)), "main:34");
+}
+
+TEST(DapProtocol, ATraceLaunchThatCannotStartSaysWhy) {
+  Dap d;
+  d.request("initialize", R"({"adapterID":"vgpu"})");
+  int past = d.request("launch", "{\"trace\":\"" + kGears + "\",\"frame\":5,\"pixel\":[60,100]}");
+  int uncovered = d.request("launch", "{\"trace\":\"" + kGears + "\",\"frame\":0,\"pixel\":[2,297]}");
+  int noFrame = d.request("launch", "{\"trace\":\"" + kGears + "\",\"pixel\":[60,100]}");
+  int noPixel = d.request("launch", "{\"trace\":\"" + kGears + "\",\"frame\":0,\"vertex\":0}");
+  int call = d.request("launch", "{\"trace\":\"" + kGears + "\",\"frame\":0,\"pixel\":[60,100],\"call\":1358}");
+  int stack = d.request("stackTrace", thread(1));
+  d.serve();
+  auto message = [&](int seq) {
+    EXPECT_FALSE(d.response(seq)["success"].asBool()) << d.response(seq).dump();
+    return d.response(seq)["message"].asString();
+  };
+  EXPECT_EQ(message(past), kGears + ": error: the trace has 5 frames (0 to 4), not frame 5");
+  EXPECT_EQ(message(uncovered), kGears + ": error: no draw of frame 0 covers pixel (2, 297)");
+  EXPECT_NE(message(noFrame).find("\"frame\""), std::string::npos);
+  EXPECT_NE(message(noPixel).find("\"pixel\""), std::string::npos);
+  EXPECT_EQ(message(call), kGears + ": error: call 1358 does not draw pixel (60, 100) in frame 0");
+  // No session was opened.
+  EXPECT_FALSE(d.response(stack)["success"].asBool());
+}
+
 }  // namespace
 }  // namespace vgpu

@@ -1,0 +1,233 @@
+// Debugging a draw of an apitrace trace: glxgears (fixed-function lighting in display lists),
+// replayed on vgpu up to a frame. The values checked are worked out by hand from the calls of
+// the trace (apitrace dump lists them):
+//   call 9    glLightfv(GL_LIGHT0, GL_POSITION, {5, 5, 10, 0}) with the identity modelview
+//   call 16   glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, {0.8, 0.1, 0, 1}) (the red gear)
+//   call 1351-1357  glRotatef(20, 1, 0, 0), glRotatef(30, 0, 1, 0), glTranslatef(-3, -2, 0),
+//                   glCallList(1): the red gear, whose front face has the normal (0, 0, 1)
+// Pixel (60, 100) of frame 0 lies on that front face (flat shaded): its colour is GL's lighting
+// equation with the scene ambient 0.2 and light 0's default diffuse 1.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "vgpu/debugger.h"
+#include "vgpu/json.h"
+
+namespace vgpu {
+namespace {
+
+const std::string kGears = std::string(VGPU_TEST_SOURCE_DIR) + "/tests/trace/data/glxgears.trace";
+
+// The red gear's front-face normal in eye coordinates: Rx(20) Ry(30) (0, 0, 1).
+void eyeNormal(double n[3]) {
+  const double pi = std::acos(-1.0), a = 20 * pi / 180, b = 30 * pi / 180;
+  double x = std::sin(b), y = 0, z = std::cos(b);        // Ry(30)
+  n[0] = x;
+  n[1] = y * std::cos(a) - z * std::sin(a);              // Rx(20)
+  n[2] = y * std::sin(a) + z * std::cos(a);
+}
+// n . L with L the light's direction normalize(5, 5, 10).
+double nDotL() {
+  double n[3];
+  eyeNormal(n);
+  return (5 * n[0] + 5 * n[1] + 10 * n[2]) / std::sqrt(150.0);
+}
+
+struct Session {
+  int status = -1;
+  std::string out, log;
+};
+
+Session debugGears(int frame, int x, int y, const std::string& script, int vertex = -1, int call = -1, bool json = false) {
+  DebugOptions o;
+  o.path = kGears;
+  o.frame = frame;
+  o.call = call;
+  o.pixelX = x;
+  o.pixelY = y;
+  o.target.x = x;
+  o.target.y = y;
+  if (vertex >= 0) {
+    o.target.kind = DebugTarget::Kind::Vertex;
+    o.target.vertex = vertex;
+  }
+  o.json = json;
+  std::istringstream in(script);
+  std::ostringstream out, log;
+  Session r;
+  r.status = debugTrace(o, in, out, log, false);
+  r.out = out.str();
+  r.log = log.str();
+  return r;
+}
+
+// The numbers printed after `prefix` (the first one in the output): a vector's "(a, b, c, d)"
+// or a scalar, up to the end of the line.
+std::vector<double> numbersAfter(const std::string& out, const std::string& prefix) {
+  std::vector<double> v;
+  size_t p = out.find(prefix);
+  if (p == std::string::npos) return v;
+  p += prefix.size();
+  std::string text = out.substr(p, out.find('\n', p) - p);
+  size_t open = text.find('(');
+  std::string list = open == std::string::npos ? text : text.substr(open + 1, text.find(')') - open - 1);
+  std::stringstream ss(list);
+  std::string item;
+  while (std::getline(ss, item, ',')) v.push_back(std::stod(item));
+  return v;
+}
+// ... of "NAME = VALUE", as print shows it.
+std::vector<double> printed(const std::string& out, const std::string& name) {
+  return numbersAfter(out, "\n" + name + " = ");
+}
+
+TEST(TraceDebug, AFragmentOfGlxgearsStepsThroughTheFixedFunctionShader) {
+  Session r = debugGears(0, 60, 100, "break main\nrun\nstep\nprint color\nreverse-step\nwhere\ncontinue\n");
+  ASSERT_EQ(r.status, 0) << r.out << r.log;
+  // The history: one draw covers the pixel, call 1357, and the debugger opens it.
+  EXPECT_NE(r.out.find("history of pixel (60, 100) in frame 0: 1 draw covers it\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("  call 1357 glCallList (draw 1, fixed-function vertex, fixed-function fragment): written"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("debugging call 1357 glCallList (draw 1)\n"), std::string::npos) << r.out;
+  // The breakpoint stops in the generated fragment shader; a step runs its first line.
+  EXPECT_NE(r.out.find("Breakpoint 1, main () at fixed-function fragment shader:7\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("main () at fixed-function fragment shader:8\n8\t    gl_FragColor = color;"), std::string::npos)
+      << r.out;
+  // color = gl_Color: the lit front face, c = a_cm * 0.2 + (n . L) d_cm (equation 2.5; no specular).
+  std::vector<double> c = printed(r.out, "color");
+  ASSERT_EQ(c.size(), 4u) << r.out;
+  double d = nDotL();
+  EXPECT_NEAR(c[0], 0.8 * 0.2 + d * 0.8, 1e-5);
+  EXPECT_NEAR(c[1], 0.1 * 0.2 + d * 0.1, 1e-5);
+  EXPECT_EQ(c[2], 0.0);
+  EXPECT_EQ(c[3], 1.0);
+  // reverse-step goes back to line 7; continue runs to the end: the pixel written is the colour
+  // in 8 bits.
+  EXPECT_NE(r.out.find("(vgpu) reverse-step\nmain () at fixed-function fragment shader:7\n"), std::string::npos)
+      << r.out;
+  std::vector<double> wrote = numbersAfter(
+      r.out, "[the fragment shader finished] draw 1, fragment shader at pixel (60, 100), lane 0 of its quad: wrote ");
+  ASSERT_EQ(wrote.size(), 4u) << r.out;
+  EXPECT_NEAR(wrote[0], std::round((0.16 + 0.8 * d) * 255) / 255, 1e-6);
+  EXPECT_NEAR(wrote[1], std::round((0.02 + 0.1 * d) * 255) / 255, 1e-6);
+}
+
+TEST(TraceDebug, AVertexOfTheDrawHasTheTracesLight) {
+  Session r = debugGears(0, 60, 100,
+                     "break 25\nrun\nprint gl_LightSource[0].position\nprint VP0\nprint normal\n"
+                     "break fixed-function vertex shader:35\ncontinue\nnext\nprint frontNdotVP0\nreverse-next\n"
+                     "print gl_FrontMaterial.diffuse\n",
+                     0);
+  ASSERT_EQ(r.status, 0) << r.out << r.log;
+  EXPECT_NE(r.out.find("debugging call 1357 glCallList (draw 1)\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Breakpoint 1 at fixed-function vertex shader, line 25\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Breakpoint 1, main () at fixed-function vertex shader:25\n"), std::string::npos) << r.out;
+  // The light's position as call 9 set it (eye coordinates: the modelview was the identity).
+  EXPECT_NE(r.out.find("\ngl_LightSource[0].position = vec4(5, 5, 10, 0)\n"), std::string::npos) << r.out;
+  std::vector<double> vp = printed(r.out, "VP0"), n = printed(r.out, "normal");
+  ASSERT_EQ(vp.size(), 3u) << r.out;
+  ASSERT_EQ(n.size(), 3u) << r.out;
+  double hand[3];
+  eyeNormal(hand);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(vp[size_t(k)], (k == 2 ? 10 : 5) / std::sqrt(150.0), 1e-5) << k;
+    EXPECT_NEAR(n[size_t(k)], hand[k], 1e-5) << k;
+  }
+  // A breakpoint by the listing's name; next runs line 35, the diffuse term.
+  EXPECT_NE(r.out.find("Breakpoint 2, main () at fixed-function vertex shader:35\n"), std::string::npos) << r.out;
+  std::vector<double> ndl = printed(r.out, "frontNdotVP0");
+  ASSERT_EQ(ndl.size(), 1u) << r.out;
+  EXPECT_NEAR(ndl[0], nDotL(), 1e-5);
+  EXPECT_NE(r.out.find("(vgpu) reverse-next\nmain () at fixed-function vertex shader:35\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\ngl_FrontMaterial.diffuse = vec4(0.8, 0.1, 0, 1)\n"), std::string::npos) << r.out;
+}
+
+TEST(TraceDebug, JsonHasTheHistoryThenTheSession) {
+  Session r = debugGears(0, 60, 100, "print gl_FragCoord.xy\n", -1, -1, true);
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::vector<Json> events;
+  std::stringstream ss(r.out);
+  std::string line;
+  while (std::getline(ss, line)) {
+    Json j;
+    std::string error;
+    ASSERT_TRUE(Json::parse(line, &j, &error)) << line << ": " << error;
+    events.push_back(j);
+  }
+  ASSERT_GE(events.size(), 3u) << r.out;
+  EXPECT_EQ(events[0]["event"].asString(), "history");
+  ASSERT_EQ(events[0]["draws"].items().size(), 1u);
+  EXPECT_EQ(events[0]["draws"].items()[0]["call"].asNumber(), 1357);
+  EXPECT_EQ(events[0]["draws"].items()[0]["result"].asString(), "written");
+  EXPECT_EQ(events[0]["selected"]["draw"].asNumber(), 1);
+  EXPECT_EQ(events[1]["event"].asString(), "start");
+  EXPECT_EQ(events[1]["stage"].asString(), "fragment");
+  // The pixel's centre.
+  EXPECT_NE(r.out.find("vec2(60.5, 100.5)"), std::string::npos) << r.out;
+}
+
+TEST(TraceDebug, BadTargetsAreErrorsThatSayWhy) {
+  // The top-left corner of glxgears' window is background: no draw covers it.
+  Session r = debugGears(0, 2, 297, "");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("history of pixel (2, 297) in frame 0: 0 draws cover it\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(kGears + ": error: no draw of frame 0 covers pixel (2, 297)\n"), std::string::npos) << r.out;
+  // The trace has 5 frames (apitrace counts the same: 5 glXSwapBuffers).
+  r = debugGears(5, 60, 100, "");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.out, kGears + ": error: the trace has 5 frames (0 to 4), not frame 5\n");
+  // A call that does not draw the pixel (1358 is the glPopMatrix after the red gear).
+  r = debugGears(0, 60, 100, "", -1, 1358);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find(kGears + ": error: call 1358 does not draw pixel (60, 100) in frame 0\n"), std::string::npos)
+      << r.out;
+  r = debugGears(0, 300, 100, "");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("pixel (300, 100) is outside frame 0's 300x300 drawable"), std::string::npos) << r.out;
+  // A vertex the draw does not have.
+  r = debugGears(0, 60, 100, "", 1000000);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find(kGears + ": error: draw 1 does not have a vertex 1000000\n"), std::string::npos) << r.out;
+}
+
+std::string runCommand(const std::string& cmd, int* status) {
+  FILE* p = popen((cmd + " 2>&1 </dev/null").c_str(), "r");
+  std::string out;
+  char buf[4096];
+  size_t n;
+  while (p && (n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
+  *status = p ? pclose(p) : -1;
+  return out;
+}
+
+TEST(TraceDebug, TheCommandLineExitsNonZeroOnBadTargets) {
+  int status = 0;
+  std::string exe = VGPU_EXE, out;
+  out = runCommand(exe + " debug " + kGears + " --frame 9 --pixel 60,100", &status);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 1) << status << out;
+  EXPECT_NE(out.find("not frame 9"), std::string::npos) << out;
+  out = runCommand(exe + " debug " + kGears + " --frame 0 --pixel 2,297", &status);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 1) << status << out;
+  EXPECT_NE(out.find("no draw of frame 0 covers pixel (2, 297)"), std::string::npos) << out;
+  // A trace needs its frame; --draw is a shader_test's.
+  out = runCommand(exe + " debug " + kGears + " --pixel 60,100", &status);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << status << out;
+  out = runCommand(exe + " debug " + kGears + " --frame 0 --pixel 60,100 --draw 2", &status);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << status << out;
+  // A script runs: the exit status is 0 and the session printed the light.
+  std::string script = ::testing::TempDir() + "/trace_debug_script";
+  std::ofstream(script) << "print gl_LightSource[0].position\n";
+  out = runCommand(exe + " debug " + kGears + " --frame 0 --pixel 60,100 --vertex 0 --script " + script, &status);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status << out;
+  EXPECT_NE(out.find("gl_LightSource[0].position = vec4(5, 5, 10, 0)"), std::string::npos) << out;
+}
+
+}  // namespace
+}  // namespace vgpu
