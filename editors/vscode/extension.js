@@ -34,8 +34,14 @@ class ConfigurationProvider {
         config.stopOnEntry = true;
       }
     }
+    if (config.trace) {
+      // A trace's pixel selects the draw: the adapter says what is missing.
+      return config;
+    }
     if (!config.program) {
-      return vscode.window.showInformationMessage('vgpu: no shader_test to debug ("program")').then(() => undefined);
+      return vscode.window
+        .showInformationMessage('vgpu: no shader_test ("program") or apitrace trace ("trace") to debug')
+        .then(() => undefined);
     }
     if (!config.pixel && config.vertex === undefined) config.pixel = [125, 125];
     return config;

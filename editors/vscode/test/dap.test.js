@@ -115,6 +115,32 @@ describe('launch and sources', () => {
     await assert.rejects(dc.launchRequest({ program }), /launch needs "pixel"/);
   });
 
+  test('a trace: the pixel selects the draw, breakpoints go in its shader by reference', async () => {
+    // glxgears' red gear at pixel (60, 100) of frame 0, vertex 0: the light's position is what
+    // the trace's glLightfv set with the identity modelview.
+    const trace = path.join(root, 'tests', 'trace', 'data', 'glxgears.trace');
+    await dc.initializeRequest({ adapterID: 'vgpu' });
+    await dc.launchRequest({ trace, frame: 0, pixel: [60, 100], vertex: 0, stopOnEntry: true });
+    assert.ok(events.some((e) => e.event === 'output' && /^debugging call 1357 glCallList \(draw 1\)/.test(e.body.output)),
+      JSON.stringify(events.filter((e) => e.event === 'output')));
+    let stopped = dc.waitForEvent('stopped');
+    await dc.configurationDoneRequest();
+    assert.strictEqual((await stopped).body.reason, 'entry');
+    const entry = await topFrame();
+    assert.strictEqual(entry.source.name, 'fixed-function vertex shader');
+    assert.ok(entry.source.sourceReference > 0, JSON.stringify(entry.source));
+    const bp = await dc.setBreakpointsRequest({ source: entry.source, breakpoints: [{ line: 35 }] });
+    assert.strictEqual(bp.body.breakpoints[0].verified, true);
+    stopped = dc.waitForEvent('stopped');
+    await dc.continueRequest({ threadId: 1 });
+    assert.strictEqual((await stopped).body.reason, 'breakpoint');
+    const frame = await topFrame();
+    assert.strictEqual(frame.line, 35);
+    assert.strictEqual((await evaluate('gl_LightSource[0].position', frame.id)).result, 'vec4(5, 5, 10, 0)');
+    await assert.rejects(dc.setBreakpointsRequest({ source: { sourceReference: 99 }, breakpoints: [{ line: 1 }] }),
+      /unknown sourceReference 99/);
+  });
+
   test('noDebug runs to the end: exited and terminated, no stop', async () => {
     await dc.initializeRequest({ adapterID: 'vgpu' });
     await dc.launchRequest({ program, pixel: [124, 124], noDebug: true });
