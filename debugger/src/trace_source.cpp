@@ -125,7 +125,10 @@ DrawSource traceSource(const std::string& path, int frame, unsigned call) {
           report = f;
           out->width = img.width;
           out->height = img.height;
-          if (wantFrame) out->frame = img.rgba;
+          if (!wantFrame) return;
+          // Opaque, as the window showed it and as vgpu replay writes its PNGs.
+          out->frame = img.rgba;
+          for (size_t k = 3; k < out->frame.size(); k += 4) out->frame[k] = 255;
         });
     out->log = log.str();
     if (!r.error.empty()) {

@@ -18,6 +18,7 @@
 
 #include "vgpu/debugger.h"
 #include "vgpu/json.h"
+#include "vgpu/png.h"
 
 namespace vgpu {
 namespace {
@@ -147,6 +148,44 @@ TEST(TraceDebug, AVertexOfTheDrawHasTheTracesLight) {
   EXPECT_NEAR(ndl[0], nDotL(), 1e-5);
   EXPECT_NE(r.out.find("(vgpu) reverse-next\nmain () at fixed-function vertex shader:35\n"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\ngl_FrontMaterial.diffuse = vec4(0.8, 0.1, 0, 1)\n"), std::string::npos) << r.out;
+}
+
+TEST(TraceDebug, PngIsTheFrameWithTheQuadOutlined) {
+  // Frame 2: the gears have turned about z, which leaves the red gear's face normal as it was;
+  // the face still covers (60, 100).
+  std::string png = ::testing::TempDir() + "/trace_debug_frame.png";
+  DebugOptions o;
+  o.path = kGears;
+  o.frame = 2;
+  o.pixelX = o.target.x = 60;
+  o.pixelY = o.target.y = 100;
+  o.png = png;
+  std::istringstream in("");
+  std::ostringstream out, log;
+  ASSERT_EQ(debugTrace(o, in, out, log, false), 0) << out.str();
+  int w = 0, h = 0;
+  std::vector<uint8_t> rgba;
+  std::string error;
+  ASSERT_TRUE(readPng(png, &w, &h, &rgba, &error)) << error;
+  ASSERT_EQ(w, 300);
+  ASSERT_EQ(h, 300);
+  auto at = [&](int x, int y) { return &rgba[(size_t(h - 1 - y) * size_t(w) + size_t(x)) * 4]; };
+  // The pixel: the lit front face in 8 bits (the debugged run shades only its quad; the PNG is
+  // the whole frame replayed), opaque.
+  const uint8_t* p = at(60, 100);
+  double d = nDotL();
+  EXPECT_EQ(int(p[0]), int(std::lround((0.16 + 0.8 * d) * 255)));
+  EXPECT_EQ(int(p[1]), int(std::lround((0.02 + 0.1 * d) * 255)));
+  EXPECT_EQ(int(p[2]), 0);
+  EXPECT_EQ(int(p[3]), 255);
+  // The ring around the quad (60..61, 100..101): yellow, cyan where it touches the pixel.
+  const uint8_t* corner = at(59, 99);
+  EXPECT_EQ(std::vector<int>(corner, corner + 4), (std::vector<int>{255, 255, 0, 255}));
+  const uint8_t* left = at(59, 100);
+  EXPECT_EQ(std::vector<int>(left, left + 4), (std::vector<int>{0, 255, 255, 255}));
+  // The background (glxgears clears to (0, 0, 0, 0)) is written opaque, as the window shows it.
+  const uint8_t* bg = at(2, 297);
+  EXPECT_EQ(std::vector<int>(bg, bg + 4), (std::vector<int>{0, 0, 0, 255}));
 }
 
 TEST(TraceDebug, JsonHasTheHistoryThenTheSession) {
