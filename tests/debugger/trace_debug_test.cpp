@@ -45,15 +45,19 @@ struct Session {
   std::string out, log;
 };
 
-Session debugGears(int frame, int x, int y, const std::string& script, int vertex = -1, int call = -1, bool json = false) {
+// The fragment at pixel (x, y) of the draw the pixel selects in `frame`.
+DebugOptions gears(int frame, int x, int y) {
   DebugOptions o;
   o.path = kGears;
   o.frame = frame;
+  o.pixelX = o.target.x = x;
+  o.pixelY = o.target.y = y;
+  return o;
+}
+
+Session debugGears(int frame, int x, int y, const std::string& script, int vertex = -1, int call = -1, bool json = false) {
+  DebugOptions o = gears(frame, x, y);
   o.call = call;
-  o.pixelX = x;
-  o.pixelY = y;
-  o.target.x = x;
-  o.target.y = y;
   if (vertex >= 0) {
     o.target.kind = DebugTarget::Kind::Vertex;
     o.target.vertex = vertex;
@@ -154,11 +158,7 @@ TEST(TraceDebug, PngIsTheFrameWithTheQuadOutlined) {
   // Frame 2: the gears have turned about z, which leaves the red gear's face normal as it was;
   // the face still covers (60, 100).
   std::string png = ::testing::TempDir() + "/trace_debug_frame.png";
-  DebugOptions o;
-  o.path = kGears;
-  o.frame = 2;
-  o.pixelX = o.target.x = 60;
-  o.pixelY = o.target.y = 100;
+  DebugOptions o = gears(2, 60, 100);
   o.png = png;
   std::istringstream in("");
   std::ostringstream out, log;
