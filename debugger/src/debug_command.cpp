@@ -4,8 +4,8 @@
 #include <ostream>
 
 #include "console.h"
-#include "trace_source.h"
 #include "line_editor.h"
+#include "trace_source.h"
 #include "vgpu/debugger.h"
 #include "vgpu/png.h"
 
