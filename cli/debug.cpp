@@ -34,12 +34,13 @@ int debug(int argc, char** argv) {
       "  commands (type 'help'). Commands come from the terminal, --script FILE or standard input.\n"
       "  --json prints one JSON object per event; --trace prints every executed line and what it changed.\n"
       "  --png OUT writes the rendered frame with the pixel's 2x2 quad outlined.\n"
-      "usage: vgpu debug FILE.trace --frame F --pixel X,Y [--call N] [--vertex N] [--script FILE] [--json] [--trace] [--png OUT]\n"
+      "usage: vgpu debug FILE.trace --frame F (--pixel X,Y [--call C] [--vertex V] | --call C --vertex V)\n"
+      "                  [--script FILE] [--json] [--trace] [--png OUT]\n"
       "  Replays an apitrace trace on vgpu up to frame F, prints the pixel's history (every draw of the\n"
       "  frame that covers it, with what became of its fragment: discarded, depth-failed, or written with\n"
-      "  the colour before and after), then debugs the last of those draws (or the last of call N): its\n"
-      "  fragment at the pixel, or its vertex N, in its GLSL or generated fixed-function shader, with the\n"
-      "  same commands and options.\n";
+      "  the colour before and after), then debugs the last of those draws (or the last of call C): its\n"
+      "  fragment at the pixel, or its vertex V, in its GLSL or generated fixed-function shader, with the\n"
+      "  same commands and options. Without a pixel: vertex V of the last draw of call C that has it.\n";
   DebugOptions options;
   std::string script;
   int frame = -1, call = -1;
@@ -95,10 +96,12 @@ int debug(int argc, char** argv) {
   options.target.y = options.pixelY;
   const bool trace = isTracePath(options.path);
   if (trace) {
-    if (!havePixel || frame < 0) {
-      std::cerr << "vgpu debug: a trace is debugged at a pixel of a frame: --frame F --pixel X,Y\n";
+    if (frame < 0 || (!havePixel && (!haveVertex || call < 0))) {
+      std::cerr << "vgpu debug: a trace is debugged at a pixel of a frame (--frame F --pixel X,Y), or at a vertex "
+                   "of a call's draw (--frame F --call C --vertex V)\n";
       return 2;
     }
+    options.tracePixel = havePixel;
     if (options.draw) {
       std::cerr << "vgpu debug: --draw is for a shader_test; a trace's draw is chosen by --call N\n";
       return 2;

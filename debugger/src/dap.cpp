@@ -93,6 +93,7 @@ class Server {
   void initialize(const Json& req);
   void launch(const Json& req);
   bool openSession(std::string* error);
+  bool startSession();  // the console, breakpoints and references of a session just opened
   void setBreakpoints(const Json& req);
   void setFunctionBreakpoints(const Json& req);
   void dataBreakpointInfo(const Json& req);
@@ -236,20 +237,27 @@ bool Server::openSession(std::string* error) {
     target.kind = DebugTarget::Kind::Vertex;
     target.vertex = int(a["vertex"].asNumber());
   } else if (!pixel || (trace && a.has("vertex"))) {
-    *error = trace ? "launch on a trace needs \"pixel\": [x, y] (and \"vertex\": N to debug a vertex of its draw)"
+    *error = trace ? "launch on a trace needs \"pixel\": [x, y] (the draw that covers it), or \"call\": C with "
+                     "\"vertex\": V"
                    : "launch needs \"pixel\": [x, y] or \"vertex\": N";
     return false;
   }
   if (trace) {
-    if (!a["frame"].isNumber() || a["frame"].asNumber() < 0 || !pixel) {
-      *error = "launch on a trace needs \"frame\": F and \"pixel\": [x, y]";
-      return false;
-    }
     if (a.has("call") && (!a["call"].isNumber() || a["call"].asNumber() < 0)) {
       *error = "\"call\" is a call number of the trace";
       return false;
     }
-    int frame = int(a["frame"].asNumber()), call = a["call"].isNumber() ? int(a["call"].asNumber()) : -1;
+    int call = a["call"].isNumber() ? int(a["call"].asNumber()) : -1;
+    if (!a["frame"].isNumber() || a["frame"].asNumber() < 0 || (!pixel && call < 0)) {
+      *error = "launch on a trace needs \"frame\": F and \"pixel\": [x, y] (or \"call\": C with \"vertex\": V)";
+      return false;
+    }
+    int frame = int(a["frame"].asNumber());
+    if (!pixel) {
+      // A vertex of the call's draws: no pixel, no history.
+      session_ = Session::open(traceSource(program_, frame, unsigned(call)), target, 0, error);
+      return session_ && startSession();
+    }
     TraceSelection selection;
     std::ostringstream log;
     bool selected = selectTraceDraw(program_, frame, target.x, target.y, call, &selection, error, log);
@@ -262,7 +270,10 @@ bool Server::openSession(std::string* error) {
     int draw = a["draw"].isNumber() ? int(a["draw"].asNumber()) : 0;
     session_ = Session::open(program_, target, draw, error);
   }
-  if (!session_) return false;
+  return session_ && startSession();
+}
+
+bool Server::startSession() {
   consoleOut_ = std::make_unique<std::ostringstream>();
   console_ = std::make_unique<Console>(*session_, *consoleOut_, false);
   session_->onLog = [this](const std::string& line) { output(line); };

@@ -109,6 +109,12 @@ int debugShaderTest(const DebugOptions& options, std::istream& in, std::ostream&
 
 int debugTrace(const DebugOptions& options, std::istream& in, std::ostream& out, std::ostream& log, bool interactive) {
   std::string error;
+  if (!options.tracePixel) {
+    // A vertex of a call's draws: no pixel, no history.
+    auto session = debugger::Session::open(debugger::traceSource(options.path, options.frame, unsigned(options.call)),
+                                           options.target, 0, &error);
+    return runSession(std::move(session), error, options, in, out, interactive);
+  }
   debugger::TraceSelection selection;
   bool selected = debugger::selectTraceDraw(options.path, options.frame, options.pixelX, options.pixelY, options.call,
                                             &selection, &error, log);

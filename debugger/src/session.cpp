@@ -163,14 +163,14 @@ bool Session::load(std::string* error) {
   int draw = wantDraw_;
   if (!rec.best_) {
     if (rec.draws_ == 0) {
-      *error = where + "the test made no draw" + (log.empty() ? std::string() : ":\n" + log);
+      *error = where + source_.drawer + " made no draw" + (log.empty() ? std::string() : ":\n" + log);
     } else if (draw && !rec.wantSeen_) {
-      *error = where + "there is no draw " + std::to_string(draw) + " (the test made " + std::to_string(rec.draws_) +
+      *error = where + "there is no draw " + std::to_string(draw) + " (" + source_.drawer + " made " + std::to_string(rec.draws_) +
                (rec.draws_ == 1 ? " draw)" : " draws)");
     } else if (draw && !rec.wantHit_) {
       *error = where + "draw " + std::to_string(draw) + " does not " + (target.kind == DebugTarget::Kind::Pixel ? "cover pixel (" + std::to_string(target.x) + ", " + std::to_string(target.y) + ")" : "have a vertex " + std::to_string(target.vertex));
     } else {
-      *error = where + "no draw " + what + " (the test made " + std::to_string(rec.draws_) +
+      *error = where + "no draw " + what + " (" + source_.drawer + " made " + std::to_string(rec.draws_) +
                (rec.draws_ == 1 ? " draw)" : " draws)");
     }
     return false;

@@ -81,6 +81,7 @@ struct DrawSource {
   std::string path;                     // what listings and breakpoints name
   std::string text;                     // that file's text ("" when it has none)
   std::vector<SourceSection> sections;  // its shader sources (none: each source is listed on its own)
+  std::string drawer = "the test";      // what makes the draws, in messages ("call 1357")
   // Runs the draws with `observer` (null: none) attached for `target` to the device(s) that make
   // the draws to debug; fills *out (the frame when `wantFrame`). Returns false with *error when
   // they cannot run.

@@ -110,6 +110,7 @@ Json historyJson(const TraceSelection& s) {
 DrawSource traceSource(const std::string& path, int frame, unsigned call) {
   DrawSource src;
   src.path = path;
+  src.drawer = "call " + std::to_string(call);
   // No text and no sections: a trace holds its shaders as the program passed them to
   // glShaderSource; the session lists each compiled source under its own name, with its own
   // line numbers (the fixed-function stages: the generated GLSL).

@@ -404,6 +404,23 @@ TEST(DapProtocol, ALaunchOnATraceDebugsTheDrawThePixelSelects) {
   EXPECT_EQ(top(d.body(st2)), "main:34");
 }
 
+// Without a pixel, "call" and "vertex": the call's last draw that has the vertex (glxgears'
+// gear() ends with the inner cylinder, whose first vertex is (1, 0, -0.5) for the red gear).
+TEST(DapProtocol, ATraceLaunchOnAVertexOfACall) {
+  Dap d;
+  d.request("initialize", R"({"adapterID":"vgpu"})");
+  int launch = d.request("launch", "{\"trace\":\"" + kGears + "\",\"frame\":0,\"call\":1357,\"vertex\":0,\"stopOnEntry\":true}");
+  int config = d.request("configurationDone");
+  int threads = d.request("threads");
+  int v = d.request("evaluate", R"({"expression":"gl_Vertex","frameId":1})");
+  d.serve();
+  ASSERT_TRUE(d.response(launch)["success"].asBool()) << d.response(launch).dump();
+  EXPECT_EQ(d.stopReason(config), "entry");
+  ASSERT_EQ(d.body(threads)["threads"].items().size(), 4u);
+  EXPECT_EQ(d.body(threads)["threads"].items()[0]["name"].asString(), "lane 0 vertex 0 (debugged)");
+  EXPECT_EQ(d.body(v)["result"].asString(), "vec4(1, 0, -0.5, 1)");
+}
+
 TEST(DapProtocol, ATraceLaunchThatCannotStartSaysWhy) {
   Dap d;
   d.request("initialize", R"({"adapterID":"vgpu"})");
@@ -412,6 +429,7 @@ TEST(DapProtocol, ATraceLaunchThatCannotStartSaysWhy) {
   int noFrame = d.request("launch", "{\"trace\":\"" + kGears + "\",\"pixel\":[60,100]}");
   int noPixel = d.request("launch", "{\"trace\":\"" + kGears + "\",\"frame\":0,\"vertex\":0}");
   int call = d.request("launch", "{\"trace\":\"" + kGears + "\",\"frame\":0,\"pixel\":[60,100],\"call\":1358}");
+  int noDraw = d.request("launch", "{\"trace\":\"" + kGears + "\",\"frame\":0,\"call\":1358,\"vertex\":0}");
   int stack = d.request("stackTrace", thread(1));
   d.serve();
   auto message = [&](int seq) {
@@ -423,6 +441,7 @@ TEST(DapProtocol, ATraceLaunchThatCannotStartSaysWhy) {
   EXPECT_NE(message(noFrame).find("\"frame\""), std::string::npos);
   EXPECT_NE(message(noPixel).find("\"pixel\""), std::string::npos);
   EXPECT_EQ(message(call), kGears + ": error: call 1358 does not draw pixel (60, 100) in frame 0");
+  EXPECT_EQ(message(noDraw), kGears + ": error: call 1358 made no draw");
   // No session was opened.
   EXPECT_FALSE(d.response(stack)["success"].asBool());
 }

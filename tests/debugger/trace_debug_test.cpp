@@ -154,6 +154,51 @@ TEST(TraceDebug, AVertexOfTheDrawHasTheTracesLight) {
   EXPECT_NE(r.out.find("\ngl_FrontMaterial.diffuse = vec4(0.8, 0.1, 0, 1)\n"), std::string::npos) << r.out;
 }
 
+// Without a pixel: vertex V of the last draw of call C that has one. glxgears' gear() draws six
+// primitives (front face, front teeth sides, back face, back teeth sides, outer teeth faces,
+// inner cylinder), so call 1357's last draw is draw 6, the inner cylinder of the red gear
+// (r0 = 1, width = 1), whose first vertex is (r0 cos 0, r0 sin 0, -width / 2) with the normal
+// (-cos 0, -sin 0, 0).
+TEST(TraceDebug, AVertexOfACallsLastDrawWithoutAPixel) {
+  DebugOptions o = gears(0, 0, 0);
+  o.tracePixel = false;
+  o.call = 1357;
+  o.target.kind = DebugTarget::Kind::Vertex;
+  o.target.vertex = 0;
+  std::istringstream in("print gl_Vertex\nprint gl_Normal\nbreak 24\nrun\nprint normal\n");
+  std::ostringstream out, log;
+  ASSERT_EQ(debugTrace(o, in, out, log, false), 0) << out.str();
+  const std::string r = out.str();
+  EXPECT_EQ(r.find("history of"), std::string::npos) << r;
+  EXPECT_NE(r.find("vgpu debug: " + kGears + ", draw 6, vertex shader for vertex 0 (lane 0)"), std::string::npos) << r;
+  EXPECT_NE(r.find("\ngl_Vertex = vec4(1, 0, -0.5, 1)\n"), std::string::npos) << r;
+  std::vector<double> given = printed(r, "gl_Normal"), n = printed(r, "normal");
+  ASSERT_EQ(given.size(), 3u) << r;
+  ASSERT_EQ(n.size(), 3u) << r;
+  EXPECT_EQ(given, (std::vector<double>{-1, 0, 0}));
+  // Rx(20) Ry(30) (-1, 0, 0) = (-cos 30, -sin 30 sin 20, sin 30 cos 20).
+  const double pi = std::acos(-1.0), a = 20 * pi / 180, b = 30 * pi / 180;
+  EXPECT_NEAR(n[0], -std::cos(b), 1e-5);
+  EXPECT_NEAR(n[1], -std::sin(b) * std::sin(a), 1e-5);
+  EXPECT_NEAR(n[2], std::sin(b) * std::cos(a), 1e-5);
+
+  // A call of another frame, a call that draws nothing, a vertex no draw of the call has.
+  auto fails = [&](int frame, int call, int vertex) {
+    DebugOptions bad = o;
+    bad.frame = frame;
+    bad.call = call;
+    bad.target.vertex = vertex;
+    std::istringstream none("");
+    std::ostringstream msg;
+    EXPECT_EQ(debugTrace(bad, none, msg, log, false), 1) << msg.str();
+    return msg.str();
+  };
+  EXPECT_EQ(fails(0, 1401, 0), kGears + ": error: call 1401 is not in frame 0 (calls 0 to 1370)\n");
+  EXPECT_NE(fails(2, 1357, 0).find(": error: call 1357 is not in frame 2 (calls "), std::string::npos);
+  EXPECT_EQ(fails(0, 1358, 0), kGears + ": error: call 1358 made no draw\n");
+  EXPECT_EQ(fails(0, 1357, 99999), kGears + ": error: no draw has a vertex 99999 (call 1357 made 6 draws)\n");
+}
+
 TEST(TraceDebug, PngIsTheFrameWithTheQuadOutlined) {
   // Frame 2: the gears have turned about z, which leaves the red gear's face normal as it was;
   // the face still covers (60, 100).

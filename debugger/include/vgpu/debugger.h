@@ -25,8 +25,10 @@ struct DebugOptions {
   int draw = 0;        // 1-based draw; 0: the last draw that covers the pixel / draws the vertex
   // A trace: the history of pixel (pixelX, pixelY) in frame `frame` selects the draw (the last
   // that covers it, or the last of call `call` when >= 0); `target` is that pixel or a vertex.
+  // Without a pixel (tracePixel false), a vertex of the last draw of call `call` that has it.
   int frame = -1, call = -1;
   int pixelX = 0, pixelY = 0;
+  bool tracePixel = true;
   bool json = false;   // one JSON object per event instead of gdb-like text
   bool trace = false;  // print every executed line with the variables it changed, then exit
   std::string png;     // non-empty: write the frame there, the pixel's quad outlined (pixel sessions)
