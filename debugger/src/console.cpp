@@ -118,6 +118,7 @@ void Console::banner() {
   if (json_) {
     Json e = Json::object().set("event", "start").set("file", s_.path()).set("stage", s_.stageName());
     e.set("draw", s_.draw()).set("lane", s_.lane()).set("steps", int(s_.stepCount())).set("summary", s_.summary());
+    if (!s_.origin().empty()) e.set("origin", s_.origin());
     emit(e);
     return;
   }
@@ -503,7 +504,8 @@ void Console::infoBreakpoints() {
 void Console::cmdInfo(const std::string& what) {
   if (what.empty()) return error("error: info needs a subject (locals, args, uniforms, varyings, frame, breakpoints ...)");
   if (what == "breakpoints" || what == "break" || what == "b" || what == "watchpoints") return infoBreakpoints();
-  if (what == "program" || what == "draw") return text(s_.summary());
+  if (what == "program" || what == "draw")
+    return text(s_.origin().empty() ? s_.summary() : s_.origin() + ": " + s_.summary());
   if (what == "frame" || what == "f") return infoFrame();
   if (what == "display") {
     if (displays_.empty()) return text("There are no auto-display expressions now.");

@@ -182,6 +182,7 @@ bool Session::load(std::string* error) {
 
   width_ = width;
   height_ = height;
+  origin_ = run.origin;
   stage_ = rec.stage_;
   outcome_ = rec.outcome_;
   recorder_ = rec.best_;

@@ -71,6 +71,7 @@ struct Replayed {
   int width = 0, height = 0;   // the window's size
   std::string log;             // what the run printed
   std::vector<uint8_t> frame;  // when asked for: the window's image, RGBA8, top row first
+  std::string origin;          // where the debugged draws come from ("call 1357 glCallList in frame 0"), or ""
 };
 
 // What a session debugs: a file to list and set breakpoints in, and a replay that runs its draws
@@ -177,6 +178,7 @@ class Session {
   // the debugged stage's listing.
   const std::string& lineFile() const { return source_.text.empty() && !units_.empty() ? units_[0].display : path(); }
   std::string summary() const;  // one line: which draw, invocation and what it wrote
+  const std::string& origin() const { return origin_; }  // see Replayed::origin
   bool truncated() const { return truncated_; }
   // The quad's lanes (fragment sessions): lane l of the quad is a helper (not covered).
   bool helperLane(int lane) const { return fragment() && !(outcome_.quadCovered >> (lane & 3) & 1); }
@@ -281,6 +283,7 @@ class Session {
   DebugStage stage_;
   DebugOutcome outcome_;
   int width_ = 0, height_ = 0;
+  std::string origin_;
   std::shared_ptr<InvocationRecorder> recorder_;
   std::vector<vm::TraceStep::Value> final_;  // the target lane's state at the end (empty: unknown)
   std::vector<const vm::TraceStep*> steps_;  // recorder steps where the target lane is active

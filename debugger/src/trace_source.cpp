@@ -117,10 +117,11 @@ DrawSource traceSource(const std::string& path, int frame, unsigned call) {
   src.replay = [path, frame, call](DebugObserver* observer, const DebugTarget& target, bool wantFrame, Replayed* out,
                                    std::string* error) {
     std::ostringstream log;
-    bool seen = false, reached = false;
+    bool reached = false;
+    std::string function;
     replay::FrameReport report;
     replay::Result r = replay::replayCall(
-        path, frame, call, observer, target, log, &seen, [&](const replay::FrameReport& f, const replay::Image& img) {
+        path, frame, call, observer, target, log, &function, [&](const replay::FrameReport& f, const replay::Image& img) {
           if (f.index != frame) return;
           reached = true;
           report = f;
@@ -141,11 +142,12 @@ DrawSource traceSource(const std::string& path, int frame, unsigned call) {
                std::to_string(frame);
       return false;
     }
-    if (!seen || call < report.firstCall || call > report.lastCall) {
+    if (function.empty() || call < report.firstCall || call > report.lastCall) {
       *error = path + ": error: call " + std::to_string(call) + " is not in frame " + std::to_string(frame) +
                " (calls " + std::to_string(report.firstCall) + " to " + std::to_string(report.lastCall) + ")";
       return false;
     }
+    out->origin = "call " + std::to_string(call) + " " + function + " in frame " + std::to_string(frame);
     return true;
   };
   return src;

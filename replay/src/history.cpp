@@ -90,9 +90,9 @@ std::vector<PixelEvent> pixelHistory(const std::string& path, int frame, int x, 
 }
 
 Result replayCall(const std::string& path, int lastFrame, unsigned call, DebugObserver* observer,
-                  const DebugTarget& target, std::ostream& log, bool* seen,
+                  const DebugTarget& target, std::ostream& log, std::string* function,
                   const std::function<void(const FrameReport&, const Image&)>& onFrame) {
-  *seen = false;
+  function->clear();
   std::string err;
   auto lib = openLibrary("vgpu", &err);
   if (!lib) {
@@ -107,7 +107,7 @@ Result replayCall(const std::string& path, int lastFrame, unsigned call, DebugOb
   o.onFrame = onFrame;
   o.beforeCall = [&](const trace::Call& c) {
     if (c.no == call) {
-      *seen = true;
+      *function = c.name();
       // The device of the context the call draws in (each context has its own).
       if (GLApi* dev = gl::device(); dev && observer && setDebugObserver(*dev, observer, target)) attached = dev;
     }

@@ -165,13 +165,17 @@ TEST(TraceDebug, AVertexOfACallsLastDrawWithoutAPixel) {
   o.call = 1357;
   o.target.kind = DebugTarget::Kind::Vertex;
   o.target.vertex = 0;
-  std::istringstream in("print gl_Vertex\nprint gl_Normal\nbreak 24\nrun\nprint normal\n");
+  std::istringstream in("print gl_Vertex\nprint gl_Normal\nbreak 24\nrun\nprint normal\ninfo draw\n");
   std::ostringstream out, log;
   ASSERT_EQ(debugTrace(o, in, out, log, false), 0) << out.str();
   const std::string r = out.str();
   EXPECT_EQ(r.find("history of"), std::string::npos) << r;
   EXPECT_NE(r.find("vgpu debug: " + kGears + ", draw 6, vertex shader for vertex 0 (lane 0)"), std::string::npos) << r;
   EXPECT_NE(r.find("\ngl_Vertex = vec4(1, 0, -0.5, 1)\n"), std::string::npos) << r;
+  // info draw: the call (apitrace dump: 1357 glCallList(list = 1)) and the draw.
+  EXPECT_NE(r.find("(vgpu) info draw\ncall 1357 glCallList in frame 0: draw 6, vertex shader for vertex 0"),
+            std::string::npos)
+      << r;
   std::vector<double> given = printed(r, "gl_Normal"), n = printed(r, "normal");
   ASSERT_EQ(given.size(), 3u) << r;
   ASSERT_EQ(n.size(), 3u) << r;
@@ -253,6 +257,7 @@ TEST(TraceDebug, JsonHasTheHistoryThenTheSession) {
   EXPECT_EQ(events[0]["selected"]["draw"].asNumber(), 1);
   EXPECT_EQ(events[1]["event"].asString(), "start");
   EXPECT_EQ(events[1]["stage"].asString(), "fragment");
+  EXPECT_EQ(events[1]["origin"].asString(), "call 1357 glCallList in frame 0");
   // The pixel's centre.
   EXPECT_NE(r.out.find("vec2(60.5, 100.5)"), std::string::npos) << r.out;
 }

@@ -98,10 +98,10 @@ std::vector<PixelEvent> pixelHistory(const std::string& path, int frame, int x, 
 // Replays frames 0..lastFrame of the trace on vgpu's library with `observer` (null: none)
 // attached for `target` to the device of the context current at call `call`, from just before
 // that call to just after it: the observer sees exactly the draws the call makes, numbered in
-// their context's life. `onFrame` gets each frame's report and image. Sets *seen when the call
-// was made (it may be past the last frame or not exist).
+// their context's life. `onFrame` gets each frame's report and image. Sets *function to the
+// call's function when the call was made (else "": past the last frame, or no such call).
 Result replayCall(const std::string& path, int lastFrame, unsigned call, DebugObserver* observer,
-                  const DebugTarget& target, std::ostream& log, bool* seen,
+                  const DebugTarget& target, std::ostream& log, std::string* function,
                   const std::function<void(const FrameReport&, const Image&)>& onFrame = {});
 
 // Parses "A-B", "A-" or "A" into firstFrame/lastFrame; false on a malformed range.
