@@ -10,12 +10,14 @@ add_library(vgpu_device STATIC
   src/context/draw_pipeline.cpp
   src/context/fixed_state.cpp
   src/context/immediate.cpp
+  src/context/objects.cpp
   src/context/pixel_pack.cpp
   src/context/pixels.cpp
   src/context/program.cpp
   src/context/queries.cpp
   src/context/state.cpp
   src/context/texture_environment.cpp
+  src/context/texture_images.cpp
 )
 target_include_directories(vgpu_device PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(vgpu_device PUBLIC vgpu_frontend vgpu_vm PRIVATE vgpu_builtins vgpu_raster vgpu_common Threads::Threads)

@@ -77,6 +77,55 @@ Texture::Texture(GLenum target) : target_(target) {}
 
 int Texture::maxLevels() const { return target_ == GL_TEXTURE_3D ? kMax3DTextureLevels : kMaxTextureLevels; }
 
+namespace {
+
+// The face of a cube map target (0 for other targets), or -1 when `imageTarget` does not name
+// an image of a texture of `target`.
+int faceOf(GLenum target, GLenum imageTarget) {
+  if (target == GL_TEXTURE_CUBE_MAP) {
+    if (imageTarget < GL_TEXTURE_CUBE_MAP_POSITIVE_X || imageTarget > GL_TEXTURE_CUBE_MAP_NEGATIVE_Z) return -1;
+    return int(imageTarget - GL_TEXTURE_CUBE_MAP_POSITIVE_X);
+  }
+  return imageTarget == target ? 0 : -1;
+}
+
+}  // namespace
+
+const TextureLevel* Texture::levelOf(GLenum imageTarget, GLint level) const {
+  const int face = faceOf(target_, imageTarget);
+  if (face < 0 || level < 0 || level >= maxLevels()) return nullptr;
+  return &faces_[face][level];
+}
+
+GLenum Texture::subImage(GLenum imageTarget, GLint level, GLint xoffset, GLint yoffset, GLint zoffset,
+                         GLsizei width, GLsizei height, GLsizei depth, GLenum format, GLenum type,
+                         const void* pixels, const PixelUnpack& unpack) {
+  const int face = faceOf(target_, imageTarget);
+  if (face < 0) return GL_INVALID_ENUM;
+  if (level < 0 || level >= maxLevels()) return GL_INVALID_VALUE;
+  const int d = dims(target_);
+  if (d < 2) yoffset = 0, height = 1;
+  if (d < 3) zoffset = 0, depth = 1;
+  if (width < 0 || height < 0 || depth < 0) return GL_INVALID_VALUE;
+  TextureLevel& lv = faces_[face][level];
+  if (!lv.defined()) return GL_INVALID_OPERATION;
+  if (xoffset < 0 || yoffset < 0 || zoffset < 0 || int64_t(xoffset) + width > lv.width ||
+      int64_t(yoffset) + height > lv.height || int64_t(zoffset) + depth > lv.depth)
+    return GL_INVALID_VALUE;
+  if (width == 0 || height == 0 || depth == 0) return GL_NO_ERROR;
+  std::vector<float> region;
+  GLenum err = convertPixels(lv.format, width, height, depth, format, type, pixels, unpack, &region);
+  if (err != GL_NO_ERROR) return err;
+  for (int z = 0; z < depth; ++z)
+    for (int y = 0; y < height; ++y)
+      std::copy_n(&region[((size_t(z) * size_t(height) + size_t(y)) * size_t(width)) * 4], size_t(width) * 4,
+                  &lv.texels[((size_t(z + zoffset) * size_t(lv.height) + size_t(y + yoffset)) * size_t(lv.width) +
+                              size_t(xoffset)) * 4]);
+  ++generation_;
+  regenerateIfAuto(face, level);
+  return GL_NO_ERROR;
+}
+
 GLenum Texture::image(GLenum imageTarget, GLint level, GLint internalFormat, GLsizei width, GLsizei height,
                       GLsizei depth, GLint border, GLenum format, GLenum type, const void* pixels,
                       const PixelUnpack& unpack) {

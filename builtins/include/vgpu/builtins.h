@@ -430,6 +430,14 @@ class Texture {
   GLenum image(GLenum imageTarget, GLint level, GLint internalFormat, GLsizei width, GLsizei height,
                GLsizei depth, GLint border, GLenum format, GLenum type, const void* pixels,
                const PixelUnpack& unpack = {});
+  // Replaces a region of a defined level with client pixels converted to its internal format
+  // (glTexSubImage*): GL_INVALID_VALUE for a region outside the level (a border, stripped as
+  // Mesa strips it, is no longer there to write), GL_INVALID_OPERATION for an undefined level.
+  GLenum subImage(GLenum imageTarget, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLsizei width,
+                  GLsizei height, GLsizei depth, GLenum format, GLenum type, const void* pixels,
+                  const PixelUnpack& unpack);
+  // The level of `imageTarget` (a cube face for cube maps), or null for a bad target or level.
+  const TextureLevel* levelOf(GLenum imageTarget, GLint level) const;
   GLenum parameteri(GLenum pname, GLint param);
   GLenum parameterfv(GLenum pname, const GLfloat* params);  // enum-valued params given as floats
   GLenum generateMipmap();  // GL_INVALID_OPERATION when the base level is undefined (or cube not complete)

@@ -470,6 +470,37 @@ class Context final : public GLApi {
   // Commands one outermost glCallList may run: a list that calls itself twice would run 2^64.
   static constexpr uint64_t kMaxListCommands = uint64_t(1) << 24;
 
+  // Objects: what they are and hold (objects.cpp). A mapped buffer cannot be respecified or
+  // drawn from until unmapped (GL_INVALID_OPERATION).
+  GLboolean IsBuffer(GLuint buffer);
+  GLboolean IsTexture(GLuint texture);
+  GLboolean IsProgram(GLuint program);
+  GLboolean IsShader(GLuint shader);
+  void GetShaderSource(GLuint shader, GLsizei bufSize, GLsizei* length, GLchar* source);
+  void GetAttachedShaders(GLuint program, GLsizei maxCount, GLsizei* count, GLuint* shaders);
+  void GetUniformfv(GLuint program, GLint location, GLfloat* params);
+  void GetUniformiv(GLuint program, GLint location, GLint* params);
+  void GetBufferParameteriv(GLenum target, GLenum pname, GLint* params);
+  void GetBufferPointerv(GLenum target, GLenum pname, void** params);
+  void GetBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, void* data);
+  void* MapBuffer(GLenum target, GLenum access);
+  GLboolean UnmapBuffer(GLenum target);
+  bool bufferMapped(GLenum target);  // records GL_INVALID_OPERATION when it is
+
+  // Texture images from client memory and from the framebuffer, and back (texture_images.cpp).
+  void TexSubImage(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLsizei width,
+                   GLsizei height, GLsizei depth, GLenum format, GLenum type, const void* pixels);
+  void CopyTexImage(GLenum target, GLint level, GLenum internalFormat, GLint x, GLint y, GLsizei width,
+                    GLsizei height, GLint border);
+  void CopyTexSubImage(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLint x, GLint y,
+                       GLsizei width, GLsizei height);
+  void GetTexImage(GLenum target, GLint level, GLenum format, GLenum type, void* pixels);
+
+  // Two-sided stencil (GL 2.0): the separate state of front- and back-facing polygons.
+  void StencilFuncSeparate(GLenum face, GLenum func, GLint ref, GLuint mask);
+  void StencilOpSeparate(GLenum face, GLenum sfail, GLenum dpfail, GLenum dppass);
+  void StencilMaskSeparate(GLenum face, GLuint mask);
+
   // Attribute stacks (attrib_stack.cpp), 16 deep each (GL_MAX_[CLIENT_]ATTRIB_STACK_DEPTH).
   void PushAttrib(GLbitfield mask);
   void PopAttrib();
@@ -595,6 +626,12 @@ class Context final : public GLApi {
   GLuint current_ = 0;
 
   std::map<GLuint, std::vector<uint8_t>> buffers_;
+  struct BufferState {
+    GLenum usage = GL_STATIC_DRAW;
+    GLenum mapAccess = 0;  // 0: not mapped
+  };
+  std::map<GLuint, BufferState> bufferState_;
+  GLuint boundBufferName(GLenum target) const;
   GLuint arrayBuffer_ = 0, elementBuffer_ = 0;
   std::array<AttribArray, 16> generic_;
   std::array<std::array<float, 4>, 16> genericCurrent_{};

@@ -94,6 +94,17 @@ StageInstance* Context::fixedFunctionStage(int stage, bool userVertexShader, uin
 }
 
 void Context::draw(GLenum mode, GLsizei count, const uint32_t* indices, uint32_t maxIndex, uint32_t first) {
+  // An enabled array in a mapped buffer cannot be drawn from (GL 2.1 section 2.9).
+  auto mapped = [&](const AttribArray& a) {
+    if (!a.enabled || !a.buffer) return false;
+    auto it = bufferState_.find(a.buffer);
+    return it != bufferState_.end() && it->second.mapAccess != 0;
+  };
+  bool fromMapped = mapped(vertexArray_) || mapped(normalArray_) || mapped(colorArray_) ||
+                    mapped(secondaryColorArray_) || mapped(fogCoordArray_) || mapped(edgeFlagArray_);
+  for (const AttribArray& a : generic_) fromMapped = fromMapped || mapped(a);
+  for (const AttribArray& a : texCoordArrays_) fromMapped = fromMapped || mapped(a);
+  if (fromMapped) return record(GL_INVALID_OPERATION);
   ProgramObject* p = program(current_);
   StageInstance* vs = p && p->stage[0] ? p->stage[0].get() : nullptr;
   StageInstance* fs = p && p->stage[1] ? p->stage[1].get() : nullptr;

@@ -172,10 +172,27 @@ void Context::ColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) {
   for (auto& m : draw_.colorMask) m = {r != 0, g != 0, b != 0, a != 0};
 }
 
-void Context::StencilFunc(GLenum func, GLint ref, GLuint mask) {
-  VGPU_COMPILED(StencilFunc(func, ref, mask));
-  if (!isCompareFunc(func)) return record(GL_INVALID_ENUM);
-  for (raster::StencilFace* f : {&draw_.stencilFront, &draw_.stencilBack}) {
+namespace {
+
+// The faces glStencil*Separate's `face` names (none for a bad enum).
+std::vector<raster::StencilFace*> stencilFaces(GLenum face, raster::DrawState& d) {
+  switch (face) {
+    case GL_FRONT: return {&d.stencilFront};
+    case GL_BACK: return {&d.stencilBack};
+    case GL_FRONT_AND_BACK: return {&d.stencilFront, &d.stencilBack};
+    default: return {};
+  }
+}
+
+}  // namespace
+
+void Context::StencilFunc(GLenum func, GLint ref, GLuint mask) { StencilFuncSeparate(GL_FRONT_AND_BACK, func, ref, mask); }
+
+void Context::StencilFuncSeparate(GLenum face, GLenum func, GLint ref, GLuint mask) {
+  VGPU_COMPILED(StencilFuncSeparate(face, func, ref, mask));
+  const auto faces = stencilFaces(face, draw_);
+  if (faces.empty() || !isCompareFunc(func)) return record(GL_INVALID_ENUM);
+  for (raster::StencilFace* f : faces) {
     f->func = raster::CompareFunc(func);
     f->ref = uint8_t(std::clamp(ref, 0, 255));
     f->valueMask = uint8_t(mask);
@@ -183,19 +200,28 @@ void Context::StencilFunc(GLenum func, GLint ref, GLuint mask) {
 }
 
 void Context::StencilOp(GLenum sfail, GLenum dpfail, GLenum dppass) {
-  VGPU_COMPILED(StencilOp(sfail, dpfail, dppass));
-  if (!isStencilOp(sfail) || !isStencilOp(dpfail) || !isStencilOp(dppass)) return record(GL_INVALID_ENUM);
-  for (raster::StencilFace* f : {&draw_.stencilFront, &draw_.stencilBack}) {
+  StencilOpSeparate(GL_FRONT_AND_BACK, sfail, dpfail, dppass);
+}
+
+void Context::StencilOpSeparate(GLenum face, GLenum sfail, GLenum dpfail, GLenum dppass) {
+  VGPU_COMPILED(StencilOpSeparate(face, sfail, dpfail, dppass));
+  const auto faces = stencilFaces(face, draw_);
+  if (faces.empty() || !isStencilOp(sfail) || !isStencilOp(dpfail) || !isStencilOp(dppass))
+    return record(GL_INVALID_ENUM);
+  for (raster::StencilFace* f : faces) {
     f->sfail = raster::StencilOp(sfail);
     f->dpfail = raster::StencilOp(dpfail);
     f->dppass = raster::StencilOp(dppass);
   }
 }
 
-void Context::StencilMask(GLuint mask) {
-  VGPU_COMPILED(StencilMask(mask));
-  draw_.stencilFront.writeMask = uint8_t(mask);
-  draw_.stencilBack.writeMask = uint8_t(mask);
+void Context::StencilMask(GLuint mask) { StencilMaskSeparate(GL_FRONT_AND_BACK, mask); }
+
+void Context::StencilMaskSeparate(GLenum face, GLuint mask) {
+  VGPU_COMPILED(StencilMaskSeparate(face, mask));
+  const auto faces = stencilFaces(face, draw_);
+  if (faces.empty()) return record(GL_INVALID_ENUM);
+  for (raster::StencilFace* f : faces) f->writeMask = uint8_t(mask);
 }
 
 void Context::Clear(GLbitfield mask) {
@@ -352,8 +378,12 @@ GLuint Context::GenBuffer() {
   return id;
 }
 
+GLuint Context::boundBufferName(GLenum target) const {
+  return target == GL_ARRAY_BUFFER ? arrayBuffer_ : target == GL_ELEMENT_ARRAY_BUFFER ? elementBuffer_ : 0;
+}
+
 std::vector<uint8_t>* Context::boundBuffer(GLenum target) {
-  GLuint id = target == GL_ARRAY_BUFFER ? arrayBuffer_ : target == GL_ELEMENT_ARRAY_BUFFER ? elementBuffer_ : 0;
+  GLuint id = boundBufferName(target);
   if (!id) return nullptr;
   auto it = buffers_.find(id);
   return it == buffers_.end() ? nullptr : &it->second;
@@ -366,12 +396,16 @@ void Context::BindBuffer(GLenum target, GLuint buffer) {
   (target == GL_ARRAY_BUFFER ? arrayBuffer_ : elementBuffer_) = buffer;
 }
 
-void Context::BufferData(GLenum target, GLsizeiptr size, const void* data, GLenum) {
+void Context::BufferData(GLenum target, GLsizeiptr size, const void* data, GLenum usage) {
   VGPU_NOT_IN_BEGIN();
   if (target != GL_ARRAY_BUFFER && target != GL_ELEMENT_ARRAY_BUFFER) return record(GL_INVALID_ENUM);
   if (size < 0) return record(GL_INVALID_VALUE);
   std::vector<uint8_t>* b = boundBuffer(target);
   if (!b) return record(GL_INVALID_OPERATION);
+  // Respecifying a mapped buffer unmaps it (GL 2.1 section 2.9).
+  BufferState& state = bufferState_[boundBufferName(target)];
+  state.mapAccess = 0;
+  state.usage = usage;
   const uint64_t held = memory_.bytes() - b->size();
   if (!holdMemory(held + uint64_t(size), uint64_t(size), "a buffer of " + std::to_string(size) + " bytes")) return;
   std::vector<uint8_t>().swap(*b);
@@ -386,6 +420,7 @@ void Context::BufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, con
   if (!b) return record(GL_INVALID_OPERATION);
   if (offset < 0 || size < 0 || size_t(size) > b->size() || size_t(offset) > b->size() - size_t(size))
     return record(GL_INVALID_VALUE);
+  if (bufferMapped(target)) return;
   if (size && data) std::memcpy(b->data() + offset, data, size_t(size));
 }
 
@@ -397,6 +432,7 @@ void Context::DeleteBuffer(GLuint buffer) {
   if (it == buffers_.end()) return;
   memory_.resize(memory_.bytes() - it->second.size());
   buffers_.erase(it);
+  bufferState_.erase(buffer);
 }
 
 namespace {

@@ -1,5 +1,6 @@
 // Buffer objects (GL 1.5, ARB_vertex_buffer_object).
 #include "../context.h"
+#include "context/context.h"
 
 using vgpu::gl::device;
 using vgpu::gl::recordError;
@@ -41,4 +42,32 @@ VGPU_GL_IMPL void vgpu_glBufferSubData(GLenum target, GLintptr offset, GLsizeipt
   if (!gl) return;
   if (size > 0 && !data) return recordError(GL_INVALID_VALUE);
   gl->BufferSubData(target, offset, size, data);
+}
+
+VGPU_GL_IMPL GLboolean vgpu_glIsBuffer(GLuint buffer) {
+  vgpu::ctx::Context* c = vgpu::gl::vgpuContext();
+  return c ? c->IsBuffer(buffer) : GL_FALSE;
+}
+VGPU_GL_IMPL void vgpu_glGetBufferParameteriv(GLenum target, GLenum pname, GLint* params) {
+  vgpu::ctx::Context* c = vgpu::gl::vgpuContext();
+  if (!c) return;
+  if (!params) return recordError(GL_INVALID_VALUE);
+  c->GetBufferParameteriv(target, pname, params);
+}
+VGPU_GL_IMPL void vgpu_glGetBufferPointerv(GLenum target, GLenum pname, void** params) {
+  vgpu::ctx::Context* c = vgpu::gl::vgpuContext();
+  if (!c) return;
+  if (!params) return recordError(GL_INVALID_VALUE);
+  c->GetBufferPointerv(target, pname, params);
+}
+VGPU_GL_IMPL void vgpu_glGetBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, void* data) {
+  if (vgpu::ctx::Context* c = vgpu::gl::vgpuContext()) c->GetBufferSubData(target, offset, size, data);
+}
+VGPU_GL_IMPL void* vgpu_glMapBuffer(GLenum target, GLenum access) {
+  vgpu::ctx::Context* c = vgpu::gl::vgpuContext();
+  return c ? c->MapBuffer(target, access) : nullptr;
+}
+VGPU_GL_IMPL GLboolean vgpu_glUnmapBuffer(GLenum target) {
+  vgpu::ctx::Context* c = vgpu::gl::vgpuContext();
+  return c ? c->UnmapBuffer(target) : GL_FALSE;
 }

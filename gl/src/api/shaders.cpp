@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "../context.h"
+#include "context/context.h"
 
 using vgpu::gl::device;
 using vgpu::gl::recordError;
@@ -287,4 +288,31 @@ VGPU_GL_IMPL GLhandleARB vgpu_glGetHandleARB(GLenum pname) {
   GLint program = 0;
   gl->GetIntegerv(GL_CURRENT_PROGRAM, &program);
   return GLhandleARB(program);
+}
+
+VGPU_GL_IMPL GLboolean vgpu_glIsProgram(GLuint program) {
+  vgpu::ctx::Context* c = vgpu::gl::vgpuContext();
+  return c ? c->IsProgram(program) : GL_FALSE;
+}
+VGPU_GL_IMPL GLboolean vgpu_glIsShader(GLuint shader) {
+  vgpu::ctx::Context* c = vgpu::gl::vgpuContext();
+  return c ? c->IsShader(shader) : GL_FALSE;
+}
+VGPU_GL_IMPL void vgpu_glGetShaderSource(GLuint shader, GLsizei bufSize, GLsizei* length, GLchar* source) {
+  if (vgpu::ctx::Context* c = vgpu::gl::vgpuContext()) c->GetShaderSource(shader, bufSize, length, source);
+}
+VGPU_GL_IMPL void vgpu_glGetAttachedShaders(GLuint program, GLsizei maxCount, GLsizei* count, GLuint* shaders) {
+  if (vgpu::ctx::Context* c = vgpu::gl::vgpuContext()) c->GetAttachedShaders(program, maxCount, count, shaders);
+}
+VGPU_GL_IMPL void vgpu_glGetUniformfv(GLuint program, GLint location, GLfloat* params) {
+  vgpu::ctx::Context* c = vgpu::gl::vgpuContext();
+  if (!c) return;
+  if (!params) return recordError(GL_INVALID_VALUE);
+  c->GetUniformfv(program, location, params);
+}
+VGPU_GL_IMPL void vgpu_glGetUniformiv(GLuint program, GLint location, GLint* params) {
+  vgpu::ctx::Context* c = vgpu::gl::vgpuContext();
+  if (!c) return;
+  if (!params) return recordError(GL_INVALID_VALUE);
+  c->GetUniformiv(program, location, params);
 }

@@ -125,3 +125,13 @@ VGPU_GL_IMPL void vgpu_glDrawBuffer(GLenum buf) {
 VGPU_GL_IMPL void vgpu_glReadBuffer(GLenum src) {
   if (vgpu::ctx::Context* c = vgpu::gl::vgpuContext()) c->ReadBuffer(src);
 }
+
+VGPU_GL_IMPL void vgpu_glStencilFuncSeparate(GLenum face, GLenum func, GLint ref, GLuint mask) {
+  if (vgpu::ctx::Context* c = vgpu::gl::vgpuContext()) c->StencilFuncSeparate(face, func, ref, mask);
+}
+VGPU_GL_IMPL void vgpu_glStencilOpSeparate(GLenum face, GLenum sfail, GLenum dpfail, GLenum dppass) {
+  if (vgpu::ctx::Context* c = vgpu::gl::vgpuContext()) c->StencilOpSeparate(face, sfail, dpfail, dppass);
+}
+VGPU_GL_IMPL void vgpu_glStencilMaskSeparate(GLenum face, GLuint mask) {
+  if (vgpu::ctx::Context* c = vgpu::gl::vgpuContext()) c->StencilMaskSeparate(face, mask);
+}

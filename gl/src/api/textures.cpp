@@ -1,5 +1,6 @@
 // Texture objects, units and images.
 #include "../context.h"
+#include "context/context.h"
 
 using vgpu::gl::device;
 using vgpu::gl::recordError;
@@ -64,4 +65,71 @@ VGPU_GL_IMPL void vgpu_glTexParameteriv(GLenum target, GLenum pname, const GLint
 }
 VGPU_GL_IMPL void vgpu_glGenerateMipmap(GLenum target) {
   if (vgpu::GLApi* gl = device()) gl->GenerateMipmap(target);
+}
+
+// --- sub-images, copies from the framebuffer, and the image back -------------------------
+
+VGPU_GL_IMPL void vgpu_glTexSubImage1D(GLenum target, GLint level, GLint xoffset, GLsizei width, GLenum format,
+                                       GLenum type, const void* pixels) {
+  if (vgpu::ctx::Context* c = vgpu::gl::vgpuContext()) c->TexSubImage(target, level, xoffset, 0, 0, width, 1, 1, format, type, pixels);
+}
+VGPU_GL_IMPL void vgpu_glTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width,
+                                       GLsizei height, GLenum format, GLenum type, const void* pixels) {
+  if (vgpu::ctx::Context* c = vgpu::gl::vgpuContext()) c->TexSubImage(target, level, xoffset, yoffset, 0, width, height, 1, format, type, pixels);
+}
+VGPU_GL_IMPL void vgpu_glTexSubImage3D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset,
+                                       GLsizei width, GLsizei height, GLsizei depth, GLenum format, GLenum type,
+                                       const void* pixels) {
+  if (vgpu::ctx::Context* c = vgpu::gl::vgpuContext()) c->TexSubImage(target, level, xoffset, yoffset, zoffset, width, height, depth, format, type, pixels);
+}
+VGPU_GL_IMPL void vgpu_glCopyTexImage1D(GLenum target, GLint level, GLenum internalformat, GLint x, GLint y,
+                                        GLsizei width, GLint border) {
+  if (vgpu::ctx::Context* c = vgpu::gl::vgpuContext()) c->CopyTexImage(target, level, internalformat, x, y, width, 1, border);
+}
+VGPU_GL_IMPL void vgpu_glCopyTexImage2D(GLenum target, GLint level, GLenum internalformat, GLint x, GLint y,
+                                        GLsizei width, GLsizei height, GLint border) {
+  if (vgpu::ctx::Context* c = vgpu::gl::vgpuContext()) c->CopyTexImage(target, level, internalformat, x, y, width, height, border);
+}
+VGPU_GL_IMPL void vgpu_glCopyTexSubImage1D(GLenum target, GLint level, GLint xoffset, GLint x, GLint y,
+                                           GLsizei width) {
+  if (vgpu::ctx::Context* c = vgpu::gl::vgpuContext()) c->CopyTexSubImage(target, level, xoffset, 0, 0, x, y, width, 1);
+}
+VGPU_GL_IMPL void vgpu_glCopyTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x,
+                                           GLint y, GLsizei width, GLsizei height) {
+  if (vgpu::ctx::Context* c = vgpu::gl::vgpuContext()) c->CopyTexSubImage(target, level, xoffset, yoffset, 0, x, y, width, height);
+}
+VGPU_GL_IMPL void vgpu_glCopyTexSubImage3D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset,
+                                           GLint x, GLint y, GLsizei width, GLsizei height) {
+  if (vgpu::ctx::Context* c = vgpu::gl::vgpuContext()) c->CopyTexSubImage(target, level, xoffset, yoffset, zoffset, x, y, width, height);
+}
+VGPU_GL_IMPL void vgpu_glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, void* pixels) {
+  if (vgpu::ctx::Context* c = vgpu::gl::vgpuContext()) c->GetTexImage(target, level, format, type, pixels);
+}
+VGPU_GL_IMPL GLboolean vgpu_glIsTexture(GLuint texture) {
+  vgpu::ctx::Context* c = vgpu::gl::vgpuContext();
+  return c ? c->IsTexture(texture) : GL_FALSE;
+}
+// Every texture is resident (vgpu has one kind of memory); priorities change nothing.
+VGPU_GL_IMPL GLboolean vgpu_glAreTexturesResident(GLsizei n, const GLuint* textures, GLboolean* residences) {
+  vgpu::ctx::Context* c = vgpu::gl::vgpuContext();
+  if (!c) return GL_FALSE;
+  if (n < 0) {
+    recordError(GL_INVALID_VALUE);
+    return GL_FALSE;
+  }
+  if (n > 0 && !textures) {
+    recordError(GL_INVALID_VALUE);
+    return GL_FALSE;
+  }
+  for (GLsizei i = 0; i < n; ++i)
+    if (!c->IsTexture(textures[i])) {
+      recordError(GL_INVALID_VALUE);
+      return GL_FALSE;
+    }
+  (void)residences;  // all resident: GL leaves the array unchanged
+  return GL_TRUE;
+}
+VGPU_GL_IMPL void vgpu_glPrioritizeTextures(GLsizei n, const GLuint* textures, const GLfloat* priorities) {
+  if (!vgpu::gl::vgpuContext()) return;
+  if (n < 0 || (n > 0 && (!textures || !priorities))) return recordError(GL_INVALID_VALUE);
 }

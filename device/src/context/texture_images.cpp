@@ -1,0 +1,123 @@
+// Texture images beyond glTexImage: regions from client memory (glTexSubImage*), images and
+// regions from the framebuffer (glCopyTexImage*, glCopyTexSubImage*), and a level back into
+// client memory (glGetTexImage) as the pack state lays it out.
+#include <algorithm>
+
+#include "context.h"
+#include "pixel_pack.h"
+
+namespace vgpu::ctx {
+
+namespace {
+
+builtins::PixelUnpack unpackOf(const PixelStoreState& store) {
+  builtins::PixelUnpack u;
+  u.alignment = store.alignment;
+  u.rowLength = store.rowLength;
+  u.imageHeight = store.imageHeight;
+  u.swapBytes = store.swapBytes;
+  return u;
+}
+
+bool isDepthFormat(GLenum internalFormat) {
+  switch (internalFormat) {
+    case GL_DEPTH_COMPONENT: case GL_DEPTH_COMPONENT16: case GL_DEPTH_COMPONENT24: case GL_DEPTH_COMPONENT32:
+      return true;
+    default: return false;
+  }
+}
+
+}  // namespace
+
+void Context::TexSubImage(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLsizei width,
+                          GLsizei height, GLsizei depth, GLenum format, GLenum type, const void* pixels) {
+  if (recordingList()) {
+    // The region is unpacked when the list is compiled, as for glTexImage.
+    std::vector<uint8_t> bytes;
+    if (pixels && width > 0 && height > 0 && depth > 0 && checkFormatType(format, type) == 0) {
+      const uint8_t* p = static_cast<const uint8_t*>(pixels);
+      bytes.assign(p, p + imageSpan(unpack_, format, type, width, height, depth));
+    }
+    const PixelStoreState store = unpack_;
+    listSave([=, bytes = std::move(bytes)](Context& c) {
+      const PixelStoreState saved = c.unpack_;
+      c.unpack_ = store;
+      c.TexSubImage(target, level, xoffset, yoffset, zoffset, width, height, depth, format, type,
+                    bytes.empty() ? nullptr : bytes.data());
+      c.unpack_ = saved;
+    });
+    return;
+  }
+  VGPU_NOT_IN_BEGIN();
+  builtins::Texture* t = textureFor(target);
+  if (!t || isProxyTarget(target)) return record(GL_INVALID_ENUM);
+  if (GLenum e = checkFormatType(format, type)) return record(e);
+  if (width > 0 && height > 0 && depth > 0 && !pixels) return record(GL_INVALID_VALUE);  // no pixel buffers
+  if (pixels && width > 0 && height > 0 && depth > 0)
+    pixels = static_cast<const uint8_t*>(pixels) + addressOf(unpack_, format, type, width, height).start;
+  record(t->subImage(target, level, xoffset, yoffset, zoffset, width, height, depth, format, type, pixels,
+                     unpackOf(unpack_)));
+}
+
+void Context::CopyTexImage(GLenum target, GLint level, GLenum internalFormat, GLint x, GLint y, GLsizei width,
+                           GLsizei height, GLint border) {
+  VGPU_COMPILED(CopyTexImage(target, level, internalFormat, x, y, width, height, border));
+  if (width < 0 || height < 0) return record(GL_INVALID_VALUE);
+  const bool depth = isDepthFormat(internalFormat);
+  std::vector<float> values = readValues(x, y, width, height, depth ? GL_DEPTH_COMPONENT : GL_RGBA);
+  if (depth) {
+    for (size_t i = 0; i < values.size() / 4; ++i) values[i] = values[i * 4];  // one depth value a pixel
+    values.resize(values.size() / 4);
+  }
+  PixelStoreState tight;
+  tight.alignment = 1;
+  texImageWith(tight, target, level, GLint(internalFormat), width, target == GL_TEXTURE_1D ? 1 : height, 1, border,
+               depth ? GL_DEPTH_COMPONENT : GL_RGBA, GL_FLOAT, values.data());
+}
+
+void Context::CopyTexSubImage(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLint x,
+                              GLint y, GLsizei width, GLsizei height) {
+  VGPU_COMPILED(CopyTexSubImage(target, level, xoffset, yoffset, zoffset, x, y, width, height));
+  VGPU_NOT_IN_BEGIN();
+  builtins::Texture* t = textureFor(target);
+  if (!t || isProxyTarget(target)) return record(GL_INVALID_ENUM);
+  if (width < 0 || height < 0) return record(GL_INVALID_VALUE);
+  const builtins::TextureLevel* lv = t->levelOf(target, level);
+  if (!lv) return record(GL_INVALID_VALUE);
+  if (!lv->defined()) return record(GL_INVALID_OPERATION);
+  const bool depth = lv->format.base == GL_DEPTH_COMPONENT;
+  std::vector<float> values = readValues(x, y, width, height, depth ? GL_DEPTH_COMPONENT : GL_RGBA);
+  if (depth) {
+    for (size_t i = 0; i < values.size() / 4; ++i) values[i] = values[i * 4];
+    values.resize(values.size() / 4);
+  }
+  builtins::PixelUnpack tight;
+  tight.alignment = 1;
+  record(t->subImage(target, level, xoffset, yoffset, zoffset, width, target == GL_TEXTURE_1D ? 1 : height, 1,
+                     depth ? GL_DEPTH_COMPONENT : GL_RGBA, GL_FLOAT, values.data(), tight));
+}
+
+void Context::GetTexImage(GLenum target, GLint level, GLenum format, GLenum type, void* pixels) {
+  VGPU_NOT_IN_BEGIN();
+  const builtins::Texture* t = textureFor(target);
+  if (!t || isProxyTarget(target)) return record(GL_INVALID_ENUM);
+  if (format == GL_COLOR_INDEX || format == GL_STENCIL_INDEX || format == GL_DEPTH_STENCIL)
+    return record(GL_INVALID_ENUM);
+  if (GLenum e = checkFormatType(format, type)) return record(e);
+  const builtins::TextureLevel* lv = t->levelOf(target, level);
+  if (!lv) return record(GL_INVALID_VALUE);
+  if ((format == GL_DEPTH_COMPONENT) != (lv->format.base == GL_DEPTH_COMPONENT)) return record(GL_INVALID_OPERATION);
+  if (!lv->defined() || !pixels) return;
+  // The level's texels are RGBA; luminance reads the red component (GL 2.1 table 6.1), where
+  // packing a framebuffer's pixels would sum red, green and blue.
+  std::vector<float> values = lv->texels;
+  if (format == GL_LUMINANCE || format == GL_LUMINANCE_ALPHA)
+    for (size_t i = 0; i < values.size(); i += 4) values[i + 1] = values[i + 2] = 0.0f;
+  const size_t slice = size_t(lv->width) * size_t(lv->height) * 4;
+  const PixelAddress a = addressOf(pack_, format, type, lv->width, lv->height);
+  for (int z = 0; z < lv->depth; ++z)
+    packImage(pack_, format, type, lv->width, lv->height, values.data() + size_t(z) * slice,
+              static_cast<uint8_t*>(pixels) + size_t(z) * a.imageBytes);
+}
+
+}  // namespace vgpu::ctx
