@@ -486,6 +486,9 @@ class Context final : public GLApi {
   void* MapBuffer(GLenum target, GLenum access);
   GLboolean UnmapBuffer(GLenum target);
   bool bufferMapped(GLenum target);  // records GL_INVALID_OPERATION when it is
+  // The bound buffer of `target` when [offset, offset + size) lies in it and it is not mapped;
+  // else null with the error recorded.
+  std::vector<uint8_t>* bufferRange(GLenum target, GLintptr offset, GLsizeiptr size);
 
   // Texture images from client memory and from the framebuffer, and back (texture_images.cpp).
   void TexSubImage(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLsizei width,

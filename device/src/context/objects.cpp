@@ -130,31 +130,18 @@ void Context::GetBufferPointerv(GLenum target, GLenum pname, void** params) {
 
 void Context::GetBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, void* data) {
   VGPU_NOT_IN_BEGIN();
-  if (target != GL_ARRAY_BUFFER && target != GL_ELEMENT_ARRAY_BUFFER) return record(GL_INVALID_ENUM);
-  std::vector<uint8_t>* b = boundBuffer(target);
-  if (!b) return record(GL_INVALID_OPERATION);
-  if (offset < 0 || size < 0 || size_t(size) > b->size() || size_t(offset) > b->size() - size_t(size))
-    return record(GL_INVALID_VALUE);
-  if (bufferMapped(target)) return;
-  if (size && data) std::memcpy(data, b->data() + offset, size_t(size));
+  std::vector<uint8_t>* b = bufferRange(target, offset, size);
+  if (b && size && data) std::memcpy(data, b->data() + offset, size_t(size));
 }
 
 void* Context::MapBuffer(GLenum target, GLenum access) {
   VGPU_NOT_IN_BEGIN(nullptr);
-  if (target != GL_ARRAY_BUFFER && target != GL_ELEMENT_ARRAY_BUFFER) {
-    record(GL_INVALID_ENUM);
-    return nullptr;
-  }
   if (access != GL_READ_ONLY && access != GL_WRITE_ONLY && access != GL_READ_WRITE) {
     record(GL_INVALID_ENUM);
     return nullptr;
   }
-  std::vector<uint8_t>* b = boundBuffer(target);
-  if (!b) {
-    record(GL_INVALID_OPERATION);
-    return nullptr;
-  }
-  if (bufferMapped(target)) return nullptr;
+  std::vector<uint8_t>* b = bufferRange(target, 0, 0);
+  if (!b) return nullptr;
   // The program writes the buffer's own bytes: vertex data is read from them at each draw.
   bufferState_[boundBufferName(target)].mapAccess = access;
   static uint8_t empty;  // a zero-sized buffer still maps to a pointer that is not null

@@ -413,15 +413,27 @@ void Context::BufferData(GLenum target, GLsizeiptr size, const void* data, GLenu
   if (data && size) std::memcpy(b->data(), data, size_t(size));
 }
 
+std::vector<uint8_t>* Context::bufferRange(GLenum target, GLintptr offset, GLsizeiptr size) {
+  if (target != GL_ARRAY_BUFFER && target != GL_ELEMENT_ARRAY_BUFFER) {
+    record(GL_INVALID_ENUM);
+    return nullptr;
+  }
+  std::vector<uint8_t>* b = boundBuffer(target);
+  if (!b) {
+    record(GL_INVALID_OPERATION);
+    return nullptr;
+  }
+  if (offset < 0 || size < 0 || size_t(size) > b->size() || size_t(offset) > b->size() - size_t(size)) {
+    record(GL_INVALID_VALUE);
+    return nullptr;
+  }
+  return bufferMapped(target) ? nullptr : b;
+}
+
 void Context::BufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, const void* data) {
   VGPU_NOT_IN_BEGIN();
-  if (target != GL_ARRAY_BUFFER && target != GL_ELEMENT_ARRAY_BUFFER) return record(GL_INVALID_ENUM);
-  std::vector<uint8_t>* b = boundBuffer(target);
-  if (!b) return record(GL_INVALID_OPERATION);
-  if (offset < 0 || size < 0 || size_t(size) > b->size() || size_t(offset) > b->size() - size_t(size))
-    return record(GL_INVALID_VALUE);
-  if (bufferMapped(target)) return;
-  if (size && data) std::memcpy(b->data() + offset, data, size_t(size));
+  std::vector<uint8_t>* b = bufferRange(target, offset, size);
+  if (b && size && data) std::memcpy(b->data() + offset, data, size_t(size));
 }
 
 void Context::DeleteBuffer(GLuint buffer) {

@@ -52,10 +52,8 @@ static void prism(int sides) {
 static const GLubyte glyph[8] = {0xff, 0xc3, 0xa5, 0x99, 0x99, 0xa5, 0xc3, 0xff};
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    fprintf(stderr, "usage: %s OUT.png\n", argv[0]);
-    return 2;
-  }
+  const char* out = outputPath(argc, argv);
+  if (!out) return 2;
   OSMesaContext ctx;
   unsigned char* buffer = startContext(&ctx, 0);
   if (!buffer) return 1;
@@ -234,5 +232,5 @@ int main(int argc, char** argv) {
   glDeleteLists(base, 4);
   glDeleteLists(prismList, 1);
 
-  return finish(ctx, buffer, argv[1]);
+  return finish(ctx, buffer, out);
 }

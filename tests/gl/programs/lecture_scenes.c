@@ -168,10 +168,8 @@ static const char* phongFS =
     "}\n";
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    fprintf(stderr, "usage: %s OUT.png\n", argv[0]);
-    return 2;
-  }
+  const char* out = outputPath(argc, argv);
+  if (!out) return 2;
   OSMesaContext ctx;
   unsigned char* buffer = startContext(&ctx, 0);
   if (!buffer) return 1;
@@ -240,5 +238,5 @@ int main(int argc, char** argv) {
   glUseProgram(0);
   glDisable(GL_BLEND);
 
-  return finish(ctx, buffer, argv[1]);
+  return finish(ctx, buffer, out);
 }

@@ -6,33 +6,13 @@
  * --frames, renders N frames and prints the time per frame) */
 #include <GL/osmesa.h>
 #include <mujoco/mujoco.h>
-#include <png.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
 enum { W = 320, H = 240 };
-
-static int writePng(const char* path, const unsigned char* rgb) {
-  FILE* f = fopen(path, "wb");
-  if (!f) return 0;
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
-  png_infop info = png_create_info_struct(png);
-  if (setjmp(png_jmpbuf(png))) {
-    fclose(f);
-    return 0;
-  }
-  png_init_io(png, f);
-  png_set_IHDR(png, info, W, H, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-               PNG_FILTER_TYPE_DEFAULT);
-  png_write_info(png, info);
-  for (int y = 0; y < H; ++y) png_write_row(png, (png_bytep)(rgb + (size_t)(H - 1 - y) * W * 3));
-  png_write_end(png, NULL);
-  png_destroy_write_struct(&png, &info);
-  fclose(f);
-  return 1;
-}
+#include "osmesa_program.h"
 
 int main(int argc, char** argv) {
   int frames = 0;
@@ -93,7 +73,7 @@ int main(int argc, char** argv) {
   mjr_readPixels(rgb, NULL, viewport, &con);
   GLenum err = glGetError();
   if (err) fprintf(stderr, "GL error 0x%x\n", err);
-  int ok = writePng(argv[2], rgb);
+  int ok = writePng(argv[2], rgb, 3);
   mjr_freeContext(&con);
   mjv_freeScene(&scn);
   mj_deleteData(d);

@@ -6,10 +6,19 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+/* The usage check of a program whose one argument is OUT.png: its path, or null (and a message). */
+static const char* outputPath(int argc, char** argv) {
+  if (argc != 2) {
+    fprintf(stderr, "usage: %s OUT.png\n", argv[0]);
+    return NULL;
+  }
+  return argv[1];
+}
+
 /* A current context over a new buffer, or null (and a message). */
 static unsigned char* startContext(OSMesaContext* ctx, GLint accumBits) {
   *ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, accumBits, NULL);
-  unsigned char* buffer = malloc((size_t)W * H * 4);
+  unsigned char* buffer = (unsigned char*)malloc((size_t)W * H * 4);
   if (!*ctx || !buffer || !OSMesaMakeCurrent(*ctx, buffer, GL_UNSIGNED_BYTE, W, H)) {
     fprintf(stderr, "no OSMesa context\n");
     free(buffer);
@@ -19,7 +28,8 @@ static unsigned char* startContext(OSMesaContext* ctx, GLint accumBits) {
   return buffer;
 }
 
-static int writePng(const char* path, const unsigned char* rgba) {
+/* W x H pixels of `channels` bytes (4: RGBA, 3: RGB), bottom row first, as a PNG. */
+static int writePng(const char* path, const unsigned char* pixels, int channels) {
   FILE* f = fopen(path, "wb");
   if (!f) return 0;
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
@@ -29,10 +39,11 @@ static int writePng(const char* path, const unsigned char* rgba) {
     return 0;
   }
   png_init_io(png, f);
-  png_set_IHDR(png, info, W, H, 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-               PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, W, H, 8, channels == 4 ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
-  for (int y = 0; y < H; ++y) png_write_row(png, (png_bytep)(rgba + (size_t)(H - 1 - y) * W * 4));
+  for (int y = 0; y < H; ++y)
+    png_write_row(png, (png_bytep)(pixels + (size_t)(H - 1 - y) * W * (size_t)channels));
   png_write_end(png, NULL);
   png_destroy_write_struct(&png, &info);
   fclose(f);
@@ -44,7 +55,7 @@ static int finish(OSMesaContext ctx, unsigned char* buffer, const char* path) {
   glFinish();
   GLenum err = glGetError();
   if (err != GL_NO_ERROR) fprintf(stderr, "GL error 0x%x\n", err);
-  if (!writePng(path, buffer)) {
+  if (!writePng(path, buffer, 4)) {
     fprintf(stderr, "cannot write %s\n", path);
     return 1;
   }
