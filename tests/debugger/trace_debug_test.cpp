@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -19,6 +20,7 @@
 #include "vgpu/debugger.h"
 #include "vgpu/json.h"
 #include "vgpu/png.h"
+#include "trace_writing.h"
 
 namespace vgpu {
 namespace {
@@ -284,6 +286,56 @@ TEST(TraceDebug, BadTargetsAreErrorsThatSayWhy) {
   r = debugGears(0, 60, 100, "", 1000000);
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.out.find(kGears + ": error: draw 1 does not have a vertex 1000000\n"), std::string::npos) << r.out;
+}
+
+// A GLSL program in a trace (written here: the captured programs are fixed-function): the
+// listings are the sources the trace gave glShaderSource, with their own line numbers, and the
+// uniform is what the trace's glUniform4f set through its own location (99, mapped).
+TEST(TraceDebug, AGlslProgramIsListedAsTheTraceGaveIt) {
+  const std::string dir = ::testing::TempDir() + "/trace_debug_glsl";
+  std::filesystem::create_directories(dir);
+  const std::string fragment =
+      "uniform vec4 c;\n"
+      "varying vec2 pos;\n"
+      "void main()\n"
+      "{\n"
+      "    float k = pos.x * 0.5 + 0.5;\n"
+      "    gl_FragColor = c * k;\n"
+      "}\n";
+  std::string path = testing::writeTrace(dir, [&](trace::Writer& w) {
+    testing::clearTo(w, 1, 0, 0);
+    trace::Value prog = testing::useProgram(w, "varying vec2 pos;\nvoid main()\n{\n    pos = gl_Vertex.xy;\n"
+                                               "    gl_Position = gl_Vertex;\n}\n",
+                                            fragment);
+    trace::Value loc = trace::Value::sint(99);
+    w.write(w.function("glGetUniformLocation", {"program", "name"}), {prog, trace::Value::string("c")}, &loc);
+    w.write(w.function("glUniform4f", {"location", "v0", "v1", "v2", "v3"}),
+            {loc, trace::Value::real(0.f), trace::Value::real(0.f), trace::Value::real(1.f), trace::Value::real(1.f)});
+    testing::quad(w);
+  });
+  DebugOptions o;
+  o.path = path;
+  o.frame = 0;
+  o.pixelX = o.target.x = 6;
+  o.pixelY = o.target.y = 2;
+  std::istringstream in("list 1\nbreak 6\nrun\nprint k\nprint c\nnext\n");
+  std::ostringstream out, log;
+  ASSERT_EQ(debugTrace(o, in, out, log, false), 0) << out.str() << log.str();
+  const std::string r = out.str();
+  // Calls 0-2 the window system, 3-4 the clear, 5-15 the program (two shaders of three calls
+  // each, create, two attaches, link, use), 16-17 the uniform, 18-23 the quad (glBegin, four
+  // glVertex2f, glEnd: the draw is made at glEnd).
+  EXPECT_NE(r.find("  call 23 glEnd (draw 1, GLSL vertex, GLSL fragment): written"), std::string::npos) << r;
+  // The fragment shader's own lines, numbered from 1.
+  EXPECT_NE(r.find("(vgpu) list 1\n1\tuniform vec4 c;\n2\tvarying vec2 pos;\n"), std::string::npos) << r;
+  EXPECT_NE(r.find("Breakpoint 1, main () at fragment shader:6\n6\t    gl_FragColor = c * k;\n"), std::string::npos)
+      << r;
+  // pos.x at the pixel's centre: (6.5 / 8) * 2 - 1 = 0.625, so k = 0.8125.
+  EXPECT_NE(r.find("\nk = 0.8125\n"), std::string::npos) << r;
+  EXPECT_NE(r.find("\nc = vec4(0, 0, 1, 1)\n"), std::string::npos) << r;
+  // c * k = (0, 0, 0.8125, 0.8125), 207 / 255 in 8 bits.
+  EXPECT_NE(r.find("wrote vec4(0, 0, " + std::to_string(207 / 255.0).substr(0, 8)), std::string::npos) << r;
+  std::filesystem::remove_all(dir);
 }
 
 std::string runCommand(const std::string& cmd, int* status) {

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "dependencies.h"
+#include "trace_writing.h"
 #include <unistd.h>
 
 #include <algorithm>
@@ -15,6 +16,7 @@
 #include <sstream>
 
 using namespace vgpu;
+using namespace vgpu::testing;
 namespace fs = std::filesystem;
 
 namespace {
@@ -47,46 +49,6 @@ Frames replayOn(const std::string& backend, const std::string& path) {
   f.result = replay::replay(path, *lib, o, log);
   f.log = log.str();
   return f;
-}
-
-// GL enums used below, from <GL/gl.h>.
-enum : int64_t {
-  kColorBufferBit = 0x4000, kQuads = 0x0007, kVertexShader = 0x8B31, kFragmentShader = 0x8B30,
-};
-
-// Writes a trace as a GLX program would: a context, made current on an 8x8 drawable, the
-// calls `body` writes, and a swap.
-std::string writeTrace(const std::string& dir, const std::function<void(trace::Writer&)>& body) {
-  std::string path = dir + "/t.trace";
-  trace::Writer w;
-  EXPECT_TRUE(w.open(path));
-  trace::Value ctx = trace::Value::pointer(0x1000);
-  w.write(w.function("glXCreateContext", {"dpy", "vis", "shareList", "direct"}),
-          {trace::Value::pointer(0x10), trace::Value::pointer(0x20), trace::Value::null(), trace::Value::boolean(true)},
-          &ctx);
-  w.write(w.function("glXMakeCurrent", {"dpy", "drawable", "ctx"}),
-          {trace::Value::pointer(0x10), trace::Value::uint(77), ctx});
-  w.write(w.function("glViewport", {"x", "y", "width", "height"}),
-          {trace::Value::sint(0), trace::Value::sint(0), trace::Value::sint(8), trace::Value::sint(8)}, nullptr,
-          trace::kFake);
-  body(w);
-  w.write(w.function("glXSwapBuffers", {"dpy", "drawable"}), {trace::Value::pointer(0x10), trace::Value::uint(77)});
-  EXPECT_TRUE(w.close());
-  return path;
-}
-
-void clearTo(trace::Writer& w, float r, float g, float b) {
-  w.write(w.function("glClearColor", {"red", "green", "blue", "alpha"}),
-          {trace::Value::real(r), trace::Value::real(g), trace::Value::real(b), trace::Value::real(1.0f)});
-  w.write(w.function("glClear", {"mask"}), {trace::Value::uint(kColorBufferBit)});
-}
-
-void quad(trace::Writer& w) {
-  auto* v = w.function("glVertex2f", {"x", "y"});
-  w.write(w.function("glBegin", {"mode"}), {trace::Value::uint(kQuads)});
-  for (auto [x, y] : {std::pair{-1.f, -1.f}, {1.f, -1.f}, {1.f, 1.f}, {-1.f, 1.f}})
-    w.write(v, {trace::Value::real(x), trace::Value::real(y)});
-  w.write(w.function("glEnd", {}), {});
 }
 
 bool haveMesa() {
@@ -135,26 +97,8 @@ TEST(Replay, ObjectNamesAndUniformLocationsAreMappedFromTheTraces) {
   // Names no GL would choose on a fresh context: only a mapped replay draws blue.
   std::string path = writeTrace(dir, [](trace::Writer& w) {
     clearTo(w, 1, 0, 0);
-    trace::Value vs = trace::Value::uint(1234), fsh = trace::Value::uint(1235), prog = trace::Value::uint(5678);
-    auto* create = w.function("glCreateShader", {"type"});
-    auto* source = w.function("glShaderSource", {"shader", "count", "string", "length"});
-    auto* compile = w.function("glCompileShader", {"shader"});
-    auto* attach = w.function("glAttachShader", {"program", "shader"});
-    w.write(create, {trace::Value::uint(kVertexShader)}, &vs);
-    w.write(source, {vs, trace::Value::sint(1),
-                     trace::Value::array({trace::Value::string("void main() { gl_Position = gl_Vertex; }")}),
-                     trace::Value::null()});
-    w.write(compile, {vs});
-    w.write(create, {trace::Value::uint(kFragmentShader)}, &fsh);
-    w.write(source, {fsh, trace::Value::sint(1),
-                     trace::Value::array({trace::Value::string("uniform vec4 c; void main() { gl_FragColor = c; }")}),
-                     trace::Value::null()});
-    w.write(compile, {fsh});
-    w.write(w.function("glCreateProgram", {}), {}, &prog);
-    w.write(attach, {prog, vs});
-    w.write(attach, {prog, fsh});
-    w.write(w.function("glLinkProgram", {"program"}), {prog});
-    w.write(w.function("glUseProgram", {"program"}), {prog});
+    trace::Value prog = useProgram(w, "void main() { gl_Position = gl_Vertex; }",
+                                   "uniform vec4 c; void main() { gl_FragColor = c; }");
     trace::Value loc = trace::Value::sint(99);
     w.write(w.function("glGetUniformLocation", {"program", "name"}), {prog, trace::Value::string("c")}, &loc);
     w.write(w.function("glUniform4f", {"location", "v0", "v1", "v2", "v3"}),
