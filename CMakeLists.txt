@@ -82,7 +82,7 @@ endif()
 # order: common and frontend know nothing of the others; cli links them into `vgpu`.
 set(VGPU_MODULES common trace frontend vm builtins raster device gl replay capture shader_test debugger tools cli)
 if(VGPU_FUZZ)
-  set(VGPU_MODULES common trace frontend vm builtins raster device shader_test)
+  set(VGPU_MODULES common trace frontend vm builtins raster device gl shader_test)
 endif()
 foreach(module ${VGPU_MODULES})
   add_subdirectory(${module})

@@ -29,6 +29,11 @@ set_target_properties(vgpu_gl PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBI
                       VISIBILITY_INLINES_HIDDEN ON)
 vgpu_target(vgpu_gl)
 
+# The fuzz build (tests/fuzz/fuzz_gl) links the layer itself; the shared libraries are for users.
+if(VGPU_FUZZ)
+  return()
+endif()
+
 set(VGPU_GL_OUTPUT_DIR ${CMAKE_BINARY_DIR}/lib)
 set(VGPU_GL_MAP ${CMAKE_CURRENT_SOURCE_DIR}/src/exports.map)
 

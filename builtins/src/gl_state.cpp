@@ -123,7 +123,7 @@ GLenum GLState::LightModelfv(GLenum pname, const GLfloat* p) {
     case GL_LIGHT_MODEL_LOCAL_VIEWER: lightModel_.localViewer = p[0] != 0; break;
     case GL_LIGHT_MODEL_TWO_SIDE: lightModel_.twoSide = p[0] != 0; break;
     case GL_LIGHT_MODEL_COLOR_CONTROL: {
-      GLenum v = GLenum(p[0]);
+      GLenum v = enumFromFloat(p[0]);
       if (v != GL_SINGLE_COLOR && v != GL_SEPARATE_SPECULAR_COLOR) return GL_INVALID_ENUM;
       lightModel_.colorControl = v;
       break;

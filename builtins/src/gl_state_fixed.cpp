@@ -24,7 +24,7 @@ bool isCombineSource(GLenum v) {
 GLenum GLState::Fogfv(GLenum pname, const GLfloat* p) {
   switch (pname) {
     case GL_FOG_MODE: {
-      GLenum m = GLenum(p[0]);
+      GLenum m = enumFromFloat(p[0]);
       if (m != GL_LINEAR && m != GL_EXP && m != GL_EXP2) return GL_INVALID_ENUM;
       fog_.mode = m;
       touch(kGroupEnables);
@@ -41,7 +41,7 @@ GLenum GLState::Fogfv(GLenum pname, const GLfloat* p) {
       fog_.color = glm::vec4(clamp01(p[0]), clamp01(p[1]), clamp01(p[2]), clamp01(p[3]));
       break;
     case GL_FOG_COORD_SRC: {
-      GLenum s = GLenum(p[0]);
+      GLenum s = enumFromFloat(p[0]);
       if (s != GL_FOG_COORD && s != GL_FRAGMENT_DEPTH) return GL_INVALID_ENUM;
       fog_.coordSource = s;
       touch(kGroupEnables);
@@ -68,7 +68,7 @@ GLenum GLState::TexEnvfv(GLenum target, GLenum pname, const GLfloat* p) {
     return GL_NO_ERROR;
   }
   if (target != GL_TEXTURE_ENV) return GL_INVALID_ENUM;
-  GLenum v = GLenum(p[0]);
+  GLenum v = enumFromFloat(p[0]);
   switch (pname) {
     case GL_TEXTURE_ENV_MODE:
       if (v != GL_MODULATE && v != GL_DECAL && v != GL_BLEND && v != GL_REPLACE && v != GL_ADD &&
@@ -124,7 +124,7 @@ GLenum GLState::TexGenfv(GLenum coord, GLenum pname, const GLfloat* p) {
   TexGen& g = units_[activeUnit_].gen[c];
   switch (pname) {
     case GL_TEXTURE_GEN_MODE: {
-      GLenum m = GLenum(p[0]);
+      GLenum m = enumFromFloat(p[0]);
       bool ok = m == GL_OBJECT_LINEAR || m == GL_EYE_LINEAR || (m == GL_SPHERE_MAP && c < 2) ||
                 ((m == GL_NORMAL_MAP || m == GL_REFLECTION_MAP) && c < 3);
       if (!ok) return GL_INVALID_ENUM;
@@ -166,7 +166,7 @@ GLenum GLState::PointParameterfv(GLenum pname, const GLfloat* p) {
       touch(kGroupEnables);
       break;
     case GL_POINT_SPRITE_COORD_ORIGIN: {
-      GLenum o = GLenum(p[0]);
+      GLenum o = enumFromFloat(p[0]);
       if (o != GL_LOWER_LEFT && o != GL_UPPER_LEFT) return GL_INVALID_ENUM;
       point_.spriteCoordOrigin = o;
       break;

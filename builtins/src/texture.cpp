@@ -211,7 +211,7 @@ GLenum Texture::parameteri(GLenum pname, GLint param) {
 }
 
 GLenum Texture::parameterfv(GLenum pname, const GLfloat* p) {
-  GLenum e = GLenum(p[0]);
+  GLenum e = enumFromFloat(p[0]);
   SamplerState& s = sampler_;
   switch (pname) {
     case GL_TEXTURE_MIN_FILTER:
@@ -235,7 +235,7 @@ GLenum Texture::parameterfv(GLenum pname, const GLfloat* p) {
     case GL_TEXTURE_LOD_BIAS: s.lodBias = p[0]; break;
     case GL_TEXTURE_BASE_LEVEL:
     case GL_TEXTURE_MAX_LEVEL:
-      return parameteri(pname, GLint(p[0]));
+      return parameteri(pname, intFromFloat(p[0]));
     case GL_TEXTURE_COMPARE_MODE:
       if (e != GL_NONE && e != GL_COMPARE_R_TO_TEXTURE) return GL_INVALID_ENUM;
       s.compareMode = e;

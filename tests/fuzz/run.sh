@@ -24,7 +24,7 @@ hours=""
 seconds=""
 build=build-fuzz
 jobs=$(nproc)
-targets="fuzz_frontend fuzz_spirv_validated fuzz_spirv_raw fuzz_shader_test fuzz_trace"
+targets="fuzz_frontend fuzz_spirv_validated fuzz_spirv_raw fuzz_shader_test fuzz_trace fuzz_gl"
 seeds=""
 replay=0
 while [ $# -gt 0 ]; do
@@ -69,6 +69,7 @@ if [ "$replay" = 1 ]; then
       fuzz_shader_test) inputs=$(ls tests/fuzz/corpus/shader_test/* tests/bad_input/*.shader_test samples/*.shader_test 2>/dev/null) ;;
       fuzz_frontend) inputs=$(ls tests/fuzz/corpus/frontend/* 2>/dev/null) ;;
       fuzz_trace) inputs=$(ls tests/trace/data/*.trace 2>/dev/null) ;;
+      fuzz_gl) inputs=$(ls tests/fuzz/corpus/gl/* 2>/dev/null) ;;
       *) inputs="" ;;
     esac
     [ -d "tests/fuzz/regressions/$t" ] && inputs="$inputs $(ls "tests/fuzz/regressions/$t"/* 2>/dev/null)"
@@ -156,6 +157,7 @@ dict_of() {
     fuzz_shader_test) echo tests/fuzz/dict/shader_test.dict ;;
     fuzz_spirv_*) echo tests/fuzz/dict/spirv.dict ;;
     fuzz_trace) echo tests/fuzz/dict/trace.dict ;;
+    fuzz_gl) echo tests/fuzz/dict/glsl.dict ;;  # glShaderSource strings
   esac
 }
 

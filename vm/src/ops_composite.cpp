@@ -92,6 +92,7 @@ void hOuter(State& s, const Insn& i) { product(s, i, R<float>(s, i.a), R<float>(
 // Flattened offset and type after walking literal indices into a composite type.
 bool walkLiterals(Lowerer& L, uint32_t type, const uint32_t* idx, uint32_t count, uint32_t& off, uint32_t& outType) {
   off = 0;
+  if (type >= L.m.types.size()) return false;  // the composite has no type (a module the loader must not trust)
   for (uint32_t k = 0; k < count; k++) {
     const TypeInfo& t = L.type(type);
     if (t.kind == TypeInfo::Kind::Struct) {
@@ -178,10 +179,21 @@ bool lowerShuffle(Lowerer& L, const SpvInst& in, HandlerId) {
   return true;
 }
 
+namespace {
+
+// The type index of the value `id`, kNone when it has none.
+uint32_t valueType(const Lowerer& L, uint32_t id) { return id < L.m.typeOfId.size() ? L.m.typeOfId[id] : kNone; }
+
+}  // namespace
+
 bool lowerExtract(Lowerer& L, const SpvInst& in, HandlerId h) {
   const uint32_t* w = in.w;
   uint32_t off, t;
-  if (!walkLiterals(L, L.m.typeOfId[w[3]], w + 4, in.n - 4, off, t)) {
+  if (in.n < 4) {
+    L.error("OpCompositeExtract has too few operands");
+    return true;
+  }
+  if (!walkLiterals(L, valueType(L, w[3]), w + 4, in.n - 4, off, t)) {
     L.error("index out of range");
     return true;
   }
@@ -192,7 +204,11 @@ bool lowerExtract(Lowerer& L, const SpvInst& in, HandlerId h) {
 bool lowerInsert(Lowerer& L, const SpvInst& in, HandlerId h) {
   const uint32_t* w = in.w;
   uint32_t off, t;
-  if (!walkLiterals(L, L.m.typeOfId[w[4]], w + 5, in.n - 5, off, t)) {
+  if (in.n < 5) {
+    L.error("OpCompositeInsert has too few operands");
+    return true;
+  }
+  if (!walkLiterals(L, valueType(L, w[4]), w + 5, in.n - 5, off, t)) {
     L.error("index out of range");
     return true;
   }

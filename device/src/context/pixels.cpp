@@ -16,6 +16,14 @@
 
 namespace vgpu::ctx {
 
+namespace {
+
+// A window coordinate a pixel rectangle can be drawn at: finite and within +-2^30 (any
+// framebuffer lies far inside; a rectangle beyond lies outside every one).
+bool drawableCoordinate(double v) { return std::isfinite(v) && std::fabs(v) < double(1 << 30); }
+
+}  // namespace
+
 // --- the raster position --------------------------------------------------------------
 
 void Context::RasterPos4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) {
@@ -138,7 +146,8 @@ void Context::bitmapWith(const PixelStoreState& store, GLsizei w, GLsizei h, GLf
   if (w < 0 || h < 0) return record(GL_INVALID_VALUE);
   RasterPosState& r = rasterPos_;
   if (!r.valid) return;
-  if (w > 0 && h > 0 && bitmap) {
+  if (w > 0 && h > 0 && bitmap && drawableCoordinate(double(r.window[0]) - xorig) &&
+      drawableCoordinate(double(r.window[1]) - yorig)) {
     std::vector<float> bits(size_t(w) * size_t(h) * 4);
     unpackImage(store, GL_COLOR_INDEX, GL_BITMAP, w, h, bitmap, bits.data());
     // GL 2.1 section 3.7: the fragment of bit (i, j) is at (floor(xr - xo) + i, floor(yr - yo) + j).
@@ -196,6 +205,9 @@ void Context::drawPixelValues(GLsizei w, GLsizei h, GLenum format, std::vector<f
   const RasterPosState& r = rasterPos_;
   const float zx = transfer_.zoomX, zy = transfer_.zoomY;
   const float xr = r.window[0], yr = r.window[1];
+  if (!drawableCoordinate(xr) || !drawableCoordinate(yr) || !drawableCoordinate(double(xr) + double(zx) * w) ||
+      !drawableCoordinate(double(yr) + double(zy) * h))
+    return;
   if (format == GL_STENCIL_INDEX) {
     // Stencil indices are written, under the scissor and the stencil write mask, without the
     // stencil and depth tests (GL 2.1 section 4.3.1).
@@ -270,8 +282,8 @@ void Context::PixelTransferf(GLenum pname, GLfloat value) {
     case GL_ALPHA_BIAS: t.bias[3] = value; return;
     case GL_DEPTH_SCALE: t.depthScale = value; return;
     case GL_DEPTH_BIAS: t.depthBias = value; return;
-    case GL_INDEX_SHIFT: t.indexShift = GLint(value); return;
-    case GL_INDEX_OFFSET: t.indexOffset = GLint(value); return;
+    case GL_INDEX_SHIFT: t.indexShift = intFromFloat(value); return;
+    case GL_INDEX_OFFSET: t.indexOffset = intFromFloat(value); return;
     case GL_MAP_COLOR: t.mapColor = value != 0; return;
     case GL_MAP_STENCIL: t.mapStencil = value != 0; return;
     default: return record(GL_INVALID_ENUM);

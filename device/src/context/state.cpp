@@ -365,8 +365,8 @@ void Context::PointParameterfv(GLenum pname, const GLfloat* params) {
   if (pname == GL_POINT_DISTANCE_ATTENUATION) p = {params[0], params[1], params[2]};
   VGPU_COMPILED(PointParameterfv(pname, p.data()));
   record(ff_.PointParameterfv(pname, p.data()));
-  if (pname == GL_POINT_SPRITE_COORD_ORIGIN && (GLenum(p[0]) == GL_LOWER_LEFT || GLenum(p[0]) == GL_UPPER_LEFT))
-    draw_.pointSpriteOrigin = raster::PointSpriteOrigin(GLenum(p[0]));
+  if (pname == GL_POINT_SPRITE_COORD_ORIGIN && (enumFromFloat(p[0]) == GL_LOWER_LEFT || enumFromFloat(p[0]) == GL_UPPER_LEFT))
+    draw_.pointSpriteOrigin = raster::PointSpriteOrigin(enumFromFloat(p[0]));
 }
 
 // --- buffers and vertex arrays ----------------------------------------------

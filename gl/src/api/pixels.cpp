@@ -12,7 +12,10 @@ VGPU_GL_IMPL void vgpu_glPixelStorei(GLenum pname, GLint param) {
   if (vgpu::GLApi* gl = device()) gl->PixelStorei(pname, param);
 }
 VGPU_GL_IMPL void vgpu_glPixelStoref(GLenum pname, GLfloat param) {
-  vgpu_glPixelStorei(pname, GLint(param));
+  // A boolean parameter is true for any value but 0; an integer one takes the nearest integer.
+  const bool boolean = pname == GL_PACK_SWAP_BYTES || pname == GL_PACK_LSB_FIRST || pname == GL_UNPACK_SWAP_BYTES ||
+                       pname == GL_UNPACK_LSB_FIRST;
+  vgpu_glPixelStorei(pname, boolean ? GLint(param != 0.0f) : vgpu::intFromFloat(param));
 }
 VGPU_GL_IMPL void vgpu_glPixelTransferf(GLenum pname, GLfloat param) {
   if (vgpu::ctx::Context* c = vgpuContext()) c->PixelTransferf(pname, param);
