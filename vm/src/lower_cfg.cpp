@@ -83,6 +83,8 @@ void Loader::lowerFunctions() {
   for (uint32_t f = 0; f < funcs.size() && !cycle; f++)
     if (!color[f]) visit(f);
   if (cycle) L->error("recursive function calls are not allowed in shaders");
+  for (Function& F : m.funcs)
+    if (F.blockEnd == F.blockBegin) L->error("a function has no blocks (a definition needs at least its entry block)");
   for (Function& F : m.funcs) {
     F.pendBase = m.pendWords;
     m.pendWords += F.blockEnd - F.blockBegin;
