@@ -37,8 +37,8 @@ int debug(int argc, char** argv) {
       "usage: vgpu debug FILE.trace --frame F (--pixel X,Y [--call C] [--vertex V] | --call C --vertex V)\n"
       "                  [--script FILE] [--json] [--trace] [--png OUT]\n"
       "  Replays an apitrace trace on vgpu up to frame F, prints the pixel's history (every draw of the\n"
-      "  frame that covers it, with what became of its fragment: discarded, depth-failed, or written with\n"
-      "  the colour before and after), then debugs the last of those draws (or the last of call C): its\n"
+      "  frame that covers it, with what became of its fragment: discarded, alpha-, stencil- or depth-failed,\n"
+      "  or written with the colour before and after), then debugs the last of those draws (or the last of call C): its\n"
       "  fragment at the pixel, or its vertex V, in its GLSL or generated fixed-function shader, with the\n"
       "  same commands and options. Without a pixel: vertex V of the last draw of call C that has it.\n";
   DebugOptions options;

@@ -455,6 +455,8 @@ std::string Session::summary() const {
     o << "draw " << outcome_.draw << ", fragment shader at pixel (" << target_.x << ", " << target_.y << "), lane "
       << lane_ << " of its quad: ";
     if (outcome_.discarded) o << "discarded";
+    else if (outcome_.alphaFailed) o << "failed the alpha test (alpha " << outcome_.fragmentColor[3] << ")";
+    else if (outcome_.stencilFailed) o << "failed the stencil test";
     else if (outcome_.depthFailed) o << "failed the depth test (depth " << outcome_.fragmentDepth << ")";
     else o << "wrote " << rgba(outcome_.after) << " (shader output " << rgba(outcome_.fragmentColor) << ")";
   } else {

@@ -23,6 +23,8 @@ bool unchanged(const replay::PixelEvent& e) {
 // What became of the draw's fragment at the pixel.
 const char* fate(const replay::PixelEvent& e) {
   if (e.discarded) return "discarded";
+  if (e.alphaFailed) return "alpha-failed";
+  if (e.stencilFailed) return "stencil-failed";
   if (e.depthFailed) return "depth-failed";
   return unchanged(e) ? "unchanged" : "written";
 }
@@ -72,10 +74,12 @@ std::vector<std::string> historyLines(const TraceSelection& s) {
                     (e.fixedFunctionVertex ? "fixed-function" : "GLSL") + " vertex, " +
                     (e.fixedFunctionFragment ? "fixed-function" : "GLSL") + " fragment): ";
     if (e.discarded) l += "discarded by the fragment shader";
+    else if (e.alphaFailed) l += "alpha test failed (fragment alpha " + std::to_string(e.fragment[3]) + ")";
+    else if (e.stencilFailed) l += "stencil test failed";
     else if (e.depthFailed) l += "depth test failed (fragment depth " + std::to_string(e.depth) + ")";
     else if (unchanged(e))
       l += "fragment " + colour(e.fragment) + " left the pixel " + colour(e.before) +
-           " (alpha or stencil test, masks, or blending to the same colour)";
+           " (colour masks, no colour buffer, or blending to the same colour)";
     else l += "written: fragment " + colour(e.fragment) + ", pixel " + colour(e.before) + " -> " + colour(e.after);
     lines.push_back(l);
   }

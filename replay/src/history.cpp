@@ -28,6 +28,8 @@ class HistoryObserver : public DebugObserver {
     e.fixedFunctionVertex = ffVertex_;
     e.fixedFunctionFragment = ffFragment_;
     e.discarded = o.discarded;
+    e.alphaFailed = o.alphaFailed;
+    e.stencilFailed = o.stencilFailed;
     e.depthFailed = o.depthFailed;
     e.depth = o.fragmentDepth;
     memcpy(e.fragment, o.fragmentColor, sizeof e.fragment);

@@ -202,7 +202,9 @@ struct DebugOutcome {
   int draw = 0;              // 1-based index of the draw in the context's life
   bool covered = false;      // pixel: a primitive of this draw covers it (rasterized, before any test)
   bool discarded = false;    // pixel: the fragment shader discarded it
-  bool depthFailed = false;  // pixel: the depth test rejected it (depth test enabled)
+  bool alphaFailed = false;    // pixel: the alpha test rejected it (alpha test enabled)
+  bool stencilFailed = false;  // pixel: the stencil test rejected it (stencil test enabled)
+  bool depthFailed = false;    // pixel: the depth test rejected it (depth test enabled)
   float fragmentColor[4] = {0, 0, 0, 0};  // the fragment shader's output 0 (before blending)
   float fragmentDepth = 0;                // the fragment's window depth
   float fragCoord[4] = {0, 0, 0, 0};      // pixel: gl_FragCoord of the fragment (x, y, z, 1/w)

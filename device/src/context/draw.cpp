@@ -253,7 +253,9 @@ void Context::draw(GLenum mode, GLsizei count, const uint32_t* indices, uint32_t
   const bool inside = px >= 0 && py >= 0 && px < fb_->width() && py < fb_->height();
   if (pixel && inside) fb_->readColor(0, px, py, 1, 1, probe.outcome.before);
   float depthBefore = 1.0f;
+  uint8_t stencilBefore = 0;
   if (pixel && inside) fb_->readDepth(px, py, 1, 1, &depthBefore);
+  if (pixel && inside) fb_->readStencil(px, py, 1, 1, &stencilBefore);
   if (pixel && probe.hook) {
     // Only the quad around the pixel: what the pixel's derivatives need, and nothing else.
     raster::Rect quad{px & ~1, py & ~1, 2, 2};
@@ -270,22 +272,29 @@ void Context::draw(GLenum mode, GLsizei count, const uint32_t* indices, uint32_t
   if (pixel && inside) {
     fb_->readColor(0, px, py, 1, 1, probe.outcome.after);
     DebugOutcome& o = probe.outcome;
-    if (o.covered && !o.discarded && state.depthTest) {
-      const uint32_t z = raster::Framebuffer::quantizeDepth(o.fragmentDepth);
-      const uint32_t d = raster::Framebuffer::quantizeDepth(depthBefore);
-      bool pass = true;
-      switch (GLenum(state.depthFunc)) {
-        case GL_NEVER: pass = false; break;
-        case GL_LESS: pass = z < d; break;
-        case GL_EQUAL: pass = z == d; break;
-        case GL_LEQUAL: pass = z <= d; break;
-        case GL_GREATER: pass = z > d; break;
-        case GL_NOTEQUAL: pass = z != d; break;
-        case GL_GEQUAL: pass = z >= d; break;
-        default: break;
+    // The per-fragment tests in GL's order (section 4.1), worked out again from the state the
+    // draw ran with and the pixel's values before it: alpha, stencil, depth.
+    auto passes = [](raster::CompareFunc f, auto value, auto reference) {
+      switch (GLenum(f)) {
+        case GL_NEVER: return false;
+        case GL_LESS: return value < reference;
+        case GL_EQUAL: return value == reference;
+        case GL_LEQUAL: return value <= reference;
+        case GL_GREATER: return value > reference;
+        case GL_NOTEQUAL: return value != reference;
+        case GL_GEQUAL: return value >= reference;
+        default: return true;
       }
-      o.depthFailed = !pass;
+    };
+    if (o.covered && !o.discarded && state.alphaTest)
+      o.alphaFailed = !passes(state.alphaFunc, std::clamp(o.fragmentColor[3], 0.0f, 1.0f), std::clamp(state.alphaRef, 0.0f, 1.0f));
+    if (o.covered && !o.discarded && !o.alphaFailed && state.stencilTest) {
+      const raster::StencilFace& f = o.frontFacing ? state.stencilFront : state.stencilBack;
+      o.stencilFailed = !passes(f.func, unsigned(f.ref & f.valueMask), unsigned(stencilBefore & f.valueMask));
     }
+    if (o.covered && !o.discarded && !o.alphaFailed && !o.stencilFailed && state.depthTest)
+      o.depthFailed = !passes(state.depthFunc, raster::Framebuffer::quantizeDepth(o.fragmentDepth),
+                              raster::Framebuffer::quantizeDepth(depthBefore));
   }
   debugObserver_->endDraw(probe.outcome);
 }

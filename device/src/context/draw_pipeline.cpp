@@ -385,7 +385,10 @@ bool runDraw(Context& c, const DrawInputs& in, StageInstance& vs, StageInstance&
   }
   shader.outputs = std::min(shader.outputs, raster::kMaxColorAttachments);
   shader.writesDepth = fp.writesDepth();
-  shader.mayDiscard = fp.usesDiscard();
+  // Observed at a pixel (a debugger's or a pixel history's probe), the draw tests depth and
+  // stencil after shading, so that a fragment they reject is still seen: the same pixels either way.
+  const bool observedPixel = probe && probe->target.kind == DebugTarget::Kind::Pixel;
+  shader.mayDiscard = fp.usesDiscard() || observedPixel;
   const uint64_t budget = c.options_.instructionBudget;
   const bool writesDepth = shader.writesDepth;
   shader.create = [&c, &fs, &fragInputs, &fragOutputs, budget, probe,
