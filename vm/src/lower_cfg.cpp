@@ -256,12 +256,19 @@ void Loader::lowerFunction(uint32_t fi) {
       L->curLoc = loc;
       m.srcs.push_back({in.op, hasRes ? w[hasType ? 2 : 1] : 0, loc});
       if (in.op == spv::OpFunctionCall) {
-        int32_t callee = in.n >= 4 ? m.funcOfId[w[3]] : -1;
+        // Every operand is an id: one past the module's bound names nothing (a module the
+        // loader must not trust).
+        bool idsInRange = in.n >= 4;
+        for (uint32_t k = 2; k < in.n && idsInRange; k++)
+          idsInRange = w[k] < m.funcOfId.size() && w[k] < m.regOf.size() && w[k] < m.ptrs.size() &&
+                       w[k] < m.typeOfId.size();
+        if (!idsInRange) { L->error("a call operand is not an id of the module"); continue; }
+        int32_t callee = m.funcOfId[w[3]];
         if (callee < 0) { L->error("the callee is not a function"); continue; }
         CallInfo ci;
         ci.function = uint32_t(callee);
         ci.result = m.regOf[w[2]];
-        ci.resultN = ci.result == kNone ? 0 : m.types[m.typeOfId[w[2]]].scalars;
+        ci.resultN = ci.result == kNone ? 0 : L->typeOfId(w[2]).scalars;
         const RawFunc& g = funcs[callee];
         if (g.params.size() != in.n - 4) { L->error("the argument count does not match the callee"); continue; }
         for (uint32_t a = 0; a < g.params.size(); a++) {
@@ -277,7 +284,7 @@ void Loader::lowerFunction(uint32_t fi) {
           } else {
             arg.src = m.regOf[aid];
             arg.paramReg = m.regOf[pid];
-            arg.n = m.types[m.typeOfId[pid]].scalars;
+            arg.n = L->typeOfId(pid).scalars;
             if (arg.src == kNone || arg.paramReg == kNone) { L->error("call argument without a value"); continue; }
           }
           ci.args.push_back(arg);
