@@ -254,6 +254,17 @@ void Loader::moduleLevel() {
   for (const SpvInst& in : insts) {
     const uint32_t* w = in.w;
     lw.curOp = in.op;
+    {
+      // The result type and result ids every later step indexes by: an instruction too short to
+      // hold them, or naming an id past the bound, is refused here once for all.
+      bool res = false, type = false;
+      spv::HasResultAndType(spv::Op(in.op), &res, &type);
+      const uint32_t need = 1 + (type ? 1u : 0u) + (res ? 1u : 0u);
+      if (in.n < need || (type && w[1] >= m.bound) || (res && w[type ? 2 : 1] >= m.bound)) {
+        lw.error("an instruction's result or result type id is past the module's bound, or missing");
+        continue;
+      }
+    }
     switch (spv::Op(in.op)) {
       case spv::OpCapability:
         if (in.n >= 2 && !capabilitySupported(w[1])) lw.unsupportedOp(std::string("Capability") + capabilityName(w[1]));
@@ -445,6 +456,7 @@ void Loader::moduleLevel() {
   }
   lw.curOp = 0;
   if (!haveEntry) lw.error("the module has no Vertex or Fragment entry point");
+  if (!lw.errors.empty()) return;  // what follows trusts the ids checked above
   for (auto& [id, words] : lw.constWords) {
     m.regOf[id] = m.regWords;
     m.consts.push_back({m.regWords, words});
@@ -452,7 +464,8 @@ void Loader::moduleLevel() {
   }
   // Global variable initializers are constants (or OpConstantNull).
   for (const SpvInst& in : insts)
-    if (in.op == spv::OpVariable && in.n >= 5 && m.varOfId[in.w[2]] != kNone && m.vars[m.varOfId[in.w[2]]].function < 0)
+    if (in.op == spv::OpVariable && in.n >= 5 && in.w[4] < m.bound && m.varOfId[in.w[2]] != kNone &&
+        m.vars[m.varOfId[in.w[2]]].function < 0)
       m.varInit[m.varOfId[in.w[2]]] = m.regOf[in.w[4]];
 }
 
