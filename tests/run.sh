@@ -36,8 +36,10 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:ha
   ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE "slow|mesa" -E "/mesa( |$)"
 echo "== the libFuzzer targets over their committed inputs (tests/fuzz/run.sh --replay)"
 tests/fuzz/run.sh --replay
+# fuzz_spirv_raw (the loader on SPIR-V no validator has seen, which vgpu itself never loads) is
+# replayed above and fuzzed in tests/long.sh: a minute of it still finds new faults.
 echo "== fuzzing (tests/fuzz/run.sh, 60 s a target)"
-tests/fuzz/run.sh --seconds 60
+tests/fuzz/run.sh --seconds 60 --targets "fuzz_frontend fuzz_spirv_validated fuzz_shader_test fuzz_trace fuzz_gl"
 echo "== VS Code extension: vgpu dap under @vscode/debugadapter-testsupport, and the .vsix"
 (cd editors/vscode && npm ci --no-audit --no-fund --loglevel=error && VGPU="$PWD/../../build/vgpu" npm test &&
   npm run package --silent)

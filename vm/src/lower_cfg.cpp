@@ -307,6 +307,15 @@ void Loader::lowerFunction(uint32_t fi) {
     L->curLoc = loc;
     B.src = uint32_t(m.srcs.size());
     m.srcs.push_back({t.op, 0, loc});
+    // The terminator's value operands (a condition, a selector, a returned value) index the
+    // register table: one missing or past the bound is an error, not a read.
+    const bool valued = t.op == spv::OpBranchConditional || t.op == spv::OpSwitch || t.op == spv::OpReturnValue;
+    const uint32_t needWords = t.op == spv::OpBranchConditional ? 4 : t.op == spv::OpSwitch ? 3 : t.op == spv::OpBranch ? 2 : valued ? 2 : 1;
+    if (t.n < needWords || (valued && t.w[1] >= m.regOf.size())) {
+      L->error("the block's terminator has a missing operand or one past the module's bound");
+      B.term = Term::Unreachable;
+      continue;
+    }
     switch (spv::Op(t.op)) {
       case spv::OpBranch: B.term = Term::Branch; B.edges[0] = makeEdge(rb.label, t.w[1]); break;
       case spv::OpBranchConditional:
