@@ -348,7 +348,7 @@ bool runDraw(Context& c, const DrawInputs& in, StageInstance& vs, StageInstance&
     const glm::mat4 projInv = glm::inverse(c.ff_.projection());
     for (size_t v = 0; v < nv; ++v) {
       const float* rec = &vout[v * record];
-      glm::vec4 eye;
+      glm::vec4 eye(0.0f, 0.0f, 0.0f, 1.0f);  // no position written: the origin
       if (cv) eye = glm::vec4(rec[cv->offset], rec[cv->offset + 1], rec[cv->offset + 2], rec[cv->offset + 3]);
       else if (pos) eye = projInv * glm::vec4(rec[pos->offset], rec[pos->offset + 1], rec[pos->offset + 2], rec[pos->offset + 3]);
       for (int i = 0; i < raster::kMaxClipDistances; ++i) {
