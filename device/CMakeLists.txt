@@ -9,6 +9,7 @@ add_library(vgpu_device STATIC
   src/context/draw.cpp
   src/context/draw_pipeline.cpp
   src/context/fixed_state.cpp
+  src/context/framebuffer_objects.cpp
   src/context/immediate.cpp
   src/context/objects.cpp
   src/context/pixel_pack.cpp

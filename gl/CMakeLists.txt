@@ -13,6 +13,7 @@ add_library(vgpu_gl OBJECT
   src/api/buffers.cpp
   src/api/attrib.cpp
   src/api/fixed_function.cpp
+  src/api/framebuffers.cpp
   src/api/get.cpp
   src/api/immediate.cpp
   src/api/lists.cpp

@@ -15,6 +15,7 @@ add_executable(vgpu_device_tests
   texture_images_test.cpp
   objects_test.cpp
   debug_outcome_test.cpp
+  framebuffer_object_test.cpp
 )
 target_include_directories(vgpu_device_tests PRIVATE ${PROJECT_SOURCE_DIR}/device/src ${PROJECT_SOURCE_DIR}/tests/support)
 target_link_libraries(vgpu_device_tests PRIVATE vgpu_device vgpu_builtins vgpu_raster GTest::gtest_main ${CMAKE_DL_LIBS})

@@ -28,6 +28,22 @@ if(VGPU_SYSTEM_OSMESA)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_program.sh $<TARGET_FILE:vgpu> ${CMAKE_CURRENT_BINARY_DIR}/programs
                    classic_scenes "" $<TARGET_FILE:classic_scenes>)
   set_tests_properties(gl.program.classic_scenes PROPERTIES LABELS mesa TIMEOUT 120)
+  # MuJoCo's renderer (libmujoco-dev): framebuffer objects (an offscreen renderbuffer framebuffer
+  # and a depth-texture shadow map), stencil reflections, display lists, bitmap fonts. The scene
+  # is single-sampled (vgpu has no multisampling); the images agree within 2/255 on a few pixels.
+  find_library(VGPU_MUJOCO mujoco)
+  if(VGPU_MUJOCO)
+    add_executable(mujoco_scene programs/mujoco_scene.c)
+    target_link_libraries(mujoco_scene PRIVATE ${VGPU_MUJOCO} ${VGPU_SYSTEM_OSMESA} PNG::PNG m)
+    # It takes only the PNG writer of osmesa_program.h (MuJoCo makes no context of its own).
+    target_compile_options(mujoco_scene PRIVATE -Wall -Wextra -Wno-unused-function)
+    add_test(NAME gl.program.mujoco_scene
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_program.sh $<TARGET_FILE:vgpu> ${CMAKE_CURRENT_BINARY_DIR}/programs
+                     mujoco_scene "" $<TARGET_FILE:mujoco_scene> ${CMAKE_CURRENT_SOURCE_DIR}/programs/mujoco_scene.xml)
+    set_tests_properties(gl.program.mujoco_scene PROPERTIES LABELS mesa TIMEOUT 120)
+  elseif("$ENV{VGPU_REQUIRE_DEPENDENCIES}" STREQUAL "1")
+    message(FATAL_ERROR "vgpu: MuJoCo (libmujoco-dev) not found: the MuJoCo program test needs it")
+  endif()
   # PyOpenGL (python3-opengl) over OSMesa: GLU's quadrics draw in immediate mode.
   if(EXISTS /usr/lib/python3/dist-packages/OpenGL)
     add_test(NAME gl.program.pyopengl_scene

@@ -177,6 +177,7 @@ void Context::PopAttrib() {
     draw_.colorMask = d.colorMask;
     draw_.colorWrites = d.colorWrites;
     drawBuffer_ = s->drawBuffer;
+    updateColorWrites();
     clearColor_ = s->clearColor;
   }
   if (m & (GL_COLOR_BUFFER_BIT | GL_ENABLE_BIT)) {

@@ -17,6 +17,7 @@
 #include <functional>
 #include <map>
 #include <mutex>
+#include <set>
 #include <memory>
 #include <string>
 #include <unordered_map>
@@ -148,6 +149,39 @@ enum ImmediateAttrib : uint32_t {
 struct PixelStoreState {
   GLint alignment = 4, rowLength = 0, imageHeight = 0, skipPixels = 0, skipRows = 0, skipImages = 0;
   bool swapBytes = false, lsbFirst = false;
+};
+
+// Framebuffer objects (GL_ARB_framebuffer_object; framebuffer_objects.cpp). An attachment point
+// names a renderbuffer or one image of a texture.
+struct FramebufferAttachment {
+  GLenum type = GL_NONE;  // GL_NONE, GL_RENDERBUFFER or GL_TEXTURE
+  GLuint name = 0;
+  GLint level = 0;
+  GLenum imageTarget = 0;  // textures: GL_TEXTURE_1D, _2D, _3D or a cube map face
+  GLint layer = 0;         // 3D textures: the z slice
+};
+
+struct FramebufferObject {
+  std::array<FramebufferAttachment, raster::kMaxColorAttachments> color;
+  FramebufferAttachment depth, stencil;
+  std::array<GLenum, raster::kMaxColorAttachments> drawBuffers = [] {
+    std::array<GLenum, raster::kMaxColorAttachments> b;
+    b.fill(GL_NONE);
+    b[0] = GL_COLOR_ATTACHMENT0;
+    return b;
+  }();
+  GLenum readBuffer = GL_COLOR_ATTACHMENT0;
+};
+
+// A renderbuffer's image: texels as a texture level keeps them (RGBA floats quantised to the
+// internal format, depth in the first of four) and stencil indices beside them.
+struct RenderbufferObject {
+  GLsizei width = 0, height = 0;
+  GLenum internalFormat = GL_RGBA;
+  builtins::InternalFormat format;  // base GL_STENCIL_INDEX for GL_STENCIL_INDEX*
+  bool hasDepth = false, hasStencil = false;
+  std::vector<float> texels;
+  std::vector<uint8_t> stencil;
 };
 
 struct DisplayList;
@@ -515,6 +549,31 @@ class Context final : public GLApi {
   const PixelStoreState& packState() const { return pack_; }
   const PixelStoreState& unpackState() const { return unpack_; }
 
+  // Framebuffer objects (framebuffer_objects.cpp). Names come from glGen*; glBind* of an unused
+  // name creates the object (GL_ARB_framebuffer_object allows it, as Mesa does).
+  void GenFramebuffers(GLsizei n, GLuint* names);
+  void DeleteFramebuffers(GLsizei n, const GLuint* names);
+  void BindFramebuffer(GLenum target, GLuint name);
+  GLboolean IsFramebuffer(GLuint name);
+  void GenRenderbuffers(GLsizei n, GLuint* names);
+  void DeleteRenderbuffers(GLsizei n, const GLuint* names);
+  void BindRenderbuffer(GLenum target, GLuint name);
+  GLboolean IsRenderbuffer(GLuint name);
+  void RenderbufferStorageMultisample(GLenum target, GLsizei samples, GLenum internalFormat, GLsizei width,
+                                      GLsizei height);
+  void GetRenderbufferParameteriv(GLenum target, GLenum pname, GLint* params);
+  void FramebufferRenderbuffer(GLenum target, GLenum attachment, GLenum rbTarget, GLuint renderbuffer);
+  // glFramebufferTexture1D/2D/3D (dims 1, 2, 3; 0: glFramebufferTextureLayer, imageTarget unused).
+  void FramebufferTexture(int dims, GLenum target, GLenum attachment, GLenum imageTarget, GLuint texture,
+                          GLint level, GLint layer);
+  GLenum CheckFramebufferStatus(GLenum target);
+  void GetFramebufferAttachmentParameteriv(GLenum target, GLenum attachment, GLenum pname, GLint* params);
+  void BlitFramebuffer(GLint sx0, GLint sy0, GLint sx1, GLint sy1, GLint dx0, GLint dy0, GLint dx1, GLint dy1,
+                       GLbitfield mask, GLenum filter);
+  void DrawBuffers(GLsizei n, const GLenum* buffers);
+  static constexpr int kMaxRenderbufferSize = 16384;
+  GLuint drawFramebufferBinding() const { return drawFbo_; }
+
   // --- for the debugger and tools ---
   ProgramObject* currentProgram() { return program(current_); }
   const builtins::GLState& fixedFunctionState() const { return ff_; }
@@ -590,6 +649,40 @@ class Context final : public GLApi {
   // Reads the framebuffer rectangle as values (RGBA, or depth / stencil first of four), clipped
   // pixels left as 0.
   std::vector<float> readValues(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format);
+  // The framebuffer draws, clears and pixel rectangles write: the window's, or the surface of the
+  // bound framebuffer object (built from its attachments, written back to them when it is
+  // released). Null when the framebuffer object is incomplete (the caller records
+  // GL_INVALID_FRAMEBUFFER_OPERATION).
+  raster::Framebuffer* drawTarget();
+  // The framebuffer reads come from and the colour index of the read buffer in it; null when
+  // the read framebuffer object is incomplete or its read buffer is GL_NONE (format colour).
+  raster::Framebuffer* readTarget(int* colorIndex, bool color);
+  // Writes the surface back into the bound draw framebuffer's images (when it was drawn to) and
+  // drops it: before the attachments or their images change or are read elsewhere.
+  void releaseSurface();
+  void flushSurface();
+  FramebufferObject* framebufferObject(GLuint name);
+  // A deleted renderbuffer or texture (type GL_RENDERBUFFER / GL_TEXTURE) is detached from the
+  // bound framebuffers; others keep naming it and are incomplete (GL_ARB_framebuffer_object 4.4.2.3).
+  void detachFromBoundFramebuffers(GLenum type, GLuint name);
+  FramebufferAttachment* attachmentPoint(FramebufferObject& f, GLenum attachment);
+  GLenum framebufferStatus(GLuint name);
+  // The colour writes of the current draw buffers (window: glDrawBuffer, object: glDrawBuffers).
+  void updateColorWrites();
+  std::unique_ptr<raster::Framebuffer> buildSurface(const FramebufferObject& f, const std::array<int, raster::kMaxColorAttachments>& slots,
+                                                    int count);
+  void writeBackSurface(const FramebufferObject& f, const raster::Framebuffer& s,
+                        const std::array<int, raster::kMaxColorAttachments>& slots, int count);
+  // Alpha of the read buffer when its format has none (reads give 1): true for such buffers.
+  bool readBufferLacksAlpha();
+  // The error of a read from the read framebuffer: GL_INVALID_FRAMEBUFFER_OPERATION when it is
+  // incomplete, GL_INVALID_OPERATION for colour with read buffer GL_NONE, else 0.
+  GLenum checkReadFramebuffer(bool color);
+  // GL_RED_BITS ... GL_STENCIL_BITS of the bound draw framebuffer object (draw buffer 0's colour).
+  GLint framebufferBits(GLenum pname);
+  // A framebuffer object without a depth (stencil) attachment has no depth (stencil) buffer:
+  // the test passes as GL says (section 4.1.5-6) and nothing is written.
+  void adjustForTarget(raster::DrawState* state) const;
   // Compiles an array draw into the open display list (the arrays are read now, as GL says).
   void compileArrayDraw(GLenum mode, GLsizei count, const uint32_t* indices, uint32_t first);
 
@@ -666,6 +759,19 @@ class Context final : public GLApi {
   GLuint listBase_ = 0;
 
   std::map<GLenum, std::array<ProxyLevel, builtins::kMaxTextureLevels>> proxies_;
+
+  // Framebuffer objects.
+  std::map<GLuint, FramebufferObject> framebuffers_;
+  std::map<GLuint, RenderbufferObject> renderbuffers_;
+  std::set<GLuint> framebufferNames_, renderbufferNames_;  // generated, not yet deleted
+  GLuint drawFbo_ = 0, readFbo_ = 0, renderbuffer_ = 0;
+  GLuint nextFramebufferName_ = 1, nextRenderbufferName_ = 1;
+  std::unique_ptr<raster::Framebuffer> surface_;  // of drawFbo_, when built
+  std::unique_ptr<raster::Framebuffer> readSurface_;  // of readFbo_ when it is not the draw one
+  std::array<int, raster::kMaxColorAttachments> surfaceSlots_{};  // colour attachment of each surface colour
+  int surfaceCount_ = 0;
+  bool surfaceDirty_ = false;
+  uint64_t renderbufferBytes_ = 0;
 
   // The accumulation buffer (empty until used).
   std::vector<float> accum_;

@@ -105,6 +105,8 @@ void Context::draw(GLenum mode, GLsizei count, const uint32_t* indices, uint32_t
   for (const AttribArray& a : generic_) fromMapped = fromMapped || mapped(a);
   for (const AttribArray& a : texCoordArrays_) fromMapped = fromMapped || mapped(a);
   if (fromMapped) return record(GL_INVALID_OPERATION);
+  raster::Framebuffer* target = drawTarget();
+  if (!target) return record(GL_INVALID_FRAMEBUFFER_OPERATION);
   ProgramObject* p = program(current_);
   StageInstance* vs = p && p->stage[0] ? p->stage[0].get() : nullptr;
   StageInstance* fs = p && p->stage[1] ? p->stage[1].get() : nullptr;
@@ -201,6 +203,7 @@ void Context::draw(GLenum mode, GLsizei count, const uint32_t* indices, uint32_t
 
   raster::DrawState state = draw_;
   if (state.viewport.width == 0 || state.viewport.height == 0) return;
+  adjustForTarget(&state);
 
   // The draw's working memory: per vertex its index, inputs, output record, position, varyings,
   // point size and clip distances, and what raster keeps per vertex and primitive; per executor
@@ -250,12 +253,12 @@ void Context::draw(GLenum mode, GLsizei count, const uint32_t* indices, uint32_t
   probe.hook = debugObserver_->beginDraw(drawCount_, stageOf(*vs, !userVS), stageOf(*fs, !(p && p->stage[1])));
   const bool pixel = debugTarget_.kind == DebugTarget::Kind::Pixel;
   const int px = debugTarget_.x, py = debugTarget_.y;
-  const bool inside = px >= 0 && py >= 0 && px < fb_->width() && py < fb_->height();
-  if (pixel && inside) fb_->readColor(0, px, py, 1, 1, probe.outcome.before);
+  const bool inside = px >= 0 && py >= 0 && px < target->width() && py < target->height();
+  if (pixel && inside) target->readColor(0, px, py, 1, 1, probe.outcome.before);
   float depthBefore = 1.0f;
   uint8_t stencilBefore = 0;
-  if (pixel && inside) fb_->readDepth(px, py, 1, 1, &depthBefore);
-  if (pixel && inside) fb_->readStencil(px, py, 1, 1, &stencilBefore);
+  if (pixel && inside) target->readDepth(px, py, 1, 1, &depthBefore);
+  if (pixel && inside) target->readStencil(px, py, 1, 1, &stencilBefore);
   if (pixel && probe.hook) {
     // Only the quad around the pixel: what the pixel's derivatives need, and nothing else.
     raster::Rect quad{px & ~1, py & ~1, 2, 2};
@@ -270,7 +273,7 @@ void Context::draw(GLenum mode, GLsizei count, const uint32_t* indices, uint32_t
   }
   if (!runDraw(*this, in, *vs, *fs, state, &error, &probe)) messages_.push_back(error);
   if (pixel && inside) {
-    fb_->readColor(0, px, py, 1, 1, probe.outcome.after);
+    target->readColor(0, px, py, 1, 1, probe.outcome.after);
     DebugOutcome& o = probe.outcome;
     // The per-fragment tests in GL's order (section 4.1), worked out again from the state the
     // draw ran with and the pixel's values before it: alpha, stencil, depth.

@@ -399,7 +399,7 @@ bool runDraw(Context& c, const DrawInputs& in, StageInstance& vs, StageInstance&
   };
 
   try {
-    c.pipeline_->draw(*c.fb_, state, raster::PrimitiveMode(in.mode), vertices,
+    c.pipeline_->draw(*c.drawTarget(), state, raster::PrimitiveMode(in.mode), vertices,
                       drawIndices.empty() ? nullptr : drawIndices.data(), in.count, shader);
   } catch (const std::exception& e) {
     *error = e.what();

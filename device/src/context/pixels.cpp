@@ -78,12 +78,15 @@ void Context::WindowPos3f(GLfloat x, GLfloat y, GLfloat z) {
 void Context::drawWindowRect(float x0, float y0, float x1, float y1, const PixelFragment& fragment) {
   if (x0 > x1) std::swap(x0, x1);
   if (y0 > y1) std::swap(y0, y1);
-  const float W = float(fb_->width()), H = float(fb_->height());
+  raster::Framebuffer* target = drawTarget();
+  if (!target) return record(GL_INVALID_FRAMEBUFFER_OPERATION);
+  const float W = float(target->width()), H = float(target->height());
   // Only the part on the window matters; clipping here keeps clip coordinates small.
   x0 = std::max(x0, 0.0f), y0 = std::max(y0, 0.0f), x1 = std::min(x1, W), y1 = std::min(y1, H);
   if (!(x0 < x1) || !(y0 < y1)) return;
   raster::DrawState st = draw_;
-  st.viewport = {0, 0, fb_->width(), fb_->height()};
+  st.viewport = {0, 0, target->width(), target->height()};
+  adjustForTarget(&st);
   st.depthNear = 0, st.depthFar = 1, st.depthClamp = false;
   st.cullEnable = false;
   st.polygonModeFront = st.polygonModeBack = raster::PolygonMode::Fill;
@@ -114,7 +117,7 @@ void Context::drawWindowRect(float x0, float y0, float x1, float y1, const Pixel
   shader.writesDepth = true;
   shader.mayDiscard = true;
   try {
-    pipeline_->draw(*fb_, st, raster::PrimitiveMode::Triangles, v, idx, 6, shader);
+    pipeline_->draw(*target, st, raster::PrimitiveMode::Triangles, v, idx, 6, shader);
   } catch (const std::exception& e) {
     messages_.push_back(std::string("internal error: a pixel rectangle did not draw: ") + e.what());
   }
@@ -211,14 +214,16 @@ void Context::drawPixelValues(GLsizei w, GLsizei h, GLenum format, std::vector<f
   if (format == GL_STENCIL_INDEX) {
     // Stencil indices are written, under the scissor and the stencil write mask, without the
     // stencil and depth tests (GL 2.1 section 4.3.1).
-    uint32_t* ds = fb_->depthStencil();
+    raster::Framebuffer* target = drawTarget();
+    if (!target) return record(GL_INVALID_FRAMEBUFFER_OPERATION);
+    uint32_t* ds = target->depthStencil();
     const uint8_t mask = draw_.stencilFront.writeMask;
     const int x0 = int(std::ceil(std::min(xr, xr + zx * float(w)) - 0.5f));
     const int x1 = int(std::ceil(std::max(xr, xr + zx * float(w)) - 0.5f));
     const int y0 = int(std::ceil(std::min(yr, yr + zy * float(h)) - 0.5f));
     const int y1 = int(std::ceil(std::max(yr, yr + zy * float(h)) - 0.5f));
-    for (int y = std::max(y0, 0); y < std::min(y1, fb_->height()); ++y)
-      for (int x = std::max(x0, 0); x < std::min(x1, fb_->width()); ++x) {
+    for (int y = std::max(y0, 0); y < std::min(y1, target->height()); ++y)
+      for (int x = std::max(x0, 0); x < std::min(x1, target->width()); ++x) {
         if (draw_.scissorEnable && (x < draw_.scissor.x || y < draw_.scissor.y ||
                                     x >= draw_.scissor.x + draw_.scissor.width || y >= draw_.scissor.y + draw_.scissor.height))
           continue;
@@ -226,7 +231,7 @@ void Context::drawPixelValues(GLsizei w, GLsizei h, GLenum format, std::vector<f
         if (i < 0 || j < 0 || i >= w || j >= h) continue;
         int64_t s = int64_t(values[(size_t(j) * size_t(w) + size_t(i)) * 4]);
         s = (s << std::max(0, transfer_.indexShift)) + transfer_.indexOffset;
-        uint32_t& px = ds[size_t(y) * size_t(fb_->width()) + size_t(x)];
+        uint32_t& px = ds[size_t(y) * size_t(target->width()) + size_t(x)];
         const uint32_t old = px >> 24;
         const uint32_t v = (old & ~uint32_t(mask)) | (uint32_t(s) & mask);
         px = (px & 0x00ffffffu) | ((v & 0xff) << 24);
@@ -260,6 +265,8 @@ void Context::CopyPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum type) {
   VGPU_COMPILED(CopyPixels(x, y, w, h, type));
   if (w < 0 || h < 0) return record(GL_INVALID_VALUE);
   if (type != GL_COLOR && type != GL_DEPTH && type != GL_STENCIL) return record(GL_INVALID_ENUM);
+  if (GLenum e = checkReadFramebuffer(type == GL_COLOR)) return record(e);
+  if (drawFbo_ && framebufferStatus(drawFbo_) != GL_FRAMEBUFFER_COMPLETE) return record(GL_INVALID_FRAMEBUFFER_OPERATION);
   if (!rasterPos_.valid || w == 0 || h == 0) return;
   const GLenum format = type == GL_COLOR ? GL_RGBA : type == GL_DEPTH ? GL_DEPTH_COMPONENT : GL_STENCIL_INDEX;
   std::vector<float> values = readValues(x, y, w, h, format);
@@ -300,22 +307,28 @@ void Context::PixelZoom(GLfloat xfactor, GLfloat yfactor) {
 
 std::vector<float> Context::readValues(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format) {
   std::vector<float> values(size_t(w) * size_t(h) * 4, 0.0f);
+  const bool color = format != GL_DEPTH_COMPONENT && format != GL_STENCIL_INDEX;
+  int index = 0;
+  raster::Framebuffer* source = readTarget(&index, color);
+  if (!source) return values;  // the caller checked the read framebuffer
   const int x0 = std::max(x, 0), y0 = std::max(y, 0);
-  const int x1 = int(std::min<int64_t>(int64_t(x) + w, fb_->width()));
-  const int y1 = int(std::min<int64_t>(int64_t(y) + h, fb_->height()));
+  const int x1 = int(std::min<int64_t>(int64_t(x) + w, source->width()));
+  const int y1 = int(std::min<int64_t>(int64_t(y) + h, source->height()));
   if (x0 >= x1 || y0 >= y1) return values;
   const int cw = x1 - x0, ch = y1 - y0;
   std::vector<float> rect(size_t(cw) * size_t(ch) * 4);
   if (format == GL_DEPTH_COMPONENT) {
     std::vector<float> d(size_t(cw) * size_t(ch));
-    fb_->readDepth(x0, y0, cw, ch, d.data());
+    source->readDepth(x0, y0, cw, ch, d.data());
     for (size_t i = 0; i < d.size(); ++i) rect[i * 4] = d[i];
   } else if (format == GL_STENCIL_INDEX) {
     std::vector<uint8_t> s(size_t(cw) * size_t(ch));
-    fb_->readStencil(x0, y0, cw, ch, s.data());
+    source->readStencil(x0, y0, cw, ch, s.data());
     for (size_t i = 0; i < s.size(); ++i) rect[i * 4] = float(s[i]);
   } else {
-    fb_->readColor(0, x0, y0, cw, ch, rect.data());
+    source->readColor(index, x0, y0, cw, ch, rect.data());
+    if (readBufferLacksAlpha())
+      for (size_t i = 3; i < rect.size(); i += 4) rect[i] = 1.0f;
   }
   for (int j = 0; j < ch; ++j)
     std::copy(&rect[size_t(j) * size_t(cw) * 4], &rect[(size_t(j) + 1) * size_t(cw) * 4],
@@ -329,11 +342,15 @@ void Context::ReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, 
   if (GLenum e = checkFormatType(format, type)) return record(e);
   if (format == GL_COLOR_INDEX) return record(GL_INVALID_OPERATION);  // an RGBA framebuffer has no indices
   if (type == GL_BITMAP && format != GL_STENCIL_INDEX) return record(GL_INVALID_ENUM);
+  if (GLenum e = checkReadFramebuffer(format != GL_DEPTH_COMPONENT && format != GL_STENCIL_INDEX)) return record(e);
   if (w == 0 || h == 0 || !data) return;
   // Pixels outside the framebuffer are undefined in GL; here they keep what the client had.
+  int index = 0;
+  raster::Framebuffer* source = readTarget(&index, format != GL_DEPTH_COMPONENT && format != GL_STENCIL_INDEX);
+  if (!source) return record(GL_INVALID_FRAMEBUFFER_OPERATION);
   const int x0 = std::max(x, 0), y0 = std::max(y, 0);
-  const int x1 = int(std::min<int64_t>(int64_t(x) + w, fb_->width()));
-  const int y1 = int(std::min<int64_t>(int64_t(y) + h, fb_->height()));
+  const int x1 = int(std::min<int64_t>(int64_t(x) + w, source->width()));
+  const int y1 = int(std::min<int64_t>(int64_t(y) + h, source->height()));
   if (x0 >= x1 || y0 >= y1) return;
   std::vector<float> values = readValues(x0, y0, x1 - x0, y1 - y0, format);
   const size_t n = values.size() / 4;

@@ -181,10 +181,14 @@ bool Context::stateValue(GLenum pname, StateValue* s) {
 
     // --- framebuffer (table 6.34) ---
     case GL_RED_BITS: case GL_GREEN_BITS: case GL_BLUE_BITS: case GL_ALPHA_BITS:
+      if (drawFbo_) {
+        s->set(I, framebufferBits(pname));
+        return true;
+      }
       s->set(I, fb_->format() == raster::ColorFormat::RGBA8 ? 8 : 32);
       return true;
-    case GL_DEPTH_BITS: s->set(I, 24); return true;
-    case GL_STENCIL_BITS: s->set(I, 8); return true;
+    case GL_DEPTH_BITS: s->set(I, drawFbo_ ? framebufferBits(pname) : 24); return true;
+    case GL_STENCIL_BITS: s->set(I, drawFbo_ ? framebufferBits(pname) : 8); return true;
     case GL_ACCUM_RED_BITS: case GL_ACCUM_GREEN_BITS: case GL_ACCUM_BLUE_BITS: case GL_ACCUM_ALPHA_BITS:
       s->set(I, 16);  // stored as floats; 16 is what a 16-bit accumulation buffer reports
       return true;
@@ -357,8 +361,22 @@ bool Context::stateValue(GLenum pname, StateValue* s) {
     case GL_DEPTH_CLEAR_VALUE: s->set(C, clearDepth_); return true;
     case GL_STENCIL_CLEAR_VALUE: s->set(I, clearStencil_); return true;
     case GL_INDEX_CLEAR_VALUE: case GL_INDEX_WRITEMASK: s->set(I, 0); return true;
-    case GL_DRAW_BUFFER: s->set(I, drawBuffer_); return true;
-    case GL_READ_BUFFER: s->set(I, readBuffer_); return true;
+    case GL_DRAW_BUFFER: case GL_DRAW_BUFFER0:
+      s->set(I, drawFbo_ ? framebuffers_[drawFbo_].drawBuffers[0] : drawBuffer_);
+      return true;
+    case GL_DRAW_BUFFER1: case GL_DRAW_BUFFER2: case GL_DRAW_BUFFER3: case GL_DRAW_BUFFER4:
+    case GL_DRAW_BUFFER5: case GL_DRAW_BUFFER6: case GL_DRAW_BUFFER7:
+      s->set(I, drawFbo_ ? framebuffers_[drawFbo_].drawBuffers[size_t(pname - GL_DRAW_BUFFER0)] : GL_NONE);
+      return true;
+    case GL_READ_BUFFER: s->set(I, readFbo_ ? framebuffers_[readFbo_].readBuffer : readBuffer_); return true;
+
+    // --- framebuffer objects (GL_ARB_framebuffer_object) ---
+    case GL_DRAW_FRAMEBUFFER_BINDING: s->set(I, drawFbo_); return true;
+    case GL_READ_FRAMEBUFFER_BINDING: s->set(I, readFbo_); return true;
+    case GL_RENDERBUFFER_BINDING: s->set(I, renderbuffer_); return true;
+    case GL_MAX_RENDERBUFFER_SIZE: s->set(I, kMaxRenderbufferSize); return true;
+    case GL_MAX_COLOR_ATTACHMENTS: s->set(I, raster::kMaxColorAttachments); return true;
+    case GL_MAX_SAMPLES: s->set(I, 0); return true;
 
     // --- pixel store (table 6.27) ---
     case GL_UNPACK_SWAP_BYTES: s->set(B, unpack_.swapBytes); return true;

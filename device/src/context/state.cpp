@@ -228,15 +228,18 @@ void Context::Clear(GLbitfield mask) {
   VGPU_COMPILED(Clear(mask));
   if (mask & ~GLbitfield(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT))
     return record(GL_INVALID_VALUE);
+  raster::Framebuffer* target = drawTarget();
+  if (!target) return record(GL_INVALID_FRAMEBUFFER_OPERATION);
   const raster::Rect* scissor = draw_.scissorEnable ? &draw_.scissor : nullptr;
   if ((mask & GL_COLOR_BUFFER_BIT) && draw_.colorWrites) {
     bool m[4] = {draw_.colorMask[0][0], draw_.colorMask[0][1], draw_.colorMask[0][2], draw_.colorMask[0][3]};
-    for (int i = 0; i < fb_->colorCount(); ++i) fb_->clearColor(i, clearColor_.data(), m, scissor);
+    for (int i = 0; i < target->colorCount(); ++i) target->clearColor(i, clearColor_.data(), m, scissor);
   }
-  if ((mask & GL_DEPTH_BUFFER_BIT) && draw_.depthWrite) fb_->clearDepth(clearDepth_, scissor);
+  if ((mask & GL_DEPTH_BUFFER_BIT) && draw_.depthWrite) target->clearDepth(clearDepth_, scissor);
   if (mask & GL_STENCIL_BUFFER_BIT)
-    fb_->clearStencil(uint8_t(clearStencil_), draw_.stencilFront.writeMask, scissor);
-  if (mask & GL_ACCUM_BUFFER_BIT) clearAccumBuffer();
+    target->clearStencil(uint8_t(clearStencil_), draw_.stencilFront.writeMask, scissor);
+  // A framebuffer object has no accumulation buffer.
+  if ((mask & GL_ACCUM_BUFFER_BIT) && drawFbo_ == 0) clearAccumBuffer();
 }
 
 void Context::BlendFuncSeparate(GLenum srcRGB, GLenum dstRGB, GLenum srcAlpha, GLenum dstAlpha) {
@@ -306,14 +309,35 @@ GLenum checkColorBuffer(GLenum buffer) {
 
 void Context::DrawBuffer(GLenum buffer) {
   VGPU_COMPILED(DrawBuffer(buffer));
-  if (GLenum e = checkColorBuffer(buffer)) return record(e);
+  if (drawFbo_ != 0) {
+    // A framebuffer object's colour attachments (GL_ARB_framebuffer_object section 4.2.1).
+    const int i = int(buffer) - GL_COLOR_ATTACHMENT0;
+    if (buffer != GL_NONE && (i < 0 || i >= raster::kMaxColorAttachments))
+      return record(checkColorBuffer(buffer) == GL_INVALID_ENUM ? GL_INVALID_ENUM : GL_INVALID_OPERATION);
+    return DrawBuffers(1, &buffer);
+  }
+  if (GLenum e = checkColorBuffer(buffer)) {
+    const int i = int(buffer) - GL_COLOR_ATTACHMENT0;
+    return record(i >= 0 && i < raster::kMaxColorAttachments ? GL_INVALID_OPERATION : e);
+  }
   drawBuffer_ = buffer;
-  draw_.colorWrites = buffer != GL_NONE;
+  updateColorWrites();
 }
 
 void Context::ReadBuffer(GLenum buffer) {
   VGPU_NOT_IN_BEGIN();
-  if (GLenum e = checkColorBuffer(buffer)) return record(e);
+  if (readFbo_ != 0) {
+    const int i = int(buffer) - GL_COLOR_ATTACHMENT0;
+    if (buffer != GL_NONE && (i < 0 || i >= raster::kMaxColorAttachments))
+      return record(checkColorBuffer(buffer) == GL_INVALID_ENUM ? GL_INVALID_ENUM : GL_INVALID_OPERATION);
+    if (readFbo_ == drawFbo_) releaseSurface();
+    framebuffers_[readFbo_].readBuffer = buffer;
+    return;
+  }
+  if (GLenum e = checkColorBuffer(buffer)) {
+    const int i = int(buffer) - GL_COLOR_ATTACHMENT0;
+    return record(i >= 0 && i < raster::kMaxColorAttachments ? GL_INVALID_OPERATION : e);
+  }
   if (buffer == GL_NONE || buffer == GL_FRONT_AND_BACK) return record(GL_INVALID_OPERATION);
   readBuffer_ = buffer;
 }
@@ -572,6 +596,7 @@ void Context::DeleteTexture(GLuint texture) {
       if (*b == texture) *b = 0;
   auto it = textures_.find(texture);
   if (it == textures_.end()) return;
+  detachFromBoundFramebuffers(GL_TEXTURE, texture);
   memory_.resize(memory_.bytes() - textureBytes(*it->second));
   textures_.erase(it);
 }
@@ -693,6 +718,7 @@ void Context::texImageWith(const PixelStoreState& store, GLenum target, GLint le
                            const void* pixels) {
   if (inBegin_) return record(GL_INVALID_OPERATION);
   if (isProxyTarget(target)) return proxyImage(target, level, internalFormat, width, height, depth, border);
+  releaseSurface();  // the image may be attached to the framebuffer drawn to
   bool face = false;
   builtins::Texture* t = textureFor(target, &face);
   if (!t) return record(GL_INVALID_ENUM);
@@ -743,6 +769,7 @@ void Context::GenerateMipmap(GLenum target) {
   VGPU_COMPILED(GenerateMipmap(target));
   builtins::Texture* t = textureFor(target);
   if (!t || target != t->target()) return record(GL_INVALID_ENUM);
+  releaseSurface();  // the base level may be drawn to
   // The levels below the base one take at most what the base level does (a third for 2D).
   const uint64_t before = textureBytes(*t);
   MemoryReservation levels;
@@ -766,7 +793,8 @@ std::string Context::GetString(GLenum name) {
              "GL_ARB_texture_border_clamp GL_ARB_depth_texture GL_ARB_shadow GL_ARB_point_sprite "
              "GL_EXT_blend_minmax GL_EXT_blend_subtract GL_EXT_blend_color GL_EXT_blend_func_separate "
              "GL_EXT_blend_equation_separate GL_EXT_stencil_wrap GL_EXT_secondary_color GL_EXT_fog_coord "
-             "GL_ARB_depth_clamp GL_EXT_provoking_vertex GL_ARB_texture_float";
+             "GL_ARB_depth_clamp GL_EXT_provoking_vertex GL_ARB_texture_float GL_ARB_framebuffer_object "
+             "GL_EXT_framebuffer_object GL_EXT_framebuffer_blit GL_ARB_vertex_buffer_object";
     default: record(GL_INVALID_ENUM); return "";
   }
 }

@@ -55,6 +55,7 @@ void Context::TexSubImage(GLenum target, GLint level, GLint xoffset, GLint yoffs
   if (width > 0 && height > 0 && depth > 0 && !pixels) return record(GL_INVALID_VALUE);  // no pixel buffers
   if (pixels && width > 0 && height > 0 && depth > 0)
     pixels = static_cast<const uint8_t*>(pixels) + addressOf(unpack_, format, type, width, height).start;
+  releaseSurface();  // the image may be attached to the framebuffer drawn to
   record(t->subImage(target, level, xoffset, yoffset, zoffset, width, height, depth, format, type, pixels,
                      unpackOf(unpack_)));
 }
@@ -64,6 +65,7 @@ void Context::CopyTexImage(GLenum target, GLint level, GLenum internalFormat, GL
   VGPU_COMPILED(CopyTexImage(target, level, internalFormat, x, y, width, height, border));
   if (width < 0 || height < 0) return record(GL_INVALID_VALUE);
   const bool depth = isDepthFormat(internalFormat);
+  if (GLenum e = checkReadFramebuffer(!depth)) return record(e);
   std::vector<float> values = readValues(x, y, width, height, depth ? GL_DEPTH_COMPONENT : GL_RGBA);
   if (depth) {
     for (size_t i = 0; i < values.size() / 4; ++i) values[i] = values[i * 4];  // one depth value a pixel
@@ -86,11 +88,13 @@ void Context::CopyTexSubImage(GLenum target, GLint level, GLint xoffset, GLint y
   if (!lv) return record(GL_INVALID_VALUE);
   if (!lv->defined()) return record(GL_INVALID_OPERATION);
   const bool depth = lv->format.base == GL_DEPTH_COMPONENT;
+  if (GLenum e = checkReadFramebuffer(!depth)) return record(e);
   std::vector<float> values = readValues(x, y, width, height, depth ? GL_DEPTH_COMPONENT : GL_RGBA);
   if (depth) {
     for (size_t i = 0; i < values.size() / 4; ++i) values[i] = values[i * 4];
     values.resize(values.size() / 4);
   }
+  releaseSurface();  // the texture may be attached to the framebuffer drawn to
   builtins::PixelUnpack tight;
   tight.alignment = 1;
   record(t->subImage(target, level, xoffset, yoffset, zoffset, width, target == GL_TEXTURE_1D ? 1 : height, 1,
@@ -108,6 +112,7 @@ void Context::GetTexImage(GLenum target, GLint level, GLenum format, GLenum type
   if (!lv) return record(GL_INVALID_VALUE);
   if ((format == GL_DEPTH_COMPONENT) != (lv->format.base == GL_DEPTH_COMPONENT)) return record(GL_INVALID_OPERATION);
   if (!lv->defined() || !pixels) return;
+  flushSurface();  // what was drawn into the level
   // The level's texels are RGBA; luminance reads the red component (GL 2.1 table 6.1), where
   // packing a framebuffer's pixels would sum red, green and blue.
   std::vector<float> values = lv->texels;
