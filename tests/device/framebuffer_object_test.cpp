@@ -3,6 +3,8 @@
 // texture that is then sampled, depth and stencil kept across bindings, glDrawBuffers with
 // gl_FragData, glBlitFramebuffer scaled, mirrored, filtered and scissored, glCopyTexImage from a
 // window and read through a framebuffer object. Expected pixels are derived by hand from the specs.
+#include <vgpu/memory.h>
+
 #include "device_test_util.h"
 
 namespace vgpu::testing {
@@ -477,6 +479,32 @@ TEST(FramebufferObject, BlitCopiesDepthAndStencil) {
   c->BindFramebuffer(GL_READ_FRAMEBUFFER, 0);
   c->BlitFramebuffer(0, 0, 4, 4, 0, 0, 4, 4, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
   EXPECT_EQ(c->GetError(), GLenum(GL_INVALID_OPERATION));
+}
+
+// Renderbuffers are held against vgpu's memory limit (16 bytes a pixel, as texels): past it
+// GL_OUT_OF_MEMORY with a message and the old storage kept; deleting gives the bytes back.
+TEST(FramebufferObject, RenderbuffersAreHeldAgainstTheMemoryLimit) {
+  const uint64_t saved = memoryLimit();
+  setMemoryLimit(uint64_t(64) << 20);
+  {
+    auto c = makeContext(4, 4);
+    GLuint r = renderbuffer(*c, GL_RGBA8, 1024, 1024);  // 16 MiB
+    EXPECT_EQ(c->GetError(), 0u);
+    c->RenderbufferStorageMultisample(GL_RENDERBUFFER, 0, GL_RGBA8, 4096, 2048);  // 128 MiB
+    EXPECT_EQ(c->GetError(), GLenum(GL_OUT_OF_MEMORY));
+    bool said = false;
+    for (const std::string& m : c->takeDeviceMessages()) said |= m.find("4096x2048 renderbuffer") != std::string::npos;
+    EXPECT_TRUE(said);
+    GLint w = 0;
+    c->GetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_WIDTH, &w);
+    EXPECT_EQ(w, 1024);
+    for (int i = 0; i < 8; ++i) {  // 8 x 16 MiB in turn: each delete gives its bytes back
+      c->DeleteRenderbuffers(1, &r);
+      r = renderbuffer(*c, GL_RGBA8, 1024, 1024);
+      ASSERT_EQ(c->GetError(), 0u) << i;
+    }
+  }
+  setMemoryLimit(saved);
 }
 
 // The window's left half red, right half blue, depth 0.25: copied into textures and read back
