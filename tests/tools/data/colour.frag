@@ -1,0 +1,2 @@
+uniform vec4 color;
+void main() { gl_FragColor = color; }
