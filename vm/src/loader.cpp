@@ -436,6 +436,7 @@ void Loader::moduleLevel() {
       case spv::OpVariable:
         if (fdepth == 0) {
           Storage st;
+          if (in.n < 4) { lw.error("a variable without a storage class"); break; }
           if (!storageOf(w[3], st)) { lw.unsupportedOp("storage class " + std::to_string(w[3])); break; }
           newVariable(w[2], w[1], st, -1);
         }
@@ -527,6 +528,10 @@ void Loader::assignRegisters() {
     if (ty.kind == TypeInfo::Kind::Pointer) {
       if (in.op == spv::OpVariable) {
         Storage st;
+        if (in.n < 4 || (in.n >= 5 && w[4] >= m.bound)) {
+          L->error("a variable without a storage class, or with an initializer past the module's bound");
+          continue;
+        }
         if (!storageOf(w[3], st) || st != Storage::Function) {
           L->error("a function-scope variable must have Function storage");
           continue;
