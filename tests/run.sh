@@ -2,7 +2,7 @@
 # The whole test suite: set-up, build (normal and sanitized, warnings as errors), a Release build
 # of the vgpu executable as a user makes it (no -Werror) with a smoke test, unit tests, the unit tests again
 # under AddressSanitizer/UndefinedBehaviorSanitizer, every libFuzzer target over its committed
-# inputs (seeds and every input a fuzzer found) and then for 60 s on its corpus, the VS Code extension's debug adapter tests and its package, then the piglit
+# inputs (seeds and every input a fuzzer found), the VS Code extension's debug adapter tests and its package, then the piglit
 # conformance corpus against the committed expectations; tests/long.sh adds the piglit corpus
 # under the sanitizers and live fuzzing. A missing dependency (piglit, Mesa's device, Node.js, the corpus list in
 # ../shared) is an error here, not a skipped test.
@@ -36,10 +36,9 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:ha
   ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE "slow|mesa" -E "/mesa( |$)"
 echo "== the libFuzzer targets over their committed inputs (tests/fuzz/run.sh --replay)"
 tests/fuzz/run.sh --replay
-# fuzz_spirv_raw (the loader on SPIR-V no validator has seen, which vgpu itself never loads) is
-# replayed above and fuzzed in tests/long.sh: a minute of it still finds new faults.
-echo "== fuzzing (tests/fuzz/run.sh, 60 s a target)"
-tests/fuzz/run.sh --seconds 60 --targets "fuzz_frontend fuzz_spirv_validated fuzz_shader_test fuzz_trace fuzz_gl"
+# Live fuzzing is in tests/long.sh, not here: a minute of it still finds a new fault now and then,
+# and CI's verdict must not depend on what a random minute finds. What it finds, once fixed, is
+# committed as an input (tests/bad_input/, tests/fuzz/regressions/) and replayed above.
 echo "== VS Code extension: vgpu dap under @vscode/debugadapter-testsupport, and the .vsix"
 (cd editors/vscode && npm ci --no-audit --no-fund --loglevel=error && VGPU="$PWD/../../build/vgpu" npm test &&
   npm run package --silent)

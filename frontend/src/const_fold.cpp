@@ -946,7 +946,7 @@ class Folder {
     rewriteUnaryPlus();
     checkBuiltinWrites();
     size_t i = 0;
-    while (t_[i].kind != Tok::End) i = statement(i);
+    while (i < t_.size() && t_[i].kind != Tok::End) i = statement(i);  // a statement may run past the end
     return apply();
   }
 
