@@ -532,6 +532,8 @@ class Context final : public GLApi {
   void CopyTexSubImage(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLint x, GLint y,
                        GLsizei width, GLsizei height);
   void GetTexImage(GLenum target, GLint level, GLenum format, GLenum type, void* pixels);
+  // The framebuffer rectangle a glCopyTex* copies: RGBA floats, or one depth value a pixel.
+  std::vector<float> copySource(GLint x, GLint y, GLsizei w, GLsizei h, bool depth);
 
   // Two-sided stencil (GL 2.0): the separate state of front- and back-facing polygons.
   void StencilFuncSeparate(GLenum face, GLenum func, GLint ref, GLuint mask);

@@ -267,4 +267,13 @@ void transferDepth(const PixelTransferState& t, float* depth, size_t pixels, siz
   for (size_t i = 0; i < pixels; ++i) depth[i * stride] = std::clamp(depth[i * stride] * t.depthScale + t.depthBias, 0.0f, 1.0f);
 }
 
+builtins::PixelUnpack unpackOf(const PixelStoreState& store) {
+  builtins::PixelUnpack u;
+  u.alignment = store.alignment;
+  u.rowLength = store.rowLength;
+  u.imageHeight = store.imageHeight;
+  u.swapBytes = store.swapBytes;
+  return u;
+}
+
 }  // namespace vgpu::ctx

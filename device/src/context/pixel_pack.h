@@ -26,6 +26,8 @@ struct PixelAddress {
   size_t start = 0, rowBytes = 0, imageBytes = 0, pixelBytes = 0;
 };
 PixelAddress addressOf(const PixelStoreState& store, GLenum format, GLenum type, int width, int height);
+// The unpack parameters builtins' pixel conversion takes (the skips move the pointer: addressOf).
+builtins::PixelUnpack unpackOf(const PixelStoreState& store);
 // Bytes a w x h x d image occupies from the client pointer (with the skips), for copies.
 size_t imageSpan(const PixelStoreState& store, GLenum format, GLenum type, int width, int height, int depth);
 

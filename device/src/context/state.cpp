@@ -722,11 +722,7 @@ void Context::texImageWith(const PixelStoreState& store, GLenum target, GLint le
   bool face = false;
   builtins::Texture* t = textureFor(target, &face);
   if (!t) return record(GL_INVALID_ENUM);
-  builtins::PixelUnpack unpack;
-  unpack.alignment = store.alignment;
-  unpack.rowLength = store.rowLength;
-  unpack.imageHeight = store.imageHeight;
-  unpack.swapBytes = store.swapBytes;
+  const builtins::PixelUnpack unpack = unpackOf(store);
   // The skips move the start of the image (GL 2.1 section 3.6.4).
   if (pixels && width > 0 && height > 0 && checkFormatType(format, type) == 0)
     pixels = static_cast<const uint8_t*>(pixels) + addressOf(store, format, type, width, height).start;

@@ -10,15 +10,6 @@ namespace vgpu::ctx {
 
 namespace {
 
-builtins::PixelUnpack unpackOf(const PixelStoreState& store) {
-  builtins::PixelUnpack u;
-  u.alignment = store.alignment;
-  u.rowLength = store.rowLength;
-  u.imageHeight = store.imageHeight;
-  u.swapBytes = store.swapBytes;
-  return u;
-}
-
 bool isDepthFormat(GLenum internalFormat) {
   switch (internalFormat) {
     case GL_DEPTH_COMPONENT: case GL_DEPTH_COMPONENT16: case GL_DEPTH_COMPONENT24: case GL_DEPTH_COMPONENT32:
@@ -60,17 +51,22 @@ void Context::TexSubImage(GLenum target, GLint level, GLint xoffset, GLint yoffs
                      unpackOf(unpack_)));
 }
 
+std::vector<float> Context::copySource(GLint x, GLint y, GLsizei w, GLsizei h, bool depth) {
+  std::vector<float> values = readValues(x, y, w, h, depth ? GL_DEPTH_COMPONENT : GL_RGBA);
+  if (depth) {
+    for (size_t i = 0; i < values.size() / 4; ++i) values[i] = values[i * 4];  // one depth value a pixel
+    values.resize(values.size() / 4);
+  }
+  return values;
+}
+
 void Context::CopyTexImage(GLenum target, GLint level, GLenum internalFormat, GLint x, GLint y, GLsizei width,
                            GLsizei height, GLint border) {
   VGPU_COMPILED(CopyTexImage(target, level, internalFormat, x, y, width, height, border));
   if (width < 0 || height < 0) return record(GL_INVALID_VALUE);
   const bool depth = isDepthFormat(internalFormat);
   if (GLenum e = checkReadFramebuffer(!depth)) return record(e);
-  std::vector<float> values = readValues(x, y, width, height, depth ? GL_DEPTH_COMPONENT : GL_RGBA);
-  if (depth) {
-    for (size_t i = 0; i < values.size() / 4; ++i) values[i] = values[i * 4];  // one depth value a pixel
-    values.resize(values.size() / 4);
-  }
+  const std::vector<float> values = copySource(x, y, width, height, depth);
   PixelStoreState tight;
   tight.alignment = 1;
   texImageWith(tight, target, level, GLint(internalFormat), width, target == GL_TEXTURE_1D ? 1 : height, 1, border,
@@ -89,11 +85,7 @@ void Context::CopyTexSubImage(GLenum target, GLint level, GLint xoffset, GLint y
   if (!lv->defined()) return record(GL_INVALID_OPERATION);
   const bool depth = lv->format.base == GL_DEPTH_COMPONENT;
   if (GLenum e = checkReadFramebuffer(!depth)) return record(e);
-  std::vector<float> values = readValues(x, y, width, height, depth ? GL_DEPTH_COMPONENT : GL_RGBA);
-  if (depth) {
-    for (size_t i = 0; i < values.size() / 4; ++i) values[i] = values[i * 4];
-    values.resize(values.size() / 4);
-  }
+  const std::vector<float> values = copySource(x, y, width, height, depth);
   releaseSurface();  // the texture may be attached to the framebuffer drawn to
   builtins::PixelUnpack tight;
   tight.alignment = 1;
