@@ -6,6 +6,7 @@ add_library(vgpu_debugger STATIC
   src/console.cpp
   src/dap.cpp
   src/debug_command.cpp
+  src/draw_state.cpp
   src/expression.cpp
   src/line_editor.cpp
   src/navigate.cpp

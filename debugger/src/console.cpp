@@ -1,6 +1,8 @@
 // gdb's commands and short forms over the recorded invocation.
 #include "console.h"
 
+#include "draw_state.h"
+
 #include <cctype>
 #include <map>
 #include <sstream>
@@ -62,9 +64,10 @@ const std::vector<Command>& Console::commands() {
       {"print", {"p", "inspect", "output"}, "EXPR", "a GLSL expression over the names in scope", false, &Console::cmdPrint},
       {"quad", {}, "EXPR", "EXPR in the four lanes of the quad (helpers marked)", false, &Console::cmdQuad},
       {"set", {}, "var NAME = EXPR | precision N", "change a value and recompute the invocation | digits printed", false, &Console::cmdSet},
-      {"info", {"i"}, "locals | args | uniforms | varyings | inputs | outputs | globals | frame | breakpoints | display | program", "what is in scope, the frame, breakpoints", false, &Console::cmdInfo},
+      {"info", {"i"}, "locals | args | uniforms | varyings | inputs | outputs | globals | frame | breakpoints | display | program | draw", "what is in scope, the frame, breakpoints", false, &Console::cmdInfo},
       {"backtrace", {"bt", "where"}, "", "the call stack", false, &Console::cmdBacktrace},
       {"list", {"l"}, "[LINE | FUNCTION]", "source lines", false, &Console::cmdList},
+      {"history", {}, "", "the draws of the frame that covered the pixel, and what became of each fragment", false, &Console::cmdHistory},
       {"help", {"h"}, "[COMMAND]", "this list, or one command", false, &Console::cmdHelp},
       {"quit", {"q", "exit"}, "", "end the session", false, &Console::cmdQuit},
   };
@@ -501,11 +504,30 @@ void Console::infoBreakpoints() {
   for (const Watch& w : s_.watches()) text(std::to_string(w.id) + "\twatchpoint\t" + w.expr);
 }
 
+void Console::cmdHistory(const std::string&) {
+  if (historyLines_.empty())
+    return error("error: no pixel history: it is kept for a trace's pixel (vgpu debug FILE.trace --frame F --pixel X,Y)");
+  if (json_) return emit(historyJson_);
+  for (const std::string& l : historyLines_) text(l);
+}
+
+void Console::infoDraw() {
+  if (s_.draw() == 0) return error("error: no draw was debugged yet (try 'run')");
+  const DebugDrawState& d = s_.outcome().state;
+  if (json_) {
+    Json j = Json::object().set("event", "info").set("what", "draw").set("draw", s_.draw()).set("summary", s_.summary());
+    if (!s_.origin().empty()) j.set("origin", s_.origin());
+    return emit(j.set("state", drawStateJson(d)));
+  }
+  text(s_.origin().empty() ? s_.summary() : s_.origin() + ": " + s_.summary());
+  for (const StateField& f : drawStateFields(d)) text("  " + f.name + ": " + f.value);
+}
+
 void Console::cmdInfo(const std::string& what) {
   if (what.empty()) return error("error: info needs a subject (locals, args, uniforms, varyings, frame, breakpoints ...)");
   if (what == "breakpoints" || what == "break" || what == "b" || what == "watchpoints") return infoBreakpoints();
-  if (what == "program" || what == "draw")
-    return text(s_.origin().empty() ? s_.summary() : s_.origin() + ": " + s_.summary());
+  if (what == "program") return text(s_.origin().empty() ? s_.summary() : s_.origin() + ": " + s_.summary());
+  if (what == "draw") return infoDraw();
   if (what == "frame" || what == "f") return infoFrame();
   if (what == "display") {
     if (displays_.empty()) return text("There are no auto-display expressions now.");

@@ -27,6 +27,11 @@ class Console {
   Console(Session& session, std::ostream& out, bool json);
 
   void banner();
+  // A session on a trace's pixel: the pixel's history, which the `history` command shows.
+  void setHistory(std::vector<std::string> lines, Json json) {
+    historyLines_ = std::move(lines);
+    historyJson_ = std::move(json);
+  }
   // Runs one command line; false when the user asked to quit.
   bool execute(const std::string& line);
   // --trace: every executed source line with the variables it changed.
@@ -77,9 +82,11 @@ class Console {
   void cmdBacktrace(const std::string& arg);
   void cmdList(const std::string& arg);
   void cmdQuit(const std::string& arg);
+  void cmdHistory(const std::string& arg);
 
   void infoFrame();
   void infoBreakpoints();
+  void infoDraw();
   void selectFrame(int frame);
 
   Session& s_;
@@ -94,6 +101,8 @@ class Console {
     std::string expr;
   };
   std::vector<Display> displays_;
+  std::vector<std::string> historyLines_;  // empty: not a session on a trace's pixel
+  Json historyJson_;
   int nextDisplay_ = 1;
 };
 

@@ -7,6 +7,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "draw_state.h"
 #include "console.h"
 #include "session.h"
 #include "trace_source.h"
@@ -156,6 +157,7 @@ class Server {
     int scope = -1;  // >= 0: a Session::Scope (or kBuiltins)
   };
   static constexpr int kBuiltins = 100;
+  static constexpr int kGLState = 101;  // the draw's GL state (info draw)
   std::vector<Ref> refs_;
   std::vector<std::string> generated_;  // sourceReference - 1 -> the name of a generated source
 };
@@ -266,6 +268,11 @@ bool Server::openSession(std::string* error) {
       for (const std::string& line : historyLines(selection)) output(line);
     if (!selected) return false;
     session_ = Session::open(traceSource(program_, frame, selection.draw().call), target, selection.draw().draw, error);
+    if (session_ && startSession()) {
+      console_->setHistory(historyLines(selection), historyJson(selection));
+      return true;
+    }
+    return false;
   } else {
     int draw = a["draw"].isNumber() ? int(a["draw"].asNumber()) : 0;
     session_ = Session::open(program_, target, draw, error);
@@ -537,6 +544,7 @@ void Server::scopes(const Json& req) {
   add(session_->fragment() ? "Varyings" : "Attributes", int(Session::Scope::Inputs), nullptr);
   add("Outputs", int(Session::Scope::Outputs), nullptr);
   add("Built-ins", kBuiltins, nullptr);
+  if (session_->draw()) add("GL state", kGLState, nullptr);
   respond(req, Json::object().set("scopes", list));
 }
 
@@ -569,7 +577,12 @@ void Server::variables(const Json& req) {
         if (gl == builtins) list.push(variable(v->name, v->name, ref.lane, ref.step));
       }
     };
-    if (ref.scope == kBuiltins) {
+    if (ref.scope == kGLState) {
+      for (const StateField& f : drawStateFields(session_->outcome().state))
+        list.push(Json::object().set("name", f.name).set("value", f.value).set("type", "GL state")
+                      .set("variablesReference", 0).set("presentationHint", Json::object().set("attributes",
+                      Json::array().push("readOnly"))));
+    } else if (ref.scope == kBuiltins) {
       pick(Session::Scope::Inputs, true);
       pick(Session::Scope::Outputs, true);
       pick(Session::Scope::Uniforms, true);

@@ -47,7 +47,8 @@ void printError(const DebugOptions& options, const std::string& error, std::ostr
 }
 
 int runSession(std::unique_ptr<debugger::Session> session, const std::string& error, const DebugOptions& options,
-               std::istream& in, std::ostream& out, bool interactive) {
+               std::istream& in, std::ostream& out, bool interactive,
+               const debugger::TraceSelection* history = nullptr) {
   if (!session) {
     printError(options, error, out);
     return 1;
@@ -60,6 +61,7 @@ int runSession(std::unique_ptr<debugger::Session> session, const std::string& er
     }
   }
   debugger::Console console(*session, out, options.json);
+  if (history) console.setHistory(debugger::historyLines(*history), debugger::historyJson(*history));
   console.banner();
   if (options.trace) {
     console.trace();
@@ -68,7 +70,7 @@ int runSession(std::unique_ptr<debugger::Session> session, const std::string& er
   debugger::LineEditor editor;
   if (interactive) {
     std::vector<std::string> commands, words = {"locals", "args", "uniforms", "varyings", "inputs", "outputs",
-                                                "globals", "frame", "breakpoints", "display", "program", "var",
+                                                "globals", "frame", "breakpoints", "display", "program", "draw", "var",
                                                 "precision"};
     for (const auto& c : debugger::Console::commands()) {
       commands.push_back(c.name);
@@ -134,7 +136,7 @@ int debugTrace(const DebugOptions& options, std::istream& in, std::ostream& out,
   const replay::PixelEvent& e = selection.draw();
   auto session = debugger::Session::open(debugger::traceSource(options.path, options.frame, e.call), options.target,
                                          e.draw, &error);
-  return runSession(std::move(session), error, options, in, out, interactive);
+  return runSession(std::move(session), error, options, in, out, interactive, &selection);
 }
 
 }  // namespace vgpu

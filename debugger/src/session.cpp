@@ -454,7 +454,8 @@ std::string Session::summary() const {
   if (fragment()) {
     o << "draw " << outcome_.draw << ", fragment shader at pixel (" << target_.x << ", " << target_.y << "), lane "
       << lane_ << " of its quad: ";
-    if (outcome_.discarded) o << "discarded";
+    if (outcome_.scissored) o << "outside the scissor rectangle (shader output " << rgba(outcome_.fragmentColor) << ", nothing written)";
+    else if (outcome_.discarded) o << "discarded";
     else if (outcome_.alphaFailed) o << "failed the alpha test (alpha " << outcome_.fragmentColor[3] << ")";
     else if (outcome_.stencilFailed) o << "failed the stencil test";
     else if (outcome_.depthFailed) o << "failed the depth test (depth " << outcome_.fragmentDepth << ")";

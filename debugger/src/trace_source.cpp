@@ -22,6 +22,7 @@ bool unchanged(const replay::PixelEvent& e) {
 
 // What became of the draw's fragment at the pixel.
 const char* fate(const replay::PixelEvent& e) {
+  if (e.scissored) return "scissored";
   if (e.discarded) return "discarded";
   if (e.alphaFailed) return "alpha-failed";
   if (e.stencilFailed) return "stencil-failed";
@@ -73,7 +74,8 @@ std::vector<std::string> historyLines(const TraceSelection& s) {
     std::string l = "  call " + std::to_string(e.call) + " " + e.function + " (draw " + std::to_string(e.draw) + ", " +
                     (e.fixedFunctionVertex ? "fixed-function" : "GLSL") + " vertex, " +
                     (e.fixedFunctionFragment ? "fixed-function" : "GLSL") + " fragment): ";
-    if (e.discarded) l += "discarded by the fragment shader";
+    if (e.scissored) l += "outside the scissor rectangle (fragment " + colour(e.fragment) + ", nothing written)";
+    else if (e.discarded) l += "discarded by the fragment shader";
     else if (e.alphaFailed) l += "alpha test failed (fragment alpha " + std::to_string(e.fragment[3]) + ")";
     else if (e.stencilFailed) l += "stencil test failed";
     else if (e.depthFailed) l += "depth test failed (fragment depth " + std::to_string(e.depth) + ")";

@@ -27,6 +27,7 @@ class HistoryObserver : public DebugObserver {
     e.draw = o.draw;
     e.fixedFunctionVertex = ffVertex_;
     e.fixedFunctionFragment = ffFragment_;
+    e.scissored = o.scissored;
     e.discarded = o.discarded;
     e.alphaFailed = o.alphaFailed;
     e.stencilFailed = o.stencilFailed;

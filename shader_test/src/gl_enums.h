@@ -4,13 +4,12 @@
 #include <string>
 #include <string_view>
 
-#include "vgpu/device.h"
+#include "vgpu/shader_test.h"
 
 namespace vgpu::shader_test {
 
 // Looks a GL_* name up; false when the name is not a GL enum.
 bool glEnumFromName(std::string_view name, GLenum* value);
-// A name for the value (the alphabetically first of equal ones), or its hex spelling.
-std::string glEnumName(GLenum value);
+// glEnumName (vgpu/shader_test.h) names values.
 
 }  // namespace vgpu::shader_test

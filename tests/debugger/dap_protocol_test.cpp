@@ -5,6 +5,8 @@
 // of the quad other than the debugged one.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -402,6 +404,47 @@ TEST(DapProtocol, ALaunchOnATraceDebugsTheDrawThePixelSelects) {
   EXPECT_NEAR(std::stod(d.body(normal)["result"].asString()), std::cos(20 * pi / 180) * std::cos(30 * pi / 180), 1e-5);
   EXPECT_EQ(d.stopReason(back), "step");
   EXPECT_EQ(top(d.body(st2)), "main:34");
+}
+
+// The draw's GL state is a scope of its own, and the pixel's history a repl command.
+TEST(DapProtocol, ATraceDrawHasItsGLStateAndHistory) {
+  const std::string launch = "{\"trace\":\"" + kGears + "\",\"frame\":0,\"pixel\":[60,100],\"stopOnEntry\":true}";
+  Dap d;
+  d.request("initialize", R"({"adapterID":"vgpu"})");
+  d.request("launch", launch);
+  d.request("configurationDone");
+  int scopes = d.request("scopes", R"({"frameId":1})");
+  int history = d.request("evaluate", R"({"expression":"history","context":"repl","frameId":1})");
+  d.serve();
+  int ref = 0;
+  for (const Json& s : d.body(scopes)["scopes"].items())
+    if (s["name"].asString() == "GL state") ref = int(s["variablesReference"].asNumber());
+  ASSERT_GT(ref, 0) << d.body(scopes).dump();
+  ASSERT_TRUE(d.response(history)["success"].asBool()) << d.response(history).dump();
+  EXPECT_NE(d.body(history)["result"].asString().find("history of pixel (60, 100) in frame 0: 1 draw covers it"),
+            std::string::npos)
+      << d.body(history).dump();
+
+  // References live until the next stop: a second session expands the scope.
+  Dap e;
+  e.request("initialize", R"({"adapterID":"vgpu"})");
+  e.request("launch", launch);
+  e.request("configurationDone");
+  e.request("scopes", R"({"frameId":1})");
+  int vars = e.request("variables", "{\"variablesReference\":" + std::to_string(ref) + "}");
+  e.serve();
+  std::map<std::string, std::string> state;
+  for (const Json& v : e.body(vars)["variables"].items()) {
+    EXPECT_EQ(v["type"].asString(), "GL state");
+    EXPECT_EQ(v["variablesReference"].asNumber(), 0);
+    state[v["name"].asString()] = v["value"].asString();
+  }
+  // glxgears: glEnable(GL_DEPTH_TEST) (call 13) with the default GL_LESS; glShadeModel(GL_FLAT)
+  // in its display lists; the window is 300x300.
+  EXPECT_EQ(state["depth test"], "on, GL_LESS, writes depth") << e.body(vars).dump();
+  EXPECT_EQ(state["shade model"], "GL_FLAT");
+  EXPECT_EQ(state["framebuffer"], "0 (window system), 300x300");
+  EXPECT_EQ(state["program"], "0 (fixed function)");
 }
 
 // Without a pixel, "call" and "vertex": the call's last draw that has the vertex (glxgears'

@@ -338,6 +338,113 @@ TEST(TraceDebug, AGlslProgramIsListedAsTheTraceGaveIt) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(TraceDebug, HistoryHasTheScissoredDrawAndInfoDrawTheState) {
+  const std::string dir = ::testing::TempDir() + "/trace_debug_scissor";
+  std::filesystem::create_directories(dir);
+  std::string path = testing::writeTrace(dir, [&](trace::Writer& w) {
+    auto* en = w.function("glEnable", {"cap"});
+    auto* dis = w.function("glDisable", {"cap"});
+    auto* color = w.function("glColor4f", {"red", "green", "blue", "alpha"});
+    testing::clearTo(w, 0, 0, 0);                                                 // calls 3, 4
+    w.write(w.function("glScissor", {"x", "y", "width", "height"}),              // call 5
+            {trace::Value::sint(0), trace::Value::sint(0), trace::Value::sint(4), trace::Value::sint(8)});
+    w.write(en, {trace::Value::uint(0x0C11)});                                   // 6: GL_SCISSOR_TEST
+    w.write(color, {trace::Value::real(0.f), trace::Value::real(1.f), trace::Value::real(0.f), trace::Value::real(1.f)});
+    testing::quad(w);                                                             // 8-13: glEnd is 13
+    w.write(dis, {trace::Value::uint(0x0C11)});                                  // 14
+    w.write(w.function("glBlendFunc", {"sfactor", "dfactor"}),                   // 15
+            {trace::Value::uint(0x0302), trace::Value::uint(0x0303)});          // SRC_ALPHA, ONE_MINUS_SRC_ALPHA
+    w.write(en, {trace::Value::uint(0x0BE2)});                                   // 16: GL_BLEND
+    w.write(color, {trace::Value::real(1.f), trace::Value::real(0.f), trace::Value::real(0.f), trace::Value::real(0.5f)});
+    testing::quad(w);                                                             // 18-23: glEnd is 23
+  });
+  DebugOptions o;
+  o.path = path;
+  o.frame = 0;
+  o.pixelX = o.target.x = 6;  // right of the scissor rectangle
+  o.pixelY = o.target.y = 2;
+  std::istringstream in("info draw\nhistory\n");
+  std::ostringstream out, log;
+  ASSERT_EQ(debugTrace(o, in, out, log, false), 0) << out.str() << log.str();
+  const std::string r = out.str();
+  EXPECT_NE(r.find("history of pixel (6, 2) in frame 0: 2 draws cover it\n"), std::string::npos) << r;
+  // The first quad is shaded at the pixel (its green) but the scissor test keeps it out.
+  EXPECT_NE(r.find("  call 13 glEnd (draw 1, fixed-function vertex, fixed-function fragment): outside the scissor "
+                   "rectangle (fragment (0.000, 1.000, 0.000, 1.000), nothing written)\n"),
+            std::string::npos)
+      << r;
+  // The second blends half red over opaque black with GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA:
+  // red 0.5 -> 128/255, alpha 0.5 * 0.5 + 1 * 0.5 = 0.75 -> 191/255.
+  EXPECT_NE(r.find("  call 23 glEnd (draw 2, fixed-function vertex, fixed-function fragment): written: fragment "
+                   "(1.000, 0.000, 0.000, 0.500), pixel (0.000, 0.000, 0.000, 1.000) -> (0.502, 0.000, 0.000, 0.749)\n"),
+            std::string::npos)
+      << r;
+  EXPECT_NE(r.find("debugging call 23 glEnd (draw 2)\n"), std::string::npos) << r;
+  // info draw: the call, and the state the draw ran with.
+  EXPECT_NE(r.find("(vgpu) info draw\ncall 23 glEnd in frame 0: draw 2,"), std::string::npos) << r;
+  EXPECT_NE(r.find("\n  primitive: GL_QUADS, 4 vertices\n"), std::string::npos) << r;
+  EXPECT_NE(r.find("\n  program: 0 (fixed function)\n"), std::string::npos) << r;
+  EXPECT_NE(r.find("\n  framebuffer: 0 (window system), 8x8\n"), std::string::npos) << r;
+  EXPECT_NE(r.find("\n  enabled: GL_BLEND GL_DITHER"), std::string::npos) << r;  // dithering is on by default
+  EXPECT_NE(r.find("\n  scissor test: off\n"), std::string::npos) << r;
+  EXPECT_NE(r.find("\n  blend: on, GL_SRC_ALPHA GL_ONE_MINUS_SRC_ALPHA, alpha GL_SRC_ALPHA GL_ONE_MINUS_SRC_ALPHA, "
+                   "equation GL_FUNC_ADD GL_FUNC_ADD"),
+            std::string::npos)
+      << r;
+  // `history` shows the history again.
+  size_t again = r.find("(vgpu) history\nhistory of pixel (6, 2) in frame 0: 2 draws cover it\n");
+  EXPECT_NE(again, std::string::npos) << r;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(TraceDebug, HistoryAndInfoDrawInJson) {
+  DebugOptions o = gears(0, 60, 100);
+  o.json = true;
+  std::istringstream in("info draw\nhistory\n");
+  std::ostringstream out, log;
+  ASSERT_EQ(debugTrace(o, in, out, log, false), 0) << out.str() << log.str();
+  std::vector<Json> events;
+  std::istringstream lines(out.str());
+  for (std::string l; std::getline(lines, l);) {
+    Json e;
+    std::string err;
+    ASSERT_TRUE(Json::parse(l, &e, &err)) << err << ": " << l;
+    events.push_back(e);
+  }
+  int histories = 0;
+  bool info = false;
+  for (const Json& e : events) {
+    if (e["event"].asString() == "history") ++histories;
+    if (e["event"].asString() == "info" && e["what"].asString() == "draw") {
+      info = true;
+      EXPECT_EQ(e["origin"].asString(), "call 1357 glCallList in frame 0");
+      EXPECT_EQ(e["state"]["depth test"].asString(), "on, GL_LESS, writes depth");
+      // glxgears enables these (apitrace dump: calls 10-13 and 1341).
+      const std::string enabled = e["state"]["enabled"].asString();
+      for (const char* cap : {"GL_CULL_FACE", "GL_DEPTH_TEST", "GL_LIGHTING", "GL_LIGHT0 ", "GL_NORMALIZE"})
+        EXPECT_NE(enabled.find(cap), std::string::npos) << cap << " in " << enabled;
+      EXPECT_EQ(enabled.find("GL_BLEND"), std::string::npos) << enabled;
+    }
+  }
+  EXPECT_EQ(histories, 2) << out.str();  // before the session, and the command's
+  EXPECT_TRUE(info) << out.str();
+}
+
+TEST(TraceDebug, HistoryIsForATracesPixel) {
+  // A session on a vertex of a call has no pixel, so no history.
+  DebugOptions o = gears(0, 0, 0);
+  o.tracePixel = false;
+  o.call = 1357;
+  o.target.kind = DebugTarget::Kind::Vertex;
+  std::istringstream in("history\n");
+  std::ostringstream out, log;
+  Session r;
+  r.status = debugTrace(o, in, out, log, false);
+  r.out = out.str();
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("error: no pixel history: it is kept for a trace's pixel"), std::string::npos) << r.out;
+}
+
 std::string runCommand(const std::string& cmd, int* status) {
   FILE* p = popen((cmd + " 2>&1 </dev/null").c_str(), "r");
   std::string out;

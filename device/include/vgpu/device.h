@@ -197,9 +197,58 @@ struct DebugStage {
   std::string generatedSource;                      // fixedFunction: the generated GLSL
 };
 
+// The GL state a draw ran with, as the debugger's `info draw` shows it. Enums are GL values
+// (GL_LESS, GL_SRC_ALPHA, ...); taken when the draw starts, from the state it runs with.
+struct DebugDrawState {
+  GLenum mode = 0;            // GL_TRIANGLES, ...
+  int count = 0;              // vertices (or indices) drawn
+  bool indexed = false;       // glDrawElements and its kin
+  GLuint program = 0;         // 0: no program (both stages fixed function)
+  GLuint drawFramebuffer = 0; // 0: the window-system framebuffer
+  int width = 0, height = 0;  // of the framebuffer drawn into
+  std::vector<GLenum> enabled;  // the capabilities glIsEnabled reports true (GL 2.1's list)
+  struct Texture {
+    int unit = 0;
+    GLenum target = 0;       // GL_TEXTURE_2D, ...
+    GLuint name = 0;         // 0: the default texture of the target
+    std::string sampler;     // the GLSL sampler uniform that reads the unit ("" for fixed function)
+    bool complete = false;   // false: the unit samples as (0, 0, 0, 1)
+    int width = 0, height = 0, depth = 0;  // of the base level
+    GLenum internalFormat = 0;
+    GLenum minFilter = 0, magFilter = 0, wrapS = 0, wrapT = 0, compareMode = 0;
+  };
+  std::vector<Texture> textures;  // the units the draw samples: its samplers', or the enabled targets
+  int viewport[4] = {0, 0, 0, 0};
+  int scissor[4] = {0, 0, 0, 0};
+  double depthRange[2] = {0, 1};
+  GLenum depthFunc = 0;
+  bool depthMask = true;
+  GLenum blendSrcRGB = 0, blendDstRGB = 0, blendSrcAlpha = 0, blendDstAlpha = 0;
+  GLenum blendEquationRGB = 0, blendEquationAlpha = 0;
+  float blendColor[4] = {0, 0, 0, 0};
+  GLenum alphaFunc = 0;
+  float alphaRef = 0;
+  struct Stencil {
+    GLenum func = 0;
+    int ref = 0;
+    unsigned valueMask = 0, writeMask = 0;
+    GLenum fail = 0, depthFail = 0, pass = 0;
+  } stencil[2];  // front, back
+  bool colorMask[4] = {true, true, true, true};
+  bool colorWrites = true;  // false: glDrawBuffer(GL_NONE)
+  GLenum logicOp = 0;
+  GLenum cullFace = 0, frontFace = 0;
+  GLenum polygonMode[2] = {0, 0};  // front, back
+  GLenum shadeModel = 0;
+  float lineWidth = 1, pointSize = 1;
+  float polygonOffset[2] = {0, 0};  // factor, units
+};
+
 // What one draw did at the debugged pixel (or to the debugged vertex).
 struct DebugOutcome {
   int draw = 0;              // 1-based index of the draw in the context's life
+  DebugDrawState state;      // the GL state it ran with
+  bool scissored = false;    // pixel: covered, but outside the scissor rectangle (nothing written)
   bool covered = false;      // pixel: a primitive of this draw covers it (rasterized, before any test)
   bool discarded = false;    // pixel: the fragment shader discarded it
   bool alphaFailed = false;    // pixel: the alpha test rejected it (alpha test enabled)

@@ -582,6 +582,11 @@ class Context final : public GLApi {
   raster::Framebuffer* framebuffer() { return fb_.get(); }
   // The texture bound to `target` on `unit` (null when none or incomplete target).
   const builtins::Texture* boundTexture(int unit, GLenum target) const;
+  // The name bound to `target` on `unit` (0: the default texture or no such unit).
+  GLuint textureName(int unit, GLenum target) const;
+  // The state draw `mode`/`count` runs with (`s`: its raster state; `p`: the current program).
+  DebugDrawState debugDrawState(GLenum mode, int count, bool indexed, const raster::DrawState& s,
+                                const raster::Framebuffer& target, const ProgramObject* p);
 
  private:
   friend bool runDraw(Context&, const DrawInputs&, StageInstance&, StageInstance&,

@@ -242,6 +242,7 @@ void Context::draw(GLenum mode, GLsizei count, const uint32_t* indices, uint32_t
   DebugProbe probe;
   probe.target = debugTarget_;
   probe.outcome.draw = drawCount_;
+  probe.outcome.state = debugDrawState(mode, count, indices != nullptr, state, *target, p && p->linked ? p : nullptr);
   auto stageOf = [](const StageInstance& s, bool fixed) {
     DebugStage d;
     d.shader = s.shader;
@@ -259,6 +260,14 @@ void Context::draw(GLenum mode, GLsizei count, const uint32_t* indices, uint32_t
   uint8_t stencilBefore = 0;
   if (pixel && inside) target->readDepth(px, py, 1, 1, &depthBefore);
   if (pixel && inside) target->readStencil(px, py, 1, 1, &stencilBefore);
+  // A pixel outside the scissor rectangle: the draw cannot reach it, so its fragment there is
+  // shaded afterwards on its own, with nothing written, and reported as scissored.
+  const bool scissoredPixel = pixel && inside && state.scissorEnable &&
+                              !(px >= state.scissor.x && px < state.scissor.x + state.scissor.width &&
+                                py >= state.scissor.y && py < state.scissor.y + state.scissor.height);
+  vm::DebugHook* hook = probe.hook;
+  if (scissoredPixel) probe.hook = nullptr;
+  const raster::DrawState unscissored = state;
   if (pixel && probe.hook) {
     // Only the quad around the pixel: what the pixel's derivatives need, and nothing else.
     raster::Rect quad{px & ~1, py & ~1, 2, 2};
@@ -272,8 +281,21 @@ void Context::draw(GLenum mode, GLsizei count, const uint32_t* indices, uint32_t
     state.scissor = quad;
   }
   if (!runDraw(*this, in, *vs, *fs, state, &error, &probe)) messages_.push_back(error);
-  if (pixel && inside) {
-    target->readColor(0, px, py, 1, 1, probe.outcome.after);
+  if (pixel && inside) target->readColor(0, px, py, 1, 1, probe.outcome.after);
+  if (scissoredPixel) {
+    raster::DrawState shade = unscissored;
+    shade.scissor = {px & ~1, py & ~1, 2, 2};  // the quad: what the pixel's derivatives need
+    shade.colorWrites = false;
+    shade.depthWrite = false;
+    shade.depthTest = false;
+    shade.stencilTest = false;
+    shade.alphaTest = false;
+    probe.hook = hook;
+    std::string ignored;  // the draw itself has run and reported its errors
+    runDraw(*this, in, *vs, *fs, shade, &ignored, &probe);
+    probe.outcome.scissored = probe.outcome.covered;
+  }
+  if (pixel && inside && !probe.outcome.scissored) {
     DebugOutcome& o = probe.outcome;
     // The per-fragment tests in GL's order (section 4.1), worked out again from the state the
     // draw ran with and the pixel's values before it: alpha, stencil, depth.

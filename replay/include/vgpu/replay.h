@@ -84,6 +84,7 @@ struct PixelEvent {
   std::string function;   // glDrawArrays, glEnd, glCallList, ...
   int draw = 0;           // 1-based draw in its context's life
   bool fixedFunctionVertex = false, fixedFunctionFragment = false;
+  bool scissored = false;  // covered, but outside the scissor rectangle
   bool discarded = false, alphaFailed = false, stencilFailed = false, depthFailed = false;
   float fragment[4] = {0, 0, 0, 0};  // the fragment shader's colour, before blending
   float before[4] = {0, 0, 0, 0}, after[4] = {0, 0, 0, 0};  // the pixel around the draw

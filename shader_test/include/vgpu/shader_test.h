@@ -16,6 +16,10 @@
 
 namespace vgpu::shader_test {
 
+// A name for a GL enum value, as the shader_test format spells it (the alphabetically first of
+// equal names: GL_LINES, not GL_ONE, for 1), or its hex spelling "0x8D40" when it has none.
+std::string glEnumName(GLenum value);
+
 // ----- The file: sections as shader_runner splits them -----
 
 struct Line {
