@@ -8,7 +8,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include <atomic>
+
 #include "gl_enums.h"
+#include "sample_vector.h"
 #include "texture_internal.h"
 #include "vgpu/builtins.h"
 
@@ -347,6 +350,68 @@ struct Sampler {
   }
 };
 
+namespace {
+
+std::atomic<int> vectorSamplingState{-1};  // -1: not decided yet
+
+}  // namespace
+
+bool vectorSampling() {
+  int v = vectorSamplingState.load(std::memory_order_relaxed);
+  if (v < 0) {
+    v = detail::avx2Available() ? 1 : 0;
+    vectorSamplingState.store(v, std::memory_order_relaxed);
+  }
+  return v == 1;
+}
+
+void setVectorSampling(bool enabled) {
+  vectorSamplingState.store(enabled && detail::avx2Available() ? 1 : 0, std::memory_order_relaxed);
+}
+
+// Whether a call is the vector path's case (sample_vector.h), and its constants.
+bool Texture::vectorCase(const Sampler& sm, const SampleInput& in, const SampleOutput& out,
+                         detail::VectorSampler* vs, detail::VectorLanes* vl) const {
+  const SamplerState& s = sampler_;
+  const bool mipNearest = s.minFilter == GL_LINEAR_MIPMAP_NEAREST;
+  if (target_ != GL_TEXTURE_2D || !sm.path8 || sm.depth || s.magFilter != GL_LINEAR ||
+      (s.minFilter != GL_LINEAR && !mipNearest) || in.proj || !in.coord[0] || !in.coord[1])
+    return false;
+  if (mipNearest && !in.lod && in.dPdx[0] && (!in.dPdx[1] || !in.dPdy[0] || !in.dPdy[1])) return false;
+  if (mipNearest && !in.lod && !in.dPdx[0] && in.quads) return false;
+  vs->base = sm.base;
+  vs->last = sm.q;
+  if (vs->base < 0 || vs->last >= kMaxTextureLevels || vs->base > vs->last) return false;
+  for (int l = vs->base; l <= vs->last; ++l) {
+    const TextureLevel& lv = faces_[0][l];
+    if (lv.texels.size() < size_t(lv.width) * size_t(lv.height) * 4 || size_t(lv.width) * lv.height > (1u << 28))
+      return false;
+    vs->levels[l] = {lv.texels.data(), lv.width, lv.height};
+  }
+  vs->mipNearest = mipNearest;
+  vs->repeatS = s.wrapS == GL_REPEAT;
+  vs->repeatT = s.wrapT == GL_REPEAT;
+  vs->sizeS = float(faces_[0][vs->base].width);
+  vs->sizeT = float(faces_[0][vs->base].height);
+  vs->lodBias = s.lodBias;
+  vs->minLod = s.minLod;
+  vs->maxLod = s.maxLod;
+  vl->s = in.coord[0];
+  vl->t = in.coord[1];
+  vl->lod = in.lod;
+  vl->bias = in.bias;
+  if (in.dPdx[0]) {
+    vl->dsdx = in.dPdx[0];
+    vl->dtdx = in.dPdx[1];
+    vl->dsdy = in.dPdy[0];
+    vl->dtdy = in.dPdy[1];
+  }
+  vl->unitLodBias = in.unitLodBias;
+  vl->active = in.active;
+  for (int c = 0; c < 4; ++c) vl->out[c] = out.rgba[c];
+  return true;
+}
+
 void Texture::sample(const SampleInput& in, const SampleOutput& out) const {
   auto write = [&](int i, const float v[4]) {
     for (int c = 0; c < 4; ++c)
@@ -376,8 +441,8 @@ void Texture::sample(const SampleInput& in, const SampleOutput& out) const {
     return cubeFace(coordOf(i, 0), coordOf(i, 1), coordOf(i, 2), &st[0], &st[1]);
   };
 
-  for (int i = 0; i < in.count; ++i) {
-    if (in.active && !in.active[i]) continue;
+  auto lane = [&](int i) {
+    if (in.active && !in.active[i]) return;
     float st[3];
     int face = faceCoords(i, st);
     float lambdaBase = 0;
@@ -435,7 +500,17 @@ void Texture::sample(const SampleInput& in, const SampleOutput& out) const {
     float rgba[4];
     sm.sampleOne(face, st, lambda, dref, rgba);
     write(i, rgba);
+  };
+
+  int i = 0;
+  detail::VectorSampler vs;
+  detail::VectorLanes vl;
+  if (vectorSampling() && vectorCase(sm, in, out, &vs, &vl)) {
+    for (; i + 8 <= in.count; i += 8)
+      if (!detail::sample8Avx2(vs, vl, i))
+        for (int k = i; k < i + 8; ++k) lane(k);
   }
+  for (; i < in.count; ++i) lane(i);
 }
 
 void Texture::fetch(const FetchInput& in, const SampleOutput& out) const {

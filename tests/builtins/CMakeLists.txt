@@ -4,6 +4,7 @@ add_executable(vgpu_builtins_tests
   texture_format_test.cpp
   texture_sample_test.cpp
   texture_targets_test.cpp
+  texture_vector_test.cpp
   ff_generator_test.cpp
   lighting_reference_test.cpp
 )

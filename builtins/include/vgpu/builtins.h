@@ -420,6 +420,18 @@ struct FetchInput {
   const uint8_t* active = nullptr;
 };
 
+// Texture::sample runs eight lanes at a time with AVX2 where the CPU has it (unless the
+// environment sets VGPU_ISA=baseline) for 2D 8-bit textures filtered LINEAR in a level;
+// it computes the same bits as the per-lane reference. Tests turn it off to compare.
+bool vectorSampling();
+void setVectorSampling(bool enabled);  // on only where the CPU has AVX2
+
+struct Sampler;
+namespace detail {
+struct VectorSampler;
+struct VectorLanes;
+}  // namespace detail
+
 class Texture {
  public:
   explicit Texture(GLenum target);  // GL_TEXTURE_1D, _2D, _3D, GL_TEXTURE_CUBE_MAP
@@ -463,6 +475,8 @@ class Texture {
 
  private:
   friend struct Sampler;
+  bool vectorCase(const Sampler& sm, const SampleInput& in, const SampleOutput& out, detail::VectorSampler* vs,
+                  detail::VectorLanes* vl) const;
   int maxLevels() const;
   int lastLevel() const;  // q of the spec: the last level the mipmap chain uses
   void regenerateIfAuto(int face, int level);

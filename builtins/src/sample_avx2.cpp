@@ -1,0 +1,164 @@
+// Texture::sample's vector path: sample.cpp's reference operations, in the same order
+// and with the same roundings, on eight lanes at once (AVX2, no FMA). Each comment
+// names the reference function an expression mirrors.
+#include <immintrin.h>
+
+#include <cstdlib>
+#include <cstring>
+
+#include "sample_vector.h"
+
+#define VGPU_AVX2 __attribute__((target("avx2")))
+
+namespace vgpu::builtins::detail {
+
+namespace {
+
+// std::max(a, b) and std::min(a, b) lane by lane, NaNs included: (a < b) ? b : a and
+// (b < a) ? b : a.
+VGPU_AVX2 inline __m256 maxOf(__m256 a, __m256 b) { return _mm256_blendv_ps(a, b, _mm256_cmp_ps(a, b, _CMP_LT_OQ)); }
+VGPU_AVX2 inline __m256 minOf(__m256 a, __m256 b) { return _mm256_blendv_ps(a, b, _mm256_cmp_ps(b, a, _CMP_LT_OQ)); }
+
+VGPU_AVX2 inline __m256i finiteMask(__m256 v) {
+  const __m256i e = _mm256_set1_epi32(0x7f800000);
+  return _mm256_xor_si256(_mm256_cmpeq_epi32(_mm256_and_si256(_mm256_castps_si256(v), e), e), _mm256_set1_epi32(-1));
+}
+
+// wrapLinear8: texel pair and 1/256 weight along one axis. The REPEAT reduction leaves
+// s in [0, 1], so i is in [-1, n-1] and positiveMod is one compare each.
+VGPU_AVX2 inline void wrap8(__m256 s, int n, bool repeat, __m256i* i0, __m256i* i1, __m256i* w) {
+  s = _mm256_and_ps(s, _mm256_castsi256_ps(finiteMask(s)));  // non-finite -> +0
+  if (repeat) s = _mm256_sub_ps(s, _mm256_floor_ps(s));
+  __m256 scaled = _mm256_mul_ps(_mm256_mul_ps(s, _mm256_set1_ps(float(n))), _mm256_set1_ps(256.0f));
+  scaled = minOf(maxOf(scaled, _mm256_set1_ps(-1073741824.0f)), _mm256_set1_ps(1073741824.0f));
+  // nearbyint: the conversion rounds in the current mode, as nearbyint does.
+  const __m256i fixed = _mm256_sub_epi32(_mm256_cvtps_epi32(scaled), _mm256_set1_epi32(128));
+  *w = _mm256_and_si256(fixed, _mm256_set1_epi32(255));
+  const __m256i i = _mm256_srai_epi32(fixed, 8);
+  const __m256i ip = _mm256_add_epi32(i, _mm256_set1_epi32(1));
+  const __m256i N = _mm256_set1_epi32(n);
+  if (repeat) {
+    *i0 = _mm256_add_epi32(i, _mm256_and_si256(_mm256_cmpgt_epi32(_mm256_setzero_si256(), i), N));
+    *i1 = _mm256_sub_epi32(ip, _mm256_and_si256(_mm256_cmpeq_epi32(ip, N), N));
+  } else {
+    const __m256i hi = _mm256_set1_epi32(n - 1);
+    *i0 = _mm256_min_epi32(_mm256_max_epi32(i, _mm256_setzero_si256()), hi);
+    *i1 = _mm256_min_epi32(_mm256_max_epi32(ip, _mm256_setzero_si256()), hi);
+  }
+}
+
+// lerp8: a + (((b - a) * w + 128) >> 8).
+VGPU_AVX2 inline __m256i lerp8(__m256i a, __m256i b, __m256i w) {
+  const __m256i d = _mm256_mullo_epi32(_mm256_sub_epi32(b, a), w);
+  return _mm256_add_epi32(a, _mm256_srai_epi32(_mm256_add_epi32(d, _mm256_set1_epi32(128)), 8));
+}
+
+// to8 of one channel of the texels at idx (float indices of their red component).
+VGPU_AVX2 inline __m256i at8(const float* channel, __m256i idx) {
+  return _mm256_cvtps_epi32(_mm256_mul_ps(_mm256_i32gather_ps(channel, idx, 4), _mm256_set1_ps(255.0f)));
+}
+
+// Sampler::lambdaFrom for 2D: rho^2 from the scaled derivatives, then llvmpipe's log2.
+// Lanes whose rho^2 is denormal (frexp's slow case) are set in *odd.
+VGPU_AVX2 inline __m256 lambdaFrom(const VectorSampler& vs, __m256 dx0, __m256 dx1, __m256 dy0, __m256 dy1,
+                                   __m256* odd) {
+  const __m256 W = _mm256_set1_ps(vs.sizeS), H = _mm256_set1_ps(vs.sizeT);
+  const __m256 ax = _mm256_mul_ps(dx0, W), bx = _mm256_mul_ps(dx1, H);
+  const __m256 ay = _mm256_mul_ps(dy0, W), by = _mm256_mul_ps(dy1, H);
+  const __m256 zero = _mm256_setzero_ps();
+  const __m256 lx = _mm256_add_ps(_mm256_add_ps(zero, _mm256_mul_ps(ax, ax)), _mm256_mul_ps(bx, bx));
+  const __m256 ly = _mm256_add_ps(_mm256_add_ps(zero, _mm256_mul_ps(ay, ay)), _mm256_mul_ps(by, by));
+  const __m256 rho2 = maxOf(lx, ly);
+  const __m256 pos = _mm256_cmp_ps(rho2, zero, _CMP_GT_OQ);
+  const __m256 fin = _mm256_castsi256_ps(finiteMask(rho2));
+  const __m256i bits = _mm256_castps_si256(rho2);
+  const __m256i ebits = _mm256_srli_epi32(bits, 23);  // positive lanes: no sign bit
+  *odd = _mm256_and_ps(pos, _mm256_castsi256_ps(_mm256_cmpeq_epi32(ebits, _mm256_setzero_si256())));
+  // frexp: rho2 = m * 2^e with m in [0.5, 1).
+  const __m256 e = _mm256_cvtepi32_ps(_mm256_sub_epi32(ebits, _mm256_set1_epi32(126)));
+  const __m256 m = _mm256_castsi256_ps(
+      _mm256_or_si256(_mm256_and_si256(bits, _mm256_set1_epi32(0x007fffff)), _mm256_set1_epi32(126 << 23)));
+  const __m256 two = _mm256_set1_ps(2.0f);
+  const __m256 normal =
+      _mm256_mul_ps(_mm256_set1_ps(0.5f), _mm256_add_ps(_mm256_sub_ps(e, two), _mm256_mul_ps(two, m)));
+  const __m256 special = _mm256_blendv_ps(_mm256_set1_ps(-1000.0f), _mm256_set1_ps(1000.0f), pos);
+  return _mm256_blendv_ps(special, normal, _mm256_and_ps(pos, fin));
+}
+
+}  // namespace
+
+VGPU_AVX2 bool sample8Avx2(const VectorSampler& vs, const VectorLanes& in, int first) {
+  __m256i active = _mm256_set1_epi32(-1);
+  if (in.active) {
+    uint64_t bytes;
+    std::memcpy(&bytes, in.active + first, 8);
+    active = _mm256_cmpgt_epi32(_mm256_cvtepu8_epi32(_mm_cvtsi64_si128(int64_t(bytes))), _mm256_setzero_si256());
+  }
+  const int activeBits = _mm256_movemask_ps(_mm256_castsi256_ps(active));
+  if (!activeBits) return true;
+  int level = vs.base;
+  if (vs.mipNearest) {
+    __m256 lb = _mm256_setzero_ps();
+    if (in.lod) {
+      lb = _mm256_loadu_ps(in.lod + first);
+    } else if (in.dsdx) {
+      __m256 odd;
+      lb = lambdaFrom(vs, _mm256_loadu_ps(in.dsdx + first), _mm256_loadu_ps(in.dtdx + first),
+                      _mm256_loadu_ps(in.dsdy + first), _mm256_loadu_ps(in.dtdy + first), &odd);
+      if (_mm256_movemask_ps(odd) & activeBits) return false;
+    }
+    // Sampler::finalLambda.
+    const __m256 biasArg =
+        _mm256_add_ps(_mm256_set1_ps(in.unitLodBias), in.bias ? _mm256_loadu_ps(in.bias + first) : _mm256_setzero_ps());
+    const __m256 b = minOf(maxOf(_mm256_add_ps(_mm256_set1_ps(vs.lodBias), biasArg), _mm256_set1_ps(-kMaxTextureLodBias)),
+                           _mm256_set1_ps(kMaxTextureLodBias));
+    __m256 l = _mm256_add_ps(lb, b);
+    l = _mm256_andnot_ps(_mm256_cmp_ps(l, l, _CMP_UNORD_Q), l);
+    const __m256 lambda = minOf(maxOf(l, _mm256_set1_ps(vs.minLod)), _mm256_set1_ps(vs.maxLod));
+    // sampleOne: magnification (lambda <= 0) samples the base level; LINEAR_MIPMAP_NEAREST
+    // the level base + floor(lambda + 1/2), at most q.
+    if (_mm256_movemask_ps(_mm256_cmp_ps(lambda, _mm256_set1_ps(1048576.0f), _CMP_NLT_UQ)) & activeBits) return false;
+    const __m256 magnify = _mm256_cmp_ps(lambda, _mm256_setzero_ps(), _CMP_LE_OQ);
+    __m256i d = _mm256_add_epi32(_mm256_set1_epi32(vs.base),
+                                 _mm256_cvttps_epi32(_mm256_floor_ps(_mm256_add_ps(lambda, _mm256_set1_ps(0.5f)))));
+    d = _mm256_min_epi32(d, _mm256_set1_epi32(vs.last));
+    d = _mm256_blendv_epi8(d, _mm256_set1_epi32(vs.base), _mm256_castps_si256(magnify));
+    // One level for the eight lanes, or the reference path.
+    alignas(32) int32_t levels[8];
+    _mm256_store_si256(reinterpret_cast<__m256i*>(levels), d);
+    level = levels[__builtin_ctz(unsigned(activeBits))];
+    const int same = _mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(d, _mm256_set1_epi32(level))));
+    if ((same & activeBits) != activeBits) return false;
+  }
+  // Sampler::filterLevel, the 8-bit path in 2D (the third axis is texel 0).
+  const VectorLevel& lv = vs.levels[level];
+  __m256i x0, x1, wx, y0, y1, wy;
+  wrap8(_mm256_loadu_ps(in.s + first), lv.width, vs.repeatS, &x0, &x1, &wx);
+  wrap8(_mm256_loadu_ps(in.t + first), lv.height, vs.repeatT, &y0, &y1, &wy);
+  const __m256i width = _mm256_set1_epi32(lv.width);
+  const __m256i r0 = _mm256_mullo_epi32(y0, width), r1 = _mm256_mullo_epi32(y1, width);
+  const __m256i i00 = _mm256_slli_epi32(_mm256_add_epi32(r0, x0), 2);
+  const __m256i i10 = _mm256_slli_epi32(_mm256_add_epi32(r0, x1), 2);
+  const __m256i i01 = _mm256_slli_epi32(_mm256_add_epi32(r1, x0), 2);
+  const __m256i i11 = _mm256_slli_epi32(_mm256_add_epi32(r1, x1), 2);
+  for (int c = 0; c < 4; ++c) {
+    if (!in.out[c]) continue;
+    const float* ch = lv.texels + c;
+    const __m256i top = lerp8(at8(ch, i00), at8(ch, i10), wx);
+    const __m256i bottom = lerp8(at8(ch, i01), at8(ch, i11), wx);
+    const __m256 v = _mm256_div_ps(_mm256_cvtepi32_ps(lerp8(top, bottom, wy)), _mm256_set1_ps(255.0f));
+    _mm256_maskstore_ps(in.out[c] + first, active, v);
+  }
+  return true;
+}
+
+bool avx2Available() {
+  static const bool yes = [] {
+    const char* e = std::getenv("VGPU_ISA");
+    if (e && std::strcmp(e, "baseline") == 0) return false;
+    return bool(__builtin_cpu_supports("avx2"));
+  }();
+  return yes;
+}
+
+}  // namespace vgpu::builtins::detail

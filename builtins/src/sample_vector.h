@@ -1,0 +1,52 @@
+// The vector path of Texture::sample (sample_avx2.cpp): eight lanes per step for the
+// common case of a 2D texture of an 8-bit unorm format filtered LINEAR within a level,
+// with REPEAT or CLAMP_TO_EDGE wrapping. It computes the same bits as the per-lane
+// reference in sample.cpp (tests/builtins/texture_vector_test.cpp checks it).
+#pragma once
+
+#include <cstdint>
+
+#include "vgpu/builtins.h"
+
+namespace vgpu::builtins::detail {
+
+struct VectorLevel {
+  const float* texels = nullptr;  // RGBA floats, row-major
+  int width = 0, height = 0;
+};
+
+// Per-call constants: what the sampler state and the texture decide for every lane.
+struct VectorSampler {
+  VectorLevel levels[kMaxTextureLevels];
+  int base = 0, last = 0;   // the base level and q, the last one the chain uses
+  bool mipNearest = false;  // minification is LINEAR_MIPMAP_NEAREST; otherwise LINEAR at the base level
+  bool repeatS = false, repeatT = false;  // otherwise CLAMP_TO_EDGE
+  float sizeS = 0, sizeT = 0;             // the base level's size, for rho
+  float lodBias = 0, minLod = 0, maxLod = 0;
+};
+
+// The lanes of one call (SoA, as SampleInput has them): the LOD comes from `lod` when
+// set, else from the four derivatives when set, else it is 0.
+struct VectorLanes {
+  const float* s = nullptr;
+  const float* t = nullptr;
+  const float* lod = nullptr;
+  const float* bias = nullptr;
+  const float* dsdx = nullptr;
+  const float* dtdx = nullptr;
+  const float* dsdy = nullptr;
+  const float* dtdy = nullptr;
+  float unitLodBias = 0;
+  const uint8_t* active = nullptr;  // null: all
+  float* out[4] = {};
+};
+
+// Samples lanes [first, first + 8) and returns true, or returns false having written
+// nothing when a lane needs what the vector path leaves to the reference: lanes of
+// different mipmap levels, a LOD past 2^20, or a denormal rho.
+bool sample8Avx2(const VectorSampler& vs, const VectorLanes& in, int first);
+
+// Whether the CPU runs sample8Avx2 (and VGPU_ISA does not ask for the baseline).
+bool avx2Available();
+
+}  // namespace vgpu::builtins::detail

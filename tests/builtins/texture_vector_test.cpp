@@ -1,0 +1,212 @@
+// Texture::sample's vector path against the per-lane reference: the same textures,
+// sampler states and lanes (random coordinates, derivatives, LODs, biases and masks,
+// NaN, infinities and denormals among them) sampled both ways must give the same bits
+// in every output word, written or not, with denormals flushed and without.
+#include <xmmintrin.h>
+
+#include <cstdint>
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "test_util.h"
+#include "vgpu/builtins.h"
+
+namespace vgpu::builtins {
+namespace {
+
+constexpr int kLanes = 64;
+
+struct VectorOff {
+  bool was = vectorSampling();
+  VectorOff() { setVectorSampling(false); }
+  ~VectorOff() { setVectorSampling(was); }
+};
+
+class Mxcsr {
+ public:
+  explicit Mxcsr(bool flush) : saved_(_mm_getcsr()) { _mm_setcsr(flush ? (saved_ | 0x8040) : (saved_ & ~0x8040u)); }
+  ~Mxcsr() { _mm_setcsr(saved_); }
+
+ private:
+  unsigned saved_;
+};
+
+// A mip chain of random texels of `internal`, w x h at the base.
+Texture makeTexture(std::mt19937& rng, GLint internal, int w, int h) {
+  Texture t(GL_TEXTURE_2D);
+  std::uniform_int_distribution<int> byte(0, 255);
+  for (int level = 0;; ++level) {
+    std::vector<uint8_t> px(size_t(w) * h * 4);
+    for (uint8_t& b : px) b = uint8_t(byte(rng));
+    EXPECT_EQ(t.image(GL_TEXTURE_2D, level, internal, w, h, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, px.data()),
+              GLenum(GL_NO_ERROR));
+    if (w == 1 && h == 1) break;
+    w = std::max(1, w / 2);
+    h = std::max(1, h / 2);
+  }
+  return t;
+}
+
+// A coordinate: mostly ordinary, sometimes the values that take special paths.
+float coordinate(std::mt19937& rng) {
+  std::uniform_real_distribution<float> u(-3.0f, 3.0f);
+  switch (std::uniform_int_distribution<int>(0, 19)(rng)) {
+    case 0: return std::numeric_limits<float>::quiet_NaN();
+    case 1: return std::numeric_limits<float>::infinity();
+    case 2: return -std::numeric_limits<float>::infinity();
+    case 3: return u(rng) * 1e7f;
+    case 4: return -0.0f;
+    case 5: return 1e-39f;  // denormal
+    case 6: return float(std::uniform_int_distribution<int>(-8, 8)(rng)) / 16.0f;  // texel edges and centres
+    default: return u(rng);
+  }
+}
+
+// A derivative: log-uniform magnitudes from 2^-40 to 2^4, and zero, NaN, infinity, denormals.
+float derivative(std::mt19937& rng) {
+  switch (std::uniform_int_distribution<int>(0, 24)(rng)) {
+    case 0: return 0.0f;
+    case 1: return std::numeric_limits<float>::quiet_NaN();
+    case 2: return std::numeric_limits<float>::infinity();
+    case 3: return 3e-39f;
+    case 4: return 1e-20f;  // its square is denormal or flushed
+    default: {
+      float m = std::ldexp(1.0f, std::uniform_int_distribution<int>(-40, 4)(rng));
+      float v = m * std::uniform_real_distribution<float>(1.0f, 2.0f)(rng);
+      return std::uniform_int_distribution<int>(0, 1)(rng) ? v : -v;
+    }
+  }
+}
+
+struct Lanes {
+  std::vector<float> s, t, dsdx, dtdx, dsdy, dtdy, lod, bias;
+  std::vector<uint8_t> active;
+  Lanes() : s(kLanes), t(kLanes), dsdx(kLanes), dtdx(kLanes), dsdy(kLanes), dtdy(kLanes), lod(kLanes), bias(kLanes),
+            active(kLanes) {}
+};
+
+Lanes randomLanes(std::mt19937& rng) {
+  Lanes l;
+  const bool perQuad = std::uniform_int_distribution<int>(0, 3)(rng) != 0;
+  for (int i = 0; i < kLanes; ++i) {
+    l.s[i] = coordinate(rng);
+    l.t[i] = coordinate(rng);
+    if (!perQuad || i % 4 == 0) {
+      l.dsdx[i] = derivative(rng);
+      l.dtdx[i] = derivative(rng);
+      l.dsdy[i] = derivative(rng);
+      l.dtdy[i] = derivative(rng);
+    } else {
+      l.dsdx[i] = l.dsdx[i & ~3];
+      l.dtdx[i] = l.dtdx[i & ~3];
+      l.dsdy[i] = l.dsdy[i & ~3];
+      l.dtdy[i] = l.dtdy[i & ~3];
+    }
+    l.lod[i] = std::uniform_int_distribution<int>(0, 30)(rng) == 0 ? std::numeric_limits<float>::quiet_NaN()
+                                                                     : std::uniform_real_distribution<float>(-3, 12)(rng);
+    l.bias[i] = std::uniform_real_distribution<float>(-2, 2)(rng);
+    l.active[i] = std::uniform_int_distribution<int>(0, 7)(rng) != 0;
+  }
+  // Neighbouring quads of one level (the vector path's common case): small derivatives.
+  if (std::uniform_int_distribution<int>(0, 1)(rng)) {
+    const float d = std::ldexp(1.0f, std::uniform_int_distribution<int>(-10, -2)(rng));
+    for (int i = 0; i < kLanes; ++i) {
+      l.dsdx[i] = d;
+      l.dtdy[i] = d;
+      l.dtdx[i] = l.dsdy[i] = 0;
+      l.s[i] = std::uniform_real_distribution<float>(-1, 2)(rng);
+      l.t[i] = std::uniform_real_distribution<float>(-1, 2)(rng);
+    }
+  }
+  return l;
+}
+
+// Samples `count` lanes into out (pre-filled with a marker), the inputs chosen by `mode`.
+void sampleInto(const Texture& tex, const Lanes& l, int count, int mode, std::vector<uint32_t>& out) {
+  out.assign(4 * kLanes, 0x7fc0dead);
+  SampleInput in;
+  in.count = count;
+  in.coord[0] = l.s.data();
+  in.coord[1] = l.t.data();
+  if (mode & 1) {
+    in.lod = l.lod.data();
+  } else if (mode & 2) {
+    in.dPdx[0] = l.dsdx.data();
+    in.dPdx[1] = l.dtdx.data();
+    in.dPdy[0] = l.dsdy.data();
+    in.dPdy[1] = l.dtdy.data();
+  }
+  if (mode & 4) in.bias = l.bias.data();
+  if (mode & 8) in.active = l.active.data();
+  if (mode & 16) in.unitLodBias = 0.75f;
+  SampleOutput o;
+  for (int c = 0; c < 4; ++c)
+    if (!(mode & 32) || c != 1) o.rgba[c] = reinterpret_cast<float*>(out.data() + c * kLanes);
+  tex.sample(in, o);
+}
+
+TEST(VectorSampling, OnWhereTheCpuHasAvx2) {
+  const char* isa = std::getenv("VGPU_ISA");
+  if (isa && std::string(isa) == "baseline") {
+    EXPECT_FALSE(vectorSampling());
+    return;
+  }
+  EXPECT_EQ(vectorSampling(), bool(__builtin_cpu_supports("avx2")));
+}
+
+TEST(VectorSampling, SameBitsAsTheReference) {
+  if (!vectorSampling()) GTEST_SKIP() << "the CPU has no AVX2 (or VGPU_ISA=baseline): there is one path only";
+  std::mt19937 rng(1234);
+  const GLint formats[] = {GL_RGBA8, GL_RGB8, GL_LUMINANCE8, GL_ALPHA8, GL_LUMINANCE8_ALPHA8, GL_INTENSITY8};
+  const int sizes[][2] = {{256, 256}, {100, 37}, {1, 1}, {2, 64}, {33, 1}};
+  const GLenum wraps[] = {GL_REPEAT, GL_CLAMP_TO_EDGE};
+  const GLenum minFilters[] = {GL_LINEAR, GL_LINEAR_MIPMAP_NEAREST};
+  long compared = 0;
+  for (int f = 0; f < 6; ++f)
+    for (const auto& size : sizes) {
+      Texture tex = makeTexture(rng, formats[f], size[0], size[1]);
+      for (int config = 0; config < 16; ++config) {
+        tex.parameteri(GL_TEXTURE_MIN_FILTER, GLint(minFilters[config & 1]));
+        tex.parameteri(GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        tex.parameteri(GL_TEXTURE_WRAP_S, GLint(wraps[config >> 1 & 1]));
+        tex.parameteri(GL_TEXTURE_WRAP_T, GLint(wraps[config >> 2 & 1]));
+        const bool states = config >> 3 & 1;
+        const float bias = states ? 1.5f : 0.0f, minLod = states ? 0.5f : -1000.0f, maxLod = states ? 3.25f : 1000.0f;
+        tex.parameterfv(GL_TEXTURE_LOD_BIAS, &bias);
+        tex.parameterfv(GL_TEXTURE_MIN_LOD, &minLod);
+        tex.parameterfv(GL_TEXTURE_MAX_LOD, &maxLod);
+        tex.parameteri(GL_TEXTURE_BASE_LEVEL, states && size[0] > 2 ? 1 : 0);
+        tex.parameteri(GL_TEXTURE_MAX_LEVEL, states ? 3 : 1000);
+        ASSERT_TRUE(tex.complete());
+        for (int round = 0; round < 24; ++round) {
+          const Lanes lanes = randomLanes(rng);
+          const int mode = std::uniform_int_distribution<int>(0, 63)(rng);
+          const int count = round % 6 == 5 ? 61 : kLanes;
+          for (bool flush : {true, false}) {
+            Mxcsr mx(flush);
+            std::vector<uint32_t> fast, reference;
+            sampleInto(tex, lanes, count, mode, fast);
+            {
+              VectorOff off;
+              sampleInto(tex, lanes, count, mode, reference);
+            }
+            for (int w = 0; w < 4 * kLanes; ++w) {
+              const int lane = w % kLanes;
+              ASSERT_EQ(fast[w], reference[w])
+                  << "format " << f << " size " << size[0] << "x" << size[1] << " config " << config << " mode "
+                  << mode << " flush " << flush << " channel " << w / kLanes << " lane " << lane << ": s "
+                  << lanes.s[lane] << " t " << lanes.t[lane] << " ds/dx " << lanes.dsdx[lane] << " lod "
+                  << lanes.lod[lane];
+              ++compared;
+            }
+          }
+        }
+      }
+    }
+  EXPECT_GT(compared, 1000000);
+}
+
+}  // namespace
+}  // namespace vgpu::builtins
