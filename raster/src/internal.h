@@ -73,6 +73,7 @@ struct DrawContext {
   bool anyPoints = false;  // some primitive is a point: gl_PointCoord varies
   bool anySmooth = false;  // some primitive is a smooth line or point
   bool upperLeftOrigin = true;
+  bool reference = false;  // Pipeline::setReference: the scalar paths the vector ones are checked against
   // Tile bins: primitive indices per tile, in submission order.
   int tilesX = 0, tilesY = 0;
   std::vector<std::vector<uint32_t>> bins;

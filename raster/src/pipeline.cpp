@@ -162,6 +162,7 @@ Pipeline::~Pipeline() {
 }
 
 int Pipeline::threads() const { return impl_->threads; }
+void Pipeline::setReference(bool reference) { impl_->reuse.reference = reference; }
 
 DrawStats Pipeline::draw(Framebuffer& fb, const DrawState& state, PrimitiveMode mode, const Vertices& v,
                          const uint32_t* indices, int indexCount, const DrawShader& shader) {

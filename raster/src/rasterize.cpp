@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "fragment_ops.h"
+#include "simd.h"
 #include "worker.h"
 
 namespace vgpu::raster::detail {
@@ -36,8 +37,9 @@ void smoothCoverage(const Prim& p, WorkerState& w, int a, int b) {
   }
 }
 
-// Interpolation per run of quads from one primitive, as loops over the run's lanes.
-void interpolate(const DrawContext& ctx, WorkerState& w) {
+// Interpolation per run of quads from one primitive, as loops over the run's lanes
+// (the reference: interpolateVector computes the same bits four lanes at a time).
+void interpolateReference(const DrawContext& ctx, WorkerState& w) {
   if (ctx.anySmooth) {
     std::fill(w.smoothCoverage, w.smoothCoverage + 4 * w.quads, 1.0f);
     w.smoothKill = 0;
@@ -97,10 +99,74 @@ void interpolate(const DrawContext& ctx, WorkerState& w) {
   }
 }
 
+// interpolateReference's planes for lanes [a, b) of one primitive, four lanes a step.
+void interpolateRun(const DrawContext& ctx, WorkerState& w, const Prim& p, int a, int b) {
+  using namespace simd;
+  const f4 x0 = splat(p.x0), y0 = splat(p.y0), zMin = splat(float(ctx.zMin)), zMax = splat(float(ctx.zMax));
+  const f4 z0 = splat(p.zf[0]), z1 = splat(p.zf[1]), z2 = splat(p.zf[2]);
+  const f4 w0 = splat(p.iw[0]), w1 = splat(p.iw[1]), w2 = splat(p.iw[2]);
+  const f4 a0 = splat(p.p1[0]), a1 = splat(p.p1[1]), a2 = splat(p.p1[2]);
+  const f4 b0 = splat(p.p2[0]), b1 = splat(p.p2[1]), b2 = splat(p.p2[2]);
+  const f4 c0 = splat(p.s1[0]), c1 = splat(p.s1[1]), c2 = splat(p.s1[2]);
+  const f4 d0 = splat(p.s2[0]), d1 = splat(p.s2[1]), d2 = splat(p.s2[2]);
+  const bool persp = !ctx.smoothVaryings.empty(), screen = !ctx.noPerspVaryings.empty();
+  for (int l = a; l < b; l += 4) {
+    const f4 dx = load(w.x + l) - x0, dy = load(w.y + l) - y0;
+    store(w.z + l, maxOf(zMin, minOf(z0 + z1 * dx + z2 * dy, zMax)));
+    const f4 iw = w0 + w1 * dx + w2 * dy;
+    store(w.w + l, iw);
+    if (persp) {
+      const f4 r = splat(1.0f) / iw;
+      store(w.pb1 + l, (a0 + a1 * dx + a2 * dy) * r);
+      store(w.pb2 + l, (b0 + b1 * dx + b2 * dy) * r);
+    }
+    if (screen) {
+      store(w.sb1 + l, c0 + c1 * dx + c2 * dy);
+      store(w.sb2 + l, d0 + d1 * dx + d2 * dy);
+    }
+  }
+  const float* attrs = ctx.attrs.data() + p.attrOffset;
+  for (uint16_t v : ctx.smoothVaryings) {
+    const f4 e0 = splat(attrs[3 * v]), e1 = splat(attrs[3 * v + 1]), e2 = splat(attrs[3 * v + 2]);
+    float* out = w.varyings + v * kMaxLanes;
+    for (int l = a; l < b; l += 4) store(out + l, e0 + load(w.pb1 + l) * e1 + load(w.pb2 + l) * e2);
+  }
+  for (uint16_t v : ctx.noPerspVaryings) {
+    const f4 e0 = splat(attrs[3 * v]), e1 = splat(attrs[3 * v + 1]), e2 = splat(attrs[3 * v + 2]);
+    float* out = w.varyings + v * kMaxLanes;
+    for (int l = a; l < b; l += 4) store(out + l, e0 + load(w.sb1 + l) * e1 + load(w.sb2 + l) * e2);
+  }
+  for (uint16_t v : ctx.flatVaryings) {
+    float* out = w.varyings + v * kMaxLanes;
+    std::fill(out + a, out + b, attrs[3 * v]);
+  }
+}
+
+// What interpolateReference computes for the rows the batch reads (pb and sb only when
+// a varying uses them), with the planes four lanes a step.
+void interpolateVector(const DrawContext& ctx, WorkerState& w) {
+  if (ctx.anyPoints || ctx.anySmooth) {
+    interpolateReference(ctx, w);
+    return;
+  }
+  if (!w.pointCoordZero) {
+    std::fill(w.pointCoord, w.pointCoord + 2 * kMaxLanes, 0.0f);
+    w.pointCoordZero = true;
+  }
+  for (int q = 0; q < w.quads;) {
+    const Prim& p = *w.quadPrim[q];
+    int e = q + 1;
+    while (e < w.quads && w.quadPrim[e] == &p) ++e;
+    interpolateRun(ctx, w, p, 4 * q, 4 * e);
+    q = e;
+  }
+}
+
 void flush(const DrawContext& ctx, WorkerState& w, FragmentShader& shader, DrawStats& stats) {
   if (w.quads == 0) return;
   const int lanes = w.quads * 4;
-  interpolate(ctx, w);
+  if (ctx.reference) interpolateReference(ctx, w);
+  else interpolateVector(ctx, w);
 
   FragmentBatch batch;
   batch.lanes = lanes;
@@ -145,17 +211,20 @@ inline uint32_t quantizeClamped(const DrawContext& ctx, double z) {
   return uint32_t(z * 16777215.0 + 0.5);
 }
 
+// Quantised depth of a quad's four pixels for the depth test, from the plane in double:
+// exact enough that a one-unit polygon offset changes the D24 value. (The shader's float
+// z comes in flush().)
+inline void quadDepth(const DrawContext& ctx, const Prim& p, int qx, int qy, uint32_t zq[4]) {
+  const double dx0 = double(qx) + 0.5 - double(p.x0), dy0 = double(qy) + 0.5 - double(p.y0);
+  const double zBase = p.z[0] + p.z[1] * dx0 + p.z[2] * dy0;
+  const double zd[4] = {zBase, zBase + p.z[1], zBase + p.z[2], zBase + p.z[1] + p.z[2]};
+  for (int l = 0; l < 4; ++l) zq[l] = quantizeClamped(ctx, zd[l]);
+}
+
 void addQuad(const DrawContext& ctx, WorkerState& w, const Prim& p, int qx, int qy, unsigned mask, int tx0, int ty0,
              FragmentShader& shader, DrawStats& stats) {
-  // Quantised depth for the depth test, from the plane in double: exact enough that a
-  // one-unit polygon offset changes the D24 value. (The shader's float z comes in flush().)
   uint32_t zq[4] = {0, 0, 0, 0};
-  if (ctx.state->depthTest) {
-    const double dx0 = double(qx) + 0.5 - double(p.x0), dy0 = double(qy) + 0.5 - double(p.y0);
-    const double zBase = p.z[0] + p.z[1] * dx0 + p.z[2] * dy0;
-    const double zd[4] = {zBase, zBase + p.z[1], zBase + p.z[2], zBase + p.z[1] + p.z[2]};
-    for (int l = 0; l < 4; ++l) zq[l] = quantizeClamped(ctx, zd[l]);
-  }
+  if (ctx.state->depthTest) quadDepth(ctx, p, qx, qy, zq);
   const int width = ctx.fb->width();
   const uint32_t pixel0 = uint32_t(qy) * uint32_t(width) + uint32_t(qx);
   const uint32_t pixels[4] = {pixel0, pixel0 + 1, pixel0 + uint32_t(width), pixel0 + uint32_t(width) + 1};
@@ -189,6 +258,51 @@ void addQuad(const DrawContext& ctx, WorkerState& w, const Prim& p, int qx, int 
 }
 
 constexpr int kBlock = 8;  // coverage is first decided for 8x8 blocks
+static_assert(kBlock * kBlock == kMaxLanes, "a covered block is one batch");
+
+// Lane l of a block batch: quad l / 4 in rows of kBlock / 2 quads, pixel l % 4 in the quad.
+struct BlockLanes {
+  int32_t dx[kMaxLanes], dy[kMaxLanes];
+  constexpr BlockLanes() : dx(), dy() {
+    for (int l = 0; l < kMaxLanes; ++l) {
+      const int q = l / 4;
+      dx[l] = 2 * (q % (kBlock / 2)) + (l & 1);
+      dy[l] = 2 * (q / (kBlock / 2)) + (l >> 1 & 1);
+    }
+  }
+};
+constexpr BlockLanes kBlockLanes;
+
+// A fully covered 8x8 block into an empty batch: the 16 quads addQuad would add, at once,
+// shaded at once (a full batch is flushed before the next quad in any case). No early
+// depth or stencil test here: those drop quads one by one.
+void addBlock(const DrawContext& ctx, WorkerState& w, const Prim& p, int bx, int by, FragmentShader& shader,
+              DrawStats& stats) {
+  using namespace simd;
+  const uint32_t width = uint32_t(ctx.fb->width());
+  for (int q = 0; q < kMaxQuads; ++q) {
+    w.quadPrim[q] = &p;
+    w.quadX[q] = bx + 2 * (q % (kBlock / 2));
+    w.quadY[q] = by + 2 * (q / (kBlock / 2));
+  }
+  const i4 bxv = {bx, bx, bx, bx}, byv = {by, by, by, by};
+  const u4 wv = {width, width, width, width};
+  for (int l = 0; l < kMaxLanes; l += 4) {
+    i4 dx, dy;
+    std::memcpy(&dx, kBlockLanes.dx + l, sizeof dx);
+    std::memcpy(&dy, kBlockLanes.dy + l, sizeof dy);
+    const i4 px = bxv + dx, py = byv + dy;
+    store(w.x + l, __builtin_convertvector(px, f4) + splat(0.5f));
+    store(w.y + l, __builtin_convertvector(py, f4) + splat(0.5f));
+    store(w.pixel + l, u4(py) * wv + u4(px));
+  }
+  if (ctx.state->depthTest)
+    for (int q = 0; q < kMaxQuads; ++q) quadDepth(ctx, p, w.quadX[q], w.quadY[q], w.zq + 4 * q);
+  w.quads = kMaxQuads;
+  w.coverage = ~uint64_t(0);
+  w.front = p.front ? ~uint64_t(0) : 0;
+  flush(ctx, w, shader, stats);
+}
 
 }  // namespace
 
@@ -218,6 +332,10 @@ void rasterizeTile(const DrawContext& ctx, int tile, WorkerState& w, FragmentSha
         const int qx0 = std::max(bx, x0), qy0 = std::max(by, y0);
         const int qx1 = std::min(bx + kBlock - 1, x1), qy1 = std::min(by + kBlock - 1, y1);
         if (full && bx >= p.minX && by >= p.minY && bx + kBlock - 1 <= p.maxX && by + kBlock - 1 <= p.maxY) {
+          if (!ctx.reference && !ctx.earlyDepthStencil && w.quads == 0) {
+            addBlock(ctx, w, p, bx, by, shader, stats);
+            continue;
+          }
           for (int qy = qy0; qy <= qy1; qy += 2)
             for (int qx = qx0; qx <= qx1; qx += 2) addQuad(ctx, w, p, qx, qy, 0xf, tx0, ty0, shader, stats);
           continue;

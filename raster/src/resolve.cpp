@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstring>
 
 #include "blend8.h"
 #include "fragment_ops.h"
+#include "simd.h"
 #include "worker.h"
 
 namespace vgpu::raster::detail {
@@ -25,6 +27,39 @@ void pack(const float* c, uint32_t* out, int n) {
   }
 }
 
+// pack, four lanes a step: toUnorm8's clamp, scale, round and bias per lane.
+void packVector(const float* c, uint32_t* out, int n) {
+  using namespace simd;
+  auto unorm8 = [](f4 v) {
+    const f4 one = splat(1.0f), zero = splat(0.0f);
+    const f4 clamped = v > zero ? (v < one ? v : one) : zero;
+    const f4 biased = clamped * splat(255.0f) + splat(12582912.0f);
+    return u4(__builtin_convertvector(biased, i4) - 12582912);
+  };
+  for (int l = 0; l < n; l += 4) {
+    const u4 r = unorm8(load(c + l)), g = unorm8(load(c + kMaxLanes + l));
+    const u4 b = unorm8(load(c + 2 * kMaxLanes + l)), a = unorm8(load(c + 3 * kMaxLanes + l));
+    store(out + l, r | (g << 8) | (b << 16) | (a << 24));
+  }
+}
+
+// Stores the live lanes' words, a quad's two rows as two 8-byte stores where all four
+// pixels are live (lanes 4q..4q+3 are the pixels p, p+1, p+width, p+width+1).
+void storeQuads(uint32_t* base, const WorkerState& w, uint64_t live, int n) {
+  for (int q = 0; 4 * q < n; ++q) {
+    const unsigned m = unsigned(live >> (4 * q)) & 0xf;
+    if (m == 0xf) {
+      std::memcpy(base + w.pixel[4 * q], w.packed + 4 * q, 8);
+      std::memcpy(base + w.pixel[4 * q + 2], w.packed + 4 * q + 2, 8);
+    } else {
+      for (unsigned k = m; k; k &= k - 1) {
+        const int l = 4 * q + std::countr_zero(k);
+        base[w.pixel[l]] = w.packed[l];
+      }
+    }
+  }
+}
+
 void writeRgba8(const DrawContext& ctx, WorkerState& w, int attachment, const float* src, uint64_t live, int n) {
   const DrawState& st = *ctx.state;
   uint32_t* base = ctx.fb->color8(attachment);
@@ -36,8 +71,10 @@ void writeRgba8(const DrawContext& ctx, WorkerState& w, int attachment, const fl
     alignas(64) uint32_t dst[kMaxLanes];
     for (int l = 0; l < n; ++l) dst[l] = ((live >> l) & 1) ? base[w.pixel[l]] : 0;
     blendUnorm8(st, src, dst, w.packed, n);
-  } else {
+  } else if (ctx.reference) {
     pack(src, w.packed, n);
+  } else {
+    packVector(src, w.packed, n);
   }
   if (st.logicOpEnable) {
     for (uint64_t m = live; m; m &= m - 1) {
@@ -47,7 +84,9 @@ void writeRgba8(const DrawContext& ctx, WorkerState& w, int attachment, const fl
     }
     return;
   }
-  if (keep == 0) {
+  if (keep == 0 && !ctx.reference) {
+    storeQuads(base, w, live, n);
+  } else if (keep == 0) {
     for (uint64_t m = live; m; m &= m - 1) {
       int l = std::countr_zero(m);
       base[w.pixel[l]] = w.packed[l];

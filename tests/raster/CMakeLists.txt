@@ -8,6 +8,7 @@ add_executable(raster_tests
   pipeline_test.cpp
   triangle_test.cpp
   smooth_test.cpp
+  vector_paths_test.cpp
 )
 target_link_libraries(raster_tests PRIVATE vgpu_raster GTest::gtest_main)
 vgpu_target(raster_tests)

@@ -311,6 +311,11 @@ class Pipeline {
 
   int threads() const;
 
+  // The scalar reference paths instead of the vector ones (batches of whole 8x8 blocks,
+  // interpolation and colour packing four lanes a step, two-pixel stores). Both give the
+  // same image; tests compare them.
+  void setReference(bool reference);
+
   // Draws `indexCount` indices (null `indices`: 0, 1, 2, ...) of `mode`. Throws std::invalid_argument
   // on bad input (index out of range, missing position, too many varyings) before touching the
   // framebuffer; rethrows what a FragmentShader throws. The image does not depend on the thread count.

@@ -1,0 +1,27 @@
+// Four float or int32 lanes as GCC vector types: the raster's vector paths use them
+// for the same per-lane operations, in the same order, as its scalar reference code
+// (SSE2 on the x86-64 baseline, the same roundings as the scalar instructions).
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+
+namespace vgpu::raster::detail::simd {
+
+typedef float f4 __attribute__((vector_size(16)));
+typedef int32_t i4 __attribute__((vector_size(16)));
+typedef uint32_t u4 __attribute__((vector_size(16)));
+
+inline f4 load(const float* p) {
+  f4 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void store(float* p, f4 v) { std::memcpy(p, &v, sizeof v); }
+inline void store(uint32_t* p, u4 v) { std::memcpy(p, &v, sizeof v); }
+inline f4 splat(float x) { return f4{x, x, x, x}; }
+// std::min(a, b) and std::max(a, b) per lane, NaNs included.
+inline f4 minOf(f4 a, f4 b) { return b < a ? b : a; }
+inline f4 maxOf(f4 a, f4 b) { return a < b ? b : a; }
+
+}  // namespace vgpu::raster::detail::simd

@@ -1,0 +1,182 @@
+// The raster's vector paths (whole-block batches, interpolation and colour packing four
+// lanes a step, two-pixel stores) against its scalar reference (Pipeline::setReference):
+// random scenes drawn both ways must leave the same bits in every colour, depth and
+// stencil word.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "helpers.h"
+
+namespace {
+
+using namespace rt;
+
+// Colour from the varyings, gl_FragCoord and the facing bit; discards where asked.
+DrawShader probeShader(bool discard, int outputs) {
+  DrawShader s = lambdaShader(
+      [discard, outputs](const FragmentBatch& in, FragmentOutput& out) {
+        for (int o = 0; o < outputs; ++o)
+          for (int l = 0; l < in.lanes; ++l) {
+            const float v0 = in.varyingCount > 0 ? in.varyings[l] : 0.25f;
+            const float v1 = in.varyingCount > 1 ? in.varyings[kMaxLanes + l] : 0.5f;
+            const float v2 = in.varyingCount > 2 ? in.varyings[2 * kMaxLanes + l] : 0.75f;
+            float* c = out.color + o * 4 * kMaxLanes;
+            c[l] = v0 + 0.001f * in.x[l] * float(o + 1);
+            c[kMaxLanes + l] = v1 * in.w[l] + 0.002f * in.y[l];
+            c[2 * kMaxLanes + l] = v2 + in.z[l] - (in.frontFacing >> l & 1 ? 0.0f : 0.5f);
+            c[3 * kMaxLanes + l] = 0.5f + 0.5f * std::sin(v0 * 7.0f + v1);
+            if (discard && std::fmod(std::fabs(v0 * 13.0f + v2 * 3.0f), 1.0f) < 0.2f) out.discarded |= uint64_t(1) << l;
+          }
+      },
+      outputs);
+  s.mayDiscard = discard;
+  return s;
+}
+
+struct Scene {
+  Mesh mesh;
+  PrimitiveMode mode = PrimitiveMode::Triangles;
+  DrawState state;
+  bool discard = false;
+};
+
+Scene randomScene(std::mt19937& rng, const Framebuffer& fb) {
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  auto pick = [&](int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng); };
+  Scene sc;
+  const int varyings = pick(4);
+  sc.mesh = Mesh(varyings);
+  for (int v = 0; v < varyings; ++v) sc.mesh.interp.push_back(Interpolation(pick(3)));
+  const int kind = pick(8);
+  sc.mode = kind == 0 ? PrimitiveMode::Lines : kind == 1 ? PrimitiveMode::Points : PrimitiveMode::Triangles;
+  const int prims = 1 + pick(40);
+  const int perPrim = sc.mode == PrimitiveMode::Triangles ? 3 : sc.mode == PrimitiveMode::Lines ? 2 : 1;
+  const float spread = pick(3) == 0 ? 3.0f : 1.2f;  // large triangles cover whole blocks
+  for (int p = 0; p < prims * perPrim; ++p) {
+    std::vector<float> vary;
+    for (int v = 0; v < varyings; ++v) vary.push_back(u(rng) * 1.5f);
+    const float w = pick(2) ? 1.0f : 0.5f + 2.0f * std::fabs(u(rng));
+    sc.mesh.add(u(rng) * spread * w, u(rng) * spread * w, u(rng) * w, w, vary);
+  }
+  DrawState& st = sc.state;
+  st = stateFor(fb);
+  st.depthTest = pick(2);
+  st.depthFunc = CompareFunc(0x0200 + pick(8));
+  st.depthWrite = pick(4) != 0;
+  st.stencilTest = pick(6) == 0;
+  if (st.stencilTest) {
+    st.stencilFront.func = st.stencilBack.func = CompareFunc::Always;
+    st.stencilFront.dppass = st.stencilBack.dppass = StencilOp::Incr;
+  }
+  if (pick(3) == 0) {
+    st.blend.enable = true;
+    st.blend.srcRGB = BlendFactor::SrcAlpha;
+    st.blend.dstRGB = BlendFactor::OneMinusSrcAlpha;
+  }
+  if (pick(6) == 0) st.colorMask[0] = {true, false, true, pick(2) == 0};
+  if (pick(5) == 0) {
+    st.scissorEnable = true;
+    st.scissor = {pick(fb.width()), pick(fb.height()), 1 + pick(fb.width()), 1 + pick(fb.height())};
+  }
+  st.alphaTest = pick(8) == 0;
+  st.alphaFunc = CompareFunc::Greater;
+  st.alphaRef = 0.5f;
+  st.cullEnable = pick(5) == 0;
+  st.depthClamp = pick(6) == 0;
+  if (pick(6) == 0) {
+    st.depthNear = 0.2;
+    st.depthFar = 0.7;
+  }
+  st.pointSize = float(1 + pick(12));
+  st.lineWidth = float(1 + pick(4));
+  st.pointSmooth = sc.mode == PrimitiveMode::Points && pick(3) == 0;
+  sc.discard = pick(3) == 0;
+  return sc;
+}
+
+std::vector<uint32_t> words(Framebuffer& fb) {
+  std::vector<uint32_t> out;
+  const size_t pixels = size_t(fb.width()) * size_t(fb.height());
+  for (int a = 0; a < fb.colorCount(); ++a) {
+    if (fb.format() == ColorFormat::RGBA8) {
+      out.insert(out.end(), fb.color8(a), fb.color8(a) + pixels);
+    } else {
+      const float* f = fb.color32f(a);
+      for (size_t i = 0; i < pixels * 4; ++i) {
+        uint32_t b;
+        std::memcpy(&b, &f[i], 4);
+        out.push_back(b);
+      }
+    }
+  }
+  out.insert(out.end(), fb.depthStencil(), fb.depthStencil() + pixels);
+  return out;
+}
+
+TEST(VectorPaths, SameImageAsTheReference) {
+  std::mt19937 rng(77);
+  const int sizes[][2] = {{128, 128}, {100, 77}, {200, 64}, {9, 13}};
+  Pipeline fast(2), reference(2);
+  reference.setReference(true);
+  int drawn = 0;
+  for (int round = 0; round < 160; ++round) {
+    const auto& size = sizes[round % 4];
+    const ColorFormat format = round % 5 == 4 ? ColorFormat::RGBA32F : ColorFormat::RGBA8;
+    const int attachments = round % 7 == 6 ? 2 : 1;
+    Framebuffer a(size[0], size[1], format, attachments), b(size[0], size[1], format, attachments);
+    const float clear[4] = {0.1f, 0.2f, 0.3f, 0.4f};
+    for (Framebuffer* fb : {&a, &b}) {
+      for (int i = 0; i < attachments; ++i) fb->clearColor(i, clear);
+      fb->clearDepth(0.6);
+      fb->clearStencil(3);
+    }
+    // Several draws into the same buffers: later ones test and blend against earlier ones.
+    for (int draw = 0; draw < 3; ++draw) {
+      const Scene sc = randomScene(rng, a);
+      const DrawShader shader = probeShader(sc.discard, attachments);
+      const DrawStats sa = fast.draw(a, sc.state, sc.mode, sc.mesh.vertices(), nullptr, sc.mesh.count(), shader);
+      const DrawStats sb = reference.draw(b, sc.state, sc.mode, sc.mesh.vertices(), nullptr, sc.mesh.count(), shader);
+      EXPECT_EQ(sa.quads, sb.quads);
+      EXPECT_EQ(sa.fragments, sb.fragments);
+      ++drawn;
+    }
+    const std::vector<uint32_t> wa = words(a), wb = words(b);
+    ASSERT_EQ(wa.size(), wb.size());
+    for (size_t i = 0; i < wa.size(); ++i)
+      ASSERT_EQ(wa[i], wb[i]) << "round " << round << " (" << size[0] << "x" << size[1] << ", format "
+                              << int(format) << ") word " << i << " of " << wa.size();
+  }
+  EXPECT_EQ(drawn, 480);
+}
+
+// The one case whose batches the vector path builds itself: full 8x8 blocks, with and
+// without a (late) depth test, compared with the reference on a full-window quad.
+TEST(VectorPaths, CoveredBlocks) {
+  for (bool depth : {false, true})
+    for (int size : {64, 72, 130}) {
+      Framebuffer a(size, size), b(size, size);
+      Pipeline fast(1), reference(1);
+      reference.setReference(true);
+      Mesh m(3);
+      m.add(-1, -1, -0.5f, 1, {0, 0, 1}).add(1, -1, 0.25f, 1, {1, 0, 0}).add(-1, 1, 0.5f, 1, {0, 1, 0});
+      m.add(1, -1, 0.25f, 1, {1, 0, 0}).add(1, 1, 0.9f, 1, {1, 1, 1}).add(-1, 1, 0.5f, 1, {0, 1, 0});
+      DrawState st = stateFor(a);
+      st.depthTest = depth;
+      st.depthFunc = CompareFunc::Always;
+      const DrawShader shader = probeShader(depth, 1);  // a discard makes the depth test late
+      for (Framebuffer* fb : {&a, &b}) fb->clearDepth(1.0);
+      const DrawStats sa = fast.draw(a, st, PrimitiveMode::Triangles, m.vertices(), nullptr, m.count(), shader);
+      const DrawStats sb = reference.draw(b, st, PrimitiveMode::Triangles, m.vertices(), nullptr, m.count(), shader);
+      EXPECT_EQ(sa.fragments, uint64_t(size) * size);
+      EXPECT_EQ(sa.fragments, sb.fragments);
+      const std::vector<uint32_t> wa = words(a), wb = words(b);
+      for (size_t i = 0; i < wa.size(); ++i) ASSERT_EQ(wa[i], wb[i]) << "size " << size << " depth " << depth << " word " << i;
+    }
+}
+
+}  // namespace
