@@ -37,6 +37,26 @@ void smoothCoverage(const Prim& p, WorkerState& w, int a, int b) {
   }
 }
 
+// Calls f(prim, firstLane, endLane) for each run of the batch's quads from one primitive.
+template <class F>
+void forEachRun(const WorkerState& w, F f) {
+  for (int q = 0; q < w.quads;) {
+    const Prim& p = *w.quadPrim[q];
+    int e = q + 1;
+    while (e < w.quads && w.quadPrim[e] == &p) ++e;
+    f(p, 4 * q, 4 * e);
+    q = e;
+  }
+}
+
+// gl_PointCoord of a batch without points: zeros, written once until a point comes.
+void zeroPointCoord(WorkerState& w) {
+  if (!w.pointCoordZero) {
+    std::fill(w.pointCoord, w.pointCoord + 2 * kMaxLanes, 0.0f);
+    w.pointCoordZero = true;
+  }
+}
+
 // Interpolation per run of quads from one primitive, as loops over the run's lanes
 // (the reference: interpolateVector computes the same bits four lanes at a time).
 void interpolateReference(const DrawContext& ctx, WorkerState& w) {
@@ -44,18 +64,9 @@ void interpolateReference(const DrawContext& ctx, WorkerState& w) {
     std::fill(w.smoothCoverage, w.smoothCoverage + 4 * w.quads, 1.0f);
     w.smoothKill = 0;
   }
-  if (ctx.anyPoints) {
-    w.pointCoordZero = false;
-  } else if (!w.pointCoordZero) {
-    std::fill(w.pointCoord, w.pointCoord + 2 * kMaxLanes, 0.0f);
-    w.pointCoordZero = true;
-  }
-  for (int q = 0; q < w.quads;) {
-    const Prim& p = *w.quadPrim[q];
-    int e = q + 1;
-    while (e < w.quads && w.quadPrim[e] == &p) ++e;
-    const int a = 4 * q, b = 4 * e;
-    q = e;
+  if (ctx.anyPoints) w.pointCoordZero = false;
+  else zeroPointCoord(w);
+  forEachRun(w, [&](const Prim& p, int a, int b) {
     const float zMin = float(ctx.zMin), zMax = float(ctx.zMax);
     for (int l = a; l < b; ++l) {
       float dx = w.x[l] - p.x0, dy = w.y[l] - p.y0;
@@ -96,7 +107,7 @@ void interpolateReference(const DrawContext& ctx, WorkerState& w) {
       float* out = w.varyings + v * kMaxLanes;
       std::fill(out + a, out + b, attrs[3 * v]);
     }
-  }
+  });
 }
 
 // interpolateReference's planes for lanes [a, b) of one primitive, four lanes a step.
@@ -149,17 +160,8 @@ void interpolateVector(const DrawContext& ctx, WorkerState& w) {
     interpolateReference(ctx, w);
     return;
   }
-  if (!w.pointCoordZero) {
-    std::fill(w.pointCoord, w.pointCoord + 2 * kMaxLanes, 0.0f);
-    w.pointCoordZero = true;
-  }
-  for (int q = 0; q < w.quads;) {
-    const Prim& p = *w.quadPrim[q];
-    int e = q + 1;
-    while (e < w.quads && w.quadPrim[e] == &p) ++e;
-    interpolateRun(ctx, w, p, 4 * q, 4 * e);
-    q = e;
-  }
+  zeroPointCoord(w);
+  forEachRun(w, [&](const Prim& p, int a, int b) { interpolateRun(ctx, w, p, a, b); });
 }
 
 void flush(const DrawContext& ctx, WorkerState& w, FragmentShader& shader, DrawStats& stats) {
