@@ -187,6 +187,36 @@ TEST(VmControl, BudgetStopsRunawayLoopNamingTheLine) {
   EXPECT_TRUE(res.ok) << res.error;
 }
 
+// A copy of a large array costs once per 64 scalars it moves, so the budget bounds a loop of them
+// as it bounds any loop: 100 copies of 16384 floats are at least 100 * 256 units of 64 lanes.
+TEST(VmControl, BudgetCountsTheScalarsALargeCopyMoves) {
+  std::string err;
+  auto p = loadFS("varying float k;\nuniform float u[16384];\nvoid main() {\n  float a[16384];\n  float s = 0.0;\n"
+                  "  for (int i = 0; i < 100; i++) {\n    a = u;\n    s += a[i];\n  }\n  gl_FragColor = vec4(s);\n}\n",
+                  &err, 120);
+  ASSERT_TRUE(p) << err;
+  Runner r(p);
+  auto res = r.run();
+  ASSERT_TRUE(res.ok) << res.error;
+  EXPECT_GE(r.exec().budgetUsed(), 100u * 256u * 64u);
+  // ... and a budget of a tenth of that stops it.
+  r.exec().resetBudget();
+  r.exec().setBudget(100u * 256u * 64u / 10);
+  res = r.run();
+  EXPECT_FALSE(res.ok);
+  EXPECT_NE(res.error.find("instruction budget exceeded"), std::string::npos) << res.error;
+}
+
+// What a batch of lanes holds has a limit: three arrays of 2^20 floats in every lane are 768 MiB.
+TEST(VmControl, AShaderPastTheStateLimitIsRefusedAtLoad) {
+  std::string err;
+  auto p = loadFS("varying float k;\nvoid main() {\n  float a[1048576]; float b[1048576]; float c[1048576];\n"
+                  "  int i = int(k);\n  a[i] = k; b[i] = a[i + 1]; c[i] = b[i + 2];\n  gl_FragColor = vec4(c[i + 3]);\n}\n",
+                  &err);
+  EXPECT_FALSE(p);
+  EXPECT_NE(err.find("MiB for a batch of 64 lanes, past the limit of 512 MiB"), std::string::npos) << err;
+}
+
 TEST(VmControl, VertexTransformAndMatrices) {
   std::string err;
   auto p = loadVS(R"(

@@ -48,6 +48,36 @@ TEST(VmRobust, UnsupportedInstructionIsNamed) {
   ASSERT_EQ(r.unsupported.size(), 1u);
 }
 
+// Every id operand of every instruction is checked against the bound by the SPIR-V grammar, not
+// only result and type ids: here the second operand of an OpFAdd (not a result, not a type).
+TEST(VmRobust, AnIdOperandPastTheBoundIsRefusedByTheGrammar) {
+  auto c = vgpu::frontend::compile(vgpu::frontend::Stage::Fragment,
+                                   {{"f.frag", "uniform float a; void main() { gl_FragColor = vec4(a + a); }\n"}});
+  ASSERT_TRUE(c.ok()) << c.log();
+  std::vector<uint32_t> w = c.shader->spirv;
+  size_t at = 0;
+  for (size_t i = 5; i < w.size(); i += w[i] >> 16)
+    if ((w[i] & 0xffff) == 129 /* OpFAdd */) at = i;
+  ASSERT_GT(at, 0u) << "no OpFAdd";
+  ASSERT_TRUE(vgpu::vm::Program::load(w, {.validate = false}).ok());
+  w[at + 4] = w[3] + 7;  // the second addend: past the bound
+  auto r = vgpu::vm::Program::load(w, {.validate = false});
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.error, "error: OpFAdd: invalid SPIR-V: operand 3 names id " + std::to_string(w[3] + 7) +
+                         ", past the module's bound of " + std::to_string(w[3]));
+  w[at + 4] = 0;  // no id is 0 (the parser says so itself, with the word)
+  r = vgpu::vm::Program::load(w, {.validate = false});
+  EXPECT_EQ(r.error, "error: OpFAdd: invalid SPIR-V: Id is 0 (the instruction at word " + std::to_string(at) + ")");
+  // An instruction one word short of its operands: the grammar says what it expected.
+  std::vector<uint32_t> s = c.shader->spirv;
+  s[at] = (4u << 16) | 129;  // OpFAdd in 4 words: result type, result, one operand
+  s[at + 4] = 1u << 16;      // and its last word an OpNop
+  r = vgpu::vm::Program::load(s, {.validate = false});
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.error.rfind("error: OpFAdd: invalid SPIR-V: ", 0), 0u) << r.error;
+  EXPECT_NE(r.error.find("(the instruction at word " + std::to_string(at) + ")"), std::string::npos) << r.error;
+}
+
 TEST(VmRobust, MutatedModulesNeverCrash) {
   uint32_t seed = 99;
   auto rnd = [&](uint32_t n) {

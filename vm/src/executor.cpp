@@ -52,12 +52,12 @@ void takeEdge(State& s, const Module& m, uint64_t* pend, uint64_t* bits, uint32_
   bits[e.target >> 6] |= uint64_t(1) << (e.target & 63);
 }
 
-// A block costs its instructions times the batch's width: the handlers work on every lane however
-// few are active, so the budget bounds the time a run takes (a loop on one lane costs as much as
-// on 64).
+// A block costs its instructions (Block::cost: an instruction moving a large value counts once per
+// 64 scalars) times the batch's width: the handlers work on every lane however few are active, so
+// the budget bounds the time a run takes (a loop on one lane costs as much as on 64).
 bool overBudget(State& s, const Module& m, const Block& b) {
   const uint64_t lanes = W;
-  uint64_t cost = uint64_t(b.count + 1) * lanes;
+  uint64_t cost = b.cost * lanes;
   if (s.used + cost <= s.budget) {
     s.used += cost;
     return false;

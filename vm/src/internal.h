@@ -73,9 +73,14 @@ struct PhiCopy {
 
 enum class Term : uint8_t { Branch, Cond, Switch, Return, ReturnValue, Kill, Unreachable };
 
+// The most an executor holds for a batch of lanes (registers and variables), in 32-bit words:
+// 512 MiB. Larger modules are refused at load (their offsets would not fit the instructions).
+constexpr uint64_t kMaxStateWords = uint64_t(1) << 27;
+
 struct Block {
   uint32_t id = 0;
   uint32_t first = 0, count = 0;  // insns
+  uint64_t cost = 0;              // budget units per lane: one per instruction and per 64 scalars it moves
   Term term = Term::Unreachable;
   uint32_t cond = 0;              // Cond: bool register; Switch: selector register; ReturnValue: value register
   uint32_t edges[2] = {0, 0};     // Branch: [0]; Cond: true, false; Switch: default=[0]
@@ -156,7 +161,7 @@ struct Module {
   struct ConstInit { uint32_t reg; std::vector<uint32_t> words; };
   std::vector<ConstInit> consts;      // broadcast into registers at executor creation
   std::vector<uint32_t> varInit;      // var -> initializer register (kNone)
-  uint32_t regWords = 0;              // register file size in words
+  uint64_t regWords = 0;              // register file size in words (<= kMaxStateWords once loaded)
   std::unordered_set<uint32_t> shadowTexel;  // ids of depth comparisons whose register holds a vec4 texel
   uint32_t paramSlots = 0;            // pointer parameter slots
   uint32_t pendWords = 0, bitWords = 0;

@@ -132,6 +132,45 @@ void Loader::flatten(uint32_t t, std::vector<ScalarKind>& out) const {
   }
 }
 
+namespace {
+
+// SPIRV-Tools' binary parser decodes every instruction by the SPIR-V grammar (the operands each
+// opcode has, masks with their parameters, extended instruction sets): an instruction with fewer
+// words than its operands need, or more than they take, is refused there; this callback refuses
+// an id operand past the module's bound (and refuses 0 itself). What the loader reads after it can trust
+// both, whatever the instruction.
+struct GrammarCheck {
+  uint32_t bound = 0;
+  std::string error;
+  uint32_t opcode = 0;  // of the instruction refused for an id
+  size_t next = 5;      // the word where the next instruction starts (the one a decoding error is in)
+};
+
+spv_result_t checkIds(void* user, const spv_parsed_instruction_t* inst) {
+  auto* c = static_cast<GrammarCheck*>(user);
+  c->next += inst->num_words;
+  for (uint16_t k = 0; k < inst->num_operands; ++k) {
+    const spv_parsed_operand_t& o = inst->operands[k];
+    switch (o.type) {
+      case SPV_OPERAND_TYPE_ID: case SPV_OPERAND_TYPE_TYPE_ID: case SPV_OPERAND_TYPE_RESULT_ID:
+      case SPV_OPERAND_TYPE_MEMORY_SEMANTICS_ID: case SPV_OPERAND_TYPE_SCOPE_ID: {
+        const uint32_t id = inst->words[o.offset];
+        if (id >= c->bound) {  // (0 the parser refuses itself)
+          c->opcode = inst->opcode;
+          c->error = "operand " + std::to_string(k) + " names id " + std::to_string(id) +
+                     ", past the module's bound of " + std::to_string(c->bound);
+          return SPV_ERROR_INVALID_ID;
+        }
+        break;
+      }
+      default: break;
+    }
+  }
+  return SPV_SUCCESS;
+}
+
+}  // namespace
+
 bool Loader::parse(std::span<const uint32_t> words) {
   if (words.size() < 5 || words[0] != 0x07230203u) {
     L->error("not a SPIR-V module (bad magic number)");
@@ -143,6 +182,26 @@ bool Loader::parse(std::span<const uint32_t> words) {
     return false;
   }
   mod->bound = bound;
+  {
+    GrammarCheck check;
+    check.bound = bound;
+    spv_context ctx = spvContextCreate(SPV_ENV_UNIVERSAL_1_6);
+    spv_diagnostic diag = nullptr;
+    const spv_result_t ok = spvBinaryParse(ctx, &check, words.data(), words.size(), nullptr, checkIds, &diag);
+    if (ok != SPV_SUCCESS) {
+      std::string what = !check.error.empty() ? check.error : diag && diag->error ? diag->error : "cannot be decoded";
+      if (check.error.empty() && check.next < words.size()) {
+        check.opcode = words[check.next] & 0xffff;
+        what += " (the instruction at word " + std::to_string(check.next) + ")";
+      }
+      L->curOp = check.opcode;
+      L->error("invalid SPIR-V: " + what);
+      L->curOp = 0;
+    }
+    spvDiagnosticDestroy(diag);
+    spvContextDestroy(ctx);
+    if (ok != SPV_SUCCESS) return false;
+  }
   for (size_t i = 5; i < words.size();) {
     uint32_t n = words[i] >> 16, op = words[i] & 0xffff;
     if (n == 0 || i + n > words.size()) {
@@ -460,7 +519,7 @@ void Loader::moduleLevel() {
   if (!lw.errors.empty()) return;  // what follows trusts the ids checked above
   for (auto& [id, words] : lw.constWords) {
     m.regOf[id] = m.regWords;
-    m.consts.push_back({m.regWords, words});
+    m.consts.push_back({uint32_t(m.regWords), words});  // (past kMaxStateWords: refused at the end)
     m.regWords += uint32_t(std::max<size_t>(words.size(), 1)) * W;
   }
   // Global variable initializers are constants (or OpConstantNull).
@@ -589,6 +648,16 @@ LoadResult Program::load(std::span<const uint32_t> spirv, const LoadOptions& opt
       ld.assignRegisters();
       if (ld.L->errors.empty()) ld.lowerFunctions();
     }
+  }
+  if (ld.L->errors.empty() && ld.L->unsupported.empty()) {
+    // What one batch of lanes holds: registers and variables (an executor allocates it whole).
+    const Module& m = *ld.mod;
+    uint64_t words = m.regWords;
+    for (const Variable& v : m.vars) words += uint64_t(std::max(1u, v.scalars)) * (v.storage == Storage::Uniform ? 1 : W);
+    if (words > kMaxStateWords)
+      ld.L->error("the shader's values and variables need " + std::to_string(words * 4 >> 20) +
+                  " MiB for a batch of " + std::to_string(W) + " lanes, past the limit of " +
+                  std::to_string(kMaxStateWords * 4 >> 20) + " MiB");
   }
   r.unsupported = ld.L->unsupported;
   if (!ld.L->unsupported.empty()) {

@@ -302,6 +302,10 @@ void Loader::lowerFunction(uint32_t fi) {
     }
     Block& B = m.blocks[bi];
     B.count = uint32_t(m.code.size()) - B.first;
+    // An instruction that moves a large value (a whole array copied, a big constant) costs more
+    // than one: the budget bounds the time a run takes, whatever its instructions move.
+    B.cost = 1;  // the terminator
+    for (uint32_t k = B.first; k < B.first + B.count; k++) B.cost += 1 + m.code[k].n / 64;
     const SpvInst& t = insts[rb.end];
     L->curOp = t.op;
     L->curLoc = loc;
