@@ -16,7 +16,7 @@ EXTENSIONS = [
     "GL_ARB_shader_objects", "GL_ARB_vertex_shader", "GL_ARB_fragment_shader",
     "GL_ARB_draw_buffers", "GL_ARB_texture_compression",
     "GL_ARB_framebuffer_object", "GL_EXT_framebuffer_object", "GL_EXT_framebuffer_blit",
-    "GL_EXT_framebuffer_multisample",
+    "GL_EXT_framebuffer_multisample", "GL_ARB_multisample",
     "GL_EXT_blend_color", "GL_EXT_blend_minmax", "GL_EXT_blend_func_separate",
     "GL_EXT_blend_equation_separate", "GL_EXT_secondary_color", "GL_EXT_fog_coord",
     "GL_EXT_point_parameters", "GL_EXT_texture_object", "GL_EXT_copy_texture",

@@ -545,6 +545,7 @@ VGPU_GL_ALIAS(void, glRenderbufferStorageMultisampleEXT, (GLenum target, GLsizei
 VGPU_GL_FUNCTION(void, glRotated, (GLdouble angle, GLdouble x, GLdouble y, GLdouble z), (angle, x, y, z))  // GL_VERSION_1_0
 VGPU_GL_FUNCTION(void, glRotatef, (GLfloat angle, GLfloat x, GLfloat y, GLfloat z), (angle, x, y, z))  // GL_VERSION_1_0
 VGPU_GL_FUNCTION(void, glSampleCoverage, (GLfloat value, GLboolean invert), (value, invert))  // GL_VERSION_1_3
+VGPU_GL_ALIAS(void, glSampleCoverageARB, (GLfloat value, GLboolean invert), (value, invert), glSampleCoverage)  // GL_ARB_multisample
 VGPU_GL_FUNCTION(void, glScaled, (GLdouble x, GLdouble y, GLdouble z), (x, y, z))  // GL_VERSION_1_0
 VGPU_GL_FUNCTION(void, glScalef, (GLfloat x, GLfloat y, GLfloat z), (x, y, z))  // GL_VERSION_1_0
 VGPU_GL_FUNCTION(void, glScissor, (GLint x, GLint y, GLsizei width, GLsizei height), (x, y, width, height))  // GL_VERSION_1_0

@@ -13,6 +13,10 @@ namespace vgpu::raster::detail {
 // functions stay within int64 (coordinates 24 bits, products 48 bits).
 constexpr double kGuardBand = 32768.0 - 256.0;
 constexpr int kSubpixel = 1 << kSubpixelBits;
+// The standard 4x sample positions (raster.h) as offsets from the pixel centre, in subpixels, y up.
+constexpr int kSampleDX[kMaxSamples] = {-32, 96, -96, 32};
+constexpr int kSampleDY[kMaxSamples] = {-96, -32, 32, 96};
+constexpr int kSampleReach = 96;  // the largest |offset|
 
 // A vertex as clipping sees it: one float record, laid out as
 // [x y z w | clip distances (numClip) | point size | varyings (numVaryings)].
@@ -57,6 +61,8 @@ struct DrawContext {
   const DrawState* state = nullptr;
   const DrawShader* shader = nullptr;
   Framebuffer* fb = nullptr;
+  int samples = 1;         // the framebuffer's
+  bool perSample = false;  // samples > 1 and DrawState::multisample: coverage and depth per sample
   int numVaryings = 0;
   std::vector<uint16_t> smoothVaryings, noPerspVaryings, flatVaryings;
   std::vector<Prim> prims;

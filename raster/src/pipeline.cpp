@@ -209,6 +209,8 @@ DrawStats Pipeline::draw(Framebuffer& fb, const DrawState& state, PrimitiveMode 
   ctx.state = &state;
   ctx.shader = &shader;
   ctx.fb = &fb;
+  ctx.samples = fb.samples();
+  ctx.perSample = fb.samples() > 1 && state.multisample;
   ctx.numVaryings = numVaryings;
   for (int i = 0; i < numVaryings; ++i) {
     Interpolation in = i < int(v.interpolation.size()) ? v.interpolation[i] : Interpolation::Smooth;
@@ -237,7 +239,10 @@ DrawStats Pipeline::draw(Framebuffer& fb, const DrawState& state, PrimitiveMode 
     ctx.zMax = std::max(n, f);
   }
   // Smooth points drop the fragments outside their circle, after shading.
-  ctx.earlyTests = !shader.writesDepth && !shader.mayDiscard && !state.alphaTest && !state.pointSmooth;
+  // The multisample operations change coverage after shading, before the depth test.
+  ctx.earlyTests = !shader.writesDepth && !shader.mayDiscard && !state.alphaTest &&
+                   !(state.pointSmooth && !ctx.perSample) &&
+                   !(ctx.perSample && (state.alphaToCoverage || state.sampleCoverage));
   ctx.earlyDepthStencil = ctx.earlyTests && (state.depthTest || state.stencilTest);
   ctx.pointSprite = state.pointSprite;
   ctx.upperLeftOrigin = state.pointSpriteOrigin == PointSpriteOrigin::UpperLeft;

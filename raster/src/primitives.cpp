@@ -68,8 +68,9 @@ class FrontEnd {
     sp_.lineWidth = st_.lineWidth;
     sp_.pointSize = st_.pointSize;
     sp_.pointSizeFromVertex = v.pointSize.data != nullptr;
-    sp_.lineSmooth = st_.lineSmooth;
-    sp_.pointSmooth = st_.pointSmooth && !st_.pointSprite;
+    // Multisampling ignores GL_LINE_SMOOTH and GL_POINT_SMOOTH (GL 2.1 sections 3.4.3, 3.5.4).
+    sp_.lineSmooth = st_.lineSmooth && !ctx_.perSample;
+    sp_.pointSmooth = st_.pointSmooth && !st_.pointSprite && !ctx_.perSample;
     sp_.vpMinX = vp.x;
     sp_.vpMinY = vp.y;
     sp_.vpMaxX = int(std::min<int64_t>(int64_t(vp.x) + vp.width - 1, INT32_MAX));

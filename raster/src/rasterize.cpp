@@ -216,21 +216,58 @@ inline uint32_t quantizeClamped(const DrawContext& ctx, double z) {
 // Quantised depth of a quad's four pixels for the depth test, from the plane in double:
 // exact enough that a one-unit polygon offset changes the D24 value. (The shader's float
 // z comes in flush().)
-inline void quadDepth(const DrawContext& ctx, const Prim& p, int qx, int qy, uint32_t zq[4]) {
+// `zd` (if given) receives the unquantised depths, from which samples' depths are offset.
+inline void quadDepth(const DrawContext& ctx, const Prim& p, int qx, int qy, uint32_t zq[4], double* zd = nullptr) {
   const double dx0 = double(qx) + 0.5 - double(p.x0), dy0 = double(qy) + 0.5 - double(p.y0);
   const double zBase = p.z[0] + p.z[1] * dx0 + p.z[2] * dy0;
-  const double zd[4] = {zBase, zBase + p.z[1], zBase + p.z[2], zBase + p.z[1] + p.z[2]};
-  for (int l = 0; l < 4; ++l) zq[l] = quantizeClamped(ctx, zd[l]);
+  const double z[4] = {zBase, zBase + p.z[1], zBase + p.z[2], zBase + p.z[1] + p.z[2]};
+  for (int l = 0; l < 4; ++l) zq[l] = quantizeClamped(ctx, z[l]);
+  if (zd) std::copy(z, z + 4, zd);
 }
 
+// Early depth/stencil of a multisampled quad: each covered sample against its own plane.
+unsigned earlyTestsPerSample(const DrawContext& ctx, const Prim& p, const uint32_t pixels[4], uint8_t sm[4],
+                             const uint32_t zqs[kMaxSamples][4]) {
+  uint32_t* ds = ctx.fb->depthStencil();
+  const size_t plane = ctx.fb->planeSize();
+  unsigned mask = 0;
+  for (int l = 0; l < 4; ++l) {
+    for (int s = 0; s < kMaxSamples; ++s) {
+      if (!(sm[l] & (1u << s))) continue;
+      uint32_t& d = ds[size_t(s) * plane + pixels[l]];
+      const bool pass = ctx.state->stencilTest ? depthStencilTest(*ctx.state, d, zqs[s][l], p.front)
+                                               : depthOnlyTest(*ctx.state, d, zqs[s][l]);
+      if (!pass) sm[l] = uint8_t(sm[l] & ~(1u << s));
+    }
+    if (sm[l]) mask |= 1u << l;
+  }
+  return mask;
+}
+
+// `sm`: each lane's covered samples when the framebuffer is multisampled (null: the lanes of
+// `mask` cover every sample).
 void addQuad(const DrawContext& ctx, WorkerState& w, const Prim& p, int qx, int qy, unsigned mask, int tx0, int ty0,
-             FragmentShader& shader, DrawStats& stats) {
+             FragmentShader& shader, DrawStats& stats, const uint8_t* sm = nullptr) {
   uint32_t zq[4] = {0, 0, 0, 0};
-  if (ctx.state->depthTest) quadDepth(ctx, p, qx, qy, zq);
+  double zd[4] = {0, 0, 0, 0};
+  if (ctx.state->depthTest) quadDepth(ctx, p, qx, qy, zq, zd);
   const int width = ctx.fb->width();
   const uint32_t pixel0 = uint32_t(qy) * uint32_t(width) + uint32_t(qx);
   const uint32_t pixels[4] = {pixel0, pixel0 + 1, pixel0 + uint32_t(width), pixel0 + uint32_t(width) + 1};
-  if (ctx.earlyDepthStencil) {
+  uint8_t samples[4] = {0, 0, 0, 0};
+  uint32_t zqs[kMaxSamples][4];
+  if (ctx.samples > 1) {
+    for (int l = 0; l < 4; ++l) samples[l] = sm ? sm[l] : (mask & (1u << l)) ? uint8_t(0xf) : uint8_t(0);
+    for (int s = 0; s < kMaxSamples; ++s)
+      for (int l = 0; l < 4; ++l)
+        zqs[s][l] = ctx.perSample && ctx.state->depthTest
+                        ? quantizeClamped(ctx, zd[l] + (p.z[1] * kSampleDX[s] + p.z[2] * kSampleDY[s]) / kSubpixel)
+                        : zq[l];
+    if (ctx.earlyDepthStencil) {
+      mask = earlyTestsPerSample(ctx, p, pixels, samples, zqs);
+      if (!mask) return;
+    }
+  } else if (ctx.earlyDepthStencil) {
     uint32_t* ds = ctx.fb->depthStencil();
     if (!ctx.state->stencilTest) {
       for (int l = 0; l < 4; ++l)
@@ -257,6 +294,12 @@ void addQuad(const DrawContext& ctx, WorkerState& w, const Prim& p, int qx, int 
     w.zq[lane] = zq[l];
     w.pixel[lane] = pixels[l];
   }
+  if (ctx.samples > 1)
+    for (int l = 0; l < 4; ++l) {
+      const int lane = 4 * q + l;
+      w.sampleMask[lane] = samples[l];
+      for (int s = 0; s < kMaxSamples; ++s) w.zqs[s][lane] = zqs[s][l];
+    }
 }
 
 constexpr int kBlock = 8;  // coverage is first decided for 8x8 blocks
@@ -306,12 +349,34 @@ void addBlock(const DrawContext& ctx, WorkerState& w, const Prim& p, int bx, int
   flush(ctx, w, shader, stats);
 }
 
+// Which samples of the quad at (qx, qy) the primitive covers, per lane in `sm`; returns the lanes
+// that cover any. E0 holds the edges at the centre of the pixel (dx, dy) pixels before the quad.
+unsigned sampleCoverage(const Prim& p, const int64_t E0[4], int dx, int dy, int qx, int qy, uint8_t sm[4]) {
+  unsigned mask = 0;
+  for (int l = 0; l < 4; ++l) {
+    const int lx = dx + (l & 1), ly = dy + (l >> 1);
+    unsigned bits = 0xf;
+    for (int e = 0; e < p.numEdges; ++e) {
+      const int64_t centre = E0[e] + p.A[e] * kSubpixel * lx + p.B[e] * kSubpixel * ly;
+      for (int s = 0; s < kMaxSamples; ++s)
+        if (centre + p.A[e] * kSampleDX[s] + p.B[e] * kSampleDY[s] < 0) bits &= ~(1u << s);
+    }
+    // Pixels outside the primitive's clipped bounds (window, scissor, viewport) are helpers.
+    const int x = qx + (l & 1), y = qy + (l >> 1);
+    if (x < p.minX || x > p.maxX || y < p.minY || y > p.maxY) bits = 0;
+    sm[l] = uint8_t(bits);
+    if (bits) mask |= 1u << l;
+  }
+  return mask;
+}
+
 }  // namespace
 
 void rasterizeTile(const DrawContext& ctx, int tile, WorkerState& w, FragmentShader& shader, DrawStats& stats) {
   const int tx0 = (tile % ctx.tilesX) * kTileSize, ty0 = (tile / ctx.tilesX) * kTileSize;
   const int tx1 = tx0 + kTileSize - 1, ty1 = ty0 + kTileSize - 1;
   const int64_t step = kSubpixel;
+  const int64_t reach = ctx.perSample ? kSampleReach : 0;
   for (uint32_t index : ctx.bins[tile]) {
     const Prim& p = ctx.prims[index];
     const int x0 = std::max(p.minX, tx0) & ~1, y0 = std::max(p.minY, ty0) & ~1;
@@ -320,13 +385,15 @@ void rasterizeTile(const DrawContext& ctx, int tile, WorkerState& w, FragmentSha
     for (int by = y0 & ~(kBlock - 1); by <= y1; by += kBlock) {
       for (int bx = x0 & ~(kBlock - 1); bx <= x1; bx += kBlock) {
         // Edge values at the block's first pixel centre; min/max over the block's corners.
+        // Per-sample coverage widens each pixel's reach by the samples' largest offset.
         int64_t E0[4];
         bool outside = false, full = true;
         for (int e = 0; e < ne; ++e) {
           E0[e] = p.A[e] * (int64_t(bx) * step + step / 2) + p.B[e] * (int64_t(by) * step + step / 2) + p.C[e];
           int64_t ax = p.A[e] * step * (kBlock - 1), ay = p.B[e] * step * (kBlock - 1);
-          int64_t lo = E0[e] + std::min<int64_t>(ax, 0) + std::min<int64_t>(ay, 0);
-          int64_t hi = E0[e] + std::max<int64_t>(ax, 0) + std::max<int64_t>(ay, 0);
+          const int64_t spread = reach * (std::abs(p.A[e]) + std::abs(p.B[e]));
+          int64_t lo = E0[e] + std::min<int64_t>(ax, 0) + std::min<int64_t>(ay, 0) - spread;
+          int64_t hi = E0[e] + std::max<int64_t>(ax, 0) + std::max<int64_t>(ay, 0) + spread;
           if (hi < 0) outside = true;
           if (lo < 0) full = false;
         }
@@ -334,12 +401,21 @@ void rasterizeTile(const DrawContext& ctx, int tile, WorkerState& w, FragmentSha
         const int qx0 = std::max(bx, x0), qy0 = std::max(by, y0);
         const int qx1 = std::min(bx + kBlock - 1, x1), qy1 = std::min(by + kBlock - 1, y1);
         if (full && bx >= p.minX && by >= p.minY && bx + kBlock - 1 <= p.maxX && by + kBlock - 1 <= p.maxY) {
-          if (!ctx.reference && !ctx.earlyDepthStencil && w.quads == 0) {
+          if (!ctx.reference && !ctx.earlyDepthStencil && w.quads == 0 && ctx.samples == 1) {
             addBlock(ctx, w, p, bx, by, shader, stats);
             continue;
           }
           for (int qy = qy0; qy <= qy1; qy += 2)
             for (int qx = qx0; qx <= qx1; qx += 2) addQuad(ctx, w, p, qx, qy, 0xf, tx0, ty0, shader, stats);
+          continue;
+        }
+        if (ctx.perSample) {
+          for (int qy = qy0; qy <= qy1; qy += 2)
+            for (int qx = qx0; qx <= qx1; qx += 2) {
+              uint8_t sm[4];
+              const unsigned mask = sampleCoverage(p, E0, qx - bx, qy - by, qx, qy, sm);
+              if (mask) addQuad(ctx, w, p, qx, qy, mask, tx0, ty0, shader, stats, sm);
+            }
           continue;
         }
         for (int qy = qy0; qy <= qy1; qy += 2) {

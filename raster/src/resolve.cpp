@@ -60,9 +60,11 @@ void storeQuads(uint32_t* base, const WorkerState& w, uint64_t live, int n) {
   }
 }
 
-void writeRgba8(const DrawContext& ctx, WorkerState& w, int attachment, const float* src, uint64_t live, int n) {
+// `plane`: the offset of the sample plane written (0 for one sample).
+void writeRgba8(const DrawContext& ctx, WorkerState& w, int attachment, const float* src, uint64_t live, int n,
+                size_t plane = 0) {
   const DrawState& st = *ctx.state;
-  uint32_t* base = ctx.fb->color8(attachment);
+  uint32_t* base = ctx.fb->color8(attachment) + plane;
   uint32_t keep = 0;
   for (int c = 0; c < 4; ++c)
     if (!st.colorMask[attachment][c]) keep |= 0xffu << (8 * c);
@@ -130,11 +132,98 @@ uint64_t lateDepth(const DrawState& st, WorkerState& w, uint64_t live) {
   return live;
 }
 
+// The fragment operations of a batch for a multisampled framebuffer: the multisample
+// operations on each lane's sample mask, the alpha test per lane, depth and stencil per sample,
+// then the colour of each lane into each sample it still covers.
+void resolveMultisample(const DrawContext& ctx, WorkerState& w, uint64_t discarded) {
+  const DrawState& st = *ctx.state;
+  Framebuffer& fb = *ctx.fb;
+  const int n = w.quads * 4;
+  const size_t plane = fb.planeSize();
+  uint64_t live = w.coverage & ~discarded;
+  if (ctx.perSample && (st.sampleCoverage || st.alphaToCoverage)) {
+    unsigned fixed = 0xf;
+    if (st.sampleCoverage) {
+      const int bits = int(clamp01(st.sampleCoverageValue) * float(kMaxSamples));
+      fixed = (1u << bits) - 1;
+      if (st.sampleCoverageInvert) fixed = ~fixed & 0xfu;
+    }
+    for (uint64_t m = live; m; m &= m - 1) {
+      const int l = std::countr_zero(m);
+      unsigned bits = w.sampleMask[l] & fixed;
+      if (st.alphaToCoverage) {
+        const float alpha = w.color[3 * kMaxLanes + l];
+        for (int s = 0; s < kMaxSamples; ++s)
+          if (!(alpha * float(kMaxSamples) > float(s))) bits &= ~(1u << s);
+      }
+      w.sampleMask[l] = uint8_t(bits);
+      if (!bits) live &= ~(uint64_t(1) << l);
+    }
+  }
+  if (ctx.perSample && st.alphaToOne)
+    for (int o = 0; o < ctx.shader->outputs; ++o) std::fill_n(w.color + (o * 4 + 3) * kMaxLanes, n, 1.0f);
+  const bool lateTests = !ctx.earlyTests && (st.alphaTest || st.depthTest || st.stencilTest);
+  if (lateTests) {
+    const bool clampAlpha = fb.format() == ColorFormat::RGBA8 || st.clampFloatColor;
+    uint32_t* ds = fb.depthStencil();
+    for (uint64_t m = live; m; m &= m - 1) {
+      const int l = std::countr_zero(m);
+      if (st.alphaTest) {
+        const float a = w.color[3 * kMaxLanes + l];
+        if (!alphaTest(st, clampAlpha ? clamp01(a) : a, fb.format() == ColorFormat::RGBA8)) {
+          live &= ~(uint64_t(1) << l);
+          continue;
+        }
+      }
+      if (!st.depthTest && !st.stencilTest) continue;
+      uint32_t shaderZ = 0;
+      if (ctx.shader->writesDepth) {
+        const float d = w.depth[l];
+        shaderZ = Framebuffer::quantizeDepth(std::isnan(d) ? 0.0 : double(d));
+      }
+      for (int s = 0; s < kMaxSamples; ++s) {
+        if (!(w.sampleMask[l] & (1u << s))) continue;
+        const uint32_t z = ctx.shader->writesDepth ? shaderZ : w.zqs[s][l];
+        if (!depthStencilTest(st, ds[size_t(s) * plane + w.pixel[l]], z, (w.front >> l) & 1))
+          w.sampleMask[l] = uint8_t(w.sampleMask[l] & ~(1u << s));
+      }
+      if (!w.sampleMask[l]) live &= ~(uint64_t(1) << l);
+    }
+  }
+  if (!live) return;
+  const int attachments = fb.colorCount();
+  for (int s = 0; s < kMaxSamples; ++s) {
+    uint64_t liveS = 0;
+    for (uint64_t m = live; m; m &= m - 1) {
+      const int l = std::countr_zero(m);
+      if (w.sampleMask[l] & (1u << s)) liveS |= uint64_t(1) << l;
+    }
+    if (!liveS) continue;
+    for (int a = 0; a < attachments; ++a) {
+      const int o = ctx.shader->broadcastOutput0 ? 0 : a;
+      if (o >= ctx.shader->outputs) break;
+      const float* src = w.color + o * 4 * kMaxLanes;
+      if (fb.format() == ColorFormat::RGBA8) {
+        writeRgba8(ctx, w, a, src, liveS, n, size_t(s) * plane);
+      } else {
+        float* base = fb.color32f(a) + size_t(s) * plane * 4;
+        float c[4];
+        for (uint64_t m = liveS; m; m &= m - 1) {
+          const int l = std::countr_zero(m);
+          for (int k = 0; k < 4; ++k) c[k] = src[k * kMaxLanes + l];
+          writeColor32f(st, a, base + size_t(w.pixel[l]) * 4, c);
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 
 void resolveBatch(const DrawContext& ctx, WorkerState& w, uint64_t discarded) {
   const DrawState& st = *ctx.state;
   Framebuffer& fb = *ctx.fb;
+  if (ctx.samples > 1) return resolveMultisample(ctx, w, discarded);
   const int n = w.quads * 4;
   w.fbDepth = fb.depthStencil();
   uint64_t live = w.coverage & ~discarded;

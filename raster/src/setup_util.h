@@ -75,12 +75,13 @@ inline void setPlane(double out[3], double a0, double dadx, double dady) {
   out[2] = dady;
 }
 
-// Pixel bounds of a fixed-point box (centres inside [min, max]), clipped to the draw rectangle.
+// Pixel bounds of a fixed-point box (centres, or samples, inside [min, max]), clipped to the draw rectangle.
 inline bool setBounds(Prim& p, const DrawContext& ctx, int64_t minX, int64_t minY, int64_t maxX, int64_t maxY, int clipX0,
                int clipY0, int clipX1, int clipY1) {
-  int64_t half = kSubpixel / 2;
-  int64_t x0 = floorDiv(minX - half + kSubpixel - 1, kSubpixel), x1 = floorDiv(maxX - half, kSubpixel);
-  int64_t y0 = floorDiv(minY - half + kSubpixel - 1, kSubpixel), y1 = floorDiv(maxY - half, kSubpixel);
+  // Per-sample coverage reaches pixels whose centre is outside the box but a sample is not.
+  const int64_t half = kSubpixel / 2, reach = ctx.perSample ? kSampleReach : 0;
+  int64_t x0 = floorDiv(minX - half - reach + kSubpixel - 1, kSubpixel), x1 = floorDiv(maxX - half + reach, kSubpixel);
+  int64_t y0 = floorDiv(minY - half - reach + kSubpixel - 1, kSubpixel), y1 = floorDiv(maxY - half + reach, kSubpixel);
   x0 = std::max<int64_t>({x0, ctx.clipMinX, clipX0});
   y0 = std::max<int64_t>({y0, ctx.clipMinY, clipY0});
   x1 = std::min<int64_t>({x1, ctx.clipMaxX, clipX1});

@@ -26,6 +26,9 @@ struct WorkerState {
   alignas(64) float x[kMaxLanes], y[kMaxLanes], z[kMaxLanes], w[kMaxLanes];
   alignas(64) float pb1[kMaxLanes], pb2[kMaxLanes], sb1[kMaxLanes], sb2[kMaxLanes];
   alignas(64) uint32_t zq[kMaxLanes];
+  // Multisampled framebuffers: each lane's covered samples (bit s: sample s) and their depths.
+  alignas(64) uint8_t sampleMask[kMaxLanes];
+  alignas(64) uint32_t zqs[kMaxSamples][kMaxLanes];
   alignas(64) uint32_t pixel[kMaxLanes];
   alignas(64) float pointCoord[2 * kMaxLanes];
   alignas(64) float smoothCoverage[kMaxLanes];  // smooth lines and points: alpha factor per lane

@@ -136,9 +136,11 @@ TEST(FramebufferObject, BadNamesTargetsAndFormatsAreErrors) {
   EXPECT_EQ(c->GetError(), GLenum(GL_INVALID_VALUE));
   GLint maxSamples = -1;
   c->GetIntegerv(GL_MAX_SAMPLES, &maxSamples);
-  EXPECT_EQ(maxSamples, 0);
-  c->RenderbufferStorageMultisample(GL_RENDERBUFFER, 1, GL_RGBA8, 4, 4);
+  EXPECT_EQ(maxSamples, 4);
+  c->RenderbufferStorageMultisample(GL_RENDERBUFFER, 5, GL_RGBA8, 4, 4);
   EXPECT_EQ(c->GetError(), GLenum(GL_INVALID_VALUE)) << "more samples than GL_MAX_SAMPLES";
+  c->RenderbufferStorageMultisample(GL_RENDERBUFFER, -1, GL_RGBA8, 4, 4);
+  EXPECT_EQ(c->GetError(), GLenum(GL_INVALID_VALUE));
   GLint w = 0;
   c->GetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_WIDTH, &w);
   EXPECT_EQ(w, 4) << "refused calls keep the storage";
@@ -549,6 +551,149 @@ TEST(FramebufferObject, CopyTexImageTakesTheReadFramebuffer) {
   EXPECT_EQ(bits[1], 8);
   EXPECT_EQ(bits[2], 24);
   EXPECT_EQ(bits[3], 0);
+  EXPECT_EQ(c->GetError(), 0u);
+}
+
+// --- multisampling ---------------------------------------------------------------------
+
+GLuint multisampleRenderbuffer(ctx::Context& c, GLsizei samples, GLenum format, int w, int h) {
+  GLuint r = 0;
+  c.GenRenderbuffers(1, &r);
+  c.BindRenderbuffer(GL_RENDERBUFFER, r);
+  c.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, w, h);
+  return r;
+}
+
+// A 4x4 framebuffer of 4-sample RGBA8 and DEPTH24_STENCIL8 renderbuffers, bound.
+GLuint multisampleFramebuffer(ctx::Context& c) {
+  GLuint f = genFramebuffer(c);
+  c.BindFramebuffer(GL_FRAMEBUFFER, f);
+  c.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                            multisampleRenderbuffer(c, 4, GL_RGBA8, 4, 4));
+  c.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                            multisampleRenderbuffer(c, 4, GL_DEPTH24_STENCIL8, 4, 4));
+  return f;
+}
+
+TEST(FramebufferObject, MultisampleRenderbuffersAndTheirFramebuffer) {
+  auto c = makeContext(8, 8);
+  GLint v = -1;
+  c->GetIntegerv(GL_SAMPLES, &v);
+  EXPECT_EQ(v, 0) << "the window has one sample";
+  c->GetIntegerv(GL_SAMPLE_BUFFERS, &v);
+  EXPECT_EQ(v, 0);
+  // A request for 1 to 4 samples gets 4, the one count there is; 0 is single-sampled.
+  for (GLsizei asked : {1, 2, 3, 4}) {
+    multisampleRenderbuffer(*c, asked, GL_RGBA8, 4, 4);
+    c->GetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_SAMPLES, &v);
+    EXPECT_EQ(v, 4) << asked << " samples asked";
+  }
+  multisampleRenderbuffer(*c, 0, GL_RGBA8, 4, 4);
+  c->GetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_SAMPLES, &v);
+  EXPECT_EQ(v, 0);
+  EXPECT_EQ(c->GetError(), 0u);
+
+  GLuint f = multisampleFramebuffer(*c);
+  EXPECT_EQ(status(*c), GLenum(GL_FRAMEBUFFER_COMPLETE));
+  c->GetIntegerv(GL_SAMPLES, &v);
+  EXPECT_EQ(v, 4);
+  c->GetIntegerv(GL_SAMPLE_BUFFERS, &v);
+  EXPECT_EQ(v, 1);
+  // A single-sampled depth buffer beside 4-sample colour.
+  c->FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                             renderbuffer(*c, GL_DEPTH24_STENCIL8, 4, 4));
+  EXPECT_EQ(status(*c), GLenum(GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE));
+  // A texture has one sample too.
+  c->FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, 0);
+  c->FramebufferTexture(2, GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, texture2D(*c, GL_RGBA8, 4, 4), 0, 0);
+  EXPECT_EQ(status(*c), GLenum(GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE));
+  c->FramebufferTexture(2, GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, 0, 0, 0);
+  EXPECT_EQ(status(*c), GLenum(GL_FRAMEBUFFER_COMPLETE));
+  c->GetIntegerv(GL_SAMPLES, &v);
+  EXPECT_EQ(v, 4);
+  (void)f;
+}
+
+TEST(FramebufferObject, MultisamplePixelsAreReadOnlyThroughABlit) {
+  auto c = makeContext(8, 8);
+  multisampleFramebuffer(*c);
+  ASSERT_EQ(status(*c), GLenum(GL_FRAMEBUFFER_COMPLETE));
+  uint8_t p[4] = {7, 7, 7, 7};
+  c->ReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p);
+  EXPECT_EQ(c->GetError(), GLenum(GL_INVALID_OPERATION));
+  EXPECT_EQ(p[0], 7) << "nothing written";
+  c->CopyPixels(0, 0, 1, 1, GL_COLOR);
+  EXPECT_EQ(c->GetError(), GLenum(GL_INVALID_OPERATION));
+  GLuint t = texture2D(*c, GL_RGBA8, 4, 4);
+  c->CopyTexImage(GL_TEXTURE_2D, 0, GL_RGBA8, 0, 0, 4, 4, 0);
+  EXPECT_EQ(c->GetError(), GLenum(GL_INVALID_OPERATION));
+  (void)t;
+}
+
+TEST(FramebufferObject, BlitResolvesAHalfCoveredPixelToTheMean) {
+  auto c = makeContext(8, 8);
+  GLuint ms = multisampleFramebuffer(*c);
+  c->Viewport(0, 0, 4, 4);
+  c->ClearColor(0, 0, 0, 0);
+  c->Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  pixelSpace(*c, 4, 4);
+  // Red 0.8 left of x = 1.5: pixel 1 has its samples at x 1.375 and 1.125 inside (GL's standard
+  // 4x positions), 1.875 and 1.625 outside, so it resolves to (204 + 204 + 0 + 0) / 4 = 102.
+  c->Color4f(0.8f, 0, 0, 1);
+  c->Rectf(0, 0, 1.5f, 4);
+  GLuint single = genFramebuffer(*c);
+  c->BindFramebuffer(GL_DRAW_FRAMEBUFFER, single);
+  c->FramebufferRenderbuffer(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, renderbuffer(*c, GL_RGBA8, 4, 4));
+  c->BindFramebuffer(GL_READ_FRAMEBUFFER, ms);
+  // Scaling a multisampled source is refused; so is a rectangle of another size.
+  c->BlitFramebuffer(0, 0, 4, 4, 0, 0, 2, 2, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  EXPECT_EQ(c->GetError(), GLenum(GL_INVALID_OPERATION));
+  c->BlitFramebuffer(0, 0, 4, 4, 0, 0, 4, 3, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+  EXPECT_EQ(c->GetError(), GLenum(GL_INVALID_OPERATION));
+  c->BlitFramebuffer(0, 0, 4, 4, 0, 0, 4, 4, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  EXPECT_EQ(c->GetError(), 0u);
+  c->BindFramebuffer(GL_READ_FRAMEBUFFER, single);
+  EXPECT_EQ(readPixel(*c, 0, 1), (RGBA{204, 0, 0, 255}));
+  EXPECT_EQ(readPixel(*c, 1, 1), (RGBA{102, 0, 0, 128})) << "alpha: (255 + 255 + 0 + 0) / 4 = 127.5, to even";
+  EXPECT_EQ(readPixel(*c, 2, 1), (RGBA{0, 0, 0, 0}));
+
+  // A single-sampled source fills every sample of a multisampled destination: resolving back
+  // gives the pixel itself.
+  c->BindFramebuffer(GL_DRAW_FRAMEBUFFER, ms);
+  c->BlitFramebuffer(0, 0, 4, 4, 0, 0, 4, 4, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  c->BindFramebuffer(GL_READ_FRAMEBUFFER, ms);
+  c->BindFramebuffer(GL_DRAW_FRAMEBUFFER, single);
+  c->ClearColor(0, 1, 0, 1);
+  c->Clear(GL_COLOR_BUFFER_BIT);
+  c->BlitFramebuffer(0, 0, 4, 4, 0, 0, 4, 4, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  c->BindFramebuffer(GL_READ_FRAMEBUFFER, single);
+  EXPECT_EQ(readPixel(*c, 1, 1), (RGBA{102, 0, 0, 128}));
+  EXPECT_EQ(c->GetError(), 0u);
+}
+
+TEST(FramebufferObject, MultisampleStateQueriesAndAttribStack) {
+  auto c = makeContext(8, 8);
+  EXPECT_TRUE(c->IsEnabled(GL_MULTISAMPLE)) << "GL 2.1 table 6.17: initially TRUE";
+  EXPECT_FALSE(c->IsEnabled(GL_SAMPLE_ALPHA_TO_COVERAGE));
+  GLfloat value = -1;
+  c->GetFloatv(GL_SAMPLE_COVERAGE_VALUE, &value);
+  EXPECT_EQ(value, 1.0f);
+  c->SampleCoverage(2.0f, GL_TRUE);
+  c->GetFloatv(GL_SAMPLE_COVERAGE_VALUE, &value);
+  EXPECT_EQ(value, 1.0f) << "clamped to [0, 1]";
+  c->SampleCoverage(0.25f, GL_TRUE);
+  GLboolean invert = GL_FALSE;
+  c->GetBooleanv(GL_SAMPLE_COVERAGE_INVERT, &invert);
+  EXPECT_EQ(invert, GL_TRUE);
+  c->PushAttrib(GL_MULTISAMPLE_BIT);
+  c->SampleCoverage(0.75f, GL_FALSE);
+  c->Enable(GL_SAMPLE_COVERAGE);
+  c->Disable(GL_MULTISAMPLE);
+  c->PopAttrib();
+  c->GetFloatv(GL_SAMPLE_COVERAGE_VALUE, &value);
+  EXPECT_EQ(value, 0.25f);
+  EXPECT_FALSE(c->IsEnabled(GL_SAMPLE_COVERAGE));
+  EXPECT_TRUE(c->IsEnabled(GL_MULTISAMPLE));
   EXPECT_EQ(c->GetError(), 0u);
 }
 

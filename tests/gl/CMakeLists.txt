@@ -32,15 +32,21 @@ if(VGPU_SYSTEM_OSMESA)
   vgpu_gl_program(lecture_scenes "--allow 0.05" $<TARGET_FILE:lecture_scenes>)
   vgpu_gl_c_program(classic_scenes)
   vgpu_gl_program(classic_scenes "" $<TARGET_FILE:classic_scenes>)
-  # MuJoCo's renderer (libmujoco-dev): framebuffer objects (an offscreen renderbuffer framebuffer
-  # and a depth-texture shadow map), stencil reflections, display lists, bitmap fonts. The scene
-  # is single-sampled (vgpu has no multisampling); the images agree within 2/255 on a few pixels.
+  # 4x multisampling: coverage, depth and stencil per sample, alpha-to-coverage, glSampleCoverage,
+  # the resolve by glBlitFramebuffer.
+  vgpu_gl_c_program(msaa_scene)
+  vgpu_gl_program(msaa_scene "" $<TARGET_FILE:msaa_scene>)
+  # MuJoCo's renderer (libmujoco-dev): framebuffer objects (an offscreen renderbuffer framebuffer,
+  # 4x multisampled as MuJoCo's default has it and single-sampled, and a depth-texture shadow
+  # map), stencil reflections, display lists, bitmap fonts.
   find_library(VGPU_MUJOCO mujoco)
   if(VGPU_MUJOCO)
     vgpu_gl_c_program(mujoco_scene ${VGPU_MUJOCO})
     # It takes only the PNG writer of osmesa_program.h (MuJoCo makes no context of its own).
     target_compile_options(mujoco_scene PRIVATE -Wno-unused-function)
     vgpu_gl_program(mujoco_scene "" $<TARGET_FILE:mujoco_scene> ${CMAKE_CURRENT_SOURCE_DIR}/programs/mujoco_scene.xml)
+    vgpu_gl_program(mujoco_scene_single_sample "" $<TARGET_FILE:mujoco_scene>
+                    ${CMAKE_CURRENT_SOURCE_DIR}/programs/mujoco_scene.xml --offsamples 0)
   elseif("$ENV{VGPU_REQUIRE_DEPENDENCIES}" STREQUAL "1")
     message(FATAL_ERROR "vgpu: MuJoCo (libmujoco-dev) not found: the MuJoCo program test needs it")
   endif()

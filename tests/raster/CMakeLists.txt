@@ -5,6 +5,7 @@ add_executable(raster_tests
   fragment_ops_test.cpp
   mesa_rules_test.cpp
   modes_test.cpp
+  multisample_test.cpp
   pipeline_test.cpp
   triangle_test.cpp
   smooth_test.cpp

@@ -21,7 +21,7 @@ struct AttribSnapshot {
   GLenum drawBuffer = GL_FRONT;
   double clearDepth = 1;
   GLint clearStencil = 0;
-  bool lineSmooth = false, polygonSmooth = false, dither = true, multisample = false, vertexProgramTwoSide = false;
+  bool lineSmooth = false, polygonSmooth = false, dither = true, vertexProgramTwoSide = false;
   std::array<GLenum, 8> hints{};
   std::map<GLenum, bool> storedCaps;
   int activeUnit = 0;
@@ -90,7 +90,7 @@ void Context::PushAttrib(GLbitfield mask) {
   s->clearDepth = clearDepth_;
   s->clearStencil = clearStencil_;
   s->lineSmooth = lineSmooth_, s->polygonSmooth = polygonSmooth_, s->dither = dither_;
-  s->multisample = multisample_, s->vertexProgramTwoSide = vertexProgramTwoSide_;
+  s->vertexProgramTwoSide = vertexProgramTwoSide_;
   s->hints = hints_;
   s->storedCaps = storedCaps_;
   s->activeUnit = activeUnit_;
@@ -186,7 +186,15 @@ void Context::PopAttrib() {
     dither_ = s->dither;
   }
   if (m & GL_ENABLE_BIT) vertexProgramTwoSide_ = s->vertexProgramTwoSide;
-  if (m & (GL_MULTISAMPLE_BIT | GL_ENABLE_BIT)) multisample_ = s->multisample;
+  if (m & (GL_MULTISAMPLE_BIT | GL_ENABLE_BIT)) {
+    draw_.multisample = d.multisample;
+    draw_.alphaToCoverage = d.alphaToCoverage, draw_.alphaToOne = d.alphaToOne;
+    draw_.sampleCoverage = d.sampleCoverage;
+  }
+  if (m & GL_MULTISAMPLE_BIT) {
+    draw_.sampleCoverageValue = d.sampleCoverageValue;
+    draw_.sampleCoverageInvert = d.sampleCoverageInvert;
+  }
   if (m & GL_HINT_BIT) hints_ = s->hints;
   if (m & GL_ENABLE_BIT) storedCaps_ = s->storedCaps;
   if (m & GL_LIST_BIT) listBase_ = s->listBase;

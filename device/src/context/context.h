@@ -180,6 +180,7 @@ struct RenderbufferObject {
   GLenum internalFormat = GL_RGBA;
   builtins::InternalFormat format;  // base GL_STENCIL_INDEX for GL_STENCIL_INDEX*
   bool hasDepth = false, hasStencil = false;
+  int samples = 0;  // 0, or raster::kMaxSamples: texels and stencil then hold one plane per sample
   std::vector<float> texels;
   std::vector<uint8_t> stencil;
 };
@@ -363,6 +364,7 @@ class Context final : public GLApi {
   void DrawBuffer(GLenum buffer);
   void ReadBuffer(GLenum buffer);
   void PolygonOffset(GLfloat factor, GLfloat units) override;
+  void SampleCoverage(GLfloat value, GLboolean invert);
   void PointSize(GLfloat size) override;
   void LineWidth(GLfloat width) override;
   void ShadeModel(GLenum mode) override {
@@ -687,6 +689,8 @@ class Context final : public GLApi {
   GLenum checkReadFramebuffer(bool color);
   // GL_RED_BITS ... GL_STENCIL_BITS of the bound draw framebuffer object (draw buffer 0's colour).
   GLint framebufferBits(GLenum pname);
+  // GL_SAMPLES of a framebuffer (0 for the window and for one of single-sampled images).
+  int framebufferSamples(GLuint name);
   // A framebuffer object without a depth (stencil) attachment has no depth (stencil) buffer:
   // the test passes as GL says (section 4.1.5-6) and nothing is written.
   void adjustForTarget(raster::DrawState* state) const;
@@ -710,7 +714,7 @@ class Context final : public GLApi {
   std::unordered_map<const frontend::Shader*, std::unique_ptr<StageInstance>> ffInstances_;
   bool vertexProgramTwoSide_ = false;
   bool cullStateFace_ = false;
-  bool lineSmooth_ = false, polygonSmooth_ = false, dither_ = true, multisample_ = false;
+  bool lineSmooth_ = false, polygonSmooth_ = false, dither_ = true;
   std::array<float, 4> clearColor_{0, 0, 0, 0};
   double clearDepth_ = 1.0;
   GLint clearStencil_ = 0;

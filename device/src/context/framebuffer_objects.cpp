@@ -7,8 +7,11 @@
 // from the images of its attachments when first drawn to (surface colour i is the attachment
 // of draw buffer i), and written back into those images, quantised to their formats, when it
 // is released: when the binding, an attachment, a draw or read buffer, a renderbuffer's storage
-// or a texture image changes, or the images are read through another framebuffer. Multisampled
-// renderbuffers are not implemented (GL_MAX_SAMPLES is 0).
+// or a texture image changes, or the images are read through another framebuffer.
+//
+// Multisampled renderbuffers have raster::kMaxSamples samples (GL_MAX_SAMPLES; a request for 1
+// to 4 gets 4, as on llvmpipe) held as one image plane per sample; the surface of a framebuffer of
+// them is a multisampled raster::Framebuffer, and glBlitFramebuffer resolves it.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -59,8 +62,9 @@ struct Image {
   builtins::Texture* texture = nullptr;
   GLenum imageTarget = 0;
   int level = 0, layer = 0;
-  const float* texels = nullptr;  // RGBA floats, rows bottom-up, `width` texels a row
+  const float* texels = nullptr;  // RGBA floats, rows bottom-up, `width` texels a row (sample 0)
   RenderbufferObject* renderbuffer = nullptr;
+  int samples = 0;  // GL_RENDERBUFFER_SAMPLES; texels holds `samples` planes of width x height
 };
 
 int colorIndexOf(GLenum attachment) {
@@ -213,15 +217,17 @@ void Context::RenderbufferStorageMultisample(GLenum target, GLsizei samples, GLe
   }
   if (width < 0 || height < 0 || width > kMaxRenderbufferSize || height > kMaxRenderbufferSize)
     return record(GL_INVALID_VALUE);
-  if (samples < 0 || samples > 0) return record(GL_INVALID_VALUE);  // GL_MAX_SAMPLES is 0
+  if (samples < 0 || samples > raster::kMaxSamples) return record(GL_INVALID_VALUE);
   if (!renderbuffer_) return record(GL_INVALID_OPERATION);
   RenderbufferObject& old = renderbuffers_[renderbuffer_];
   releaseSurface();
-  const size_t n = size_t(width) * size_t(height);
+  rb.samples = samples > 0 ? raster::kMaxSamples : 0;
+  const size_t n = size_t(width) * size_t(height) * size_t(std::max(1, rb.samples));
   const uint64_t oldBytes = old.texels.size() * sizeof(float) + old.stencil.size();
   const uint64_t bytes = (rb.format.base == GL_STENCIL_INDEX ? 0 : n * 4 * sizeof(float)) + (rb.hasStencil ? n : 0);
   if (!holdMemory(memory_.bytes() - oldBytes + bytes, bytes,
-                  "a " + std::to_string(width) + "x" + std::to_string(height) + " renderbuffer"))
+                  "a " + std::to_string(width) + "x" + std::to_string(height) +
+                      (rb.samples ? " multisampled renderbuffer" : " renderbuffer")))
     return;
   rb.width = width;
   rb.height = height;
@@ -250,7 +256,7 @@ void Context::GetRenderbufferParameteriv(GLenum target, GLenum pname, GLint* par
     case GL_RENDERBUFFER_WIDTH: *params = rb.width; return;
     case GL_RENDERBUFFER_HEIGHT: *params = rb.height; return;
     case GL_RENDERBUFFER_INTERNAL_FORMAT: *params = GLint(rb.internalFormat); return;
-    case GL_RENDERBUFFER_SAMPLES: *params = 0; return;
+    case GL_RENDERBUFFER_SAMPLES: *params = rb.samples; return;
     case GL_RENDERBUFFER_RED_SIZE: *params = ch[0] ? colorBits : 0; return;
     case GL_RENDERBUFFER_GREEN_SIZE: *params = ch[1] ? colorBits : 0; return;
     case GL_RENDERBUFFER_BLUE_SIZE: *params = ch[2] ? colorBits : 0; return;
@@ -346,6 +352,7 @@ bool imageOf(const FramebufferAttachment& a, std::map<GLuint, std::unique_ptr<bu
     out->depth = rb.hasDepth, out->stencil = rb.hasStencil;
     out->renderbuffer = &rb;
     out->texels = rb.texels.empty() ? nullptr : rb.texels.data();
+    out->samples = rb.samples;
     return rb.width > 0 && rb.height > 0;
   }
   if (a.type != GL_TEXTURE) return false;
@@ -374,11 +381,18 @@ GLenum Context::framebufferStatus(GLuint name) {
   FramebufferObject* f = framebufferObject(name);
   if (!f) return GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT;
   bool any = false, sawFloat = false, sawFixed = false;
+  int samples = -1;  // of the first image; every other must have as many (GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE)
+  bool mixedSamples = false;
   Image img;
+  auto sampleCount = [&](const Image& im) {
+    if (samples < 0) samples = im.samples;
+    else if (samples != im.samples) mixedSamples = true;
+  };
   for (const FramebufferAttachment& a : f->color) {
     if (a.type == GL_NONE) continue;
     any = true;
     if (!imageOf(a, textures_, renderbuffers_, &img)) return GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT;
+    sampleCount(img);
     if (!isColorBase(img.format.base) || img.format.kind == builtins::InternalFormat::Kind::SNorm)
       return GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT;
     (isFloatKind(img.format) ? sawFloat : sawFixed) = true;
@@ -386,17 +400,20 @@ GLenum Context::framebufferStatus(GLuint name) {
   if (f->depth.type != GL_NONE) {
     any = true;
     if (!imageOf(f->depth, textures_, renderbuffers_, &img) || !img.depth) return GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT;
+    sampleCount(img);
   }
   if (f->stencil.type != GL_NONE) {
     any = true;
     if (!imageOf(f->stencil, textures_, renderbuffers_, &img) || !img.stencil)
       return GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT;
+    sampleCount(img);
   }
   if (!any) return GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT;
   for (GLenum b : f->drawBuffers)
     if (b != GL_NONE && f->color[size_t(colorIndexOf(b))].type == GL_NONE) return GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER;
   if (f->readBuffer != GL_NONE && f->color[size_t(colorIndexOf(f->readBuffer))].type == GL_NONE)
     return GL_FRAMEBUFFER_INCOMPLETE_READ_BUFFER;
+  if (mixedSamples) return GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE;
   // One surface holds the colour attachments in one format; textures keep no stencil indices.
   if (sawFloat && sawFixed) return GL_FRAMEBUFFER_UNSUPPORTED;
   if (f->stencil.type == GL_TEXTURE) return GL_FRAMEBUFFER_UNSUPPORTED;
@@ -557,11 +574,13 @@ std::unique_ptr<raster::Framebuffer> Context::buildSurface(const FramebufferObje
   // The framebuffer is as large as its smallest image (GL_ARB_framebuffer_object).
   int w = kMaxRenderbufferSize, h = kMaxRenderbufferSize;
   bool floatColor = false;
+  int samples = 1;  // a complete framebuffer's images all have as many
   Image img;
   auto consider = [&](const FramebufferAttachment& a) {
     if (a.type != GL_NONE && imageOf(a, textures_, renderbuffers_, &img)) {
       w = std::min(w, img.width);
       h = std::min(h, img.height);
+      samples = std::max(samples, img.samples);
     }
   };
   for (const FramebufferAttachment& a : f.color) consider(a);
@@ -570,43 +589,52 @@ std::unique_ptr<raster::Framebuffer> Context::buildSurface(const FramebufferObje
   for (int i = 0; i < count; ++i)
     if (slots[size_t(i)] >= 0 && imageOf(f.color[size_t(slots[size_t(i)])], textures_, renderbuffers_, &img))
       floatColor = floatColor || isFloatKind(img.format);
-  const uint64_t bytes = uint64_t(w) * uint64_t(h) * (uint64_t(count) * (floatColor ? 16 : 4) + 4);
+  const uint64_t bytes =
+      uint64_t(w) * uint64_t(h) * uint64_t(samples) * (uint64_t(count) * (floatColor ? 16 : 4) + 4);
   MemoryReservation check;
   if (!reserveTransient(&check, bytes, "the " + std::to_string(w) + "x" + std::to_string(h) + " image of a framebuffer object"))
     return nullptr;
   auto s = std::make_unique<raster::Framebuffer>(w, h, floatColor ? raster::ColorFormat::RGBA32F : raster::ColorFormat::RGBA8,
-                                                 std::max(1, count));
+                                                 std::max(1, count), samples);
   const size_t n = size_t(w) * size_t(h);
+  // Sample k of an image's texel (x, y); single-sampled images (textures) have one plane.
+  auto texel = [](const Image& im, int k, int x, int y) {
+    const size_t plane = im.samples > 1 ? size_t(k) * size_t(im.width) * size_t(im.height) : 0;
+    return plane + size_t(y) * size_t(im.width) + size_t(x);
+  };
   for (int i = 0; i < count; ++i) {
     if (slots[size_t(i)] < 0 || !imageOf(f.color[size_t(slots[size_t(i)])], textures_, renderbuffers_, &img) || !img.texels)
       continue;
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x) {
-        const float* t = img.texels + (size_t(y) * size_t(img.width) + size_t(x)) * 4;
-        const size_t p = size_t(y) * size_t(w) + size_t(x);
-        if (floatColor) {
-          std::copy(t, t + 4, s->color32f(i) + p * 4);
-        } else {
-          uint8_t* q = reinterpret_cast<uint8_t*>(s->color8(i) + p);
-          for (int c = 0; c < 4; ++c) q[c] = uint8_t(std::lround(std::clamp(t[c], 0.0f, 1.0f) * 255.0f));
+    for (int k = 0; k < samples; ++k)
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+          const float* t = img.texels + texel(img, k, x, y) * 4;
+          const size_t p = size_t(k) * n + size_t(y) * size_t(w) + size_t(x);
+          if (floatColor) {
+            std::copy(t, t + 4, s->color32f(i) + p * 4);
+          } else {
+            uint8_t* q = reinterpret_cast<uint8_t*>(s->color8(i) + p);
+            for (int c = 0; c < 4; ++c) q[c] = uint8_t(std::lround(std::clamp(t[c], 0.0f, 1.0f) * 255.0f));
+          }
         }
-      }
   }
   uint32_t* ds = s->depthStencil();
-  for (size_t p = 0; p < n; ++p) ds[p] = raster::Framebuffer::quantizeDepth(1.0);
+  std::fill_n(ds, n * size_t(samples), raster::Framebuffer::quantizeDepth(1.0));
   if (f.depth.type != GL_NONE && imageOf(f.depth, textures_, renderbuffers_, &img) && img.texels)
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x) {
-        const float d = img.texels[(size_t(y) * size_t(img.width) + size_t(x)) * 4];
-        uint32_t& v = ds[size_t(y) * size_t(w) + size_t(x)];
-        v = (v & 0xff000000u) | raster::Framebuffer::quantizeDepth(std::clamp(double(d), 0.0, 1.0));
-      }
+    for (int k = 0; k < samples; ++k)
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+          const float d = img.texels[texel(img, k, x, y) * 4];
+          uint32_t& v = ds[size_t(k) * n + size_t(y) * size_t(w) + size_t(x)];
+          v = (v & 0xff000000u) | raster::Framebuffer::quantizeDepth(std::clamp(double(d), 0.0, 1.0));
+        }
   if (f.stencil.type != GL_NONE && imageOf(f.stencil, textures_, renderbuffers_, &img) && img.renderbuffer)
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x) {
-        uint32_t& v = ds[size_t(y) * size_t(w) + size_t(x)];
-        v = (v & 0x00ffffffu) | (uint32_t(img.renderbuffer->stencil[size_t(y) * size_t(img.width) + size_t(x)]) << 24);
-      }
+    for (int k = 0; k < samples; ++k)
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+          uint32_t& v = ds[size_t(k) * n + size_t(y) * size_t(w) + size_t(x)];
+          v = (v & 0x00ffffffu) | (uint32_t(img.renderbuffer->stencil[texel(img, k, x, y)]) << 24);
+        }
   return s;
 }
 
@@ -615,9 +643,9 @@ void Context::writeBackSurface(const FramebufferObject& f, const raster::Framebu
   const int w = s.width(), h = s.height();
   const size_t n = size_t(w) * size_t(h);
   Image img;
-  auto store = [&](const Image& im, GLenum format, const std::vector<float>& values) {
-    // Quantised to the image's format as a texture image of it would be.
-    const int comps = format == GL_DEPTH_COMPONENT ? 1 : 4;
+  // Sample k of the surface into the image's plane k, quantised to the image's format as a
+  // texture image of it would be.
+  auto store = [&](const Image& im, int k, GLenum format, const std::vector<float>& values) {
     if (im.texture) {
       builtins::PixelUnpack unpack;
       record(im.texture->subImage(im.imageTarget, im.level, 0, 0, im.layer, w, h, 1, format, GL_FLOAT, values.data(), unpack));
@@ -627,26 +655,34 @@ void Context::writeBackSurface(const FramebufferObject& f, const raster::Framebu
     std::vector<float> texels;
     if (builtins::convertPixels(rb.format, w, h, 1, format, GL_FLOAT, values.data(), builtins::PixelUnpack{}, &texels))
       return;
-    (void)comps;
+    const size_t plane = size_t(k) * size_t(rb.width) * size_t(rb.height) * 4;
     for (int y = 0; y < h; ++y)
-      std::copy_n(&texels[size_t(y) * size_t(w) * 4], size_t(w) * 4, &rb.texels[size_t(y) * size_t(rb.width) * 4]);
+      std::copy_n(&texels[size_t(y) * size_t(w) * 4], size_t(w) * 4, &rb.texels[plane + size_t(y) * size_t(rb.width) * 4]);
   };
+  const int samples = s.samples();
   for (int i = 0; i < count; ++i) {
     if (slots[size_t(i)] < 0 || !imageOf(f.color[size_t(slots[size_t(i)])], textures_, renderbuffers_, &img)) continue;
     std::vector<float> values(n * 4);
-    s.readColor(i, 0, 0, w, h, values.data());
-    store(img, GL_RGBA, values);
+    for (int k = 0; k < samples; ++k) {
+      s.readColor(i, 0, 0, w, h, values.data(), k);
+      store(img, k, GL_RGBA, values);
+    }
   }
   if (f.depth.type != GL_NONE && imageOf(f.depth, textures_, renderbuffers_, &img)) {
     std::vector<float> values(n);
-    s.readDepth(0, 0, w, h, values.data());
-    store(img, GL_DEPTH_COMPONENT, values);
+    for (int k = 0; k < samples; ++k) {
+      s.readDepth(0, 0, w, h, values.data(), k);
+      store(img, k, GL_DEPTH_COMPONENT, values);
+    }
   }
   if (f.stencil.type != GL_NONE && imageOf(f.stencil, textures_, renderbuffers_, &img) && img.renderbuffer) {
     std::vector<uint8_t> values(n);
-    s.readStencil(0, 0, w, h, values.data());
-    for (int y = 0; y < h; ++y)
-      std::copy_n(&values[size_t(y) * size_t(w)], size_t(w), &img.renderbuffer->stencil[size_t(y) * size_t(img.width)]);
+    for (int k = 0; k < samples; ++k) {
+      s.readStencil(0, 0, w, h, values.data(), k);
+      const size_t plane = size_t(k) * size_t(img.width) * size_t(img.height);
+      for (int y = 0; y < h; ++y)
+        std::copy_n(&values[size_t(y) * size_t(w)], size_t(w), &img.renderbuffer->stencil[plane + size_t(y) * size_t(img.width)]);
+    }
   }
 }
 
@@ -721,9 +757,22 @@ void Context::adjustForTarget(raster::DrawState* state) const {
   if (it->second.stencil.type == GL_NONE) state->stencilTest = false;
 }
 
+int Context::framebufferSamples(GLuint name) {
+  if (name == 0 || framebufferStatus(name) != GL_FRAMEBUFFER_COMPLETE) return 0;
+  FramebufferObject& f = framebuffers_[name];
+  Image img;
+  for (const FramebufferAttachment* a : {&f.depth, &f.stencil})
+    if (imageOf(*a, textures_, renderbuffers_, &img)) return img.samples;
+  for (const FramebufferAttachment& a : f.color)
+    if (imageOf(a, textures_, renderbuffers_, &img)) return img.samples;
+  return 0;
+}
+
 GLenum Context::checkReadFramebuffer(bool color) {
   if (readFbo_ == 0) return 0;
   if (framebufferStatus(readFbo_) != GL_FRAMEBUFFER_COMPLETE) return GL_INVALID_FRAMEBUFFER_OPERATION;
+  // Pixels of a multisampled framebuffer are read only through glBlitFramebuffer (GL 3.0 4.3.2).
+  if (framebufferSamples(readFbo_) > 0) return GL_INVALID_OPERATION;
   if (color && framebuffers_[readFbo_].readBuffer == GL_NONE) return GL_INVALID_OPERATION;
   return 0;
 }
@@ -761,6 +810,14 @@ void Context::BlitFramebuffer(GLint sx0, GLint sy0, GLint sx1, GLint sy1, GLint 
   if (filter == GL_LINEAR && (mask & (GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT))) return record(GL_INVALID_OPERATION);
   if (framebufferStatus(readFbo_) != GL_FRAMEBUFFER_COMPLETE || framebufferStatus(drawFbo_) != GL_FRAMEBUFFER_COMPLETE)
     return record(GL_INVALID_FRAMEBUFFER_OPERATION);
+  // A multisampled framebuffer on either side: no scaling (a resolve, or a copy of each sample),
+  // and as many samples on both when both have them (GL 3.0 section 4.3.2, as Mesa checks it).
+  const int readSamples = framebufferSamples(readFbo_), drawSamples = framebufferSamples(drawFbo_);
+  if ((readSamples || drawSamples) &&
+      (std::abs(int64_t(sx1) - sx0) != std::abs(int64_t(dx1) - dx0) ||
+       std::abs(int64_t(sy1) - sy0) != std::abs(int64_t(dy1) - dy0)))
+    return record(GL_INVALID_OPERATION);
+  if (readSamples && drawSamples && readSamples != drawSamples) return record(GL_INVALID_OPERATION);
   // Depth and stencil are copied between buffers of the same format only.
   auto depthFormat = [&](GLuint name, bool stencil) -> GLenum {
     if (name == 0) return GL_DEPTH24_STENCIL8;
@@ -785,23 +842,32 @@ void Context::BlitFramebuffer(GLint sx0, GLint sy0, GLint sx1, GLint sy1, GLint 
     if (mask == 0) return;
   }
   if (!src) return record(GL_INVALID_FRAMEBUFFER_OPERATION);
-  // A copy of what is read: the source may be the destination.
+  // A copy of what is read: the source may be the destination. A multisampled source is resolved
+  // (readColor averages each pixel's samples; depth and stencil come from sample 0) unless the
+  // destination is multisampled too: then each sample is copied to the same sample.
   const int sw = src->width(), sh = src->height();
-  std::vector<float> color, depth;
-  std::vector<uint8_t> stencil;
-  if (mask & GL_COLOR_BUFFER_BIT) {
-    color.resize(size_t(sw) * size_t(sh) * 4);
-    src->readColor(readIndex, 0, 0, sw, sh, color.data());
-    if (readBufferLacksAlpha())
-      for (size_t i = 3; i < color.size(); i += 4) color[i] = 1.0f;
-  }
-  if (mask & GL_DEPTH_BUFFER_BIT) {
-    depth.resize(size_t(sw) * size_t(sh));
-    src->readDepth(0, 0, sw, sh, depth.data());
-  }
-  if (mask & GL_STENCIL_BUFFER_BIT) {
-    stencil.resize(size_t(sw) * size_t(sh));
-    src->readStencil(0, 0, sw, sh, stencil.data());
+  const bool perSample = src->samples() > 1 && drawSamples > 0;
+  const bool resolve = src->samples() > 1 && !perSample;
+  const int planes = perSample ? src->samples() : 1;
+  std::vector<std::vector<float>> color, depth;
+  std::vector<std::vector<uint8_t>> stencil;
+  color.resize(size_t(planes)), depth.resize(size_t(planes)), stencil.resize(size_t(planes));
+  for (int k = 0; k < planes; ++k) {
+    const int sample = perSample ? k : -1;
+    if (mask & GL_COLOR_BUFFER_BIT) {
+      color[size_t(k)].resize(size_t(sw) * size_t(sh) * 4);
+      src->readColor(readIndex, 0, 0, sw, sh, color[size_t(k)].data(), sample);
+      if (readBufferLacksAlpha())
+        for (size_t i = 3; i < color[size_t(k)].size(); i += 4) color[size_t(k)][i] = 1.0f;
+    }
+    if (mask & GL_DEPTH_BUFFER_BIT) {
+      depth[size_t(k)].resize(size_t(sw) * size_t(sh));
+      src->readDepth(0, 0, sw, sh, depth[size_t(k)].data(), sample);
+    }
+    if (mask & GL_STENCIL_BUFFER_BIT) {
+      stencil[size_t(k)].resize(size_t(sw) * size_t(sh));
+      src->readStencil(0, 0, sw, sh, stencil[size_t(k)].data(), sample);
+    }
   }
   raster::Framebuffer* dst = drawTarget();
   if (!dst) return record(GL_INVALID_FRAMEBUFFER_OPERATION);
@@ -821,6 +887,8 @@ void Context::BlitFramebuffer(GLint sx0, GLint sy0, GLint sx1, GLint sy1, GLint 
   const bool floatDst = dst->format() == raster::ColorFormat::RGBA32F;
   uint32_t* ds = dst->depthStencil();
   const bool colorMasked = !draw_.colorWrites;
+  const int dstSamples = dst->samples();
+  const size_t dplane = dst->planeSize();
   for (int y = by0; y < by1; ++y) {
     const double v = double(sy0) + (double(y) + 0.5 - double(dy0)) * scaleY;
     const int iy = int(std::floor(v));
@@ -829,40 +897,49 @@ void Context::BlitFramebuffer(GLint sx0, GLint sy0, GLint sx1, GLint sy1, GLint 
       const int ix = int(std::floor(u));
       // Pixels whose source lies outside the read framebuffer are not written.
       if (ix < 0 || iy < 0 || ix >= sw || iy >= sh) continue;
-      const size_t dp = size_t(y) * size_t(dw) + size_t(x);
       const size_t sp = size_t(iy) * size_t(sw) + size_t(ix);
-      if ((mask & GL_COLOR_BUFFER_BIT) && !colorMasked) {
-        float rgba[4];
-        if (filter == GL_NEAREST) {
-          std::copy_n(&color[sp * 4], 4, rgba);
-        } else {
-          // Bilinear between the four texels around (u, v), clamped to the read framebuffer.
-          const double fu = u - 0.5, fv = v - 0.5;
-          const int x0 = int(std::floor(fu)), y0 = int(std::floor(fv));
-          const double ax = fu - x0, ay = fv - y0;
-          auto at = [&](int xx, int yy, int c) {
-            xx = std::clamp(xx, 0, sw - 1), yy = std::clamp(yy, 0, sh - 1);
-            return double(color[(size_t(yy) * size_t(sw) + size_t(xx)) * 4 + size_t(c)]);
-          };
-          for (int c = 0; c < 4; ++c) {
-            const double top = at(x0, y0 + 1, c) * (1 - ax) + at(x0 + 1, y0 + 1, c) * ax;
-            const double bottom = at(x0, y0, c) * (1 - ax) + at(x0 + 1, y0, c) * ax;
-            rgba[c] = float(bottom * (1 - ay) + top * ay);
-          }
-        }
-        for (int i = 0; i < dst->colorCount(); ++i) {
-          if (drawFbo_ != 0 && surfaceSlots_[size_t(i)] < 0) continue;
-          if (floatDst) {
-            std::copy(rgba, rgba + 4, dst->color32f(i) + dp * 4);
+      // A single-sampled source fills every sample of a multisampled destination.
+      for (int k = 0; k < dstSamples; ++k) {
+        const size_t ck = perSample ? size_t(k) : 0;
+        const size_t dp = size_t(k) * dplane + size_t(y) * size_t(dw) + size_t(x);
+        if ((mask & GL_COLOR_BUFFER_BIT) && !colorMasked) {
+          const std::vector<float>& cs = color[ck];
+          float rgba[4];
+          if (filter == GL_NEAREST) {
+            std::copy_n(&cs[sp * 4], 4, rgba);
           } else {
-            uint8_t* q = reinterpret_cast<uint8_t*>(dst->color8(i) + dp);
-            for (int c = 0; c < 4; ++c) q[c] = uint8_t(std::lround(std::clamp(rgba[c], 0.0f, 1.0f) * 255.0f));
+            // Bilinear between the four texels around (u, v), clamped to the read framebuffer.
+            const double fu = u - 0.5, fv = v - 0.5;
+            const int x0 = int(std::floor(fu)), y0 = int(std::floor(fv));
+            const double ax = fu - x0, ay = fv - y0;
+            auto at = [&](int xx, int yy, int c) {
+              xx = std::clamp(xx, 0, sw - 1), yy = std::clamp(yy, 0, sh - 1);
+              return double(cs[(size_t(yy) * size_t(sw) + size_t(xx)) * 4 + size_t(c)]);
+            };
+            for (int c = 0; c < 4; ++c) {
+              const double top = at(x0, y0 + 1, c) * (1 - ax) + at(x0 + 1, y0 + 1, c) * ax;
+              const double bottom = at(x0, y0, c) * (1 - ax) + at(x0 + 1, y0, c) * ax;
+              rgba[c] = float(bottom * (1 - ay) + top * ay);
+            }
+          }
+          for (int i = 0; i < dst->colorCount(); ++i) {
+            if (drawFbo_ != 0 && surfaceSlots_[size_t(i)] < 0) continue;
+            if (floatDst) {
+              std::copy(rgba, rgba + 4, dst->color32f(i) + dp * 4);
+            } else {
+              // A resolved mean rounds as llvmpipe stores a float colour: to nearest, ties to even.
+              uint8_t* q = reinterpret_cast<uint8_t*>(dst->color8(i) + dp);
+              for (int c = 0; c < 4; ++c) {
+                const float b = std::clamp(rgba[c], 0.0f, 1.0f) * 255.0f;
+                q[c] = uint8_t(resolve ? std::nearbyint(b) : std::lround(b));
+              }
+            }
           }
         }
+        if (mask & GL_DEPTH_BUFFER_BIT)
+          ds[dp] = (ds[dp] & 0xff000000u) | raster::Framebuffer::quantizeDepth(double(depth[ck][sp]));
+        if (mask & GL_STENCIL_BUFFER_BIT) ds[dp] = (ds[dp] & 0x00ffffffu) | (uint32_t(stencil[ck][sp]) << 24);
       }
-      if (mask & GL_DEPTH_BUFFER_BIT)
-        ds[dp] = (ds[dp] & 0xff000000u) | raster::Framebuffer::quantizeDepth(double(depth[sp]));
-      if (mask & GL_STENCIL_BUFFER_BIT) ds[dp] = (ds[dp] & 0x00ffffffu) | (uint32_t(stencil[sp]) << 24);
     }
   }
 }

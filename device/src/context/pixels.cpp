@@ -231,10 +231,12 @@ void Context::drawPixelValues(GLsizei w, GLsizei h, GLenum format, std::vector<f
         if (i < 0 || j < 0 || i >= w || j >= h) continue;
         int64_t s = int64_t(values[(size_t(j) * size_t(w) + size_t(i)) * 4]);
         s = (s << std::max(0, transfer_.indexShift)) + transfer_.indexOffset;
-        uint32_t& px = ds[size_t(y) * size_t(target->width()) + size_t(x)];
-        const uint32_t old = px >> 24;
-        const uint32_t v = (old & ~uint32_t(mask)) | (uint32_t(s) & mask);
-        px = (px & 0x00ffffffu) | ((v & 0xff) << 24);
+        for (int k = 0; k < target->samples(); ++k) {
+          uint32_t& px = ds[size_t(k) * target->planeSize() + size_t(y) * size_t(target->width()) + size_t(x)];
+          const uint32_t old = px >> 24;
+          const uint32_t v = (old & ~uint32_t(mask)) | (uint32_t(s) & mask);
+          px = (px & 0x00ffffffu) | ((v & 0xff) << 24);
+        }
       }
     return;
   }

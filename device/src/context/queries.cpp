@@ -65,7 +65,6 @@ void emit(const StateValue& s, Out* out) {
 bool Context::isStoredCapability(GLenum cap) {
   switch (cap) {
     case GL_LINE_STIPPLE: case GL_POLYGON_STIPPLE: case GL_AUTO_NORMAL: case GL_INDEX_LOGIC_OP:
-    case GL_SAMPLE_ALPHA_TO_COVERAGE: case GL_SAMPLE_ALPHA_TO_ONE: case GL_SAMPLE_COVERAGE:
     case GL_MAP1_COLOR_4: case GL_MAP1_INDEX: case GL_MAP1_NORMAL: case GL_MAP1_TEXTURE_COORD_1:
     case GL_MAP1_TEXTURE_COORD_2: case GL_MAP1_TEXTURE_COORD_3: case GL_MAP1_TEXTURE_COORD_4:
     case GL_MAP1_VERTEX_3: case GL_MAP1_VERTEX_4:
@@ -94,7 +93,10 @@ bool Context::capability(GLenum cap, bool* on) {
     case GL_LINE_SMOOTH: *on = lineSmooth_; return true;
     case GL_POLYGON_SMOOTH: *on = polygonSmooth_; return true;
     case GL_DITHER: *on = dither_; return true;
-    case GL_MULTISAMPLE: *on = multisample_; return true;
+    case GL_MULTISAMPLE: *on = draw_.multisample; return true;
+    case GL_SAMPLE_ALPHA_TO_COVERAGE: *on = draw_.alphaToCoverage; return true;
+    case GL_SAMPLE_ALPHA_TO_ONE: *on = draw_.alphaToOne; return true;
+    case GL_SAMPLE_COVERAGE: *on = draw_.sampleCoverage; return true;
     // Client state (glEnableClientState), which glIsEnabled reports too.
     case GL_VERTEX_ARRAY: *on = vertexArray_.enabled; return true;
     case GL_NORMAL_ARRAY: *on = normalArray_.enabled; return true;
@@ -193,7 +195,9 @@ bool Context::stateValue(GLenum pname, StateValue* s) {
       s->set(I, 16);  // stored as floats; 16 is what a 16-bit accumulation buffer reports
       return true;
     case GL_ACCUM_CLEAR_VALUE: s->setVec(C, accumClear_.data(), 4); return true;
-    case GL_INDEX_BITS: case GL_AUX_BUFFERS: case GL_SAMPLE_BUFFERS: case GL_SAMPLES: s->set(I, 0); return true;
+    case GL_INDEX_BITS: case GL_AUX_BUFFERS: s->set(I, 0); return true;
+    case GL_SAMPLES: s->set(I, framebufferSamples(drawFbo_)); return true;
+    case GL_SAMPLE_BUFFERS: s->set(I, framebufferSamples(drawFbo_) > 0 ? 1 : 0); return true;
     case GL_RGBA_MODE: s->set(B, 1); return true;
     case GL_INDEX_MODE: case GL_DOUBLEBUFFER: case GL_STEREO: s->set(B, 0); return true;
 
@@ -311,6 +315,8 @@ bool Context::stateValue(GLenum pname, StateValue* s) {
     case GL_FRONT_FACE: s->set(I, GLenum(draw_.frontFace)); return true;
     case GL_POLYGON_MODE: s->set(I, GLenum(draw_.polygonModeFront), GLenum(draw_.polygonModeBack)); return true;
     case GL_POLYGON_OFFSET_FACTOR: s->set(F, draw_.offsetFactor); return true;
+    case GL_SAMPLE_COVERAGE_VALUE: s->set(F, draw_.sampleCoverageValue); return true;
+    case GL_SAMPLE_COVERAGE_INVERT: s->set(B, draw_.sampleCoverageInvert ? 1 : 0); return true;
     case GL_POLYGON_OFFSET_UNITS: s->set(F, draw_.offsetUnits); return true;
 
     // --- texturing (tables 6.17-6.22) ---
@@ -376,7 +382,7 @@ bool Context::stateValue(GLenum pname, StateValue* s) {
     case GL_RENDERBUFFER_BINDING: s->set(I, renderbuffer_); return true;
     case GL_MAX_RENDERBUFFER_SIZE: s->set(I, kMaxRenderbufferSize); return true;
     case GL_MAX_COLOR_ATTACHMENTS: s->set(I, raster::kMaxColorAttachments); return true;
-    case GL_MAX_SAMPLES: s->set(I, 0); return true;
+    case GL_MAX_SAMPLES: s->set(I, raster::kMaxSamples); return true;
 
     // --- pixel store (table 6.27) ---
     case GL_UNPACK_SWAP_BYTES: s->set(B, unpack_.swapBytes); return true;

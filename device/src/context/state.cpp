@@ -126,7 +126,10 @@ void Context::setEnabled(GLenum cap, bool on) {
     case GL_LINE_SMOOTH: lineSmooth_ = on; return;
     case GL_POLYGON_SMOOTH: polygonSmooth_ = on; return;
     case GL_DITHER: dither_ = on; return;
-    case GL_MULTISAMPLE: multisample_ = on; return;
+    case GL_MULTISAMPLE: draw_.multisample = on; return;
+    case GL_SAMPLE_ALPHA_TO_COVERAGE: draw_.alphaToCoverage = on; return;
+    case GL_SAMPLE_ALPHA_TO_ONE: draw_.alphaToOne = on; return;
+    case GL_SAMPLE_COVERAGE: draw_.sampleCoverage = on; return;
     case GL_POINT_SPRITE:
       draw_.pointSprite = on;
       record(ff_.setEnabled(cap, on));
@@ -346,6 +349,12 @@ void Context::PolygonOffset(GLfloat factor, GLfloat units) {
   VGPU_COMPILED(PolygonOffset(factor, units));
   draw_.offsetFactor = factor;
   draw_.offsetUnits = units;
+}
+
+void Context::SampleCoverage(GLfloat value, GLboolean invert) {
+  VGPU_COMPILED(SampleCoverage(value, invert));
+  draw_.sampleCoverageValue = std::isnan(value) ? 0.0f : std::clamp(value, 0.0f, 1.0f);
+  draw_.sampleCoverageInvert = invert != GL_FALSE;
 }
 
 void Context::PointSize(GLfloat size) {
@@ -790,7 +799,8 @@ std::string Context::GetString(GLenum name) {
              "GL_EXT_blend_minmax GL_EXT_blend_subtract GL_EXT_blend_color GL_EXT_blend_func_separate "
              "GL_EXT_blend_equation_separate GL_EXT_stencil_wrap GL_EXT_secondary_color GL_EXT_fog_coord "
              "GL_ARB_depth_clamp GL_EXT_provoking_vertex GL_ARB_texture_float GL_ARB_framebuffer_object "
-             "GL_EXT_framebuffer_object GL_EXT_framebuffer_blit GL_ARB_vertex_buffer_object";
+             "GL_EXT_framebuffer_object GL_EXT_framebuffer_blit GL_EXT_framebuffer_multisample GL_ARB_multisample "
+             "GL_ARB_vertex_buffer_object";
     default: record(GL_INVALID_ENUM); return "";
   }
 }

@@ -14,6 +14,9 @@ VGPU_GL_IMPL GLboolean vgpu_glIsEnabled(GLenum cap) {
   vgpu::GLApi* gl = device();
   return gl ? gl->IsEnabled(cap) : GLboolean(GL_FALSE);
 }
+VGPU_GL_IMPL void vgpu_glSampleCoverage(GLfloat value, GLboolean invert) {
+  if (vgpu::ctx::Context* c = vgpu::gl::vgpuContext()) c->SampleCoverage(value, invert);
+}
 VGPU_GL_IMPL void vgpu_glViewport(GLint x, GLint y, GLsizei width, GLsizei height) {
   if (vgpu::GLApi* gl = device()) gl->Viewport(x, y, width, height);
 }

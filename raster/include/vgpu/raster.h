@@ -35,6 +35,7 @@ constexpr int kMaxClipDistances = 8;
 constexpr int kMaxLanes = 64;  // lanes per fragment batch: 16 quads
 constexpr int kSubpixelBits = 8;
 constexpr int kTileSize = 64;
+constexpr int kMaxSamples = 4;  // samples per pixel of a multisampled framebuffer
 
 // --- framebuffer -------------------------------------------------------------
 
@@ -47,37 +48,53 @@ struct Rect {
 // Colour attachments, a 24-bit unorm depth buffer and an 8-bit stencil buffer
 // (stored together as D24S8, as GL's window has them). Depth values are
 // quantised to 24 bits on every write, so equality tests behave as on Mesa.
+//
+// A framebuffer of kMaxSamples samples holds colour, depth and stencil per sample, at the
+// standard 4x positions of Direct3D and Vulkan (those Mesa's llvmpipe uses), relative to a
+// pixel's bottom-left corner with y upward as rows are stored: (0.375, 0.125), (0.875, 0.375),
+// (0.125, 0.625), (0.625, 0.875). Each raw array then holds one plane per sample: sample s
+// of pixel p at index p + s * width * height (in the units given below).
 class Framebuffer {
  public:
-  // colorCount: 1..kMaxColorAttachments, all of one format. Sizes must be 1..16384
-  // (throws std::invalid_argument otherwise).
-  Framebuffer(int width, int height, ColorFormat format = ColorFormat::RGBA8, int colorCount = 1);
+  // colorCount: 1..kMaxColorAttachments, all of one format; samples: 1 or kMaxSamples. Sizes must
+  // be 1..16384 (throws std::invalid_argument otherwise).
+  Framebuffer(int width, int height, ColorFormat format = ColorFormat::RGBA8, int colorCount = 1, int samples = 1);
 
   int width() const { return width_; }
   int height() const { return height_; }
   ColorFormat format() const { return format_; }
   int colorCount() const { return colorCount_; }
+  int samples() const { return samples_; }
+  size_t planeSize() const { return size_t(width_) * size_t(height_); }  // pixels of one sample plane
 
   // Clears attachment `index` (channels with mask[c] false keep their value) inside `scissor`
-  // (null: everything). Values are clamped to [0,1] for RGBA8.
+  // (null: everything), every sample. Values are clamped to [0,1] for RGBA8.
   void clearColor(int index, const float rgba[4], const bool mask[4] = nullptr, const Rect* scissor = nullptr);
   void clearDepth(double depth, const Rect* scissor = nullptr);                  // depth clamped to [0,1]
   void clearStencil(uint8_t value, uint8_t writeMask = 0xff, const Rect* scissor = nullptr);
 
   // Read-backs of a rectangle (clipped to the framebuffer; pixels outside are left untouched),
   // rows bottom to top, tightly packed: 4 values per pixel for colour, 1 for depth/stencil.
-  void readColor(int index, int x, int y, int w, int h, float* rgba) const;
-  void readColor(int index, int x, int y, int w, int h, uint8_t* rgba) const;
-  void readDepth(int x, int y, int w, int h, float* depth) const;
-  void readStencil(int x, int y, int w, int h, uint8_t* stencil) const;
+  // `sample` -1 reads each pixel's resolved value: the mean of its samples for colour (each
+  // channel's values, unorm8 ones times the float nearest 1/255, summed in float in sample order
+  // and scaled by 1/samples, as llvmpipe's resolve computes it; rounded to unorm8 with ties to
+  // even by the uint8 overload) and sample 0 for depth and stencil. A sample number reads that
+  // sample.
+  void readColor(int index, int x, int y, int w, int h, float* rgba, int sample = -1) const;
+  void readColor(int index, int x, int y, int w, int h, uint8_t* rgba, int sample = -1) const;
+  void readDepth(int x, int y, int w, int h, float* depth, int sample = -1) const;
+  void readStencil(int x, int y, int w, int h, uint8_t* stencil, int sample = -1) const;
 
   // Float depth in [0,1] -> the stored 24-bit value (round to nearest).
   static uint32_t quantizeDepth(double z);
 
-  // Raw storage, row-major bottom-up. RGBA8: one uint32 per pixel, bytes R,G,B,A in memory order.
-  // RGBA32F: 4 floats per pixel. Depth/stencil: depth in bits 0..23, stencil in 24..31.
+  // Raw storage, row-major bottom-up, then sample planes. RGBA8: one uint32 per pixel, bytes
+  // R,G,B,A in memory order. RGBA32F: 4 floats per pixel. Depth/stencil: depth in bits 0..23,
+  // stencil in 24..31.
   uint32_t* color8(int index) { return reinterpret_cast<uint32_t*>(color_[index].data()); }
   float* color32f(int index) { return reinterpret_cast<float*>(color_[index].data()); }
+  const uint32_t* color8(int index) const { return color_[index].data(); }
+  const float* color32f(int index) const { return reinterpret_cast<const float*>(color_[index].data()); }
   uint32_t* depthStencil() { return depthStencil_.data(); }
   const uint32_t* depthStencil() const { return depthStencil_.data(); }
 
@@ -85,6 +102,7 @@ class Framebuffer {
   int width_, height_;
   ColorFormat format_;
   int colorCount_;
+  int samples_;
   std::vector<std::vector<uint32_t>> color_;  // per attachment; RGBA32F uses 4 words per pixel
   std::vector<uint32_t> depthStencil_;
 };
@@ -206,6 +224,22 @@ struct DrawState {
   // RGBA8 attachments always clamp. Float attachments clamp only when this is set
   // (GL_CLAMP_FRAGMENT_COLOR = TRUE).
   bool clampFloatColor = false;
+
+  // Multisampling, for a framebuffer of kMaxSamples samples (ignored for one sample). With
+  // `multisample` (GL_MULTISAMPLE), coverage, depth and stencil are decided per sample, the
+  // fragment shader runs once per pixel (inputs at the pixel centre, as llvmpipe runs it without
+  // sample shading), its colour goes to every covered sample that passes, and GL_LINE_SMOOTH and
+  // GL_POINT_SMOOTH are ignored (GL 2.1 section 3.2.1); lines and points cover the samples inside
+  // the shapes they have single-sampled. Without it, the pixel centre decides for all samples.
+  // The multisample fragment operations (GL 2.1 section 4.1.3) come before the alpha test:
+  // alpha-to-coverage keeps sample i where colour 0's alpha * 4 > i (the first ceil(alpha * 4)
+  // samples), as llvmpipe does;
+  // glSampleCoverage keeps the first floor(value * 4) samples (the others when inverted), as
+  // Mesa's state tracker does; alpha-to-one then sets the alpha of every output to 1.
+  bool multisample = true;
+  bool alphaToCoverage = false, alphaToOne = false, sampleCoverage = false;
+  float sampleCoverageValue = 1.0f;
+  bool sampleCoverageInvert = false;
 };
 
 // --- vertices ----------------------------------------------------------------

@@ -2,8 +2,9 @@
  * mjr_makeContext, mjr_render, mjr_readPixels, write a PNG. Runs unchanged on Mesa's libOSMesa
  * and on vgpu's.
  *
- * usage: mujoco_scene MODEL.xml [--frames N] OUT.png   (prints GL_RENDERER on stderr; with
- * --frames, renders N frames and prints the time per frame) */
+ * usage: mujoco_scene MODEL.xml [--offsamples N] [--frames N] OUT.png   (prints GL_RENDERER on
+ * stderr; --offsamples replaces the model's multisample count of the offscreen buffer, 4 by
+ * default; with --frames, renders N frames and prints the time per frame) */
 #include <GL/osmesa.h>
 #include <mujoco/mujoco.h>
 #include <stdio.h>
@@ -15,14 +16,14 @@ enum { W = 320, H = 240 };
 #include "osmesa_program.h"
 
 int main(int argc, char** argv) {
-  int frames = 0;
-  if (argc == 5 && strcmp(argv[2], "--frames") == 0) {
-    frames = atoi(argv[3]);
-    argv[2] = argv[4];
-    argc = 3;
+  int frames = 0, offsamples = -1;
+  while (argc >= 5 && (strcmp(argv[2], "--frames") == 0 || strcmp(argv[2], "--offsamples") == 0)) {
+    *(strcmp(argv[2], "--frames") == 0 ? &frames : &offsamples) = atoi(argv[3]);
+    for (int i = 2; i + 2 < argc; ++i) argv[i] = argv[i + 2];
+    argc -= 2;
   }
   if (argc != 3) {
-    fprintf(stderr, "usage: %s MODEL.xml [--frames N] OUT.png\n", argv[0]);
+    fprintf(stderr, "usage: %s MODEL.xml [--offsamples N] [--frames N] OUT.png\n", argv[0]);
     return 2;
   }
   OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
@@ -38,6 +39,8 @@ int main(int argc, char** argv) {
     fprintf(stderr, "%s: %s\n", argv[1], error);
     return 1;
   }
+  if (offsamples >= 0) m->vis.quality.offsamples = offsamples;
+  fprintf(stderr, "offsamples: %d\n", m->vis.quality.offsamples);
   mjData* d = mj_makeData(m);
   mj_forward(m, d);
   mjvCamera cam;

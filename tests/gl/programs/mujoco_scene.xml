@@ -2,9 +2,9 @@
 <mujoco model="vgpu-scene">
   <visual>
     <global offwidth="320" offheight="240"/>
-    <!-- No multisampling: vgpu has none (GL_MAX_SAMPLES 0), so MuJoCo renders single-sampled on
-         both libraries and the images compare pixel for pixel. -->
-    <quality shadowsize="1024" offsamples="0"/>
+    <!-- MuJoCo's default 4x multisampling of the offscreen buffer (mujoco_scene --offsamples 0
+         renders single-sampled). -->
+    <quality shadowsize="1024"/>
   </visual>
   <asset>
     <texture name="grid" type="2d" builtin="checker" rgb1=".2 .3 .4" rgb2=".5 .6 .7" width="64" height="64"/>
