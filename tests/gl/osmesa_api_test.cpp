@@ -260,6 +260,49 @@ TEST(OSMesaBadInput, GlErrorsNotCrashes) {
   glFinish();
 }
 
+TEST(OSMesaBadInput, MultisampleErrorsNotCrashes) {
+  Current cur(OSMESA_RGBA, 8, 8);
+  GLuint rb[2] = {0, 0}, fbo = 0;
+  glGenRenderbuffers(2, rb);
+  glBindRenderbuffer(GL_RENDERBUFFER, rb[0]);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, 5, GL_RGBA8, 8, 8);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE)) << "more than GL_MAX_SAMPLES";
+  glRenderbufferStorageMultisampleEXT(GL_RENDERBUFFER, -4, GL_RGBA8, 8, 8);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+  // 16384 x 16384 pixels of 4 samples (16 GiB as vgpu holds them): past the memory limit.
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_RGBA8, 16384, 16384);
+  EXPECT_EQ(glGetError(), GLenum(GL_OUT_OF_MEMORY));
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_RGBA8, 8, 8);
+  glBindRenderbuffer(GL_RENDERBUFFER, rb[1]);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_DEPTH24_STENCIL8, 4, 4);
+  glGenFramebuffers(1, &fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb[0]);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, rb[1]);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  EXPECT_EQ(glCheckFramebufferStatus(GL_FRAMEBUFFER), GLenum(GL_FRAMEBUFFER_COMPLETE)) << "sizes may differ";
+  glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+  glSampleCoverage(-3.0f, GL_TRUE);
+  glEnable(GL_SAMPLE_COVERAGE);
+  glRectf(-1, -1, 1, 1);
+  std::vector<uint8_t> pixels(8 * 8 * 4, 0);
+  glReadPixels(0, 0, 8, 8, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION)) << "a multisampled read framebuffer";
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+  glBlitFramebuffer(0, 0, 4, 4, 0, 0, 8, 8, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION)) << "a scaled resolve";
+  glBlitFramebuffer(-100, -100, 100000, 100000, -100, -100, 100000, 100000, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR)) << "rectangles past both framebuffers are clipped";
+  glBlitFramebuffer(0, 0, 4, 4, 0, 0, 4, 4, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  glGetError();
+  glDeleteRenderbuffers(2, rb);  // deleted while attached: detached
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  glRectf(-1, -1, 1, 1);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_FRAMEBUFFER_OPERATION));
+  glDeleteFramebuffers(1, &fbo);
+  glFinish();
+}
+
 TEST(OSMesaApi, ContextsInSeveralThreadsAtOnce) {
   auto work = [](float shade, uint8_t* out) {
     OSMesaContext ctx = OSMesaCreateContext(OSMESA_RGBA, nullptr);
