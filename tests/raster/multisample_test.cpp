@@ -5,6 +5,7 @@
 // between the samples at x 1.375 (sample 0) and 1.625 (sample 3).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 
 #include "helpers.h"
@@ -214,6 +215,35 @@ TEST(Multisample, BlendingReadsEachSample) {
   EXPECT_EQ(sampleRed(fb, 1, 0, 2), 255);
   EXPECT_EQ(sampleRed(fb, 1, 0, 3), 51);
   EXPECT_EQ(pixel8(fb, 1, 0)[0], 153);  // (255 + 51 + 255 + 51) / 4
+}
+
+TEST(Multisample, VectorAndReferencePathsWriteTheSameSamples) {
+  // A fan of thin triangles with blending: every sample of both framebuffers word for word.
+  Framebuffer fb[2] = {Framebuffer(40, 40, ColorFormat::RGBA8, 1, 4), Framebuffer(40, 40, ColorFormat::RGBA8, 1, 4)};
+  Mesh m(4);
+  for (int i = 0; i < 24; ++i) {
+    const float a0 = 0.2618f * float(i), a1 = a0 + 0.13f;
+    m.add(0.02f, 0.01f, 0, 1, {1, 0, 0, 0.6f});
+    m.add(0.95f * std::cos(a0), 0.95f * std::sin(a0), 0, 1, {0, 1, 0, 0.6f});
+    m.add(0.95f * std::cos(a1), 0.95f * std::sin(a1), 0, 1, {0, 0, 1, 0.6f});
+  }
+  for (int k = 0; k < 2; ++k) {
+    Pipeline p(1);
+    p.setReference(k == 1);
+    DrawState st = stateFor(fb[k]);
+    st.blend.enable = true;
+    st.blend.srcRGB = st.blend.srcAlpha = BlendFactor::SrcAlpha;
+    st.blend.dstRGB = st.blend.dstAlpha = BlendFactor::OneMinusSrcAlpha;
+    draw(p, fb[k], stateFor(fb[k]), rect(fb[k], 0, 0, 40, 40), solid(0.2f, 0.3f, 0.4f));
+    draw(p, fb[k], st, m, varyingColor());
+  }
+  const size_t words = fb[0].planeSize() * 4;
+  int differing = 0, partial = 0;
+  for (size_t i = 0; i < words; ++i) differing += fb[0].color8(0)[i] != fb[1].color8(0)[i];
+  for (size_t i = 0; i < fb[0].planeSize(); ++i)
+    partial += fb[0].color8(0)[i] != fb[0].color8(0)[i + fb[0].planeSize()];
+  EXPECT_EQ(differing, 0);
+  EXPECT_GT(partial, 20) << "samples 0 and 1 differ along the edges";
 }
 
 TEST(Multisample, SingleSampledDrawsAreUnchanged) {
