@@ -41,9 +41,9 @@ template <bool All>
 void hAnyAll(State& s, const Insn& i) {
   const u32* __restrict a = R<u32>(s, i.a);
   u32 t[W];
-  for (u32 l = 0; l < W; l++) t[l] = All ? 1 : 0;
-  for (u32 c = 0; c < i.n; c++)
-    for (u32 l = 0; l < W; l++) t[l] = All ? (t[l] & (a[c * W + l] != 0)) : (t[l] | (a[c * W + l] != 0));
+  for (size_t l = 0; l < W; l++) t[l] = All ? 1 : 0;
+  for (size_t c = 0; c < i.n; c++)
+    for (size_t l = 0; l < W; l++) t[l] = All ? (t[l] & (a[c * W + l] != 0)) : (t[l] | (a[c * W + l] != 0));
   apply(s, R<u32>(s, i.d), 1, [&](size_t k) { return t[k]; });
 }
 

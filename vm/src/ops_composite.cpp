@@ -48,9 +48,9 @@ void hTranspose(State& s, const Insn& i) {  // a: n columns of aux rows
   const u32* a = R<u32>(s, i.a);
   u32 C = i.n, Rr = i.aux;
   u32* t = s.tmp;
-  for (u32 c = 0; c < C; c++)
-    for (u32 r = 0; r < Rr; r++)
-      for (u32 l = 0; l < W; l++) t[(r * C + c) * W + l] = a[(c * Rr + r) * W + l];
+  for (size_t c = 0; c < C; c++)
+    for (size_t r = 0; r < Rr; r++)
+      for (size_t l = 0; l < W; l++) t[(r * C + c) * W + l] = a[(c * Rr + r) * W + l];
   copyMasked(s, R<u32>(s, i.d), t, C * Rr);
 }
 
@@ -58,21 +58,21 @@ void hDot(State& s, const Insn& i) {
   const float* a = R<float>(s, i.a);
   const float* b = R<float>(s, i.b);
   float acc[W];
-  for (u32 l = 0; l < W; l++) acc[l] = a[l] * b[l];
-  for (u32 c = 1; c < i.n; c++)
-    for (u32 l = 0; l < W; l++) acc[l] += a[c * W + l] * b[c * W + l];
+  for (size_t l = 0; l < W; l++) acc[l] = a[l] * b[l];
+  for (size_t c = 1; c < i.n; c++)
+    for (size_t l = 0; l < W; l++) acc[l] += a[c * W + l] * b[c * W + l];
   apply(s, R<float>(s, i.d), 1, [&](size_t l) { return acc[l]; });
 }
 
 // Generic product: d[c*Rr + r] = sum_k A[k*Rr + r] * B[c*K + k]   (A: K cols of Rr rows, B: C cols of K rows)
 void product(State& s, const Insn& i, const float* A, const float* B, u32 Rr, u32 K, u32 C) {
   float* t = reinterpret_cast<float*>(s.tmp);
-  for (u32 c = 0; c < C; c++)
-    for (u32 r = 0; r < Rr; r++) {
+  for (size_t c = 0; c < C; c++)
+    for (size_t r = 0; r < Rr; r++) {
       float* out = t + (c * Rr + r) * W;
-      for (u32 l = 0; l < W; l++) out[l] = A[r * W + l] * B[(c * K) * W + l];
-      for (u32 k = 1; k < K; k++)
-        for (u32 l = 0; l < W; l++) out[l] += A[(k * Rr + r) * W + l] * B[(c * K + k) * W + l];
+      for (size_t l = 0; l < W; l++) out[l] = A[r * W + l] * B[(c * K) * W + l];
+      for (size_t k = 1; k < K; k++)
+        for (size_t l = 0; l < W; l++) out[l] += A[(k * Rr + r) * W + l] * B[(c * K + k) * W + l];
     }
   copyMasked(s, R<u32>(s, i.d), s.tmp, C * Rr);
 }

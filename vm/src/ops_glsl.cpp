@@ -90,9 +90,9 @@ I1(FindSMsb, u32, findSMsb(x))
 void hLength(State& s, const Insn& i) {
   const float* a = R<float>(s, i.a);
   float acc[W];
-  for (u32 l = 0; l < W; l++) acc[l] = a[l] * a[l];
-  for (u32 c = 1; c < i.n; c++)
-    for (u32 l = 0; l < W; l++) acc[l] += a[c * W + l] * a[c * W + l];
+  for (size_t l = 0; l < W; l++) acc[l] = a[l] * a[l];
+  for (size_t c = 1; c < i.n; c++)
+    for (size_t l = 0; l < W; l++) acc[l] += a[c * W + l] * a[c * W + l];
   apply(s, R<float>(s, i.d), 1, [&](size_t l) { return std::sqrt(acc[l]); });
 }
 
@@ -100,9 +100,9 @@ void hDistance(State& s, const Insn& i) {
   const float* a = R<float>(s, i.a);
   const float* b = R<float>(s, i.b);
   float acc[W];
-  for (u32 l = 0; l < W; l++) acc[l] = (a[l] - b[l]) * (a[l] - b[l]);
-  for (u32 c = 1; c < i.n; c++)
-    for (u32 l = 0; l < W; l++) {
+  for (size_t l = 0; l < W; l++) acc[l] = (a[l] - b[l]) * (a[l] - b[l]);
+  for (size_t c = 1; c < i.n; c++)
+    for (size_t l = 0; l < W; l++) {
       float t = a[c * W + l] - b[c * W + l];
       acc[l] += t * t;
     }
@@ -112,10 +112,10 @@ void hDistance(State& s, const Insn& i) {
 void hNormalize(State& s, const Insn& i) {
   const float* a = R<float>(s, i.a);
   float inv[W];
-  for (u32 l = 0; l < W; l++) inv[l] = a[l] * a[l];
-  for (u32 c = 1; c < i.n; c++)
-    for (u32 l = 0; l < W; l++) inv[l] += a[c * W + l] * a[c * W + l];
-  for (u32 l = 0; l < W; l++) inv[l] = 1.0f / std::sqrt(inv[l]);
+  for (size_t l = 0; l < W; l++) inv[l] = a[l] * a[l];
+  for (size_t c = 1; c < i.n; c++)
+    for (size_t l = 0; l < W; l++) inv[l] += a[c * W + l] * a[c * W + l];
+  for (size_t l = 0; l < W; l++) inv[l] = 1.0f / std::sqrt(inv[l]);
   apply(s, R<float>(s, i.d), i.n, [&](size_t k, size_t l) { return a[k] * inv[l]; });
 }
 
@@ -123,7 +123,7 @@ void hCross(State& s, const Insn& i) {
   const float* a = R<float>(s, i.a);
   const float* b = R<float>(s, i.b);
   float* t = reinterpret_cast<float*>(s.tmp);
-  for (u32 l = 0; l < W; l++) {
+  for (size_t l = 0; l < W; l++) {
     float ax = a[l], ay = a[W + l], az = a[2 * W + l], bx = b[l], by = b[W + l], bz = b[2 * W + l];
     t[l] = ay * bz - by * az;
     t[W + l] = az * bx - bz * ax;
@@ -137,9 +137,9 @@ void hReflect(State& s, const Insn& i) {
   const float* I = R<float>(s, i.a);
   const float* N = R<float>(s, i.b);
   float d[W];
-  for (u32 l = 0; l < W; l++) d[l] = N[l] * I[l];
-  for (u32 c = 1; c < i.n; c++)
-    for (u32 l = 0; l < W; l++) d[l] += N[c * W + l] * I[c * W + l];
+  for (size_t l = 0; l < W; l++) d[l] = N[l] * I[l];
+  for (size_t c = 1; c < i.n; c++)
+    for (size_t l = 0; l < W; l++) d[l] += N[c * W + l] * I[c * W + l];
   apply(s, R<float>(s, i.d), i.n, [&](size_t k, size_t l) { return I[k] - 2.0f * d[l] * N[k]; });
 }
 
@@ -148,10 +148,10 @@ void hRefract(State& s, const Insn& i) {
   const float* N = R<float>(s, i.b);
   const float* eta = R<float>(s, i.c);
   float d[W], kk[W], f[W];
-  for (u32 l = 0; l < W; l++) d[l] = N[l] * I[l];
-  for (u32 c = 1; c < i.n; c++)
-    for (u32 l = 0; l < W; l++) d[l] += N[c * W + l] * I[c * W + l];
-  for (u32 l = 0; l < W; l++) {
+  for (size_t l = 0; l < W; l++) d[l] = N[l] * I[l];
+  for (size_t c = 1; c < i.n; c++)
+    for (size_t l = 0; l < W; l++) d[l] += N[c * W + l] * I[c * W + l];
+  for (size_t l = 0; l < W; l++) {
     kk[l] = 1.0f - eta[l] * eta[l] * (1.0f - d[l] * d[l]);
     f[l] = kk[l] < 0.0f ? 0.0f : eta[l] * d[l] + std::sqrt(kk[l]);
   }
@@ -165,9 +165,9 @@ void hFaceForward(State& s, const Insn& i) {
   const float* I = R<float>(s, i.b);
   const float* Nr = R<float>(s, i.c);
   float d[W];
-  for (u32 l = 0; l < W; l++) d[l] = Nr[l] * I[l];
-  for (u32 c = 1; c < i.n; c++)
-    for (u32 l = 0; l < W; l++) d[l] += Nr[c * W + l] * I[c * W + l];
+  for (size_t l = 0; l < W; l++) d[l] = Nr[l] * I[l];
+  for (size_t c = 1; c < i.n; c++)
+    for (size_t l = 0; l < W; l++) d[l] += Nr[c * W + l] * I[c * W + l];
   apply(s, R<float>(s, i.d), i.n, [&](size_t k, size_t l) { return d[l] < 0.0f ? N[k] : -N[k]; });
 }
 
@@ -205,9 +205,9 @@ float detN(const float* m, u32 l, u32 n, const u32* cols, const u32* rows) {
   if (n == 1) return at(0, 0);
   if (n == 2) return at(0, 0) * at(1, 1) - at(1, 0) * at(0, 1);
   float sum = 0.0f;
-  for (u32 c = 0; c < n; c++) {
+  for (size_t c = 0; c < n; c++) {
     u32 sub[4], k = 0;
-    for (u32 j = 0; j < n; j++)
+    for (size_t j = 0; j < n; j++)
       if (j != c) sub[k++] = cols[j];
     float minor = detN(m, l, n - 1, sub, rows + 1);
     sum += (c % 2 ? -1.0f : 1.0f) * at(c, 0) * minor;
@@ -217,9 +217,9 @@ float detN(const float* m, u32 l, u32 n, const u32* cols, const u32* rows) {
 
 // Expands an n x n matrix into a 4-row scratch layout so detN can index it uniformly.
 void toScratch(const float* a, u32 n, float* t) {
-  for (u32 c = 0; c < n; c++)
-    for (u32 r = 0; r < n; r++)
-      for (u32 l = 0; l < W; l++) t[(c * 4 + r) * W + l] = a[(c * n + r) * W + l];
+  for (size_t c = 0; c < n; c++)
+    for (size_t r = 0; r < n; r++)
+      for (size_t l = 0; l < W; l++) t[(c * 4 + r) * W + l] = a[(c * n + r) * W + l];
 }
 
 void hDeterminant(State& s, const Insn& i) {
@@ -227,7 +227,7 @@ void hDeterminant(State& s, const Insn& i) {
   toScratch(R<float>(s, i.a), i.n, t);
   const u32 idx[4] = {0, 1, 2, 3};
   float out[W];
-  for (u32 l = 0; l < W; l++) out[l] = detN(t, l, i.n, idx, idx);
+  for (size_t l = 0; l < W; l++) out[l] = detN(t, l, i.n, idx, idx);
   apply(s, R<float>(s, i.d), 1, [&](size_t l) { return out[l]; });
 }
 
@@ -237,13 +237,13 @@ void hInverse(State& s, const Insn& i) {
   toScratch(R<float>(s, i.a), n, t);
   float* res = t + 16 * W;
   const u32 idx[4] = {0, 1, 2, 3};
-  for (u32 l = 0; l < W; l++) {
+  for (size_t l = 0; l < W; l++) {
     float det = detN(t, l, n, idx, idx);
-    for (u32 c = 0; c < n; c++)
-      for (u32 r = 0; r < n; r++) {
+    for (size_t c = 0; c < n; c++)
+      for (size_t r = 0; r < n; r++) {
         // inverse[c][r] = cofactor(r, c) / det: remove column r and row c.
         u32 cols[4], rows[4], kc = 0, kr = 0;
-        for (u32 j = 0; j < n; j++) {
+        for (size_t j = 0; j < n; j++) {
           if (j != r) cols[kc++] = j;
           if (j != c) rows[kr++] = j;
         }
@@ -311,9 +311,9 @@ void hUnpack(State& s, const Insn& i) {
   const u32* a = R<u32>(s, i.a);
   u32 kind = i.aux;
   float* t = reinterpret_cast<float*>(s.tmp);
-  for (u32 l = 0; l < W; l++) {
+  for (size_t l = 0; l < W; l++) {
     u32 v = a[l];
-    for (u32 k = 0; k < i.n; k++) {
+    for (size_t k = 0; k < i.n; k++) {
       float r;
       switch (kind) {
         case GLSLstd450UnpackSnorm4x8: r = std::fmax(float(int8_t(v >> (8 * k))) / 127.0f, -1.0f); break;

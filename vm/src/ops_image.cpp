@@ -57,18 +57,18 @@ void hImage(State& s, const Insn& i) {
       q.coordComponents = int(std::min(nc, have));
     } else {
       const float* c = R<float>(s, a[kCoord]);
-      for (u32 k = 0; k < nc; k++) std::memcpy(coord + k * W, c + std::min(k, have - 1) * W, W * 4);
+      for (size_t k = 0; k < nc; k++) std::memcpy(coord + k * W, c + std::min(u32(k), have - 1) * W, W * 4);
       if (a[kProj]) {
         const float* qq = c + std::min(nc, have - 1) * W;
-        for (u32 k = 0; k < nc; k++)
-          for (u32 l = 0; l < W; l++) coord[k * W + l] /= qq[l];
+        for (size_t k = 0; k < nc; k++)
+          for (size_t l = 0; l < W; l++) coord[k * W + l] /= qq[l];
       }
       q.coord = coord;
       if (a[kDref] != kNone) {
         std::memcpy(dref, R<float>(s, a[kDref]), W * 4);
         if (a[kProj]) {
           const float* qq = c + std::min(nc, have - 1) * W;
-          for (u32 l = 0; l < W; l++) dref[l] /= qq[l];
+          for (size_t l = 0; l < W; l++) dref[l] /= qq[l];
         }
         q.dref = dref;
       }
@@ -77,8 +77,8 @@ void hImage(State& s, const Insn& i) {
   q.derivComponents = int(dc);
   if (a[kImplicit]) {
     // Coarse derivatives of the (projected) coordinates inside each quad.
-    for (u32 k = 0; k < dc; k++)
-      for (u32 l = 0; l < W; l++) {
+    for (size_t k = 0; k < dc; k++)
+      for (size_t l = 0; l < W; l++) {
         u32 b = k * W + (l & ~3u);
         ddx[k * W + l] = coord[b + 1] - coord[b];
         ddy[k * W + l] = coord[b + 2] - coord[b];
