@@ -66,6 +66,7 @@ const FormatRow kFormats[] = {
     {GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT, K::Float, 32},
     {GL_DEPTH_STENCIL, GL_DEPTH24_STENCIL8, GL_DEPTH_COMPONENT, K::UNorm, 24},
     {GL_DEPTH24_STENCIL8, GL_DEPTH24_STENCIL8, GL_DEPTH_COMPONENT, K::UNorm, 24},
+    {GL_DEPTH32F_STENCIL8, GL_DEPTH32F_STENCIL8, GL_DEPTH_COMPONENT, K::Float, 32},
     {GL_RGBA32F, GL_RGBA32F, GL_RGBA, K::Float, 32}, {GL_RGB32F, GL_RGB32F, GL_RGB, K::Float, 32},
     {GL_RG32F, GL_RG32F, GL_RG, K::Float, 32}, {GL_R32F, GL_R32F, GL_RED, K::Float, 32},
     {GL_ALPHA32F_ARB, GL_ALPHA32F_ARB, GL_ALPHA, K::Float, 32},
@@ -247,8 +248,45 @@ bool lookupInternalFormat(GLint internalFormat, InternalFormat* out) {
   return false;
 }
 
+// GL_DEPTH_STENCIL pixels (GL_ARB_framebuffer_object, GL_ARB_depth_buffer_float) into a depth-stencil
+// format: their depth, as GL_DEPTH_COMPONENT floats would give it (textures keep no stencil).
+GLenum convertDepthStencil(const InternalFormat& internal, int width, int height, int depth, GLenum format,
+                           GLenum type, const void* pixels, const PixelUnpack& unpack, std::vector<float>* texels) {
+  if (format != GL_DEPTH_STENCIL) return GL_INVALID_OPERATION;
+  if (type != GL_UNSIGNED_INT_24_8 && type != GL_FLOAT_32_UNSIGNED_INT_24_8_REV) return GL_INVALID_ENUM;
+  if (internal.sized != GL_DEPTH24_STENCIL8 && internal.sized != GL_DEPTH32F_STENCIL8) return GL_INVALID_OPERATION;
+  if (unpack.alignment != 1 && unpack.alignment != 2 && unpack.alignment != 4 && unpack.alignment != 8)
+    return GL_INVALID_VALUE;
+  std::vector<float> values;
+  if (pixels && width > 0 && height > 0 && depth > 0) {
+    const size_t bytes = type == GL_UNSIGNED_INT_24_8 ? 4 : 8;
+    const size_t rowLen = size_t(unpack.rowLength > 0 ? unpack.rowLength : width);
+    const size_t a = size_t(unpack.alignment);
+    const size_t rowBytes = (rowLen * bytes + a - 1) / a * a;
+    const size_t imageBytes = rowBytes * size_t(unpack.imageHeight > 0 ? unpack.imageHeight : height);
+    const uint8_t* src = static_cast<const uint8_t*>(pixels);
+    values.resize(size_t(width) * size_t(height) * size_t(depth));
+    for (int z = 0; z < depth; ++z)
+      for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+          const uint8_t* p = src + size_t(z) * imageBytes + size_t(y) * rowBytes + size_t(x) * bytes;
+          const uint32_t v = load(p, 4, unpack.swapBytes);
+          float d;
+          if (type == GL_UNSIGNED_INT_24_8) d = float(double(v >> 8) / 16777215.0);  // depth in the top 24 bits
+          else std::memcpy(&d, &v, 4);                                               // a float, then the stencil word
+          values[(size_t(z) * size_t(height) + size_t(y)) * size_t(width) + size_t(x)] = d;
+        }
+  }
+  PixelUnpack tight;
+  tight.alignment = 1;
+  return convertPixels(internal, width, height, depth, GL_DEPTH_COMPONENT, GL_FLOAT, values.empty() ? nullptr : values.data(),
+                       tight, texels);
+}
+
 GLenum convertPixels(const InternalFormat& internal, int width, int height, int depth, GLenum format, GLenum type,
                      const void* pixels, const PixelUnpack& unpack, std::vector<float>* texels) {
+  if (format == GL_DEPTH_STENCIL || type == GL_UNSIGNED_INT_24_8 || type == GL_FLOAT_32_UNSIGNED_INT_24_8_REV)
+    return convertDepthStencil(internal, width, height, depth, format, type, pixels, unpack, texels);
   int n = componentsOf(format);
   if (n == 0) return GL_INVALID_ENUM;
   const Packed* packed = nullptr;
@@ -327,7 +365,7 @@ GLenum convertPixels(const InternalFormat& internal, int width, int height, int 
           case GL_BGRA: rgba[0] = c[2]; rgba[1] = c[1]; rgba[2] = c[0]; rgba[3] = c[3]; break;
         }
         // Fixed-point depth keeps [0, 1] (GL 2.1 3.6.5), even when stored as floats.
-        if (depthDst && internal.sized != GL_DEPTH_COMPONENT32F) rgba[0] = std::min(1.0f, std::max(0.0f, rgba[0]));
+        if (depthDst && !isFloatDepth(internal.sized)) rgba[0] = std::min(1.0f, std::max(0.0f, rgba[0]));
         float q[4];
         for (int k = 0; k < 4; ++k) q[k] = quantizeImpl(rgba[k], internal);
         // Table 3.15 component selection, then expansion to what sampling returns.

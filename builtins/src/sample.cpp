@@ -495,7 +495,7 @@ void Texture::sample(const SampleInput& in, const SampleOutput& out) const {
       dref = in.dref ? in.dref[i] : (cube ? 0.0f : coordOf(i, 2));
       if (in.dref && in.proj && !cube) dref /= in.proj[i];
       // Fixed-point depth formats compare against the reference clamped to [0, 1].
-      if (level(0, sm.base).format.sized != GL_DEPTH_COMPONENT32F) dref = std::min(1.0f, std::max(0.0f, dref));
+      if (!isFloatDepth(level(0, sm.base).format.sized)) dref = std::min(1.0f, std::max(0.0f, dref));
     }
     float rgba[4];
     sm.sampleOne(face, st, lambda, dref, rgba);

@@ -5,6 +5,8 @@
 // window and read through a framebuffer object. Expected pixels are derived by hand from the specs.
 #include <vgpu/memory.h>
 
+#include <cstring>
+
 #include "device_test_util.h"
 
 namespace vgpu::testing {
@@ -695,6 +697,141 @@ TEST(FramebufferObject, MultisampleStateQueriesAndAttribStack) {
   EXPECT_FALSE(c->IsEnabled(GL_SAMPLE_COVERAGE));
   EXPECT_TRUE(c->IsEnabled(GL_MULTISAMPLE));
   EXPECT_EQ(c->GetError(), 0u);
+}
+
+// --- packed depth-stencil formats -------------------------------------------------------
+
+TEST(FramebufferObject, CopyTexImageOfADepthStencilFormatCopiesDepth) {
+  auto c = makeContext(4, 4);
+  c->ClearColor(1, 0, 0, 1);
+  c->ClearDepth(0.25);
+  c->Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  for (GLenum format : {GLenum(GL_DEPTH24_STENCIL8), GLenum(GL_DEPTH32F_STENCIL8), GLenum(GL_DEPTH_STENCIL)}) {
+    texture2D(*c, GL_RGBA8, 1, 1);
+    c->CopyTexImage(GL_TEXTURE_2D, 0, format, 0, 0, 4, 4, 0);
+    ASSERT_EQ(c->GetError(), 0u) << std::hex << format;
+    float depth[16];
+    c->GetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, GL_FLOAT, depth);
+    ASSERT_EQ(c->GetError(), 0u) << "a depth texture";
+    EXPECT_NEAR(depth[5], 0.25f, 1e-6) << "the depth buffer's 0.25, not the red colour's 1";
+  }
+}
+
+TEST(FramebufferObject, Depth32fStencil8RenderbuffersKeepDepthAndStencil) {
+  auto c = makeContext(8, 8);
+  GLuint f = genFramebuffer(*c);
+  c->BindFramebuffer(GL_FRAMEBUFFER, f);
+  c->FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, renderbuffer(*c, GL_RGBA8, 4, 4));
+  GLuint ds = renderbuffer(*c, GL_DEPTH32F_STENCIL8, 4, 4);
+  c->FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, ds);
+  ASSERT_EQ(status(*c), GLenum(GL_FRAMEBUFFER_COMPLETE));
+  GLint v[2] = {0, 0};
+  c->GetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_DEPTH_SIZE, &v[0]);
+  c->GetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_STENCIL_SIZE, &v[1]);
+  EXPECT_EQ(v[0], 32);
+  EXPECT_EQ(v[1], 8);
+  c->GetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE, &v[0]);
+  EXPECT_EQ(v[0], GL_FLOAT);
+  c->Viewport(0, 0, 4, 4);
+  c->ClearColor(0, 0, 0, 1);
+  c->ClearDepth(0.5);
+  c->ClearStencil(0);
+  c->Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  pixelSpace(*c, 4, 4);
+  // Left half: stencil 1 (colour and depth untouched); then green where the stencil is 1.
+  c->Enable(GL_STENCIL_TEST);
+  c->StencilFunc(GL_ALWAYS, 1, 0xff);
+  c->StencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+  c->ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  c->Rectf(0, 0, 2, 4);
+  c->ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  c->StencilFunc(GL_EQUAL, 1, 0xff);
+  c->StencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+  c->Color4f(0, 1, 0, 1);
+  c->Rectf(0, 0, 4, 4);
+  c->Disable(GL_STENCIL_TEST);
+  // Rebinding writes the surface back into the renderbuffers and reads it again.
+  c->BindFramebuffer(GL_FRAMEBUFFER, 0);
+  c->BindFramebuffer(GL_FRAMEBUFFER, f);
+  EXPECT_EQ(readPixel(*c, 1, 1), (RGBA{0, 255, 0, 255}));
+  EXPECT_EQ(readPixel(*c, 3, 1), (RGBA{0, 0, 0, 255}));
+  uint32_t packed[2] = {0, 0};
+  c->ReadPixels(1, 1, 1, 1, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, &packed[0]);
+  EXPECT_EQ(packed[0], (8388608u << 8) | 1u) << "depth 0.5 in the top 24 bits, stencil 1";
+  float fz[2] = {0, 0};
+  c->ReadPixels(3, 1, 1, 1, GL_DEPTH_STENCIL, GL_FLOAT_32_UNSIGNED_INT_24_8_REV, fz);
+  uint32_t stencilWord = 99;
+  std::memcpy(&stencilWord, &fz[1], 4);
+  EXPECT_NEAR(fz[0], 0.5f, 1e-6);
+  EXPECT_EQ(stencilWord, 0u);
+  EXPECT_EQ(c->GetError(), 0u);
+  // A blit of depth between DEPTH32F_STENCIL8 and DEPTH24_STENCIL8 is refused (formats differ).
+  GLuint g = genFramebuffer(*c);
+  c->BindFramebuffer(GL_DRAW_FRAMEBUFFER, g);
+  c->FramebufferRenderbuffer(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, renderbuffer(*c, GL_RGBA8, 4, 4));
+  c->FramebufferRenderbuffer(GL_DRAW_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                             renderbuffer(*c, GL_DEPTH24_STENCIL8, 4, 4));
+  ASSERT_EQ(c->CheckFramebufferStatus(GL_DRAW_FRAMEBUFFER), GLenum(GL_FRAMEBUFFER_COMPLETE));
+  c->BlitFramebuffer(0, 0, 4, 4, 0, 0, 4, 4, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  EXPECT_EQ(c->GetError(), GLenum(GL_INVALID_OPERATION));
+}
+
+TEST(FramebufferObject, DepthStencilPixelsIntoTextures) {
+  auto c = makeContext(8, 8);
+  // GL_UNSIGNED_INT_24_8: depth 0x400000 / 0xffffff and 0xffffff (stencil 5 dropped).
+  const uint32_t words[2] = {(0x400000u << 8) | 5u, (0xffffffu << 8) | 5u};
+  texture2D(*c, GL_DEPTH24_STENCIL8, 2, 1, reinterpret_cast<const uint8_t*>(words), GL_DEPTH_STENCIL,
+            GL_UNSIGNED_INT_24_8);
+  ASSERT_EQ(c->GetError(), 0u);
+  float depth[2] = {0, 0};
+  c->GetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, GL_FLOAT, depth);
+  EXPECT_NEAR(depth[0], 4194304.0 / 16777215.0, 1e-7);
+  EXPECT_EQ(depth[1], 1.0f);
+  // GL_FLOAT_32_UNSIGNED_INT_24_8_REV into GL_DEPTH32F_STENCIL8: float depths, unclamped.
+  struct {
+    float d;
+    uint32_t s;
+  } pairs[2] = {{0.375f, 3}, {1.5f, 4}};
+  texture2D(*c, GL_DEPTH32F_STENCIL8, 2, 1, reinterpret_cast<const uint8_t*>(pairs), GL_DEPTH_STENCIL,
+            GL_FLOAT_32_UNSIGNED_INT_24_8_REV);
+  ASSERT_EQ(c->GetError(), 0u);
+  c->GetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, GL_FLOAT, depth);
+  EXPECT_EQ(depth[0], 0.375f);
+  EXPECT_EQ(depth[1], 1.5f) << "a float depth format keeps depths past 1";
+  // No data, as programs allocate a shadow map.
+  texture2D(*c, GL_DEPTH32F_STENCIL8, 4, 4, nullptr, GL_DEPTH_STENCIL, GL_FLOAT_32_UNSIGNED_INT_24_8_REV);
+  EXPECT_EQ(c->GetError(), 0u);
+  // Errors: another type with GL_DEPTH_STENCIL, the packed type with another format, a colour format.
+  texture2D(*c, GL_DEPTH24_STENCIL8, 2, 1, nullptr, GL_DEPTH_STENCIL, GL_FLOAT);
+  EXPECT_EQ(c->GetError(), GLenum(GL_INVALID_ENUM));
+  texture2D(*c, GL_DEPTH24_STENCIL8, 2, 1, nullptr, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT_24_8);
+  EXPECT_EQ(c->GetError(), GLenum(GL_INVALID_OPERATION));
+  texture2D(*c, GL_RGBA8, 2, 1, nullptr, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8);
+  EXPECT_EQ(c->GetError(), GLenum(GL_INVALID_OPERATION));
+  uint8_t rgba[8];
+  c->ReadPixels(0, 0, 2, 1, GL_RGBA, GL_UNSIGNED_INT_24_8, rgba);
+  EXPECT_EQ(c->GetError(), GLenum(GL_INVALID_OPERATION));
+  c->ReadPixels(0, 0, 1, 1, GL_DEPTH_STENCIL, GL_UNSIGNED_BYTE, rgba);
+  EXPECT_EQ(c->GetError(), GLenum(GL_INVALID_ENUM));
+}
+
+TEST(FramebufferObject, DrawPixelsOfDepthStencilWritesBoth) {
+  auto c = makeContext(4, 4);
+  c->ClearDepth(1.0);
+  c->ClearStencil(0);
+  c->Clear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  pixelSpace(*c, 4, 4);
+  c->RasterPos4f(1, 1, 0, 1);
+  c->Enable(GL_DEPTH_TEST);
+  c->DepthFunc(GL_ALWAYS);
+  const uint32_t word = (0x800000u << 8) | 9u;  // depth 0x800000 / 0xffffff, stencil 9
+  c->DrawPixels(1, 1, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, &word);
+  ASSERT_EQ(c->GetError(), 0u);
+  uint32_t out = 0;
+  c->ReadPixels(1, 1, 1, 1, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, &out);
+  EXPECT_EQ(out, word);
+  c->ReadPixels(0, 0, 1, 1, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, &out);
+  EXPECT_EQ(out, 0xffffffu << 8) << "elsewhere: the cleared depth 1, stencil 0";
 }
 
 }  // namespace

@@ -357,6 +357,10 @@ struct InternalFormat {
 };
 // False for unknown or unsupported (e.g. compressed) internal formats.
 bool lookupInternalFormat(GLint internalFormat, InternalFormat* out);
+// Depth formats of float values, which keep depths outside [0, 1] (GL_ARB_depth_buffer_float).
+inline bool isFloatDepth(unsigned sized) { return sized == 0x8CAC || sized == 0x8CAD; }  // DEPTH_COMPONENT32F, DEPTH32F_STENCIL8
+// Depth formats with a stencil index beside the depth.
+inline bool isDepthStencilFormat(unsigned sized) { return sized == 0x88F0 || sized == 0x8CAD; }  // DEPTH24_STENCIL8, DEPTH32F_STENCIL8
 
 // GL_UNPACK_* state that affects how client memory is read.
 struct PixelUnpack {

@@ -213,7 +213,7 @@ void Context::RenderbufferStorageMultisample(GLenum target, GLsizei samples, GLe
     // Numeric sizes 1-4 are no renderbuffer formats.
     if (internalFormat >= 1 && internalFormat <= 4) return record(GL_INVALID_ENUM);
     rb.hasDepth = rb.format.base == GL_DEPTH_COMPONENT;
-    rb.hasStencil = rb.format.sized == GL_DEPTH24_STENCIL8;
+    rb.hasStencil = builtins::isDepthStencilFormat(rb.format.sized);
   }
   if (width < 0 || height < 0 || width > kMaxRenderbufferSize || height > kMaxRenderbufferSize)
     return record(GL_INVALID_VALUE);
@@ -365,7 +365,7 @@ bool imageOf(const FramebufferAttachment& a, std::map<GLuint, std::unique_ptr<bu
   out->width = lv.width, out->height = lv.height;
   out->format = lv.format;
   out->depth = lv.format.base == GL_DEPTH_COMPONENT;
-  out->stencil = lv.format.sized == GL_DEPTH24_STENCIL8;
+  out->stencil = builtins::isDepthStencilFormat(lv.format.sized);
   out->texture = &t;
   out->imageTarget = a.imageTarget;
   out->level = a.level;

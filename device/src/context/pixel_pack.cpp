@@ -48,6 +48,11 @@ int scalarSize(GLenum type) {
 
 bool isIndexFormat(GLenum format) { return format == GL_STENCIL_INDEX || format == GL_COLOR_INDEX; }
 
+// GL_DEPTH_STENCIL's types: depth in the top 24 bits and stencil in the low 8 of a word, or a
+// float depth and a word whose low 8 bits are the stencil.
+bool isDepthStencilType(GLenum type) { return type == GL_UNSIGNED_INT_24_8 || type == GL_FLOAT_32_UNSIGNED_INT_24_8_REV; }
+int depthStencilBytes(GLenum type) { return type == GL_UNSIGNED_INT_24_8 ? 4 : 8; }
+
 uint32_t loadBytes(const uint8_t* p, int n, bool swap) {
   uint8_t b[4] = {};
   for (int i = 0; i < n; ++i) b[i] = p[swap ? n - 1 - i : i];
@@ -129,6 +134,10 @@ int pixelComponents(GLenum format) {
 }
 
 GLenum checkFormatType(GLenum format, GLenum type) {
+  if (format == GL_DEPTH_STENCIL || isDepthStencilType(type)) {
+    if (format != GL_DEPTH_STENCIL) return GL_INVALID_OPERATION;
+    return isDepthStencilType(type) ? 0 : GL_INVALID_ENUM;
+  }
   const int n = pixelComponents(format);
   if (n == 0) return GL_INVALID_ENUM;
   if (type == GL_BITMAP) return isIndexFormat(format) ? 0 : GL_INVALID_ENUM;
@@ -141,6 +150,7 @@ GLenum checkFormatType(GLenum format, GLenum type) {
 }
 
 int pixelBytes(GLenum format, GLenum type) {
+  if (format == GL_DEPTH_STENCIL) return isDepthStencilType(type) ? depthStencilBytes(type) : 0;
   if (const PackedType* p = packedType(type)) return p->bytes;
   return pixelComponents(format) * scalarSize(type);
 }
@@ -157,7 +167,9 @@ PixelAddress addressOf(const PixelStoreState& s, GLenum format, GLenum type, int
     a.start = size_t(s.skipImages) * a.imageBytes + size_t(s.skipRows) * a.rowBytes;  // + skipPixels bits
     return a;
   }
-  const size_t elem = packedType(type) ? size_t(packedType(type)->bytes) : size_t(scalarSize(type));
+  const size_t elem = packedType(type)              ? size_t(packedType(type)->bytes)
+                      : format == GL_DEPTH_STENCIL ? size_t(pixelBytes(format, type))
+                                                   : size_t(scalarSize(type));
   a.pixelBytes = size_t(pixelBytes(format, type));
   a.rowBytes = a.pixelBytes * rowLength;
   if (elem < align) a.rowBytes = (a.rowBytes + align - 1) / align * align;
@@ -190,6 +202,19 @@ void unpackImage(const PixelStoreState& s, GLenum format, GLenum type, int width
       float* out = values + (size_t(y) * size_t(width) + size_t(x)) * 4;
       out[0] = 0, out[1] = 0, out[2] = 0, out[3] = 1;
       float c[4] = {0, 0, 0, 0};
+      if (format == GL_DEPTH_STENCIL) {
+        // Depth into slot 0, the stencil index into slot 1.
+        const uint8_t* p = row + size_t(x) * a.pixelBytes;
+        const uint32_t v = loadBytes(p, 4, s.swapBytes);
+        if (type == GL_UNSIGNED_INT_24_8) {
+          out[0] = float(double(v >> 8) / 16777215.0);
+          out[1] = float(v & 0xff);
+        } else {
+          std::memcpy(&out[0], &v, 4);
+          out[1] = float(loadBytes(p + 4, 4, s.swapBytes) & 0xff);
+        }
+        continue;
+      }
       if (type == GL_BITMAP) {
         const size_t bit = size_t(s.skipPixels) + size_t(x);
         const uint8_t byte = row[bit / 8];
@@ -228,6 +253,21 @@ void packImage(const PixelStoreState& s, GLenum format, GLenum type, int width, 
     uint8_t* row = base + size_t(y) * a.rowBytes;
     for (int x = 0; x < width; ++x) {
       const float* in = values + (size_t(y) * size_t(width) + size_t(x)) * 4;
+      if (format == GL_DEPTH_STENCIL) {
+        // Depth from slot 0, the stencil index from slot 1.
+        uint8_t* p = row + size_t(x) * a.pixelBytes;
+        const uint32_t stencil = uint32_t(std::clamp(in[1], 0.0f, 255.0f)) & 0xff;
+        if (type == GL_UNSIGNED_INT_24_8) {
+          const uint32_t d = uint32_t(std::lround(std::clamp(double(in[0]), 0.0, 1.0) * 16777215.0));
+          storeBytes(p, 4, (d << 8) | stencil, s.swapBytes);
+        } else {
+          uint32_t d;
+          std::memcpy(&d, &in[0], 4);
+          storeBytes(p, 4, d, s.swapBytes);
+          storeBytes(p + 4, 4, stencil, s.swapBytes);
+        }
+        continue;
+      }
       float c[4];
       for (int k = 0; k < n; ++k) c[k] = in[slots[k]];
       // GL 2.1 section 4.3.2: luminance is the clamped sum of R, G and B.

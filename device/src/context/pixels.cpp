@@ -199,6 +199,15 @@ void Context::drawPixelsWith(const PixelStoreState& store, GLsizei w, GLsizei h,
   if (!rasterPos_.valid || w == 0 || h == 0 || !pixels) return;
   std::vector<float> values(size_t(w) * size_t(h) * 4);
   unpackImage(store, format, type, w, h, pixels, values.data());
+  if (format == GL_DEPTH_STENCIL) {
+    // The depths as GL_DEPTH_COMPONENT draws them, then the indices as GL_STENCIL_INDEX writes them.
+    std::vector<float> stencil(values.size(), 0.0f);
+    for (size_t i = 0; i < values.size() / 4; ++i) stencil[i * 4] = values[i * 4 + 1];
+    transferDepth(transfer_, values.data(), values.size() / 4, 4);
+    drawPixelValues(w, h, GL_DEPTH_COMPONENT, std::move(values));
+    drawPixelValues(w, h, GL_STENCIL_INDEX, std::move(stencil));
+    return;
+  }
   if (format == GL_DEPTH_COMPONENT) transferDepth(transfer_, values.data(), values.size() / 4, 4);
   else if (format != GL_STENCIL_INDEX && format != GL_COLOR_INDEX) transferColor(transfer_, values.data(), values.size() / 4);
   drawPixelValues(w, h, format, std::move(values));
@@ -309,7 +318,7 @@ void Context::PixelZoom(GLfloat xfactor, GLfloat yfactor) {
 
 std::vector<float> Context::readValues(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format) {
   std::vector<float> values(size_t(w) * size_t(h) * 4, 0.0f);
-  const bool color = format != GL_DEPTH_COMPONENT && format != GL_STENCIL_INDEX;
+  const bool color = format != GL_DEPTH_COMPONENT && format != GL_STENCIL_INDEX && format != GL_DEPTH_STENCIL;
   int index = 0;
   raster::Framebuffer* source = readTarget(&index, color);
   if (!source) return values;  // the caller checked the read framebuffer
@@ -319,7 +328,13 @@ std::vector<float> Context::readValues(GLint x, GLint y, GLsizei w, GLsizei h, G
   if (x0 >= x1 || y0 >= y1) return values;
   const int cw = x1 - x0, ch = y1 - y0;
   std::vector<float> rect(size_t(cw) * size_t(ch) * 4);
-  if (format == GL_DEPTH_COMPONENT) {
+  if (format == GL_DEPTH_STENCIL) {
+    std::vector<float> d(size_t(cw) * size_t(ch));
+    std::vector<uint8_t> s(size_t(cw) * size_t(ch));
+    source->readDepth(x0, y0, cw, ch, d.data());
+    source->readStencil(x0, y0, cw, ch, s.data());
+    for (size_t i = 0; i < d.size(); ++i) rect[i * 4] = d[i], rect[i * 4 + 1] = float(s[i]);
+  } else if (format == GL_DEPTH_COMPONENT) {
     std::vector<float> d(size_t(cw) * size_t(ch));
     source->readDepth(x0, y0, cw, ch, d.data());
     for (size_t i = 0; i < d.size(); ++i) rect[i * 4] = d[i];
@@ -344,11 +359,12 @@ void Context::ReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, 
   if (GLenum e = checkFormatType(format, type)) return record(e);
   if (format == GL_COLOR_INDEX) return record(GL_INVALID_OPERATION);  // an RGBA framebuffer has no indices
   if (type == GL_BITMAP && format != GL_STENCIL_INDEX) return record(GL_INVALID_ENUM);
-  if (GLenum e = checkReadFramebuffer(format != GL_DEPTH_COMPONENT && format != GL_STENCIL_INDEX)) return record(e);
+  const bool color = format != GL_DEPTH_COMPONENT && format != GL_STENCIL_INDEX && format != GL_DEPTH_STENCIL;
+  if (GLenum e = checkReadFramebuffer(color)) return record(e);
   if (w == 0 || h == 0 || !data) return;
   // Pixels outside the framebuffer are undefined in GL; here they keep what the client had.
   int index = 0;
-  raster::Framebuffer* source = readTarget(&index, format != GL_DEPTH_COMPONENT && format != GL_STENCIL_INDEX);
+  raster::Framebuffer* source = readTarget(&index, color);
   if (!source) return record(GL_INVALID_FRAMEBUFFER_OPERATION);
   const int x0 = std::max(x, 0), y0 = std::max(y, 0);
   const int x1 = int(std::min<int64_t>(int64_t(x) + w, source->width()));
@@ -356,7 +372,13 @@ void Context::ReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, 
   if (x0 >= x1 || y0 >= y1) return;
   std::vector<float> values = readValues(x0, y0, x1 - x0, y1 - y0, format);
   const size_t n = values.size() / 4;
-  if (format == GL_DEPTH_COMPONENT) {
+  if (format == GL_DEPTH_STENCIL) {
+    // The depth and stencil transfer of GL_DEPTH_COMPONENT and GL_STENCIL_INDEX, each in its slot.
+    transferDepth(transfer_, values.data(), n, 4);
+    for (size_t i = 0; i < n; ++i)
+      values[i * 4 + 1] =
+          float((int64_t(values[i * 4 + 1]) << std::max(0, transfer_.indexShift)) + transfer_.indexOffset);
+  } else if (format == GL_DEPTH_COMPONENT) {
     transferDepth(transfer_, values.data(), n, 4);
   } else if (format == GL_STENCIL_INDEX) {
     for (size_t i = 0; i < n; ++i)

@@ -10,12 +10,10 @@ namespace vgpu::ctx {
 
 namespace {
 
+// A depth (or depth-stencil) internal format: glCopyTexImage then copies depth, not colour.
 bool isDepthFormat(GLenum internalFormat) {
-  switch (internalFormat) {
-    case GL_DEPTH_COMPONENT: case GL_DEPTH_COMPONENT16: case GL_DEPTH_COMPONENT24: case GL_DEPTH_COMPONENT32:
-      return true;
-    default: return false;
-  }
+  builtins::InternalFormat f;
+  return builtins::lookupInternalFormat(GLint(internalFormat), &f) && f.base == GL_DEPTH_COMPONENT;
 }
 
 }  // namespace
