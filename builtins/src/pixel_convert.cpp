@@ -189,31 +189,42 @@ float scalarValue(const uint8_t* p, GLenum type, bool swap) {
   return 0;
 }
 
-float quantizeImpl(float v, const InternalFormat& f) {
-  switch (f.kind) {
-    case K::Float: return v;
-    case K::Half: return quantizeHalf(v);
-    // Colour channels: the product is rounded to float before rounding to the nearest
-    // even integer, as Mesa stores texels: 0.3 in RGBA8 is 76 (0.3f * 255 is 76.5f),
-    // not 77. Depth (24 bits) keeps the exact product.
-    case K::UNorm: {
-      if (f.bits > 16) {
-        double maxv = std::ldexp(1.0, f.bits) - 1.0;
-        double c = std::min(1.0, std::max(0.0, double(v)));
-        return float(std::nearbyint(c * maxv) / maxv);
+// A format's quantisation with its constants worked out once (convertPixels quantises every
+// component of an image with one).
+struct Quantizer {
+  K kind;
+  int bits;
+  double maxD;  // 2^bits - 1 (2^(bits-1) - 1 for SNorm)
+  float maxF;
+  explicit Quantizer(const InternalFormat& f)
+      : kind(f.kind), bits(f.bits),
+        maxD(f.kind == K::SNorm ? std::ldexp(1.0, f.bits - 1) - 1.0 : std::ldexp(1.0, f.bits) - 1.0),
+        maxF(float(maxD)) {}
+  float operator()(float v) const {
+    switch (kind) {
+      case K::Float: return v;
+      case K::Half: return quantizeHalf(v);
+      // Colour channels: the product is rounded to float before rounding to the nearest
+      // even integer, as Mesa stores texels: 0.3 in RGBA8 is 76 (0.3f * 255 is 76.5f),
+      // not 77. Depth (24 bits) keeps the exact product.
+      case K::UNorm: {
+        if (bits > 16) {
+          double c = std::min(1.0, std::max(0.0, double(v)));
+          return float(std::nearbyint(c * maxD) / maxD);
+        }
+        const float c = std::min(1.0f, std::max(0.0f, v));
+        return float(double(std::nearbyint(c * maxF)) / double(maxF));
       }
-      const float maxv = float(std::ldexp(1.0, f.bits) - 1.0);
-      const float c = std::min(1.0f, std::max(0.0f, v));
-      return float(double(std::nearbyint(c * maxv)) / double(maxv));
+      case K::SNorm: {
+        const float c = std::min(1.0f, std::max(-1.0f, v));
+        return float(double(std::nearbyint(c * maxF)) / double(maxF));
+      }
     }
-    case K::SNorm: {
-      const float maxv = float(std::ldexp(1.0, f.bits - 1) - 1.0);
-      const float c = std::min(1.0f, std::max(-1.0f, v));
-      return float(double(std::nearbyint(c * maxv)) / double(maxv));
-    }
+    return v;
   }
-  return v;
-}
+};
+
+float quantizeImpl(float v, const InternalFormat& f) { return Quantizer(f)(v); }
 
 }  // namespace
 
@@ -322,6 +333,8 @@ GLenum convertPixels(const InternalFormat& internal, int width, int height, int 
   if (size_t(elemBytes) < a) rowBytes = (rowBytes + a - 1) / a * a;
   size_t imageBytes = rowBytes * size_t(unpack.imageHeight > 0 ? unpack.imageHeight : height);
   const uint8_t* src = static_cast<const uint8_t*>(pixels);
+  const Quantizer quantizer(internal);
+  const bool plainFloats = type == GL_FLOAT && !unpack.swapBytes;  // what scalarValue gives, by a copy
 
   for (int z = 0; z < depth; ++z) {
     for (int y = 0; y < height; ++y) {
@@ -345,6 +358,8 @@ GLenum convertPixels(const InternalFormat& internal, int width, int height, int 
               c[k] = float((v >> lowShift) & ((1u << bitsLow) - 1)) / float((1u << bitsLow) - 1);
             }
           }
+        } else if (plainFloats) {
+          std::memcpy(c, row + size_t(x) * size_t(n) * 4, size_t(n) * 4);
         } else {
           for (int k = 0; k < n; ++k)
             c[k] = scalarValue(row + (size_t(x) * n + k) * elemBytes, type, unpack.swapBytes);
@@ -367,7 +382,7 @@ GLenum convertPixels(const InternalFormat& internal, int width, int height, int 
         // Fixed-point depth keeps [0, 1] (GL 2.1 3.6.5), even when stored as floats.
         if (depthDst && !isFloatDepth(internal.sized)) rgba[0] = std::min(1.0f, std::max(0.0f, rgba[0]));
         float q[4];
-        for (int k = 0; k < 4; ++k) q[k] = quantizeImpl(rgba[k], internal);
+        for (int k = 0; k < 4; ++k) q[k] = quantizer(rgba[k]);
         // Table 3.15 component selection, then expansion to what sampling returns.
         detail::expand(internal.base, q, &(*texels)[((size_t(z) * height + y) * width + x) * 4]);
       }
