@@ -336,6 +336,23 @@ GLenum convertPixels(const InternalFormat& internal, int width, int height, int 
   const Quantizer quantizer(internal);
   const bool plainFloats = type == GL_FLOAT && !unpack.swapBytes;  // what scalarValue gives, by a copy
 
+  // RGBA bytes into a colour format: each component's stored value is a function of its byte
+  // alone (scalarValue, then the quantizer), so it is looked up in a table of those values.
+  if (format == GL_RGBA && type == GL_UNSIGNED_BYTE && !depthDst) {
+    float table[256];
+    for (int b = 0; b < 256; ++b) table[b] = quantizer(float(b) / 255.0f);
+    for (int z = 0; z < depth; ++z)
+      for (int y = 0; y < height; ++y) {
+        const uint8_t* row = src + z * imageBytes + y * rowBytes;
+        float* out = &(*texels)[(size_t(z) * height + y) * width * 4];
+        for (int x = 0; x < width; ++x) {
+          const float q[4] = {table[row[4 * x]], table[row[4 * x + 1]], table[row[4 * x + 2]], table[row[4 * x + 3]]};
+          detail::expand(internal.base, q, out + size_t(x) * 4);
+        }
+      }
+    return GL_NO_ERROR;
+  }
+
   for (int z = 0; z < depth; ++z) {
     for (int y = 0; y < height; ++y) {
       const uint8_t* row = src + z * imageBytes + y * rowBytes;

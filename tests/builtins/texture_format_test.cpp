@@ -174,5 +174,24 @@ TEST(TexImage, ErrorsAndBorderStripping) {
             GLenum(GL_INVALID_OPERATION));
 }
 
+TEST(TexFormat, RgbaBytesGiveTheTexelsOfTheirFloats) {
+  // Every byte value in every channel (RGBA bytes go through a table of their values): the same
+  // texels, bit for bit, as the bytes' floats b / 255 through the general conversion.
+  std::vector<uint8_t> bytes(256 * 4);
+  std::vector<float> floats(256 * 4);
+  for (int i = 0; i < 256; ++i)
+    for (int c = 0; c < 4; ++c) {
+      bytes[size_t(i) * 4 + size_t(c)] = uint8_t((i + 64 * c) & 0xff);
+      floats[size_t(i) * 4 + size_t(c)] = float(bytes[size_t(i) * 4 + size_t(c)]) / 255.0f;
+    }
+  for (GLint internal : {GL_RGBA8, GL_RGB8, GL_RGB5, GL_RGBA4, GL_RGB10_A2, GL_RGBA16, GL_LUMINANCE8, GL_ALPHA8,
+                         GL_INTENSITY8, GL_LUMINANCE8_ALPHA8, GL_R8, GL_RG8, GL_RGBA8_SNORM, GL_RGBA16F, GL_RGBA32F, GL_R3_G3_B2}) {
+    const std::vector<float> a = texelsOf(internal, 256, GL_RGBA, GL_UNSIGNED_BYTE, bytes.data());
+    const std::vector<float> b = texelsOf(internal, 256, GL_RGBA, GL_FLOAT, floats.data());
+    ASSERT_EQ(a.size(), b.size());
+    EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(float)), 0) << "internal format 0x" << std::hex << internal;
+  }
+}
+
 }  // namespace
 }  // namespace vgpu::builtins

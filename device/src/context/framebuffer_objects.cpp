@@ -645,34 +645,43 @@ void Context::writeBackSurface(const FramebufferObject& f, const raster::Framebu
   Image img;
   // Sample k of the surface into the image's plane k, quantised to the image's format as a
   // texture image of it would be.
-  auto store = [&](const Image& im, int k, GLenum format, const std::vector<float>& values) {
+  auto store = [&](const Image& im, int k, GLenum format, GLenum type, const void* values) {
+    builtins::PixelUnpack unpack;
+    unpack.alignment = 1;
     if (im.texture) {
-      builtins::PixelUnpack unpack;
-      record(im.texture->subImage(im.imageTarget, im.level, 0, 0, im.layer, w, h, 1, format, GL_FLOAT, values.data(), unpack));
+      record(im.texture->subImage(im.imageTarget, im.level, 0, 0, im.layer, w, h, 1, format, type, values, unpack));
       return;
     }
     RenderbufferObject& rb = *im.renderbuffer;
     std::vector<float> texels;
-    if (builtins::convertPixels(rb.format, w, h, 1, format, GL_FLOAT, values.data(), builtins::PixelUnpack{}, &texels))
-      return;
+    if (builtins::convertPixels(rb.format, w, h, 1, format, type, values, unpack, &texels)) return;
     const size_t plane = size_t(k) * size_t(rb.width) * size_t(rb.height) * 4;
     for (int y = 0; y < h; ++y)
       std::copy_n(&texels[size_t(y) * size_t(w) * 4], size_t(w) * 4, &rb.texels[plane + size_t(y) * size_t(rb.width) * 4]);
   };
   const int samples = s.samples();
+  // An RGBA8 surface's bytes go as GL_UNSIGNED_BYTE pixels: their conversion (byte / 255) is the
+  // float readColor gives, so the texels are those of the float path, with a quarter of the data.
+  const bool bytes = s.format() == raster::ColorFormat::RGBA8;
   for (int i = 0; i < count; ++i) {
     if (slots[size_t(i)] < 0 || !imageOf(f.color[size_t(slots[size_t(i)])], textures_, renderbuffers_, &img)) continue;
-    std::vector<float> values(n * 4);
+    std::vector<float> values(bytes ? 0 : n * 4);
+    std::vector<uint8_t> bytesOf(bytes ? n * 4 : 0);
     for (int k = 0; k < samples; ++k) {
-      s.readColor(i, 0, 0, w, h, values.data(), k);
-      store(img, k, GL_RGBA, values);
+      if (bytes) {
+        s.readColor(i, 0, 0, w, h, bytesOf.data(), k);
+        store(img, k, GL_RGBA, GL_UNSIGNED_BYTE, bytesOf.data());
+      } else {
+        s.readColor(i, 0, 0, w, h, values.data(), k);
+        store(img, k, GL_RGBA, GL_FLOAT, values.data());
+      }
     }
   }
   if (f.depth.type != GL_NONE && imageOf(f.depth, textures_, renderbuffers_, &img)) {
     std::vector<float> values(n);
     for (int k = 0; k < samples; ++k) {
       s.readDepth(0, 0, w, h, values.data(), k);
-      store(img, k, GL_DEPTH_COMPONENT, values);
+      store(img, k, GL_DEPTH_COMPONENT, GL_FLOAT, values.data());
     }
   }
   if (f.stencil.type != GL_NONE && imageOf(f.stencil, textures_, renderbuffers_, &img) && img.renderbuffer) {
