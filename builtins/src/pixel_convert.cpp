@@ -335,6 +335,7 @@ GLenum convertPixels(const InternalFormat& internal, int width, int height, int 
   const uint8_t* src = static_cast<const uint8_t*>(pixels);
   const Quantizer quantizer(internal);
   const bool plainFloats = type == GL_FLOAT && !unpack.swapBytes;  // what scalarValue gives, by a copy
+  const float stored0 = quantizer(0.0f), stored1 = quantizer(1.0f);
 
   // RGBA bytes into a colour format: each component's stored value is a function of its byte
   // alone (scalarValue, then the quantizer), so it is looked up in a table of those values.
@@ -398,8 +399,13 @@ GLenum convertPixels(const InternalFormat& internal, int width, int height, int 
         }
         // Fixed-point depth keeps [0, 1] (GL 2.1 3.6.5), even when stored as floats.
         if (depthDst && !isFloatDepth(internal.sized)) rgba[0] = std::min(1.0f, std::max(0.0f, rgba[0]));
+        // The components a format lacks are +0 and 1 in every texel: their stored values once.
         float q[4];
-        for (int k = 0; k < 4; ++k) q[k] = quantizer(rgba[k]);
+        for (int k = 0; k < 4; ++k) {
+          uint32_t bits;
+          std::memcpy(&bits, &rgba[k], 4);
+          q[k] = bits == 0u ? stored0 : bits == 0x3f800000u ? stored1 : quantizer(rgba[k]);
+        }
         // Table 3.15 component selection, then expansion to what sampling returns.
         detail::expand(internal.base, q, &(*texels)[((size_t(z) * height + y) * width + x) * 4]);
       }
