@@ -350,6 +350,8 @@ struct Sampler {
   }
 };
 
+Texture::SampleCache::SampleCache() : unorm8(std::make_shared<detail::Unorm8Levels>()) {}
+
 namespace {
 
 std::atomic<int> vectorSamplingState{-1};  // -1: not decided yet
@@ -382,11 +384,31 @@ bool Texture::vectorCase(const Sampler& sm, const SampleInput& in, const SampleO
   vs->base = sm.base;
   vs->last = sm.q;
   if (vs->base < 0 || vs->last >= kMaxTextureLevels || vs->base > vs->last) return false;
+  detail::Unorm8Levels& c = *cache_.unorm8;
+  if (c.generation.load(std::memory_order_acquire) != generation_) {
+    std::lock_guard<std::mutex> lock(c.mutex);
+    if (c.generation.load(std::memory_order_relaxed) != generation_) {
+      for (int l = 0; l < kMaxTextureLevels; ++l) {
+        const TextureLevel& lv = faces_[0][l];
+        const size_t n = lv.depth == 1 ? size_t(lv.width) * size_t(lv.height) : 0;
+        c.levels[l].resize(n);
+        c.exact[l] = n > 0 && n <= (size_t(1) << 28) && lv.texels.size() >= 4 * n;
+        for (size_t i = 0; c.exact[l] && i < n; ++i) {
+          uint32_t word = 0;
+          for (int k = 0; k < 4; ++k) {
+            const int v = to8(lv.texels[4 * i + size_t(k)]);
+            if (v < 0 || v > 255) c.exact[l] = false;
+            word |= uint32_t(v & 255) << (8 * k);
+          }
+          c.levels[l][i] = word;
+        }
+      }
+      c.generation.store(generation_, std::memory_order_release);
+    }
+  }
   for (int l = vs->base; l <= vs->last; ++l) {
-    const TextureLevel& lv = faces_[0][l];
-    if (lv.texels.size() < size_t(lv.width) * size_t(lv.height) * 4 || size_t(lv.width) * lv.height > (1u << 28))
-      return false;
-    vs->levels[l] = {lv.texels.data(), lv.width, lv.height};
+    if (!c.exact[l]) return false;
+    vs->levels[l] = {c.levels[l].data(), faces_[0][l].width, faces_[0][l].height};
   }
   vs->mipNearest = mipNearest;
   vs->repeatS = s.wrapS == GL_REPEAT;

@@ -53,9 +53,9 @@ VGPU_AVX2 inline __m256i lerp8(__m256i a, __m256i b, __m256i w) {
   return _mm256_add_epi32(a, _mm256_srai_epi32(_mm256_add_epi32(d, _mm256_set1_epi32(128)), 8));
 }
 
-// to8 of one channel of the texels at idx (float indices of their red component).
-VGPU_AVX2 inline __m256i at8(const float* channel, __m256i idx) {
-  return _mm256_cvtps_epi32(_mm256_mul_ps(_mm256_i32gather_ps(channel, idx, 4), _mm256_set1_ps(255.0f)));
+// Channel c (to8 of the float component) of the 8-bit texels t.
+VGPU_AVX2 inline __m256i channel(__m256i t, int c) {
+  return _mm256_and_si256(_mm256_srli_epi32(t, 8 * c), _mm256_set1_epi32(255));
 }
 
 // Sampler::lambdaFrom for 2D: rho^2 from the scaled derivatives, then llvmpipe's log2.
@@ -137,15 +137,15 @@ VGPU_AVX2 bool sample8Avx2(const VectorSampler& vs, const VectorLanes& in, int f
   wrap8(_mm256_loadu_ps(in.t + first), lv.height, vs.repeatT, &y0, &y1, &wy);
   const __m256i width = _mm256_set1_epi32(lv.width);
   const __m256i r0 = _mm256_mullo_epi32(y0, width), r1 = _mm256_mullo_epi32(y1, width);
-  const __m256i i00 = _mm256_slli_epi32(_mm256_add_epi32(r0, x0), 2);
-  const __m256i i10 = _mm256_slli_epi32(_mm256_add_epi32(r0, x1), 2);
-  const __m256i i01 = _mm256_slli_epi32(_mm256_add_epi32(r1, x0), 2);
-  const __m256i i11 = _mm256_slli_epi32(_mm256_add_epi32(r1, x1), 2);
+  const int* texels = reinterpret_cast<const int*>(lv.texels);
+  const __m256i t00 = _mm256_i32gather_epi32(texels, _mm256_add_epi32(r0, x0), 4);
+  const __m256i t10 = _mm256_i32gather_epi32(texels, _mm256_add_epi32(r0, x1), 4);
+  const __m256i t01 = _mm256_i32gather_epi32(texels, _mm256_add_epi32(r1, x0), 4);
+  const __m256i t11 = _mm256_i32gather_epi32(texels, _mm256_add_epi32(r1, x1), 4);
   for (int c = 0; c < 4; ++c) {
     if (!in.out[c]) continue;
-    const float* ch = lv.texels + c;
-    const __m256i top = lerp8(at8(ch, i00), at8(ch, i10), wx);
-    const __m256i bottom = lerp8(at8(ch, i01), at8(ch, i11), wx);
+    const __m256i top = lerp8(channel(t00, c), channel(t10, c), wx);
+    const __m256i bottom = lerp8(channel(t01, c), channel(t11, c), wx);
     const __m256 v = _mm256_div_ps(_mm256_cvtepi32_ps(lerp8(top, bottom, wy)), _mm256_set1_ps(255.0f));
     _mm256_maskstore_ps(in.out[c] + first, active, v);
   }

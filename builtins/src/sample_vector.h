@@ -4,15 +4,28 @@
 // reference in sample.cpp (tests/builtins/texture_vector_test.cpp checks it).
 #pragma once
 
+#include <atomic>
 #include <cstdint>
+#include <mutex>
+#include <vector>
 
 #include "vgpu/builtins.h"
 
 namespace vgpu::builtins::detail {
 
 struct VectorLevel {
-  const float* texels = nullptr;  // RGBA floats, row-major
+  const uint32_t* texels = nullptr;  // to8 of R, G, B, A in bytes 0..3, row-major
   int width = 0, height = 0;
+};
+
+// The levels of face 0 as 8-bit texels (to8 of each float component), for the texture
+// generation they were made from. Built by the first draw that samples the texture
+// after it changed; draws never run while a texture changes.
+struct Unorm8Levels {
+  std::mutex mutex;
+  std::atomic<uint64_t> generation{0};
+  std::vector<uint32_t> levels[kMaxTextureLevels];
+  bool exact[kMaxTextureLevels] = {};  // every component's to8 fits a byte
 };
 
 // Per-call constants: what the sampler state and the texture decide for every lane.

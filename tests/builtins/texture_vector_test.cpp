@@ -180,6 +180,14 @@ TEST(VectorSampling, SameBitsAsTheReference) {
         tex.parameteri(GL_TEXTURE_BASE_LEVEL, states && size[0] > 2 ? 1 : 0);
         tex.parameteri(GL_TEXTURE_MAX_LEVEL, states ? 3 : 1000);
         ASSERT_TRUE(tex.complete());
+        if (config % 3 == 2) {
+          // New texels in part of a level: the vector path must not sample the old ones.
+          const int level = size[0] * size[1] > 1 ? config % 2 : 0, w = std::max(1, size[0] >> level), h = std::max(1, size[1] >> level);
+          std::vector<uint8_t> px(size_t(w) * h * 4);
+          for (uint8_t& b : px) b = uint8_t(rng());
+          ASSERT_EQ(tex.subImage(GL_TEXTURE_2D, level, 0, 0, 0, w, h, 1, GL_RGBA, GL_UNSIGNED_BYTE, px.data(), {}),
+                    GLenum(GL_NO_ERROR));
+        }
         for (int round = 0; round < 24; ++round) {
           const Lanes lanes = randomLanes(rng);
           const int mode = std::uniform_int_distribution<int>(0, 63)(rng);

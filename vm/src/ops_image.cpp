@@ -77,12 +77,13 @@ void hImage(State& s, const Insn& i) {
   q.derivComponents = int(dc);
   if (a[kImplicit]) {
     // Coarse derivatives of the (projected) coordinates inside each quad.
-    for (size_t k = 0; k < dc; k++)
-      for (size_t l = 0; l < W; l++) {
-        u32 b = k * W + (l & ~3u);
-        ddx[k * W + l] = coord[b + 1] - coord[b];
-        ddy[k * W + l] = coord[b + 2] - coord[b];
+    for (size_t b = 0; b < dc * W; b += 4) {
+      const float x = coord[b + 1] - coord[b], y = coord[b + 2] - coord[b];
+      for (size_t l = 0; l < 4; l++) {
+        ddx[b + l] = x;
+        ddy[b + l] = y;
       }
+    }
     q.dPdx = ddx;
     q.dPdy = ddy;
   } else if (a[kGradX] != kNone) {

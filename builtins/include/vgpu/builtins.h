@@ -434,6 +434,7 @@ struct Sampler;
 namespace detail {
 struct VectorSampler;
 struct VectorLanes;
+struct Unorm8Levels;
 }  // namespace detail
 
 class Texture {
@@ -490,6 +491,20 @@ class Texture {
   uint64_t generation_ = 1;
   mutable uint64_t completeGeneration_ = 0;
   mutable bool complete_ = false;
+  // What sampling derives from the levels and keeps until they change (sample.cpp): the
+  // 8-bit texels of face 0 for the vector path. A copy of the texture starts without it.
+  struct SampleCache {
+    std::shared_ptr<detail::Unorm8Levels> unorm8;
+    SampleCache();
+    SampleCache(const SampleCache&) : SampleCache() {}
+    SampleCache& operator=(const SampleCache&) {
+      *this = SampleCache();
+      return *this;
+    }
+    SampleCache(SampleCache&&) = default;
+    SampleCache& operator=(SampleCache&&) = default;
+  };
+  mutable SampleCache cache_;
 };
 
 // Converts client pixels (format/type, unpack state) to expanded RGBA floats

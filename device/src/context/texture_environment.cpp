@@ -1,6 +1,7 @@
 #include "texture_environment.h"
 
 #include <algorithm>
+#include <bit>
 #include <cstring>
 
 namespace vgpu::ctx {
@@ -30,17 +31,14 @@ void fill(const vm::TextureRequest& r, const uint8_t* lanes, float r0, float g, 
 
 void TextureEnvironment::texture(const vm::TextureRequest& r) {
   // Lanes may name different units (dynamically indexed sampler arrays): serve each unit once.
-  uint8_t done[W] = {};
-  for (int lane = 0; lane < W; ++lane) {
-    if (!(r.mask >> lane & 1) || done[lane]) continue;
-    const int unit = r.unit ? r.unit[lane] : 0;
-    uint8_t lanes[W] = {};
-    for (int l = lane; l < W; ++l) {
-      if ((r.mask >> l & 1) && !done[l] && (r.unit ? r.unit[l] : 0) == unit) {
-        lanes[l] = 1;
-        done[l] = 1;
-      }
-    }
+  for (vm::LaneMask left = r.mask; left;) {
+    const int unit = r.unit ? r.unit[std::countr_zero(left)] : 0;
+    vm::LaneMask group = 0;
+    for (int l = 0; l < W; ++l) group |= vm::LaneMask((r.unit ? r.unit[l] : 0) == unit) << l;
+    group &= left;
+    left &= ~group;
+    uint8_t lanes[W];
+    for (int l = 0; l < W; ++l) lanes[l] = uint8_t(group >> l & 1);
     const GLenum target = targetOf(r.dim);
     const builtins::Texture* tex = target ? context_.boundTexture(unit, target) : nullptr;
     if (r.op == vm::TexOp::QuerySize || r.op == vm::TexOp::QueryLevels) {
