@@ -33,12 +33,21 @@ void TextureEnvironment::texture(const vm::TextureRequest& r) {
   // Lanes may name different units (dynamically indexed sampler arrays): serve each unit once.
   for (vm::LaneMask left = r.mask; left;) {
     const int unit = r.unit ? r.unit[std::countr_zero(left)] : 0;
-    vm::LaneMask group = 0;
-    for (int l = 0; l < W; ++l) group |= vm::LaneMask((r.unit ? r.unit[l] : 0) == unit) << l;
-    group &= left;
+    // Usually every lane names the same unit (a uniform sampler): one group.
+    int32_t differ = 0;
+    if (r.unit)
+      for (int l = 0; l < W; ++l) differ |= r.unit[l] ^ unit;
+    vm::LaneMask group = left;
+    if (differ) {
+      group = 0;
+      for (int l = 0; l < W; ++l) group |= vm::LaneMask(r.unit[l] == unit) << l;
+      group &= left;
+    }
     left &= ~group;
     uint8_t lanes[W];
-    for (int l = 0; l < W; ++l) lanes[l] = uint8_t(group >> l & 1);
+    if (group == vm::kAllLanes) std::memset(lanes, 1, W);
+    else
+      for (int l = 0; l < W; ++l) lanes[l] = uint8_t(group >> l & 1);
     const GLenum target = targetOf(r.dim);
     const builtins::Texture* tex = target ? context_.boundTexture(unit, target) : nullptr;
     if (r.op == vm::TexOp::QuerySize || r.op == vm::TexOp::QueryLevels) {
@@ -71,7 +80,7 @@ void TextureEnvironment::texture(const vm::TextureRequest& r) {
     in.count = W;
     for (int c = 0; c < std::min(r.coordComponents, 3); ++c) in.coord[c] = r.coord + c * W;
     in.dref = r.shadow ? r.dref : nullptr;
-    in.active = lanes;
+    in.active = group == vm::kAllLanes ? nullptr : lanes;
     if (unit < builtins::kMaxTextureUnits) in.unitLodBias = context_.fixedFunctionState().unit(unit).env.lodBias;
     switch (r.op) {
       case vm::TexOp::SampleLod: in.lod = r.lod; break;
