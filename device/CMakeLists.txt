@@ -13,11 +13,14 @@ add_library(vgpu_device STATIC
   src/context/framebuffer_objects.cpp
   src/context/immediate.cpp
   src/context/objects.cpp
+  src/context/occlusion.cpp
   src/context/pixel_pack.cpp
   src/context/pixels.cpp
   src/context/program.cpp
   src/context/queries.cpp
+  src/context/select_feedback.cpp
   src/context/state.cpp
+  src/context/stipple.cpp
   src/context/texture_environment.cpp
   src/context/texture_images.cpp
 )

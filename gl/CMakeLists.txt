@@ -18,6 +18,8 @@ add_library(vgpu_gl OBJECT
   src/api/immediate.cpp
   src/api/lists.cpp
   src/api/pixels.cpp
+  src/api/queries.cpp
+  src/api/select_feedback.cpp
   src/api/shaders.cpp
   src/api/state.cpp
   src/api/textures.cpp

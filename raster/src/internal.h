@@ -80,6 +80,8 @@ struct DrawContext {
   bool anySmooth = false;  // some primitive is a smooth line or point
   bool upperLeftOrigin = true;
   bool reference = false;  // Pipeline::setReference: the scalar paths the vector ones are checked against
+  // Feedback and selection: primitives go here instead of set-up (Pipeline::feedback).
+  PrimitiveSink* sink = nullptr;
   // Tile bins: primitive indices per tile, in submission order.
   int tilesX = 0, tilesY = 0;
   std::vector<std::vector<uint32_t>> bins;

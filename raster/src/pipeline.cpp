@@ -164,23 +164,19 @@ Pipeline::~Pipeline() {
 int Pipeline::threads() const { return impl_->threads; }
 void Pipeline::setReference(bool reference) { impl_->reuse.reference = reference; }
 
-DrawStats Pipeline::draw(Framebuffer& fb, const DrawState& state, PrimitiveMode mode, const Vertices& v,
-                         const uint32_t* indices, int indexCount, const DrawShader& shader) {
-  DrawStats stats;
-  check(indexCount >= 0, "negative index count " + std::to_string(indexCount));
-  check(v.count >= 0, "negative vertex count");
-  if (indexCount == 0) return stats;
+namespace {
+
+// The checks draw() and feedback() share: the vertices, the state and the indices.
+void checkDraw(const DrawState& state, const Vertices& v, const uint32_t* indices, int indexCount) {
   check(v.position.data != nullptr, "vertices have no position");
   checkArray(v.position, 4, "position");
   checkArray(v.varyings, 0, "varyings");
   checkArray(v.pointSize, 1, "point size");
   checkArray(v.clipDistances, 0, "clip distances");
   const int numVaryings = v.varyings.data ? v.varyings.components : 0;
-  check(numVaryings <= kMaxVaryings,
-        std::to_string(numVaryings) + " varying components, at most " + std::to_string(kMaxVaryings));
+  check(numVaryings <= Pipeline::kMaxVaryings,
+        std::to_string(numVaryings) + " varying components, at most " + std::to_string(Pipeline::kMaxVaryings));
   check(!v.clipDistances.data || v.clipDistances.components <= kMaxClipDistances, "more than 8 clip distances");
-  check(bool(shader.create), "no fragment shader factory");
-  check(shader.outputs >= 0 && shader.outputs <= kMaxColorAttachments, "fragment outputs outside 0..8");
   check(state.viewport.width > 0 && state.viewport.height > 0, "viewport size must be positive");
   check(state.viewport.width <= 16384 && state.viewport.height <= 16384, "viewport larger than 16384");
   for (const Vertices::SidePair& p : v.twoSided)
@@ -195,13 +191,68 @@ DrawStats Pipeline::draw(Framebuffer& fb, const DrawState& state, PrimitiveMode 
     check(indexCount <= v.count, "draw of " + std::to_string(indexCount) + " vertices but only " +
                                      std::to_string(v.count) + " given");
   }
+}
+
+// Interpolation kinds of the varyings, by kind.
+void sortVaryings(DrawContext& ctx, const Vertices& v, int numVaryings) {
+  ctx.smoothVaryings.clear();
+  ctx.noPerspVaryings.clear();
+  ctx.flatVaryings.clear();
+  for (int i = 0; i < numVaryings; ++i) {
+    Interpolation in = i < int(v.interpolation.size()) ? v.interpolation[i] : Interpolation::Smooth;
+    if (in == Interpolation::Flat)
+      ctx.flatVaryings.push_back(uint16_t(i));
+    else if (in == Interpolation::NoPerspective)
+      ctx.noPerspVaryings.push_back(uint16_t(i));
+    else
+      ctx.smoothVaryings.push_back(uint16_t(i));
+  }
+}
+
+}  // namespace
+
+DrawStats Pipeline::feedback(const DrawState& state, PrimitiveMode mode, const Vertices& v, const uint32_t* indices,
+                             int indexCount, PrimitiveSink& sink) {
+  DrawStats stats;
+  check(indexCount >= 0, "negative index count " + std::to_string(indexCount));
+  check(v.count >= 0, "negative vertex count");
+  if (indexCount == 0) return stats;
+  checkDraw(state, v, indices, indexCount);
+  DrawContext& ctx = impl_->reuse;
+  ctx.prims.clear();
+  ctx.attrs.clear();
+  ctx.state = &state;
+  ctx.shader = nullptr;
+  ctx.fb = nullptr;
+  ctx.samples = 1;
+  ctx.perSample = false;
+  ctx.numVaryings = v.varyings.data ? v.varyings.components : 0;
+  sortVaryings(ctx, v, ctx.numVaryings);
+  ctx.sink = &sink;
+  try {
+    buildPrimitives(ctx, mode, v, indices, indexCount, stats);
+  } catch (...) {
+    ctx.sink = nullptr;
+    throw;
+  }
+  ctx.sink = nullptr;
+  return stats;
+}
+
+DrawStats Pipeline::draw(Framebuffer& fb, const DrawState& state, PrimitiveMode mode, const Vertices& v,
+                         const uint32_t* indices, int indexCount, const DrawShader& shader) {
+  DrawStats stats;
+  check(indexCount >= 0, "negative index count " + std::to_string(indexCount));
+  check(v.count >= 0, "negative vertex count");
+  if (indexCount == 0) return stats;
+  checkDraw(state, v, indices, indexCount);
+  check(bool(shader.create), "no fragment shader factory");
+  check(shader.outputs >= 0 && shader.outputs <= kMaxColorAttachments, "fragment outputs outside 0..8");
+  const int numVaryings = v.varyings.data ? v.varyings.components : 0;
 
   DrawContext& ctx = impl_->reuse;
   ctx.prims.clear();
   ctx.attrs.clear();
-  ctx.smoothVaryings.clear();
-  ctx.noPerspVaryings.clear();
-  ctx.flatVaryings.clear();
   ctx.anyPoints = false;
   ctx.anySmooth = false;
   ctx.zMin = 0.0;
@@ -212,15 +263,7 @@ DrawStats Pipeline::draw(Framebuffer& fb, const DrawState& state, PrimitiveMode 
   ctx.samples = fb.samples();
   ctx.perSample = fb.samples() > 1 && state.multisample;
   ctx.numVaryings = numVaryings;
-  for (int i = 0; i < numVaryings; ++i) {
-    Interpolation in = i < int(v.interpolation.size()) ? v.interpolation[i] : Interpolation::Smooth;
-    if (in == Interpolation::Flat)
-      ctx.flatVaryings.push_back(uint16_t(i));
-    else if (in == Interpolation::NoPerspective)
-      ctx.noPerspVaryings.push_back(uint16_t(i));
-    else
-      ctx.smoothVaryings.push_back(uint16_t(i));
-  }
+  sortVaryings(ctx, v, numVaryings);
   ctx.clipMinX = 0;
   ctx.clipMinY = 0;
   ctx.clipMaxX = fb.width() - 1;
@@ -259,6 +302,7 @@ DrawStats Pipeline::draw(Framebuffer& fb, const DrawState& state, PrimitiveMode 
     stats.quads += w->stats.quads;
     stats.fragments += w->stats.fragments;
     stats.batches += w->stats.batches;
+    stats.samplesPassed += w->stats.samplesPassed;
   }
   return stats;
 }

@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "internal.h"
+#include "setup_util.h"
 
 namespace vgpu::raster::detail {
 
@@ -24,10 +24,11 @@ constexpr uint8_t kAllEdges = 7;
 class FrontEnd {
  public:
   FrontEnd(DrawContext& ctx, const Vertices& v, DrawStats& stats)
-      : ctx_(ctx), st_(*ctx.state), stats_(stats), records_(ctx.records), codes_(ctx.codes) {
+      : ctx_(ctx), st_(*ctx.state), stats_(stats), records_(ctx.records), codes_(ctx.codes), sink_(ctx.sink) {
     layout_.numClip = std::min(v.clipDistances.data ? v.clipDistances.components : 0, kMaxClipDistances);
     layout_.numVaryings = ctx.numVaryings;
     planes_ = makeClipPlanes(st_, layout_);
+    if (sink_) feedbackVaryings_.assign(size_t(kMaxPolyVerts) * size_t(std::max(1, layout_.numVaryings)), 0.0f);
     const int stride = layout_.stride();
     records_.resize(size_t(v.count) * stride);
     for (int i = 0; i < v.count; ++i) {
@@ -82,16 +83,21 @@ class FrontEnd {
   bool anyOutside() const { return anyOutside_; }
   void point(uint32_t a) {
     ++stats_.primitives;
+    stippleCounter_ = 0;
     pointRecord(rec(a), codes_[a] & planes_.linePlanes(), true, 0.0);
   }
 
-  void line(uint32_t a, uint32_t b, uint32_t provoking) {
+  // `reset`: the line stipple counter starts again (an independent line, a strip's first).
+  void line(uint32_t a, uint32_t b, uint32_t provoking, bool reset) {
     ++stats_.primitives;
+    if (reset) stippleCounter_ = 0;
     lineRecords(rec(a), rec(b), codes_[a] & planes_.linePlanes(), codes_[b] & planes_.linePlanes(), rec(provoking), true,
-                0.0);
+                0.0, reset);
   }
 
-  void triangle(uint32_t a, uint32_t b, uint32_t c, uint32_t provoking, uint8_t edges = kAllEdges) {
+  // `reset`: the triangle begins a polygon of the draw (its line-mode edges restart the stipple).
+  void triangle(uint32_t a, uint32_t b, uint32_t c, uint32_t provoking, uint8_t edges = kAllEdges,
+                bool reset = true) {
     ++stats_.primitives;
     const float* r[3] = {rec(a), rec(b), rec(c)};
     // Facing, culling and polygon mode come first: filled polygons clip against the guard band,
@@ -119,6 +125,7 @@ class FrontEnd {
     PolygonMode mode = front ? st_.polygonModeFront : st_.polygonModeBack;
     const float* prov = rec(provoking);
     if (mode == PolygonMode::Fill) {
+      stippleCounter_ = 0;
       fill(r, code, prov, front);
       return;
     }
@@ -134,13 +141,17 @@ class FrontEnd {
       }
       zOffset = polygonOffset(st_, win);
     }
-    for (int i = 0; i < 3; ++i) {
+    // Edges (and their first vertices) in the order Mesa's draw module takes them: v2-v0, v0-v1, v1-v2.
+    if (reset) stippleCounter_ = 0;
+    for (int i : {2, 0, 1}) {
       if (!(edges & (1u << i))) continue;
-      if (mode == PolygonMode::Line)
+      if (mode == PolygonMode::Line) {
         lineRecords(r[i], r[(i + 1) % 3], code[i] & planes_.linePlanes(), code[(i + 1) % 3] & planes_.linePlanes(),
-                    prov, front, zOffset);
-      else
+                    prov, front, zOffset, reset);
+        reset = false;
+      } else {
         pointRecord(withFlat(r[i], prov, tmpA_), code[i] & planes_.linePlanes(), front, zOffset);
+      }
     }
   }
 
@@ -156,8 +167,32 @@ class FrontEnd {
     return out;
   }
 
+  // A record as the feedback sink sees it; `slot` picks the scratch of the varyings.
+  FeedbackVertex feedbackVertex(const float* r, bool front, int slot) {
+    const Win w = toWindow(sp_, r);
+    FeedbackVertex v;
+    v.x = w.x, v.y = w.y, v.z = w.z, v.w = r[3];
+    const int n = layout_.numVaryings, vo = layout_.varyingOffset();
+    float* out = &feedbackVaryings_[size_t(slot) * size_t(n)];
+    for (int i = 0; i < n; ++i) out[i] = r[vo + (front ? sp_.frontSource[i] : sp_.backSource[i])];
+    v.varyings = out;
+    return v;
+  }
+
   void fill(const float* r[3], const uint32_t code[3], const float* prov, bool front) {
     const int stride = layout_.stride();
+    if (sink_) {
+      // Clipped against the view volume too (nothing scissors feedback).
+      for (int i = 0; i < 3; ++i) std::memcpy(poly_ + i * stride, withFlat(r[i], prov, tmpA_), stride * sizeof(float));
+      const uint32_t mask = (code[0] | code[1] | code[2]) & planes_.linePlanes();
+      const int n = mask ? clipPolygon(planes_, mask, layout_, poly_, 3, scratch_) : 3;
+      if (n < 3) return;
+      FeedbackVertex v[kMaxPolyVerts];
+      for (int i = 0; i < n; ++i) v[i] = feedbackVertex(poly_ + i * stride, front, i);
+      ++stats_.rasterized;
+      sink_->polygon(v, n);
+      return;
+    }
     const bool offset = st_.offsetFill;
     uint32_t clipMask = (code[0] | code[1] | code[2]) & planes_.polygonPlanes();
     float* poly = poly_;
@@ -175,14 +210,60 @@ class FrontEnd {
   }
 
   void lineRecords(const float* a, const float* b, uint32_t ca, uint32_t cb, const float* prov, bool front,
-                   double zOffset) {
+                   double zOffset, bool reset) {
     if (ca & cb) return;
     const int stride = layout_.stride();
     std::memcpy(lineA_, withFlat(a, prov, tmpA_), stride * sizeof(float));
     std::memcpy(lineB_, withFlat(b, prov, tmpA_), stride * sizeof(float));
     if ((ca | cb) && !clipLine(planes_, ca | cb, layout_, lineA_, lineB_)) return;
     ++stats_.rasterized;
+    if (sink_) return sink_->line(feedbackVertex(lineA_, front, 0), feedbackVertex(lineB_, front, 1), reset);
+    if (st_.lineStipple) return stippledLine(front, zOffset);
     setupLine(ctx_, sp_, layout_, lineA_, lineB_, front, zOffset);
+  }
+
+  // The clipped line lineA_-lineB_ cut into the pieces its stipple draws: the counter steps one
+  // pixel along the major axis at a time, and a piece runs over the steps whose bit is set. A
+  // piece's ends are interpolated in window space (1/w too), and the counter moves on by the
+  // steps taken (the length rounded up), as Mesa's draw module does.
+  void stippledLine(bool front, double zOffset) {
+    const Win wa = toWindow(sp_, lineA_), wb = toWindow(sp_, lineB_);
+    if (!usable(wa) || !usable(wb)) return;
+    const float length = std::max(std::fabs(float(wa.x) - float(wb.x)), std::fabs(float(wa.y) - float(wb.y)));
+    const int factor = std::clamp(st_.lineStippleFactor, 1, 256);
+    const int counter = int(stippleCounter_);
+    auto drawn = [&](int i) { return (st_.lineStipplePattern >> (((counter + i) / factor) & 15)) & 1; };
+    auto piece = [&](float t0, float t1) {
+      const float* a = t0 > 0.0f ? interpolated(wa, wb, t0, pieceA_) : lineA_;
+      const float* b = t1 < 1.0f ? interpolated(wa, wb, t1, pieceB_) : lineB_;
+      setupLine(ctx_, sp_, layout_, a, b, front, zOffset);
+    };
+    bool on = false;
+    float start = 0.0f;
+    int i = 0;
+    for (; float(i) < length; ++i) {
+      const bool bit = drawn(i);
+      if (bit == on) continue;
+      if (on && start != float(i)) piece(start / length, float(i) / length);
+      if (!on) start = float(i);
+      on = bit;
+    }
+    if (on && start < length) piece(start / length, 1.0f);
+    stippleCounter_ += std::ceil(length);
+  }
+
+  // The record at t along lineA_-lineB_ in window space, into `out`.
+  float* interpolated(const Win& wa, const Win& wb, float t, float* out) const {
+    const int stride = layout_.stride();
+    const double iw = wa.iw + (wb.iw - wa.iw) * t, w = 1.0 / iw;
+    const double ndc[3] = {(wa.x + (wb.x - wa.x) * t - sp_.offsetX) / sp_.scaleX,
+                           (wa.y + (wb.y - wa.y) * t - sp_.offsetY) / sp_.scaleY,
+                           sp_.scaleZ != 0.0 ? (wa.z + (wb.z - wa.z) * t - sp_.offsetZ) / sp_.scaleZ : 0.0};
+    for (int k = 0; k < stride; ++k) out[k] = lineA_[k] + (lineB_[k] - lineA_[k]) * t;
+    for (int k = 0; k < 3; ++k) out[k] = float(ndc[k] * w);
+    out[3] = float(w);
+    if (sp_.scaleZ == 0.0) out[2] = float((wa.z - sp_.offsetZ) * w);  // a zero depth range: any z maps to it
+    return out;
   }
 
   void pointRecord(const float* r, uint32_t code, bool front, double zOffset) {
@@ -190,6 +271,7 @@ class FrontEnd {
     // near the edge keeps its part outside the viewport, as on Mesa.
     if (code) return;
     ++stats_.rasterized;
+    if (sink_) return sink_->point(feedbackVertex(r, front, 0));
     setupPoint(ctx_, sp_, layout_, r, front, zOffset);
   }
 
@@ -208,6 +290,10 @@ class FrontEnd {
   float scratch_[kMaxPolyVerts * kMaxRecord];
   float tmpA_[kMaxRecord];
   float lineA_[kMaxRecord], lineB_[kMaxRecord];
+  float pieceA_[kMaxRecord], pieceB_[kMaxRecord];
+  float stippleCounter_ = 0.0f;
+  PrimitiveSink* sink_;
+  std::vector<float> feedbackVaryings_;  // kMaxPolyVerts vertices' varyings, with a sink
 };
 
 }  // namespace
@@ -222,12 +308,12 @@ void buildPrimitives(DrawContext& ctx, PrimitiveMode mode, const Vertices& verti
       for (int i = 0; i < n; ++i) fe->point(idx(i));
       break;
     case PrimitiveMode::Lines:
-      for (int i = 0; i + 1 < n; i += 2) fe->line(idx(i), idx(i + 1), idx(first ? i : i + 1));
+      for (int i = 0; i + 1 < n; i += 2) fe->line(idx(i), idx(i + 1), idx(first ? i : i + 1), true);
       break;
     case PrimitiveMode::LineStrip:
     case PrimitiveMode::LineLoop:
-      for (int i = 0; i + 1 < n; ++i) fe->line(idx(i), idx(i + 1), idx(first ? i : i + 1));
-      if (mode == PrimitiveMode::LineLoop && n >= 2) fe->line(idx(n - 1), idx(0), idx(first ? n - 1 : 0));
+      for (int i = 0; i + 1 < n; ++i) fe->line(idx(i), idx(i + 1), idx(first ? i : i + 1), i == 0);
+      if (mode == PrimitiveMode::LineLoop && n >= 2) fe->line(idx(n - 1), idx(0), idx(first ? n - 1 : 0), false);
       break;
     case PrimitiveMode::Triangles:
       for (int i = 0; i + 2 < n; i += 3) fe->triangle(idx(i), idx(i + 1), idx(i + 2), idx(first ? i : i + 2));
@@ -253,13 +339,13 @@ void buildPrimitives(DrawContext& ctx, PrimitiveMode mode, const Vertices& verti
       for (int i = 0; i + 3 < n; i += 4) {
         if (first) {
           fe->triangle(idx(i + 3), idx(i), idx(i + 1), idx(i + 3), 0b011);
-          fe->triangle(idx(i + 3), idx(i + 1), idx(i + 2), idx(i + 3), 0b110);
+          fe->triangle(idx(i + 3), idx(i + 1), idx(i + 2), idx(i + 3), 0b110, false);
         } else if (!ctx.flatVaryings.empty() || fe->anyOutside()) {
           fe->triangle(idx(i), idx(i + 1), idx(i + 3), idx(i + 3), 0b101);
-          fe->triangle(idx(i + 1), idx(i + 2), idx(i + 3), idx(i + 3), 0b011);
+          fe->triangle(idx(i + 1), idx(i + 2), idx(i + 3), idx(i + 3), 0b011, false);
         } else {
           fe->triangle(idx(i), idx(i + 1), idx(i + 2), idx(i + 3), 0b011);
-          fe->triangle(idx(i), idx(i + 2), idx(i + 3), idx(i + 3), 0b110);
+          fe->triangle(idx(i), idx(i + 2), idx(i + 3), idx(i + 3), 0b110, false);
         }
       }
       break;
@@ -267,7 +353,7 @@ void buildPrimitives(DrawContext& ctx, PrimitiveMode mode, const Vertices& verti
       // Quad k is v2k, v2k+1, v2k+3, v2k+2; its last vertex (v2k+3) is provoking.
       for (int i = 0; i + 3 < n; i += 2) {
         fe->triangle(idx(i), idx(i + 1), idx(i + 3), idx(i + 3), 0b011);
-        fe->triangle(idx(i), idx(i + 3), idx(i + 2), idx(i + 3), 0b110);
+        fe->triangle(idx(i), idx(i + 3), idx(i + 2), idx(i + 3), 0b110, false);
       }
       break;
     case PrimitiveMode::Polygon:
@@ -276,7 +362,7 @@ void buildPrimitives(DrawContext& ctx, PrimitiveMode mode, const Vertices& verti
         uint8_t edges = 0b010;  // vi -> vi+1
         if (i == 1) edges |= 0b001;
         if (i + 2 == n) edges |= 0b100;
-        fe->triangle(idx(0), idx(i), idx(i + 1), idx(0), edges);
+        fe->triangle(idx(0), idx(i), idx(i + 1), idx(0), edges, i == 1);
       }
       break;
     default:

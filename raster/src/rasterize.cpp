@@ -197,7 +197,7 @@ void flush(const DrawContext& ctx, WorkerState& w, FragmentShader& shader, DrawS
   ++stats.batches;
   stats.quads += uint64_t(w.quads);
   stats.fragments += uint64_t(std::popcount(w.coverage));
-  resolveBatch(ctx, w, out.discarded);
+  stats.samplesPassed += uint64_t(resolveBatch(ctx, w, out.discarded));
   w.quads = 0;
   w.coverage = 0;
   w.front = 0;
@@ -248,6 +248,14 @@ unsigned earlyTestsPerSample(const DrawContext& ctx, const Prim& p, const uint32
 // `mask` cover every sample).
 void addQuad(const DrawContext& ctx, WorkerState& w, const Prim& p, int qx, int qy, unsigned mask, int tx0, int ty0,
              FragmentShader& shader, DrawStats& stats, const uint8_t* sm = nullptr) {
+  if (p.kind == PrimKind::Triangle && ctx.state->polygonStipple) {
+    const auto& rows = ctx.state->polygonStippleRows;
+    const uint32_t r0 = rows[size_t(qy) & 31], r1 = rows[size_t(qy + 1) & 31];
+    const unsigned x0 = unsigned(qx) & 31, x1 = unsigned(qx + 1) & 31;
+    mask &= unsigned(r0 >> x0 & 1) | unsigned(r0 >> x1 & 1) << 1 | unsigned(r1 >> x0 & 1) << 2 |
+            unsigned(r1 >> x1 & 1) << 3;
+    if (!mask) return;
+  }
   uint32_t zq[4] = {0, 0, 0, 0};
   double zd[4] = {0, 0, 0, 0};
   if (ctx.state->depthTest) quadDepth(ctx, p, qx, qy, zq, zd);
@@ -257,7 +265,7 @@ void addQuad(const DrawContext& ctx, WorkerState& w, const Prim& p, int qx, int 
   uint8_t samples[4] = {0, 0, 0, 0};
   uint32_t zqs[kMaxSamples][4];
   if (ctx.samples > 1) {
-    for (int l = 0; l < 4; ++l) samples[l] = sm ? sm[l] : (mask & (1u << l)) ? uint8_t(0xf) : uint8_t(0);
+    for (int l = 0; l < 4; ++l) samples[l] = !(mask & (1u << l)) ? uint8_t(0) : sm ? sm[l] : uint8_t(0xf);
     for (int s = 0; s < kMaxSamples; ++s)
       for (int l = 0; l < 4; ++l)
         zqs[s][l] = ctx.perSample && ctx.state->depthTest
@@ -401,7 +409,8 @@ void rasterizeTile(const DrawContext& ctx, int tile, WorkerState& w, FragmentSha
         const int qx0 = std::max(bx, x0), qy0 = std::max(by, y0);
         const int qx1 = std::min(bx + kBlock - 1, x1), qy1 = std::min(by + kBlock - 1, y1);
         if (full && bx >= p.minX && by >= p.minY && bx + kBlock - 1 <= p.maxX && by + kBlock - 1 <= p.maxY) {
-          if (!ctx.reference && !ctx.earlyDepthStencil && w.quads == 0 && ctx.samples == 1) {
+          const bool stippled = ctx.state->polygonStipple && p.kind == PrimKind::Triangle;  // addQuad masks it
+          if (!ctx.reference && !ctx.earlyDepthStencil && w.quads == 0 && ctx.samples == 1 && !stippled) {
             addBlock(ctx, w, p, bx, by, shader, stats);
             continue;
           }

@@ -135,7 +135,8 @@ uint64_t lateDepth(const DrawState& st, WorkerState& w, uint64_t live) {
 // The fragment operations of a batch for a multisampled framebuffer: the multisample
 // operations on each lane's sample mask, the alpha test per lane, depth and stencil per sample,
 // then the colour of each lane into each sample it still covers.
-void resolveMultisample(const DrawContext& ctx, WorkerState& w, uint64_t discarded) {
+// Returns the number of samples that passed the tests.
+int resolveMultisample(const DrawContext& ctx, WorkerState& w, uint64_t discarded) {
   const DrawState& st = *ctx.state;
   Framebuffer& fb = *ctx.fb;
   const int n = w.quads * 4;
@@ -190,7 +191,9 @@ void resolveMultisample(const DrawContext& ctx, WorkerState& w, uint64_t discard
       if (!w.sampleMask[l]) live &= ~(uint64_t(1) << l);
     }
   }
-  if (!live) return;
+  if (!live) return 0;
+  int passed = 0;
+  for (uint64_t m = live; m; m &= m - 1) passed += std::popcount(unsigned(w.sampleMask[std::countr_zero(m)]));
   const int attachments = fb.colorCount();
   for (int s = 0; s < kMaxSamples; ++s) {
     uint64_t liveS = 0;
@@ -216,11 +219,12 @@ void resolveMultisample(const DrawContext& ctx, WorkerState& w, uint64_t discard
       }
     }
   }
+  return passed;
 }
 
 }  // namespace
 
-void resolveBatch(const DrawContext& ctx, WorkerState& w, uint64_t discarded) {
+int resolveBatch(const DrawContext& ctx, WorkerState& w, uint64_t discarded) {
   const DrawState& st = *ctx.state;
   Framebuffer& fb = *ctx.fb;
   if (ctx.samples > 1) return resolveMultisample(ctx, w, discarded);
@@ -256,7 +260,7 @@ void resolveBatch(const DrawContext& ctx, WorkerState& w, uint64_t discarded) {
       if (!pass) live &= ~(uint64_t(1) << l);
     }
   }
-  if (!live) return;
+  if (!live) return 0;
   const int attachments = fb.colorCount();
   for (int a = 0; a < attachments; ++a) {
     int o = ctx.shader->broadcastOutput0 ? 0 : a;
@@ -274,6 +278,7 @@ void resolveBatch(const DrawContext& ctx, WorkerState& w, uint64_t discarded) {
       }
     }
   }
+  return std::popcount(live);
 }
 
 }  // namespace vgpu::raster::detail

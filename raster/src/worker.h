@@ -47,7 +47,7 @@ static_assert(offsetof(WorkerState, y) == offsetof(WorkerState, x) + sizeof(floa
               "gl_FragCoord rows must be contiguous");
 
 // Fragment operations of a shaded batch: late tests, blending, masks, writes. `discarded`
-// comes from the shader.
-void resolveBatch(const DrawContext& ctx, WorkerState& w, uint64_t discarded);
+// comes from the shader. Returns the number of fragments that passed the tests.
+int resolveBatch(const DrawContext& ctx, WorkerState& w, uint64_t discarded);
 
 }  // namespace vgpu::raster::detail

@@ -16,6 +16,9 @@ add_executable(vgpu_device_tests
   objects_test.cpp
   debug_outcome_test.cpp
   framebuffer_object_test.cpp
+  occlusion_query_test.cpp
+  select_feedback_test.cpp
+  stipple_test.cpp
 )
 target_include_directories(vgpu_device_tests PRIVATE ${PROJECT_SOURCE_DIR}/device/src ${PROJECT_SOURCE_DIR}/tests/support)
 target_link_libraries(vgpu_device_tests PRIVATE vgpu_device vgpu_builtins vgpu_raster GTest::gtest_main ${CMAKE_DL_LIBS})

@@ -255,13 +255,15 @@ namespace vgpu::testing {
 
 // Runs `scene` (a generic callable taking the GL as MesaGL or ctx::Context) on Mesa and on
 // vgpu, both on a w x h window, and expects the same pixels (a step of 1 in 255 is rounding)
-// and at least `minDrawn` pixels other than `background`. Skips without libOSMesa.
-template <class Scene>
+// and at least `minDrawn` pixels other than `background`. Skips without libOSMesa. `Mesa` is
+// MesaGL or a class derived from it with more of Mesa's functions.
+template <class Mesa = MesaGL, class Scene>
 void expectSameAsMesa(Scene scene, int w, int h, std::array<int, 4> background, int minDrawn) {
   OSMesaReference mesa(w, h);
   if (!mesa.available()) VGPU_MISSING_DEPENDENCY("Mesa's libOSMesa (Debian libosmesa6)");
-  MesaGL m(mesa);
+  Mesa m(mesa);
   scene(m);
+  m.Finish();  // llvmpipe draws asynchronously: the buffer holds the image after glFinish
   ASSERT_EQ(m.GetError(), 0u);
   auto c = makeContext(w, h);
   scene(*c);

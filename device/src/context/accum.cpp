@@ -28,6 +28,7 @@ void Context::Accum(GLenum op, GLfloat value) {
   if (op != GL_ACCUM && op != GL_LOAD && op != GL_RETURN && op != GL_MULT && op != GL_ADD)
     return record(GL_INVALID_ENUM);
   if (drawFbo_ != 0 || readFbo_ != 0) return record(GL_INVALID_OPERATION);  // no accumulation buffer there
+  if (renderMode_ != GL_RENDER) return;  // selection and feedback write no pixels (as Mesa)
   const int W = fb_->width(), H = fb_->height();
   const size_t n = size_t(W) * size_t(H);
   if (accum_.size() != n * 4) accum_.assign(n * 4, 0.0f);

@@ -132,7 +132,12 @@ void Context::PopAttrib() {
   if (m & GL_LINE_BIT) {
     draw_.lineWidth = d.lineWidth;
     lineSmooth_ = s->lineSmooth;
+    draw_.lineStipplePattern = d.lineStipplePattern;
+    draw_.lineStippleFactor = d.lineStippleFactor;
   }
+  if (m & (GL_LINE_BIT | GL_ENABLE_BIT)) draw_.lineStipple = d.lineStipple;
+  if (m & (GL_POLYGON_BIT | GL_ENABLE_BIT)) draw_.polygonStipple = d.polygonStipple;
+  if (m & GL_POLYGON_STIPPLE_BIT) draw_.polygonStippleRows = d.polygonStippleRows;
   if (m & GL_POLYGON_BIT) {
     draw_.cullFace = d.cullFace;
     draw_.frontFace = d.frontFace;

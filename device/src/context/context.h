@@ -578,6 +578,40 @@ class Context final : public GLApi {
   static constexpr int kMaxRenderbufferSize = 16384;
   GLuint drawFramebufferBinding() const { return drawFbo_; }
 
+  // Occlusion queries (occlusion.cpp): GL_SAMPLES_PASSED, counted by every draw while one is active.
+  void GenQueries(GLsizei n, GLuint* ids);
+  void DeleteQueries(GLsizei n, const GLuint* ids);
+  GLboolean IsQuery(GLuint id);
+  void BeginQuery(GLenum target, GLuint id);
+  void EndQuery(GLenum target);
+  void GetQueryiv(GLenum target, GLenum pname, GLint* params);
+  void GetQueryObjectiv(GLuint id, GLenum pname, GLint* params);
+  void GetQueryObjectuiv(GLuint id, GLenum pname, GLuint* params);
+  // Adds a draw's fragments that passed the depth test to the active query.
+  void countSamples(const raster::DrawStats& stats) {
+    if (activeQuery_) samplesPassed_ += stats.samplesPassed;
+  }
+
+  // Line and polygon stipple (stipple.cpp).
+  void LineStipple(GLint factor, GLushort pattern);
+  void PolygonStipple(const GLubyte* mask);
+  void GetPolygonStipple(GLubyte* mask);
+
+  // Selection and feedback (select_feedback.cpp): in GL_SELECT and GL_FEEDBACK draws, bitmaps
+  // and pixel rectangles rasterize nothing and fill the application's buffers instead.
+  GLint RenderMode(GLenum mode);
+  void SelectBuffer(GLsizei size, GLuint* buffer);
+  void InitNames();
+  void LoadName(GLuint name);
+  void PushName(GLuint name);
+  void PopName();
+  void FeedbackBuffer(GLsizei size, GLenum type, GLfloat* buffer);
+  void PassThrough(GLfloat token);
+  GLenum renderMode() const { return renderMode_; }
+  static constexpr int kMaxNameStackDepth = 64;  // GL_MAX_NAME_STACK_DEPTH
+  // A feedback draw's varyings: colour (4), back colour (4), texture coordinate 0 (4).
+  static constexpr int kFeedbackTexCoord = 8, kFeedbackVaryings = 12;
+
   // --- for the debugger and tools ---
   ProgramObject* currentProgram() { return program(current_); }
   const builtins::GLState& fixedFunctionState() const { return ff_; }
@@ -792,6 +826,52 @@ class Context final : public GLApi {
   // Pixel rectangles.
   RasterPosState rasterPos_;
   PixelTransferState transfer_;
+
+  // A 32 x 32 stipple bitmap from client memory into rows (bit x of row y).
+  static bool unpackStipple(const PixelStoreState& store, const GLubyte* mask, std::array<uint32_t, 32>* rows);
+
+  // Selection and feedback.
+  friend class RenderModeSink;
+  GLenum renderMode_ = GL_RENDER;
+  struct SelectState {
+    GLuint* buffer = nullptr;
+    GLsizei size = 0;
+    bool bufferSet = false;  // glSelectBuffer was called
+    uint64_t count = 0;      // words of hit records, written or not
+    GLint hits = 0;
+    bool hitFlag = false;
+    double minZ = 1.0, maxZ = 0.0;
+    std::vector<GLuint> names;
+  } select_;
+  struct FeedbackState {
+    GLfloat* buffer = nullptr;
+    GLsizei size = 0;
+    GLenum type = GL_2D;
+    bool bufferSet = false;
+    uint64_t count = 0;  // values, written or not
+  } feedback_;
+  void selectHit(double z);
+  void selectWord(GLuint v);
+  void writeHitRecord();
+  void feedbackToken(float v);
+  void feedbackVertex(const float window[4], const float color[4], const float texCoord[4]);
+  // The primitives of a draw in selection or feedback mode.
+  void feedbackDraw(const raster::DrawState& state, GLenum mode, const raster::Vertices& vertices,
+                    const uint32_t* indices, GLsizei count);
+  // A bitmap or pixel rectangle outside GL_RENDER: a hit-free no-op in selection, its token and
+  // the raster position in feedback (when valid). False in GL_RENDER (draw it).
+  bool rasterPositionOnly(GLenum feedbackToken);
+
+  // Occlusion queries: the result of each query object (a name glBeginQuery has used).
+  struct QueryObject {
+    uint64_t result = 0;
+  };
+  std::map<GLuint, QueryObject> queries_;
+  std::set<GLuint> queryNames_;  // generated or used, not yet deleted
+  GLuint nextQueryName_ = 1, activeQuery_ = 0;
+  uint64_t samplesPassed_ = 0;  // of the active query
+  // GL_QUERY_RESULT / GL_QUERY_RESULT_AVAILABLE of query `id`; false with the error recorded.
+  bool queryResult(GLuint id, GLenum pname, uint64_t* value);
 
   // Attribute stacks.
   std::vector<std::shared_ptr<AttribSnapshot>> attribStack_;

@@ -117,6 +117,7 @@ void Context::draw(GLenum mode, GLsizei count, const uint32_t* indices, uint32_t
   } else {
     texCoordsRead = 0;
   }
+  if (renderMode_ == GL_FEEDBACK) texCoordsRead |= 1;  // feedback reports texture coordinate 0
   const bool userVS = vs != nullptr;
   if (!vs) vs = fixedFunctionStage(0, false, texCoordsRead);
   if (!fs) fs = fixedFunctionStage(1, userVS, 0);

@@ -362,6 +362,39 @@ bool runDraw(Context& c, const DrawInputs& in, StageInstance& vs, StageInstance&
     vertices.clipDistances = {clip.data(), raster::kMaxClipDistances, raster::kMaxClipDistances, 1};
   }
 
+  // Selection and feedback: the primitives with their colours (clamped, the back ones for
+  // two-sided colour) and texture coordinate 0, or the current values the vertex stage left.
+  if (c.renderMode_ != GL_RENDER) {
+    const int F = Context::kFeedbackVaryings;
+    std::vector<float> fed(nv * size_t(F), 0.0f);
+    const OutputSlot* front = findOutput(outs, vp, "gl_FrontColor");
+    const OutputSlot* back = findOutput(outs, vp, "gl_BackColor");
+    const OutputSlot* tex = findOutput(outs, vp, "gl_TexCoord");
+    const glm::vec4 color = c.ff_.currentColor(), texCoord = c.ff_.unit(0).currentTexCoord;
+    for (size_t v = 0; v < nv; ++v) {
+      const float* rec = &vout[v * record];
+      float* dst = &fed[v * size_t(F)];
+      for (int k = 0; k < 4; ++k) {
+        dst[k] = front && front->scalars >= 4 ? rec[front->offset + uint32_t(k)] : color[k];
+        dst[4 + k] = back && back->scalars >= 4 ? rec[back->offset + uint32_t(k)] : dst[k];
+        dst[Context::kFeedbackTexCoord + k] = tex && tex->scalars >= 4 ? rec[tex->offset + uint32_t(k)] : texCoord[k];
+      }
+      for (int k = 0; k < 8; ++k) dst[k] = dst[k] > 0.0f ? (dst[k] < 1.0f ? dst[k] : 1.0f) : 0.0f;
+    }
+    vertices.varyings = {fed.data(), F, F, 1};
+    vertices.interpolation.assign(size_t(F), raster::Interpolation::Smooth);
+    if (in.flatColors) std::fill(vertices.interpolation.begin(), vertices.interpolation.begin() + 8, raster::Interpolation::Flat);
+    vertices.twoSided.clear();
+    if (in.twoSide) vertices.twoSided.push_back({0, 4, 4});
+    try {
+      c.feedbackDraw(state, in.mode, vertices, drawIndices.empty() ? nullptr : drawIndices.data(), in.count);
+    } catch (const std::exception& e) {
+      *error = e.what();
+      return false;
+    }
+    return true;
+  }
+
   // Fragment outputs: gl_FragColor (broadcast), gl_FragData[], or user outputs by location.
   std::vector<FragmentOutputSlot> fragOutputs;
   raster::DrawShader shader;
@@ -399,8 +432,8 @@ bool runDraw(Context& c, const DrawInputs& in, StageInstance& vs, StageInstance&
   };
 
   try {
-    c.pipeline_->draw(*c.drawTarget(), state, raster::PrimitiveMode(in.mode), vertices,
-                      drawIndices.empty() ? nullptr : drawIndices.data(), in.count, shader);
+    c.countSamples(c.pipeline_->draw(*c.drawTarget(), state, raster::PrimitiveMode(in.mode), vertices,
+                                     drawIndices.empty() ? nullptr : drawIndices.data(), in.count, shader));
   } catch (const std::exception& e) {
     *error = e.what();
     return false;

@@ -53,6 +53,7 @@ void Context::RasterPos4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) {
     const glm::vec4 t = ff_.textureMatrix(u) * ff_.unit(u).currentTexCoord;
     r.texCoord[size_t(u)] = {t.x, t.y, t.z, t.w};
   }
+  if (renderMode_ == GL_SELECT) selectHit(r.window[2]);  // a valid raster position is a hit
 }
 
 void Context::WindowPos3f(GLfloat x, GLfloat y, GLfloat z) {
@@ -71,6 +72,7 @@ void Context::WindowPos3f(GLfloat x, GLfloat y, GLfloat z) {
     const glm::vec4& t = ff_.unit(u).currentTexCoord;
     r.texCoord[size_t(u)] = {t.x, t.y, t.z, t.w};
   }
+  if (renderMode_ == GL_SELECT) selectHit(r.window[2]);
 }
 
 // --- fragments of a window rectangle ------------------------------------------------------
@@ -93,6 +95,7 @@ void Context::drawWindowRect(float x0, float y0, float x1, float y1, const Pixel
   st.offsetFill = st.offsetLine = st.offsetPoint = false;
   st.clipDistanceMask = 0;
   st.lineSmooth = st.pointSmooth = false;
+  st.lineStipple = st.polygonStipple = false;  // stipple is for primitives, not pixel rectangles
   st.alphaTest = ff_.alphaTest();
   st.alphaFunc = raster::CompareFunc(ff_.alphaFunc());
   st.alphaRef = ff_.alphaRef();
@@ -117,7 +120,7 @@ void Context::drawWindowRect(float x0, float y0, float x1, float y1, const Pixel
   shader.writesDepth = true;
   shader.mayDiscard = true;
   try {
-    pipeline_->draw(*target, st, raster::PrimitiveMode::Triangles, v, idx, 6, shader);
+    countSamples(pipeline_->draw(*target, st, raster::PrimitiveMode::Triangles, v, idx, 6, shader));
   } catch (const std::exception& e) {
     messages_.push_back(std::string("internal error: a pixel rectangle did not draw: ") + e.what());
   }
@@ -149,7 +152,7 @@ void Context::bitmapWith(const PixelStoreState& store, GLsizei w, GLsizei h, GLf
   if (w < 0 || h < 0) return record(GL_INVALID_VALUE);
   RasterPosState& r = rasterPos_;
   if (!r.valid) return;
-  if (w > 0 && h > 0 && bitmap && drawableCoordinate(double(r.window[0]) - xorig) &&
+  if (!rasterPositionOnly(GL_BITMAP_TOKEN) && w > 0 && h > 0 && bitmap && drawableCoordinate(double(r.window[0]) - xorig) &&
       drawableCoordinate(double(r.window[1]) - yorig)) {
     std::vector<float> bits(size_t(w) * size_t(h) * 4);
     unpackImage(store, GL_COLOR_INDEX, GL_BITMAP, w, h, bitmap, bits.data());
@@ -196,7 +199,7 @@ void Context::drawPixelsWith(const PixelStoreState& store, GLsizei w, GLsizei h,
   if (inBegin_) return record(GL_INVALID_OPERATION);
   if (w < 0 || h < 0) return record(GL_INVALID_VALUE);
   if (GLenum e = checkFormatType(format, type)) return record(e);
-  if (!rasterPos_.valid || w == 0 || h == 0 || !pixels) return;
+  if (!rasterPos_.valid || rasterPositionOnly(GL_DRAW_PIXEL_TOKEN) || w == 0 || h == 0 || !pixels) return;
   std::vector<float> values(size_t(w) * size_t(h) * 4);
   unpackImage(store, format, type, w, h, pixels, values.data());
   if (format == GL_DEPTH_STENCIL) {
@@ -278,7 +281,7 @@ void Context::CopyPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum type) {
   if (type != GL_COLOR && type != GL_DEPTH && type != GL_STENCIL) return record(GL_INVALID_ENUM);
   if (GLenum e = checkReadFramebuffer(type == GL_COLOR)) return record(e);
   if (drawFbo_ && framebufferStatus(drawFbo_) != GL_FRAMEBUFFER_COMPLETE) return record(GL_INVALID_FRAMEBUFFER_OPERATION);
-  if (!rasterPos_.valid || w == 0 || h == 0) return;
+  if (!rasterPos_.valid || rasterPositionOnly(GL_COPY_PIXEL_TOKEN) || w == 0 || h == 0) return;
   const GLenum format = type == GL_COLOR ? GL_RGBA : type == GL_DEPTH ? GL_DEPTH_COMPONENT : GL_STENCIL_INDEX;
   std::vector<float> values = readValues(x, y, w, h, format);
   if (format == GL_DEPTH_COMPONENT) transferDepth(transfer_, values.data(), values.size() / 4, 4);

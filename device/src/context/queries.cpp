@@ -64,7 +64,7 @@ void emit(const StateValue& s, Out* out) {
 
 bool Context::isStoredCapability(GLenum cap) {
   switch (cap) {
-    case GL_LINE_STIPPLE: case GL_POLYGON_STIPPLE: case GL_AUTO_NORMAL: case GL_INDEX_LOGIC_OP:
+    case GL_AUTO_NORMAL: case GL_INDEX_LOGIC_OP:
     case GL_MAP1_COLOR_4: case GL_MAP1_INDEX: case GL_MAP1_NORMAL: case GL_MAP1_TEXTURE_COORD_1:
     case GL_MAP1_TEXTURE_COORD_2: case GL_MAP1_TEXTURE_COORD_3: case GL_MAP1_TEXTURE_COORD_4:
     case GL_MAP1_VERTEX_3: case GL_MAP1_VERTEX_4:
@@ -91,6 +91,8 @@ bool Context::capability(GLenum cap, bool* on) {
     case GL_COLOR_LOGIC_OP: *on = draw_.logicOpEnable; return true;
     case GL_VERTEX_PROGRAM_TWO_SIDE: *on = vertexProgramTwoSide_; return true;
     case GL_LINE_SMOOTH: *on = lineSmooth_; return true;
+    case GL_LINE_STIPPLE: *on = draw_.lineStipple; return true;
+    case GL_POLYGON_STIPPLE: *on = draw_.polygonStipple; return true;
     case GL_POLYGON_SMOOTH: *on = polygonSmooth_; return true;
     case GL_DITHER: *on = dither_; return true;
     case GL_MULTISAMPLE: *on = draw_.multisample; return true;
@@ -415,6 +417,14 @@ bool Context::stateValue(GLenum pname, StateValue* s) {
     // --- programs, lists, stacks (tables 6.29, 6.37, 6.53) ---
     case GL_CURRENT_PROGRAM: s->set(I, current_); return true;
     case GL_LIST_BASE: s->set(I, listBase_); return true;
+    case GL_LINE_STIPPLE_PATTERN: s->set(I, draw_.lineStipplePattern); return true;
+    case GL_LINE_STIPPLE_REPEAT: s->set(I, draw_.lineStippleFactor); return true;
+    case GL_RENDER_MODE: s->set(I, renderMode_); return true;
+    case GL_NAME_STACK_DEPTH: s->set(I, select_.names.size()); return true;
+    case GL_MAX_NAME_STACK_DEPTH: s->set(I, kMaxNameStackDepth); return true;
+    case GL_SELECTION_BUFFER_SIZE: s->set(I, select_.size); return true;
+    case GL_FEEDBACK_BUFFER_SIZE: s->set(I, feedback_.size); return true;
+    case GL_FEEDBACK_BUFFER_TYPE: s->set(I, feedback_.type); return true;
     case GL_LIST_INDEX: s->set(I, compiling_ ? compilingName_ : 0); return true;
     case GL_LIST_MODE: s->set(I, compiling_ ? compileMode_ : 0); return true;
     case GL_ATTRIB_STACK_DEPTH: s->set(I, attribStack_.size()); return true;
@@ -455,6 +465,8 @@ void Context::GetPointerv(GLenum pname, void** data) {
     case GL_FOG_COORD_ARRAY_POINTER: a = &fogCoordArray_; break;
     case GL_EDGE_FLAG_ARRAY_POINTER: a = &edgeFlagArray_; break;
     case GL_INDEX_ARRAY_POINTER: a = &indexArray_; break;
+    case GL_SELECTION_BUFFER_POINTER: *data = select_.buffer; return;
+    case GL_FEEDBACK_BUFFER_POINTER: *data = feedback_.buffer; return;
     case GL_TEXTURE_COORD_ARRAY_POINTER: a = &texCoordArrays_[size_t(clientActiveTexture_)]; break;
     default: return record(GL_INVALID_ENUM);
   }

@@ -124,6 +124,8 @@ void Context::setEnabled(GLenum cap, bool on) {
     case GL_COLOR_LOGIC_OP: draw_.logicOpEnable = on; return;
     case GL_VERTEX_PROGRAM_TWO_SIDE: vertexProgramTwoSide_ = on; return;
     case GL_LINE_SMOOTH: lineSmooth_ = on; return;
+    case GL_LINE_STIPPLE: draw_.lineStipple = on; return;
+    case GL_POLYGON_STIPPLE: draw_.polygonStipple = on; return;
     case GL_POLYGON_SMOOTH: polygonSmooth_ = on; return;
     case GL_DITHER: dither_ = on; return;
     case GL_MULTISAMPLE: draw_.multisample = on; return;
@@ -233,6 +235,7 @@ void Context::Clear(GLbitfield mask) {
     return record(GL_INVALID_VALUE);
   raster::Framebuffer* target = drawTarget();
   if (!target) return record(GL_INVALID_FRAMEBUFFER_OPERATION);
+  if (renderMode_ != GL_RENDER) return;  // selection and feedback write no pixels (as Mesa)
   const raster::Rect* scissor = draw_.scissorEnable ? &draw_.scissor : nullptr;
   if ((mask & GL_COLOR_BUFFER_BIT) && draw_.colorWrites) {
     bool m[4] = {draw_.colorMask[0][0], draw_.colorMask[0][1], draw_.colorMask[0][2], draw_.colorMask[0][3]};
@@ -800,7 +803,7 @@ std::string Context::GetString(GLenum name) {
              "GL_EXT_blend_equation_separate GL_EXT_stencil_wrap GL_EXT_secondary_color GL_EXT_fog_coord "
              "GL_ARB_depth_clamp GL_EXT_provoking_vertex GL_ARB_texture_float GL_ARB_framebuffer_object "
              "GL_EXT_framebuffer_object GL_EXT_framebuffer_blit GL_EXT_framebuffer_multisample GL_ARB_multisample "
-             "GL_ARB_vertex_buffer_object";
+             "GL_ARB_vertex_buffer_object GL_ARB_occlusion_query";
     default: record(GL_INVALID_ENUM); return "";
   }
 }

@@ -138,3 +138,16 @@ VGPU_GL_IMPL void vgpu_glStencilOpSeparate(GLenum face, GLenum sfail, GLenum dpf
 VGPU_GL_IMPL void vgpu_glStencilMaskSeparate(GLenum face, GLuint mask) {
   if (vgpu::ctx::Context* c = vgpu::gl::vgpuContext()) c->StencilMaskSeparate(face, mask);
 }
+
+VGPU_GL_IMPL void vgpu_glLineStipple(GLint factor, GLushort pattern) {
+  if (vgpu::ctx::Context* c = vgpu::gl::vgpuContext()) c->LineStipple(factor, pattern);
+}
+VGPU_GL_IMPL void vgpu_glPolygonStipple(const GLubyte* mask) {
+  vgpu::ctx::Context* c = vgpu::gl::vgpuContext();
+  if (!c) return;
+  if (!mask) return vgpu::gl::recordError(GL_INVALID_VALUE);
+  c->PolygonStipple(mask);
+}
+VGPU_GL_IMPL void vgpu_glGetPolygonStipple(GLubyte* mask) {
+  if (vgpu::ctx::Context* c = vgpu::gl::vgpuContext()) c->GetPolygonStipple(mask);
+}

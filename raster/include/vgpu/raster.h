@@ -192,6 +192,21 @@ struct DrawState {
   // axis; points without sprites as GL 2.1's integer squares; sprites as exact squares.
   // Lines and points clip against the view volume, so wide ones spill past the viewport.
   float lineWidth = 1.0f;
+  // GL_LINE_STIPPLE: a line's fragment at stipple counter s (pixels along the major axis) is
+  // drawn when bit (s / factor) % 16 of the pattern is set. The counter resets at each point,
+  // independent line, strip or loop and polygon, and carries on along a strip. Lines are cut
+  // into their drawn pieces before set-up, as Mesa's draw module cuts them.
+  bool lineStipple = false;
+  uint16_t lineStipplePattern = 0xffff;
+  int lineStippleFactor = 1;  // 1..256
+  // GL_POLYGON_STIPPLE: a filled polygon's fragment at window (x, y) is drawn when bit x % 32 of
+  // row y % 32 is set (rows bottom-up, bit 0 leftmost).
+  bool polygonStipple = false;
+  std::array<uint32_t, 32> polygonStippleRows = [] {
+    std::array<uint32_t, 32> r;
+    r.fill(0xffffffffu);
+    return r;
+  }();
   float pointSize = 1.0f;        // used when the vertices carry no point size; clamped to [1, 255]
   bool pointSprite = false;      // GL_POINT_SPRITE
   // GL_LINE_SMOOTH / GL_POINT_SMOOTH, as Mesa's draw module draws them for llvmpipe: each
@@ -323,6 +338,28 @@ struct DrawShader {
 // Wraps a callable as a DrawShader (each worker calls the same callable, which must be thread-safe).
 DrawShader lambdaShader(std::function<void(const FragmentBatch&, FragmentOutput&)> fn, int outputs = 1);
 
+// --- feedback and selection --------------------------------------------------
+
+// A vertex of a primitive as GL's feedback and selection modes see it (GL 2.1 sections 5.2-5.3):
+// after assembly, culling, polygon mode and clipping against the view volume and the clip
+// planes, in window coordinates; `w` is the clip w. `varyings` are the vertex's (flat ones from
+// the provoking vertex; a back-facing polygon's two-sided pairs give the back ones).
+struct FeedbackVertex {
+  double x = 0, y = 0, z = 0, w = 1;
+  const float* varyings = nullptr;
+};
+
+// Receives the primitives of Pipeline::feedback, in the order they would be rasterized.
+class PrimitiveSink {
+ public:
+  virtual ~PrimitiveSink() = default;
+  virtual void point(const FeedbackVertex& v) = 0;
+  // `reset`: the line stipple counter was reset for this segment (GL_LINE_RESET_TOKEN).
+  virtual void line(const FeedbackVertex& a, const FeedbackVertex& b, bool reset) = 0;
+  // A polygon (a triangle of the draw, clipped) of n >= 3 vertices.
+  virtual void polygon(const FeedbackVertex* v, int n) = 0;
+};
+
 // --- the pipeline ------------------------------------------------------------
 
 struct DrawStats {
@@ -331,6 +368,10 @@ struct DrawStats {
   uint64_t quads = 0;        // 2x2 quads shaded
   uint64_t fragments = 0;    // covered lanes shaded
   uint64_t batches = 0;
+  // Fragments (samples, in a multisampled framebuffer) that passed the per-fragment tests up to
+  // and including the depth test (scissor, alpha, stencil, depth; a disabled test passes): GL's
+  // samples-passed count (occlusion queries).
+  uint64_t samplesPassed = 0;
 };
 
 // Owns the worker threads and per-draw scratch. One draw at a time: draw() is not re-entrant
@@ -355,6 +396,11 @@ class Pipeline {
   // framebuffer; rethrows what a FragmentShader throws. The image does not depend on the thread count.
   DrawStats draw(Framebuffer& fb, const DrawState& state, PrimitiveMode mode, const Vertices& vertices,
                  const uint32_t* indices, int indexCount, const DrawShader& shader);
+
+  // The primitives draw() would rasterize, given to `sink` instead (no fragment is made). Takes
+  // the same input and throws as draw() does; the stats count primitives.
+  DrawStats feedback(const DrawState& state, PrimitiveMode mode, const Vertices& vertices, const uint32_t* indices,
+                     int indexCount, PrimitiveSink& sink);
 
   static constexpr int kMaxVaryings = 256;  // varying float components
 
