@@ -2,9 +2,11 @@
 // GL compatibility context (checked pixel for pixel against it):
 // - lines: a parallelogram of integer width along the minor axis whose end caps
 //   are moved so each end pixel follows GL's diamond-exit rule; attributes are
-//   interpolated along the major axis;
+//   interpolated along the major axis; multisampled, the rectangle of the line's
+//   width around the segment;
 // - points without GL_POINT_SPRITE: GL 2.1's rule, an integer-sized square around
 //   the pixel holding the centre (odd sizes) or the nearest pixel corner (even);
+//   multisampled, a square of the exact size as for sprites;
 // - point sprites: a square of the exact size with the fill rule of polygons.
 #include <algorithm>
 #include <cmath>
@@ -98,21 +100,32 @@ void setupLine(DrawContext& ctx, const SetupParams& sp, const VertexLayout& layo
   LineEnd s{float(wa.x), float(wa.y)}, e{float(wb.x), float(wb.y)};
   if (s.x == e.x && s.y == e.y) return;
   const bool xMajor = std::fabs(s.x - e.x) >= std::fabs(s.y - e.y);
-  diamondExit(s, e, xMajor);
-  const int64_t half = int64_t(std::max(1L, std::lrint(sp.lineWidth))) * kSubpixel / 2;
-  const int64_t sx = snap(double(s.x + s.ox)), sy = snap(double(s.y + s.oy));
-  const int64_t ex = snap(double(e.x + e.ox)), ey = snap(double(e.y + e.oy));
   int64_t X[4], Y[4];
-  if (xMajor) {
-    X[0] = sx, Y[0] = sy - half;
-    X[1] = ex, Y[1] = ey - half;
-    X[2] = ex, Y[2] = ey + half;
-    X[3] = sx, Y[3] = sy + half;
+  if (ctx.perSample) {
+    // Multisampled: the rectangle of the line's width around the segment (GL 2.1 3.4.4).
+    const float dx = e.x - s.x, dy = e.y - s.y, len = std::sqrt(dx * dx + dy * dy);
+    const float h = std::max(1.0f, float(sp.lineWidth)) * 0.5f;
+    const float nx = -dy / len * h, ny = dx / len * h;
+    X[0] = snap(s.x + nx), Y[0] = snap(s.y + ny);
+    X[1] = snap(s.x - nx), Y[1] = snap(s.y - ny);
+    X[2] = snap(e.x - nx), Y[2] = snap(e.y - ny);
+    X[3] = snap(e.x + nx), Y[3] = snap(e.y + ny);
   } else {
-    X[0] = sx - half, Y[0] = sy;
-    X[1] = ex - half, Y[1] = ey;
-    X[2] = ex + half, Y[2] = ey;
-    X[3] = sx + half, Y[3] = sy;
+    diamondExit(s, e, xMajor);
+    const int64_t half = int64_t(std::max(1L, std::lrint(sp.lineWidth))) * kSubpixel / 2;
+    const int64_t sx = snap(double(s.x + s.ox)), sy = snap(double(s.y + s.oy));
+    const int64_t ex = snap(double(e.x + e.ox)), ey = snap(double(e.y + e.oy));
+    if (xMajor) {
+      X[0] = sx, Y[0] = sy - half;
+      X[1] = ex, Y[1] = ey - half;
+      X[2] = ex, Y[2] = ey + half;
+      X[3] = sx, Y[3] = sy + half;
+    } else {
+      X[0] = sx - half, Y[0] = sy;
+      X[1] = ex - half, Y[1] = ey;
+      X[2] = ex + half, Y[2] = ey;
+      X[3] = sx + half, Y[3] = sy;
+    }
   }
   Prim p{};
   p.kind = PrimKind::Line;
@@ -146,7 +159,7 @@ void setupPoint(DrawContext& ctx, const SetupParams& sp, const VertexLayout& lay
   if (sp.pointSmooth) return setupSmoothPoint(ctx, sp, layout, r, size, front);
   const int64_t cx = snap(w.x), cy = snap(w.y);
   int64_t x0, y0, x1, y1;  // fixed-point square
-  if (!ctx.pointSprite) {
+  if (!ctx.pointSprite && !ctx.perSample) {
     // Whole pixels: an odd width centres on the pixel holding the point, an even one on the
     // nearest pixel corner. Size rounds to the nearest integer, halves down.
     const int64_t width = std::max<int64_t>(1, (snap(size) + kSubpixel / 2 - 1) / kSubpixel);

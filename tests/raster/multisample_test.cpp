@@ -246,6 +246,33 @@ TEST(Multisample, VectorAndReferencePathsWriteTheSameSamples) {
   EXPECT_GT(partial, 20) << "samples 0 and 1 differ along the edges";
 }
 
+TEST(Multisample, ALineIsARectangleOfItsWidth) {
+  // From (0.5, 2) to (3.5, 2), width 1: the samples with 0.5 <= x <= 3.5 and 1.5 <= y <= 2.5.
+  Pipeline p(1);
+  Framebuffer fb(4, 4, ColorFormat::RGBA8, 1, 4);
+  Mesh m;
+  m.add(ndcX(fb, 0.5f), ndcY(fb, 2.0f)).add(ndcX(fb, 3.5f), ndcY(fb, 2.0f));
+  Vertices v = m.vertices();
+  p.draw(fb, stateFor(fb), PrimitiveMode::Lines, v, nullptr, m.count(), solid(0.8f, 0, 0));
+  EXPECT_EQ(redSamples(fb, 1, 2), 0x3u) << "y 2.125 and 2.375";
+  EXPECT_EQ(redSamples(fb, 1, 1), 0xcu) << "y 1.625 and 1.875";
+  EXPECT_EQ(redSamples(fb, 0, 2), 0x2u) << "x 0.875 of those two";
+  EXPECT_EQ(redSamples(fb, 3, 1), 0x4u) << "x 3.125 of those two";
+  EXPECT_EQ(redSamples(fb, 1, 3), 0x0u);
+  // A point of size 2 at (2, 2): the square [1, 3] x [1, 3], not whole pixels.
+  Framebuffer pf(4, 4, ColorFormat::RGBA8, 1, 4);
+  Mesh pt;
+  pt.add(ndcX(pf, 2.0f), ndcY(pf, 2.0f));
+  DrawState st = stateFor(pf);
+  st.pointSize = 2.0f;
+  Vertices pv = pt.vertices();
+  p.draw(pf, st, PrimitiveMode::Points, pv, nullptr, 1, solid(0.8f, 0, 0));
+  EXPECT_EQ(redSamples(pf, 1, 1), 0xfu);
+  EXPECT_EQ(redSamples(pf, 2, 2), 0xfu);
+  EXPECT_EQ(redSamples(pf, 0, 1), 0x0u);
+  EXPECT_EQ(redSamples(pf, 3, 3), 0x0u);
+}
+
 TEST(Multisample, SingleSampledDrawsAreUnchanged) {
   // The same rectangle on one sample covers whole pixels by their centres.
   Pipeline p(1);

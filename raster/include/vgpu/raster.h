@@ -244,8 +244,9 @@ struct DrawState {
   // `multisample` (GL_MULTISAMPLE), coverage, depth and stencil are decided per sample, the
   // fragment shader runs once per pixel (inputs at the pixel centre, as llvmpipe runs it without
   // sample shading), its colour goes to every covered sample that passes, and GL_LINE_SMOOTH and
-  // GL_POINT_SMOOTH are ignored (GL 2.1 section 3.2.1); lines and points cover the samples inside
-  // the shapes they have single-sampled. Without it, the pixel centre decides for all samples.
+  // GL_POINT_SMOOTH are ignored (GL 2.1 section 3.2.1); lines are rectangles of their width around
+  // the segment and points squares of their size around the vertex. Without it, the pixel centre
+  // decides for all samples.
   // The multisample fragment operations (GL 2.1 section 4.1.3) come before the alpha test:
   // alpha-to-coverage keeps sample i where colour 0's alpha * 4 > i (the first ceil(alpha * 4)
   // samples), as llvmpipe does;

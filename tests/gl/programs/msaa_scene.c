@@ -3,7 +3,8 @@
  * per tile: edges at many angles (the sample positions and the resolve), interpenetrating
  * triangles (depth per sample), a stencil mask drawn with antialiased edges (stencil per sample),
  * alpha-to-coverage over an alpha ramp, glSampleCoverage with and without invert, blending at
- * edges, GL_MULTISAMPLE disabled, and a GLSL shader that discards (run once per pixel).
+ * edges, GL_MULTISAMPLE disabled, a GLSL shader that discards (run once per pixel), and lines of
+ * widths 1 and 3 and points of size 5 (rectangles and squares covering samples).
  * Built against <GL/osmesa.h>; runs unchanged on Mesa's libOSMesa and on vgpu's.
  *
  * usage: msaa_scene OUT.png     (prints GL_RENDERER on stderr) */
@@ -14,7 +15,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-enum { TILE = 64, COLS = 4, ROWS = 2, W = TILE * COLS, H = TILE * ROWS };
+enum { TILE = 64, COLS = 5, ROWS = 2, W = TILE * COLS, H = TILE * ROWS };
 #include "osmesa_program.h"
 
 static void tile(int col, int row) {
@@ -207,6 +208,35 @@ int main(int argc, char** argv) {
   glVertex2f(-0.7f, 0.7f);
   glEnd();
   glUseProgram(0);
+
+  /* 8: lines of width 1 through the centre, and points of size 5 along a diagonal. */
+  tile(4, 0);
+  glColor3f(1, 1, 0.5f);
+  glBegin(GL_LINES);
+  for (int i = 0; i < 12; ++i) {
+    double a = M_PI * i / 12;
+    glVertex2d(0.9 * cos(a), 0.9 * sin(a));
+    glVertex2d(-0.9 * cos(a), -0.9 * sin(a));
+  }
+  glEnd();
+  glColor3f(1, 0.4f, 1);
+  glPointSize(5);
+  glBegin(GL_POINTS);
+  for (int i = 0; i < 16; ++i) glVertex2d(-0.8 + 0.1 * i, -0.7 + 0.093 * i);
+  glEnd();
+  glPointSize(1);
+
+  /* 9: lines of width 3. */
+  tile(4, 1);
+  glLineWidth(3);
+  glBegin(GL_LINES);
+  for (int i = 0; i < 6; ++i) {
+    double a = M_PI * i / 6 + 0.1;
+    glVertex2d(0.9 * cos(a), 0.9 * sin(a));
+    glVertex2d(-0.9 * cos(a), -0.9 * sin(a));
+  }
+  glEnd();
+  glLineWidth(1);
 
   /* The resolve into the OSMesa buffer. */
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
