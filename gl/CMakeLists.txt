@@ -16,6 +16,7 @@ add_library(vgpu_gl OBJECT
   src/api/framebuffers.cpp
   src/api/get.cpp
   src/api/immediate.cpp
+  src/api/legacy.cpp
   src/api/lists.cpp
   src/api/pixels.cpp
   src/api/queries.cpp

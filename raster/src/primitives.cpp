@@ -81,6 +81,7 @@ class FrontEnd {
   // Some vertex of the draw lies outside a clip plane: llvmpipe then sends the whole draw
   // through its draw module's clipping pipeline, which splits quads its own way.
   bool anyOutside() const { return anyOutside_; }
+  void useEdgeFlags(const uint8_t* flags) { edgeFlags_ = flags; }
   void point(uint32_t a) {
     ++stats_.primitives;
     stippleCounter_ = 0;
@@ -99,6 +100,11 @@ class FrontEnd {
   void triangle(uint32_t a, uint32_t b, uint32_t c, uint32_t provoking, uint8_t edges = kAllEdges,
                 bool reset = true) {
     ++stats_.primitives;
+    if (edgeFlags_) {
+      const uint32_t v[3] = {a, b, c};
+      for (int e = 0; e < 3; ++e)
+        if (!edgeFlags_[v[e]]) edges &= uint8_t(~(1u << e));
+    }
     const float* r[3] = {rec(a), rec(b), rec(c)};
     // Facing, culling and polygon mode come first: filled polygons clip against the guard band,
     // their lines and points (polygon mode) against the view volume.
@@ -293,6 +299,7 @@ class FrontEnd {
   float pieceA_[kMaxRecord], pieceB_[kMaxRecord];
   float stippleCounter_ = 0.0f;
   PrimitiveSink* sink_;
+  const uint8_t* edgeFlags_ = nullptr;  // of the draw's triangles, quads and polygons
   std::vector<float> feedbackVaryings_;  // kMaxPolyVerts vertices' varyings, with a sink
 };
 
@@ -301,6 +308,9 @@ class FrontEnd {
 void buildPrimitives(DrawContext& ctx, PrimitiveMode mode, const Vertices& vertices, const uint32_t* indices,
                      int n, DrawStats& stats) {
   auto fe = std::make_unique<FrontEnd>(ctx, vertices, stats);
+  // Edge flags apply to independent triangles, quads and polygons only (GL 2.1 section 2.6.2).
+  if (mode == PrimitiveMode::Triangles || mode == PrimitiveMode::Quads || mode == PrimitiveMode::Polygon)
+    fe->useEdgeFlags(vertices.edgeFlags);
   auto idx = [&](int i) -> uint32_t { return indices ? indices[i] : uint32_t(i); };
   const bool first = ctx.state->provoking == ProvokingVertex::First;
   switch (mode) {

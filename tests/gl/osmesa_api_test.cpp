@@ -326,3 +326,125 @@ TEST(OSMesaApi, ContextsInSeveralThreadsAtOnce) {
 }
 
 }  // namespace
+
+namespace {
+
+// Polygon-mode lines of a quad with one edge flag false: that edge is hidden, the others drawn.
+// Pixels by hand: the quad spans pixel centres 1.5 .. 6.5 on an 8 x 8 window in window units.
+TEST(OSMesaApi, EdgeFlagsHidePolygonEdgesInLineMode) {
+  Current cur(OSMESA_RGBA, 8, 8);
+  glMatrixMode(GL_PROJECTION);
+  glOrtho(0, 8, 0, 8, -1, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  const GLfloat quad[8] = {1.5f, 1.5f, 6.5f, 1.5f, 6.5f, 6.5f, 1.5f, 6.5f};
+  const GLboolean flags[4] = {GL_TRUE, GL_FALSE, GL_TRUE, GL_TRUE};  // hides 6.5,1.5 -> 6.5,6.5
+  glVertexPointer(2, GL_FLOAT, 0, quad);
+  glEdgeFlagPointer(0, flags);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_EDGE_FLAG_ARRAY);
+  glDrawArrays(GL_QUADS, 0, 4);
+  glFinish();
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  auto at = [&](int x, int y) { return cur.buffer[(size_t(y) * 8 + size_t(x)) * 4]; };
+  EXPECT_EQ(at(3, 1), 255);  // bottom edge
+  EXPECT_EQ(at(1, 4), 255);  // left edge
+  EXPECT_EQ(at(3, 6), 255);  // top edge
+  EXPECT_EQ(at(6, 3), 0);  // the hidden right edge: cleared black
+  EXPECT_EQ(at(6, 4), 0);
+  GLvoid* p = nullptr;
+  glGetPointerv(GL_EDGE_FLAG_ARRAY_POINTER, &p);
+  EXPECT_EQ(p, static_cast<const void*>(flags));
+}
+
+TEST(OSMesaApi, ColourIndexStateIsKeptInAnRgbaContext) {
+  Current cur(OSMESA_RGBA, 4, 4);
+  GLfloat f = 0;
+  GLint i = 0;
+  glGetFloatv(GL_CURRENT_INDEX, &f);
+  EXPECT_EQ(f, 1.0f);  // GL 2.1 table 6.5's initial values
+  glGetIntegerv(GL_INDEX_WRITEMASK, &i);
+  EXPECT_EQ(i, -1);
+  glIndexi(7);
+  glClearIndex(3);
+  glIndexMask(0x0f);
+  glGetFloatv(GL_CURRENT_INDEX, &f);
+  EXPECT_EQ(f, 7.0f);
+  glGetFloatv(GL_INDEX_CLEAR_VALUE, &f);
+  EXPECT_EQ(f, 3.0f);
+  glGetIntegerv(GL_INDEX_WRITEMASK, &i);
+  EXPECT_EQ(i, 0x0f);
+  glPushAttrib(GL_CURRENT_BIT | GL_COLOR_BUFFER_BIT);
+  glIndexf(9);
+  glIndexMask(1);
+  glPopAttrib();
+  glGetFloatv(GL_CURRENT_INDEX, &f);
+  EXPECT_EQ(f, 7.0f);
+  glGetIntegerv(GL_INDEX_WRITEMASK, &i);
+  EXPECT_EQ(i, 0x0f);
+  const GLubyte ub = 5;
+  glIndexubv(&ub);
+  glGetFloatv(GL_CURRENT_INDEX, &f);
+  EXPECT_EQ(f, 5.0f);
+  glIndexPointer(GL_UNSIGNED_SHORT, 0, nullptr);  // not an index array type
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+  glIndexfv(nullptr);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+}
+
+TEST(OSMesaApi, ExtensionNamesOfTexturesPolygonOffsetAndShaderObjects) {
+  Current cur(OSMESA_RGBA, 4, 4);
+  GLuint t[2] = {0, 0};
+  glGenTexturesEXT(2, t);
+  EXPECT_NE(t[0], t[1]);
+  glBindTexture(GL_TEXTURE_2D, t[0]);
+  EXPECT_EQ(glIsTextureEXT(t[0]), GL_TRUE);
+  GLboolean resident[2];
+  EXPECT_EQ(glAreTexturesResidentEXT(1, t, resident), GL_TRUE);
+  glDeleteTexturesEXT(1, t);
+  EXPECT_EQ(glIsTextureEXT(t[0]), GL_FALSE);
+  // GL_EXT_polygon_offset's bias is a window depth: 2^-23 is one unit of GL 1.1's.
+  glPolygonOffsetEXT(2, 1.0f / 8388608.0f);
+  GLfloat v[2];
+  glGetFloatv(GL_POLYGON_OFFSET_FACTOR, &v[0]);
+  glGetFloatv(GL_POLYGON_OFFSET_UNITS, &v[1]);
+  EXPECT_EQ(v[0], 2.0f);
+  EXPECT_FLOAT_EQ(v[1], 1.0f);
+  const GLhandleARB program = glCreateProgramObjectARB();
+  const GLhandleARB shader = glCreateShaderObjectARB(GL_VERTEX_SHADER_ARB);
+  glAttachObjectARB(program, shader);
+  GLhandleARB attached[2] = {0, 0};
+  GLsizei count = 0;
+  glGetAttachedObjectsARB(program, 2, &count, attached);
+  EXPECT_EQ(count, 1);
+  EXPECT_EQ(attached[0], shader);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
+// The new families with null pointers and wrong enums through the C API: errors, not crashes.
+TEST(OSMesaBadInput, QueriesSelectionFeedbackAndStippleErrors) {
+  Current cur(OSMESA_RGBA, 8, 8);
+  glGenQueries(2, nullptr);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+  glGetQueryiv(GL_SAMPLES_PASSED, GL_CURRENT_QUERY, nullptr);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+  glGetQueryObjectuivARB(1, GL_QUERY_RESULT, nullptr);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+  glBeginQueryARB(GL_TEXTURE_2D, 1);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+  glSelectBuffer(4, nullptr);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+  glFeedbackBuffer(4, GL_3D, nullptr);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+  EXPECT_EQ(glRenderMode(GL_FEEDBACK), 0);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION));
+  glPolygonStipple(nullptr);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+  glGetPolygonStipple(nullptr);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+  const char* extensions = reinterpret_cast<const char*>(glGetString(GL_EXTENSIONS));
+  ASSERT_NE(extensions, nullptr);
+  EXPECT_NE(std::string(extensions).find("GL_ARB_occlusion_query"), std::string::npos);
+}
+
+}  // namespace

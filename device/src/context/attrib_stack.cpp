@@ -31,6 +31,8 @@ struct AttribSnapshot {
   RasterPosState rasterPos;
   PixelTransferState transfer;
   std::array<float, 4> accumClear{};
+  float currentIndex = 1, clearIndex = 0;
+  GLuint indexMask = ~0u;
 };
 
 struct ClientAttribSnapshot {
@@ -108,6 +110,7 @@ void Context::PushAttrib(GLbitfield mask) {
   s->rasterPos = rasterPos_;
   s->transfer = transfer_;
   s->accumClear = accumClear_;
+  s->currentIndex = currentIndex_, s->clearIndex = clearIndex_, s->indexMask = indexMask_;
   attribStack_.push_back(std::move(s));
 }
 
@@ -120,6 +123,7 @@ void Context::PopAttrib() {
   const raster::DrawState& d = s->draw;
   ff_.restoreAttribs(s->ff, m);
   if (m & GL_CURRENT_BIT) {
+    currentIndex_ = s->currentIndex;
     edgeFlag_ = s->edgeFlag;
     rasterPos_ = s->rasterPos;
   }
@@ -184,6 +188,8 @@ void Context::PopAttrib() {
     drawBuffer_ = s->drawBuffer;
     updateColorWrites();
     clearColor_ = s->clearColor;
+    clearIndex_ = s->clearIndex;
+    indexMask_ = s->indexMask;
   }
   if (m & (GL_COLOR_BUFFER_BIT | GL_ENABLE_BIT)) {
     draw_.blend.enable = d.blend.enable;

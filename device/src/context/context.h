@@ -592,6 +592,21 @@ class Context final : public GLApi {
     if (activeQuery_) samplesPassed_ += stats.samplesPassed;
   }
 
+  // Colour-index state of an RGBA context (GL 2.1 tables 6.5, 6.21): kept and queried, with no
+  // effect on RGBA rendering (as Mesa keeps it).
+  void Indexf(GLfloat c) {
+    VGPU_COMPILED_IN_BEGIN(Indexf(c));
+    currentIndex_ = c;
+  }
+  void ClearIndex(GLfloat c) {
+    VGPU_COMPILED(ClearIndex(c));
+    clearIndex_ = c;
+  }
+  void IndexMask(GLuint mask) {
+    VGPU_COMPILED(IndexMask(mask));
+    indexMask_ = mask;
+  }
+
   // Line and polygon stipple (stipple.cpp).
   void LineStipple(GLint factor, GLushort pattern);
   void PolygonStipple(const GLubyte* mask);
@@ -826,6 +841,9 @@ class Context final : public GLApi {
   // Pixel rectangles.
   RasterPosState rasterPos_;
   PixelTransferState transfer_;
+
+  float currentIndex_ = 1, clearIndex_ = 0;
+  GLuint indexMask_ = ~0u;
 
   // A 32 x 32 stipple bitmap from client memory into rows (bit x of row y).
   static bool unpackStipple(const PixelStoreState& store, const GLubyte* mask, std::array<uint32_t, 32>* rows);

@@ -163,6 +163,7 @@ void Context::draw(GLenum mode, GLsizei count, const uint32_t* indices, uint32_t
     }
     return src;
   };
+  in.edgeFlag = resolve(&edgeFlagArray_, {edgeFlag_ ? 1.0f : 0.0f, 0, 0, 1});
   auto vec4 = [](const glm::vec4& v) { return std::array<float, 4>{v.x, v.y, v.z, v.w}; };
   for (size_t i = 0; i < vars.size(); ++i) {
     const vm::Variable& v = vars[i];

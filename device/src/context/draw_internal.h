@@ -71,6 +71,7 @@ struct DrawInputs {
   bool twoSide = false;           // back-facing primitives see the back colours
   bool flatColors = false;        // glShadeModel(GL_FLAT): colours from the provoking vertex
   bool programPointSize = false;  // gl_PointSize written by the vertex stage is used
+  AttributeSource edgeFlag;       // the edge flag array, or the current edge flag as constant
   std::vector<VertexInput> vertexInputs;
 };
 

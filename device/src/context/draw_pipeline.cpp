@@ -323,7 +323,21 @@ bool runDraw(Context& c, const DrawInputs& in, StageInstance& vs, StageInstance&
         for (uint32_t k = 0; k < cp.count; ++k) dst[k] = dst[k] > 0.0f ? (dst[k] < 1.0f ? dst[k] : 1.0f) : 0.0f;
     }
   }
+  // Edge flags of the shaded vertices, when some edge is hidden.
+  std::vector<uint8_t> edgeFlags;
+  {
+    float flag[4];
+    for (size_t v = 0; v < nv && edgeFlags.empty(); ++v) {
+      in.edgeFlag.fetch(shade[v], flag);
+      if (flag[0] == 0.0f) edgeFlags.assign(nv, 1);
+    }
+    for (size_t v = 0; v < edgeFlags.size(); ++v) {
+      in.edgeFlag.fetch(shade[v], flag);
+      edgeFlags[v] = flag[0] != 0.0f;
+    }
+  }
   raster::Vertices vertices;
+  vertices.edgeFlags = edgeFlags.empty() ? nullptr : edgeFlags.data();
   vertices.count = int(nv);
   vertices.position = {position.data(), 4, 4, 1};
   vertices.varyings = {varying.data(), varyings, varyings, 1};

@@ -106,7 +106,7 @@ void Context::drawVertices(GLenum mode, const std::vector<ImmediateVertex>& vert
   // The vertices become client arrays for the duration of the draw; the application's arrays
   // (and their buffers) are put back afterwards.
   const AttribArray savedVertex = vertexArray_, savedNormal = normalArray_, savedColor = colorArray_;
-  const AttribArray savedSecondary = secondaryColorArray_, savedFog = fogCoordArray_;
+  const AttribArray savedSecondary = secondaryColorArray_, savedFog = fogCoordArray_, savedEdge = edgeFlagArray_;
   const auto savedTex = texCoordArrays_;
   const auto savedGeneric = generic_;
   const GLsizei stride = GLsizei(sizeof(ImmediateVertex));
@@ -125,12 +125,16 @@ void Context::drawVertices(GLenum mode, const std::vector<ImmediateVertex>& vert
   use(colorArray_, v0.color.data(), 4);
   use(secondaryColorArray_, v0.secondaryColor.data(), 4);
   use(fogCoordArray_, v0.fogCoord.data(), 1);
+  use(edgeFlagArray_, nullptr, 1);
+  static_assert(sizeof(bool) == 1, "edge flags are read as bytes");
+  edgeFlagArray_.type = GL_UNSIGNED_BYTE;
+  edgeFlagArray_.pointer = &v0.edgeFlag;
   for (size_t u = 0; u < texCoordArrays_.size(); ++u) use(texCoordArrays_[u], v0.texCoord[u].data(), 4);
   use(generic_[0], v0.position.data(), 4);
   for (size_t i = 1; i < generic_.size(); ++i) use(generic_[i], v0.generic[i].data(), 4);
   draw(mode, GLsizei(vertices.size()), nullptr, uint32_t(vertices.size() - 1), 0);
   vertexArray_ = savedVertex, normalArray_ = savedNormal, colorArray_ = savedColor;
-  secondaryColorArray_ = savedSecondary, fogCoordArray_ = savedFog;
+  secondaryColorArray_ = savedSecondary, fogCoordArray_ = savedFog, edgeFlagArray_ = savedEdge;
   texCoordArrays_ = savedTex;
   generic_ = savedGeneric;
 }

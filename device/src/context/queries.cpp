@@ -209,7 +209,7 @@ bool Context::stateValue(GLenum pname, StateValue* s) {
     case GL_CURRENT_NORMAL: s->setVec(C, &ff_.currentNormal()[0], 3); return true;
     case GL_CURRENT_TEXTURE_COORDS: s->setVec(F, &unit.currentTexCoord[0], 4); return true;
     case GL_CURRENT_FOG_COORD: s->set(F, ff_.currentFogCoord()); return true;
-    case GL_CURRENT_INDEX: s->set(F, 1); return true;
+    case GL_CURRENT_INDEX: s->set(F, currentIndex_); return true;
     case GL_EDGE_FLAG: s->set(B, edgeFlag_); return true;
     case GL_CURRENT_RASTER_POSITION: s->setVec(F, rasterPos_.window.data(), 4); return true;
     case GL_CURRENT_RASTER_POSITION_VALID: s->set(B, rasterPos_.valid); return true;
@@ -368,7 +368,8 @@ bool Context::stateValue(GLenum pname, StateValue* s) {
     case GL_COLOR_CLEAR_VALUE: s->setVec(C, clearColor_.data(), 4); return true;
     case GL_DEPTH_CLEAR_VALUE: s->set(C, clearDepth_); return true;
     case GL_STENCIL_CLEAR_VALUE: s->set(I, clearStencil_); return true;
-    case GL_INDEX_CLEAR_VALUE: case GL_INDEX_WRITEMASK: s->set(I, 0); return true;
+    case GL_INDEX_CLEAR_VALUE: s->set(F, clearIndex_); return true;
+    case GL_INDEX_WRITEMASK: s->set(I, int32_t(indexMask_)); return true;
     case GL_DRAW_BUFFER: case GL_DRAW_BUFFER0:
       s->set(I, drawFbo_ ? framebuffers_[drawFbo_].drawBuffers[0] : drawBuffer_);
       return true;

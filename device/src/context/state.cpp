@@ -803,7 +803,7 @@ std::string Context::GetString(GLenum name) {
              "GL_EXT_blend_equation_separate GL_EXT_stencil_wrap GL_EXT_secondary_color GL_EXT_fog_coord "
              "GL_ARB_depth_clamp GL_EXT_provoking_vertex GL_ARB_texture_float GL_ARB_framebuffer_object "
              "GL_EXT_framebuffer_object GL_EXT_framebuffer_blit GL_EXT_framebuffer_multisample GL_ARB_multisample "
-             "GL_ARB_vertex_buffer_object GL_ARB_occlusion_query";
+             "GL_ARB_vertex_buffer_object GL_ARB_occlusion_query GL_EXT_texture_object";
     default: record(GL_INVALID_ENUM); return "";
   }
 }

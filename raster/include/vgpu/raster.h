@@ -288,6 +288,10 @@ struct Vertices {
   // Two-sided colour: on a back-facing polygon the shader sees varying `back` in varying `front`.
   struct SidePair { int front, back, components; };
   std::vector<SidePair> twoSided;
+  // Edge flags (glEdgeFlag), one per vertex, of GL_TRIANGLES, GL_QUADS and GL_POLYGON: a zero
+  // hides the polygon edge that starts at the vertex, and the vertex itself, in polygon modes
+  // LINE and POINT. Null: every edge is a boundary edge.
+  const uint8_t* edgeFlags = nullptr;
 };
 
 // --- fragment shading --------------------------------------------------------
