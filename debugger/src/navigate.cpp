@@ -61,6 +61,9 @@ const Breakpoint* Session::breakpointAt(size_t i, bool count) {
       if (v.ok() && v.words.size() == 1 && v.words[0] == 0) continue;
     }
     if (!count) {
+      // Going backwards nothing is counted, but a hit condition still names crossings: the
+      // recording says which crossing step i is (the ones before it that held the condition).
+      if (!b.hitCondition.empty() && !hitConditionHolds(b.hitCondition, crossing(i, b))) continue;
       if (!b.log && !stop) stop = &b;
       continue;
     }
@@ -69,7 +72,10 @@ const Breakpoint* Session::breakpointAt(size_t i, bool count) {
       --b.ignore;
       continue;
     }
-    if (!b.hitCondition.empty() && !hitConditionHolds(b.hitCondition, b.hits)) continue;
+    // The hit condition names crossings of the recording, so that it holds at the same steps
+    // whichever way the session came (hits also counts the crossings passed again after a
+    // reverse motion).
+    if (!b.hitCondition.empty() && !hitConditionHolds(b.hitCondition, crossing(i, b))) continue;
     if (b.log) {
       if (onLog) onLog(logText(*b.log, i));
       continue;
@@ -77,6 +83,19 @@ const Breakpoint* Session::breakpointAt(size_t i, bool count) {
     if (!stop) stop = &b;
   }
   return stop;
+}
+
+int Session::crossing(size_t i, const Breakpoint& b) const {
+  int n = 0;
+  for (size_t j = 0; j <= i && j < steps_.size(); ++j) {
+    if (!lineMatches(j, b)) continue;
+    if (!b.condition.empty()) {
+      Evaluated v = evaluate(b.condition, j);
+      if (v.ok() && v.words.size() == 1 && v.words[0] == 0) continue;
+    }
+    ++n;
+  }
+  return n;
 }
 
 std::string Session::logText(const LogMessage& m, size_t step) const {
@@ -256,7 +275,8 @@ Stop Session::continueBackward() {
   finished_ = false;
   while (i > 0) {
     --i;
-    // Going backwards, conditions hold or not as going forwards; hit counts are not counted.
+    // Going backwards, conditions hold or not as going forwards, and a hit condition holds at the
+    // crossings it names; nothing is counted (hits and ignore counts are forward motions').
     if (const Breakpoint* b = breakpointAt(i, false)) {
       pos_ = i;
       Stop s;

@@ -268,6 +268,8 @@ class Session {
   bool lineMatches(size_t i, const Breakpoint& b) const;
   // The first breakpoint that stops at step i (conditions, counts and logpoints applied).
   const Breakpoint* breakpointAt(size_t i, bool count);
+  // Which crossing of b step i is (1 for the first step at its line where its condition holds).
+  int crossing(size_t i, const Breakpoint& b) const;
   bool watchHit(size_t i, Stop* stop);
   std::optional<Stop> stopAt(size_t i);
   template <class Pred>

@@ -192,6 +192,20 @@ describe('breakpoints', () => {
     assert.strictEqual(events.filter((e) => e.event === 'stopped').length, 1);
   });
 
+  test('a hit condition holds at the same crossings going backwards', async () => {
+    await launchAt({}, [{ line: 34, hitCondition: '>= 3' }]);
+    assert.strictEqual((await evaluate('i', (await topFrame()).id)).result, '2');
+    // Back past the second and first crossings (they are not ">= 3") to the start.
+    let stopped = dc.waitForEvent('stopped');
+    await dc.reverseContinueRequest({ threadId: 1 });
+    assert.notStrictEqual((await stopped).body.reason, 'breakpoint');
+    // Forwards again: the first and second crossings still do not stop, the third does.
+    stopped = dc.waitForEvent('stopped');
+    await dc.continueRequest({ threadId: 1 });
+    assert.strictEqual((await stopped).body.reason, 'breakpoint');
+    assert.strictEqual((await evaluate('i', (await topFrame()).id)).result, '2');
+  });
+
   test('a logpoint prints its {expressions} and does not stop', async () => {
     await dc.initializeRequest({ adapterID: 'vgpu' });
     await dc.launchRequest({ program, pixel: [124, 124] });
