@@ -78,6 +78,27 @@ TEST(VmRobust, AnIdOperandPastTheBoundIsRefusedByTheGrammar) {
   EXPECT_NE(r.error.find("(the instruction at word " + std::to_string(at) + ")"), std::string::npos) << r.error;
 }
 
+// The generic lowerings check operand sizes: an OpFAdd of two vec4s given a float as its second
+// operand would read past that float's register.
+TEST(VmRobust, AnOperandSmallerThanTheResultIsRefused) {
+  auto c = vgpu::frontend::compile(vgpu::frontend::Stage::Fragment,
+                                   {{"f.frag", "uniform float a; uniform vec4 b;\n"
+                                               "void main() { float f = a * 3.0; gl_FragColor = b + b + vec4(f); }\n"}});
+  ASSERT_TRUE(c.ok()) << c.log();
+  std::vector<uint32_t> w = c.shader->spirv;
+  size_t add = 0;
+  uint32_t scalar = 0;
+  for (size_t i = 5; i < w.size(); i += w[i] >> 16) {
+    if ((w[i] & 0xffff) == 133 /* OpFMul */ && !scalar) scalar = w[i + 2];
+    if ((w[i] & 0xffff) == 129 /* OpFAdd */ && !add) add = i;
+  }
+  ASSERT_TRUE(add && scalar);
+  w[add + 4] = scalar;  // b + f
+  auto r = vgpu::vm::Program::load(w, {.validate = false});
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(r.error.find("OpFAdd: operand 2 has 1 components, not 4"), std::string::npos) << r.error;
+}
+
 TEST(VmRobust, MutatedModulesNeverCrash) {
   uint32_t seed = 99;
   auto rnd = [&](uint32_t n) {

@@ -73,14 +73,38 @@ bool lowerRouted(Lowerer& L, const SpvInst& in, const Route& r) {
     return true;
   };
   auto resultN = [&]() { return L.typeOfId(in.w[2]).scalars; };
-  auto firstN = [&]() { return first < in.n ? L.typeOfId(in.w[first]).scalars : 0u; };
+  auto scalars = [&](uint32_t k) { return first + k < in.n ? L.typeOfId(in.w[first + k]).scalars : 0u; };
+  // The handlers read n scalars of each value operand (one of a scalar one) and write what their
+  // result holds: a module whose operands are smaller is refused, so none reads or writes past
+  // a register (an unvalidated module may give an OpFAdd a float and a vec4).
+  auto sized = [&](uint32_t values, uint32_t n, uint32_t writes) {
+    if (resultN() < writes) {
+      L.error("the result type has " + std::to_string(resultN()) + " components, not the " +
+              std::to_string(writes) + " the instruction writes");
+      return true;  // refused (the error), not unsupported
+    }
+    for (uint32_t k = 0; k < values; k++) {
+      const bool scalar = ((r.handler == HandlerId::VectorTimesScalar || r.handler == HandlerId::ExtractDynamic) && k == 1) ||
+                          (r.handler == HandlerId::Refract && k == 2) ||
+                          ((r.handler == HandlerId::BitFieldSExtract || r.handler == HandlerId::BitFieldUExtract) && k > 0);
+      // (An operand without a value is L.r's error.)
+      if (scalars(k) && scalars(k) < (scalar ? 1 : n)) {
+        L.error("operand " + std::to_string(k + 1) + " has " + std::to_string(scalars(k)) + " components, not " +
+                std::to_string(scalar ? 1 : n));
+        return true;
+      }
+    }
+    return emit(values, n);
+  };
+  const bool extended = r.handler == HandlerId::IAddCarry || r.handler == HandlerId::ISubBorrow ||
+                        r.handler == HandlerId::UMulExtended || r.handler == HandlerId::SMulExtended;
   switch (r.lowering) {
     case Lowering::None: return false;
-    case Lowering::Un: return emit(1, resultN());
-    case Lowering::Bin: return emit(2, resultN());
-    case Lowering::Tern: return emit(3, resultN());
-    case Lowering::UnOver: return emit(1, firstN());
-    case Lowering::BinOver: return emit(2, firstN());
+    case Lowering::Un: return sized(1, resultN(), resultN());
+    case Lowering::Bin: return sized(2, resultN(), resultN());
+    case Lowering::Tern: return sized(3, resultN(), resultN());
+    case Lowering::UnOver: return sized(1, scalars(0), 1);  // Any, All, Length
+    case Lowering::BinOver: return sized(2, scalars(0), extended ? 2 * scalars(0) : 1);
 #define VGPU_LOWERING(name, family) \
   case Lowering::name: return lower##name(L, in, r.handler);
 #include "handlers.def"

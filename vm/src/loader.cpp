@@ -144,6 +144,7 @@ struct GrammarCheck {
   std::string error;
   uint32_t opcode = 0;  // of the instruction refused for an id
   size_t next = 5;      // the word where the next instruction starts (the one a decoding error is in)
+  uint32_t maxId = 0;   // the largest id any operand names
 };
 
 spv_result_t checkIds(void* user, const spv_parsed_instruction_t* inst) {
@@ -155,6 +156,7 @@ spv_result_t checkIds(void* user, const spv_parsed_instruction_t* inst) {
       case SPV_OPERAND_TYPE_ID: case SPV_OPERAND_TYPE_TYPE_ID: case SPV_OPERAND_TYPE_RESULT_ID:
       case SPV_OPERAND_TYPE_MEMORY_SEMANTICS_ID: case SPV_OPERAND_TYPE_SCOPE_ID: {
         const uint32_t id = inst->words[o.offset];
+        c->maxId = std::max(c->maxId, id);
         if (id >= c->bound) {  // (0 the parser refuses itself)
           c->opcode = inst->opcode;
           c->error = "operand " + std::to_string(k) + " names id " + std::to_string(id) +
@@ -201,6 +203,9 @@ bool Loader::parse(std::span<const uint32_t> words) {
     spvDiagnosticDestroy(diag);
     spvContextDestroy(ctx);
     if (ok != SPV_SUCCESS) return false;
+    // The tables indexed by id need only the ids the module uses (its header may claim millions).
+    bound = check.maxId + 1;
+    mod->bound = bound;
   }
   for (size_t i = 5; i < words.size();) {
     uint32_t n = words[i] >> 16, op = words[i] & 0xffff;
