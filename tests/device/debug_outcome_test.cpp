@@ -105,6 +105,17 @@ TEST(DebugOutcome, AScissoredPixelIsShadedButNothingIsWritten) {
   auto px = pixels(*s.c, 4, 4);
   EXPECT_EQ(pixelAt(px, 4, 3, 3)[0], 255);
   EXPECT_EQ(pixelAt(px, 4, 1, 2)[0], 0);
+  // The fragment shaded for the history is not an occlusion query's: the scissor holds 4 pixels
+  // (the depth test off: the draw before wrote their depth 0.5).
+  s.c->Disable(GL_DEPTH_TEST);
+  GLuint q = 0;
+  s.c->GenQueries(1, &q);
+  s.c->BeginQuery(GL_SAMPLES_PASSED, q);
+  s.draw(1);
+  s.c->EndQuery(GL_SAMPLES_PASSED);
+  GLuint passed = 0;
+  s.c->GetQueryObjectuiv(q, GL_QUERY_RESULT, &passed);
+  EXPECT_EQ(passed, 4u);
   // A scissor that holds the pixel: not scissored, written.
   s.c->Scissor(0, 0, 2, 4);
   const DebugOutcome& in = s.draw(1);

@@ -294,7 +294,9 @@ void Context::draw(GLenum mode, GLsizei count, const uint32_t* indices, uint32_t
     shade.alphaTest = false;
     probe.hook = hook;
     std::string ignored;  // the draw itself has run and reported its errors
+    const uint64_t counted = samplesPassed_;  // nor is this fragment an occlusion query's
     runDraw(*this, in, *vs, *fs, shade, &ignored, &probe);
+    samplesPassed_ = counted;
     probe.outcome.scissored = probe.outcome.covered;
   }
   if (pixel && inside && !probe.outcome.scissored) {
