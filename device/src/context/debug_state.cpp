@@ -34,18 +34,6 @@ GLenum targetOfSampler(frontend::BaseType b) {
 
 }  // namespace
 
-GLuint Context::textureName(int unit, GLenum target) const {
-  if (unit < 0 || size_t(unit) >= units_.size()) return 0;
-  const TextureUnitBinding& b = units_[size_t(unit)];
-  switch (target) {
-    case GL_TEXTURE_1D: return b.tex1D;
-    case GL_TEXTURE_2D: return b.tex2D;
-    case GL_TEXTURE_3D: return b.tex3D;
-    case GL_TEXTURE_CUBE_MAP: return b.texCube;
-    default: return 0;
-  }
-}
-
 DebugDrawState Context::debugDrawState(GLenum mode, int count, bool indexed, const raster::DrawState& s,
                                        const raster::Framebuffer& target, const ProgramObject* p) {
   DebugDrawState d;

@@ -268,11 +268,12 @@ void Context::draw(GLenum mode, GLsizei count, const uint32_t* indices, uint32_t
                               !(px >= state.scissor.x && px < state.scissor.x + state.scissor.width &&
                                 py >= state.scissor.y && py < state.scissor.y + state.scissor.height);
   vm::DebugHook* hook = probe.hook;
-  if (scissoredPixel) probe.hook = nullptr;
-  const raster::DrawState unscissored = state;
+  if (scissoredPixel) probe.hook = nullptr;  // (so `state` keeps its scissor for the shading below)
+  // The quad around the pixel: what the pixel's derivatives need.
+  const raster::Rect pixelQuad{px & ~1, py & ~1, 2, 2};
   if (pixel && probe.hook) {
-    // Only the quad around the pixel: what the pixel's derivatives need, and nothing else.
-    raster::Rect quad{px & ~1, py & ~1, 2, 2};
+    // Only that quad is shaded, and nothing else.
+    raster::Rect quad = pixelQuad;
     if (state.scissorEnable) {
       int x0 = std::max(quad.x, state.scissor.x), y0 = std::max(quad.y, state.scissor.y);
       int x1 = std::min(quad.x + 2, state.scissor.x + state.scissor.width);
@@ -285,8 +286,8 @@ void Context::draw(GLenum mode, GLsizei count, const uint32_t* indices, uint32_t
   if (!runDraw(*this, in, *vs, *fs, state, &error, &probe)) messages_.push_back(error);
   if (pixel && inside) target->readColor(0, px, py, 1, 1, probe.outcome.after);
   if (scissoredPixel) {
-    raster::DrawState shade = unscissored;
-    shade.scissor = {px & ~1, py & ~1, 2, 2};  // the quad: what the pixel's derivatives need
+    raster::DrawState shade = state;
+    shade.scissor = pixelQuad;
     shade.colorWrites = false;
     shade.depthWrite = false;
     shade.depthTest = false;

@@ -662,11 +662,21 @@ builtins::Texture* Context::textureFor(GLenum target, bool* isCubeFace) {
   return textures_[*binding].get();
 }
 
+GLuint Context::textureName(int unit, GLenum target) const {
+  if (unit < 0 || size_t(unit) >= units_.size()) return 0;
+  const TextureUnitBinding& u = units_[size_t(unit)];
+  switch (target) {
+    case GL_TEXTURE_1D: return u.tex1D;
+    case GL_TEXTURE_2D: return u.tex2D;
+    case GL_TEXTURE_3D: return u.tex3D;
+    case GL_TEXTURE_CUBE_MAP: return u.texCube;
+    default: return 0;
+  }
+}
+
 const builtins::Texture* Context::boundTexture(int unit, GLenum target) const {
   if (unit < 0 || unit >= int(units_.size())) return nullptr;
-  const TextureUnitBinding& u = units_[size_t(unit)];
-  GLuint id = target == GL_TEXTURE_1D ? u.tex1D : target == GL_TEXTURE_2D ? u.tex2D
-              : target == GL_TEXTURE_3D ? u.tex3D : target == GL_TEXTURE_CUBE_MAP ? u.texCube : 0;
+  const GLuint id = textureName(unit, target);
   if (id == 0) {
     auto it = defaultTextures_.find(target);
     return it == defaultTextures_.end() ? nullptr : it->second.get();
