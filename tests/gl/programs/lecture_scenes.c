@@ -116,28 +116,6 @@ static void unlight(void) {
   glDisable(GL_LIGHTING);
 }
 
-static GLuint program(const char* vs, const char* fs) {
-  GLuint v = glCreateShader(GL_VERTEX_SHADER), f = glCreateShader(GL_FRAGMENT_SHADER), p = glCreateProgram();
-  GLint ok = 0;
-  char log[2048];
-  glShaderSource(v, 1, &vs, NULL);
-  glShaderSource(f, 1, &fs, NULL);
-  glCompileShader(v);
-  glCompileShader(f);
-  glAttachShader(p, v);
-  glAttachShader(p, f);
-  glLinkProgram(p);
-  glGetProgramiv(p, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    glGetProgramInfoLog(p, sizeof log, NULL, log);
-    fprintf(stderr, "link failed: %s\n", log);
-    exit(1);
-  }
-  glDeleteShader(v);
-  glDeleteShader(f);
-  return p;
-}
-
 static const char* normalsVS =
     "#version 110\n"
     "varying vec3 n;\n"
@@ -205,7 +183,7 @@ int main(int argc, char** argv) {
   unlight();
 
   /* Row 1: normals as colours, per-pixel Phong, two materials side by side, a blended sphere. */
-  GLuint normals = program(normalsVS, normalsFS), phong = program(phongVS, phongFS);
+  GLuint normals = linkProgram(normalsVS, normalsFS), phong = linkProgram(phongVS, phongFS);
   tile(0, 1);
   glUseProgram(normals);
   drawSphere();

@@ -55,18 +55,7 @@ static GLuint discardProgram(void) {
       "  if (fract(p.x) + fract(p.y) > 1.2) discard;\n"
       "  gl_FragColor = vec4(gl_TexCoord[0].xy, 0.5, 1.0);\n"
       "}\n";
-  GLuint v = glCreateShader(GL_VERTEX_SHADER), f = glCreateShader(GL_FRAGMENT_SHADER), p = glCreateProgram();
-  glShaderSource(v, 1, &vs, NULL);
-  glShaderSource(f, 1, &fs, NULL);
-  glCompileShader(v);
-  glCompileShader(f);
-  glAttachShader(p, v);
-  glAttachShader(p, f);
-  glLinkProgram(p);
-  GLint ok = 0;
-  glGetProgramiv(p, GL_LINK_STATUS, &ok);
-  if (!ok) fprintf(stderr, "the discard program did not link\n");
-  return p;
+  return linkProgram(vs, fs);
 }
 
 int main(int argc, char** argv) {

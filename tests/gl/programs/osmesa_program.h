@@ -50,6 +50,32 @@ static int writePng(const char* path, const unsigned char* pixels, int channels)
   return 1;
 }
 
+#ifdef GL_GLEXT_PROTOTYPES
+/* A GLSL program from the two sources; a link failure prints its log and exits 1 (for the
+ * programs that define GL_GLEXT_PROTOTYPES, as the GL 2.0 entry points need). */
+static inline GLuint linkProgram(const char* vs, const char* fs) {
+  GLuint v = glCreateShader(GL_VERTEX_SHADER), f = glCreateShader(GL_FRAGMENT_SHADER), p = glCreateProgram();
+  GLint ok = 0;
+  char log[2048];
+  glShaderSource(v, 1, &vs, NULL);
+  glShaderSource(f, 1, &fs, NULL);
+  glCompileShader(v);
+  glCompileShader(f);
+  glAttachShader(p, v);
+  glAttachShader(p, f);
+  glLinkProgram(p);
+  glGetProgramiv(p, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    glGetProgramInfoLog(p, sizeof log, NULL, log);
+    fprintf(stderr, "link failed: %s\n", log);
+    exit(1);
+  }
+  glDeleteShader(v);
+  glDeleteShader(f);
+  return p;
+}
+#endif
+
 /* glFinish, the GL error check, the PNG and the context's end: the program's exit status. */
 static int finish(OSMesaContext ctx, unsigned char* buffer, const char* path) {
   glFinish();
