@@ -6,7 +6,10 @@
 # Too long for CI (~35,000 files); every test runs under nice -n 19.
 #
 #   tests/piglit_sweep.sh [--vgpu PATH] [-j N] [--timeout SECONDS] [--out DIR] [--piglit DIR] [--limit N]
+#                         [--list FILE]
 #
+# --list runs only the files FILE names (one path per line, as results.tsv's third column gives
+# them): to finish an interrupted sweep, list the files its part.*.tsv do not have.
 # Defaults: build-asan/vgpu when it exists, else build/vgpu; -j nproc; 300 s (wall time, niced); build/piglit-sweep.
 # The summary line is "N pass, N fail, N skip, N crash, N hang, N sanitizer"; the exit status is
 # non-zero when any crash, hang or sanitizer report was seen. DIR holds one list per outcome and
@@ -19,6 +22,7 @@ timeout=300
 out=build/piglit-sweep
 piglit=/usr/lib/x86_64-linux-gnu/piglit
 limit=0
+list=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --vgpu) vgpu=$2; shift 2 ;;
@@ -27,7 +31,8 @@ while [ $# -gt 0 ]; do
     --out) out=$2; shift 2 ;;
     --piglit) piglit=$2; shift 2 ;;
     --limit) limit=$2; shift 2 ;;
-    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
+    --list) list=$2; shift 2 ;;
+    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
     *) echo "piglit_sweep.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -35,13 +40,24 @@ if [ -z "$vgpu" ]; then
   if [ -x build-asan/vgpu ]; then vgpu=build-asan/vgpu; else vgpu=build/vgpu; fi
 fi
 [ -x "$vgpu" ] || { echo "piglit_sweep.sh: no vgpu executable at $vgpu (build first)" >&2; exit 2; }
+if [ -n "$list" ]; then
+  [ -r "$list" ] || { echo "piglit_sweep.sh: cannot read the list $list" >&2; exit 2; }
+  list=$(realpath "$list")
+fi
 [ -d "$piglit" ] || { echo "piglit_sweep.sh: no piglit tree at $piglit (the piglit package)" >&2; exit 2; }
 vgpu=$(realpath "$vgpu")
 rm -rf "$out"
 mkdir -p "$out/logs"
 out=$(realpath "$out")
 
-find "$piglit" -name '*.shader_test' | sort > "$out/all.txt"
+if [ -n "$list" ]; then
+  grep -v '^[[:space:]]*$' "$list" > "$out/all.txt" || true
+  while IFS= read -r f; do
+    [ -f "$f" ] || { echo "piglit_sweep.sh: $list names $f, which is not a file" >&2; exit 2; }
+  done < "$out/all.txt"
+else
+  find "$piglit" -name '*.shader_test' | sort > "$out/all.txt"
+fi
 if [ "$limit" -gt 0 ]; then head -n "$limit" "$out/all.txt" > "$out/list.txt"; else cp "$out/all.txt" "$out/list.txt"; fi
 echo "piglit sweep: $(wc -l < "$out/list.txt") files, $vgpu, -j $jobs, timeout ${timeout}s"
 
