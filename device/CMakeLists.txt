@@ -7,6 +7,7 @@ add_library(vgpu_device STATIC
   src/context/create.cpp
   src/context/display_list.cpp
   src/context/draw.cpp
+  src/context/evaluators.cpp
   src/context/debug_state.cpp
   src/context/draw_pipeline.cpp
   src/context/fixed_state.cpp

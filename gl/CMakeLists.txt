@@ -12,6 +12,7 @@ add_library(vgpu_gl OBJECT
   src/api/attribute_variants.cpp
   src/api/buffers.cpp
   src/api/attrib.cpp
+  src/api/evaluators.cpp
   src/api/fixed_function.cpp
   src/api/framebuffers.cpp
   src/api/get.cpp

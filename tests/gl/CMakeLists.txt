@@ -5,10 +5,13 @@ target_link_libraries(vgpu_gl_table_tests PRIVATE vgpu_gl GTest::gtest_main)
 vgpu_target(vgpu_gl_table_tests)
 gtest_discover_tests(vgpu_gl_table_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(vgpu_osmesa_api_tests osmesa_api_test.cpp)
+add_executable(vgpu_osmesa_api_tests osmesa_api_test.cpp osmesa_eval_pixel_map_test.cpp)
 target_link_libraries(vgpu_osmesa_api_tests PRIVATE vgpu_osmesa GTest::gtest_main Threads::Threads)
 vgpu_target(vgpu_osmesa_api_tests)
 gtest_discover_tests(vgpu_osmesa_api_tests DISCOVERY_TIMEOUT 60)
+
+# The README's list of the functions not implemented is the table's (gl/update_readme.sh writes it).
+add_test(NAME gl.readme_missing_functions COMMAND ${PROJECT_SOURCE_DIR}/gl/update_readme.sh --check ${CMAKE_BINARY_DIR})
 
 # Real programs, each run unchanged on Mesa's libOSMesa and on vgpu's, images compared:
 # vgpu_gl_program(NAME "COMPARE OPTIONS" PROGRAM [ARGS...]) and, for a C program of programs/,
@@ -32,6 +35,10 @@ if(VGPU_SYSTEM_OSMESA)
   vgpu_gl_program(lecture_scenes "--allow 0.05" $<TARGET_FILE:lecture_scenes>)
   vgpu_gl_c_program(classic_scenes)
   vgpu_gl_program(classic_scenes "" $<TARGET_FILE:classic_scenes>)
+  # Evaluators (curves, a lit surface with GL_AUTO_NORMAL, glEvalCoord in a display list) and
+  # glDrawPixels through the pixel maps.
+  vgpu_gl_c_program(eval_scenes)
+  vgpu_gl_program(eval_scenes "" $<TARGET_FILE:eval_scenes>)
   # 4x multisampling: coverage, depth and stencil per sample, alpha-to-coverage, glSampleCoverage,
   # the resolve by glBlitFramebuffer.
   vgpu_gl_c_program(msaa_scene)

@@ -30,6 +30,7 @@ struct AttribSnapshot {
   bool edgeFlag = true;
   RasterPosState rasterPos;
   PixelTransferState transfer;
+  EvalGrid grid1, grid2;
   std::array<float, 4> accumClear{};
   float currentIndex = 1, clearIndex = 0;
   GLuint indexMask = ~0u;
@@ -109,6 +110,7 @@ void Context::PushAttrib(GLbitfield mask) {
   s->edgeFlag = edgeFlag_;
   s->rasterPos = rasterPos_;
   s->transfer = transfer_;
+  s->grid1 = grid1_, s->grid2 = grid2_;
   s->accumClear = accumClear_;
   s->currentIndex = currentIndex_, s->clearIndex = clearIndex_, s->indexMask = indexMask_;
   attribStack_.push_back(std::move(s));
@@ -127,7 +129,20 @@ void Context::PopAttrib() {
     edgeFlag_ = s->edgeFlag;
     rasterPos_ = s->rasterPos;
   }
+  // (The pixel maps belong to no attribute group in the GL 2.1 state tables.)
   if (m & GL_PIXEL_MODE_BIT) transfer_ = s->transfer;
+  if (m & GL_EVAL_BIT) {
+    // The map enables, GL_AUTO_NORMAL and the grids (table 6.38's "eval" attributes); the maps
+    // themselves are not pushed.
+    grid1_ = s->grid1, grid2_ = s->grid2;
+    for (GLenum cap = GL_MAP1_COLOR_4; cap <= GL_MAP2_VERTEX_4; ++cap) {
+      if (!isStoredCapability(cap)) continue;
+      auto it = s->storedCaps.find(cap);
+      storedCaps_[cap] = it != s->storedCaps.end() && it->second;
+    }
+    auto it = s->storedCaps.find(GL_AUTO_NORMAL);
+    storedCaps_[GL_AUTO_NORMAL] = it != s->storedCaps.end() && it->second;
+  }
   if (m & GL_ACCUM_BUFFER_BIT) accumClear_ = s->accumClear;
   if (m & GL_POINT_BIT) {
     draw_.pointSize = d.pointSize;

@@ -211,6 +211,30 @@ struct PixelTransferState {
   bool mapColor = false, mapStencil = false;
   float zoomX = 1, zoomY = 1;
 };
+// One evaluator map (glMap1/glMap2, GL 2.1 section 5.1): its order(s), domain and control
+// points, k components each, u-major (point (i, j) of a 2D map at (i * vorder + j) * k).
+struct EvalMap {
+  int uorder = 1, vorder = 1;
+  float u1 = 0, u2 = 1, v1 = 0, v2 = 1;
+  std::vector<float> points;
+};
+// glMapGrid1/glMapGrid2: segments and domain of each grid (GL_MAP1_GRID_*, GL_MAP2_GRID_*).
+struct EvalGrid {
+  GLint un = 1, vn = 1;
+  float u1 = 0, u2 = 1, v1 = 0, v2 = 1;
+};
+// The ten pixel maps of glPixelMap (GL 2.1 section 3.6.3), in the order of their enums
+// (GL_PIXEL_MAP_I_TO_I ... GL_PIXEL_MAP_A_TO_A); each starts as one entry of 0.
+struct PixelMaps {
+  static constexpr int kMaxSize = 256;  // GL_MAX_PIXEL_MAP_TABLE
+  std::array<std::vector<float>, 10> maps = [] {
+    std::array<std::vector<float>, 10> m;
+    for (auto& v : m) v.assign(1, 0.0f);
+    return m;
+  }();
+  const std::vector<float>& of(GLenum map) const { return maps[size_t(map - GL_PIXEL_MAP_I_TO_I)]; }
+};
+
 using ListCommand = std::function<void(class Context&)>;
 
 // The prologue of a GL command that display lists compile (GL 2.1 section 5.4): while a list
@@ -446,6 +470,28 @@ class Context final : public GLApi {
   void CopyPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum type);
   void PixelTransferf(GLenum pname, GLfloat value);
   void PixelZoom(GLfloat xfactor, GLfloat yfactor);
+  // glPixelMap / glGetPixelMap (pixels.cpp): `values` as floats (the colour maps' entries in
+  // [0,1], the index maps' as given); the GL layer converts the integer variants.
+  void PixelMapfv(GLenum map, GLsizei size, const GLfloat* values);
+  // The map's entries (null: the map is not one of the ten, GL_INVALID_ENUM recorded).
+  const std::vector<float>* pixelMap(GLenum map);
+
+  // Evaluators (evaluators.cpp, GL 2.1 section 5.1). glMap1/glMap2 take float or double
+  // control points (exactly one of `f` and `d` is used; both null: GL_INVALID_VALUE).
+  void Map1(GLenum target, GLdouble u1, GLdouble u2, GLint stride, GLint order, const GLfloat* f, const GLdouble* d);
+  void Map2(GLenum target, GLdouble u1, GLdouble u2, GLint ustride, GLint uorder, GLdouble v1, GLdouble v2,
+            GLint vstride, GLint vorder, const GLfloat* f, const GLdouble* d);
+  void EvalCoord1f(GLfloat u);
+  void EvalCoord2f(GLfloat u, GLfloat v);
+  void MapGrid1f(GLint un, GLfloat u1, GLfloat u2);
+  void MapGrid2f(GLint un, GLfloat u1, GLfloat u2, GLint vn, GLfloat v1, GLfloat v2);
+  void EvalMesh1(GLenum mode, GLint i1, GLint i2);
+  void EvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2);
+  void EvalPoint1(GLint i);
+  void EvalPoint2(GLint i, GLint j);
+  // glGetMap{f,d,i}v: GL_COEFF, GL_ORDER or GL_DOMAIN of a map, as doubles (`count` of them).
+  bool getMap(GLenum target, GLenum query, std::vector<double>* values);
+  static constexpr int kMaxEvalOrder = 30;  // GL_MAX_EVAL_ORDER, as Mesa's
   const RasterPosState& rasterPos() const { return rasterPos_; }
 
   // The accumulation buffer (accum.cpp); glClear's GL_ACCUM_BUFFER_BIT clears it.
@@ -700,10 +746,18 @@ class Context final : public GLApi {
   static bool isProxyTarget(GLenum target);
   void proxyImage(GLenum target, GLint level, GLint internalFormat, GLsizei width, GLsizei height, GLsizei depth,
                   GLint border);
+  // The pixel transfer of a client image for a texture (colour scale, bias and maps, or depth
+  // scale and bias): false when it changes nothing; else `out` holds the image as tight floats
+  // (RGBA, or one depth a texel) and *format / *type say so.
+  bool transferTexImage(const PixelStoreState& store, GLenum* format, GLenum* type, GLsizei w, GLsizei h, GLsizei d,
+                        const void* pixels, std::vector<float>* out);
   void texImageWith(const PixelStoreState& store, GLenum target, GLint level, GLint internalFormat, GLsizei width,
                     GLsizei height, GLsizei depth, GLint border, GLenum format, GLenum type, const void* pixels);
   // Draws unpacked values (RGBA, or depth / stencil in the first of each four) at the raster position.
   void drawPixelValues(GLsizei w, GLsizei h, GLenum format, std::vector<float> values);
+  // Draws depth / stencil pairs (the first two of each four values) as glDrawPixels draws
+  // GL_DEPTH_STENCIL: the depths with their transfer as fragments, then the stencil indices.
+  void drawDepthStencil(GLsizei w, GLsizei h, std::vector<float> values);
   // Reads the framebuffer rectangle as values (RGBA, or depth / stencil first of four), clipped
   // pixels left as 0.
   std::vector<float> readValues(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format);
@@ -841,6 +895,24 @@ class Context final : public GLApi {
   // Pixel rectangles.
   RasterPosState rasterPos_;
   PixelTransferState transfer_;
+  PixelMaps pixelMaps_;
+
+  // Evaluators: the maps of each target (index target - GL_MAP1_COLOR_4 / GL_MAP2_COLOR_4) and
+  // the grids. The enables are stored capabilities (storedCaps_).
+  std::array<EvalMap, 9> map1_, map2_;
+  EvalGrid grid1_, grid2_;
+  void initEvaluators();
+  // Executes a glMap1/glMap2 whose arguments were checked when it was called (`argError`: the
+  // error they give, 0 if none; `points`: the control points, compact).
+  void setMap(int dims, GLenum target, float u1, float u2, GLint uorder, float v1, float v2, GLint vorder,
+              GLenum argError, const std::vector<float>& points);
+  bool enabledCap(GLenum cap) const {
+    auto it = storedCaps_.find(cap);
+    return it != storedCaps_.end() && it->second;
+  }
+  // The vertex EvalCoord1/EvalCoord2 makes at domain point (u, v) of the enabled maps of `dims`,
+  // false when no vertex map is enabled (then no vertex is made).
+  bool evaluate(int dims, float u, float v, ImmediateVertex* out) const;
 
   float currentIndex_ = 1, clearIndex_ = 0;
   GLuint indexMask_ = ~0u;

@@ -298,9 +298,43 @@ void packImage(const PixelStoreState& s, GLenum format, GLenum type, int width, 
   }
 }
 
-void transferColor(const PixelTransferState& t, float* rgba, size_t pixels) {
+void transferColor(const PixelTransferState& t, const PixelMaps& maps, float* rgba, size_t pixels) {
   for (size_t i = 0; i < pixels; ++i)
     for (int c = 0; c < 4; ++c) rgba[i * 4 + size_t(c)] = std::clamp(rgba[i * 4 + size_t(c)] * t.scale[size_t(c)] + t.bias[size_t(c)], 0.0f, 1.0f);
+  if (!t.mapColor) return;
+  // Component c becomes entry round(c * (size - 1)) of its map (ties to even, as Mesa rounds).
+  for (int c = 0; c < 4; ++c) {
+    const std::vector<float>& m = maps.of(GLenum(GL_PIXEL_MAP_R_TO_R + c));
+    const float last = float(m.size() - 1);
+    for (size_t i = 0; i < pixels; ++i) {
+      float& v = rgba[i * 4 + size_t(c)];
+      v = m[size_t(std::nearbyint(v * last))];
+    }
+  }
+}
+
+bool identityColorTransfer(const PixelTransferState& t) {
+  return !t.mapColor && t.scale == std::array<float, 4>{1, 1, 1, 1} && t.bias == std::array<float, 4>{0, 0, 0, 0};
+}
+
+int64_t shiftIndex(const PixelTransferState& t, int64_t index) {
+  const int shift = std::clamp(t.indexShift, -63, 63);
+  index = shift >= 0 ? int64_t(uint64_t(index) << shift) : index >> -shift;
+  return index + t.indexOffset;
+}
+
+int64_t transferStencil(const PixelTransferState& t, const PixelMaps& maps, int64_t index) {
+  index = shiftIndex(t, index);
+  if (!t.mapStencil) return index;
+  const std::vector<float>& m = maps.of(GL_PIXEL_MAP_S_TO_S);
+  return int64_t(m[size_t(uint64_t(index) & (m.size() - 1))]);
+}
+
+void indexToRgba(const PixelMaps& maps, int64_t index, float rgba[4]) {
+  for (int c = 0; c < 4; ++c) {
+    const std::vector<float>& m = maps.of(GLenum(GL_PIXEL_MAP_I_TO_R + c));
+    rgba[c] = m[size_t(uint64_t(index) & (m.size() - 1))];
+  }
 }
 
 void transferDepth(const PixelTransferState& t, float* depth, size_t pixels, size_t stride) {

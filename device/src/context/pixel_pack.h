@@ -38,8 +38,18 @@ void unpackImage(const PixelStoreState& store, GLenum format, GLenum type, int w
 // Writes RGBA (or depth / index values in rgba[4*i]) into client memory.
 void packImage(const PixelStoreState& store, GLenum format, GLenum type, int width, int height,
                const float* values, void* pixels);
-// Colour scale and bias (then clamped to [0,1]) or depth scale and bias, in place.
-void transferColor(const PixelTransferState& t, float* rgba, size_t pixels);
+// Colour scale and bias (then clamped to [0,1]) and, with GL_MAP_COLOR, the R_TO_R ... A_TO_A
+// lookups (section 3.6.5), in place; or depth scale and bias.
+void transferColor(const PixelTransferState& t, const PixelMaps& maps, float* rgba, size_t pixels);
+// True when transferColor changes nothing (scale 1, bias 0, no GL_MAP_COLOR).
+bool identityColorTransfer(const PixelTransferState& t);
+// A colour or stencil index after GL_INDEX_SHIFT (negative: to the right) and GL_INDEX_OFFSET.
+int64_t shiftIndex(const PixelTransferState& t, int64_t index);
+// A stencil index after the shift, the offset and, with GL_MAP_STENCIL, the S_TO_S lookup.
+int64_t transferStencil(const PixelTransferState& t, const PixelMaps& maps, int64_t index);
+// A colour index (after shift and offset) as RGBA through the I_TO_R ... I_TO_A maps, which an
+// RGBA context applies whatever GL_MAP_COLOR is (section 3.6.5).
+void indexToRgba(const PixelMaps& maps, int64_t index, float rgba[4]);
 void transferDepth(const PixelTransferState& t, float* depth, size_t pixels, size_t stride);
 
 }  // namespace vgpu::ctx

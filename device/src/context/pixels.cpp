@@ -204,15 +204,11 @@ void Context::drawPixelsWith(const PixelStoreState& store, GLsizei w, GLsizei h,
   unpackImage(store, format, type, w, h, pixels, values.data());
   if (format == GL_DEPTH_STENCIL) {
     // The depths as GL_DEPTH_COMPONENT draws them, then the indices as GL_STENCIL_INDEX writes them.
-    std::vector<float> stencil(values.size(), 0.0f);
-    for (size_t i = 0; i < values.size() / 4; ++i) stencil[i * 4] = values[i * 4 + 1];
-    transferDepth(transfer_, values.data(), values.size() / 4, 4);
-    drawPixelValues(w, h, GL_DEPTH_COMPONENT, std::move(values));
-    drawPixelValues(w, h, GL_STENCIL_INDEX, std::move(stencil));
-    return;
+    return drawDepthStencil(w, h, std::move(values));
   }
   if (format == GL_DEPTH_COMPONENT) transferDepth(transfer_, values.data(), values.size() / 4, 4);
-  else if (format != GL_STENCIL_INDEX && format != GL_COLOR_INDEX) transferColor(transfer_, values.data(), values.size() / 4);
+  else if (format != GL_STENCIL_INDEX && format != GL_COLOR_INDEX)
+    transferColor(transfer_, pixelMaps_, values.data(), values.size() / 4);
   drawPixelValues(w, h, format, std::move(values));
 }
 
@@ -241,8 +237,7 @@ void Context::drawPixelValues(GLsizei w, GLsizei h, GLenum format, std::vector<f
           continue;
         const int i = int(std::floor((float(x) + 0.5f - xr) / zx)), j = int(std::floor((float(y) + 0.5f - yr) / zy));
         if (i < 0 || j < 0 || i >= w || j >= h) continue;
-        int64_t s = int64_t(values[(size_t(j) * size_t(w) + size_t(i)) * 4]);
-        s = (s << std::max(0, transfer_.indexShift)) + transfer_.indexOffset;
+        const int64_t s = transferStencil(transfer_, pixelMaps_, int64_t(values[(size_t(j) * size_t(w) + size_t(i)) * 4]));
         for (int k = 0; k < target->samples(); ++k) {
           uint32_t& px = ds[size_t(k) * target->planeSize() + size_t(y) * size_t(target->width()) + size_t(x)];
           const uint32_t old = px >> 24;
@@ -264,8 +259,8 @@ void Context::drawPixelValues(GLsizei w, GLsizei h, GLenum format, std::vector<f
       std::copy(color.begin(), color.end(), rgba);
       *d = v[0];
     } else if (index) {
-      // Colour indices go through the (default, one-entry zero) GL_PIXEL_MAP_I_TO_* maps.
-      rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0;
+      // Colour indices are shifted and offset, then become RGBA through the GL_PIXEL_MAP_I_TO_* maps.
+      indexToRgba(pixelMaps_, shiftIndex(transfer_, int64_t(v[0])), rgba);
       *d = z;
     } else {
       std::copy(v, v + 4, rgba);
@@ -278,14 +273,26 @@ void Context::drawPixelValues(GLsizei w, GLsizei h, GLenum format, std::vector<f
 void Context::CopyPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum type) {
   VGPU_COMPILED(CopyPixels(x, y, w, h, type));
   if (w < 0 || h < 0) return record(GL_INVALID_VALUE);
-  if (type != GL_COLOR && type != GL_DEPTH && type != GL_STENCIL) return record(GL_INVALID_ENUM);
+  // GL_DEPTH_STENCIL (GL_EXT_packed_depth_stencil) copies both, as glDrawPixels draws them.
+  if (type != GL_COLOR && type != GL_DEPTH && type != GL_STENCIL && type != GL_DEPTH_STENCIL)
+    return record(GL_INVALID_ENUM);
   if (GLenum e = checkReadFramebuffer(type == GL_COLOR)) return record(e);
   if (drawFbo_ && framebufferStatus(drawFbo_) != GL_FRAMEBUFFER_COMPLETE) return record(GL_INVALID_FRAMEBUFFER_OPERATION);
   if (!rasterPos_.valid || rasterPositionOnly(GL_COPY_PIXEL_TOKEN) || w == 0 || h == 0) return;
-  const GLenum format = type == GL_COLOR ? GL_RGBA : type == GL_DEPTH ? GL_DEPTH_COMPONENT : GL_STENCIL_INDEX;
+  const GLenum format = type == GL_COLOR         ? GL_RGBA
+                        : type == GL_DEPTH         ? GL_DEPTH_COMPONENT
+                        : type == GL_DEPTH_STENCIL ? GL_DEPTH_STENCIL
+                                                   : GL_STENCIL_INDEX;
+  if (format == GL_DEPTH_STENCIL) {
+    raster::Framebuffer* target = drawTarget();
+    int index = 0;
+    raster::Framebuffer* source = readTarget(&index, false);
+    if (!target || !source || !target->depthStencil() || !source->depthStencil()) return record(GL_INVALID_OPERATION);
+  }
   std::vector<float> values = readValues(x, y, w, h, format);
+  if (format == GL_DEPTH_STENCIL) return drawDepthStencil(w, h, std::move(values));
   if (format == GL_DEPTH_COMPONENT) transferDepth(transfer_, values.data(), values.size() / 4, 4);
-  else if (format == GL_RGBA) transferColor(transfer_, values.data(), values.size() / 4);
+  else if (format == GL_RGBA) transferColor(transfer_, pixelMaps_, values.data(), values.size() / 4);
   drawPixelValues(w, h, format, std::move(values));
 }
 
@@ -315,6 +322,44 @@ void Context::PixelZoom(GLfloat xfactor, GLfloat yfactor) {
   VGPU_COMPILED(PixelZoom(xfactor, yfactor));
   transfer_.zoomX = xfactor;
   transfer_.zoomY = yfactor;
+}
+
+void Context::drawDepthStencil(GLsizei w, GLsizei h, std::vector<float> values) {
+  // The depths as GL_DEPTH_COMPONENT draws them, then the indices as GL_STENCIL_INDEX writes them.
+  std::vector<float> stencil(values.size(), 0.0f);
+  for (size_t i = 0; i < values.size() / 4; ++i) stencil[i * 4] = values[i * 4 + 1];
+  transferDepth(transfer_, values.data(), values.size() / 4, 4);
+  drawPixelValues(w, h, GL_DEPTH_COMPONENT, std::move(values));
+  drawPixelValues(w, h, GL_STENCIL_INDEX, std::move(stencil));
+}
+
+// --- glPixelMap ----------------------------------------------------------------------------
+
+void Context::PixelMapfv(GLenum map, GLsizei size, const GLfloat* values) {
+  std::vector<float> copy;
+  if (values && size > 0 && size <= PixelMaps::kMaxSize) copy.assign(values, values + size);
+  const bool none = !values;
+  VGPU_COMPILED(PixelMapfv(map, size, none ? nullptr : copy.data()));
+  if (size < 1 || size > PixelMaps::kMaxSize) return record(GL_INVALID_VALUE);
+  if (map < GL_PIXEL_MAP_I_TO_I || map > GL_PIXEL_MAP_A_TO_A) return record(GL_INVALID_ENUM);
+  // The maps indexed by colour or stencil indices are looked up by the index's low bits: their
+  // size is a power of two (section 3.6.3).
+  if (map <= GL_PIXEL_MAP_I_TO_A && (size & (size - 1)) != 0) return record(GL_INVALID_VALUE);
+  if (none) return record(GL_INVALID_VALUE);  // no pixel buffer objects to read from
+  std::vector<float>& m = pixelMaps_.maps[size_t(map - GL_PIXEL_MAP_I_TO_I)];
+  m = copy;
+  // The colour maps hold components, clamped to [0, 1]; the index maps indices as given.
+  if (map >= GL_PIXEL_MAP_I_TO_R)
+    for (float& v : m) v = std::clamp(v, 0.0f, 1.0f);
+}
+
+const std::vector<float>* Context::pixelMap(GLenum map) {
+  VGPU_NOT_IN_BEGIN(nullptr);
+  if (map < GL_PIXEL_MAP_I_TO_I || map > GL_PIXEL_MAP_A_TO_A) {
+    record(GL_INVALID_ENUM);
+    return nullptr;
+  }
+  return &pixelMaps_.of(map);
 }
 
 // --- glReadPixels --------------------------------------------------------------------------
@@ -379,19 +424,15 @@ void Context::ReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, 
     // The depth and stencil transfer of GL_DEPTH_COMPONENT and GL_STENCIL_INDEX, each in its slot.
     transferDepth(transfer_, values.data(), n, 4);
     for (size_t i = 0; i < n; ++i)
-      values[i * 4 + 1] =
-          float((int64_t(values[i * 4 + 1]) << std::max(0, transfer_.indexShift)) + transfer_.indexOffset);
+      values[i * 4 + 1] = float(transferStencil(transfer_, pixelMaps_, int64_t(values[i * 4 + 1])));
   } else if (format == GL_DEPTH_COMPONENT) {
     transferDepth(transfer_, values.data(), n, 4);
   } else if (format == GL_STENCIL_INDEX) {
-    for (size_t i = 0; i < n; ++i)
-      values[i * 4] = float((int64_t(values[i * 4]) << std::max(0, transfer_.indexShift)) + transfer_.indexOffset);
+    for (size_t i = 0; i < n; ++i) values[i * 4] = float(transferStencil(transfer_, pixelMaps_, int64_t(values[i * 4])));
   } else {
     // Float colour buffers are read unclamped unless a transfer changes them (fixed-point
     // buffers are in [0,1] already).
-    const PixelTransferState& t = transfer_;
-    const bool identity = t.scale == std::array<float, 4>{1, 1, 1, 1} && t.bias == std::array<float, 4>{0, 0, 0, 0};
-    if (!identity || type != GL_FLOAT) transferColor(t, values.data(), n);
+    if (!identityColorTransfer(transfer_) || type != GL_FLOAT) transferColor(transfer_, pixelMaps_, values.data(), n);
   }
   PixelStoreState store = pack_;
   if (store.rowLength == 0) store.rowLength = w;

@@ -236,6 +236,18 @@ bool Context::stateValue(GLenum pname, StateValue* s) {
     case GL_INDEX_OFFSET: s->set(I, transfer_.indexOffset); return true;
     case GL_MAP_COLOR: s->set(B, transfer_.mapColor); return true;
     case GL_MAP_STENCIL: s->set(B, transfer_.mapStencil); return true;
+    case GL_MAX_PIXEL_MAP_TABLE: s->set(I, PixelMaps::kMaxSize); return true;
+    case GL_PIXEL_MAP_I_TO_I_SIZE: case GL_PIXEL_MAP_S_TO_S_SIZE: case GL_PIXEL_MAP_I_TO_R_SIZE:
+    case GL_PIXEL_MAP_I_TO_G_SIZE: case GL_PIXEL_MAP_I_TO_B_SIZE: case GL_PIXEL_MAP_I_TO_A_SIZE:
+    case GL_PIXEL_MAP_R_TO_R_SIZE: case GL_PIXEL_MAP_G_TO_G_SIZE: case GL_PIXEL_MAP_B_TO_B_SIZE:
+    case GL_PIXEL_MAP_A_TO_A_SIZE:
+      s->set(I, pixelMaps_.maps[size_t(pname - GL_PIXEL_MAP_I_TO_I_SIZE)].size());
+      return true;
+    case GL_MAX_EVAL_ORDER: s->set(I, kMaxEvalOrder); return true;
+    case GL_MAP1_GRID_DOMAIN: s->set(F, grid1_.u1, grid1_.u2); return true;
+    case GL_MAP1_GRID_SEGMENTS: s->set(I, grid1_.un); return true;
+    case GL_MAP2_GRID_DOMAIN: s->set(F, grid2_.u1, grid2_.u2, grid2_.v1, grid2_.v2); return true;
+    case GL_MAP2_GRID_SEGMENTS: s->set(I, grid2_.un, grid2_.vn); return true;
     case GL_ZOOM_X: s->set(F, transfer_.zoomX); return true;
     case GL_ZOOM_Y: s->set(F, transfer_.zoomY); return true;
 

@@ -43,6 +43,7 @@ float clamp01(float v) { return v < 0 ? 0 : v > 1 ? 1 : v; }
 Context::Context(const ContextOptions& options) : options_(options) {
   pipeline_ = std::make_unique<raster::Pipeline>(options.threads);
   for (auto& g : genericCurrent_) g = {0, 0, 0, 1};
+  initEvaluators();
   if (!options.glPixelStoreDefaults) pack_.alignment = unpack_.alignment = 1;
   createFramebuffer(250, 250, false);  // piglit's default window size
 }
@@ -744,10 +745,18 @@ void Context::texImageWith(const PixelStoreState& store, GLenum target, GLint le
   bool face = false;
   builtins::Texture* t = textureFor(target, &face);
   if (!t) return record(GL_INVALID_ENUM);
-  const builtins::PixelUnpack unpack = unpackOf(store);
+  // With a pixel transfer (scale, bias, GL_MAP_COLOR) the image is unpacked and transferred here
+  // first, into tight floats.
+  std::vector<float> transferred;
+  PixelStoreState tight;
+  tight.alignment = 1;
+  const bool hasTransfer = transferTexImage(store, &format, &type, width, height, depth, pixels, &transferred);
+  if (hasTransfer) pixels = transferred.data();
+  const PixelStoreState& layout = hasTransfer ? tight : store;
+  const builtins::PixelUnpack unpack = unpackOf(layout);
   // The skips move the start of the image (GL 2.1 section 3.6.4).
   if (pixels && width > 0 && height > 0 && checkFormatType(format, type) == 0)
-    pixels = static_cast<const uint8_t*>(pixels) + addressOf(store, format, type, width, height).start;
+    pixels = static_cast<const uint8_t*>(pixels) + addressOf(layout, format, type, width, height).start;
   // The image is converted to RGBA floats (16 bytes a texel; a border one is copied once more)
   // that become the level. Sizes past GL_MAX_TEXTURE_SIZE are refused by the texture
   // (GL_INVALID_VALUE) before anything is allocated.

@@ -18,6 +18,32 @@ bool isDepthFormat(GLenum internalFormat) {
 
 }  // namespace
 
+bool Context::transferTexImage(const PixelStoreState& store, GLenum* format, GLenum* type, GLsizei w, GLsizei h,
+                               GLsizei d, const void* pixels, std::vector<float>* out) {
+  if (!pixels || w <= 0 || h <= 0 || d <= 0 || checkFormatType(*format, *type) != 0) return false;
+  const bool depth = *format == GL_DEPTH_COMPONENT;
+  if (*format == GL_STENCIL_INDEX || *format == GL_DEPTH_STENCIL || *format == GL_COLOR_INDEX) return false;
+  if (depth ? transfer_.depthScale == 1 && transfer_.depthBias == 0 : identityColorTransfer(transfer_)) return false;
+  const size_t slice = size_t(w) * size_t(h);
+  std::vector<float> values(slice * 4);
+  out->assign(slice * size_t(d) * (depth ? 1 : 4), 0.0f);
+  const size_t imageBytes = addressOf(store, *format, *type, w, h).imageBytes;
+  for (GLsizei z = 0; z < d; ++z) {
+    unpackImage(store, *format, *type, w, h, static_cast<const uint8_t*>(pixels) + size_t(z) * imageBytes,
+                values.data());
+    if (depth) {
+      transferDepth(transfer_, values.data(), slice, 4);
+      for (size_t i = 0; i < slice; ++i) (*out)[size_t(z) * slice + i] = values[i * 4];
+    } else {
+      transferColor(transfer_, pixelMaps_, values.data(), slice);
+      std::copy(values.begin(), values.end(), out->begin() + std::ptrdiff_t(size_t(z) * slice * 4));
+    }
+  }
+  *type = GL_FLOAT;
+  if (!depth) *format = GL_RGBA;
+  return true;
+}
+
 void Context::TexSubImage(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLsizei width,
                           GLsizei height, GLsizei depth, GLenum format, GLenum type, const void* pixels) {
   if (recordingList()) {
@@ -42,11 +68,19 @@ void Context::TexSubImage(GLenum target, GLint level, GLint xoffset, GLint yoffs
   if (!t || isProxyTarget(target)) return record(GL_INVALID_ENUM);
   if (GLenum e = checkFormatType(format, type)) return record(e);
   if (width > 0 && height > 0 && depth > 0 && !pixels) return record(GL_INVALID_VALUE);  // no pixel buffers
+  // With a pixel transfer the region is unpacked and transferred here first (tight floats).
+  std::vector<float> transferred;
+  PixelStoreState store = unpack_;
+  if (transferTexImage(unpack_, &format, &type, width, height, depth, pixels, &transferred)) {
+    pixels = transferred.data();
+    store = PixelStoreState();
+    store.alignment = 1;
+  }
   if (pixels && width > 0 && height > 0 && depth > 0)
-    pixels = static_cast<const uint8_t*>(pixels) + addressOf(unpack_, format, type, width, height).start;
+    pixels = static_cast<const uint8_t*>(pixels) + addressOf(store, format, type, width, height).start;
   releaseSurface();  // the image may be attached to the framebuffer drawn to
   record(t->subImage(target, level, xoffset, yoffset, zoffset, width, height, depth, format, type, pixels,
-                     unpackOf(unpack_)));
+                     unpackOf(store)));
 }
 
 std::vector<float> Context::copySource(GLint x, GLint y, GLsizei w, GLsizei h, bool depth) {
@@ -83,12 +117,17 @@ void Context::CopyTexSubImage(GLenum target, GLint level, GLint xoffset, GLint y
   if (!lv->defined()) return record(GL_INVALID_OPERATION);
   const bool depth = lv->format.base == GL_DEPTH_COMPONENT;
   if (GLenum e = checkReadFramebuffer(!depth)) return record(e);
-  const std::vector<float> values = copySource(x, y, width, height, depth);
+  std::vector<float> values = copySource(x, y, width, height, depth);
+  GLenum format = depth ? GL_DEPTH_COMPONENT : GL_RGBA, type = GL_FLOAT;
+  PixelStoreState store;
+  store.alignment = 1;
+  std::vector<float> transferred;
+  if (transferTexImage(store, &format, &type, width, height, 1, values.data(), &transferred)) values.swap(transferred);
   releaseSurface();  // the texture may be attached to the framebuffer drawn to
   builtins::PixelUnpack tight;
   tight.alignment = 1;
   record(t->subImage(target, level, xoffset, yoffset, zoffset, width, target == GL_TEXTURE_1D ? 1 : height, 1,
-                     depth ? GL_DEPTH_COMPONENT : GL_RGBA, GL_FLOAT, values.data(), tight));
+                     format, type, values.data(), tight));
 }
 
 void Context::GetTexImage(GLenum target, GLint level, GLenum format, GLenum type, void* pixels) {

@@ -2,10 +2,16 @@
 // glCopyPixels, glBitmap (at the raster position of glRasterPos*/glWindowPos*, in
 // attribute_variants.cpp), glPixelZoom, and the accumulation buffer. vgpu's Context checks the
 // arguments and applies the pack and unpack state.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
 #include "../context.h"
 #include "context/context.h"
 
 using vgpu::gl::device;
+using vgpu::gl::recordError;
 using vgpu::gl::vgpuContext;
 
 VGPU_GL_IMPL void vgpu_glPixelStorei(GLenum pname, GLint param) {
@@ -56,3 +62,60 @@ VGPU_GL_IMPL void vgpu_glAccum(GLenum op, GLfloat value) {
 VGPU_GL_IMPL void vgpu_glClearAccum(GLfloat red, GLfloat green, GLfloat blue, GLfloat alpha) {
   if (vgpu::ctx::Context* c = vgpuContext()) c->ClearAccum(red, green, blue, alpha);
 }
+
+// --- pixel maps (GL 2.1 section 3.6.3) --------------------------------------------------
+
+namespace {
+
+bool isColorMap(GLenum map) { return map >= GL_PIXEL_MAP_I_TO_R && map <= GL_PIXEL_MAP_A_TO_A; }
+
+// glPixelMapuiv / usv: colour map entries are unsigned normalized values (table 2.9), index map
+// entries integers.
+template <class T>
+void pixelMapFrom(GLenum map, GLsizei size, const T* values) {
+  vgpu::ctx::Context* c = vgpuContext();
+  if (!c) return;
+  std::vector<GLfloat> v;
+  if (values && size > 0 && size <= vgpu::ctx::PixelMaps::kMaxSize) {
+    const double scale = isColorMap(map) ? 1.0 / double(std::numeric_limits<T>::max()) : 1.0;
+    for (GLsizei i = 0; i < size; ++i) v.push_back(GLfloat(double(values[i]) * scale));
+  }
+  // (An out-of-range size converts nothing: the device records GL_INVALID_VALUE for it first.)
+  c->PixelMapfv(map, size, values ? v.data() : nullptr);
+}
+
+// glGetPixelMap*: colour entries converted to the integer range (rounded), index entries as
+// integers (GL 2.1 section 6.1.2).
+template <class T>
+void getPixelMap(GLenum map, T* values) {
+  vgpu::ctx::Context* c = vgpuContext();
+  if (!c) return;
+  const std::vector<float>* m = c->pixelMap(map);
+  if (!m) return;
+  if (!values) return recordError(GL_INVALID_VALUE);
+  for (size_t i = 0; i < m->size(); ++i) {
+    const double v = double((*m)[i]);
+    if constexpr (std::is_same_v<T, GLfloat>) {
+      values[i] = GLfloat(v);
+    } else {
+      const double max = double(std::numeric_limits<T>::max());
+      const double x = isColorMap(map) ? v * max : v;
+      values[i] = T(std::clamp(std::nearbyint(x), 0.0, max));
+    }
+  }
+}
+
+}  // namespace
+
+VGPU_GL_IMPL void vgpu_glPixelMapfv(GLenum map, GLsizei mapsize, const GLfloat* values) {
+  if (vgpu::ctx::Context* c = vgpuContext()) c->PixelMapfv(map, mapsize, values);
+}
+VGPU_GL_IMPL void vgpu_glPixelMapuiv(GLenum map, GLsizei mapsize, const GLuint* values) {
+  pixelMapFrom(map, mapsize, values);
+}
+VGPU_GL_IMPL void vgpu_glPixelMapusv(GLenum map, GLsizei mapsize, const GLushort* values) {
+  pixelMapFrom(map, mapsize, values);
+}
+VGPU_GL_IMPL void vgpu_glGetPixelMapfv(GLenum map, GLfloat* values) { getPixelMap(map, values); }
+VGPU_GL_IMPL void vgpu_glGetPixelMapuiv(GLenum map, GLuint* values) { getPixelMap(map, values); }
+VGPU_GL_IMPL void vgpu_glGetPixelMapusv(GLenum map, GLushort* values) { getPixelMap(map, values); }

@@ -16,17 +16,7 @@
 enum { TILE = 128, COLS = 4, ROWS = 2, W = TILE * COLS, H = TILE * ROWS };
 #include "osmesa_program.h"
 
-static void tile(int col, int row, int perspective) {
-  glViewport(col * TILE, row * TILE, TILE, TILE);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  if (perspective)
-    glFrustum(-0.5, 0.5, -0.5, 0.5, 1, 10);
-  else
-    glOrtho(-1, 1, -1, 1, -1, 1);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-}
+static void tile(int col, int row, int perspective) { tileView(col * TILE, row * TILE, TILE, perspective); }
 
 /* A lit prism around the y axis: quad strip sides with a normal per column, fan caps. */
 static void prism(int sides) {

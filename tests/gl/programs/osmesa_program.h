@@ -28,6 +28,20 @@ static unsigned char* startContext(OSMesaContext* ctx, GLint accumBits) {
   return buffer;
 }
 
+/* The viewport of the size x size tile at (x, y) with a projection: perspective (a frustum of
+ * half-width 0.5 at z = -1, to -10) or orthographic over [-1, 1]; the modelview identity. */
+static inline void tileView(int x, int y, int size, int perspective) {
+  glViewport(x, y, size, size);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  if (perspective)
+    glFrustum(-0.5, 0.5, -0.5, 0.5, 1, 10);
+  else
+    glOrtho(-1, 1, -1, 1, -1, 1);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+}
+
 /* W x H pixels of `channels` bytes (4: RGBA, 3: RGB), bottom row first, as a PNG. */
 static int writePng(const char* path, const unsigned char* pixels, int channels) {
   FILE* f = fopen(path, "wb");
