@@ -54,6 +54,13 @@ const FormatRow kFormats[] = {
     {GL_INTENSITY8, GL_INTENSITY8, GL_INTENSITY, K::UNorm, 8},
     {GL_INTENSITY12, GL_INTENSITY16, GL_INTENSITY, K::UNorm, 16},
     {GL_INTENSITY16, GL_INTENSITY16, GL_INTENSITY, K::UNorm, 16},
+    // The generic compressed formats: with no specific compressed format to choose, each is its
+    // base internal format, stored uncompressed (GL 2.1 section 3.8.3).
+    {GL_COMPRESSED_RGB, GL_RGB8, GL_RGB, K::UNorm, 8}, {GL_COMPRESSED_RGBA, GL_RGBA8, GL_RGBA, K::UNorm, 8},
+    {GL_COMPRESSED_ALPHA, GL_ALPHA8, GL_ALPHA, K::UNorm, 8},
+    {GL_COMPRESSED_LUMINANCE, GL_LUMINANCE8, GL_LUMINANCE, K::UNorm, 8},
+    {GL_COMPRESSED_LUMINANCE_ALPHA, GL_LUMINANCE8_ALPHA8, GL_LUMINANCE_ALPHA, K::UNorm, 8},
+    {GL_COMPRESSED_INTENSITY, GL_INTENSITY8, GL_INTENSITY, K::UNorm, 8},
     {GL_RED, GL_R8, GL_RED, K::UNorm, 8}, {GL_R8, GL_R8, GL_RED, K::UNorm, 8},
     {GL_R16, GL_R16, GL_RED, K::UNorm, 16}, {GL_RG, GL_RG8, GL_RG, K::UNorm, 8},
     {GL_RG8, GL_RG8, GL_RG, K::UNorm, 8}, {GL_RG16, GL_RG16, GL_RG, K::UNorm, 16},

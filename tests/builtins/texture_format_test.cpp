@@ -144,7 +144,11 @@ TEST(TexFormat, NullPixelsAreZeroTexels) {
 
 TEST(TexFormat, InvalidEnums) {
   InternalFormat f;
-  EXPECT_FALSE(lookupInternalFormat(GL_COMPRESSED_RGBA, &f));
+  EXPECT_FALSE(lookupInternalFormat(GL_COMPRESSED_RGBA_S3TC_DXT1_EXT, &f));  // no specific compressed format
+  // A generic compressed format is its base format, uncompressed.
+  ASSERT_TRUE(lookupInternalFormat(GL_COMPRESSED_LUMINANCE_ALPHA, &f));
+  EXPECT_EQ(f.base, GLenum(GL_LUMINANCE_ALPHA));
+  EXPECT_EQ(f.sized, GLenum(GL_LUMINANCE8_ALPHA8));
   EXPECT_FALSE(lookupInternalFormat(12345, &f));
   lookupInternalFormat(GL_RGBA, &f);
   std::vector<float> out;

@@ -580,6 +580,15 @@ class Context final : public GLApi {
   void CopyTexSubImage(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLint x, GLint y,
                        GLsizei width, GLsizei height);
   void GetTexImage(GLenum target, GLint level, GLenum format, GLenum type, void* pixels);
+  // Compressed texture images (GL 2.1 section 3.8.3). vgpu offers no specific compressed format
+  // (GL_NUM_COMPRESSED_TEXTURE_FORMATS 0), so no format is one glCompressedTex(Sub)Image takes:
+  // GL_INVALID_ENUM (GL_INVALID_OPERATION between glBegin and glEnd), compiled into display
+  // lists as GL says. No image is compressed: glGetCompressedTexImage of a defined image is
+  // GL_INVALID_OPERATION. The generic compressed internal formats (GL_COMPRESSED_RGB, ...) of
+  // glTexImage are stored uncompressed (builtins' format table).
+  void CompressedTexImage();
+  void CompressedTexSubImage();
+  void GetCompressedTexImage(GLenum target, GLint level, void* img);
   // The framebuffer rectangle a glCopyTex* copies: RGBA floats, or one depth value a pixel.
   std::vector<float> copySource(GLint x, GLint y, GLsizei w, GLsizei h, bool depth);
 

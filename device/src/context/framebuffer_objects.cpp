@@ -210,8 +210,10 @@ void Context::RenderbufferStorageMultisample(GLenum target, GLsizei samples, GLe
     if (!builtins::lookupInternalFormat(GLint(internalFormat), &rb.format)) return record(GL_INVALID_ENUM);
     const bool color = isColorBase(rb.format.base) && rb.format.kind != builtins::InternalFormat::Kind::SNorm;
     if (!color && rb.format.base != GL_DEPTH_COMPONENT) return record(GL_INVALID_ENUM);
-    // Numeric sizes 1-4 are no renderbuffer formats.
-    if (internalFormat >= 1 && internalFormat <= 4) return record(GL_INVALID_ENUM);
+    // Numeric sizes 1-4 and the generic compressed formats are no renderbuffer formats.
+    if ((internalFormat >= 1 && internalFormat <= 4) ||
+        (internalFormat >= GL_COMPRESSED_ALPHA && internalFormat <= GL_COMPRESSED_RGBA))
+      return record(GL_INVALID_ENUM);
     rb.hasDepth = rb.format.base == GL_DEPTH_COMPONENT;
     rb.hasStencil = builtins::isDepthStencilFormat(rb.format.sized);
   }

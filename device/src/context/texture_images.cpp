@@ -83,6 +83,36 @@ void Context::TexSubImage(GLenum target, GLint level, GLint xoffset, GLint yoffs
                      unpackOf(store)));
 }
 
+void Context::CompressedTexImage() {
+  VGPU_COMPILED(CompressedTexImage());
+  // A wrong target is GL_INVALID_ENUM too (Mesa checks it first): one error for every call.
+  record(GL_INVALID_ENUM);
+}
+
+void Context::CompressedTexSubImage() {
+  VGPU_COMPILED(CompressedTexSubImage());
+  record(GL_INVALID_ENUM);
+}
+
+void Context::GetCompressedTexImage(GLenum target, GLint level, void* img) {
+  VGPU_NOT_IN_BEGIN();
+  (void)img;  // nothing is ever written
+  switch (target) {
+    case GL_TEXTURE_1D: case GL_TEXTURE_2D: case GL_TEXTURE_3D:
+    case GL_TEXTURE_CUBE_MAP_POSITIVE_X: case GL_TEXTURE_CUBE_MAP_NEGATIVE_X:
+    case GL_TEXTURE_CUBE_MAP_POSITIVE_Y: case GL_TEXTURE_CUBE_MAP_NEGATIVE_Y:
+    case GL_TEXTURE_CUBE_MAP_POSITIVE_Z: case GL_TEXTURE_CUBE_MAP_NEGATIVE_Z: break;
+    default: return record(GL_INVALID_ENUM);
+  }
+  const builtins::Texture* t = textureFor(target);
+  if (!t) return record(GL_INVALID_ENUM);
+  // A level out of range or without an image is GL_INVALID_VALUE (as Mesa has it); a defined
+  // image is not compressed: GL_INVALID_OPERATION.
+  const builtins::TextureLevel* lv = t->levelOf(target, level);
+  if (!lv || !lv->defined()) return record(GL_INVALID_VALUE);
+  record(GL_INVALID_OPERATION);
+}
+
 std::vector<float> Context::copySource(GLint x, GLint y, GLsizei w, GLsizei h, bool depth) {
   std::vector<float> values = readValues(x, y, w, h, depth ? GL_DEPTH_COMPONENT : GL_RGBA);
   if (depth) {
@@ -142,11 +172,17 @@ void Context::GetTexImage(GLenum target, GLint level, GLenum format, GLenum type
   if ((format == GL_DEPTH_COMPONENT) != (lv->format.base == GL_DEPTH_COMPONENT)) return record(GL_INVALID_OPERATION);
   if (!lv->defined() || !pixels) return;
   flushSurface();  // what was drawn into the level
-  // The level's texels are RGBA; luminance reads the red component (GL 2.1 table 6.1), where
-  // packing a framebuffer's pixels would sum red, green and blue.
+  // The level's texels are RGBA as sampling sees them; GL 2.1 table 6.1 returns a luminance or
+  // intensity as red alone (green and blue 0, alpha 1 unless the format has alpha), and
+  // luminance reads the red component, where packing a framebuffer's pixels would sum red,
+  // green and blue.
   std::vector<float> values = lv->texels;
-  if (format == GL_LUMINANCE || format == GL_LUMINANCE_ALPHA)
+  const GLenum base = lv->format.base;
+  const bool redOnly = base == GL_LUMINANCE || base == GL_LUMINANCE_ALPHA || base == GL_INTENSITY;
+  if (redOnly || format == GL_LUMINANCE || format == GL_LUMINANCE_ALPHA)
     for (size_t i = 0; i < values.size(); i += 4) values[i + 1] = values[i + 2] = 0.0f;
+  if (base == GL_LUMINANCE || base == GL_INTENSITY)
+    for (size_t i = 3; i < values.size(); i += 4) values[i] = 1.0f;
   const size_t slice = size_t(lv->width) * size_t(lv->height) * 4;
   const PixelAddress a = addressOf(pack_, format, type, lv->width, lv->height);
   for (int z = 0; z < lv->depth; ++z)

@@ -133,3 +133,31 @@ VGPU_GL_IMPL void vgpu_glPrioritizeTextures(GLsizei n, const GLuint* textures, c
   if (!vgpu::gl::vgpuContext()) return;
   if (n < 0 || (n > 0 && (!textures || !priorities))) return recordError(GL_INVALID_VALUE);
 }
+
+// --- compressed images (GL 2.1 section 3.8.3): vgpu offers no compressed format ------------
+
+VGPU_GL_IMPL void vgpu_glCompressedTexImage1D(GLenum, GLint, GLenum, GLsizei, GLint, GLsizei, const void*) {
+  if (vgpu::ctx::Context* c = vgpu::gl::vgpuContext()) c->CompressedTexImage();
+}
+VGPU_GL_IMPL void vgpu_glCompressedTexImage2D(GLenum, GLint, GLenum, GLsizei, GLsizei, GLint, GLsizei,
+                                              const void*) {
+  if (vgpu::ctx::Context* c = vgpu::gl::vgpuContext()) c->CompressedTexImage();
+}
+VGPU_GL_IMPL void vgpu_glCompressedTexImage3D(GLenum, GLint, GLenum, GLsizei, GLsizei, GLsizei, GLint, GLsizei,
+                                              const void*) {
+  if (vgpu::ctx::Context* c = vgpu::gl::vgpuContext()) c->CompressedTexImage();
+}
+VGPU_GL_IMPL void vgpu_glCompressedTexSubImage1D(GLenum, GLint, GLint, GLsizei, GLenum, GLsizei, const void*) {
+  if (vgpu::ctx::Context* c = vgpu::gl::vgpuContext()) c->CompressedTexSubImage();
+}
+VGPU_GL_IMPL void vgpu_glCompressedTexSubImage2D(GLenum, GLint, GLint, GLint, GLsizei, GLsizei, GLenum, GLsizei,
+                                                 const void*) {
+  if (vgpu::ctx::Context* c = vgpu::gl::vgpuContext()) c->CompressedTexSubImage();
+}
+VGPU_GL_IMPL void vgpu_glCompressedTexSubImage3D(GLenum, GLint, GLint, GLint, GLint, GLsizei, GLsizei, GLsizei,
+                                                 GLenum, GLsizei, const void*) {
+  if (vgpu::ctx::Context* c = vgpu::gl::vgpuContext()) c->CompressedTexSubImage();
+}
+VGPU_GL_IMPL void vgpu_glGetCompressedTexImage(GLenum target, GLint level, void* img) {
+  if (vgpu::ctx::Context* c = vgpu::gl::vgpuContext()) c->GetCompressedTexImage(target, level, img);
+}
