@@ -80,6 +80,10 @@ struct DrawContext {
   bool anySmooth = false;  // some primitive is a smooth line or point
   bool upperLeftOrigin = true;
   bool reference = false;  // Pipeline::setReference: the scalar paths the vector ones are checked against
+  // DrawShader::uniformOutputs on the vector paths, one sample, no smooth primitive: batches
+  // after a worker's first reuse its colours.
+  bool uniformOutputs = false;
+  uint64_t drawSerial = 0;  // counts draws, so that workers tell a new draw from the last
   // Feedback and selection: primitives go here instead of set-up (Pipeline::feedback).
   PrimitiveSink* sink = nullptr;
   // Tile bins: primitive indices per tile, in submission order.

@@ -297,6 +297,10 @@ DrawStats Pipeline::draw(Framebuffer& fb, const DrawState& state, PrimitiveMode 
 
   buildPrimitives(ctx, mode, v, indices, indexCount, stats);
   if (ctx.prims.empty()) return stats;
+  // Smooth primitives scale the colours' alpha, multisampling may set it to one: in place.
+  ctx.uniformOutputs = shader.uniformOutputs && !ctx.reference && ctx.samples == 1 && !ctx.anySmooth &&
+                       !shader.writesDepth && !shader.mayDiscard;
+  ++ctx.drawSerial;
   impl_->run(ctx);
   for (auto& w : impl_->workers) {
     stats.quads += w->stats.quads;

@@ -164,15 +164,14 @@ void interpolateVector(const DrawContext& ctx, WorkerState& w) {
   forEachRun(w, [&](const Prim& p, int a, int b) { interpolateRun(ctx, w, p, a, b); });
 }
 
-void flush(const DrawContext& ctx, WorkerState& w, FragmentShader& shader, DrawStats& stats) {
-  if (w.quads == 0) return;
-  const int lanes = w.quads * 4;
+// Interpolates and shades the batch; `fill`: every lane, for DrawContext::uniformOutputs.
+void shadeBatch(const DrawContext& ctx, WorkerState& w, FragmentShader& shader, FragmentOutput& out, int lanes,
+                bool fill) {
   if (ctx.reference) interpolateReference(ctx, w);
-  else interpolateVector(ctx, w);
-
+  else if (!ctx.uniformOutputs) interpolateVector(ctx, w);
   FragmentBatch batch;
-  batch.lanes = lanes;
-  batch.coverage = w.coverage;
+  batch.lanes = fill ? kMaxLanes : lanes;
+  batch.coverage = fill ? ~uint64_t(0) : w.coverage;
   batch.frontFacing = w.front;
   batch.fragCoord = w.x;
   batch.x = w.x;
@@ -182,12 +181,22 @@ void flush(const DrawContext& ctx, WorkerState& w, FragmentShader& shader, DrawS
   batch.varyings = w.varyings;
   batch.varyingCount = ctx.numVaryings;
   batch.pointCoord = w.pointCoord;
+  if (ctx.shader->writesDepth) std::copy(w.z, w.z + lanes, w.depth);
+  shader.shade(batch, out);
+  w.uniformDraw = fill ? ctx.drawSerial : 0;
+}
+
+void flush(const DrawContext& ctx, WorkerState& w, FragmentShader& shader, DrawStats& stats) {
+  if (w.quads == 0) return;
+  const int lanes = w.quads * 4;
   FragmentOutput out;
   out.color = w.color;
   out.depth = w.depth;
   out.discarded = 0;
-  if (ctx.shader->writesDepth) std::copy(w.z, w.z + lanes, w.depth);
-  shader.shade(batch, out);
+  // A shader with uniform outputs shades every lane of one batch per worker (the batch's
+  // inputs are not read; no lane is a helper), and the batches after reuse its colours.
+  const bool ready = ctx.uniformOutputs && w.uniformDraw == ctx.drawSerial;
+  if (!ready || !shader.repeat()) shadeBatch(ctx, w, shader, out, lanes, ctx.uniformOutputs && !ready);
   if (ctx.anySmooth) {
     // Mesa scales the shader's colour 0 alpha, before the alpha test and blending.
     float* alpha = w.color + 3 * kMaxLanes;
@@ -201,6 +210,7 @@ void flush(const DrawContext& ctx, WorkerState& w, FragmentShader& shader, DrawS
   w.quads = 0;
   w.coverage = 0;
   w.front = 0;
+  w.blockX = -1;
   if (++w.batchId == 0) {
     std::memset(w.stamp, 0, sizeof(w.stamp));
     w.batchId = 1;
@@ -310,8 +320,6 @@ void addQuad(const DrawContext& ctx, WorkerState& w, const Prim& p, int qx, int 
     }
 }
 
-constexpr int kBlock = 8;  // coverage is first decided for 8x8 blocks
-static_assert(kBlock * kBlock == kMaxLanes, "a covered block is one batch");
 
 // Lane l of a block batch: quad l / 4 in rows of kBlock / 2 quads, pixel l % 4 in the quad.
 struct BlockLanes {
@@ -352,6 +360,8 @@ void addBlock(const DrawContext& ctx, WorkerState& w, const Prim& p, int bx, int
   if (ctx.state->depthTest)
     for (int q = 0; q < kMaxQuads; ++q) quadDepth(ctx, p, w.quadX[q], w.quadY[q], w.zq + 4 * q);
   w.quads = kMaxQuads;
+  w.blockX = bx;
+  w.blockY = by;
   w.coverage = ~uint64_t(0);
   w.front = p.front ? ~uint64_t(0) : 0;
   flush(ctx, w, shader, stats);

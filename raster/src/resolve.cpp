@@ -60,6 +60,20 @@ void storeQuads(uint32_t* base, const WorkerState& w, uint64_t live, int n) {
   }
 }
 
+// Stores DrawContext::uniformOutputs' colour (the same in every lane of `src`) into the live
+// lanes' pixels: a fully covered block a row of eight pixels at a time.
+void storeUniform(const DrawContext& ctx, uint32_t* base, WorkerState& w, const float* src, uint64_t live) {
+  packVector(src, w.packed, 4);
+  const uint32_t word = w.packed[0];
+  if (w.blockX >= 0 && live == ~uint64_t(0)) {
+    const size_t width = size_t(ctx.fb->width());
+    uint32_t* row = base + size_t(w.blockY) * width + size_t(w.blockX);
+    for (int r = 0; r < kBlock; ++r, row += width) std::fill_n(row, kBlock, word);
+    return;
+  }
+  for (uint64_t m = live; m; m &= m - 1) base[w.pixel[std::countr_zero(m)]] = word;
+}
+
 // `plane`: the offset of the sample plane written (0 for one sample).
 void writeRgba8(const DrawContext& ctx, WorkerState& w, int attachment, const float* src, uint64_t live, int n,
                 size_t plane = 0) {
@@ -69,6 +83,10 @@ void writeRgba8(const DrawContext& ctx, WorkerState& w, int attachment, const fl
   for (int c = 0; c < 4; ++c)
     if (!st.colorMask[attachment][c]) keep |= 0xffu << (8 * c);
   if (keep == 0xffffffffu || !st.colorWrites) return;
+  if (ctx.uniformOutputs && keep == 0 && !st.blend.enable && !st.logicOpEnable) {
+    storeUniform(ctx, base, w, src, live);
+    return;
+  }
   if (st.blend.enable && !st.logicOpEnable) {  // a logic op replaces blending
     alignas(64) uint32_t dst[kMaxLanes];
     for (int l = 0; l < n; ++l) dst[l] = ((live >> l) & 1) ? base[w.pixel[l]] : 0;

@@ -9,6 +9,8 @@
 namespace vgpu::raster::detail {
 
 constexpr int kMaxQuads = kMaxLanes / 4;
+constexpr int kBlock = 8;  // coverage is first decided for 8x8 blocks
+static_assert(kBlock * kBlock == kMaxLanes, "a covered block is one batch");
 constexpr int kTileQuads = (kTileSize / 2) * (kTileSize / 2);
 
 struct WorkerState {
@@ -21,6 +23,11 @@ struct WorkerState {
   uint32_t stamp[kTileQuads];
   uint32_t batchId = 1;
   bool pointCoordZero = false;   // pointCoord holds zeros in every lane
+  // DrawContext::uniformOutputs: color holds the draw's colours in every lane when
+  // uniformDraw is the draw's serial.
+  uint64_t uniformDraw = 0;
+  // The batch is one fully covered 8x8 block at (blockX, blockY) (addBlock), or blockX < 0.
+  int blockX = -1, blockY = 0;
   uint32_t* fbDepth = nullptr;  // the framebuffer's depth-stencil words, set by resolveBatch
   // x, y, z, w back to back: FragmentBatch::fragCoord points at x.
   alignas(64) float x[kMaxLanes], y[kMaxLanes], z[kMaxLanes], w[kMaxLanes];

@@ -178,5 +178,67 @@ TEST_F(ContextDraw, BadDrawsRecordErrorsAndDrawNothing) {
   EXPECT_EQ(gl->GetError(), GLenum(GL_INVALID_VALUE));
 }
 
+// A fragment shader that reads no input is shaded once per worker and draw, and its
+// colours reused (raster's uniform outputs), yet the instruction budget counts every batch,
+// as shading each would: a triangle over a 64x64 window is 64 batches of 8x8 pixels, so it
+// needs 64 times the budget one 8x8 batch needs (found here by bisection on an 8x8 window).
+TEST(ContextDrawBudget, AShaderThatReadsNoInputIsChargedEveryBatch) {
+  const char* vs = "void main() { gl_Position = gl_Vertex; }";
+  const char* fs =
+      "uniform float u;\n"
+      "void main() {\n"
+      "  vec4 c = vec4(0.0);\n"
+      "  for (int i = 0; i < 40; ++i) c += vec4(u, 0.5 * u, 0.25, 1.0) * 0.01;\n"
+      "  gl_FragColor = c;\n"
+      "}\n";
+  // True when a triangle over the whole size x size window draws within `budget`.
+  auto drawsWithin = [&](uint64_t budget, int size, uint8_t* centre) {
+    ContextOptions options;
+    options.threads = 1;
+    options.instructionBudget = budget;
+    auto gl = createContext(options);
+    gl->createFramebuffer(size, size);
+    GLuint vsh = gl->CreateShader(GL_VERTEX_SHADER), fsh = gl->CreateShader(GL_FRAGMENT_SHADER);
+    gl->ShaderSource(vsh, {vs});
+    gl->ShaderSource(fsh, {fs});
+    gl->CompileShader(vsh);
+    gl->CompileShader(fsh);
+    GLuint p = gl->CreateProgram();
+    gl->AttachShader(p, vsh);
+    gl->AttachShader(p, fsh);
+    gl->LinkProgram(p);
+    gl->UseProgram(p);
+    const float one = 1.0f;
+    gl->Uniformfv(gl->GetUniformLocation(p, "u"), 1, 1, &one);
+    const float cover[6] = {-1, -1, 3, -1, -1, 3};  // one triangle over the whole window
+    gl->LegacyArrayPointer(GL_VERTEX_ARRAY, 2, GL_FLOAT, 0, cover);
+    gl->EnableClientState(GL_VERTEX_ARRAY);
+    gl->DrawArrays(GL_TRIANGLES, 0, 3);
+    if (centre) gl->ReadPixels(size / 2, size / 2, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, centre);
+    bool exceeded = false;
+    for (const std::string& m : gl->takeDeviceMessages())
+      if (m.find("instruction budget exceeded") != std::string::npos) exceeded = true;
+    return !exceeded;
+  };
+  uint64_t lo = 1, hi = uint64_t(1) << 24;  // lo fails, hi passes
+  ASSERT_FALSE(drawsWithin(lo, 8, nullptr));
+  ASSERT_TRUE(drawsWithin(hi, 8, nullptr));
+  while (hi - lo > 1) {
+    const uint64_t mid = lo + (hi - lo) / 2;
+    (drawsWithin(mid, 8, nullptr) ? hi : lo) = mid;
+  }
+  const uint64_t perBatch = hi;
+  EXPECT_GT(perBatch, 40u * 64u);  // the loop's 40 iterations, each several instructions on 64 lanes
+  uint8_t centre[4] = {};
+  EXPECT_TRUE(drawsWithin(64 * perBatch, 64, centre));
+  // 40 steps of 0.01 * (1, 0.5, 0.25, 1): (0.4, 0.2, 0.1, 0.4) * 255 = 102, 51, 25.5, 102, within a
+  // step (the float sums round).
+  EXPECT_NEAR(centre[0], 102, 1);
+  EXPECT_NEAR(centre[1], 51, 1);
+  EXPECT_NEAR(centre[2], 26, 1);
+  EXPECT_NEAR(centre[3], 102, 1);
+  EXPECT_FALSE(drawsWithin(64 * perBatch - 1, 64, nullptr));
+}
+
 }  // namespace
 }  // namespace vgpu

@@ -1,11 +1,14 @@
 // The raster's vector paths (whole-block batches, interpolation and colour packing four
-// lanes a step, two-pixel stores) against its scalar reference (Pipeline::setReference):
+// lanes a step, two-pixel stores, uniform outputs shaded once per worker and stored a block
+// row at a time) against its scalar reference (Pipeline::setReference):
 // random scenes drawn both ways must leave the same bits in every colour, depth and
 // stencil word.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -38,11 +41,48 @@ DrawShader probeShader(bool discard, int outputs) {
   return s;
 }
 
+// A shader with DrawShader::uniformOutputs: the same colour in every lane, whatever the batch.
+// It counts its shade() and repeat() calls; repeat() agrees `repeats` times per worker, then
+// refuses (as the VM's does when a run would pass the instruction budget).
+struct UniformCounts {
+  std::atomic<int> shades{0}, repeats{0};
+};
+struct UniformShader final : FragmentShader {
+  float colour[4];
+  int repeatsLeft;
+  std::shared_ptr<UniformCounts> counts;
+  void shade(const FragmentBatch& in, FragmentOutput& out) override {
+    ++counts->shades;
+    for (int c = 0; c < 4; ++c) std::fill_n(out.color + c * kMaxLanes, in.lanes, colour[c]);
+  }
+  bool repeat() override {
+    if (repeatsLeft == 0) return false;
+    --repeatsLeft;
+    ++counts->repeats;
+    return true;
+  }
+};
+DrawShader uniformShader(const float colour[4], int repeats, std::shared_ptr<UniformCounts> counts) {
+  DrawShader s;
+  s.uniformOutputs = true;
+  s.create = [c = std::vector<float>(colour, colour + 4), repeats, counts](int) {
+    auto sh = std::make_unique<UniformShader>();
+    std::copy(c.begin(), c.end(), sh->colour);
+    sh->repeatsLeft = repeats;
+    sh->counts = counts;
+    return std::unique_ptr<FragmentShader>(std::move(sh));
+  };
+  return s;
+}
+
 struct Scene {
   Mesh mesh;
   PrimitiveMode mode = PrimitiveMode::Triangles;
   DrawState state;
   bool discard = false;
+  bool uniform = false;  // uniformShader instead of probeShader
+  float colour[4] = {};
+  int repeats = -1;
 };
 
 Scene randomScene(std::mt19937& rng, const Framebuffer& fb) {
@@ -96,6 +136,9 @@ Scene randomScene(std::mt19937& rng, const Framebuffer& fb) {
   st.lineWidth = float(1 + pick(4));
   st.pointSmooth = sc.mode == PrimitiveMode::Points && pick(3) == 0;
   sc.discard = pick(3) == 0;
+  sc.uniform = !sc.discard && pick(3) == 0;
+  for (float& c : sc.colour) c = 1.4f * std::fabs(u(rng)) - 0.2f;
+  sc.repeats = pick(4) == 0 ? pick(3) : -1;  // -1: always
   return sc;
 }
 
@@ -138,7 +181,8 @@ TEST(VectorPaths, SameImageAsTheReference) {
     // Several draws into the same buffers: later ones test and blend against earlier ones.
     for (int draw = 0; draw < 3; ++draw) {
       const Scene sc = randomScene(rng, a);
-      const DrawShader shader = probeShader(sc.discard, attachments);
+      const DrawShader shader = sc.uniform ? uniformShader(sc.colour, sc.repeats, std::make_shared<UniformCounts>())
+                                           : probeShader(sc.discard, attachments);
       const DrawStats sa = fast.draw(a, sc.state, sc.mode, sc.mesh.vertices(), nullptr, sc.mesh.count(), shader);
       const DrawStats sb = reference.draw(b, sc.state, sc.mode, sc.mesh.vertices(), nullptr, sc.mesh.count(), shader);
       EXPECT_EQ(sa.quads, sb.quads);
@@ -176,6 +220,44 @@ TEST(VectorPaths, CoveredBlocks) {
       EXPECT_EQ(sa.fragments, sb.fragments);
       const std::vector<uint32_t> wa = words(a), wb = words(b);
       for (size_t i = 0; i < wa.size(); ++i) ASSERT_EQ(wa[i], wb[i]) << "size " << size << " depth " << depth << " word " << i;
+    }
+}
+
+// Uniform outputs on the vector paths: one shade() per worker, the other batches repeat its
+// colours (and stored a block row at a time, the same words as the reference's per pixel);
+// a refused repeat shades the batch. The reference shades every batch.
+TEST(VectorPaths, UniformOutputsShadeOncePerWorker) {
+  for (int repeats : {-1, 0, 5})
+    for (int size : {64, 100}) {
+      Framebuffer a(size, size), b(size, size);
+      Pipeline fast(1), reference(1);
+      reference.setReference(true);
+      Mesh m(0);
+      m.add(-1, -1, 0, 1, {}).add(1, -1, 0, 1, {}).add(-1, 1, 0, 1, {});
+      m.add(1, -1, 0, 1, {}).add(1, 1, 0, 1, {}).add(-1, 1, 0, 1, {});
+      m.add(-0.9f, -0.3f, 0, 1, {}).add(0.7f, -0.8f, 0, 1, {}).add(0.2f, 0.95f, 0, 1, {});
+      const DrawState st = stateFor(a);
+      const float colour[4] = {0.2f, 0.4f, 0.6f, 1.0f}, other[4] = {0.9f, 0.1f, 0.3f, 0.5f};
+      auto fastCounts = std::make_shared<UniformCounts>(), refCounts = std::make_shared<UniformCounts>();
+      // A first draw of another colour: the second draw must not reuse its colours.
+      fast.draw(a, st, PrimitiveMode::Triangles, m.vertices(), nullptr, 3, uniformShader(other, -1, fastCounts));
+      reference.draw(b, st, PrimitiveMode::Triangles, m.vertices(), nullptr, 3, uniformShader(other, -1, refCounts));
+      fastCounts->shades = 0, fastCounts->repeats = 0, refCounts->shades = 0, refCounts->repeats = 0;
+      const DrawStats sa =
+          fast.draw(a, st, PrimitiveMode::Triangles, m.vertices(), nullptr, m.count(), uniformShader(colour, repeats, fastCounts));
+      const DrawStats sb = reference.draw(b, st, PrimitiveMode::Triangles, m.vertices(), nullptr, m.count(),
+                                          uniformShader(colour, repeats, refCounts));
+      EXPECT_EQ(sa.batches, sb.batches);
+      EXPECT_EQ(uint64_t(refCounts->shades), sb.batches);
+      EXPECT_EQ(refCounts->repeats, 0);
+      ASSERT_GT(sa.batches, 10u);
+      const int expectedRepeats = repeats < 0 ? int(sa.batches) - 1 : repeats;
+      EXPECT_EQ(fastCounts->repeats, expectedRepeats) << "size " << size;
+      EXPECT_EQ(uint64_t(fastCounts->shades + fastCounts->repeats), sa.batches);
+      const std::vector<uint32_t> wa = words(a), wb = words(b);
+      EXPECT_EQ(wa[0], 0xff996633u);  // (0.2, 0.4, 0.6, 1.0) as RGBA8 bytes 51, 102, 153, 255
+      for (size_t i = 0; i < wa.size(); ++i)
+        ASSERT_EQ(wa[i], wb[i]) << "size " << size << " repeats " << repeats << " word " << i;
     }
 }
 

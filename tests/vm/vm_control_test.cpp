@@ -325,3 +325,39 @@ void main() {
     EXPECT_FLOAT_EQ(r.out("gl_FragColor", 3, l), 8.0f) << l;
   }
 }
+
+// charge() counts what a run of the same cost would, and refuses (counting nothing) what would
+// pass the budget: a shader that reads no input charged instead of run again.
+TEST(VmControl, ChargeCountsUpToTheBudget) {
+  auto p = mustFS("uniform float u;\nvoid main() { gl_FragColor = vec4(u * 2.0); }\n");
+  ASSERT_TRUE(p);
+  Runner r(p);
+  ASSERT_TRUE(r.run().ok);
+  const uint64_t cost = r.exec().budgetUsed();
+  ASSERT_GT(cost, 0u);
+  r.exec().resetBudget();
+  r.exec().setBudget(3 * cost);
+  EXPECT_TRUE(r.exec().charge(cost));
+  EXPECT_TRUE(r.exec().charge(cost));
+  EXPECT_EQ(r.exec().budgetUsed(), 2 * cost);
+  EXPECT_FALSE(r.exec().charge(cost + 1));
+  EXPECT_EQ(r.exec().budgetUsed(), 2 * cost);
+  EXPECT_FALSE(r.exec().charge(~uint64_t(0)));
+  EXPECT_TRUE(r.run().ok);  // exactly the budget
+  EXPECT_EQ(r.exec().budgetUsed(), 3 * cost);
+  EXPECT_FALSE(r.run().ok);
+}
+
+// laneInvariant: no input and no image read, so every lane computes the same.
+TEST(VmControl, LaneInvariantProgramsReadNoInputAndNoImage) {
+  auto constant = mustFS("uniform vec4 c;\nvoid main() { vec4 x = c; for (int i = 0; i < 3; i++) x *= c;"
+                         " gl_FragColor = x + dFdx(x); }\n");
+  auto varying = mustFS("varying float k;\nvoid main() { gl_FragColor = vec4(k); }\n");
+  auto coord = mustFS("void main() { gl_FragColor = vec4(gl_FragCoord.x); }\n");
+  auto texture = mustFS("uniform sampler2D t;\nvoid main() { gl_FragColor = texture2D(t, vec2(0.5)); }\n");
+  ASSERT_TRUE(constant && varying && coord && texture);
+  EXPECT_TRUE(constant->laneInvariant());
+  EXPECT_FALSE(varying->laneInvariant());
+  EXPECT_FALSE(coord->laneInvariant());
+  EXPECT_FALSE(texture->laneInvariant());
+}

@@ -275,6 +275,12 @@ void Executor::setEnvironment(Environment* env) { state_->s.env = env; }
 void Executor::setBudget(uint64_t limit) { state_->s.budget = limit; }
 void Executor::resetBudget() { state_->s.used = 0; }
 uint64_t Executor::budgetUsed() const { return state_->s.used; }
+bool Executor::charge(uint64_t cost) {
+  vm::State& s = state_->s;
+  if (cost > s.budget || s.used > s.budget - cost) return false;
+  s.used += cost;
+  return true;
+}
 
 RunResult Executor::run(LaneMask active, LaneMask helper, DebugHook* hook) {
   FlushDenormals ftz;

@@ -13,6 +13,14 @@ const std::vector<FunctionInfo>& Program::functions() const { return impl_->func
 int Program::entryFunction() const { return impl_->entry; }
 bool Program::writesDepth() const { return impl_->writesDepth; }
 bool Program::usesDiscard() const { return impl_->usesDiscard; }
+bool Program::laneInvariant() const {
+  for (const Variable& v : impl_->vars)
+    if (v.storage == Storage::Input) return false;
+  for (const TypeInfo& t : impl_->types)
+    if (t.kind == TypeInfo::Kind::Image || t.kind == TypeInfo::Kind::Sampler || t.kind == TypeInfo::Kind::SampledImage)
+      return false;
+  return true;
+}
 Isa Program::isa() const { return impl_->isa; }
 uint32_t Program::idBound() const { return impl_->bound; }
 

@@ -116,8 +116,10 @@ class FragmentRunner final : public raster::FragmentShader {
       for (int l = 0; l < b.lanes; ++l)
         if ((b.coverage >> l & 1) && b.x[l] == tx && b.y[l] == ty) target = l;
     }
+    const uint64_t used = ex_.budgetUsed();
     vm::RunResult r = ex_.run(active, active & ~b.coverage, target >= 0 ? probe_->hook : nullptr);
     if (!r.ok) throw std::runtime_error(r.error);
+    lastCost_ = ex_.budgetUsed() - used;
     out.discarded = r.killed;
     if (target >= 0) {
       std::lock_guard<std::mutex> lock(probe_->mutex);
@@ -135,9 +137,13 @@ class FragmentRunner final : public raster::FragmentShader {
       o.quadCovered = unsigned(b.coverage >> (target & ~3) & 0xF);
     }
   }
+  // A lane-invariant program (DrawShader::uniformOutputs) run again computes what it did:
+  // it costs the budget as much.
+  bool repeat() override { return ex_.charge(lastCost_); }
   bool writesDepth_ = false;
 
  private:
+  uint64_t lastCost_ = 0;
   TextureEnvironment env_;
   vm::Executor ex_;
   const std::vector<FragmentInput>& inputs_;
@@ -436,6 +442,8 @@ bool runDraw(Context& c, const DrawInputs& in, StageInstance& vs, StageInstance&
   // stencil after shading, so that a fragment they reject is still seen: the same pixels either way.
   const bool observedPixel = probe && probe->target.kind == DebugTarget::Kind::Pixel;
   shader.mayDiscard = fp.usesDiscard() || observedPixel;
+  // Shaded once per worker, not per batch; a probe sees every batch shaded.
+  shader.uniformOutputs = fp.laneInvariant() && !fp.usesDiscard() && !shader.writesDepth && !probe;
   const uint64_t budget = c.options_.instructionBudget;
   const bool writesDepth = shader.writesDepth;
   shader.create = [&c, &fs, &fragInputs, &fragOutputs, budget, probe,

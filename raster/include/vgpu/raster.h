@@ -327,6 +327,10 @@ class FragmentShader {
   // Shades the batch. Must write every colour output of every covered lane; helper lanes'
   // outputs are ignored. An exception thrown here stops the draw and is rethrown by draw().
   virtual void shade(const FragmentBatch& batch, FragmentOutput& out) = 0;
+  // For a DrawShader with uniformOutputs: accounts for one more batch as shade() would (the
+  // VM's instruction budget, say) and returns true if the outputs of the last shade() stand for
+  // it; false: raster calls shade() instead. The default never repeats.
+  virtual bool repeat() { return false; }
 };
 
 // What draw() knows about the fragment stage.
@@ -338,6 +342,11 @@ struct DrawShader {
   bool broadcastOutput0 = false;  // gl_FragColor: output 0 goes to every attachment
   bool writesDepth = false;     // gl_FragDepth
   bool mayDiscard = false;      // contains discard: no early depth/stencil test
+  // The shader reads nothing of the batch (no varyings, gl_FragCoord, gl_FrontFacing,
+  // gl_PointCoord or helper state), never discards and writes no depth, so every lane of every
+  // batch gets the same colours. The vector paths then shade one full batch per worker and
+  // draw, and reuse its colours for the next batches (FragmentShader::repeat).
+  bool uniformOutputs = false;
 };
 
 // Wraps a callable as a DrawShader (each worker calls the same callable, which must be thread-safe).

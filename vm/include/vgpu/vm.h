@@ -141,6 +141,9 @@ class Program {
   int variableById(uint32_t id) const;
   bool writesDepth() const;   // an OpStore to FragDepth exists
   bool usesDiscard() const;   // an OpKill exists
+  // Reads no Input variable and no image: every lane of a run computes the same values, and
+  // every run with the same uniforms the same ones.
+  bool laneInvariant() const;
   Isa isa() const;            // the handler build it runs (never Auto)
   // Name of an id from OpName ("" when absent); the name glslang gives a type, variable, function, or value.
   const std::string& name(uint32_t id) const;
@@ -292,6 +295,9 @@ class Executor {
   void setBudget(uint64_t limit);
   void resetBudget();
   uint64_t budgetUsed() const;
+  // Counts `cost` lane-instructions as used, as a run that cost as much would; false, and
+  // nothing counted, when that passes the budget (the run itself then reports where).
+  bool charge(uint64_t cost);
 
   // Runs main() on the lanes in `active`; `helper` (a subset) marks lanes that run for
   // derivatives only. Fragment batches must hold whole quads (lanes 4k..4k+3 are
