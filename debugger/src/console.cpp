@@ -64,9 +64,10 @@ const std::vector<Command>& Console::commands() {
       {"print", {"p", "inspect", "output"}, "EXPR", "a GLSL expression over the names in scope", false, &Console::cmdPrint},
       {"quad", {}, "EXPR", "EXPR in the four lanes of the quad (helpers marked)", false, &Console::cmdQuad},
       {"set", {}, "var NAME = EXPR | precision N", "change a value and recompute the invocation | digits printed", false, &Console::cmdSet},
-      {"info", {"i"}, "locals | args | uniforms | varyings | inputs | outputs | globals | frame | breakpoints | display | program | draw", "what is in scope, the frame, breakpoints", false, &Console::cmdInfo},
+      {"info", {"i"}, "locals | args | uniforms | varyings | inputs | outputs | globals | frame | breakpoints | display | program | draw | threads", "what is in scope, the frame, breakpoints, threads", false, &Console::cmdInfo},
       {"backtrace", {"bt", "where"}, "", "the call stack", false, &Console::cmdBacktrace},
       {"list", {"l"}, "[LINE | FUNCTION]", "source lines", false, &Console::cmdList},
+      {"thread", {}, "[N]", "select thread N to look at (a pixel's primitive's vertices, then its fragment)", false, &Console::cmdThread},
       {"history", {}, "", "the draws of the frame that covered the pixel, and what became of each fragment", false, &Console::cmdHistory},
       {"help", {"h"}, "[COMMAND]", "this list, or one command", false, &Console::cmdHelp},
       {"quit", {"q", "exit"}, "", "end the session", false, &Console::cmdQuit},
@@ -152,6 +153,10 @@ void Console::reportStop(const Stop& stop) {
     return;
   }
   if (stop.reason == Stop::Reason::History) text("No more reverse-execution history.");
+  // gdb's notice when the stop is in another thread than the last one.
+  int last = lastThread_ < 0 ? s_.threadCount() - 1 : lastThread_;
+  lastThread_ = s_.thread();
+  if (last != s_.thread() && !json_) text("[Switching to thread " + threadLabel(s_.thread()) + "]");
   size_t p = s_.position();
   UserLocation loc = s_.location(p);
   std::string fn = frameName(p);
@@ -159,6 +164,7 @@ void Console::reportStop(const Stop& stop) {
     static const char* names[] = {"step", "entry", "breakpoint", "function breakpoint", "watch", "history", "end"};
     Json e = Json::object().set("event", "stopped").set("reason", names[int(stop.reason)]).set("file", loc.file);
     e.set("line", loc.line).set("function", fn).set("source", loc.text).set("step", int(p));
+    e.set("thread", s_.thread() + 1).set("stage", s_.stageName());
     if (stop.id) e.set("id", stop.id);
     if (stop.reason == Stop::Reason::Watch) e.set("old", stop.oldValue).set("new", stop.newValue);
     emit(e);
@@ -194,27 +200,33 @@ void Console::addBreakpoint(const std::string& argIn, bool temporary) {
     }
   }
   if (arg.empty()) return error(std::string("error: ") + cmd_ + " needs a line, STAGE:LINE or a function");
-  if (!condition.empty()) {
-    std::string err = s_.checkCondition(condition);
-    if (!err.empty()) return error(err);
-  }
   std::string err;
   auto b = s_.addBreakpoint(arg, &err);
   if (!b) return error(err);
+  if (!condition.empty()) {
+    std::string bad = s_.checkCondition(condition, b->vertexStage);
+    if (!bad.empty()) {
+      s_.cancelBreakpoint(b->id);
+      return error(bad);
+    }
+  }
   Breakpoint* made = s_.breakpoint(b->id);
   made->condition = condition;
   made->temporary = temporary;
-  std::string where = b->kind == Breakpoint::Kind::Line ? s_.lineFile() + ", line " + std::to_string(b->line)
+  std::string where = b->kind == Breakpoint::Kind::Line ? (b->file.empty() ? s_.lineFile() : b->file) + ", line " + std::to_string(b->line)
                                                          : "function " + b->function;
+  // A line of the file in a pixel session: say which stage it stops in.
+  if (s_.pixelSession() && b->vertexStage && !b->otherStage && (b->kind == Breakpoint::Kind::Function || b->file == s_.path()))
+    where += " (vertex shader)";
   if (json_) {
     emit(Json::object().set("event", "breakpoint").set("id", b->id).set("spec", b->spec).set("otherStage", b->otherStage)
              .set("condition", condition).set("temporary", temporary));
     return;
   }
   text(std::string(temporary ? "Temporary breakpoint " : "Breakpoint ") + std::to_string(b->id) + " at " + where +
-       (b->otherStage ? std::string(" (in the ") + (s_.fragment() ? "vertex" : "fragment") +
+       (b->otherStage ? std::string(" (in the ") + (s_.pixelSession() ? "vertex" : "fragment") +
                             " shader, which this session does not debug: debug it with " +
-                            (s_.fragment() ? "--vertex N" : "--pixel X,Y") + ")"
+                            (s_.pixelSession() ? "--vertex N" : "--pixel X,Y") + ")"
         : !b->reached ? " (this invocation runs no code on that line)"
                       : ""));
 }
@@ -232,7 +244,7 @@ void Console::cmdDprintf(const std::string& arg) {
   if (!b) return error(err);
   s_.breakpoint(b->id)->log = *msg;
   if (json_) emit(Json::object().set("event", "dprintf").set("id", b->id).set("spec", b->spec).set("format", msg->spec));
-  else text("Dprintf " + std::to_string(b->id) + " at " + s_.lineFile() + ", line " + std::to_string(b->line));
+  else text("Dprintf " + std::to_string(b->id) + " at " + (b->file.empty() ? s_.lineFile() : b->file) + ", line " + std::to_string(b->line));
 }
 
 void Console::cmdCondition(const std::string& arg) {
@@ -240,7 +252,7 @@ void Console::cmdCondition(const std::string& arg) {
   Breakpoint* b = s_.breakpoint(number(n));
   if (!b) return error("error: no breakpoint number " + (n.empty() ? std::string("given") : n));
   if (!expr.empty()) {
-    std::string err = s_.checkCondition(expr);
+    std::string err = s_.checkCondition(expr, b->vertexStage);
     if (!err.empty()) return error(err);
   }
   b->condition = expr;
@@ -504,6 +516,55 @@ void Console::infoBreakpoints() {
   for (const Watch& w : s_.watches()) text(std::to_string(w.id) + "\twatchpoint\t" + w.expr);
 }
 
+std::string Console::threadLabel(int t) const { return std::to_string(t + 1) + " (" + s_.threadName(t) + ")"; }
+
+void Console::infoThreads() {
+  // As gdb: the selected thread starred, each with where it stands.
+  Json list = Json::array();
+  std::vector<std::string> lines;
+  for (int t = 0; t < s_.threadCount(); ++t) {
+    const Invocation& inv = s_.threadAt(t);
+    std::string frame;
+    if (inv.started && !inv.finished && inv.pos < inv.steps.size()) {
+      int sel = s_.thread();
+      s_.selectThread(t);
+      UserLocation loc = s_.location(inv.pos);
+      frame = frameName(inv.pos) + " () at " + loc.file + ":" + std::to_string(loc.line);
+      s_.selectThread(sel);
+    } else {
+      frame = inv.finished ? "(finished)" : "(not started)";
+    }
+    std::string target = s_.threadName(t) + ", " + (inv.vertex ? "vertex" : "fragment") + " shader lane " + std::to_string(inv.lane);
+    if (json_) {
+      list.push(Json::object().set("id", t + 1).set("target", s_.threadName(t)).set("stage", inv.vertex ? "vertex" : "fragment")
+                    .set("lane", inv.lane).set("frame", frame).set("selected", t == s_.thread()));
+      continue;
+    }
+    lines.push_back(std::string(t == s_.thread() ? "* " : "  ") + std::to_string(t + 1) + "    " + target + "    " + frame);
+  }
+  if (json_) return emit(Json::object().set("event", "threads").set("threads", list));
+  text("  Id   Target    Frame");
+  for (const std::string& l : lines) text(l);
+}
+
+void Console::cmdThread(const std::string& arg) {
+  if (arg.empty()) return text("[Current thread is " + threadLabel(s_.thread()) + "]");
+  int n = number(arg);
+  if (n < 1 || !s_.selectThread(n - 1))
+    return error("error: no thread " + arg + " (threads 1.." + std::to_string(s_.threadCount()) + ": 'info threads' lists them)");
+  lastThread_ = s_.thread();
+  if (json_) return emit(Json::object().set("event", "thread").set("id", n).set("target", s_.threadName(n - 1)));
+  text("[Switching to thread " + threadLabel(n - 1) + "]");
+  if (s_.started() && !s_.finished()) {
+    size_t p = s_.position();
+    UserLocation loc = s_.location(p);
+    text("#0  " + frameName(p) + " () at " + loc.file + ":" + std::to_string(loc.line));
+    printFrameLine(p);
+  } else {
+    text(s_.finished() ? "(the thread has finished)" : "(the thread has not started)");
+  }
+}
+
 void Console::cmdHistory(const std::string&) {
   if (historyLines_.empty())
     return error("error: no pixel history: it is kept for a trace's pixel (vgpu debug FILE.trace --frame F --pixel X,Y)");
@@ -529,6 +590,7 @@ void Console::cmdInfo(const std::string& what) {
   if (what == "program") return text(s_.origin().empty() ? s_.summary() : s_.origin() + ": " + s_.summary());
   if (what == "draw") return infoDraw();
   if (what == "frame" || what == "f") return infoFrame();
+  if (what == "threads" || what == "thread") return infoThreads();
   if (what == "display") {
     if (displays_.empty()) return text("There are no auto-display expressions now.");
     for (const Display& d : displays_) text(std::to_string(d.id) + ":   " + d.expr);
@@ -634,7 +696,7 @@ bool Console::execute(const std::string& lineIn) {
     error("error: unknown command '" + name + "' (try 'help')");
     return true;
   }
-  if (c->forward && s_.finished()) {
+  if (c->forward && s_.ended()) {
     error(std::string("error: the ") + s_.stageName() +
           " shader has finished ('run' or 'start' restarts it, 'reverse-step' goes back)");
     return true;

@@ -83,6 +83,9 @@ class Console {
   void cmdList(const std::string& arg);
   void cmdQuit(const std::string& arg);
   void cmdHistory(const std::string& arg);
+  void cmdThread(const std::string& arg);
+  void infoThreads();
+  std::string threadLabel(int t) const;  // "2 (vertex 1 (index 1) of the triangle)"
 
   void infoFrame();
   void infoBreakpoints();
@@ -104,6 +107,7 @@ class Console {
   std::vector<std::string> historyLines_;  // empty: not a session on a trace's pixel
   Json historyJson_;
   int nextDisplay_ = 1;
+  int lastThread_ = -1;  // the thread of the last stop (-1: the debugged one)
 };
 
 }  // namespace vgpu::debugger

@@ -112,21 +112,37 @@ class Server {
   void source(const Json& req);
   Json threads();
 
-  // Checked ids.
-  int laneOf(const Json& threadId) const;
+  // Checked ids. DAP threads 1 to 4 are the lanes of the debugged invocation's quad; in a pixel
+  // session, 5 and on are the vertices of the pixel's primitive (the session's threads before it).
+  struct Who {
+    int thread = 0;  // the session's thread
+    int lane = 0;    // the lane in it
+  };
+  Who whoOf(const Json& threadId) const;
+  int dapThread(int thread, int lane) const {
+    return thread == session_->threadCount() - 1 ? lane % 4 + 1 : 5 + thread;
+  }
   struct Frame {
+    int thread = 0;
     int lane = 0;
     int index = 0;  // 0 = innermost
     size_t step = 0;
   };
   Frame frameOf(const Json& frameId) const;
-  int frameId(int lane, int index) const { return (lane & 3) * 1000 + index + 1; }
+  int frameId(const Who& w, int index) const { return (dapThread(w.thread, w.lane) - 1) * 1000 + index + 1; }
   int lineOut(int line) const { return linesStartAt1_ ? line : line - 1; }
   int lineIn(int line) const { return linesStartAt1_ ? line : line + 1; }
   Json sourceOf(const std::string& file);
 
   Json variable(const std::string& name, const std::string& expr, int lane, size_t step);
   int reference(const std::string& expr, int lane, size_t step, int frame, int scope = -1);
+  // Selects a session thread for the duration of a request (the selection is put back).
+  struct On {
+    Session& s;
+    int prev;
+    On(Session& session, int thread) : s(session), prev(session.thread()) { s.selectThread(thread); }
+    ~On() { s.selectThread(prev); }
+  };
 
   std::istream& in_;
   std::ostream& out_;
@@ -151,6 +167,7 @@ class Server {
   // variablesReference -> what it expands; rebuilt at each stop.
   struct Ref {
     std::string expr;
+    int thread = 0;
     int lane = 0;
     size_t step = 0;
     int frame = 0;
@@ -167,40 +184,56 @@ std::string launched(const Json& args) {
   return args["trace"].isString() ? args["trace"].asString() : args["program"].asString();
 }
 
-int Server::laneOf(const Json& threadId) const {
+Server::Who Server::whoOf(const Json& threadId) const {
   if (!threadId.isNumber()) throw RequestError{"a threadId is required"};
   int t = int(threadId.asNumber());
-  if (t < 1 || t > 4 || double(t) != threadId.asNumber())
-    throw RequestError{"unknown threadId " + threadId.dump() + " (threads are 1 to 4, the lanes of the quad)"};
-  return (session_->lane() & ~3) + t - 1;
+  const int last = session_->threadCount() - 1;
+  if (double(t) != threadId.asNumber() || t < 1 || t > 4 + last)
+    throw RequestError{"unknown threadId " + threadId.dump() + " (threads are 1 to 4, the lanes of the quad" +
+                       (last ? ", and 5 to " + std::to_string(4 + last) + ", the vertices of the pixel's primitive)" : ")")};
+  if (t >= 5) return {t - 5, session_->threadAt(t - 5).lane};
+  return {last, (session_->threadAt(last).lane & ~3) + t - 1};
 }
 
 Server::Frame Server::frameOf(const Json& id) const {
   if (!id.isNumber()) throw RequestError{"a frameId is required"};
   int f = int(id.asNumber());
+  auto bad = [&] { return RequestError{"unknown frameId " + id.dump() + (running_ ? "" : " (the invocation is not stopped)")}; };
+  if (!running_ || double(f) != id.asNumber() || f < 1 || f / 1000 + 1 > 4 + session_->threadCount() - 1) throw bad();
+  Who w = whoOf(Json(double(f / 1000 + 1)));
   Frame fr;
-  fr.lane = (session_->lane() & ~3) + f / 1000;
+  fr.thread = w.thread;
+  fr.lane = w.lane;
   fr.index = f % 1000 - 1;
-  if (!running_ || double(f) != id.asNumber() || f < 1 || f / 1000 > 3 || fr.index < 0 ||
-      fr.index >= session_->frameCount())
-    throw RequestError{"unknown frameId " + id.dump() + (running_ ? "" : " (the invocation is not stopped)")};
+  On on(*session_, w.thread);
+  if (fr.index < 0 || fr.index >= session_->frameCount()) throw bad();
   fr.step = session_->frameStep(fr.index);
   return fr;
 }
 
 Json Server::threads() {
   Json list = Json::array();
-  int base = session_->lane() & ~3;
+  const int run = session_->runningThread();
+  if (session_->threadAt(run).corner >= 0) {
+    // Stopped in the vertex stage of a pixel session: the primitive's vertices.
+    for (int t = 0; t < session_->threadCount(); ++t)
+      if (session_->threadAt(t).corner >= 0)
+        list.push(Json::object().set("id", dapThread(t, 0)).set("name", session_->threadName(t) + ", lane " +
+                                                                         std::to_string(session_->threadAt(t).lane)));
+    return list;
+  }
+  const Invocation& inv = session_->threadAt(session_->threadCount() - 1);
+  int base = inv.lane & ~3;
   for (int l = base; l < base + 4; ++l) {
     std::string name;
-    if (session_->fragment()) {
+    if (!inv.vertex) {
       int x = (session_->target().x & ~1) + (l & 1), y = (session_->target().y & ~1) + ((l >> 1) & 1);
       name = "lane " + std::to_string(l) + " pixel (" + std::to_string(x) + ", " + std::to_string(y) + ")";
-      if (session_->helperLane(l)) name += " helper";
+      if (!(session_->outcome().quadCovered >> (l & 3) & 1)) name += " helper";
     } else {
-      name = "lane " + std::to_string(l) + " vertex " + std::to_string(session_->target().vertex - session_->lane() + l);
+      name = "lane " + std::to_string(l) + " vertex " + std::to_string(session_->target().vertex - inv.lane + l);
     }
-    if (l == session_->lane()) name += " (debugged)";
+    if (l == inv.lane) name += " (debugged)";
     list.push(Json::object().set("id", l - base + 1).set("name", name));
   }
   return list;
@@ -366,11 +399,16 @@ void Server::setBreakpoints(const Json& req) {
       ok = false;
       r.set("message", "this session debugs " + program_ + ", not this file");
     } else if (session_) {
-      ok = session_->lineRuns(l.line);
-      if (!ok) r.set("message", "this invocation executes no code on line " + std::to_string(l.line));
+      // Verified as the console's break verifies it, in the stage whose section holds the line.
+      std::string err;
+      auto made = session_->addBreakpoint(std::to_string(l.line), &err);
+      ok = made && made->reached && !made->otherStage;
+      if (!made) r.set("message", err.rfind("error: ", 0) == 0 ? err.substr(7) : err);
+      else if (!ok) r.set("message", "this invocation executes no code on line " + std::to_string(l.line));
+      if (made) session_->cancelBreakpoint(made->id);
       if (ok && !l.condition.empty()) {
-        std::string err = session_->checkCondition(l.condition);
-        if (!err.empty()) ok = false, r.set("message", err);
+        std::string bad = session_->checkCondition(l.condition, made->vertexStage);
+        if (!bad.empty()) ok = false, r.set("message", bad);
       }
     }
     result.push(r.set("verified", ok));
@@ -461,7 +499,8 @@ void Server::stopped(const Stop& stop) {
     case Stop::Reason::Watch: reason = "data breakpoint"; break;
     default: break;
   }
-  Json body = Json::object().set("reason", reason).set("threadId", session_->lane() % 4 + 1).set("allThreadsStopped", true);
+  Json body = Json::object().set("reason", reason).set("threadId", dapThread(session_->thread(), session_->lane()))
+                  .set("allThreadsStopped", true);
   if (stop.breakpoint()) body.set("hitBreakpointIds", Json::array().push(stop.id));
   if (stop.reason == Stop::Reason::Watch) body.set("description", stop.oldValue + " -> " + stop.newValue);
   if (stop.reason == Stop::Reason::History) body.set("description", "no more reverse-execution history");
@@ -469,7 +508,7 @@ void Server::stopped(const Stop& stop) {
 }
 
 void Server::motion(const Json& req, const std::string& cmd) {
-  laneOf(req["arguments"]["threadId"]);
+  whoOf(req["arguments"]["threadId"]);
   if (!running_) throw RequestError{"the invocation is not stopped"};
   respond(req, cmd == "continue" ? Json::object().set("allThreadsContinued", true) : Json::object());
   Stop r = cmd == "next" ? session_->stepOver() : cmd == "stepIn" ? session_->stepInto()
@@ -491,8 +530,10 @@ Json Server::sourceOf(const std::string& file) {
 
 void Server::stackTrace(const Json& req) {
   const Json& a = req["arguments"];
-  int lane = laneOf(a["threadId"]);
-  if (!running_) return respond(req, Json::object().set("stackFrames", Json::array()).set("totalFrames", 0));
+  Who w = whoOf(a["threadId"]);
+  On on(*session_, w.thread);
+  if (!running_ || !session_->started() || session_->finished())
+    return respond(req, Json::object().set("stackFrames", Json::array()).set("totalFrames", 0));
   int total = session_->frameCount();
   int first = std::max(0, int(a["startFrame"].asNumber(0)));
   int levels = int(a["levels"].asNumber(0));
@@ -501,7 +542,7 @@ void Server::stackTrace(const Json& req) {
   for (int f = first; f < last; ++f) {
     size_t j = session_->frameStep(f);
     UserLocation loc = session_->location(j);
-    frames.push(Json::object().set("id", frameId(lane, f)).set("name", session_->functionName(session_->functionAt(j)))
+    frames.push(Json::object().set("id", frameId(w, f)).set("name", session_->functionName(session_->functionAt(j)))
                     .set("source", sourceOf(loc.file)).set("line", lineOut(loc.line)).set("column", linesStartAt1_ ? 1 : 0));
   }
   respond(req, Json::object().set("stackFrames", frames).set("totalFrames", total));
@@ -525,12 +566,13 @@ void Server::source(const Json& req) {
 }
 
 int Server::reference(const std::string& expr, int lane, size_t step, int frame, int scope) {
-  refs_.push_back({expr, lane, step, frame, scope});
+  refs_.push_back({expr, session_->thread(), lane, step, frame, scope});
   return int(refs_.size());
 }
 
 void Server::scopes(const Json& req) {
   Frame f = frameOf(req["arguments"]["frameId"]);
+  On on(*session_, f.thread);
   Json list = Json::array();
   auto add = [&](const char* name, int scope, const char* hint) {
     Json s = Json::object().set("name", name).set("variablesReference", reference("", f.lane, f.step, f.index, scope))
@@ -568,6 +610,7 @@ void Server::variables(const Json& req) {
   int id = int(idJson.asNumber(0));
   if (id < 1 || size_t(id) > refs_.size()) throw RequestError{"unknown variablesReference " + idJson.dump()};
   Ref ref = refs_[size_t(id - 1)];
+  On on(*session_, ref.thread);
   Json list = Json::array();
   if (ref.scope >= 0) {
     auto pick = [&](Session::Scope s, bool builtins) {
@@ -625,8 +668,11 @@ void Server::setVariable(const Json& req) {
   Ref ref = refs_[size_t(id - 1)];
   std::string name = a["name"].asString();
   if (ref.scope < 0) name = ref.expr + (name.rfind('[', 0) == 0 ? "" : ".") + name;
-  if (ref.lane != session_->lane())
-    throw RequestError{"values change in the debugged lane only (thread " + std::to_string(session_->lane() % 4 + 1) + ")"};
+  const int last = session_->threadCount() - 1;
+  if (ref.thread != last || ref.lane != session_->threadAt(last).lane)
+    throw RequestError{"values change in the debugged lane only (thread " + std::to_string(session_->threadAt(last).lane % 4 + 1) +
+                       ")"};
+  On on(*session_, last);
   if (ref.scope < 0 || name.find_first_of(".[") != std::string::npos)
     throw RequestError{"set a whole variable ('" + name + "' is part of one): its new value is a GLSL expression"};
   session_->selectFrame(ref.frame);
@@ -643,10 +689,12 @@ void Server::evaluate(const Json& req) {
   std::string expr = a["expression"].asString();
   int lane = session_->lane();
   size_t step = session_->here();
+  int thread = session_->thread();
   if (a.has("frameId")) {
     Frame f = frameOf(a["frameId"]);
     lane = f.lane;
     step = f.step;
+    thread = f.thread;
   }
   // In the debug console a line that starts with a console command runs it (break 41 if k > 0.5,
   // info locals, quad c, set var k = 1.0, next ...); anything else is a GLSL expression.
@@ -670,6 +718,7 @@ void Server::evaluate(const Json& req) {
     }
     if (const Command* c = Console::find(word); c) expr = sp == std::string::npos ? "" : expr.substr(sp + 1);
   }
+  On on(*session_, thread);
   Evaluated v = session_->evaluate(expr, step, lane);
   if (!v.ok()) throw RequestError{v.error};
   Json var = variable(expr, expr, lane, step);

@@ -25,7 +25,7 @@ bool writeMarkedFrame(const debugger::Session& s, const std::string& path, std::
     if (error->empty()) *error = "error: the frame could not be read back";
     return false;
   }
-  if (s.fragment()) {
+  if (s.pixelSession()) {
     int qx = s.target().x & ~1, qy = s.target().y & ~1;
     for (int y = qy - 1; y <= qy + 2; ++y)
       for (int x = qx - 1; x <= qx + 2; ++x) {

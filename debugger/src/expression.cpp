@@ -353,15 +353,15 @@ Evaluated Session::evaluate(const std::string& exprIn, size_t stepIndex, int lan
   };
   std::string expr = trimmed(exprIn);
   if (expr.empty()) return fail("print needs an expression");
-  if (steps_.empty()) return fail("the invocation executed no source line");
-  if (stepIndex >= steps_.size()) stepIndex = final_.empty() ? steps_.size() - 1 : steps_.size();
+  if (t_->steps.empty()) return fail("the invocation executed no source line");
+  if (stepIndex >= t_->steps.size()) stepIndex = t_->final.empty() ? t_->steps.size() - 1 : t_->steps.size();
   std::vector<const vm::TraceStep::Value*> vals = values(stepIndex);
 
   // A name alone is its recorded value, whatever its type (samplers included).
   if (identifier(expr))
     for (const auto* v : vals)
       if (v->name == expr && v->type < program().types().size()) {
-        r.program = stage_.program;
+        r.program = t_->stage.program;
         r.type = v->type;
         r.words = laneWords(*v, program().types()[v->type].scalars, lane);
         return r;
@@ -376,7 +376,10 @@ Evaluated Session::evaluate(const std::string& exprIn, size_t stepIndex, int lan
 
 std::string Session::setVariable(const std::string& nameIn, const std::string& exprIn) {
   std::string name = trimmed(nameIn);
-  if (!started_ || finished_) return "error: the invocation is not stopped at a line (try 'start')";
+  if (!t_->started || t_->finished) return "error: the invocation is not stopped at a line (try 'start')";
+  if (t_ != threads_.back().get())
+    return "error: the vertices of the pixel's primitive are shaded again after the draw, so a new value there "
+           "cannot reach the pixel: set var works in the fragment shader here (debug a vertex with --vertex N)";
   size_t at = here();
   const vm::TraceStep::Value* target = nullptr;
   std::vector<const vm::TraceStep::Value*> vals = values(at);
@@ -392,31 +395,48 @@ std::string Session::setVariable(const std::string& nameIn, const std::string& e
   const CompiledExpression& c = expressions_->compile(program().stage(), d.header, d.text, trimmed(exprIn), type);
   if (!c.error.empty()) return "error: " + c.error;
   // The value as GLSL's assignment converts it (int to float), computed for the debugged lane.
-  Evaluated conv = runCompiled(*this, c, d, lane_);
+  Evaluated conv = runCompiled(*this, c, d, t_->lane);
   if (!conv.ok()) return conv.error;
   if (conv.words.size() != program().types()[target->type].scalars)
     return "error: the value does not fit '" + name + "' (" + type + ")";
   Patch p;
-  p.step = recIndex_[at];
+  p.step = t_->recIndex[at];
   p.id = target->id;
-  p.lane = lane_;
+  p.lane = t_->lane;
   p.words = conv.words;
   std::vector<Patch> saved = patches_;
   // A later patch of the same value at the same step replaces the earlier one.
   std::erase_if(patches_, [&](const Patch& q) { return q.step == p.step && q.id == p.id; });
   patches_.push_back(p);
-  size_t pos = pos_;
-  int frame = frame_sel_;
+  // Where each thread stands, to stand there again in the new recording.
+  struct Place {
+    size_t pos;
+    bool started, finished;
+    int frameSel;
+  };
+  std::vector<Place> places;
+  for (const auto& inv : threads_) places.push_back({inv->pos, inv->started, inv->finished, inv->frameSel});
+  const int sel = sel_, run = run_;
+  auto restore = [&] {
+    for (size_t t = 0; t < threads_.size() && t < places.size(); ++t) {
+      Invocation& inv = *threads_[t];
+      inv.pos = std::min(places[t].pos, inv.steps.empty() ? 0 : inv.steps.size() - 1);
+      inv.started = places[t].started;
+      inv.finished = places[t].finished;
+      inv.frameSel = places[t].frameSel;
+    }
+    run_ = std::min(run, threadCount() - 1);
+    select(std::min(sel, threadCount() - 1));
+  };
   std::string error;
   if (!load(&error)) {
     patches_ = saved;
     std::string ignored;
     load(&ignored);
-    pos_ = pos;
+    restore();
     return error;
   }
-  pos_ = std::min(pos, steps_.empty() ? 0 : steps_.size() - 1);
-  frame_sel_ = frame;
+  restore();
   return "";
 }
 

@@ -10,12 +10,12 @@
 namespace vgpu::debugger {
 
 bool Session::lineMatches(size_t i, const Breakpoint& b) const {
-  if (b.otherStage) return false;
-  const vm::TraceStep& st = *steps_[i];
+  if (b.otherStage || b.vertexStage != t_->vertex) return false;
+  const vm::TraceStep& st = *t_->steps[i];
   // Coming back to the caller's line after a call is not arriving at it.
-  if (i > 0 && steps_[i - 1]->callStack.size() > st.callStack.size()) return false;
+  if (i > 0 && t_->steps[i - 1]->callStack.size() > st.callStack.size()) return false;
   if (b.kind == Breakpoint::Kind::Line) return b.line == location(i).line;
-  bool entered = i == 0 || steps_[i - 1]->callStack.size() < st.callStack.size();
+  bool entered = i == 0 || t_->steps[i - 1]->callStack.size() < st.callStack.size();
   return entered && functionName(functionAt(i)) == b.function;
 }
 
@@ -40,9 +40,26 @@ bool hitConditionHolds(const std::string& cond, int hits) {
 
 }  // namespace
 
-std::string Session::checkCondition(const std::string& expr) const {
-  if (steps_.empty()) return "";
-  Evaluated v = evaluate(expr, started_ && !finished_ ? here() : 0);
+std::string Session::checkCondition(const std::string& expr) const { return checkCondition(expr, t_->vertex); }
+
+std::string Session::checkCondition(const std::string& expr, bool vertexStage) const {
+  // In the selected thread when it is of that stage, else at the start of the stage's first one.
+  Session& self = const_cast<Session&>(*this);  // (puts the selection back)
+  const int sel = sel_;
+  if (t_->vertex != vertexStage)
+    for (int t = 0; t < threadCount(); ++t)
+      if (threads_[size_t(t)]->vertex == vertexStage) {
+        self.select(t);
+        break;
+      }
+  std::string r = t_->vertex == vertexStage ? checkHere(expr) : "";
+  self.select(sel);
+  return r;
+}
+
+std::string Session::checkHere(const std::string& expr) const {
+  if (t_->steps.empty()) return "";
+  Evaluated v = evaluate(expr, t_->started && !t_->finished ? here() : 0);
   if (!v.ok()) return v.error;
   // As GLSL's `if`: a condition is a bool.
   if (v.program->types()[v.type].kind != vm::TypeInfo::Kind::Bool)
@@ -86,15 +103,23 @@ const Breakpoint* Session::breakpointAt(size_t i, bool count) {
 }
 
 int Session::crossing(size_t i, const Breakpoint& b) const {
+  // Crossings in the threads run before this one, then in this one up to step i.
+  Session& self = const_cast<Session&>(*this);  // (looks at other threads; puts the selection back)
+  const int sel = sel_;
   int n = 0;
-  for (size_t j = 0; j <= i && j < steps_.size(); ++j) {
-    if (!lineMatches(j, b)) continue;
-    if (!b.condition.empty()) {
-      Evaluated v = evaluate(b.condition, j);
-      if (v.ok() && v.words.size() == 1 && v.words[0] == 0) continue;
+  for (int t = 0; t <= sel; ++t) {
+    self.select(t);
+    size_t last = t == sel ? i : t_->steps.size();
+    for (size_t j = 0; j <= last && j < t_->steps.size(); ++j) {
+      if (!lineMatches(j, b)) continue;
+      if (!b.condition.empty()) {
+        Evaluated v = evaluate(b.condition, j);
+        if (v.ok() && v.words.size() == 1 && v.words[0] == 0) continue;
+      }
+      ++n;
     }
-    ++n;
   }
+  self.select(sel);
   return n;
 }
 
@@ -140,7 +165,7 @@ std::optional<Stop> Session::stopAt(size_t i) {
 }
 
 Stop Session::stopped(Stop s) {
-  frame_sel_ = 0;
+  t_->frameSel = 0;
   if (s.breakpoint())
     for (const Breakpoint& b : breakpoints_)
       if (b.id == s.id && b.temporary) {
@@ -158,55 +183,77 @@ Stop reason(Stop::Reason r) {
 }
 }  // namespace
 
-// Moves forward to the first step after pos_ accepted by `stop` or a breakpoint/watch.
+// Starts the session over at thread `first`: the threads before it have run, the others not.
+void Session::restartAt(int first) {
+  for (int t = 0; t < threadCount(); ++t) {
+    Invocation& inv = *threads_[size_t(t)];
+    inv.started = inv.finished = t < first;
+    inv.pos = 0;
+    inv.frameSel = 0;
+  }
+  run_ = first;
+  select(first);
+  t_->started = true;
+}
+
+// Moves forward to the first step after the current one accepted by `stop` or a breakpoint/watch,
+// through the threads in order. A fresh motion begins at the first line of thread `first`; at
+// the end of a thread the next one begins, and a motion that is not a continue (`threadStops`)
+// stops at its first line.
 template <class Pred>
-Stop Session::forward(Pred stop, bool honourBreakpoints) {
-  if (steps_.empty()) {
-    finished_ = true;
-    started_ = true;
-    return stopped(reason(Stop::Reason::End));
-  }
-  if (!started_ || finished_) {
-    pos_ = 0;
-    started_ = true;
-    finished_ = false;
-    if (stop(size_t(0))) return stopped(reason(Stop::Reason::Step));
-    if (honourBreakpoints)
-      if (auto r = stopAt(0)) return stopped(*r);
-  }
-  for (size_t i = pos_ + 1; i < steps_.size(); ++i) {
-    if (honourBreakpoints)
-      if (auto r = stopAt(i)) {
-        pos_ = i;
-        return stopped(*r);
-      }
-    if (stop(i)) {
-      pos_ = i;
-      return stopped(reason(Stop::Reason::Step));
+Stop Session::forward(Pred stop, bool honourBreakpoints, int first, bool threadStops) {
+  resume();
+  bool fresh = !t_->started || (t_->finished && run_ + 1 == threadCount());
+  if (fresh) restartAt(first);
+  bool entering = fresh;  // t_ stands before its first step
+  for (;;) {
+    if (entering && !t_->steps.empty()) {
+      t_->pos = 0;
+      if (fresh && stop(size_t(0))) return stopped(reason(Stop::Reason::Step));
+      if (honourBreakpoints)
+        if (auto r = stopAt(0)) return stopped(*r);
+      if (!fresh && threadStops) return stopped(reason(Stop::Reason::Step));
     }
+    if (!t_->steps.empty())
+      for (size_t i = t_->pos + 1; i < t_->steps.size(); ++i) {
+        if (honourBreakpoints)
+          if (auto r = stopAt(i)) {
+            t_->pos = i;
+            return stopped(*r);
+          }
+        if (stop(i)) {
+          t_->pos = i;
+          return stopped(reason(Stop::Reason::Step));
+        }
+      }
+    if (!enterNextThread()) break;
+    t_->started = true;
+    entering = true;
+    fresh = false;
   }
-  finished_ = true;
+  t_->finished = true;
   return stopped(reason(Stop::Reason::End));
 }
 
 Stop Session::run() {
-  started_ = false;
-  finished_ = false;
-  return forward([](size_t) { return false; }, true);
+  resume();
+  t_->started = false;
+  return forward([](size_t) { return false; }, true, 0, false);
 }
 
 Stop Session::start() {
-  pos_ = 0;
-  started_ = true;
-  finished_ = steps_.empty();
-  return stopped(reason(steps_.empty() ? Stop::Reason::End : Stop::Reason::Entry));
+  restartAt(threadCount() - 1);
+  t_->pos = 0;
+  t_->finished = t_->steps.empty();
+  return stopped(reason(t_->steps.empty() ? Stop::Reason::End : Stop::Reason::Entry));
 }
 
 Stop Session::stepInto(int count) {
   Stop r;
   for (int k = 0; k < count; ++k) {
-    bool fresh = !started_ || finished_;
-    r = forward([&](size_t) { return true; }, !fresh);
+    resume();
+    bool fresh = !t_->started || (t_->finished && run_ + 1 == threadCount());
+    r = forward([&](size_t) { return true; }, !fresh, threadCount() - 1, true);
     if (r.reason != Stop::Reason::Step) break;
   }
   return r;
@@ -215,77 +262,95 @@ Stop Session::stepInto(int count) {
 Stop Session::stepOver(int count) {
   Stop r;
   for (int k = 0; k < count; ++k) {
+    resume();
     // `next` in a selected outer frame steps over the calls that frame makes.
-    int d = started_ && !finished_ ? depth(pos_) - frame_sel_ : 1 << 30;
-    r = forward([&](size_t i) { return depth(i) <= d; }, true);
+    int d = t_->started && !t_->finished ? depth(t_->pos) - t_->frameSel : 1 << 30;
+    r = forward([&](size_t i) { return depth(i) <= d; }, true, threadCount() - 1, true);
     if (r.reason != Stop::Reason::Step) break;
   }
   return r;
 }
 
 Stop Session::stepOut() {
-  if (!started_ || finished_) return stepInto();
-  int d = depth(pos_) - frame_sel_;
-  return forward([&](size_t i) { return depth(i) < d; }, true);
+  resume();
+  if (!t_->started || t_->finished) return stepInto();
+  int d = depth(t_->pos) - t_->frameSel;
+  return forward([&](size_t i) { return depth(i) < d; }, true, threadCount() - 1, true);
 }
 
 Stop Session::continueForward() {
-  return forward([](size_t) { return false; }, true);
+  return forward([](size_t) { return false; }, true, 0, false);
 }
 
+// Going back from the first step of a thread goes to the last step of the one before it.
 Stop Session::reverseStep(int count) {
-  if (steps_.empty()) return stopped(reason(Stop::Reason::End));
+  resume();
+  if (t_->steps.empty() && run_ == 0) return stopped(reason(Stop::Reason::End));
   for (int k = 0; k < count; ++k) {
-    if (!started_) return stopped(reason(Stop::Reason::History));
-    if (finished_) {
-      finished_ = false;
-      pos_ = steps_.size() - 1;
+    if (!t_->started) return stopped(reason(Stop::Reason::History));
+    if (t_->finished && !t_->steps.empty()) {
+      t_->finished = false;
+      t_->pos = t_->steps.size() - 1;
       continue;
     }
-    if (pos_ == 0) return stopped(reason(Stop::Reason::History));
-    --pos_;
+    if (t_->pos == 0 || t_->steps.empty()) {
+      if (!enterPreviousThread()) return stopped(reason(Stop::Reason::History));
+      continue;
+    }
+    --t_->pos;
   }
   return stopped(reason(Stop::Reason::Step));
 }
 
 Stop Session::reverseNext(int count) {
-  if (steps_.empty()) return stopped(reason(Stop::Reason::End));
+  resume();
+  if (t_->steps.empty() && run_ == 0) return stopped(reason(Stop::Reason::End));
   for (int k = 0; k < count; ++k) {
-    if (!started_) return stopped(reason(Stop::Reason::History));
-    if (finished_) {
-      finished_ = false;
-      pos_ = steps_.size() - 1;
+    if (!t_->started) return stopped(reason(Stop::Reason::History));
+    if (t_->finished && !t_->steps.empty()) {
+      t_->finished = false;
+      t_->pos = t_->steps.size() - 1;
       continue;
     }
-    int d = depth(pos_);
-    size_t i = pos_;
-    while (i > 0) {
-      --i;
-      if (depth(i) <= d) break;
+    size_t i = t_->pos;
+    if (!t_->steps.empty()) {
+      int d = depth(t_->pos);
+      while (i > 0) {
+        --i;
+        if (depth(i) <= d) break;
+      }
     }
-    if (i == pos_) return stopped(reason(Stop::Reason::History));
-    pos_ = i;
+    if (t_->steps.empty() || i == t_->pos) {
+      if (!enterPreviousThread()) return stopped(reason(Stop::Reason::History));
+      continue;
+    }
+    t_->pos = i;
   }
   return stopped(reason(Stop::Reason::Step));
 }
 
 Stop Session::continueBackward() {
-  if (steps_.empty() || !started_) return stopped(reason(Stop::Reason::History));
-  size_t i = finished_ ? steps_.size() : pos_;
-  finished_ = false;
-  while (i > 0) {
-    --i;
-    // Going backwards, conditions hold or not as going forwards, and a hit condition holds at the
-    // crossings it names; nothing is counted (hits and ignore counts are forward motions').
-    if (const Breakpoint* b = breakpointAt(i, false)) {
-      pos_ = i;
-      Stop s;
-      s.reason = b->kind == Breakpoint::Kind::Function ? Stop::Reason::Function : Stop::Reason::Breakpoint;
-      s.id = b->id;
-      return stopped(s);
+  resume();
+  if (!t_->started) return stopped(reason(Stop::Reason::History));
+  size_t i = t_->finished ? t_->steps.size() : t_->pos;
+  t_->finished = false;
+  for (;;) {
+    while (i > 0) {
+      --i;
+      // Going backwards, conditions hold or not as going forwards, and a hit condition holds at the
+      // crossings it names; nothing is counted (hits and ignore counts are forward motions').
+      if (const Breakpoint* b = breakpointAt(i, false)) {
+        t_->pos = i;
+        Stop s;
+        s.reason = b->kind == Breakpoint::Kind::Function ? Stop::Reason::Function : Stop::Reason::Breakpoint;
+        s.id = b->id;
+        return stopped(s);
+      }
     }
+    if (!enterPreviousThread()) break;
+    i = t_->steps.size();
   }
-  pos_ = 0;
+  t_->pos = 0;
   return stopped(reason(Stop::Reason::History));
 }
 
@@ -314,29 +379,66 @@ std::optional<Breakpoint> Session::addBreakpoint(const std::string& specIn, std:
     *error = "error: break needs a line number or a function name";
     return std::nullopt;
   }
-  b.otherStage = !stage.empty() && stage != stageName();
+  // The stage: as named, else the one whose section holds the line, else the debugged one.
+  const Invocation& debugged = *threads_.back();
+  b.vertexStage = stage.empty() ? debugged.vertex : stage == "vertex";
   bool digits = true;
   for (char c : spec) digits = digits && std::isdigit(static_cast<unsigned char>(c));
+  if (digits && spec.size() > 9) {
+    *error = "error: line " + spec + " is out of range";
+    return std::nullopt;
+  }
+  const int line = digits ? std::stoi(spec) : 0;
+  if (digits && stage.empty())
+    for (const Section& sec : sections_)
+      if (line >= sec.first && line <= sec.last) b.vertexStage = sec.vertex;
+  b.otherStage = !hasStage(b.vertexStage);
+  const char* stageWord = b.vertexStage ? "vertex" : "fragment";
+  if (b.otherStage && b.vertexStage) {
+    // A vertex session has its vertex; a pixel session records the vertices of its primitive
+    // whenever the draw shades the pixel, so this is a draw whose fragment no vertex made.
+    *error = std::string("error: ") + stageWord + ":" + spec + ": this session recorded no vertex shader invocation";
+    return std::nullopt;
+  }
+  // The first thread of the stage stands for it (its program, sources, lines).
+  const Invocation* of = nullptr;
+  for (const auto& inv : threads_)
+    if (!of && inv->vertex == b.vertexStage) of = inv.get();
   if (digits) {
-    if (spec.size() > 9) {
-      *error = "error: line " + spec + " is out of range";
-      return std::nullopt;
-    }
     b.kind = Breakpoint::Kind::Line;
-    b.line = std::stoi(spec);
-    // A line of the other stage's section names that stage.
-    if (stage.empty())
-      for (const Section& sec : sections_)
-        if (b.line >= sec.first && b.line <= sec.last && sec.vertex == fragment() && !stage_.fixedFunction)
-          b.otherStage = true;
+    b.line = line;
     if (!b.otherStage) {
-      // A line no instruction of this stage maps to never stops: say so, as gdb does.
-      bool any = lineRuns(b.line);
-      b.reached = any;
-      if (!any) {
-        auto lines = sourceLines(location(0).file, b.line, b.line);
-        if (lines.empty() && !steps_.empty()) {
-          *error = "error: line " + spec + " is outside " + location(0).file;
+      // A line no instruction of the stage maps to can never stop: an error, naming the nearest
+      // lines that have code. A line with code this recording does not run is accepted (gdb's
+      // breakpoint that is not hit), and so marked.
+      // A plain line is the file's, unless the file has no text (a trace) or no source of this stage
+      // (a fixed-function or passthrough one): then it is the stage's listing.
+      bool inFile = false;
+      for (const SourceUnit& u : of->units) inFile = inFile || u.display == path();
+      std::string file = (source_.text.empty() || !inFile) && !of->units.empty() ? of->units[0].display : path();
+      b.file = file;
+      bool code = of->codeLines.count({file, line}) > 0;
+      bool runs = false;
+      for (const auto& inv : threads_)
+        if (inv->vertex == b.vertexStage)
+          for (size_t i = 0; i < inv->steps.size() && !runs; ++i) runs = location(*inv, i).line == line;
+      b.reached = runs;
+      if (!code && !runs) {
+        int before = 0, after = 0;
+        for (const auto& [f, l] : of->codeLines) {
+          if (f != file) continue;
+          if (l < line) before = l;
+          if (l > line && !after) after = l;
+        }
+        if (auto lines = sourceLines(file, line, line); lines.empty()) {
+          *error = "error: line " + spec + " is outside " + file;
+          return std::nullopt;
+        }
+        if (before || after) {
+          std::string near = before && after ? "lines " + std::to_string(before) + " and " + std::to_string(after)
+                                             : "line " + std::to_string(before ? before : after);
+          *error = "error: line " + spec + " of " + file + " has no code of the " + stageWord +
+                   " shader (the nearest with code: " + near + ")";
           return std::nullopt;
         }
       }
@@ -352,9 +454,9 @@ std::optional<Breakpoint> Session::addBreakpoint(const std::string& specIn, std:
     b.function = spec;
     if (!b.otherStage) {
       bool found = false;
-      for (size_t f = 0; f < program().functions().size(); ++f) found = found || functionName(int(f)) == spec;
+      for (const auto& fn : of->stage.program->functions()) found = found || fn.name == spec;
       if (!found) {
-        *error = "error: no function '" + spec + "' in the " + std::string(stageName()) + " shader";
+        *error = "error: no function '" + spec + "' in the " + std::string(stageWord) + " shader";
         return std::nullopt;
       }
     }
@@ -386,7 +488,7 @@ Breakpoint* Session::breakpoint(int id) {
 }
 
 std::optional<Watch> Session::addWatch(const std::string& expr, std::string* error) {
-  Evaluated v = evaluate(expr, started_ && !finished_ ? here() : 0);
+  Evaluated v = evaluate(expr, t_->started && !t_->finished ? here() : 0);
   if (!v.ok()) {
     *error = v.error;
     return std::nullopt;

@@ -3,8 +3,10 @@
 #include "session.h"
 
 #include <algorithm>
+#include <cstring>
 #include <fstream>
 #include <sstream>
+#include <unordered_map>
 
 #include "expression.h"
 #include "vgpu/shader_test.h"
@@ -35,20 +37,29 @@ int countLines(const std::string& s) {
 }
 
 // Records the target invocation of every draw (a hooked fragment draw shades only the quad of the
-// pixel, so the frame costs almost nothing) and keeps the trace of the draw being debugged.
+// pixel, so the frame costs almost nothing) and keeps the trace of the draw being debugged, with
+// (a pixel) the vertex invocations of the fragment's primitive.
 class DrawRecorder : public DebugObserver {
  public:
   DrawRecorder(const DebugTarget& target, int wantDraw, const std::vector<Patch>& patches)
       : target_(target), want_(wantDraw), patches_(patches) {}
 
   vm::DebugHook* beginDraw(int draw, const DebugStage& vertex, const DebugStage& fragment) override {
+    current_.reset();
+    currentVertices_.clear();
     if (want_ && draw != want_) return nullptr;
     const DebugStage& s = target_.kind == DebugTarget::Kind::Pixel ? fragment : vertex;
-    current_.reset();
     if (!s.program) return nullptr;
     current_ = std::make_shared<InvocationRecorder>(patches_);
     currentStage_ = s;
+    currentVertexStage_ = vertex;
     return current_.get();
+  }
+
+  vm::DebugHook* beginPrimitiveVertex(int, const DebugOutcome::PrimitiveVertex&) override {
+    if (!current_ || !currentVertexStage_.program) return nullptr;
+    currentVertices_.push_back(std::make_shared<InvocationRecorder>());
+    return currentVertices_.back().get();
   }
 
   void endDraw(const DebugOutcome& o) override {
@@ -58,10 +69,13 @@ class DrawRecorder : public DebugObserver {
     if (hit && current_ && (!want_ || o.draw == want_)) {
       best_ = current_;
       stage_ = currentStage_;
+      vertexStage_ = currentVertexStage_;
+      vertices_ = currentVertices_;
       outcome_ = o;
     }
     if (o.draw == want_) wantSeen_ = true, wantHit_ = hit;
     current_.reset();
+    currentVertices_.clear();
   }
 
   DebugTarget target_;
@@ -70,9 +84,32 @@ class DrawRecorder : public DebugObserver {
   int draws_ = 0, hits_ = 0;
   bool wantSeen_ = false, wantHit_ = false;
   std::shared_ptr<InvocationRecorder> current_, best_;
-  DebugStage currentStage_, stage_;
+  std::vector<std::shared_ptr<InvocationRecorder>> currentVertices_, vertices_;  // per corner
+  DebugStage currentStage_, stage_, currentVertexStage_, vertexStage_;
   DebugOutcome outcome_;
 };
+
+// The lines of a SPIR-V module's OpLine instructions inside function bodies (what runs), by
+// OpString name.
+std::set<std::pair<std::string, int>> opLines(const std::vector<uint32_t>& spirv) {
+  std::set<std::pair<std::string, int>> out;
+  std::unordered_map<uint32_t, std::string> strings;
+  bool inBody = false;
+  for (size_t i = 5; i < spirv.size();) {
+    const uint32_t n = spirv[i] >> 16, op = spirv[i] & 0xFFFF;
+    if (n == 0 || i + n > spirv.size()) break;
+    if (op == 248 /*OpLabel*/) inBody = true;
+    if (op == 56 /*OpFunctionEnd*/) inBody = false;
+    if (op == 7 /*OpString*/ && n >= 3) {
+      const char* c = reinterpret_cast<const char*>(&spirv[i + 2]);
+      strings[spirv[i + 1]] = std::string(c, strnlen(c, size_t(n - 2) * 4));
+    } else if (op == 8 /*OpLine*/ && n >= 4 && inBody) {
+      out.emplace(strings[spirv[i + 1]], int(spirv[i + 2]));
+    }
+    i += n;
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -136,7 +173,6 @@ std::unique_ptr<Session> Session::open(DrawSource source, const DebugTarget& tar
   s->fileLines_ = splitLines(s->source_.text);
   s->target_ = target;
   s->wantDraw_ = draw;
-  s->lane_ = target.kind == DebugTarget::Kind::Pixel ? (target.y & 1) * 2 + (target.x & 1) : target.vertex % vm::kLanes;
   if (!s->load(error)) return nullptr;
   return s;
 }
@@ -183,34 +219,70 @@ bool Session::load(std::string* error) {
   width_ = width;
   height_ = height;
   origin_ = run.origin;
-  stage_ = rec.stage_;
   outcome_ = rec.outcome_;
-  recorder_ = rec.best_;
-  truncated_ = rec.best_->trace.truncated();
-  final_.clear();
-  for (const auto& f : rec.best_->finals)
-    if (f.lanes >> lane_ & 1) final_ = f.values;
-  stateAt_ = ~size_t(0);
-  state_.clear();
-  stateIndex_.clear();
 
-  // Source units: what the device compiled for this stage, matched to the file's sections.
+  // Source sections of the file.
   sections_.clear();
-  units_.clear();
   for (const auto& sec : source_.sections)
     if (!sec.passthrough) sections_.push_back({sec.vertex, sec.firstLine + 1, sec.firstLine + countLines(sec.source)});
+
+  // The threads: the primitive's vertices (a pixel), then the debugged invocation.
+  threads_.clear();
+  auto add = [&](bool vertex, const DebugStage& stage, std::shared_ptr<InvocationRecorder> recorder, int lane) {
+    auto inv = std::make_unique<Invocation>();
+    inv->vertex = vertex;
+    inv->stage = stage;
+    inv->recorder = std::move(recorder);
+    inv->lane = lane;
+    inv->truncated = inv->recorder->trace.truncated();
+    for (const auto& f : inv->recorder->finals)
+      if (f.lanes >> lane & 1) inv->final = f.values;
+    mapSources(*inv);
+    // The steps the lane takes part in, one per arrival at a line.
+    const auto& recorded = inv->recorder->trace.steps();
+    for (size_t k = 0; k < recorded.size(); ++k) {
+      const vm::TraceStep& st = recorded[k];
+      if (!(st.active >> lane & 1)) continue;
+      if (!inv->steps.empty()) {
+        const vm::TraceStep& last = *inv->steps.back();
+        if (last.location.line == st.location.line && last.location.file == st.location.file &&
+            last.callStack == st.callStack)
+          continue;
+      }
+      inv->steps.push_back(&st);
+      inv->recIndex.push_back(k);
+    }
+    threads_.push_back(std::move(inv));
+    return threads_.back().get();
+  };
+  if (target.kind == DebugTarget::Kind::Pixel && rec.vertices_.size() == outcome_.primitive.size())
+    for (size_t c = 0; c < rec.vertices_.size(); ++c) {
+      Invocation* inv = add(true, rec.vertexStage_, rec.vertices_[c], outcome_.primitive[c].lane);
+      inv->corner = int(c);
+      inv->primitiveVertex = outcome_.primitive[c];
+    }
+  int lane = target.kind == DebugTarget::Kind::Pixel ? (target.y & 1) * 2 + (target.x & 1) : target.vertex % vm::kLanes;
+  add(target.kind == DebugTarget::Kind::Vertex, rec.stage_, rec.best_, lane);
+  run_ = int(threads_.size()) - 1;
+  select(run_);
+  return true;
+}
+
+void Session::mapSources(Invocation& inv) {
+  // Source units: what the device compiled for this stage, matched to the file's sections.
+  const std::string& path = source_.path;
   std::vector<const SourceSection*> sections;
   for (const auto& sec : source_.sections)
-    if (sec.vertex == !fragment()) sections.push_back(&sec);
-  if (stage_.fixedFunction || !stage_.shader) {
-    Unit u;
-    u.display = std::string("fixed-function ") + stageName() + " shader";
-    u.lines = splitLines(stage_.generatedSource);
-    units_.push_back(u);
+    if (sec.vertex == inv.vertex) sections.push_back(&sec);
+  if (inv.stage.fixedFunction || !inv.stage.shader) {
+    SourceUnit u;
+    u.display = std::string("fixed-function ") + (inv.vertex ? "vertex" : "fragment") + " shader";
+    u.lines = splitLines(inv.stage.generatedSource);
+    inv.units.push_back(u);
   } else {
-    const auto& sources = stage_.shader->sources;
+    const auto& sources = inv.stage.shader->sources;
     for (size_t i = 0; i < sources.size(); ++i) {
-      Unit u;
+      SourceUnit u;
       u.opFile = sources[i].name;
       const SourceSection* sec = i < sections.size() ? sections[i] : nullptr;
       const std::string& t = sources[i].text;
@@ -222,27 +294,15 @@ bool Session::load(std::string* error) {
         u.display = sec && sec->passthrough ? "vertex shader passthrough" : sources[i].name;
         u.lines = splitLines(t);
       }
-      units_.push_back(u);
+      inv.units.push_back(u);
     }
   }
-
-  // The steps the target lane takes part in, one per arrival at a line.
-  steps_.clear();
-  recIndex_.clear();
-  const auto& recorded = rec.best_->trace.steps();
-  for (size_t k = 0; k < recorded.size(); ++k) {
-    const vm::TraceStep& st = recorded[k];
-    if (!(st.active >> lane_ & 1)) continue;
-    if (!steps_.empty()) {
-      const vm::TraceStep& last = *steps_.back();
-      if (last.location.line == st.location.line && last.location.file == st.location.file &&
-          last.callStack == st.callStack)
-        continue;
+  if (inv.stage.shader)
+    for (const auto& [file, line] : opLines(inv.stage.shader->spirv)) {
+      std::string display;
+      int l = mapLine(inv, file, line, &display);
+      inv.codeLines.emplace(display, l);
     }
-    steps_.push_back(&st);
-    recIndex_.push_back(k);
-  }
-  return true;
 }
 
 bool InvocationRecorder::onInstruction(const vm::DebugView& view) {
@@ -291,49 +351,50 @@ const std::vector<vm::TraceStep::Value>& recordedValues(const Step& st) {
 
 std::vector<const vm::TraceStep::Value*> Session::values(size_t i) const {
   std::vector<const vm::TraceStep::Value*> out;
-  if (i == steps_.size() && !final_.empty()) {
-    for (const auto& v : final_) out.push_back(&v);
+  if (i == t_->steps.size() && !t_->final.empty()) {
+    for (const auto& v : t_->final) out.push_back(&v);
     return out;
   }
-  if (i >= steps_.size()) return out;
-  size_t target = recIndex_[i];
-  const auto& rec = recorder_->trace.steps();
+  if (i >= t_->steps.size()) return out;
+  size_t target = t_->recIndex[i];
+  const auto& rec = t_->recorder->trace.steps();
   size_t from = 0;
-  if (stateAt_ != ~size_t(0) && stateAt_ <= target) {
-    from = stateAt_ + 1;
+  if (t_->stateAt != ~size_t(0) && t_->stateAt <= target) {
+    from = t_->stateAt + 1;
   } else {
-    state_.clear();
-    stateIndex_.clear();
+    t_->state.clear();
+    t_->stateIndex.clear();
   }
   for (size_t k = from; k <= target; ++k) {
     for (const vm::TraceStep::Value& v : recordedValues(rec[k])) {
-      auto it = stateIndex_.find(v.id);
-      if (it == stateIndex_.end()) {
-        stateIndex_[v.id] = state_.size();
-        state_.push_back(v);
+      auto it = t_->stateIndex.find(v.id);
+      if (it == t_->stateIndex.end()) {
+        t_->stateIndex[v.id] = t_->state.size();
+        t_->state.push_back(v);
       } else {
-        state_[it->second] = v;
+        t_->state[it->second] = v;
       }
     }
     // A patch was written after its step was recorded: the step shows the new value.
     for (const Patch& patch : patches_) {
-      auto it = stateIndex_.find(patch.id);
-      if (patch.step != k || it == stateIndex_.end()) continue;
-      vm::TraceStep::Value& v = state_[it->second];
+      if (t_ != threads_.back().get()) break;  // (patches are the debugged thread's)
+      auto it = t_->stateIndex.find(patch.id);
+      if (patch.step != k || it == t_->stateIndex.end()) continue;
+      vm::TraceStep::Value& v = t_->state[it->second];
       for (size_t c = 0; c < patch.words.size(); ++c) {
         size_t at = v.stride ? c * v.stride + size_t(patch.lane) : c;
         if (at < v.words.size()) v.words[at] = patch.words[c];
       }
     }
   }
-  stateAt_ = target;
+  t_->stateAt = target;
   // In scope: the current function's parameters and locals, then module-scope values.
   const vm::Program& p = program();
-  const vm::TraceStep& st = *steps_[i];
+  const vm::TraceStep& st = *t_->steps[i];
   int fn = st.callStack.empty() ? p.entryFunction() : st.callStack.back();
   const auto& params = p.functions()[size_t(fn)].parameters;
   std::vector<const vm::TraceStep::Value*> locals, globals;
-  for (const auto& v : state_) {
+  for (const auto& v : t_->state) {
     bool param = std::find(params.begin(), params.end(), v.id) != params.end();
     int var = p.variableById(v.id);
     if (param) out.push_back(&v);
@@ -345,14 +406,14 @@ std::vector<const vm::TraceStep::Value*> Session::values(size_t i) const {
   return out;
 }
 
-int Session::mapLine(const std::string& opFile, int opLine, std::string* file) const {
-  const Unit* u = nullptr;
-  for (const Unit& c : units_)
+int Session::mapLine(const Invocation& inv, const std::string& opFile, int opLine, std::string* file) const {
+  const SourceUnit* u = nullptr;
+  for (const SourceUnit& c : inv.units)
     if (c.opFile == opFile) u = &c;
-  if (!u && !units_.empty()) {
+  if (!u && !inv.units.empty()) {
     // A generated source, or a name the compiler rewrote: the first unit stands for the stage.
-    u = &units_[0];
-    for (const Unit& c : units_)
+    u = &inv.units[0];
+    for (const SourceUnit& c : inv.units)
       if (!c.opFile.empty() && opFile.find(c.opFile) != std::string::npos) u = &c;
   }
   if (!u) {
@@ -364,11 +425,11 @@ int Session::mapLine(const std::string& opFile, int opLine, std::string* file) c
   return line > 0 ? line : 0;
 }
 
-UserLocation Session::location(size_t i) const {
+UserLocation Session::location(const Invocation& inv, size_t i) const {
   UserLocation loc;
-  if (i >= steps_.size()) return loc;
-  const vm::SourceLocation& sl = steps_[i]->location;
-  loc.line = mapLine(sl.file, int(sl.line), &loc.file);
+  if (i >= inv.steps.size()) return loc;
+  const vm::SourceLocation& sl = inv.steps[i]->location;
+  loc.line = mapLine(inv, sl.file, int(sl.line), &loc.file);
   auto lines = sourceLines(loc.file, loc.line, loc.line);
   if (!lines.empty()) loc.text = lines[0].second;
   return loc;
@@ -377,8 +438,9 @@ UserLocation Session::location(size_t i) const {
 std::vector<std::pair<int, std::string>> Session::sourceLines(const std::string& file, int first, int last) const {
   const std::vector<std::string>* lines = nullptr;
   if (file == path()) lines = &fileLines_;
-  for (const Unit& u : units_)
-    if (u.display == file && !u.lines.empty()) lines = &u.lines;
+  for (const auto& inv : threads_)
+    for (const SourceUnit& u : inv->units)
+      if (u.display == file && !u.lines.empty()) lines = &u.lines;
   std::vector<std::pair<int, std::string>> out;
   if (!lines) return out;
   if (first < 1) first = 1;
@@ -394,24 +456,49 @@ std::vector<uint8_t> Session::renderFrame(std::string* error) const {
 }
 
 int Session::functionAt(size_t i) const {
-  if (i >= steps_.size() || steps_[i]->callStack.empty()) return program().entryFunction();
-  return steps_[i]->callStack.back();
+  if (i >= t_->steps.size() || t_->steps[i]->callStack.empty()) return program().entryFunction();
+  return t_->steps[i]->callStack.back();
 }
 
 bool Session::lineRuns(int line) const {
-  for (size_t i = 0; i < steps_.size(); ++i)
+  for (size_t i = 0; i < t_->steps.size(); ++i)
     if (location(i).line == line) return true;
   return false;
 }
 
+bool Session::enterNextThread() {
+  if (run_ + 1 >= threadCount()) return false;
+  Invocation& done = *threads_[size_t(run_)];
+  done.started = true;
+  done.finished = true;
+  select(++run_);
+  t_->started = false;
+  t_->finished = false;
+  t_->pos = 0;
+  return true;
+}
+
+bool Session::enterPreviousThread() {
+  if (run_ == 0) return false;
+  Invocation& left = *threads_[size_t(run_)];
+  left.started = false;
+  left.finished = false;
+  left.pos = 0;
+  select(--run_);
+  t_->started = true;
+  t_->finished = t_->steps.empty();
+  t_->pos = t_->steps.empty() ? 0 : t_->steps.size() - 1;
+  return true;
+}
+
 int Session::frameCount() const {
-  if (!started_ || finished_ || steps_.empty()) return 0;
-  return depth(pos_);
+  if (!t_->started || t_->finished || t_->steps.empty()) return 0;
+  return depth(t_->pos);
 }
 
 size_t Session::frameStep(int frame) const {
   // The frame at depth d is where the latest step at that depth was (for a caller: the call).
-  size_t p = pos_;
+  size_t p = t_->pos;
   int d = depth(p) - frame;
   size_t j = p;
   while (j > 0 && depth(j) != d) --j;
@@ -420,15 +507,15 @@ size_t Session::frameStep(int frame) const {
 
 bool Session::selectFrame(int frame) {
   if (frame < 0 || frame >= frameCount()) return false;
-  frame_sel_ = frame;
+  t_->frameSel = frame;
   return true;
 }
 
 size_t Session::here() const {
   // Once the invocation has finished, values are those it ended with.
-  if (finished_ && hasFinalState()) return steps_.size();
-  if (!started_ || finished_) return pos_;
-  return frameStep(frame_sel_);
+  if (t_->finished && hasFinalState()) return t_->steps.size();
+  if (!t_->started || t_->finished) return t_->pos;
+  return frameStep(t_->frameSel);
 }
 
 std::string Session::functionName(int fn) const {
@@ -449,11 +536,41 @@ static std::string rgba(const float* c) {
   return o.str();
 }
 
+std::string Session::threadName(int t) const {
+  const Invocation& inv = *threads_[size_t(t)];
+  if (inv.corner >= 0) {
+    static const char* kinds[] = {"", "point", "line", "triangle", "quad"};
+    size_t n = outcome_.primitive.size();
+    return "vertex " + std::to_string(inv.primitiveVertex.vertex) + " (index " + std::to_string(inv.primitiveVertex.index) +
+           ") of the " + (n < 5 ? kinds[n] : "primitive");
+  }
+  if (!inv.vertex) return "fragment at pixel (" + std::to_string(target_.x) + ", " + std::to_string(target_.y) + ")";
+  return "vertex " + std::to_string(target_.vertex);
+}
+
+bool Session::selectThread(int t) {
+  if (t < 0 || t >= threadCount()) return false;
+  select(t);
+  return true;
+}
+
+bool Session::hasStage(bool vertex) const {
+  for (const auto& inv : threads_)
+    if (inv->vertex == vertex) return true;
+  return false;
+}
+
 std::string Session::summary() const {
   std::ostringstream o;
-  if (fragment()) {
+  if (t_->corner >= 0) {
+    const DebugOutcome::PrimitiveVertex& v = t_->primitiveVertex;
+    o << "draw " << outcome_.draw << ", vertex shader for vertex " << v.vertex << " (index " << v.index << ", lane "
+      << t_->lane << "), thread " << sel_ + 1 << " of the " << outcome_.primitive.size()
+      << " vertices of the primitive that made pixel (" << target_.x << ", " << target_.y
+      << "): gl_Position = " << rgba(v.position);
+  } else if (fragment()) {
     o << "draw " << outcome_.draw << ", fragment shader at pixel (" << target_.x << ", " << target_.y << "), lane "
-      << lane_ << " of its quad: ";
+      << t_->lane << " of its quad: ";
     if (outcome_.scissored) o << "outside the scissor rectangle (shader output " << rgba(outcome_.fragmentColor) << ", nothing written)";
     else if (outcome_.discarded) o << "discarded";
     else if (outcome_.alphaFailed) o << "failed the alpha test (alpha " << outcome_.fragmentColor[3] << ")";
@@ -461,7 +578,7 @@ std::string Session::summary() const {
     else if (outcome_.depthFailed) o << "failed the depth test (depth " << outcome_.fragmentDepth << ")";
     else o << "wrote " << rgba(outcome_.after) << " (shader output " << rgba(outcome_.fragmentColor) << ")";
   } else {
-    o << "draw " << outcome_.draw << ", vertex shader for vertex " << target_.vertex << " (lane " << lane_ << ")";
+    o << "draw " << outcome_.draw << ", vertex shader for vertex " << target_.vertex << " (lane " << t_->lane << ")";
     if (outcome_.vertexPosition.size() == 4) o << ": gl_Position = " << rgba(outcome_.vertexPosition.data());
   }
   return o.str();

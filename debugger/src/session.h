@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -125,8 +126,10 @@ struct LogMessage {
 struct Breakpoint {
   int id = 0;
   enum class Kind { Line, Function } kind = Kind::Line;
-  bool otherStage = false;  // names the stage this session does not debug (never hits)
+  bool vertexStage = false; // the stage it stops in
+  bool otherStage = false;  // names a stage this session has no invocation of (never hits)
   int line = 0;
+  std::string file;         // a line's: the file, or the listing of a stage with no lines in it
   std::string function;
   std::string spec;         // as the user wrote it
   bool reached = true;      // the recorded invocation runs code there
@@ -155,6 +158,40 @@ struct Evaluated {
 
 class ExpressionCache;
 
+// A source the steps of a stage map to: a file's section (display is the file, offset the
+// section's place in it) or a listing of its own (a generated source, a trace's glShaderSource).
+struct SourceUnit {
+  std::string opFile, display;
+  int offset = 0;
+  std::vector<std::string> lines;  // listings of their own only
+};
+
+// One recorded invocation, a thread of the session: the debugged fragment or vertex, or (a pixel
+// session) a vertex of the primitive that made the pixel's fragment, recorded before it.
+struct Invocation {
+  bool vertex = false;           // a vertex shader invocation
+  int corner = -1;               // a vertex of the pixel's primitive: its place in it (else -1)
+  DebugOutcome::PrimitiveVertex primitiveVertex;  // corner >= 0: which vertex
+  DebugStage stage;
+  std::shared_ptr<InvocationRecorder> recorder;
+  std::vector<vm::TraceStep::Value> final;  // the lane's state at the end (empty: unknown)
+  std::vector<const vm::TraceStep*> steps;  // recorder steps where the lane is active
+  std::vector<size_t> recIndex;             // steps[i] is recorder step recIndex[i]
+  std::vector<SourceUnit> units;            // OpLine file name -> where the user reads it
+  std::set<std::pair<std::string, int>> codeLines;  // (file, line) pairs any instruction maps to
+  bool truncated = false;
+  int lane = 0;
+  // Where the thread stands: before its first step (not started), at step pos, or past the end.
+  size_t pos = 0;
+  bool started = false, finished = false;
+  int frameSel = 0;
+  // The recorder keeps what changed per step; the state at a step is rebuilt forward from the
+  // last one asked for (motions mostly go forward), from the start otherwise.
+  mutable size_t stateAt = ~size_t(0);
+  mutable std::vector<vm::TraceStep::Value> state;
+  mutable std::unordered_map<uint32_t, size_t> stateIndex;
+};
+
 class Session {
  public:
   // Runs the draws with the target recorded. On failure returns null with a message in *error.
@@ -166,20 +203,37 @@ class Session {
 
   // --- what was debugged ---
   const DebugTarget& target() const { return target_; }
-  bool fragment() const { return target_.kind == DebugTarget::Kind::Pixel; }
+  bool pixelSession() const { return target_.kind == DebugTarget::Kind::Pixel; }
+  // The selected thread's stage (below, "the invocation" is the selected thread's).
+  bool fragment() const { return !t_->vertex; }
   const char* stageName() const { return fragment() ? "fragment" : "vertex"; }
   const DebugOutcome& outcome() const { return outcome_; }
   int draw() const { return outcome_.draw; }
-  int lane() const { return lane_; }
-  const vm::Program& program() const { return *stage_.program; }
-  const DebugStage& stage() const { return stage_; }
+  int lane() const { return t_->lane; }
+  const vm::Program& program() const { return *t_->stage.program; }
+  const DebugStage& stage() const { return t_->stage; }
   const std::string& path() const { return source_.path; }
   // What a plain line number names: the file, or (a source with no text of its own, as a trace)
   // the debugged stage's listing.
-  const std::string& lineFile() const { return source_.text.empty() && !units_.empty() ? units_[0].display : path(); }
+  const std::string& lineFile() const {
+    return source_.text.empty() && !t_->units.empty() ? t_->units[0].display : path();
+  }
   std::string summary() const;  // one line: which draw, invocation and what it wrote
   const std::string& origin() const { return origin_; }  // see Replayed::origin
-  bool truncated() const { return truncated_; }
+  bool truncated() const { return t_->truncated; }
+
+  // --- threads: in a pixel session, the vertices of the fragment's primitive (recorded first, in
+  // their order in it), then the fragment; else the one invocation. Motions run them in that
+  // order, one after the other; the thread a motion stops in becomes the selected one. ---
+  int threadCount() const { return int(threads_.size()); }
+  int thread() const { return sel_; }          // the selected thread (0-based)
+  int runningThread() const { return run_; }   // the one the session stands in
+  const Invocation& threadAt(int t) const { return *threads_[size_t(t)]; }
+  std::string threadName(int t) const;         // "vertex 2 (index 5) of the triangle", "fragment at pixel (x, y)"
+  // Selects a thread to inspect (print, list, frames); motions go on from the running one.
+  bool selectThread(int t);
+  // Whether a thread of that stage was recorded.
+  bool hasStage(bool vertex) const;
   // The quad's lanes (fragment sessions): lane l of the quad is a helper (not covered).
   bool helperLane(int lane) const { return fragment() && !(outcome_.quadCovered >> (lane & 3) & 1); }
   // The frame the draws render (replayed without the debugger: a debugged draw shades only the
@@ -189,13 +243,14 @@ class Session {
   int height() const { return height_; }
 
   // --- position ---
-  size_t stepCount() const { return steps_.size(); }
-  size_t position() const { return pos_; }
-  bool started() const { return started_; }
-  bool finished() const { return finished_; }  // ran past the last step
-  const vm::TraceStep& step(size_t i) const { return *steps_[i]; }
-  UserLocation location(size_t i) const;
-  int depth(size_t i) const { return int(steps_[i]->callStack.size()); }
+  size_t stepCount() const { return t_->steps.size(); }
+  size_t position() const { return t_->pos; }
+  bool started() const { return t_->started; }
+  bool finished() const { return t_->finished; }  // ran past the last step
+  bool ended() const { return run_ + 1 == threadCount() && threads_.back()->finished; }  // the last thread ran past its end
+  const vm::TraceStep& step(size_t i) const { return *t_->steps[i]; }
+  UserLocation location(size_t i) const { return location(*t_, i); }
+  int depth(size_t i) const { return int(t_->steps[i]->callStack.size()); }
   int functionAt(size_t i) const;  // function index of step i's innermost frame
   std::string functionName(int fn) const;
   bool hasFunction(const std::string& name) const;
@@ -205,7 +260,7 @@ class Session {
   // --- frames of the current stop (0 = innermost) ---
   int frameCount() const;
   size_t frameStep(int frame) const;  // the step the frame stands at (a caller: its call)
-  int selectedFrame() const { return frame_sel_; }
+  int selectedFrame() const { return t_->frameSel; }
   bool selectFrame(int frame);  // false when out of range
   // The step whose values print shows: the selected frame's, or the end state once finished.
   size_t here() const;
@@ -228,10 +283,16 @@ class Session {
   std::optional<Breakpoint> addBreakpoint(const std::string& spec, std::string* error);
   Breakpoint* breakpoint(int id);
   bool deleteBreakpoint(int id);
+  // Takes back the breakpoint just added (its number is given again).
+  void cancelBreakpoint(int id) {
+    if (deleteBreakpoint(id) && id == nextBreakpoint_ - 1) --nextBreakpoint_;
+  }
   void clearBreakpoints() { breakpoints_.clear(); }
   const std::vector<Breakpoint>& breakpoints() const { return breakpoints_; }
   // Checks a condition (a GLSL bool expression) where the session stands; "" when it compiles.
   std::string checkCondition(const std::string& expr) const;
+  // ... for a breakpoint of that stage.
+  std::string checkCondition(const std::string& expr, bool vertexStage) const;
   std::optional<Watch> addWatch(const std::string& expr, std::string* error);
   bool deleteWatch(int id);
   const std::vector<Watch>& watches() const { return watches_; }
@@ -239,7 +300,7 @@ class Session {
   // --- values ---
   // A GLSL expression over what is in scope at `step`, for one lane of the quad / batch.
   Evaluated evaluate(const std::string& expr, size_t step, int lane) const;
-  Evaluated evaluate(const std::string& expr, size_t step) const { return evaluate(expr, step, lane_); }
+  Evaluated evaluate(const std::string& expr, size_t step) const { return evaluate(expr, step, lane()); }
   std::string format(const Evaluated& v) const;
   std::string typeName(const Evaluated& v) const;
   // The named values of a step: the current function's parameters, its locals, and globals by storage.
@@ -249,7 +310,7 @@ class Session {
   std::string typeName(uint32_t type) const;
   // Every named value in scope at step i (parameters, locals, then globals), valid until the next
   // call; i == stepCount() is the state at the end, when hasFinalState().
-  bool hasFinalState() const { return !final_.empty(); }
+  bool hasFinalState() const { return !t_->final.empty(); }
   std::vector<const vm::TraceStep::Value*> values(size_t i) const;
   void setPrecision(int digits) { precision_ = digits; }
   // `set var NAME = EXPR`: the named value in the selected frame becomes EXPR (converted to its
@@ -265,7 +326,16 @@ class Session {
  private:
   Session();
   bool load(std::string* error);  // (re)runs the replay and records the target
+  void mapSources(Invocation& inv);  // units and codeLines
+  UserLocation location(const Invocation& inv, size_t i) const;
+  int mapLine(const Invocation& inv, const std::string& opFile, int opLine, std::string* file) const;
+  // Motions across threads: the next one's start / the previous one's last step (false: none).
+  bool enterNextThread();
+  bool enterPreviousThread();
+  void select(int t) { sel_ = t, t_ = threads_[size_t(t)].get(); }
+  void resume() { select(run_); }  // a motion goes on from the running thread
   bool lineMatches(size_t i, const Breakpoint& b) const;
+  std::string checkHere(const std::string& expr) const;
   // The first breakpoint that stops at step i (conditions, counts and logpoints applied).
   const Breakpoint* breakpointAt(size_t i, bool count);
   // Which crossing of b step i is (1 for the first step at its line where its condition holds).
@@ -273,51 +343,32 @@ class Session {
   bool watchHit(size_t i, Stop* stop);
   std::optional<Stop> stopAt(size_t i);
   template <class Pred>
-  Stop forward(Pred stop, bool honourBreakpoints);
+  Stop forward(Pred stop, bool honourBreakpoints, int first, bool threadStops);
+  void restartAt(int first);
   Stop stopped(Stop s);  // selects frame 0, removes a temporary breakpoint that stopped
-  int mapLine(const std::string& opFile, int opLine, std::string* file) const;
   std::string logText(const LogMessage& m, size_t step) const;
 
   DrawSource source_;
   std::vector<std::string> fileLines_;  // the source file's lines
   DebugTarget target_;
   int wantDraw_ = 0;
-  DebugStage stage_;
   DebugOutcome outcome_;
   int width_ = 0, height_ = 0;
   std::string origin_;
-  std::shared_ptr<InvocationRecorder> recorder_;
-  std::vector<vm::TraceStep::Value> final_;  // the target lane's state at the end (empty: unknown)
-  std::vector<const vm::TraceStep*> steps_;  // recorder steps where the target lane is active
-  bool truncated_ = false;
-  int lane_ = 0;
-  size_t pos_ = 0;
-  bool started_ = false, finished_ = false;
-  int frame_sel_ = 0;
+  std::vector<std::unique_ptr<Invocation>> threads_;
+  Invocation* t_ = nullptr;  // the selected thread
+  int sel_ = 0, run_ = 0;
   std::vector<Breakpoint> breakpoints_;
   std::vector<Watch> watches_;
   int nextBreakpoint_ = 1;
   int precision_ = 6;
-  std::vector<Patch> patches_;
+  std::vector<Patch> patches_;  // the debugged (last) thread's
   std::unique_ptr<ExpressionCache> expressions_;
-  // OpLine file name -> (display file, line offset into it); built at open.
-  struct Unit {
-    std::string opFile, display;
-    int offset = 0;
-    std::vector<std::string> lines;  // generated sources only
-  };
-  std::vector<Unit> units_;
   struct Section {
     bool vertex = false;
     int first = 0, last = 0;  // file lines of the section's source
   };
   std::vector<Section> sections_;
-  // The recorder keeps what changed per step; the state at a step is rebuilt forward from the
-  // last one asked for (motions mostly go forward), from the start otherwise.
-  std::vector<size_t> recIndex_;  // steps_[i] is recorder step recIndex_[i]
-  mutable size_t stateAt_ = ~size_t(0);
-  mutable std::vector<vm::TraceStep::Value> state_;
-  mutable std::unordered_map<uint32_t, size_t> stateIndex_;
 };
 
 }  // namespace vgpu::debugger

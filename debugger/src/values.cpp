@@ -110,11 +110,11 @@ std::string Session::formatValue(const vm::TraceStep::Value& tv, int lane) const
 
 std::vector<const vm::TraceStep::Value*> Session::scope(size_t stepIndex, Scope which) const {
   std::vector<const vm::TraceStep::Value*> out;
-  if (steps_.empty()) return out;
-  if (stepIndex >= steps_.size()) stepIndex = final_.empty() ? steps_.size() - 1 : steps_.size();
+  if (t_->steps.empty()) return out;
+  if (stepIndex >= t_->steps.size()) stepIndex = t_->final.empty() ? t_->steps.size() - 1 : t_->steps.size();
   const vm::Program& p = program();
-  int fn = stepIndex == steps_.size() || steps_[stepIndex]->callStack.empty() ? p.entryFunction()
-                                                                              : steps_[stepIndex]->callStack.back();
+  int fn = stepIndex == t_->steps.size() || t_->steps[stepIndex]->callStack.empty() ? p.entryFunction()
+                                                                              : t_->steps[stepIndex]->callStack.back();
   const auto& params = p.functions()[size_t(fn)].parameters;
   for (const auto* vp : values(stepIndex)) {
     const auto& v = *vp;

@@ -54,6 +54,7 @@ struct Prim {
   bool front;
   PrimKind kind;
   uint32_t attrOffset;  // into DrawContext::attrs: 3 floats per varying (base, d1, d2)
+  PrimitiveSource source;  // the draw's primitive this one was set up for
 };
 
 // Fragment ops configuration derived once per draw.
@@ -66,6 +67,7 @@ struct DrawContext {
   int numVaryings = 0;
   std::vector<uint16_t> smoothVaryings, noPerspVaryings, flatVaryings;
   std::vector<Prim> prims;
+  PrimitiveSource source;  // the primitive being assembled: every Prim set up for it gets it
   std::vector<float> attrs;
   // Front-end scratch, kept across draws: vertex records and their clip codes.
   std::vector<float> records;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <initializer_list>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -312,34 +313,45 @@ void buildPrimitives(DrawContext& ctx, PrimitiveMode mode, const Vertices& verti
   if (mode == PrimitiveMode::Triangles || mode == PrimitiveMode::Quads || mode == PrimitiveMode::Polygon)
     fe->useEdgeFlags(vertices.edgeFlags);
   auto idx = [&](int i) -> uint32_t { return indices ? indices[i] : uint32_t(i); };
+  // The primitive each call assembles, by sequence positions (FragmentBatch::primitive).
+  auto source = [&ctx](std::initializer_list<int> seq, int provoking = -1) {
+    PrimitiveSource& s = ctx.source;
+    s.count = 0;
+    for (int v : seq) s.vertices[s.count++] = v;
+    if (provoking >= 0 && std::find(s.vertices, s.vertices + s.count, provoking) == s.vertices + s.count)
+      s.vertices[s.count++] = provoking;
+  };
   const bool first = ctx.state->provoking == ProvokingVertex::First;
   switch (mode) {
     case PrimitiveMode::Points:
-      for (int i = 0; i < n; ++i) fe->point(idx(i));
+      for (int i = 0; i < n; ++i) source({i}), fe->point(idx(i));
       break;
     case PrimitiveMode::Lines:
-      for (int i = 0; i + 1 < n; i += 2) fe->line(idx(i), idx(i + 1), idx(first ? i : i + 1), true);
+      for (int i = 0; i + 1 < n; i += 2) source({i, i + 1}), fe->line(idx(i), idx(i + 1), idx(first ? i : i + 1), true);
       break;
     case PrimitiveMode::LineStrip:
     case PrimitiveMode::LineLoop:
-      for (int i = 0; i + 1 < n; ++i) fe->line(idx(i), idx(i + 1), idx(first ? i : i + 1), i == 0);
-      if (mode == PrimitiveMode::LineLoop && n >= 2) fe->line(idx(n - 1), idx(0), idx(first ? n - 1 : 0), false);
+      for (int i = 0; i + 1 < n; ++i) source({i, i + 1}), fe->line(idx(i), idx(i + 1), idx(first ? i : i + 1), i == 0);
+      if (mode == PrimitiveMode::LineLoop && n >= 2)
+        source({n - 1, 0}), fe->line(idx(n - 1), idx(0), idx(first ? n - 1 : 0), false);
       break;
     case PrimitiveMode::Triangles:
-      for (int i = 0; i + 2 < n; i += 3) fe->triangle(idx(i), idx(i + 1), idx(i + 2), idx(first ? i : i + 2));
+      for (int i = 0; i + 2 < n; i += 3)
+        source({i, i + 1, i + 2}), fe->triangle(idx(i), idx(i + 1), idx(i + 2), idx(first ? i : i + 2));
       break;
     case PrimitiveMode::TriangleStrip:
       // Odd triangles swap their first two vertices to keep the strip's winding.
       for (int i = 0; i + 2 < n; ++i) {
         uint32_t prov = idx(first ? i : i + 2);
         if (i & 1)
-          fe->triangle(idx(i + 1), idx(i), idx(i + 2), prov);
+          source({i + 1, i, i + 2}), fe->triangle(idx(i + 1), idx(i), idx(i + 2), prov);
         else
-          fe->triangle(idx(i), idx(i + 1), idx(i + 2), prov);
+          source({i, i + 1, i + 2}), fe->triangle(idx(i), idx(i + 1), idx(i + 2), prov);
       }
       break;
     case PrimitiveMode::TriangleFan:
-      for (int i = 1; i + 1 < n; ++i) fe->triangle(idx(0), idx(i), idx(i + 1), idx(first ? i : i + 1));
+      for (int i = 1; i + 1 < n; ++i)
+        source({0, i, i + 1}), fe->triangle(idx(0), idx(i), idx(i + 1), idx(first ? i : i + 1));
       break;
     case PrimitiveMode::Quads:
       // Quads ignore the provoking-vertex convention: the last vertex is always provoking.
@@ -348,22 +360,22 @@ void buildPrimitives(DrawContext& ctx, PrimitiveMode mode, const Vertices& verti
       // clipping pipeline splits so), else along v0-v2. Edge flags hide the diagonal in line mode.
       for (int i = 0; i + 3 < n; i += 4) {
         if (first) {
-          fe->triangle(idx(i + 3), idx(i), idx(i + 1), idx(i + 3), 0b011);
-          fe->triangle(idx(i + 3), idx(i + 1), idx(i + 2), idx(i + 3), 0b110, false);
+          source({i + 3, i, i + 1}), fe->triangle(idx(i + 3), idx(i), idx(i + 1), idx(i + 3), 0b011);
+          source({i + 3, i + 1, i + 2}), fe->triangle(idx(i + 3), idx(i + 1), idx(i + 2), idx(i + 3), 0b110, false);
         } else if (!ctx.flatVaryings.empty() || fe->anyOutside()) {
-          fe->triangle(idx(i), idx(i + 1), idx(i + 3), idx(i + 3), 0b101);
-          fe->triangle(idx(i + 1), idx(i + 2), idx(i + 3), idx(i + 3), 0b011, false);
+          source({i, i + 1, i + 3}), fe->triangle(idx(i), idx(i + 1), idx(i + 3), idx(i + 3), 0b101);
+          source({i + 1, i + 2, i + 3}), fe->triangle(idx(i + 1), idx(i + 2), idx(i + 3), idx(i + 3), 0b011, false);
         } else {
-          fe->triangle(idx(i), idx(i + 1), idx(i + 2), idx(i + 3), 0b011);
-          fe->triangle(idx(i), idx(i + 2), idx(i + 3), idx(i + 3), 0b110, false);
+          source({i, i + 1, i + 2}, i + 3), fe->triangle(idx(i), idx(i + 1), idx(i + 2), idx(i + 3), 0b011);
+          source({i, i + 2, i + 3}), fe->triangle(idx(i), idx(i + 2), idx(i + 3), idx(i + 3), 0b110, false);
         }
       }
       break;
     case PrimitiveMode::QuadStrip:
       // Quad k is v2k, v2k+1, v2k+3, v2k+2; its last vertex (v2k+3) is provoking.
       for (int i = 0; i + 3 < n; i += 2) {
-        fe->triangle(idx(i), idx(i + 1), idx(i + 3), idx(i + 3), 0b011);
-        fe->triangle(idx(i), idx(i + 3), idx(i + 2), idx(i + 3), 0b110, false);
+        source({i, i + 1, i + 3}), fe->triangle(idx(i), idx(i + 1), idx(i + 3), idx(i + 3), 0b011);
+        source({i, i + 3, i + 2}), fe->triangle(idx(i), idx(i + 3), idx(i + 2), idx(i + 3), 0b110, false);
       }
       break;
     case PrimitiveMode::Polygon:
@@ -372,7 +384,7 @@ void buildPrimitives(DrawContext& ctx, PrimitiveMode mode, const Vertices& verti
         uint8_t edges = 0b010;  // vi -> vi+1
         if (i == 1) edges |= 0b001;
         if (i + 2 == n) edges |= 0b100;
-        fe->triangle(idx(0), idx(i), idx(i + 1), idx(0), edges, i == 1);
+        source({0, i, i + 1}), fe->triangle(idx(0), idx(i), idx(i + 1), idx(0), edges, i == 1);
       }
       break;
     default:

@@ -181,6 +181,10 @@ void shadeBatch(const DrawContext& ctx, WorkerState& w, FragmentShader& shader, 
   batch.varyings = w.varyings;
   batch.varyingCount = ctx.numVaryings;
   batch.pointCoord = w.pointCoord;
+  // (Lanes past the batch's quads, shaded for uniform outputs, belong to no primitive.)
+  static const PrimitiveSource none;
+  for (int q = 0; q < kMaxQuads; ++q) w.quadSource[q] = q < w.quads ? &w.quadPrim[q]->source : &none;
+  batch.primitive = w.quadSource;
   if (ctx.shader->writesDepth) std::copy(w.z, w.z + lanes, w.depth);
   shader.shade(batch, out);
   w.uniformDraw = fill ? ctx.drawSerial : 0;

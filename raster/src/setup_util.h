@@ -98,6 +98,7 @@ inline void emit(DrawContext& ctx, Prim& p) {
   for (int i = 0; i < 3; ++i) p.zf[i] = float(p.z[i]);
   if (p.kind == PrimKind::Point) ctx.anyPoints = true;
   uint32_t index = uint32_t(ctx.prims.size());
+  p.source = ctx.source;
   ctx.prims.push_back(p);
   for (int ty = p.minY / kTileSize; ty <= p.maxY / kTileSize; ++ty)
     for (int tx = p.minX / kTileSize; tx <= p.maxX / kTileSize; ++tx) ctx.bins[size_t(ty) * ctx.tilesX + tx].push_back(index);

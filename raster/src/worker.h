@@ -17,6 +17,7 @@ struct WorkerState {
   int quads = 0;
   uint64_t coverage = 0, front = 0;
   const Prim* quadPrim[kMaxQuads];
+  const PrimitiveSource* quadSource[kMaxQuads];  // FragmentBatch::primitive
   int quadX[kMaxQuads], quadY[kMaxQuads];
   // A batch never holds the same quad twice (a repeat flushes first), so the resolve may
   // gather, blend and scatter all lanes at once.

@@ -9,10 +9,12 @@
 // equation with the scene ambient 0.2 and light 0's default diffuse 1.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -124,6 +126,39 @@ TEST(TraceDebug, AFragmentOfGlxgearsStepsThroughTheFixedFunctionShader) {
   ASSERT_EQ(wrote.size(), 4u) << r.out;
   EXPECT_NEAR(wrote[0], std::round((0.16 + 0.8 * d) * 255) / 255, 1e-6);
   EXPECT_NEAR(wrote[1], std::round((0.02 + 0.1 * d) * 255) / 255, 1e-6);
+}
+
+// A vertex shader breakpoint in a pixel session stops in each vertex of the primitive that made
+// the pixel's fragment (the generated fixed-function vertex shader here): the gl_Position each one
+// computes, through the viewport of the 300x300 drawable, makes a triangle that holds the pixel's
+// centre. Then the fragment shader runs.
+TEST(TraceDebug, AVertexBreakpointStopsInTheVerticesOfThePixelsPrimitive) {
+  std::string step = "next\nprint gl_Position\ncontinue\n";
+  Session r = debugGears(0, 60, 100, "break vertex:main\nrun\n" + step + step + step);
+  ASSERT_EQ(r.status, 0) << r.out << r.log;
+  std::regex stop(R"(\[Switching to thread (\d) \(vertex (\d+) \(index \d+\) of the triangle\)\]\nBreakpoint 1, main \(\) at fixed-function vertex shader:)");
+  std::regex position(R"(gl_Position = vec4\(([-0-9.e]+), ([-0-9.e]+), ([-0-9.e]+), ([-0-9.e]+)\))");
+  std::vector<std::array<double, 2>> win;
+  std::vector<int> threads;
+  for (auto it = std::sregex_iterator(r.out.begin(), r.out.end(), stop); it != std::sregex_iterator(); ++it)
+    threads.push_back(std::stoi((*it)[1]));
+  for (auto it = std::sregex_iterator(r.out.begin(), r.out.end(), position); it != std::sregex_iterator(); ++it) {
+    double x = std::stod((*it)[1]), y = std::stod((*it)[2]), w = std::stod((*it)[4]);
+    win.push_back({(x / w + 1) * 150, (y / w + 1) * 150});
+  }
+  EXPECT_EQ(threads, (std::vector<int>{1, 2, 3})) << r.out;
+  ASSERT_EQ(win.size(), 3u) << r.out;
+  // The pixel's centre is on the same side of each edge as the opposite vertex.
+  const double px = 60.5, py = 100.5;
+  for (int e = 0; e < 3; ++e) {
+    const auto& a = win[size_t(e)];
+    const auto& b = win[size_t((e + 1) % 3)];
+    const auto& c = win[size_t((e + 2) % 3)];
+    auto side = [&](double x, double y) { return (b[0] - a[0]) * (y - a[1]) - (b[1] - a[1]) * (x - a[0]); };
+    EXPECT_GT(side(px, py) * side(c[0], c[1]), 0.0) << "edge " << e << "\n" << r.out;
+  }
+  EXPECT_NE(r.out.find("[the fragment shader finished] draw 1, fragment shader at pixel (60, 100)"), std::string::npos)
+      << r.out;
 }
 
 TEST(TraceDebug, AVertexOfTheDrawHasTheTracesLight) {

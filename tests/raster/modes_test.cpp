@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <mutex>
+#include <vector>
 
 #include "helpers.h"
 
@@ -263,4 +265,65 @@ TEST(Modes, PointSpriteCoordinates) {
   st.pointSpriteOrigin = PointSpriteOrigin::LowerLeft;
   p.draw(fb, st, PrimitiveMode::Points, v, nullptr, 1, sh);
   EXPECT_FLOAT_EQ(pixel(fb, 6, 9)[1], 0.875f);
+}
+
+// --- which primitive a fragment comes from (FragmentBatch::primitive) ---
+
+namespace {
+
+// The primitive's vertices (sequence positions) of the fragment at pixel (x, y), as a list.
+std::vector<int> primitiveAt(PrimitiveMode mode, const Mesh& m, const std::vector<uint32_t>& indices, int x, int y) {
+  Framebuffer fb(8, 8);
+  Pipeline p(1);
+  DrawState st = stateFor(fb);
+  Vertices v = m.vertices();
+  std::vector<int> got;
+  std::mutex mu;
+  int n = indices.empty() ? m.count() : int(indices.size());
+  p.draw(fb, st, mode, v, indices.empty() ? nullptr : indices.data(), n,
+         lambdaShader([&](const FragmentBatch& b, FragmentOutput&) {
+           for (int l = 0; l < b.lanes; ++l)
+             if ((b.coverage >> l & 1) && b.x[l] == float(x) + 0.5f && b.y[l] == float(y) + 0.5f) {
+               std::lock_guard<std::mutex> lock(mu);
+               const PrimitiveSource& s = *b.primitive[l / 4];
+               got.assign(s.vertices, s.vertices + s.count);
+             }
+         }));
+  return got;
+}
+
+// The 8x8 window's corners in NDC: v0 bottom left, v1 bottom right, v2 top left, v3 top right.
+Mesh corners() {
+  Mesh m;
+  m.add(-1, -1).add(1, -1).add(-1, 1).add(1, 1);
+  return m;
+}
+
+}  // namespace
+
+TEST(PrimitiveSource, StripsFansAndListsNameTheirVerticesInTheSequence) {
+  // A strip's second triangle is (v2, v1, v3) in GL's order for odd triangles (v1, v2 swapped
+  // from v1, v2, v3 to keep the winding): pixel (6, 6) is in it, (1, 1) in the first.
+  EXPECT_EQ(primitiveAt(PrimitiveMode::TriangleStrip, corners(), {}, 1, 1), (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(primitiveAt(PrimitiveMode::TriangleStrip, corners(), {}, 6, 6), (std::vector<int>{2, 1, 3}));
+  // Indexed: positions in the index list, not the vertices they name.
+  EXPECT_EQ(primitiveAt(PrimitiveMode::Triangles, corners(), {3, 2, 1, 0, 1, 2}, 6, 6), (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(primitiveAt(PrimitiveMode::Triangles, corners(), {3, 2, 1, 0, 1, 2}, 1, 1), (std::vector<int>{3, 4, 5}));
+  // A fan around v0 over v1, v3, v2: its second triangle (v0, v3, v2) holds the top left.
+  EXPECT_EQ(primitiveAt(PrimitiveMode::TriangleFan, corners(), {0, 1, 3, 2}, 1, 6), (std::vector<int>{0, 2, 3}));
+  // A quad (v0, v1, v3, v2 around): split along v0-v2's diagonal into (0, 1, 2) and (0, 2, 3),
+  // the provoking vertex 3 added to the first.
+  EXPECT_EQ(primitiveAt(PrimitiveMode::Quads, corners(), {0, 1, 3, 2}, 6, 1), (std::vector<int>{0, 1, 2, 3}));
+  EXPECT_EQ(primitiveAt(PrimitiveMode::Quads, corners(), {0, 1, 3, 2}, 1, 6), (std::vector<int>{0, 2, 3}));
+}
+
+TEST(PrimitiveSource, LinesAndPoints) {
+  // A line strip along the bottom row then up the right column (pixel centres).
+  Mesh m;
+  m.add(-1, -0.625f).add(1, -0.625f).add(0.75f, 1);
+  EXPECT_EQ(primitiveAt(PrimitiveMode::LineStrip, m, {}, 3, 1), (std::vector<int>{0, 1}));
+  EXPECT_EQ(primitiveAt(PrimitiveMode::LineStrip, m, {}, 7, 5), (std::vector<int>{1, 2}));
+  Mesh pts;
+  pts.add(-0.875f, -0.875f).add(0.875f, 0.875f);
+  EXPECT_EQ(primitiveAt(PrimitiveMode::Points, pts, {}, 7, 7), (std::vector<int>{1}));
 }

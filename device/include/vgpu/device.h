@@ -264,6 +264,15 @@ struct DebugOutcome {
   float after[4] = {0, 0, 0, 0};          // ... and after it (what was written)
   int vertexCount = 0;                    // vertices the draw shaded
   std::vector<float> vertexPosition;      // vertex: gl_Position of the debugged vertex (4 floats)
+  // Pixel: the vertices of the primitive that made the fragment (raster::PrimitiveSource: a
+  // point's one, a line's two, a triangle's three, then a quad's provoking vertex if apart).
+  struct PrimitiveVertex {
+    int vertex = 0;     // position in the draw's vertex sequence (as DebugTarget::vertex)
+    uint32_t index = 0; // the vertex it fetches (the element of an indexed draw, else first + vertex)
+    int lane = 0;       // its lane in the batch of vm::kLanes vertices it is shaded in
+    float position[4] = {0, 0, 0, 0};  // its gl_Position
+  };
+  std::vector<PrimitiveVertex> primitive;
 };
 
 // Receives every draw of a vgpu context (see setDebugObserver).
@@ -274,6 +283,14 @@ class DebugObserver {
   // (the fragment quad that contains the pixel, or the batch that holds the vertex, with the
   // target lane given by DebugTarget), or null to run the draw normally.
   virtual vm::DebugHook* beginDraw(int draw, const DebugStage& vertex, const DebugStage& fragment) = 0;
+  // Pixel targets, when beginDraw returned a hook and the pixel's fragment was shaded: after the
+  // draw, the vertex shader runs again for each vertex of the fragment's primitive (corner c of
+  // DebugOutcome::primitive, in order), its batch under the hook returned here (null: not run).
+  // The draw's results do not change (the run writes nothing).
+  virtual vm::DebugHook* beginPrimitiveVertex(int corner, const DebugOutcome::PrimitiveVertex& vertex) {
+    (void)corner, (void)vertex;
+    return nullptr;
+  }
   virtual void endDraw(const DebugOutcome& outcome) = 0;
 };
 

@@ -120,6 +120,8 @@ struct DebugProbe {
   vm::DebugHook* hook = nullptr;   // non-null: run the target's batch under it
   int hookVertexBatch = -1;        // vertex target: the batch (of vm::kLanes) that holds it
   int vertexSlot = -1;             // vertex target: its index among the shaded vertices
+  DebugObserver* observer = nullptr;  // pixel target: records the primitive's vertices (beginPrimitiveVertex)
+  raster::PrimitiveSource primitive;  // pixel target: the primitive of the shaded fragment
   std::mutex mutex;
   DebugOutcome outcome;
 };

@@ -243,6 +243,7 @@ void Context::draw(GLenum mode, GLsizei count, const uint32_t* indices, uint32_t
   }
   DebugProbe probe;
   probe.target = debugTarget_;
+  probe.observer = debugObserver_;
   probe.outcome.draw = drawCount_;
   probe.outcome.state = debugDrawState(mode, count, indices != nullptr, state, *target, p && p->linked ? p : nullptr);
   auto stageOf = [](const StageInstance& s, bool fixed) {

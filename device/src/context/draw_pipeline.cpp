@@ -135,6 +135,7 @@ class FragmentRunner final : public raster::FragmentShader {
       o.frontFacing = b.frontFacing >> target & 1;
       if (b.pointCoord) o.pointCoord[0] = b.pointCoord[target], o.pointCoord[1] = b.pointCoord[W + target];
       o.quadCovered = unsigned(b.coverage >> (target & ~3) & 0xF);
+      if (b.primitive) probe_->primitive = *b.primitive[target / 4];
     }
   }
   // A lane-invariant program (DrawShader::uniformOutputs) run again computes what it did:
@@ -199,64 +200,68 @@ bool runDraw(Context& c, const DrawInputs& in, StageInstance& vs, StageInstance&
   }
   std::vector<float> vout(nv * record, 0.0f);
 
-  {
-    TextureEnvironment env(c);
-    vm::Executor ex(vs.program);
-    ex.setEnvironment(&env);
-    ex.setBudget(c.options_.instructionBudget);
-    bindUniforms(ex, vs);
-    std::vector<std::vector<uint32_t>> inputData(in.vertexInputs.size());
-    for (size_t k = 0; k < in.vertexInputs.size(); ++k) {
-      const vm::Variable& v = vp.variables()[size_t(in.vertexInputs[k].var)];
-      inputData[k].assign(size_t(v.scalars) * W, 0);
-      ex.bindInput(in.vertexInputs[k].var, inputData[k].data());
-    }
-    std::vector<std::vector<float>> outputData(outs.size());
-    for (size_t k = 0; k < outs.size(); ++k) {
-      outputData[k].assign(size_t(outs[k].scalars) * W, 0.0f);
-      ex.bindOutput(outs[k].var, outputData[k].data());
-    }
-    for (size_t base = 0; base < nv; base += W) {
-      const int lanes = int(std::min<size_t>(W, nv - base));
-      for (size_t k = 0; k < in.vertexInputs.size(); ++k) {
-        const VertexInput& input = in.vertexInputs[k];
-        const vm::Variable& v = vp.variables()[size_t(input.var)];
-        uint32_t* data = inputData[k].data();
-        for (int l = 0; l < lanes; ++l) {
-          const uint32_t vertex = shade[base + size_t(l)];
-          if (input.vertexId) {
-            data[l] = vertex;
-            continue;
-          }
-          if (input.columns.empty()) continue;
-          const uint32_t perColumn = v.scalars / uint32_t(input.columns.size());
-          for (size_t col = 0; col < input.columns.size(); ++col) {
-            float value[4];
-            input.columns[col].fetch(vertex, value);
-            for (uint32_t s = 0; s < perColumn && s < 4; ++s) {
-              const uint32_t scalar = uint32_t(col) * perColumn + s;
-              const vm::ScalarKind kind = v.kinds.empty() ? vm::ScalarKind::Float : v.kinds[scalar];
-              if (kind == vm::ScalarKind::Float) std::memcpy(&data[scalar * W + uint32_t(l)], &value[s], 4);
-              else data[scalar * W + uint32_t(l)] = uint32_t(int32_t(value[s]));
-            }
-          }
-        }
-      }
-      const vm::LaneMask active = lanes >= 64 ? vm::kAllLanes : ((vm::LaneMask(1) << lanes) - 1);
-      vm::RunResult r = ex.run(active, 0, int(base / W) == hookedBatch ? probe->hook : nullptr);
-      if (!r.ok) {
-        *error = r.error;
-        return false;
-      }
-      for (size_t k = 0; k < outs.size(); ++k) {
-        const float* src = outputData[k].data();
-        for (int l = 0; l < lanes; ++l) {
-          float* dst = &vout[(base + size_t(l)) * record + outs[k].offset];
-          for (uint32_t s = 0; s < outs[k].scalars; ++s) dst[s] = src[s * W + uint32_t(l)];
-        }
-      }
-    }
+  // The vertex stage, a batch of vm::kLanes shaded vertices at a time; `keep` stores the outputs
+  // (a debugger's second run of a batch, under its hook, does not).
+  TextureEnvironment vertexEnv(c);
+  vm::Executor ex(vs.program);
+  ex.setEnvironment(&vertexEnv);
+  ex.setBudget(c.options_.instructionBudget);
+  bindUniforms(ex, vs);
+  std::vector<std::vector<uint32_t>> inputData(in.vertexInputs.size());
+  for (size_t k = 0; k < in.vertexInputs.size(); ++k) {
+    const vm::Variable& v = vp.variables()[size_t(in.vertexInputs[k].var)];
+    inputData[k].assign(size_t(v.scalars) * W, 0);
+    ex.bindInput(in.vertexInputs[k].var, inputData[k].data());
   }
+  std::vector<std::vector<float>> outputData(outs.size());
+  for (size_t k = 0; k < outs.size(); ++k) {
+    outputData[k].assign(size_t(outs[k].scalars) * W, 0.0f);
+    ex.bindOutput(outs[k].var, outputData[k].data());
+  }
+  auto shadeVertices = [&](size_t base, vm::DebugHook* hook, bool keep) {
+    const int lanes = int(std::min<size_t>(W, nv - base));
+    for (size_t k = 0; k < in.vertexInputs.size(); ++k) {
+      const VertexInput& input = in.vertexInputs[k];
+      const vm::Variable& v = vp.variables()[size_t(input.var)];
+      uint32_t* data = inputData[k].data();
+      for (int l = 0; l < lanes; ++l) {
+        const uint32_t vertex = shade[base + size_t(l)];
+        if (input.vertexId) {
+          data[l] = vertex;
+          continue;
+        }
+        if (input.columns.empty()) continue;
+        const uint32_t perColumn = v.scalars / uint32_t(input.columns.size());
+        for (size_t col = 0; col < input.columns.size(); ++col) {
+          float value[4];
+          input.columns[col].fetch(vertex, value);
+          for (uint32_t s = 0; s < perColumn && s < 4; ++s) {
+            const uint32_t scalar = uint32_t(col) * perColumn + s;
+            const vm::ScalarKind kind = v.kinds.empty() ? vm::ScalarKind::Float : v.kinds[scalar];
+            if (kind == vm::ScalarKind::Float) std::memcpy(&data[scalar * W + uint32_t(l)], &value[s], 4);
+            else data[scalar * W + uint32_t(l)] = uint32_t(int32_t(value[s]));
+          }
+        }
+      }
+    }
+    const vm::LaneMask active = lanes >= 64 ? vm::kAllLanes : ((vm::LaneMask(1) << lanes) - 1);
+    vm::RunResult r = ex.run(active, 0, hook);
+    if (!r.ok) {
+      *error = r.error;
+      return false;
+    }
+    if (!keep) return true;
+    for (size_t k = 0; k < outs.size(); ++k) {
+      const float* src = outputData[k].data();
+      for (int l = 0; l < lanes; ++l) {
+        float* dst = &vout[(base + size_t(l)) * record + outs[k].offset];
+        for (uint32_t s = 0; s < outs[k].scalars; ++s) dst[s] = src[s * W + uint32_t(l)];
+      }
+    }
+    return true;
+  };
+  for (size_t base = 0; base < nv; base += W)
+    if (!shadeVertices(base, int(base / W) == hookedBatch ? probe->hook : nullptr, true)) return false;
 
   // Fragment inputs: special built-ins, or a range of varying components fed by a vertex output.
   // GL 2.1 clamps the vertex colours to [0, 1] before interpolation (GL_CLAMP_VERTEX_COLOR,
@@ -453,12 +458,34 @@ bool runDraw(Context& c, const DrawInputs& in, StageInstance& vs, StageInstance&
     return runner;
   };
 
+  if (observedPixel) probe->primitive = {};
   try {
     c.countSamples(c.pipeline_->draw(*c.drawTarget(), state, raster::PrimitiveMode(in.mode), vertices,
                                      drawIndices.empty() ? nullptr : drawIndices.data(), in.count, shader));
   } catch (const std::exception& e) {
     *error = e.what();
     return false;
+  }
+  if (observedPixel && probe->primitive.count > 0) {
+    // The vertices of the fragment's primitive, and (for a debugger) their invocations again.
+    std::vector<DebugOutcome::PrimitiveVertex>& prim = probe->outcome.primitive;
+    prim.clear();
+    std::vector<size_t> slots;
+    for (int k = 0; k < probe->primitive.count; ++k) {
+      const int seq = probe->primitive.vertices[k];
+      const size_t slot = in.indices ? drawIndices[size_t(seq)] : size_t(seq);
+      DebugOutcome::PrimitiveVertex pv;
+      pv.vertex = seq;
+      pv.index = shade[slot];
+      pv.lane = int(slot % W);
+      if (pos) std::copy_n(&vout[slot * record + pos->offset], 4, pv.position);
+      prim.push_back(pv);
+      slots.push_back(slot);
+    }
+    if (probe->hook && probe->observer)
+      for (size_t k = 0; k < prim.size(); ++k)
+        if (vm::DebugHook* hook = probe->observer->beginPrimitiveVertex(int(k), prim[k]))
+          if (!shadeVertices(slots[k] / W * W, hook, false)) return false;
   }
   return true;
 }

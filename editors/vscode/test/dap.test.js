@@ -256,7 +256,8 @@ describe('ids, frames, values', () => {
     await assert.rejects(dc.stackTraceRequest({ threadId: 99 }), /unknown threadId 99/);
     await assert.rejects(dc.scopesRequest({ frameId: 77 }), /unknown frameId 77/);
     await assert.rejects(dc.variablesRequest({ variablesReference: 9999 }), /unknown variablesReference 9999/);
-    await assert.rejects(dc.nextRequest({ threadId: 7 }), /unknown threadId 7/);
+    // (5 to 7 are the vertices of the pixel's triangle.)
+    await assert.rejects(dc.nextRequest({ threadId: 8 }), /unknown threadId 8/);
   });
 
   test('error messages keep their spaces', async () => {
@@ -379,5 +380,68 @@ describe('motion', () => {
     await dc.restartRequest({});
     assert.strictEqual((await stopped).body.reason, 'breakpoint');
     assert.strictEqual((await evaluate('i', (await topFrame()).id)).result, '0');
+  });
+});
+
+describe('the vertex stage of a pixel session', () => {
+  // The triangle of expressions.shader_test: its [vertex data] rows, in draw order.
+  const corners = ['vec2(-1, -1)', 'vec2(1, -1)', 'vec2(-1, 1)'];
+
+  async function resume(request) {
+    const stopped = dc.waitForEvent('stopped');
+    await request;
+    return stopped;
+  }
+
+  test('a vertex shader breakpoint stops in each vertex of the primitive, then the fragment shader', async () => {
+    let stop = await launchAt({}, [{ line: 14 }, { line: 34 }]);
+    const bps = (await dc.setBreakpointsRequest({ source: { path: program }, breakpoints: [{ line: 14 }, { line: 34 }] })).body;
+    assert.deepStrictEqual(bps.breakpoints.map((b) => b.verified), [true, true]);
+    const threads = (await dc.threadsRequest()).body.threads;
+    assert.strictEqual(threads.length, 3);
+    const stoppedIn = [];
+    for (let v = 0; v < 3; v++) {
+      assert.strictEqual(stop.body.reason, 'breakpoint');
+      const id = stop.body.threadId;
+      stoppedIn.push(id);
+      assert.match(threads.find((t) => t.id === id).name, new RegExp(`^vertex ${v} \\(index ${v}\\) of the triangle`));
+      const frames = (await dc.stackTraceRequest({ threadId: id })).body.stackFrames;
+      assert.strictEqual(frames[0].line, 14);
+      assert.strictEqual(frames[0].source.path, program);
+      assert.strictEqual((await evaluate('piglit_vertex.xy', frames[0].id)).result, corners[v]);
+      // The vertex stage's scopes: its attributes.
+      const scopes = (await dc.scopesRequest({ frameId: frames[0].id })).body.scopes;
+      assert.ok(scopes.some((s) => s.name === 'Attributes'));
+      stop = await resume(dc.continueRequest({ threadId: id }));
+    }
+    assert.deepStrictEqual(stoppedIn.sort(), threads.map((t) => t.id).sort());
+    // Then the fragment: the quad's four lanes, at line 34 of the fragment shader.
+    assert.strictEqual(stop.body.reason, 'breakpoint');
+    assert.strictEqual(stop.body.threadId, 1);
+    assert.strictEqual((await dc.threadsRequest()).body.threads.length, 4);
+    assert.strictEqual((await topFrame()).line, 34);
+    assert.strictEqual((await evaluate('N.z', (await topFrame()).id)).result, '1');
+    // Backwards across the stages: the last vertex's breakpoint, then its first line.
+    stop = await resume(dc.reverseContinueRequest({ threadId: 1 }));
+    assert.strictEqual(stop.body.threadId, stoppedIn[2]);
+    let frame = (await dc.stackTraceRequest({ threadId: stop.body.threadId })).body.stackFrames[0];
+    assert.strictEqual(frame.line, 14);
+    stop = await resume(dc.stepBackRequest({ threadId: stop.body.threadId }));
+    frame = (await dc.stackTraceRequest({ threadId: stop.body.threadId })).body.stackFrames[0];
+    assert.strictEqual(frame.line, 13);
+    // And forwards again into the fragment shader.
+    await dc.setBreakpointsRequest({ source: { path: program }, breakpoints: [{ line: 34 }] });
+    stop = await resume(dc.continueRequest({ threadId: stop.body.threadId }));
+    assert.strictEqual(stop.body.threadId, 1);
+    assert.strictEqual((await topFrame()).line, 34);
+    // The vertex threads are still known; a value cannot be set in them.
+    await assert.rejects(dc.stackTraceRequest({ threadId: 9 }), /unknown threadId 9 .*5 to 7, the vertices/);
+  });
+
+  test('a line of the vertex shader with no code is refused', async () => {
+    await launchAt({ stopOnEntry: true });
+    const r = (await dc.setBreakpointsRequest({ source: { path: program }, breakpoints: [{ line: 10 }] })).body;
+    assert.strictEqual(r.breakpoints[0].verified, false);
+    assert.match(r.breakpoints[0].message, /line 10 of .* has no code of the vertex shader \(the nearest with code: line 13\)/);
   });
 });

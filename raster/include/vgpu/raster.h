@@ -296,6 +296,15 @@ struct Vertices {
 
 // --- fragment shading --------------------------------------------------------
 
+// The primitive of the draw a fragment comes from, by positions in the draw's vertex sequence
+// (indices into the draw's index list, or vertex numbers without one): a point's vertex, a line's
+// two, a triangle's three (for a quad or a polygon: the triangle of it raster drew), then the
+// provoking vertex when it is none of those (a quad's, whose flat values come from it).
+struct PrimitiveSource {
+  int count = 0;
+  int vertices[4] = {0, 0, 0, 0};
+};
+
 // Lanes of a batch come in 2x2 quads: lane 4q+0 is (x, y), 4q+1 (x+1, y), 4q+2 (x, y+1), 4q+3 (x+1, y+1),
 // with y upward, so dFdx = lane1 - lane0 and dFdy = lane2 - lane0. All arrays are SoA with kMaxLanes
 // entries per component; only the first `lanes` are valid. A batch may mix quads of several primitives.
@@ -311,6 +320,7 @@ struct FragmentBatch {
   const float* varyings = nullptr;  // varyings[i * kMaxLanes + lane]
   int varyingCount = 0;
   const float* pointCoord = nullptr;  // gl_PointCoord: s at [lane], t at [kMaxLanes + lane]; (0,0) for lines, polygons
+  const PrimitiveSource* const* primitive = nullptr;  // [lane / 4]: the primitive quad lane / 4 belongs to
 };
 
 // Where the shader writes its results. Raster owns the storage (per worker) and reads it after shade().
