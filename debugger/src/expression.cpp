@@ -200,7 +200,8 @@ std::string trimmed(const std::string& s) {
   return b == std::string::npos ? "" : s.substr(b, e - b + 1);
 }
 
-// Fills textures with nothing and remembers that it was asked: the device's textures are not kept.
+// Fills textures with nothing and remembers that it was asked: for a draw whose textures the
+// device did not copy.
 struct NoTextures : vm::Environment {
   bool asked = false;
   void texture(const vm::TextureRequest& q) override {
@@ -229,7 +230,99 @@ struct ScopeDeclarations {
   std::map<std::string, const vm::TraceStep::Value*> builtins;  // recorded gl_* values
 };
 
-static ScopeDeclarations declare(const Session& s, const std::vector<const vm::TraceStep::Value*>& values) {
+// The shader's own functions but main, as source text an expression that calls them is compiled
+// with: their prototypes, then the struct types the source defines, then the definitions. Found
+// at the top level of the sources (comments and preprocessor lines left out): a statement that
+// opens a brace after ')' is a function, one that starts with 'struct' a struct type.
+struct SourceFunctions {
+  std::set<std::string> names;
+  std::vector<std::pair<std::string, std::string>> structs;  // name, definition
+  std::string prototypes, definitions;
+};
+
+static SourceFunctions sourceFunctions(const std::vector<frontend::Source>& sources) {
+  std::string text;
+  for (const frontend::Source& src : sources) {
+    const std::string& t = src.text;
+    bool lineStart = true;
+    for (size_t i = 0; i < t.size(); ++i) {
+      if (t.compare(i, 2, "//") == 0) {
+        while (i < t.size() && t[i] != '\n') ++i;
+      } else if (t.compare(i, 2, "/*") == 0) {
+        size_t e = t.find("*/", i + 2);
+        i = e == std::string::npos ? t.size() : e + 1;
+        text += ' ';
+        continue;
+      } else if (lineStart && t[i] == '#') {
+        while (i < t.size() && t[i] != '\n') i += t[i] == '\\' ? 2 : 1;
+      }
+      if (i >= t.size()) break;
+      text += t[i];
+      if (t[i] == '\n') lineStart = true;
+      else if (!std::isspace(static_cast<unsigned char>(t[i]))) lineStart = false;
+    }
+    text += '\n';
+  }
+  SourceFunctions out;
+  auto trim = [](std::string x) {
+    size_t b = x.find_first_not_of(" \t\r\n"), e = x.find_last_not_of(" \t\r\n");
+    return b == std::string::npos ? std::string() : x.substr(b, e - b + 1);
+  };
+  size_t start = 0;
+  for (size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == ';') {
+      start = i + 1;
+      continue;
+    }
+    if (text[i] != '{') continue;
+    int depth = 0;
+    size_t close = i;
+    for (; close < text.size(); ++close) {
+      if (text[close] == '{') ++depth;
+      if (text[close] == '}' && --depth == 0) break;
+    }
+    if (close >= text.size()) break;
+    std::string head = trim(text.substr(start, i - start));
+    if (!head.empty() && head.back() == ')') {
+      size_t paren = head.find('(');
+      size_t e = head.find_last_not_of(" \t\r\n", paren == 0 ? 0 : paren - 1);
+      size_t b = e;
+      while (b > 0 && (std::isalnum(static_cast<unsigned char>(head[b - 1])) || head[b - 1] == '_')) --b;
+      std::string name = e == std::string::npos ? "" : head.substr(b, e - b + 1);
+      if (!name.empty() && name != "main") {
+        out.names.insert(name);
+        out.prototypes += head + ";\n";
+        out.definitions += head + "\n" + text.substr(i, close - i + 1) + "\n";
+      }
+      start = close + 1;
+    } else if (head.rfind("struct", 0) == 0) {
+      size_t semi = text.find(';', close);
+      if (semi == std::string::npos) break;
+      std::string name = trim(head.substr(6));
+      out.structs.emplace_back(name, head + " " + text.substr(i, semi - i + 1) + "\n");
+      start = semi + 1;
+      close = semi;
+    } else {
+      start = close + 1;
+    }
+    i = close;
+  }
+  return out;
+}
+
+// The GLSL sampler type of an image type.
+static std::string samplerName(const vm::TypeInfo& t) {
+  switch (t.dim) {
+    case vm::ImageDim::Dim1D: return t.depth ? "sampler1DShadow" : "sampler1D";
+    case vm::ImageDim::Dim3D: return "sampler3D";
+    case vm::ImageDim::Cube: return "samplerCube";
+    case vm::ImageDim::Rect: return t.depth ? "sampler2DRectShadow" : "sampler2DRect";
+    default: return t.depth ? "sampler2DShadow" : "sampler2D";
+  }
+}
+
+static ScopeDeclarations declare(const Session& s, const std::vector<const vm::TraceStep::Value*>& values,
+                                 const std::string& expr) {
   ScopeDeclarations d;
   const vm::Program& p = s.program();
   int version = s.stage().shader ? s.stage().shader->version : 120;
@@ -271,10 +364,31 @@ static ScopeDeclarations declare(const Session& s, const std::vector<const vm::T
     std::string n = s.typeName(v->type);
     size_t b = n.find('[');
     std::string base = b == std::string::npos ? n : n.substr(0, b), array = b == std::string::npos ? "" : n.substr(b);
-    if (base == "sampler") base = "sampler2D";  // the debugger's name for every sampler
+    if (base == "sampler") {
+      uint32_t t = v->type;
+      while (p.types()[t].kind == Kind::Array) t = p.types()[t].element;
+      base = samplerName(p.types()[t]);
+    }
     uniforms += "uniform " + base + " " + v->name + array + ";\n";
   }
   d.text = structs + uniforms;
+  // An expression that calls one of the shader's functions is compiled with them.
+  if (s.stage().shader && !s.stage().fixedFunction) {
+    SourceFunctions fns = sourceFunctions(s.stage().shader->sources);
+    bool calls = false;
+    for (const std::string& f : fns.names)
+      for (size_t at = expr.find(f); at != std::string::npos && !calls; at = expr.find(f, at + 1)) {
+        bool before = at == 0 || !(std::isalnum(static_cast<unsigned char>(expr[at - 1])) || expr[at - 1] == '_');
+        size_t after = expr.find_first_not_of(" \t", at + f.size());
+        calls = before && after != std::string::npos && expr[after] == '(';
+      }
+    if (calls) {
+      std::string types;
+      for (const auto& [name, def] : fns.structs)
+        if (structs.find("struct " + name + " {") == std::string::npos) types += def;
+      d.text = structs + types + uniforms + fns.prototypes + fns.definitions;
+    }
+  }
   return d;
 }
 
@@ -331,12 +445,13 @@ static Evaluated runCompiled(const Session& s, const CompiledExpression& c, cons
       }
     }
   }
-  NoTextures env;
-  ex.setEnvironment(&env);
+  // Texture lookups sample the copies of the draw's textures the device took.
+  NoTextures none;
+  ex.setEnvironment(s.outcome().textures ? s.outcome().textures.get() : &none);
   ex.setBudget(1u << 20);
   vm::RunResult run = s.fragment() ? ex.run(0xF, 0xE) : ex.run(1);
   if (!run.ok) return fail("the expression stopped: " + run.error);
-  if (env.asked) return fail("texture lookups are not evaluated: the debugger does not keep the draw's textures");
+  if (none.asked) return fail("texture lookups are not evaluated here: the draw's textures were not kept");
   vm::ValueRef out = ex.variableValue(c.result);
   r.program = c.program;
   r.type = ep.variables()[size_t(c.result)].type;
@@ -367,7 +482,7 @@ Evaluated Session::evaluate(const std::string& exprIn, size_t stepIndex, int lan
         return r;
       }
 
-  ScopeDeclarations d = declare(*this, vals);
+  ScopeDeclarations d = declare(*this, vals, expr);
   const CompiledExpression& c = expressions_->compile(program().stage(), d.header, d.text, expr);
   if (!c.error.empty()) return fail(c.error);
 
@@ -390,7 +505,7 @@ std::string Session::setVariable(const std::string& nameIn, const std::string& e
     }
   if (!target) return "error: no variable '" + name + "' in the current scope";
   if (target->stride == 0) return "error: '" + name + "' is a uniform: it is the same for every invocation of the draw";
-  ScopeDeclarations d = declare(*this, vals);
+  ScopeDeclarations d = declare(*this, vals, exprIn);
   std::string type = typeName(target->type);
   const CompiledExpression& c = expressions_->compile(program().stage(), d.header, d.text, trimmed(exprIn), type);
   if (!c.error.empty()) return "error: " + c.error;

@@ -273,6 +273,10 @@ struct DebugOutcome {
     float position[4] = {0, 0, 0, 0};  // its gl_Position
   };
   std::vector<PrimitiveVertex> primitive;
+  // The textures the draw samples (DebugDrawState::textures), copied after it ran, for sampling
+  // in the debugger (texture units as the sampler uniforms give them); null for draws the
+  // observer did not hook or that missed the target.
+  std::shared_ptr<vm::Environment> textures;
 };
 
 // Receives every draw of a vgpu context (see setDebugObserver).

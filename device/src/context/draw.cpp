@@ -9,6 +9,7 @@
 
 #include "context.h"
 #include "draw_internal.h"
+#include "texture_environment.h"
 
 namespace vgpu::ctx {
 
@@ -326,6 +327,15 @@ void Context::draw(GLenum mode, GLsizei count, const uint32_t* indices, uint32_t
     if (o.covered && !o.discarded && !o.alphaFailed && !o.stencilFailed && state.depthTest)
       o.depthFailed = !passes(state.depthFunc, raster::Framebuffer::quantizeDepth(o.fragmentDepth),
                               raster::Framebuffer::quantizeDepth(depthBefore));
+  }
+  const bool hit = pixel ? probe.outcome.covered : debugTarget_.vertex >= 0 && debugTarget_.vertex < count;
+  if (hook && hit) {
+    auto snapshot = std::make_shared<TextureSnapshot>();
+    for (const DebugDrawState::Texture& t : probe.outcome.state.textures)
+      if (const builtins::Texture* tex = boundTexture(t.unit, t.target))
+        snapshot->textures.push_back({t.unit, t.target, std::make_shared<const builtins::Texture>(*tex)});
+    for (int u = 0; u < builtins::kMaxTextureUnits; ++u) snapshot->lodBias[size_t(u)] = ff_.unit(u).env.lodBias;
+    probe.outcome.textures = std::make_shared<TextureEnvironment>(std::move(snapshot));
   }
   debugObserver_->endDraw(probe.outcome);
 }

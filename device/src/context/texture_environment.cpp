@@ -49,7 +49,7 @@ void TextureEnvironment::texture(const vm::TextureRequest& r) {
     else
       for (int l = 0; l < W; ++l) lanes[l] = uint8_t(group >> l & 1);
     const GLenum target = targetOf(r.dim);
-    const builtins::Texture* tex = target ? context_.boundTexture(unit, target) : nullptr;
+    const builtins::Texture* tex = target ? bound(unit, target) : nullptr;
     if (r.op == vm::TexOp::QuerySize || r.op == vm::TexOp::QueryLevels) {
       for (int l = 0; l < W; ++l) {
         if (!lanes[l]) continue;
@@ -81,7 +81,7 @@ void TextureEnvironment::texture(const vm::TextureRequest& r) {
     for (int c = 0; c < std::min(r.coordComponents, 3); ++c) in.coord[c] = r.coord + c * W;
     in.dref = r.shadow ? r.dref : nullptr;
     in.active = group == vm::kAllLanes ? nullptr : lanes;
-    if (unit < builtins::kMaxTextureUnits) in.unitLodBias = context_.fixedFunctionState().unit(unit).env.lodBias;
+    if (unit >= 0 && unit < builtins::kMaxTextureUnits) in.unitLodBias = lodBias(unit);
     switch (r.op) {
       case vm::TexOp::SampleLod: in.lod = r.lod; break;
       case vm::TexOp::SampleBias: in.bias = r.lod; [[fallthrough]];

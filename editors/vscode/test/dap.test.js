@@ -445,3 +445,28 @@ describe('the vertex stage of a pixel session', () => {
     assert.match(r.breakpoints[0].message, /line 10 of .* has no code of the vertex shader \(the nearest with code: line 13\)/);
   });
 });
+
+describe('expressions over the draw', () => {
+  // textures.shader_test: piglit's 8x8 rgbw texture (red bottom left, green bottom right, blue top
+  // left, white top right; nearest), gain = 0.5, scaled(c, k) = c * (2 k) * gain.
+  const textured = path.join(dir, 'textures.shader_test');
+
+  test('texture lookups sample the draw\'s textures; the shader\'s functions can be called', async () => {
+    await dc.initializeRequest({ adapterID: 'vgpu', linesStartAt1: true, pathFormat: 'path' });
+    await dc.launchRequest({ program: textured, pixel: [200, 50] });
+    await dc.setBreakpointsRequest({ source: { path: textured }, breakpoints: [{ line: 35 }] });
+    const stopped = dc.waitForEvent('stopped');
+    await dc.configurationDoneRequest();
+    await stopped;
+    const frame = (await topFrame()).id;
+    // uv = (200.5, 50.5) / 250: the bottom right quadrant.
+    assert.strictEqual((await evaluate('uv', frame)).result, 'vec2(0.802, 0.202)');
+    assert.strictEqual((await evaluate('texture2D(tex, uv)', frame)).result, 'vec4(0, 1, 0, 1)');
+    assert.strictEqual((await evaluate('texture2D(tex, vec2(0.25, 0.75)).rgb', frame, 'hover')).result, 'vec3(0, 0, 1)');
+    const call = await evaluate('scaled(vec3(1.0, 2.0, 4.0), 2.0)', frame, 'repl');
+    assert.strictEqual(call.result, 'vec3(2, 4, 8)');
+    assert.strictEqual(call.type, 'vec3');
+    assert.strictEqual((await evaluate('twice(gain)', frame)).result, '1');
+    await assert.rejects(evaluate('twice(uv)', frame), /no matching overloaded function/);
+  });
+});
