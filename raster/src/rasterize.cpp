@@ -350,16 +350,29 @@ void addBlock(const DrawContext& ctx, WorkerState& w, const Prim& p, int bx, int
     w.quadX[q] = bx + 2 * (q % (kBlock / 2));
     w.quadY[q] = by + 2 * (q / (kBlock / 2));
   }
-  const i4 bxv = {bx, bx, bx, bx}, byv = {by, by, by, by};
-  const u4 wv = {width, width, width, width};
+  // Each lane's pixel is the block's first plus its offset in the block, dy * width + dx
+  // (kept per width).
+  if (w.blockOffsetWidth != width) {
+    for (int l = 0; l < kMaxLanes; ++l)
+      w.blockOffset[l] = uint32_t(kBlockLanes.dy[l]) * width + uint32_t(kBlockLanes.dx[l]);
+    w.blockOffsetWidth = width;
+  }
+  const uint32_t first = uint32_t(by) * width + uint32_t(bx);
+  const u4 firstv = {first, first, first, first};
   for (int l = 0; l < kMaxLanes; l += 4) {
-    i4 dx, dy;
-    std::memcpy(&dx, kBlockLanes.dx + l, sizeof dx);
-    std::memcpy(&dy, kBlockLanes.dy + l, sizeof dy);
-    const i4 px = bxv + dx, py = byv + dy;
-    store(w.x + l, __builtin_convertvector(px, f4) + splat(0.5f));
-    store(w.y + l, __builtin_convertvector(py, f4) + splat(0.5f));
-    store(w.pixel + l, u4(py) * wv + u4(px));
+    u4 offset;
+    std::memcpy(&offset, w.blockOffset + l, sizeof offset);
+    store(w.pixel + l, firstv + offset);
+  }
+  if (!ctx.uniformOutputs) {  // gl_FragCoord; a shader of uniform outputs reads none
+    const i4 bxv = {bx, bx, bx, bx}, byv = {by, by, by, by};
+    for (int l = 0; l < kMaxLanes; l += 4) {
+      i4 dx, dy;
+      std::memcpy(&dx, kBlockLanes.dx + l, sizeof dx);
+      std::memcpy(&dy, kBlockLanes.dy + l, sizeof dy);
+      store(w.x + l, __builtin_convertvector(bxv + dx, f4) + splat(0.5f));
+      store(w.y + l, __builtin_convertvector(byv + dy, f4) + splat(0.5f));
+    }
   }
   if (ctx.state->depthTest)
     for (int q = 0; q < kMaxQuads; ++q) quadDepth(ctx, p, w.quadX[q], w.quadY[q], w.zq + 4 * q);

@@ -29,6 +29,10 @@ struct WorkerState {
   uint64_t uniformDraw = 0;
   // The batch is one fully covered 8x8 block at (blockX, blockY) (addBlock), or blockX < 0.
   int blockX = -1, blockY = 0;
+  // addBlock: each lane's pixel offset from the block's first pixel, for a framebuffer
+  // blockOffsetWidth wide.
+  uint32_t blockOffsetWidth = 0;
+  alignas(64) uint32_t blockOffset[kMaxLanes];
   uint32_t* fbDepth = nullptr;  // the framebuffer's depth-stencil words, set by resolveBatch
   // x, y, z, w back to back: FragmentBatch::fragCoord points at x.
   alignas(64) float x[kMaxLanes], y[kMaxLanes], z[kMaxLanes], w[kMaxLanes];
