@@ -5,10 +5,8 @@
 'use strict';
 
 const vscode = require('vscode');
-const cp = require('child_process');
-const fs = require('fs');
-const os = require('os');
 const path = require('path');
+const { pixelAt, render, FrameController } = require('./frame');
 
 function vgpuPath() {
   return vscode.workspace.getConfiguration('vgpu').get('path') || 'vgpu';
@@ -48,35 +46,8 @@ class ConfigurationProvider {
   }
 }
 
-// Runs vgpu and resolves with its exit status and output.
-function run(args) {
-  return new Promise((resolve) => {
-    cp.execFile(vgpuPath(), args, { maxBuffer: 64 << 20 }, (error, stdout, stderr) => {
-      resolve({ status: error ? (typeof error.code === 'number' ? error.code : 1) : 0, stdout, stderr });
-    });
-  });
-}
-
 let panel = null;
-let panelFile = null;
-
-async function render(file, pixel, withDiff) {
-  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'vgpu-'));
-  const frame = path.join(dir, 'frame.png');
-  const args = ['debug', file, '--pixel', `${pixel[0]},${pixel[1]}`, '--png', frame, '--script', '/dev/null'];
-  const r = await run(args);
-  const images = {};
-  if (fs.existsSync(frame)) images.frame = fs.readFileSync(frame).toString('base64');
-  if (withDiff) {
-    const diff = path.join(dir, 'diff.png');
-    const c = await run(['compare', file, '--diff', diff]);
-    images.compare = (c.stdout + c.stderr).trim();
-    if (fs.existsSync(diff)) images.diff = fs.readFileSync(diff).toString('base64');
-  }
-  fs.rmSync(dir, { recursive: true, force: true });
-  images.message = (r.stdout + r.stderr).split('\n').slice(0, 3).join('\n');
-  return images;
-}
+let controller = null;
 
 function html(webview, file) {
   const nonce = Math.random().toString(36).slice(2);
@@ -98,13 +69,11 @@ function html(webview, file) {
  const frame = document.getElementById('frame');
  let size = null;
  frame.addEventListener('load', () => { size = [frame.naturalWidth, frame.naturalHeight]; });
+ const pixelAt = ${pixelAt.toString()};
  frame.addEventListener('click', (e) => {
-   if (!size) return;
-   const r = frame.getBoundingClientRect();
-   const x = Math.floor((e.clientX - r.left) / r.width * size[0]);
-   const row = Math.floor((e.clientY - r.top) / r.height * size[1]);
-   // GL window coordinates: the origin is the bottom-left pixel.
-   vscode.postMessage({ type: 'pick', pixel: [x, size[1] - 1 - row] });
+   // GL window coordinates (the origin is the bottom-left pixel); the image has a 1px border.
+   const pixel = pixelAt(e.clientX, e.clientY, frame.getBoundingClientRect(), size, 1);
+   if (pixel) vscode.postMessage({ type: 'pick', pixel });
  });
  document.getElementById('withDiff').addEventListener('change', (e) => vscode.postMessage({ type: 'diff', on: e.target.checked }));
  window.addEventListener('message', (e) => {
@@ -119,36 +88,24 @@ function html(webview, file) {
 </script></body></html>`;
 }
 
-async function pick(file, pixel) {
-  const config = { type: 'vgpu', request: 'launch', name: `Debug pixel ${pixel[0]},${pixel[1]}`, program: file, pixel, stopOnEntry: true };
-  const active = vscode.debug.activeDebugSession;
-  if (active && active.type === 'vgpu') await vscode.debug.stopDebugging(active);
-  await vscode.debug.startDebugging(vscode.workspace.workspaceFolders ? vscode.workspace.workspaceFolders[0] : undefined, config);
-}
-
 async function showFrame(context) {
   const editor = vscode.window.activeTextEditor;
-  const file = editor && editor.document.fileName.endsWith('.shader_test') ? editor.document.fileName : panelFile;
+  const file = editor && editor.document.fileName.endsWith('.shader_test') ? editor.document.fileName
+                                                                           : controller && controller.file;
   if (!file) return vscode.window.showErrorMessage('vgpu: open a .shader_test file first');
-  panelFile = file;
-  let pixel = [125, 125];
-  let withDiff = false;
   if (!panel) {
     panel = vscode.window.createWebviewPanel('vgpuFrame', 'vgpu frame', vscode.ViewColumn.Beside, { enableScripts: true });
-    panel.onDidDispose(() => { panel = null; }, null, context.subscriptions);
+    // The panel's state lives as long as it does: showing it again keeps the picked pixel.
+    controller = new FrameController(vscode, (f, pixel, withDiff) => render(vgpuPath(), f, pixel, withDiff));
+    panel.onDidDispose(() => { panel = null; controller = null; }, null, context.subscriptions);
     panel.webview.onDidReceiveMessage(async (m) => {
-      if (m.type === 'pick') {
-        pixel = m.pixel;
-        await pick(panelFile, pixel);
-      } else if (m.type === 'diff') {
-        withDiff = m.on;
-      }
-      panel.webview.postMessage({ ...(await render(panelFile, pixel, withDiff)), pixel });
+      const reply = await controller.receive(m);
+      if (reply && panel) panel.webview.postMessage(reply);
     }, null, context.subscriptions);
   }
   panel.title = 'vgpu: ' + path.basename(file);
   panel.webview.html = html(panel.webview, file);
-  panel.webview.postMessage({ ...(await render(file, pixel, withDiff)), pixel });
+  panel.webview.postMessage(await controller.show(file));
 }
 
 function activate(context) {
