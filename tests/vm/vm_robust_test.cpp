@@ -99,6 +99,59 @@ TEST(VmRobust, AnOperandSmallerThanTheResultIsRefused) {
   EXPECT_NE(r.error.find("OpFAdd: operand 2 has 1 components, not 4"), std::string::npos) << r.error;
 }
 
+// The first instruction with this opcode, as a word index into w (0 when there is none).
+static size_t firstOf(const std::vector<uint32_t>& w, uint32_t opcode) {
+  for (size_t i = 5; i < w.size(); i += w[i] >> 16)
+    if ((w[i] & 0xffff) == opcode) return i;
+  return 0;
+}
+
+TEST(VmRobust, AShuffleComponentPastBothVectorsIsRefused) {
+  auto c = vgpu::frontend::compile(vgpu::frontend::Stage::Fragment,
+                                   {{"f.frag", "varying vec4 t;\nvoid main() { gl_FragColor = vec4(t.yx, 0.0, 1.0); }\n"}});
+  ASSERT_TRUE(c.ok()) << c.log();
+  std::vector<uint32_t> w = c.shader->spirv;
+  size_t at = firstOf(w, 79 /* OpVectorShuffle */);
+  ASSERT_TRUE(at);
+  ASSERT_TRUE(vgpu::vm::Program::load(w, {.validate = false}).ok());
+  w[at + 5] = 13565952;  // the first component: of t and t, 8 components
+  auto r = vgpu::vm::Program::load(w, {.validate = false});
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(r.error.find("OpVectorShuffle: component 13565952 is past the 8 components of the two vectors"),
+            std::string::npos)
+      << r.error;
+  w[at + 5] = 7;  // the last component of the second vector is fine
+  EXPECT_TRUE(vgpu::vm::Program::load(w, {.validate = false}).ok());
+}
+
+TEST(VmRobust, AConstructOfTooManyComponentsIsRefused) {
+  auto c = vgpu::frontend::compile(vgpu::frontend::Stage::Fragment,
+                                   {{"f.frag", "uniform vec2 a; uniform float b;\n"
+                                               "void main() { gl_FragColor = vec4(a, b, b); }\n"}});
+  ASSERT_TRUE(c.ok()) << c.log();
+  std::vector<uint32_t> w = c.shader->spirv;
+  size_t at = firstOf(w, 80 /* OpCompositeConstruct */);
+  ASSERT_TRUE(at);
+  // glslang spells it vec4(a.x, a.y, b, b): the result type, the result and four floats.
+  ASSERT_EQ(w[at] >> 16, 7u);
+  size_t x = firstOf(w, 81 /* OpCompositeExtract */);
+  ASSERT_TRUE(x);
+  ASSERT_TRUE(vgpu::vm::Program::load(w, {.validate = false}).ok());
+  std::vector<uint32_t> more = w;
+  more[at + 5] = w[x + 3];  // vec4(a.x, a.y, a, b): 5 components
+  auto r = vgpu::vm::Program::load(more, {.validate = false});
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(r.error.find("OpCompositeConstruct: the constituents have 5 or more components, not the result type's 4"),
+            std::string::npos)
+      << r.error;
+  std::vector<uint32_t> fewer = w;
+  fewer[at] = (6u << 16) | 80;  // vec4(a.x, a.y, b): the instruction one word shorter
+  fewer.erase(fewer.begin() + long(at) + 6);
+  r = vgpu::vm::Program::load(fewer, {.validate = false});
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(r.error.find("the constituents have 3 components, not the result type's 4"), std::string::npos) << r.error;
+}
+
 TEST(VmRobust, MutatedModulesNeverCrash) {
   uint32_t seed = 99;
   auto rnd = [&](uint32_t n) {

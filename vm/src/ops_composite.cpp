@@ -155,14 +155,34 @@ bool lowerConstruct(Lowerer& L, const SpvInst& in, HandlerId) {
     return true;
   }
   std::vector<uint32_t> pieces;
-  for (uint32_t k = 3; k < in.n; k++) addPiece(pieces, L.r(w[k]), L.typeOfId(w[k]).scalars);
+  uint32_t total = 0, want = L.typeOfId(w[2]).scalars;
+  for (uint32_t k = 3; k < in.n; k++) {
+    uint32_t n = L.typeOfId(w[k]).scalars;
+    addPiece(pieces, L.r(w[k]), n);
+    total += n;
+    if (total > want) break;
+  }
+  if (total != want) {
+    L.error("the constituents have " + std::to_string(total) + (total > want ? " or more" : "") +
+            " components, not the result type's " + std::to_string(want));
+    return true;
+  }
   emitPieces(L, L.r(w[2]), pieces);
   return true;
 }
 
 bool lowerShuffle(Lowerer& L, const SpvInst& in, HandlerId) {
   const uint32_t* w = in.w;
-  uint32_t n1 = L.typeOfId(w[3]).scalars, v1 = L.r(w[3]), v2 = L.r(w[4]);
+  if (in.n < 5) {
+    L.error("OpVectorShuffle has too few operands");
+    return true;
+  }
+  uint32_t n1 = L.typeOfId(w[3]).scalars, n2 = L.typeOfId(w[4]).scalars, v1 = L.r(w[3]), v2 = L.r(w[4]);
+  if (in.n - 5 != L.typeOfId(w[2]).scalars) {
+    L.error("the result type has " + std::to_string(L.typeOfId(w[2]).scalars) + " components, not the " +
+            std::to_string(in.n - 5) + " the shuffle selects");
+    return true;
+  }
   std::vector<uint32_t> pieces;
   uint32_t zero = kNone;
   for (uint32_t k = 5; k < in.n; k++) {
@@ -170,6 +190,10 @@ bool lowerShuffle(Lowerer& L, const SpvInst& in, HandlerId) {
     if (c == 0xffffffffu) {
       if (zero == kNone) zero = L.newReg(1);  // registers start zeroed and are never written
       src = zero;
+    } else if (c >= uint64_t(n1) + n2) {
+      L.error("component " + std::to_string(c) + " is past the " + std::to_string(n1 + n2) +
+              " components of the two vectors");
+      return true;
     } else {
       src = c < n1 ? v1 + c * W : v2 + (c - n1) * W;
     }
