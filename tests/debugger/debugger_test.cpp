@@ -81,7 +81,8 @@ TEST_P(DebuggerGolden, MatchesTranscript) {
 INSTANTIATE_TEST_SUITE_P(Sessions, DebuggerGolden,
                          testing::Values("break_step_print", "watch_reverse_finish", "quad_info_list", "discard",
                                          "vertex", "trace", "json", "errors", "expressions", "breakpoints", "pixel_outside", "no_such_draw", "not_covered", "passthrough", "fixed_function",
-                                         "vertex_stage", "vertex_fixed_function", "vertex_stage_json", "textures_functions"));
+                                         "vertex_stage", "vertex_fixed_function", "vertex_stage_json", "textures_functions",
+                                         "fixed_fragment_set_var"));
 
 // --- the written value equals what an undebugged run leaves in the framebuffer ---
 

@@ -177,3 +177,54 @@ TEST(VmDebug, NonSemanticDebugInfoLocations) {
   EXPECT_TRUE(line5);
   EXPECT_TRUE(line11);
 }
+
+namespace {
+
+// Writes `value` into lane 0's `name` when the batch first reaches `line` (as set var does).
+struct WriteAt : vgpu::vm::DebugHook {
+  uint32_t line;
+  std::string name;
+  std::vector<uint32_t> value;
+  bool wrote = false;
+  bool onInstruction(const vgpu::vm::DebugView& v) override {
+    if (wrote || v.location().line != line) return true;
+    for (const vgpu::vm::NamedValue& nv : v.visible())
+      if (nv.name == name) wrote = v.write(nv.id, 0, value);
+    return true;
+  }
+};
+
+}  // namespace
+
+TEST(VmDebug, AWriteReachesTheLoadsAfterItWithoutLoadForwarding) {
+  // Straight-line code: line 4's load of `color` is, with forwarding, line 3's stored register.
+  const char* src =
+      "varying vec4 c0;\n"              // 1
+      "void main() {\n"                 // 2
+      "  vec4 color = c0;\n"            // 3
+      "  gl_FragColor = color;\n"       // 4
+      "}\n";
+  auto compiled = vgpu::frontend::compile(vgpu::frontend::Stage::Fragment, {vgpu::frontend::Source{"t.frag", src, 1}});
+  ASSERT_TRUE(compiled.ok()) << compiled.log();
+  for (bool forward : {true, false}) {
+    vgpu::vm::LoadOptions o;
+    o.validate = false;
+    o.forwardLoads = forward;
+    vgpu::vm::LoadResult loaded = vgpu::vm::Program::load(compiled.shader->spirv, o);
+    ASSERT_TRUE(loaded.ok()) << loaded.error;
+    Runner r(loaded.program);
+    for (int l = 0; l < kLanes; l++)
+      for (int c = 0; c < 4; c++) r.input("c0", c, l, 0.25f);
+    WriteAt hook;
+    hook.line = 4;
+    hook.name = "color";
+    hook.value = {bits(1.0f), bits(0.0f), bits(1.0f), bits(1.0f)};
+    auto res = r.run(vgpu::vm::kAllLanes, 0, &hook);
+    ASSERT_TRUE(res.ok) << res.error;
+    ASSERT_TRUE(hook.wrote);
+    // Forwarding stores the register line 3 loaded; without it, line 4 reads the variable.
+    EXPECT_FLOAT_EQ(r.out("gl_FragColor", 0, 0), forward ? 0.25f : 1.0f) << "forwardLoads " << forward;
+    EXPECT_FLOAT_EQ(r.out("gl_FragColor", 1, 0), forward ? 0.25f : 0.0f) << "forwardLoads " << forward;
+    EXPECT_FLOAT_EQ(r.out("gl_FragColor", 0, 1), 0.25f);  // lane 1 is not written
+  }
+}

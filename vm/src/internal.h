@@ -317,6 +317,7 @@ struct Lowerer {
   // holds its current contents (a stored value or an earlier load). Loads of ids used
   // only in their own block then reuse that register instead of copying.
   std::map<std::tuple<int32_t, uint32_t, uint32_t>, uint32_t> fwd;
+  bool forwardLoads = true;  // LoadOptions::forwardLoads
   std::vector<uint8_t> blockLocal;  // id -> used only inside its defining block
   void forgetVar(int32_t var) {
     for (auto it = fwd.begin(); it != fwd.end();) it = std::get<0>(it->first) == var ? fwd.erase(it) : std::next(it);

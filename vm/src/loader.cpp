@@ -647,6 +647,7 @@ LoadResult Program::load(std::span<const uint32_t> spirv, const LoadOptions& opt
   ld.L = std::make_unique<Lowerer>(Lowerer{*ld.mod, &ld.mod->code});
   ld.mod->isa = resolveIsa(options.isa);
   ld.L->dispatch = ld.mod->isa == Isa::Avx2 ? kDispatchAvx2 : kDispatch;
+  ld.L->forwardLoads = options.forwardLoads;
   if (ld.parse(spirv)) {
     ld.moduleLevel();
     if (ld.L->errors.empty()) {

@@ -138,7 +138,7 @@ bool lowerLoad(Lowerer& L, const SpvInst& in, HandlerId) {
   if (p->kind == Ptr::Static) {
     auto key = std::make_tuple(p->var, p->off, L.type(p->pointee).scalars);
     auto it = L.fwd.find(key);
-    if (it != L.fwd.end() && w[2] < L.blockLocal.size() && L.blockLocal[w[2]]) {
+    if (L.forwardLoads && it != L.fwd.end() && w[2] < L.blockLocal.size() && L.blockLocal[w[2]]) {
       L.m.regOf[w[2]] = it->second;
       return true;
     }

@@ -31,6 +31,20 @@ namespace vgpu::ctx {
 struct StageInstance {
   std::shared_ptr<const frontend::Shader> shader;
   std::shared_ptr<const vm::Program> program;
+  // The same module loaded without load forwarding (vm::LoadOptions::forwardLoads), for the
+  // batches a debugger hooks: its writes to variables (set var) reach the loads after them.
+  // Loaded by the first debugged draw (debuggable()).
+  std::shared_ptr<const vm::Program> debugProgram;
+  const std::shared_ptr<const vm::Program>& debuggable() {
+    if (!debugProgram && shader) {
+      vm::LoadOptions o;
+      o.validate = false;  // as `program`, loaded from the same validated module
+      o.forwardLoads = false;
+      vm::LoadResult r = vm::Program::load(shader->spirv, o);
+      debugProgram = r.ok() ? r.program : program;
+    }
+    return debugProgram ? debugProgram : program;
+  }
   std::string generatedSource;  // fixed-function stages: the GLSL builtins wrote
   struct UniformVar {
     int var = -1;          // index into program->variables()

@@ -66,49 +66,22 @@ class FragmentRunner final : public raster::FragmentShader {
   FragmentRunner(const Context& context, StageInstance& fs, const std::vector<FragmentInput>& inputs,
                  const std::vector<FragmentOutputSlot>& outputs, uint64_t budget, DebugProbe* probe)
       : env_(context), ex_(fs.program), inputs_(inputs), outputs_(outputs), probe_(probe) {
-    ex_.setEnvironment(&env_);
-    ex_.setBudget(budget);
-    bindUniforms(ex_, fs);
     zeros_.assign(size_t(W) * 64, 0.0f);
     for (const FragmentInput& in : inputs_) {
       const vm::Variable& v = fs.program->variables()[size_t(in.var)];
-      if (in.kind == FragmentInput::Kind::Zero) {
-        if (zeros_.size() < size_t(v.scalars) * W) zeros_.assign(size_t(v.scalars) * W, 0.0f);
-        ex_.bindInput(in.var, zeros_.data());
-      }
+      if (in.kind == FragmentInput::Kind::Zero && zeros_.size() < size_t(v.scalars) * W)
+        zeros_.assign(size_t(v.scalars) * W, 0.0f);
+    }
+    prepare(ex_, fs, budget);
+    // The batch with the debugged pixel runs the program without load forwarding (runDraw
+    // loaded it), bound the same way.
+    if (probe_ && probe_->hook && probe_->target.kind == DebugTarget::Kind::Pixel && fs.debugProgram) {
+      debugEx_ = std::make_unique<vm::Executor>(fs.debugProgram);
+      prepare(*debugEx_, fs, budget);
     }
   }
 
   void shade(const raster::FragmentBatch& b, raster::FragmentOutput& out) override {
-    for (const FragmentInput& in : inputs_) {
-      switch (in.kind) {
-        case FragmentInput::Kind::Varying: ex_.bindInput(in.var, b.varyings + size_t(in.slot) * W); break;
-        case FragmentInput::Kind::FragCoord:
-          std::memcpy(fragCoord_, b.x, sizeof(float) * W);
-          std::memcpy(fragCoord_ + W, b.y, sizeof(float) * W);
-          std::memcpy(fragCoord_ + 2 * W, b.z, sizeof(float) * W);
-          std::memcpy(fragCoord_ + 3 * W, b.w, sizeof(float) * W);
-          ex_.bindInput(in.var, fragCoord_);
-          break;
-        case FragmentInput::Kind::FrontFacing:
-          for (int l = 0; l < W; ++l) facing_[l] = uint32_t(b.frontFacing >> l & 1);
-          ex_.bindInput(in.var, facing_);
-          break;
-        case FragmentInput::Kind::PointCoord:
-          if (b.pointCoord) ex_.bindInput(in.var, b.pointCoord);
-          else ex_.bindInput(in.var, zeros_.data());
-          break;
-        case FragmentInput::Kind::Helper:
-          for (int l = 0; l < W; ++l) helper_[l] = uint32_t(!(b.coverage >> l & 1));
-          ex_.bindInput(in.var, helper_);
-          break;
-        case FragmentInput::Kind::Zero: break;
-      }
-    }
-    for (const FragmentOutputSlot& o : outputs_) {
-      if (o.depth) ex_.bindOutput(o.var, out.depth);
-      else ex_.bindOutput(o.var, out.color + size_t(o.firstOutput) * 4 * W);
-    }
     const vm::LaneMask active = b.lanes >= 64 ? vm::kAllLanes : ((vm::LaneMask(1) << b.lanes) - 1);
     int target = -1;
     if (probe_ && probe_->target.kind == DebugTarget::Kind::Pixel) {
@@ -116,10 +89,40 @@ class FragmentRunner final : public raster::FragmentShader {
       for (int l = 0; l < b.lanes; ++l)
         if ((b.coverage >> l & 1) && b.x[l] == tx && b.y[l] == ty) target = l;
     }
-    const uint64_t used = ex_.budgetUsed();
-    vm::RunResult r = ex_.run(active, active & ~b.coverage, target >= 0 ? probe_->hook : nullptr);
+    vm::Executor& ex = target >= 0 && probe_->hook && debugEx_ ? *debugEx_ : ex_;
+    for (const FragmentInput& in : inputs_) {
+      switch (in.kind) {
+        case FragmentInput::Kind::Varying: ex.bindInput(in.var, b.varyings + size_t(in.slot) * W); break;
+        case FragmentInput::Kind::FragCoord:
+          std::memcpy(fragCoord_, b.x, sizeof(float) * W);
+          std::memcpy(fragCoord_ + W, b.y, sizeof(float) * W);
+          std::memcpy(fragCoord_ + 2 * W, b.z, sizeof(float) * W);
+          std::memcpy(fragCoord_ + 3 * W, b.w, sizeof(float) * W);
+          ex.bindInput(in.var, fragCoord_);
+          break;
+        case FragmentInput::Kind::FrontFacing:
+          for (int l = 0; l < W; ++l) facing_[l] = uint32_t(b.frontFacing >> l & 1);
+          ex.bindInput(in.var, facing_);
+          break;
+        case FragmentInput::Kind::PointCoord:
+          if (b.pointCoord) ex.bindInput(in.var, b.pointCoord);
+          else ex.bindInput(in.var, zeros_.data());
+          break;
+        case FragmentInput::Kind::Helper:
+          for (int l = 0; l < W; ++l) helper_[l] = uint32_t(!(b.coverage >> l & 1));
+          ex.bindInput(in.var, helper_);
+          break;
+        case FragmentInput::Kind::Zero: break;
+      }
+    }
+    for (const FragmentOutputSlot& o : outputs_) {
+      if (o.depth) ex.bindOutput(o.var, out.depth);
+      else ex.bindOutput(o.var, out.color + size_t(o.firstOutput) * 4 * W);
+    }
+    const uint64_t used = ex.budgetUsed();
+    vm::RunResult r = ex.run(active, active & ~b.coverage, target >= 0 ? probe_->hook : nullptr);
     if (!r.ok) throw std::runtime_error(r.error);
-    lastCost_ = ex_.budgetUsed() - used;
+    lastCost_ = ex.budgetUsed() - used;
     out.discarded = r.killed;
     if (target >= 0) {
       std::lock_guard<std::mutex> lock(probe_->mutex);
@@ -144,9 +147,17 @@ class FragmentRunner final : public raster::FragmentShader {
   bool writesDepth_ = false;
 
  private:
+  void prepare(vm::Executor& ex, StageInstance& fs, uint64_t budget) {
+    ex.setEnvironment(&env_);
+    ex.setBudget(budget);
+    bindUniforms(ex, fs);
+    for (const FragmentInput& in : inputs_)
+      if (in.kind == FragmentInput::Kind::Zero) ex.bindInput(in.var, zeros_.data());
+  }
   uint64_t lastCost_ = 0;
   TextureEnvironment env_;
   vm::Executor ex_;
+  std::unique_ptr<vm::Executor> debugEx_;
   const std::vector<FragmentInput>& inputs_;
   const std::vector<FragmentOutputSlot>& outputs_;
   DebugProbe* probe_;
@@ -202,23 +213,33 @@ bool runDraw(Context& c, const DrawInputs& in, StageInstance& vs, StageInstance&
 
   // The vertex stage, a batch of vm::kLanes shaded vertices at a time; `keep` stores the outputs
   // (a debugger's second run of a batch, under its hook, does not).
+  // A debugger's batches run the stages' programs without load forwarding (see StageInstance).
+  if (probe && probe->hook) {
+    vs.debuggable();
+    fs.debuggable();
+  }
   TextureEnvironment vertexEnv(c);
-  vm::Executor ex(vs.program);
-  ex.setEnvironment(&vertexEnv);
-  ex.setBudget(c.options_.instructionBudget);
-  bindUniforms(ex, vs);
   std::vector<std::vector<uint32_t>> inputData(in.vertexInputs.size());
-  for (size_t k = 0; k < in.vertexInputs.size(); ++k) {
-    const vm::Variable& v = vp.variables()[size_t(in.vertexInputs[k].var)];
-    inputData[k].assign(size_t(v.scalars) * W, 0);
-    ex.bindInput(in.vertexInputs[k].var, inputData[k].data());
-  }
+  for (size_t k = 0; k < in.vertexInputs.size(); ++k)
+    inputData[k].assign(size_t(vp.variables()[size_t(in.vertexInputs[k].var)].scalars) * W, 0);
   std::vector<std::vector<float>> outputData(outs.size());
-  for (size_t k = 0; k < outs.size(); ++k) {
-    outputData[k].assign(size_t(outs[k].scalars) * W, 0.0f);
-    ex.bindOutput(outs[k].var, outputData[k].data());
-  }
+  for (size_t k = 0; k < outs.size(); ++k) outputData[k].assign(size_t(outs[k].scalars) * W, 0.0f);
+  auto prepare = [&](vm::Executor& e) {
+    e.setEnvironment(&vertexEnv);
+    e.setBudget(c.options_.instructionBudget);
+    bindUniforms(e, vs);
+    for (size_t k = 0; k < in.vertexInputs.size(); ++k) e.bindInput(in.vertexInputs[k].var, inputData[k].data());
+    for (size_t k = 0; k < outs.size(); ++k) e.bindOutput(outs[k].var, outputData[k].data());
+  };
+  vm::Executor vertexEx(vs.program);
+  prepare(vertexEx);
+  std::unique_ptr<vm::Executor> debugVertexEx;
   auto shadeVertices = [&](size_t base, vm::DebugHook* hook, bool keep) {
+    if (hook && vs.debugProgram && !debugVertexEx) {
+      debugVertexEx = std::make_unique<vm::Executor>(vs.debugProgram);
+      prepare(*debugVertexEx);
+    }
+    vm::Executor& ex = hook && debugVertexEx ? *debugVertexEx : vertexEx;
     const int lanes = int(std::min<size_t>(W, nv - base));
     for (size_t k = 0; k < in.vertexInputs.size(); ++k) {
       const VertexInput& input = in.vertexInputs[k];

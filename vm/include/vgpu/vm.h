@@ -121,6 +121,10 @@ struct LoadOptions {
   // valid module. Only skip it for modules validated already (frontend::compile output).
   bool validate = true;
   Isa isa = Isa::Auto;
+  // Inside a block, a load of a variable reuses the register of the value last stored to (or
+  // loaded from) it. A debugger that writes variables between instructions (DebugView::write)
+  // needs every load to read the variable: false.
+  bool forwardLoads = true;
 };
 
 // A decoded module. Immutable after load; share it between threads freely.
