@@ -8,6 +8,8 @@
 
 #include <vgpu/device.h>
 
+#include <mutex>
+
 // Marks the definition of a table function (C linkage: one symbol per name).
 #define VGPU_GL_IMPL extern "C"
 
@@ -48,5 +50,9 @@ T zero() {
 
 // Records `error` in the current context unless an error is already pending.
 void recordError(GLenum error);
+
+// The mutex of the current context's share group (null with no context): each GL call holds it,
+// so that contexts sharing objects in several threads never touch them at once.
+std::recursive_mutex* currentObjectsMutex();
 
 }  // namespace vgpu::gl

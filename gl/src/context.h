@@ -15,7 +15,6 @@ struct Context {
   std::unique_ptr<GLApi> device;
   GLenum format = GL_RGBA;  // OSMESA_RGBA, OSMESA_BGRA, ...
   GLint depthBits = 24, stencilBits = 8, accumBits = 0;
-  Context* share = nullptr;
 
   // The caller's buffer (OSMesaMakeCurrent) and how its pixels are laid out (OSMesaPixelStore).
   void* buffer = nullptr;

@@ -27,8 +27,10 @@ void failed(const char* name, const std::exception* e) {
 }  // namespace
 
 // The entry points the program calls (the exported symbols, OSMesaGetProcAddress, lookup).
-#define VGPU_GL_FUNCTION(ret, name, params, args) \
-  extern "C" ret vgpu_guarded_##name params {     \
+#define VGPU_GL_FUNCTION(ret, name, params, args)                                   \
+  extern "C" ret vgpu_guarded_##name params {                                       \
+    std::unique_lock<std::recursive_mutex> objects;                                 \
+    if (std::recursive_mutex* m = vgpu::gl::currentObjectsMutex()) objects = std::unique_lock(*m); \
     try {                                         \
       return vgpu_##name args;                    \
     } catch (const std::exception& e) {           \

@@ -77,14 +77,26 @@ class TightPack {
   std::array<GLint, 4> saved_{};
 };
 
+// The share group of `c`'s device, held while the library works on it outside a GL call.
+std::unique_lock<std::recursive_mutex> lockObjects(Context* c) {
+  if (!c || !c->device) return {};
+  return std::unique_lock(static_cast<ctx::Context*>(c->device.get())->objectsMutex());
+}
+
 Context* create(GLenum format, GLint depthBits, GLint stencilBits, GLint accumBits, OSMesaContext sharelist) {
   if (!isFormat(format)) return nullptr;
   if (depthBits < 0 || stencilBits < 0 || accumBits < 0) return nullptr;
   std::unique_ptr<Context> c;
+  Context* share = reinterpret_cast<Context*>(sharelist);
+  if (share && !share->device) return nullptr;
   try {
     c = std::make_unique<Context>();
     ContextOptions options;
     options.glPixelStoreDefaults = true;  // GL_PACK_ALIGNMENT and GL_UNPACK_ALIGNMENT start at 4
+    // The new context joins `sharelist`'s share group: its textures, buffers, display lists,
+    // shaders and programs, and renderbuffers.
+    options.shareObjectsWith = share ? share->device.get() : nullptr;
+    std::unique_lock<std::recursive_mutex> group = lockObjects(share);
     c->device = createContext(options);
   } catch (const std::exception&) {
     return nullptr;  // out of memory or threads: no context
@@ -93,7 +105,6 @@ Context* create(GLenum format, GLint depthBits, GLint stencilBits, GLint accumBi
   c->depthBits = depthBits > 0 ? 24 : 0;
   c->stencilBits = stencilBits > 0 ? 8 : 0;
   c->accumBits = accumBits;
-  c->share = reinterpret_cast<Context*>(sharelist);
   if (!c->device) return nullptr;
   return c.release();
 }
@@ -101,6 +112,11 @@ Context* create(GLenum format, GLint depthBits, GLint stencilBits, GLint accumBi
 }  // namespace
 
 Context* current() { return tCurrent; }
+
+std::recursive_mutex* currentObjectsMutex() {
+  if (!tCurrent || !tCurrent->device) return nullptr;
+  return &static_cast<ctx::Context*>(tCurrent->device.get())->objectsMutex();
+}
 
 GLApi* device() { return tCurrent ? tCurrent->device.get() : nullptr; }
 
@@ -114,6 +130,7 @@ void makeCurrent(Context* c) { tCurrent = c; }
 
 void Context::writeBack() {
   if (!buffer || !device) return;
+  std::unique_lock<std::recursive_mutex> group = lockObjects(this);
   const size_t bpp = pixelBytes(format, type);
   const size_t stride = size_t(rowLength > 0 ? rowLength : width) * bpp;
   const size_t n = size_t(width) * size_t(height);
@@ -219,6 +236,10 @@ GLAPI void GLAPIENTRY OSMesaDestroyContext(OSMesaContext ctx) {
   Context* c = context(ctx);
   if (!c) return;
   if (vgpu::gl::current() == c) vgpu::gl::makeCurrent(nullptr);
+  // The group outlives the lock: it goes with its last context.
+  std::shared_ptr<vgpu::ctx::SharedObjects> group =
+      c->device ? static_cast<vgpu::ctx::Context*>(c->device.get())->shareGroup() : nullptr;
+  std::unique_lock<std::recursive_mutex> lock = group ? std::unique_lock(group->mutex) : std::unique_lock<std::recursive_mutex>();
   delete c;
 }
 
@@ -239,6 +260,7 @@ static GLboolean makeCurrent(OSMesaContext ctx, void* buffer, GLenum type, GLsiz
   Context* old = vgpu::gl::current();
   if (old && old != c) old->writeBack();
   const bool floatColor = type == GL_FLOAT || type == GL_UNSIGNED_SHORT;
+  std::unique_lock<std::recursive_mutex> group = vgpu::gl::lockObjects(c);
   if (c->width != width || c->height != height || c->floatFramebuffer != floatColor) {
     GLint viewport[4], scissor[4];
     c->device->GetIntegerv(GL_VIEWPORT, viewport);
@@ -312,6 +334,7 @@ GLAPI GLboolean GLAPIENTRY OSMesaGetDepthBuffer(OSMesaContext ctx, GLint* width,
   // A copy of the device's depth and stencil in the layout of Mesa's Z24_UNORM_S8_UINT: depth in
   // the low 24 bits, stencil in the high 8, rows bottom to top.
   const size_t n = size_t(c->width) * size_t(c->height);
+  std::unique_lock<std::recursive_mutex> group = vgpu::gl::lockObjects(c);
   std::vector<float> depth(n);
   std::vector<uint8_t> stencil(n);
   GLenum pending = c->device->GetError();

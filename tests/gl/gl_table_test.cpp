@@ -10,6 +10,9 @@
 
 #include "vgpu/gl.h"
 
+// The weak default of a table row (gl/src/defaults.cpp), which an implementation replaces.
+extern "C" void vgpu_default_glEvalPoint1(GLint i);
+
 namespace {
 
 TEST(GlTable, NamesAreSortedUniqueAndCoverGl21AndTheExtensions) {
@@ -52,21 +55,23 @@ TEST(GlTable, AnAliasCallsItsTarget) {
 }
 
 TEST(GlTable, AFunctionNobodyImplementedRecordsInvalidOperationAndSaysSoOnce) {
-  // The first function the library lacks (none: the table's defaults are all replaced).
+  // The first function the library lacks; with none, the default a row has until someone
+  // implements it (glEvalPoint1's, called by its own symbol).
   std::string missing;
   for (const std::string& n : vgpu::gl::functionNames())
     if (!vgpu::gl::implemented(n.c_str())) {
       missing = n;
       break;
     }
-  if (missing.empty()) GTEST_SKIP() << "every function of the table is implemented";
+  void (*fn)() = missing.empty() ? reinterpret_cast<void (*)()>(&vgpu_default_glEvalPoint1)
+                                 : reinterpret_cast<void (*)()>(vgpu::gl::lookup(missing.c_str()));
+  if (missing.empty()) missing = "glEvalPoint1";
   std::vector<uint8_t> buf(4 * 4 * 4);
   OSMesaContext ctx = OSMesaCreateContext(OSMESA_RGBA, nullptr);
   ASSERT_TRUE(OSMesaMakeCurrent(ctx, buf.data(), GL_UNSIGNED_BYTE, 4, 4));
   using GetErrorFn = GLenum (*)();
   auto getError = reinterpret_cast<GetErrorFn>(vgpu::gl::lookup("glGetError"));
   // The default ignores its arguments: called with none, it only records the error.
-  auto fn = reinterpret_cast<void (*)()>(vgpu::gl::lookup(missing.c_str()));
   testing::internal::CaptureStderr();
   fn();
   fn();

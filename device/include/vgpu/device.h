@@ -183,6 +183,10 @@ struct ContextOptions {
   // GL's initial GL_PACK_ALIGNMENT / GL_UNPACK_ALIGNMENT of 4, for a GL library over the context.
   // False: 1, the tightly packed client memory GLApi's callers pass (as the Mesa device sets).
   bool glPixelStoreDefaults = false;
+  // Another vgpu context whose texture, buffer, display list, shader and program, and renderbuffer
+  // objects the new one shares (OSMesaCreateContext's sharelist); null: its own. The caller
+  // holds that context's share-group mutex while creating (ctx::Context::objectsMutex).
+  GLApi* shareObjectsWith = nullptr;
 };
 std::unique_ptr<GLApi> createContext(const ContextOptions& options = {});
 

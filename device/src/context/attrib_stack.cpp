@@ -240,7 +240,24 @@ void Context::PopAttrib() {
         }
         if (tex) restoreSampler(*tex, snap.sampler);
       }
+    if (!shared_->hiddenTextures.empty()) releaseHiddenTextures();  // one may have been bound only here
   }
+}
+
+bool Context::attribStackNames(GLuint texture) const {
+  for (const auto& s : attribStack_)
+    if (s->mask & GL_TEXTURE_BIT)
+      for (const auto& unit : s->textures)
+        for (const TextureSnapshot& t : unit)
+          if (t.id == texture) return true;
+  return false;
+}
+
+void Context::renameInAttribStack(GLuint from, GLuint to) {
+  for (auto& s : attribStack_)
+    for (auto& unit : s->textures)
+      for (TextureSnapshot& t : unit)
+        if (t.id == from) t.id = to;
 }
 
 void Context::PushClientAttrib(GLbitfield mask) {

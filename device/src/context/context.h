@@ -276,12 +276,50 @@ using ListCommand = std::function<void(class Context&)>;
     }                                                                  \
   } while (0)
 
+// What the contexts of a share group have in common (OSMesaCreateContext's sharelist; GL 2.1
+// appendix D): the texture, buffer, display list, shader and program, and renderbuffer objects
+// and their names (framebuffer objects, query objects and the default textures stay per
+// context), the memory they hold, and the mutex every GL call of the library into a context of
+// the group holds (contexts of one group in several threads run their calls one at a time;
+// unshared contexts do not wait for each other).
+struct SharedObjects {
+  std::recursive_mutex mutex;
+  std::vector<class Context*> members;
+  MemoryReservation memory;  // held by the buffers, textures and renderbuffers
+  GLuint nextName = 1;       // textures, buffers, shaders and programs
+  std::map<GLuint, ShaderObject> shaders;
+  std::map<GLuint, ProgramObject> programs;
+  std::map<GLuint, std::vector<uint8_t>> buffers;
+  struct BufferState {
+    GLenum usage = GL_STATIC_DRAW;
+    GLenum mapAccess = 0;  // 0: not mapped
+  };
+  std::map<GLuint, BufferState> bufferState;
+  std::map<GLuint, std::unique_ptr<builtins::Texture>> textures;
+  // A texture deleted while another context binds or attaches it lives on under a name of its
+  // own, from kHiddenNames up (no glGen* gives those), until no context uses it; its old name
+  // is free. The map gives the name the program knew it by (what the binding queries report).
+  static constexpr GLuint kHiddenNames = 0x80000000u;
+  GLuint nextHiddenName = kHiddenNames;
+  std::map<GLuint, GLuint> hiddenTextures;
+  std::map<GLuint, std::shared_ptr<DisplayList>> lists;
+  std::map<GLuint, RenderbufferObject> renderbuffers;
+  std::set<GLuint> renderbufferNames;  // generated, not yet deleted
+  GLuint nextRenderbufferName = 1;
+  uint64_t renderbufferBytes = 0;
+};
+
 class Context final : public GLApi {
  public:
   explicit Context(const ContextOptions& options);
   ~Context() override;
 
   std::string deviceName() const override { return "vgpu"; }
+  // The mutex of the context's share group, which the GL library holds during each call.
+  std::recursive_mutex& objectsMutex() { return shared_->mutex; }
+  // Whether `other`'s objects are this context's (one share group).
+  bool sharesObjectsWith(const Context& other) const { return shared_ == other.shared_; }
+  const std::shared_ptr<SharedObjects>& shareGroup() const { return shared_; }
   void createFramebuffer(int width, int height, bool floatColor) override;
   std::vector<std::string> takeDeviceMessages() override;
 
@@ -722,6 +760,9 @@ class Context final : public GLApi {
   // framebuffer, buffers and textures hold); past the limit records GL_OUT_OF_MEMORY with a
   // message on what needed `growth` bytes, and the caller allocates nothing.
   bool holdMemory(uint64_t held, uint64_t growth, const std::string& what);
+  // The same for the share group's objects (buffers, textures, renderbuffers).
+  bool holdObjectMemory(uint64_t held, uint64_t growth, const std::string& what);
+  MemoryReservation& objectMemory() { return shared_->memory; }
   // A draw's working memory beyond what the context holds: a refused one is recorded likewise.
   bool reserveTransient(MemoryReservation* r, uint64_t bytes, const std::string& what);
   // The value of an enable; false when `cap` is not one.
@@ -734,6 +775,18 @@ class Context final : public GLApi {
   template <class T>
   void getTexParameter(GLenum target, GLenum pname, T* data);
   ProgramObject* program(GLuint id);
+  // Textures of the share group: whether a context other than this one binds or attaches
+  // `name` (in a unit, a framebuffer object or a pushed GL_TEXTURE_BIT); renaming those uses;
+  // dropping the hidden textures no context uses any more; the name a binding reports.
+  bool textureUsedBy(GLuint name) const;
+  void renameTexture(GLuint from, GLuint to);
+  void releaseHiddenTextures();
+  bool attribStackNames(GLuint texture) const;  // a pushed GL_TEXTURE_BIT binds it
+  void renameInAttribStack(GLuint from, GLuint to);
+  GLuint publicTextureName(GLuint name) const;
+  // Whether another context of the share group has program `id` current (it is deleted only
+  // when no context uses it, GL 2.1 section 2.15.2 and appendix D).
+  bool programCurrentElsewhere(GLuint id) const;
   ShaderObject* shader(GLuint id);
   builtins::Texture* textureFor(GLenum target, bool* isCubeFace = nullptr);
   GLuint* bindingFor(GLenum target);
@@ -825,6 +878,8 @@ class Context final : public GLApi {
   // Compiles an array draw into the open display list (the arrays are read now, as GL says).
   void compileArrayDraw(GLenum mode, GLsizei count, const uint32_t* indices, uint32_t first);
 
+  // The share group (first: the references to its objects below are bound to it).
+  std::shared_ptr<SharedObjects> shared_;
   ContextOptions options_;
   DebugObserver* debugObserver_ = nullptr;
   DebugTarget debugTarget_;
@@ -832,7 +887,7 @@ class Context final : public GLApi {
   GLenum error_ = 0;
   GLenum drawBuffer_ = GL_FRONT, readBuffer_ = GL_FRONT;
   std::vector<std::string> messages_;
-  MemoryReservation memory_;  // held by fb_, buffers_ and textures_
+  MemoryReservation memory_;  // held by fb_ (the objects' memory is the share group's)
   uint64_t framebufferBytes_ = 0;
   std::unique_ptr<raster::Framebuffer> fb_;
   std::unique_ptr<raster::Pipeline> pipeline_;
@@ -855,17 +910,14 @@ class Context final : public GLApi {
   // Capabilities kept as state whose effect vgpu does not implement (see isStoredCapability).
   std::map<GLenum, bool> storedCaps_;
 
-  GLuint nextName_ = 1;
-  std::map<GLuint, ShaderObject> shaders_;
-  std::map<GLuint, ProgramObject> programs_;
+  GLuint& nextName_ = shared_->nextName;
+  std::map<GLuint, ShaderObject>& shaders_ = shared_->shaders;
+  std::map<GLuint, ProgramObject>& programs_ = shared_->programs;
   GLuint current_ = 0;
 
-  std::map<GLuint, std::vector<uint8_t>> buffers_;
-  struct BufferState {
-    GLenum usage = GL_STATIC_DRAW;
-    GLenum mapAccess = 0;  // 0: not mapped
-  };
-  std::map<GLuint, BufferState> bufferState_;
+  std::map<GLuint, std::vector<uint8_t>>& buffers_ = shared_->buffers;
+  using BufferState = SharedObjects::BufferState;
+  std::map<GLuint, BufferState>& bufferState_ = shared_->bufferState;
   GLuint boundBufferName(GLenum target) const;
   GLuint arrayBuffer_ = 0, elementBuffer_ = 0;
   std::array<AttribArray, 16> generic_;
@@ -877,7 +929,7 @@ class Context final : public GLApi {
   int activeUnit_ = 0;
   PixelStoreState pack_, unpack_;
 
-  std::map<GLuint, std::unique_ptr<builtins::Texture>> textures_;
+  std::map<GLuint, std::unique_ptr<builtins::Texture>>& textures_ = shared_->textures;
   std::array<TextureUnitBinding, 32> units_;
   std::map<GLenum, std::unique_ptr<builtins::Texture>> defaultTextures_;  // texture object 0 per target
 
@@ -888,7 +940,7 @@ class Context final : public GLApi {
   bool edgeFlag_ = true;
 
   // Display lists.
-  std::map<GLuint, std::shared_ptr<DisplayList>> lists_;
+  std::map<GLuint, std::shared_ptr<DisplayList>>& lists_ = shared_->lists;
   std::shared_ptr<DisplayList> compiling_;  // the list between NewList and EndList
   GLuint compilingName_ = 0;
   GLenum compileMode_ = 0;
@@ -901,16 +953,18 @@ class Context final : public GLApi {
 
   // Framebuffer objects.
   std::map<GLuint, FramebufferObject> framebuffers_;
-  std::map<GLuint, RenderbufferObject> renderbuffers_;
-  std::set<GLuint> framebufferNames_, renderbufferNames_;  // generated, not yet deleted
+  std::map<GLuint, RenderbufferObject>& renderbuffers_ = shared_->renderbuffers;
+  std::set<GLuint> framebufferNames_;  // generated, not yet deleted
+  std::set<GLuint>& renderbufferNames_ = shared_->renderbufferNames;
   GLuint drawFbo_ = 0, readFbo_ = 0, renderbuffer_ = 0;
-  GLuint nextFramebufferName_ = 1, nextRenderbufferName_ = 1;
+  GLuint nextFramebufferName_ = 1;
+  GLuint& nextRenderbufferName_ = shared_->nextRenderbufferName;
   std::unique_ptr<raster::Framebuffer> surface_;  // of drawFbo_, when built
   std::unique_ptr<raster::Framebuffer> readSurface_;  // of readFbo_ when it is not the draw one
   std::array<int, raster::kMaxColorAttachments> surfaceSlots_{};  // colour attachment of each surface colour
   int surfaceCount_ = 0;
   bool surfaceDirty_ = false;
-  uint64_t renderbufferBytes_ = 0;
+  uint64_t& renderbufferBytes_ = shared_->renderbufferBytes;
 
   // The accumulation buffer (empty until used).
   std::vector<float> accum_;

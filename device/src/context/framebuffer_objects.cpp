@@ -168,7 +168,7 @@ void Context::DeleteRenderbuffers(GLsizei n, const GLuint* names) {
       detachFromBoundFramebuffers(GL_RENDERBUFFER, name);
       const uint64_t bytes = (it->second.texels.size() * sizeof(float) + it->second.stencil.size());
       renderbufferBytes_ -= bytes;
-      memory_.resize(memory_.bytes() - bytes);
+      objectMemory().resize(objectMemory().bytes() - bytes);
       renderbuffers_.erase(it);
     }
     if (renderbuffer_ == name) renderbuffer_ = 0;
@@ -227,7 +227,7 @@ void Context::RenderbufferStorageMultisample(GLenum target, GLsizei samples, GLe
   const size_t n = size_t(width) * size_t(height) * size_t(std::max(1, rb.samples));
   const uint64_t oldBytes = old.texels.size() * sizeof(float) + old.stencil.size();
   const uint64_t bytes = (rb.format.base == GL_STENCIL_INDEX ? 0 : n * 4 * sizeof(float)) + (rb.hasStencil ? n : 0);
-  if (!holdMemory(memory_.bytes() - oldBytes + bytes, bytes,
+  if (!holdObjectMemory(objectMemory().bytes() - oldBytes + bytes, bytes,
                   "a " + std::to_string(width) + "x" + std::to_string(height) +
                       (rb.samples ? " multisampled renderbuffer" : " renderbuffer")))
     return;

@@ -439,14 +439,22 @@ std::string Context::GetProgramInfoLog(GLuint pid) {
 
 void Context::UseProgram(GLuint pid) {
   VGPU_COMPILED(UseProgram(pid));
-  if (pid == 0) {
-    current_ = 0;
-    return;
+  const GLuint old = current_;
+  if (pid != 0) {
+    ProgramObject* p = program(pid);
+    if (!p) return record(shader(pid) ? GL_INVALID_OPERATION : GL_INVALID_VALUE);
+    if (!p->linked) return record(GL_INVALID_OPERATION);
   }
-  ProgramObject* p = program(pid);
-  if (!p) return record(shader(pid) ? GL_INVALID_OPERATION : GL_INVALID_VALUE);
-  if (!p->linked) return record(GL_INVALID_OPERATION);
   current_ = pid;
+  // A program flagged for deletion goes when no context of the group uses it any more.
+  if (ProgramObject* p = program(old); p && old != pid && p->deletePending && !programCurrentElsewhere(old))
+    DeleteProgram(old);
+}
+
+bool Context::programCurrentElsewhere(GLuint id) const {
+  for (const Context* c : shared_->members)
+    if (c != this && c->current_ == id) return true;
+  return false;
 }
 
 void Context::DeleteProgram(GLuint pid) {
@@ -454,7 +462,7 @@ void Context::DeleteProgram(GLuint pid) {
   if (pid == 0) return;
   ProgramObject* p = program(pid);
   if (!p) return record(GL_INVALID_VALUE);
-  if (pid == current_) {
+  if (pid == current_ || programCurrentElsewhere(pid)) {
     p->deletePending = true;
     return;
   }

@@ -335,10 +335,10 @@ bool Context::stateValue(GLenum pname, StateValue* s) {
 
     // --- texturing (tables 6.17-6.22) ---
     case GL_ACTIVE_TEXTURE: s->set(I, GL_TEXTURE0 + activeUnit_); return true;
-    case GL_TEXTURE_BINDING_1D: s->set(I, units_[size_t(activeUnit_)].tex1D); return true;
-    case GL_TEXTURE_BINDING_2D: s->set(I, units_[size_t(activeUnit_)].tex2D); return true;
-    case GL_TEXTURE_BINDING_3D: s->set(I, units_[size_t(activeUnit_)].tex3D); return true;
-    case GL_TEXTURE_BINDING_CUBE_MAP: s->set(I, units_[size_t(activeUnit_)].texCube); return true;
+    case GL_TEXTURE_BINDING_1D: s->set(I, publicTextureName(units_[size_t(activeUnit_)].tex1D)); return true;
+    case GL_TEXTURE_BINDING_2D: s->set(I, publicTextureName(units_[size_t(activeUnit_)].tex2D)); return true;
+    case GL_TEXTURE_BINDING_3D: s->set(I, publicTextureName(units_[size_t(activeUnit_)].tex3D)); return true;
+    case GL_TEXTURE_BINDING_CUBE_MAP: s->set(I, publicTextureName(units_[size_t(activeUnit_)].texCube)); return true;
 
     // --- pixel operations (tables 6.23-6.25) ---
     case GL_SCISSOR_BOX:

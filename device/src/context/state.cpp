@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 
 #include "context.h"
 #include "pixel_pack.h"
@@ -40,7 +41,20 @@ float clamp01(float v) { return v < 0 ? 0 : v > 1 ? 1 : v; }
 
 }  // namespace
 
-Context::Context(const ContextOptions& options) : options_(options) {
+namespace {
+
+// The share group of a new context: `options.shareObjectsWith`'s, or a new one.
+std::shared_ptr<SharedObjects> shareGroupFor(const ContextOptions& options) {
+  if (!options.shareObjectsWith) return std::make_shared<SharedObjects>();
+  auto* other = dynamic_cast<Context*>(options.shareObjectsWith);
+  if (!other) throw std::invalid_argument("vgpu: objects are shared only with another vgpu context");
+  return other->shareGroup();
+}
+
+}  // namespace
+
+Context::Context(const ContextOptions& options) : shared_(shareGroupFor(options)), options_(options) {
+  shared_->members.push_back(this);
   pipeline_ = std::make_unique<raster::Pipeline>(options.threads);
   for (auto& g : genericCurrent_) g = {0, 0, 0, 1};
   initEvaluators();
@@ -48,7 +62,25 @@ Context::Context(const ContextOptions& options) : options_(options) {
   createFramebuffer(250, 250, false);  // piglit's default window size
 }
 
-Context::~Context() = default;
+Context::~Context() {
+  // The group's objects stay for its other contexts; a program that was current only here and
+  // is flagged for deletion goes now.
+  auto& members = shared_->members;
+  members.erase(std::remove(members.begin(), members.end(), this), members.end());
+  if (!shared_->hiddenTextures.empty()) releaseHiddenTextures();
+  if (ProgramObject* p = program(current_); p && p->deletePending && !programCurrentElsewhere(current_)) {
+    const GLuint id = current_;
+    current_ = 0;
+    DeleteProgram(id);
+  }
+}
+
+bool Context::holdObjectMemory(uint64_t held, uint64_t growth, const std::string& what) {
+  if (shared_->memory.resize(held)) return true;
+  record(GL_OUT_OF_MEMORY);
+  messages_.push_back("error: " + memoryLimitMessage(what, growth));
+  return false;
+}
 
 bool Context::holdMemory(uint64_t held, uint64_t growth, const std::string& what) {
   if (memory_.resize(held)) return true;
@@ -443,8 +475,8 @@ void Context::BufferData(GLenum target, GLsizeiptr size, const void* data, GLenu
   BufferState& state = bufferState_[boundBufferName(target)];
   state.mapAccess = 0;
   state.usage = usage;
-  const uint64_t held = memory_.bytes() - b->size();
-  if (!holdMemory(held + uint64_t(size), uint64_t(size), "a buffer of " + std::to_string(size) + " bytes")) return;
+  const uint64_t held = objectMemory().bytes() - b->size();
+  if (!holdObjectMemory(held + uint64_t(size), uint64_t(size), "a buffer of " + std::to_string(size) + " bytes")) return;
   std::vector<uint8_t>().swap(*b);
   b->assign(size_t(size), 0);
   if (data && size) std::memcpy(b->data(), data, size_t(size));
@@ -479,7 +511,7 @@ void Context::DeleteBuffer(GLuint buffer) {
   if (elementBuffer_ == buffer) elementBuffer_ = 0;
   auto it = buffers_.find(buffer);
   if (it == buffers_.end()) return;
-  memory_.resize(memory_.bytes() - it->second.size());
+  objectMemory().resize(objectMemory().bytes() - it->second.size());
   buffers_.erase(it);
   bufferState_.erase(buffer);
 }
@@ -610,8 +642,69 @@ void Context::DeleteTexture(GLuint texture) {
   auto it = textures_.find(texture);
   if (it == textures_.end()) return;
   detachFromBoundFramebuffers(GL_TEXTURE, texture);
-  memory_.resize(memory_.bytes() - textureBytes(*it->second));
+  // Bound or attached in another context of the group: the object stays there (GL 2.1 appendix
+  // D) under a hidden name, and `texture` is free.
+  bool usedElsewhere = false;
+  for (const Context* c : shared_->members) usedElsewhere = usedElsewhere || (c != this && c->textureUsedBy(texture));
+  if (usedElsewhere) {
+    const GLuint hidden = shared_->nextHiddenName++;
+    shared_->hiddenTextures[hidden] = texture;
+    for (Context* c : shared_->members) c->renameTexture(texture, hidden);
+    textures_[hidden] = std::move(it->second);
+    textures_.erase(texture);
+    return;
+  }
+  objectMemory().resize(objectMemory().bytes() - textureBytes(*it->second));
   textures_.erase(it);
+  releaseHiddenTextures();
+}
+
+bool Context::textureUsedBy(GLuint name) const {
+  for (const TextureUnitBinding& u : units_)
+    if (u.tex1D == name || u.tex2D == name || u.tex3D == name || u.texCube == name) return true;
+  for (const auto& [id, f] : framebuffers_) {
+    for (const FramebufferAttachment& a : f.color)
+      if (a.type == GL_TEXTURE && a.name == name) return true;
+    if ((f.depth.type == GL_TEXTURE && f.depth.name == name) || (f.stencil.type == GL_TEXTURE && f.stencil.name == name))
+      return true;
+  }
+  return attribStackNames(name);
+}
+
+void Context::renameTexture(GLuint from, GLuint to) {
+  for (TextureUnitBinding& u : units_)
+    for (GLuint* b : {&u.tex1D, &u.tex2D, &u.tex3D, &u.texCube})
+      if (*b == from) *b = to;
+  for (auto& [id, f] : framebuffers_) {
+    for (FramebufferAttachment& a : f.color)
+      if (a.type == GL_TEXTURE && a.name == from) a.name = to;
+    for (FramebufferAttachment* a : {&f.depth, &f.stencil})
+      if (a->type == GL_TEXTURE && a->name == from) a->name = to;
+  }
+  renameInAttribStack(from, to);
+}
+
+void Context::releaseHiddenTextures() {
+  auto& hidden = shared_->hiddenTextures;
+  for (auto h = hidden.begin(); h != hidden.end();) {
+    bool used = false;
+    for (const Context* c : shared_->members) used = used || c->textureUsedBy(h->first);
+    auto it = textures_.find(h->first);
+    if (used && it != textures_.end()) {
+      ++h;
+      continue;
+    }
+    if (it != textures_.end()) {
+      objectMemory().resize(objectMemory().bytes() - textureBytes(*it->second));
+      textures_.erase(it);
+    }
+    h = hidden.erase(h);
+  }
+}
+
+GLuint Context::publicTextureName(GLuint name) const {
+  auto it = shared_->hiddenTextures.find(name);
+  return it == shared_->hiddenTextures.end() ? name : it->second;
 }
 
 void Context::ActiveTexture(GLenum unit) {
@@ -646,7 +739,9 @@ void Context::BindTexture(GLenum target, GLuint texture) {
       return record(GL_INVALID_OPERATION);
     }
   }
+  const GLuint old = *binding;
   *binding = texture;
+  if (old >= SharedObjects::kHiddenNames) releaseHiddenTextures();
 }
 
 builtins::Texture* Context::textureFor(GLenum target, bool* isCubeFace) {
@@ -660,7 +755,8 @@ builtins::Texture* Context::textureFor(GLenum target, bool* isCubeFace) {
     if (!def) def = std::make_unique<builtins::Texture>(base);
     return def.get();
   }
-  return textures_[*binding].get();
+  auto it = textures_.find(*binding);
+  return it == textures_.end() ? nullptr : it->second.get();
 }
 
 GLuint Context::textureName(int unit, GLenum target) const {
@@ -772,7 +868,7 @@ void Context::texImageWith(const PixelStoreState& store, GLenum target, GLint le
     record(t->image(target, level, internalFormat, width, height, depth, border, format, type, pixels, unpack));
   }
   conversion.resize(0);  // the converted image became the level
-  memory_.resize(memory_.bytes() - before + textureBytes(*t));
+  objectMemory().resize(objectMemory().bytes() - before + textureBytes(*t));
 }
 
 void Context::TexParameteri(GLenum target, GLenum pname, GLint param) {
@@ -803,7 +899,7 @@ void Context::GenerateMipmap(GLenum target) {
   if (!reserveTransient(&levels, before, "the mipmaps of a texture of " + std::to_string(before >> 20) + " MiB")) return;
   record(t->generateMipmap());
   levels.resize(0);
-  memory_.resize(memory_.bytes() - before + textureBytes(*t));
+  objectMemory().resize(objectMemory().bytes() - before + textureBytes(*t));
 }
 
 // --- queries ------------------------------------------------------------------
