@@ -610,6 +610,24 @@ TEST(OSMesaPixelMaps, IndicesThroughTheMaps) {
   EXPECT_EQ(error(), GLenum(GL_NO_ERROR));
 }
 
+TEST(OSMesaBadInput, PixelIndicesOutOfRange) {
+  // Float indices past any integer, NaN and shifts past 64 bits address the maps by their low
+  // bits (or 0): no overflow, no crash.
+  Current cur(4, 4);
+  const GLfloat indices[4] = {1e30f, -1e30f, std::nanf(""), 3};
+  glPixelTransferi(GL_INDEX_SHIFT, 70);
+  glPixelTransferi(GL_INDEX_OFFSET, -2147483647);
+  glWindowPos2i(0, 0);
+  glDrawPixels(4, 1, GL_COLOR_INDEX, GL_FLOAT, indices);
+  glPixelTransferi(GL_MAP_STENCIL, GL_TRUE);
+  glDrawPixels(4, 1, GL_STENCIL_INDEX, GL_FLOAT, indices);
+  GLubyte s[4];
+  glReadPixels(0, 0, 4, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, s);
+  glPixelTransferi(GL_INDEX_SHIFT, -70);
+  glDrawPixels(4, 1, GL_COLOR_INDEX, GL_FLOAT, indices);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
 TEST(OSMesaPixelMaps, CopyPixelsDepthStencil) {
   Current cur(8, 8);
   // Depth 0.25 and stencil 3 drawn at (0,0); copied to (4,4) as GL_DEPTH_STENCIL.

@@ -318,9 +318,17 @@ bool identityColorTransfer(const PixelTransferState& t) {
 }
 
 int64_t shiftIndex(const PixelTransferState& t, int64_t index) {
+  // In unsigned arithmetic: an index shifted past 64 bits or offset past them wraps (only its
+  // low bits address a map or a stencil buffer) instead of overflowing.
   const int shift = std::clamp(t.indexShift, -63, 63);
-  index = shift >= 0 ? int64_t(uint64_t(index) << shift) : index >> -shift;
-  return index + t.indexOffset;
+  const uint64_t shifted = shift >= 0 ? uint64_t(index) << shift : uint64_t(index >> -shift);
+  return int64_t(shifted + uint64_t(int64_t(t.indexOffset)));
+}
+
+int64_t indexValue(float v) {
+  // Indices of GL_FLOAT pixels may be any float: NaN is 0, the rest saturate.
+  if (!(v == v)) return 0;
+  return int64_t(std::clamp(v, -9.0e18f, 9.0e18f));
 }
 
 int64_t transferStencil(const PixelTransferState& t, const PixelMaps& maps, int64_t index) {

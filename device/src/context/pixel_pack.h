@@ -45,6 +45,8 @@ void transferColor(const PixelTransferState& t, const PixelMaps& maps, float* rg
 bool identityColorTransfer(const PixelTransferState& t);
 // A colour or stencil index after GL_INDEX_SHIFT (negative: to the right) and GL_INDEX_OFFSET.
 int64_t shiftIndex(const PixelTransferState& t, int64_t index);
+// A colour or stencil index of an unpacked pixel (a float) as an integer, saturated.
+int64_t indexValue(float v);
 // A stencil index after the shift, the offset and, with GL_MAP_STENCIL, the S_TO_S lookup.
 int64_t transferStencil(const PixelTransferState& t, const PixelMaps& maps, int64_t index);
 // A colour index (after shift and offset) as RGBA through the I_TO_R ... I_TO_A maps, which an

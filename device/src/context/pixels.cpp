@@ -237,7 +237,7 @@ void Context::drawPixelValues(GLsizei w, GLsizei h, GLenum format, std::vector<f
           continue;
         const int i = int(std::floor((float(x) + 0.5f - xr) / zx)), j = int(std::floor((float(y) + 0.5f - yr) / zy));
         if (i < 0 || j < 0 || i >= w || j >= h) continue;
-        const int64_t s = transferStencil(transfer_, pixelMaps_, int64_t(values[(size_t(j) * size_t(w) + size_t(i)) * 4]));
+        const int64_t s = transferStencil(transfer_, pixelMaps_, indexValue(values[(size_t(j) * size_t(w) + size_t(i)) * 4]));
         for (int k = 0; k < target->samples(); ++k) {
           uint32_t& px = ds[size_t(k) * target->planeSize() + size_t(y) * size_t(target->width()) + size_t(x)];
           const uint32_t old = px >> 24;
@@ -260,7 +260,7 @@ void Context::drawPixelValues(GLsizei w, GLsizei h, GLenum format, std::vector<f
       *d = v[0];
     } else if (index) {
       // Colour indices are shifted and offset, then become RGBA through the GL_PIXEL_MAP_I_TO_* maps.
-      indexToRgba(pixelMaps_, shiftIndex(transfer_, int64_t(v[0])), rgba);
+      indexToRgba(pixelMaps_, shiftIndex(transfer_, indexValue(v[0])), rgba);
       *d = z;
     } else {
       std::copy(v, v + 4, rgba);
@@ -424,11 +424,11 @@ void Context::ReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, 
     // The depth and stencil transfer of GL_DEPTH_COMPONENT and GL_STENCIL_INDEX, each in its slot.
     transferDepth(transfer_, values.data(), n, 4);
     for (size_t i = 0; i < n; ++i)
-      values[i * 4 + 1] = float(transferStencil(transfer_, pixelMaps_, int64_t(values[i * 4 + 1])));
+      values[i * 4 + 1] = float(transferStencil(transfer_, pixelMaps_, indexValue(values[i * 4 + 1])));
   } else if (format == GL_DEPTH_COMPONENT) {
     transferDepth(transfer_, values.data(), n, 4);
   } else if (format == GL_STENCIL_INDEX) {
-    for (size_t i = 0; i < n; ++i) values[i * 4] = float(transferStencil(transfer_, pixelMaps_, int64_t(values[i * 4])));
+    for (size_t i = 0; i < n; ++i) values[i * 4] = float(transferStencil(transfer_, pixelMaps_, indexValue(values[i * 4])));
   } else {
     // Float colour buffers are read unclamped unless a transfer changes them (fixed-point
     // buffers are in [0,1] already).
