@@ -76,8 +76,9 @@ Stages parseShaderTest(const std::string& path, const std::string& text) {
 // "unsupported NAME: OPCODE" (NAME is file:line of the stage's first line).
 // Differential check of the handler builds: the stage runs on the reference (Baseline)
 // and on every other build with the same random inputs, uniforms and texels, once on
-// all lanes and once on a partial mask, and every output must be the same bits.
-// Returns "" or what differs.
+// all lanes and once on a partial mask, and every output must be the same bits; so must
+// the reference build run with a debug hook (the full code, every store) and without one
+// (Module::fastCode). Returns "" or what differs.
 struct HashTextures : vgpu::vm::Environment {
   void texture(const vgpu::vm::TextureRequest& q) override {
     for (int l = 0; l < vgpu::vm::kLanes; l++) {
@@ -96,6 +97,11 @@ struct HashTextures : vgpu::vm::Environment {
   }
 };
 
+// A debug hook that lets every instruction run.
+struct EveryStep : vgpu::vm::DebugHook {
+  bool onInstruction(const vgpu::vm::DebugView&) override { return true; }
+};
+
 std::string runBuilds(const std::vector<uint32_t>& spirv) {
   using namespace vgpu::vm;
   std::vector<std::shared_ptr<const Program>> builds;
@@ -105,7 +111,9 @@ std::string runBuilds(const std::vector<uint32_t>& spirv) {
     if (isa == Isa::Avx2 && r.program->isa() != Isa::Avx2) break;  // no AVX2 here: nothing to compare
     builds.push_back(r.program);
   }
-  if (builds.size() < 2) return "";
+  // The last run is the reference build with a debug hook: it executes every instruction,
+  // where a run without one leaves out the stores nothing reads back.
+  builds.push_back(builds[0]);
   const Program& p = *builds[0];
   uint32_t seed = 12345;
   auto rnd = [&]() { return seed = seed * 1664525u + 1013904223u; };
@@ -133,14 +141,16 @@ std::string runBuilds(const std::vector<uint32_t>& spirv) {
   for (LaneMask active : {kAllLanes, LaneMask(0x0ff00f0f0ff0f00full)}) {
     std::vector<std::vector<uint32_t>> outputs;
     std::vector<std::string> results;
-    for (const auto& prog : builds) {
+    for (size_t b = 0; b < builds.size(); b++) {
+      const auto& prog = builds[b];
       Executor ex(prog);
       HashTextures env;
       ex.setEnvironment(&env);
       ex.setBudget(uint64_t(1) << 22);
       for (auto& [v, w] : inputs) ex.bindInput(v, w.data());
       for (auto& [v, w] : uniforms) ex.bindUniform(v, w.data(), uint32_t(w.size()));
-      RunResult rr = ex.run(active);
+      EveryStep hook;
+      RunResult rr = ex.run(active, 0, b + 1 == builds.size() ? &hook : nullptr);
       std::vector<uint32_t> out;
       for (size_t v = 0; v < p.variables().size(); v++) {
         if (p.variables()[v].storage != Storage::Output) continue;
@@ -153,7 +163,9 @@ std::string runBuilds(const std::vector<uint32_t>& spirv) {
     }
     for (size_t b = 1; b < builds.size(); b++)
       if (outputs[b] != outputs[0] || results[b] != results[0])
-        diff = std::string("the AVX2 build differs from the reference") + (active == kAllLanes ? "" : " (partial mask)");
+        diff = std::string(b + 1 == builds.size() ? "the run with a debug hook (every store) differs from the run without"
+                                                  : "the AVX2 build differs from the reference") +
+               (active == kAllLanes ? "" : " (partial mask)");
   }
   return diff;
 }
@@ -257,7 +269,7 @@ std::vector<std::string> problems(const Tally& t, const std::set<std::string>& k
   std::vector<std::string> p;
   for (const std::string& f : t.crashed) p.push_back("the frontend or the VM crashed on " + f);
   for (const std::string& e : t.errors) p.push_back("load error: " + e);
-  for (const std::string& d : t.differs) p.push_back("handler builds differ: " + d);
+  for (const std::string& d : t.differs) p.push_back("runs differ: " + d);
   for (auto& [op, stages] : t.unsupported)
     p.push_back("unsupported " + op + " in " + std::to_string(stages.size()) + " stages (e.g. " + stages[0] + ")");
   std::set<std::string> failing(t.notCompiling.begin(), t.notCompiling.end());
@@ -286,7 +298,7 @@ TEST(VmCorpus, EveryStageCompilesAndLoads) {
   if (!std::ifstream(root + "/" + files[0])) VGPU_MISSING_DEPENDENCY("the piglit corpus is not in " << root);
   Tally t = scanCorpus(root, files, compileAndLoad);
   std::printf("corpus: %d files, %d stages, %zu not compiled, %d loaded, %zu load errors, %zu crashes; "
-              "%d run on every handler build with the same bits, %zu differing\n", t.files, t.stages,
+              "%d run on every handler build and with a debug hook with the same bits, %zu differing\n", t.files, t.stages,
               t.notCompiling.size(), t.loaded, t.errors.size(), t.crashed.size(), t.compared, t.differs.size());
   EXPECT_EQ(size_t(t.files), files.size());
   // Every stage is accounted for: loaded, rejected by the frontend, or failed to load.

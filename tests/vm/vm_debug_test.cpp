@@ -228,3 +228,48 @@ TEST(VmDebug, AWriteReachesTheLoadsAfterItWithoutLoadForwarding) {
     EXPECT_FLOAT_EQ(r.out("gl_FragColor", 0, 1), 0.25f);  // lane 1 is not written
   }
 }
+
+namespace {
+
+struct ValuesAt : vgpu::vm::DebugHook {
+  uint32_t line;
+  std::string d, e;
+  bool onInstruction(const vgpu::vm::DebugView& v) override {
+    if (v.location().line != line) return true;
+    if (auto x = v.lookup("d")) d = vgpu::vm::formatValue(v.program(), x, 2);
+    if (auto x = v.lookup("e")) e = vgpu::vm::formatValue(v.program(), x, 2);
+    return false;
+  }
+};
+
+}  // namespace
+
+// d and e are stored and never loaded (their reads are forwarded inside the block): a run
+// without a hook skips those stores, a run with one keeps them, and the debugger sees both.
+TEST(VmDebug, AHookSeesLocalsTheShaderNeverReadsBack) {
+  std::string err;
+  auto p = loadFS(
+      "varying float k;\n"             // 1
+      "void main() {\n"                // 2
+      "  float d = k * 3.0;\n"         // 3
+      "  float e = d + 1.0;\n"         // 4
+      "  gl_FragColor = vec4(e, d, 0.0, 1.0);\n"  // 5
+      "}\n",
+      &err);
+  ASSERT_TRUE(p) << err;
+  Runner r(p);
+  for (int l = 0; l < kLanes; l++) r.input("k", 0, l, float(l));
+  int dv = p->findVariable("d", vgpu::vm::Storage::Function);
+  ASSERT_GE(dv, 0);
+  auto res = r.run();
+  ASSERT_TRUE(res.ok) << res.error;
+  EXPECT_FLOAT_EQ(r.out("gl_FragColor", 0, 2), 7.0f);
+  EXPECT_FLOAT_EQ(r.out("gl_FragColor", 1, 2), 6.0f);
+  EXPECT_EQ(r.exec().variableValue(dv).at(0, 2), 0u) << "the store of d ran without a hook";
+  ValuesAt hook;
+  hook.line = 5;
+  res = r.run(vgpu::vm::kAllLanes, 0, &hook);
+  EXPECT_FALSE(res.ok);
+  EXPECT_EQ(hook.d, "6");
+  EXPECT_EQ(hook.e, "7");
+}

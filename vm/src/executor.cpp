@@ -128,8 +128,9 @@ void runFunction(State& s, uint32_t fi, LaneMask entryMask) {
     const Block& b = blocks[bi];
     if (overBudget(s, m, b)) return;
     setMask(s, mask);
-    const Insn* ip = m.code.data() + b.first;
-    const Insn* end = ip + b.count;
+    // Without a hook the block's stores that nothing reads back are left out (Module::fastCode).
+    const Insn* ip = Debug ? m.code.data() + b.first : m.fastCode.data() + b.fastFirst;
+    const Insn* end = ip + (Debug ? b.count : b.fastCount);
     for (; ip != end; ++ip) {
       if constexpr (Debug) {
         if (!debugStep(s, ip->src)) return;

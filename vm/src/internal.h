@@ -86,6 +86,7 @@ struct Block {
   uint32_t edges[2] = {0, 0};     // Branch: [0]; Cond: true, false; Switch: default=[0]
   uint32_t caseBegin = 0, caseEnd = 0;  // Switch: into Module::cases
   uint32_t src = 0;               // terminator's SrcInfo
+  uint32_t fastFirst = 0, fastCount = 0;  // into Module::fastCode: the block without its unread stores
 };
 
 struct Case {
@@ -145,6 +146,10 @@ struct Module {
   std::vector<PhiCopy> phiCopies;
   std::vector<Case> cases;
   std::vector<Insn> code;
+  // The code a run without a debug hook executes: `code` without the stores to Function
+  // variables that nothing reads back (no load names the variable and no call takes its
+  // address). Only a debugger could see those values, and with a hook the full code runs.
+  std::vector<Insn> fastCode;
   std::vector<Insn> initCode;         // spec-constant ops, run once per executor
   std::vector<uint32_t> aux;
   std::vector<SrcInfo> srcs;

@@ -21,6 +21,32 @@ struct PhiInfo {
 // Straight-line instructions go through their handlers.def route.
 bool lowerStraight(Lowerer& L, const SpvInst& in) { return lowerRouted(L, in, spirvRoute(in.op)); }
 
+// Module::fastCode: a store to a Function variable that no load names and no call takes the
+// address of is read by nothing but a debugger (a value kept for it, say a local that load
+// forwarding inside its block made the shader never read back); a run without a hook skips it.
+// The blocks keep their cost (the budget is the same on both codes).
+void buildFastCode(Module& m) {
+  std::vector<uint8_t> read(m.vars.size(), 0);
+  for (const Insn& i : m.code)
+    if ((i.op == HandlerId::LoadStatic || i.op == HandlerId::LoadDynamic) && i.a < read.size()) read[i.a] = 1;
+  for (const CallInfo& c : m.calls)
+    for (const CallInfo::Arg& a : c.args)
+      if (a.pointer && a.ptr < m.ptrs.size() && m.ptrs[a.ptr].kind != Ptr::Param && m.ptrs[a.ptr].var >= 0)
+        read[size_t(m.ptrs[a.ptr].var)] = 1;
+  m.fastCode.clear();
+  m.fastCode.reserve(m.code.size());
+  for (Block& b : m.blocks) {
+    b.fastFirst = uint32_t(m.fastCode.size());
+    for (uint32_t k = b.first; k < b.first + b.count; k++) {
+      const Insn& i = m.code[k];
+      const bool unread = (i.op == HandlerId::StoreStatic || i.op == HandlerId::StoreDynamic) && i.a < read.size() &&
+                          m.vars[i.a].storage == Storage::Function && !read[i.a];
+      if (!unread) m.fastCode.push_back(i);
+    }
+    b.fastCount = uint32_t(m.fastCode.size()) - b.fastFirst;
+  }
+}
+
 }  // namespace
 
 void Loader::lowerFunctions() {
@@ -55,6 +81,7 @@ void Loader::lowerFunctions() {
     info.parameters = funcs[fi].params;
   }
   for (uint32_t fi = 0; fi < funcs.size(); fi++) lowerFunction(fi);
+  buildFastCode(m);
   m.entry = entryId < m.funcOfId.size() ? m.funcOfId[entryId] : -1;
   L->curOp = 0;
   L->curLoc = 0;

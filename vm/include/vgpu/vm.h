@@ -288,7 +288,10 @@ class Executor {
   void bindOutput(int var, void* data);
   // Lane-uniform flat words; count scalars are read, missing ones read as 0.
   void bindUniform(int var, const void* words, uint32_t count);
-  // Reads an Output's (or any per-lane variable's) current contents (after run()).
+  // Reads an Output's (or any per-lane variable's) current contents (after run()). A run
+  // without a debug hook skips the stores to Function variables that the shader never reads
+  // back (no load names them, no call takes their address): such a local then keeps what it
+  // held before; a run with a hook makes every store.
   ValueRef variableValue(int var) const;
 
   void setEnvironment(Environment* env);
