@@ -152,6 +152,27 @@ TEST(VmRobust, AConstructOfTooManyComponentsIsRefused) {
   EXPECT_NE(r.error.find("the constituents have 3 components, not the result type's 4"), std::string::npos) << r.error;
 }
 
+TEST(VmRobust, ALoadOrStoreOfAnotherSizeThanItsPointerIsRefused) {
+  auto c = vgpu::frontend::compile(vgpu::frontend::Stage::Fragment,
+                                   {{"f.frag", "uniform float a;\nvoid main() { gl_FragColor = vec4(a * 2.0); }\n"}});
+  ASSERT_TRUE(c.ok()) << c.log();
+  const std::vector<uint32_t>& w = c.shader->spirv;
+  size_t load = firstOf(w, 61 /* OpLoad */), mul = firstOf(w, 133 /* OpFMul */), store = firstOf(w, 62 /* OpStore */),
+         cons = firstOf(w, 80 /* OpCompositeConstruct */);
+  ASSERT_TRUE(load && mul && store && cons);
+  ASSERT_TRUE(vgpu::vm::Program::load(w, {.validate = false}).ok());
+  std::vector<uint32_t> s = w;
+  s[store + 2] = w[mul + 2];  // gl_FragColor = a * 2.0: a float stored through a vec4 pointer
+  auto r = vgpu::vm::Program::load(s, {.validate = false});
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(r.error.find("OpStore: the object has 1 components, the pointer's type 4"), std::string::npos) << r.error;
+  std::vector<uint32_t> l = w;
+  l[load + 1] = w[cons + 1];  // a loaded as a vec4
+  r = vgpu::vm::Program::load(l, {.validate = false});
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(r.error.find("OpLoad: the result has 4 components, the pointer's type 1"), std::string::npos) << r.error;
+}
+
 TEST(VmRobust, MutatedModulesNeverCrash) {
   uint32_t seed = 99;
   auto rnd = [&](uint32_t n) {
