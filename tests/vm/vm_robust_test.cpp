@@ -173,6 +173,24 @@ TEST(VmRobust, ALoadOrStoreOfAnotherSizeThanItsPointerIsRefused) {
   EXPECT_NE(r.error.find("OpLoad: the result has 4 components, the pointer's type 1"), std::string::npos) << r.error;
 }
 
+TEST(VmRobust, APhiWhoseTypeIsNotATypeIsRefused) {
+  auto c = vgpu::frontend::compile(vgpu::frontend::Stage::Fragment,
+                                   {{"f.frag", "uniform int a; uniform float b;\n"
+                                               "bool f() { return b > 0.5; }\n"
+                                               "void main() { gl_FragColor = vec4(a == 9 && f()); }\n"}});
+  ASSERT_TRUE(c.ok()) << c.log();
+  const std::vector<uint32_t>& w = c.shader->spirv;
+  size_t phi = firstOf(w, 245 /* OpPhi */), eq = firstOf(w, 170 /* OpIEqual */);
+  ASSERT_TRUE(phi && eq);
+  ASSERT_TRUE(vgpu::vm::Program::load(w, {.validate = false}).ok());
+  std::vector<uint32_t> t = w;
+  t[phi + 1] = w[eq + 4];  // the constant 9 as the phi's result type
+  auto r = vgpu::vm::Program::load(t, {.validate = false});
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(r.error.find("OpPhi: the result type " + std::to_string(w[eq + 4]) + " is not a type"), std::string::npos)
+      << r.error;
+}
+
 TEST(VmRobust, MutatedModulesNeverCrash) {
   uint32_t seed = 99;
   auto rnd = [&](uint32_t n) {

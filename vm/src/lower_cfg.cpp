@@ -178,7 +178,11 @@ void Loader::lowerFunction(uint32_t fi) {
     for (size_t i = rb.begin; i < rb.end; i++) {
       const SpvInst& in = insts[i];
       if (in.op != spv::OpPhi) continue;
-      PhiInfo p{m.regOf[in.w[2]], m.types[m.typeOfId[in.w[2]]].scalars, {}};
+      if (in.w[2] >= m.typeOfId.size() || m.typeOfId[in.w[2]] == kNone) {
+        L->error("OpPhi: the result type " + std::to_string(in.w[1]) + " is not a type");
+        continue;
+      }
+      PhiInfo p{L->reg(in.w[2]), m.types[m.typeOfId[in.w[2]]].scalars, {}};
       if (p.dst == kNone) {
         L->unsupportedOp("OpPhi of pointers");
         continue;
@@ -199,8 +203,13 @@ void Loader::lowerFunction(uint32_t fi) {
     for (const PhiInfo& p : ps)
       for (auto [val, pred] : p.in)
         if (pred == from) {
-          uint32_t src = m.regOf[val];
+          uint32_t src = L->reg(val);
           if (src == kNone) { L->error("an OpPhi operand has no value"); continue; }
+          if (L->typeOfId(val).scalars != p.n) {
+            L->error("OpPhi: operand " + std::to_string(val) + " has " + std::to_string(L->typeOfId(val).scalars) +
+                     " components, the result " + std::to_string(p.n));
+            continue;
+          }
           for (const PhiInfo& q : ps) if (q.dst == src) e.viaTemp = true;
           m.phiCopies.push_back({p.dst, src, p.n});
         }
