@@ -191,6 +191,23 @@ TEST(VmRobust, APhiWhoseTypeIsNotATypeIsRefused) {
       << r.error;
 }
 
+TEST(VmRobust, ACompositeConstantOfTooFewConstituentsIsRefused) {
+  auto c = vgpu::frontend::compile(vgpu::frontend::Stage::Fragment,
+                                   {{"f.frag", "uniform float a;\nvoid main() { gl_FragColor = vec4(0.25, 0.5, 0.75, 1.0) * a; }\n"}});
+  ASSERT_TRUE(c.ok()) << c.log();
+  std::vector<uint32_t> w = c.shader->spirv;
+  size_t at = firstOf(w, 44 /* OpConstantComposite */);
+  ASSERT_TRUE(at);
+  ASSERT_EQ(w[at] >> 16, 7u);  // the result type, the result and four floats
+  ASSERT_TRUE(vgpu::vm::Program::load(w, {.validate = false}).ok());
+  w[at] = (6u << 16) | 44;  // three floats for a vec4
+  w.erase(w.begin() + long(at) + 6);
+  auto r = vgpu::vm::Program::load(w, {.validate = false});
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(r.error.find("OpConstantComposite: the constituents have 3 components, not the type's 4"), std::string::npos)
+      << r.error;
+}
+
 TEST(VmRobust, MutatedModulesNeverCrash) {
   uint32_t seed = 99;
   auto rnd = [&](uint32_t n) {

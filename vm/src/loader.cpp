@@ -485,6 +485,11 @@ void Loader::moduleLevel() {
           if (it == lw.constWords.end()) { lw.error("composite constant of a non-constant"); break; }
           v.insert(v.end(), it->second.begin(), it->second.end());
         }
+        if (uint32_t want = m.types[ti(w[1])].scalars; v.size() != want) {
+          lw.error("the constituents have " + std::to_string(v.size()) + " components, not the type's " +
+                   std::to_string(want));
+          break;
+        }
         lw.constWords[w[2]] = std::move(v);
         break;
       }
