@@ -5,7 +5,8 @@ target_link_libraries(vgpu_gl_table_tests PRIVATE vgpu_gl GTest::gtest_main)
 vgpu_target(vgpu_gl_table_tests)
 gtest_discover_tests(vgpu_gl_table_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(vgpu_osmesa_api_tests osmesa_api_test.cpp osmesa_eval_pixel_map_test.cpp osmesa_compressed_test.cpp osmesa_share_test.cpp)
+add_executable(vgpu_osmesa_api_tests osmesa_api_test.cpp osmesa_eval_pixel_map_test.cpp osmesa_compressed_test.cpp osmesa_share_test.cpp
+               osmesa_pbo_test.cpp)
 target_link_libraries(vgpu_osmesa_api_tests PRIVATE vgpu_osmesa GTest::gtest_main Threads::Threads)
 vgpu_target(vgpu_osmesa_api_tests)
 gtest_discover_tests(vgpu_osmesa_api_tests DISCOVERY_TIMEOUT 60)
@@ -39,6 +40,11 @@ if(VGPU_SYSTEM_OSMESA)
   # glDrawPixels through the pixel maps.
   vgpu_gl_c_program(eval_scenes)
   vgpu_gl_program(eval_scenes "" $<TARGET_FILE:eval_scenes>)
+  # Pixel buffer objects: glReadPixels and glGetTexImage into pack buffers, glDrawPixels,
+  # glTexImage2D, glTexSubImage2D, glBitmap and glPolygonStipple from unpack buffers, a display
+  # list compiled from one.
+  vgpu_gl_c_program(pixel_buffer_scenes)
+  vgpu_gl_program(pixel_buffer_scenes "" $<TARGET_FILE:pixel_buffer_scenes>)
   # 4x multisampling: coverage, depth and stencil per sample, alpha-to-coverage, glSampleCoverage,
   # the resolve by glBlitFramebuffer.
   vgpu_gl_c_program(msaa_scene)

@@ -75,7 +75,7 @@ class GLApi {
 
   // --- vertex specification -------------------------------------------------
   virtual GLuint GenBuffer() = 0;
-  virtual void BindBuffer(GLenum target, GLuint buffer) = 0;  // GL_ARRAY_BUFFER, GL_ELEMENT_ARRAY_BUFFER
+  virtual void BindBuffer(GLenum target, GLuint buffer) = 0;  // GL_ARRAY_BUFFER, GL_ELEMENT_ARRAY_BUFFER, GL_PIXEL_[UN]PACK_BUFFER
   virtual void BufferData(GLenum target, GLsizeiptr size, const void* data, GLenum usage) = 0;
   virtual void BufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, const void* data) = 0;
   virtual void DeleteBuffer(GLuint buffer) = 0;

@@ -44,6 +44,7 @@ struct ClientAttribSnapshot {
   std::array<AttribArray, 16> generic;
   int clientActiveTexture = 0;
   GLuint arrayBuffer = 0, elementBuffer = 0;
+  GLuint pixelPackBuffer = 0, pixelUnpackBuffer = 0;  // GL_CLIENT_PIXEL_STORE_BIT, as the pixel store
 };
 
 namespace {
@@ -273,6 +274,7 @@ void Context::PushClientAttrib(GLbitfield mask) {
   s->generic = generic_;
   s->clientActiveTexture = clientActiveTexture_;
   s->arrayBuffer = arrayBuffer_, s->elementBuffer = elementBuffer_;
+  s->pixelPackBuffer = pixelPackBuffer_, s->pixelUnpackBuffer = pixelUnpackBuffer_;
   clientAttribStack_.push_back(std::move(s));
 }
 
@@ -281,7 +283,11 @@ void Context::PopClientAttrib() {
   if (clientAttribStack_.empty()) return record(GL_STACK_UNDERFLOW);
   std::shared_ptr<ClientAttribSnapshot> s = std::move(clientAttribStack_.back());
   clientAttribStack_.pop_back();
-  if (s->mask & GL_CLIENT_PIXEL_STORE_BIT) pack_ = s->pack, unpack_ = s->unpack;
+  if (s->mask & GL_CLIENT_PIXEL_STORE_BIT) {
+    pack_ = s->pack, unpack_ = s->unpack;
+    pixelPackBuffer_ = buffers_.count(s->pixelPackBuffer) ? s->pixelPackBuffer : 0;
+    pixelUnpackBuffer_ = buffers_.count(s->pixelUnpackBuffer) ? s->pixelUnpackBuffer : 0;
+  }
   if (s->mask & GL_CLIENT_VERTEX_ARRAY_BIT) {
     vertexArray_ = s->vertex, normalArray_ = s->normal, colorArray_ = s->color;
     secondaryColorArray_ = s->secondaryColor, fogCoordArray_ = s->fogCoord;

@@ -527,6 +527,9 @@ class Context final : public GLApi {
   // glPixelMap / glGetPixelMap (pixels.cpp): `values` as floats (the colour maps' entries in
   // [0,1], the index maps' as given); the GL layer converts the integer variants.
   void PixelMapfv(GLenum map, GLsizei size, const GLfloat* values);
+  // The same with `values` in client memory whatever buffer is bound (the GL layer's converted
+  // glPixelMapuiv/usv entries).
+  void PixelMapValues(GLenum map, GLsizei size, const GLfloat* values);
   // The map's entries (null: the map is not one of the ten, GL_INVALID_ENUM recorded).
   const std::vector<float>* pixelMap(GLenum map);
 
@@ -622,6 +625,15 @@ class Context final : public GLApi {
   void* MapBuffer(GLenum target, GLenum access);
   GLboolean UnmapBuffer(GLenum target);
   bool bufferMapped(GLenum target);  // records GL_INVALID_OPERATION when it is
+  // Pixel buffer objects (GL 2.1 sections 3.6 and 4.3.5, ARB_pixel_buffer_object): the memory a
+  // pixel command reads `bytes` from (target GL_PIXEL_UNPACK_BUFFER) or writes them to
+  // (GL_PIXEL_PACK_BUFFER), given its pointer argument. With no buffer bound to `target` (or
+  // while a display list runs: its commands read what was copied at compile time) that is the
+  // pointer itself; with one, the buffer's bytes from the offset the pointer holds. When the
+  // range passes the buffer's end or the buffer is mapped: GL_INVALID_OPERATION recorded,
+  // *failed set and null returned.
+  uint8_t* pixelBufferRange(GLenum target, const void* pointer, size_t bytes, bool* failed);
+  bool pixelBufferBound(GLenum target) const { return replaying_ == 0 && boundBufferName(target) != 0; }
   // The bound buffer of `target` when [offset, offset + size) lies in it and it is not mapped;
   // else null with the error recorded.
   std::vector<uint8_t>* bufferRange(GLenum target, GLintptr offset, GLsizeiptr size);
@@ -919,7 +931,12 @@ class Context final : public GLApi {
   using BufferState = SharedObjects::BufferState;
   std::map<GLuint, BufferState>& bufferState_ = shared_->bufferState;
   GLuint boundBufferName(GLenum target) const;
+  // The binding of a glBindBuffer target (null: not a buffer target).
+  GLuint* bufferBinding(GLenum target);
   GLuint arrayBuffer_ = 0, elementBuffer_ = 0;
+  // GL_PIXEL_PACK_BUFFER / GL_PIXEL_UNPACK_BUFFER (GL 2.1 sections 4.3.5, 3.6): pixel commands
+  // then write to / read from the buffer at the offset their pointer holds (pixelPointer).
+  GLuint pixelPackBuffer_ = 0, pixelUnpackBuffer_ = 0;
   std::array<AttribArray, 16> generic_;
   std::array<std::array<float, 4>, 16> genericCurrent_{};
   AttribArray vertexArray_, normalArray_, colorArray_, secondaryColorArray_, fogCoordArray_;

@@ -104,9 +104,27 @@ bool Context::bufferMapped(GLenum target) {
   return true;
 }
 
+uint8_t* Context::pixelBufferRange(GLenum target, const void* pointer, size_t bytes, bool* failed) {
+  *failed = false;
+  const GLuint name = boundBufferName(target);
+  // A command run from a display list reads the copy made when it was compiled.
+  if (!name || replaying_ > 0) return static_cast<uint8_t*>(const_cast<void*>(pointer));
+  std::vector<uint8_t>* b = boundBuffer(target);
+  const uintptr_t offset = reinterpret_cast<uintptr_t>(pointer);
+  auto state = bufferState_.find(name);
+  const bool mapped = state != bufferState_.end() && state->second.mapAccess != 0;
+  if (!b || mapped || offset > b->size() || bytes > b->size() - offset) {
+    record(GL_INVALID_OPERATION);
+    *failed = true;
+    return nullptr;
+  }
+  static uint8_t empty;  // an empty buffer's data may be null, which means "no pixels"
+  return b->empty() ? &empty : b->data() + offset;
+}
+
 void Context::GetBufferParameteriv(GLenum target, GLenum pname, GLint* params) {
   VGPU_NOT_IN_BEGIN();
-  if (target != GL_ARRAY_BUFFER && target != GL_ELEMENT_ARRAY_BUFFER) return record(GL_INVALID_ENUM);
+  if (!bufferBinding(target)) return record(GL_INVALID_ENUM);
   std::vector<uint8_t>* b = boundBuffer(target);
   if (!b) return record(GL_INVALID_OPERATION);
   const BufferState& s = bufferState_[boundBufferName(target)];
@@ -121,7 +139,7 @@ void Context::GetBufferParameteriv(GLenum target, GLenum pname, GLint* params) {
 
 void Context::GetBufferPointerv(GLenum target, GLenum pname, void** params) {
   VGPU_NOT_IN_BEGIN();
-  if (target != GL_ARRAY_BUFFER && target != GL_ELEMENT_ARRAY_BUFFER) return record(GL_INVALID_ENUM);
+  if (!bufferBinding(target)) return record(GL_INVALID_ENUM);
   if (pname != GL_BUFFER_MAP_POINTER) return record(GL_INVALID_ENUM);
   std::vector<uint8_t>* b = boundBuffer(target);
   if (!b) return record(GL_INVALID_OPERATION);
@@ -150,7 +168,7 @@ void* Context::MapBuffer(GLenum target, GLenum access) {
 
 GLboolean Context::UnmapBuffer(GLenum target) {
   VGPU_NOT_IN_BEGIN(GL_FALSE);
-  if (target != GL_ARRAY_BUFFER && target != GL_ELEMENT_ARRAY_BUFFER) {
+  if (!bufferBinding(target)) {
     record(GL_INVALID_ENUM);
     return GL_FALSE;
   }

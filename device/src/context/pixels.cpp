@@ -133,8 +133,10 @@ void Context::Bitmap(GLsizei w, GLsizei h, GLfloat xorig, GLfloat yorig, GLfloat
   if (recordingList()) {
     // The bitmap is unpacked when the list is compiled: keep its bytes and the unpack state.
     std::vector<GLubyte> bytes;
-    if (w > 0 && h > 0 && bitmap)
-      bytes.assign(bitmap, bitmap + imageSpan(unpack_, GL_COLOR_INDEX, GL_BITMAP, w, h, 1));
+    const size_t span = w > 0 && h > 0 ? imageSpan(unpack_, GL_COLOR_INDEX, GL_BITMAP, w, h, 1) : 0;
+    bool failed = false;
+    if (span) bitmap = pixelBufferRange(GL_PIXEL_UNPACK_BUFFER, bitmap, span, &failed);
+    if (span && bitmap) bytes.assign(bitmap, bitmap + span);
     const PixelStoreState store = unpack_;
     const bool none = !bitmap;
     listSave([=, bytes = std::move(bytes)](Context& c) {
@@ -143,6 +145,12 @@ void Context::Bitmap(GLsizei w, GLsizei h, GLfloat xorig, GLfloat yorig, GLfloat
     return;
   }
   VGPU_NOT_IN_BEGIN();
+  if (w > 0 && h > 0) {
+    bool failed = false;
+    bitmap = pixelBufferRange(GL_PIXEL_UNPACK_BUFFER, bitmap, imageSpan(unpack_, GL_COLOR_INDEX, GL_BITMAP, w, h, 1),
+                              &failed);
+    if (failed) return;
+  }
   bitmapWith(unpack_, w, h, xorig, yorig, xmove, ymove, bitmap);
 }
 
@@ -180,9 +188,12 @@ void Context::DrawPixels(GLsizei w, GLsizei h, GLenum format, GLenum type, const
   if (recordingList()) {
     std::vector<uint8_t> bytes;
     const bool valid = w >= 0 && h >= 0 && checkFormatType(format, type) == 0;
-    if (valid && pixels) {
+    const size_t span = valid ? imageSpan(unpack_, format, type, w, h, 1) : 0;
+    bool failed = false;
+    if (span) pixels = pixelBufferRange(GL_PIXEL_UNPACK_BUFFER, pixels, span, &failed);
+    if (span && pixels) {
       const uint8_t* p = static_cast<const uint8_t*>(pixels);
-      bytes.assign(p, p + imageSpan(unpack_, format, type, w, h, 1));
+      bytes.assign(p, p + span);
     }
     const PixelStoreState store = unpack_;
     const bool none = !pixels;
@@ -190,6 +201,11 @@ void Context::DrawPixels(GLsizei w, GLsizei h, GLenum format, GLenum type, const
       c.drawPixelsWith(store, w, h, format, type, none ? nullptr : bytes.data());
     });
     return;
+  }
+  if (!inBegin_ && w > 0 && h > 0 && checkFormatType(format, type) == 0) {
+    bool failed = false;
+    pixels = pixelBufferRange(GL_PIXEL_UNPACK_BUFFER, pixels, imageSpan(unpack_, format, type, w, h, 1), &failed);
+    if (failed) return;
   }
   drawPixelsWith(unpack_, w, h, format, type, pixels);
 }
@@ -336,16 +352,28 @@ void Context::drawDepthStencil(GLsizei w, GLsizei h, std::vector<float> values) 
 // --- glPixelMap ----------------------------------------------------------------------------
 
 void Context::PixelMapfv(GLenum map, GLsizei size, const GLfloat* values) {
+  // The entries come from the unpack buffer when one is bound (a size out of range is
+  // GL_INVALID_VALUE first).
+  if (size >= 1 && size <= PixelMaps::kMaxSize) {
+    bool failed = false;
+    values = reinterpret_cast<const GLfloat*>(
+        pixelBufferRange(GL_PIXEL_UNPACK_BUFFER, values, size_t(size) * sizeof(GLfloat), &failed));
+    if (failed) return;
+  }
+  PixelMapValues(map, size, values);
+}
+
+void Context::PixelMapValues(GLenum map, GLsizei size, const GLfloat* values) {
   std::vector<float> copy;
   if (values && size > 0 && size <= PixelMaps::kMaxSize) copy.assign(values, values + size);
   const bool none = !values;
-  VGPU_COMPILED(PixelMapfv(map, size, none ? nullptr : copy.data()));
+  VGPU_COMPILED(PixelMapValues(map, size, none ? nullptr : copy.data()));
   if (size < 1 || size > PixelMaps::kMaxSize) return record(GL_INVALID_VALUE);
   if (map < GL_PIXEL_MAP_I_TO_I || map > GL_PIXEL_MAP_A_TO_A) return record(GL_INVALID_ENUM);
   // The maps indexed by colour or stencil indices are looked up by the index's low bits: their
   // size is a power of two (section 3.6.3).
   if (map <= GL_PIXEL_MAP_I_TO_A && (size & (size - 1)) != 0) return record(GL_INVALID_VALUE);
-  if (none) return record(GL_INVALID_VALUE);  // no pixel buffer objects to read from
+  if (none) return record(GL_INVALID_VALUE);  // no entries (and no unpack buffer bound)
   std::vector<float>& m = pixelMaps_.maps[size_t(map - GL_PIXEL_MAP_I_TO_I)];
   m = copy;
   // The colour maps hold components, clamped to [0, 1]; the index maps indices as given.
@@ -409,7 +437,10 @@ void Context::ReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, 
   if (type == GL_BITMAP && format != GL_STENCIL_INDEX) return record(GL_INVALID_ENUM);
   const bool color = format != GL_DEPTH_COMPONENT && format != GL_STENCIL_INDEX && format != GL_DEPTH_STENCIL;
   if (GLenum e = checkReadFramebuffer(color)) return record(e);
-  if (w == 0 || h == 0 || !data) return;
+  if (w == 0 || h == 0) return;
+  bool failed = false;
+  data = pixelBufferRange(GL_PIXEL_PACK_BUFFER, data, imageSpan(pack_, format, type, w, h, 1), &failed);
+  if (!data) return;
   // Pixels outside the framebuffer are undefined in GL; here they keep what the client had.
   int index = 0;
   raster::Framebuffer* source = readTarget(&index, color);

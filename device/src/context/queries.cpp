@@ -284,6 +284,8 @@ bool Context::stateValue(GLenum pname, StateValue* s) {
       return true;
     case GL_ARRAY_BUFFER_BINDING: s->set(I, arrayBuffer_); return true;
     case GL_ELEMENT_ARRAY_BUFFER_BINDING: s->set(I, elementBuffer_); return true;
+    case GL_PIXEL_PACK_BUFFER_BINDING: s->set(I, pixelPackBuffer_); return true;
+    case GL_PIXEL_UNPACK_BUFFER_BINDING: s->set(I, pixelUnpackBuffer_); return true;
 
     // --- transformation (table 6.10) ---
     case GL_MODELVIEW_MATRIX: s->setMatrix(ff_.modelView(), false); return true;

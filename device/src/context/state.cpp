@@ -447,8 +447,19 @@ GLuint Context::GenBuffer() {
   return id;
 }
 
+GLuint* Context::bufferBinding(GLenum target) {
+  switch (target) {
+    case GL_ARRAY_BUFFER: return &arrayBuffer_;
+    case GL_ELEMENT_ARRAY_BUFFER: return &elementBuffer_;
+    case GL_PIXEL_PACK_BUFFER: return &pixelPackBuffer_;
+    case GL_PIXEL_UNPACK_BUFFER: return &pixelUnpackBuffer_;
+    default: return nullptr;
+  }
+}
+
 GLuint Context::boundBufferName(GLenum target) const {
-  return target == GL_ARRAY_BUFFER ? arrayBuffer_ : target == GL_ELEMENT_ARRAY_BUFFER ? elementBuffer_ : 0;
+  GLuint* b = const_cast<Context*>(this)->bufferBinding(target);
+  return b ? *b : 0;
 }
 
 std::vector<uint8_t>* Context::boundBuffer(GLenum target) {
@@ -460,14 +471,15 @@ std::vector<uint8_t>* Context::boundBuffer(GLenum target) {
 
 void Context::BindBuffer(GLenum target, GLuint buffer) {
   VGPU_NOT_IN_BEGIN();
-  if (target != GL_ARRAY_BUFFER && target != GL_ELEMENT_ARRAY_BUFFER) return record(GL_INVALID_ENUM);
+  GLuint* binding = bufferBinding(target);
+  if (!binding) return record(GL_INVALID_ENUM);
   if (buffer) buffers_[buffer];  // glBindBuffer creates the object
-  (target == GL_ARRAY_BUFFER ? arrayBuffer_ : elementBuffer_) = buffer;
+  *binding = buffer;
 }
 
 void Context::BufferData(GLenum target, GLsizeiptr size, const void* data, GLenum usage) {
   VGPU_NOT_IN_BEGIN();
-  if (target != GL_ARRAY_BUFFER && target != GL_ELEMENT_ARRAY_BUFFER) return record(GL_INVALID_ENUM);
+  if (!bufferBinding(target)) return record(GL_INVALID_ENUM);
   if (size < 0) return record(GL_INVALID_VALUE);
   std::vector<uint8_t>* b = boundBuffer(target);
   if (!b) return record(GL_INVALID_OPERATION);
@@ -483,7 +495,7 @@ void Context::BufferData(GLenum target, GLsizeiptr size, const void* data, GLenu
 }
 
 std::vector<uint8_t>* Context::bufferRange(GLenum target, GLintptr offset, GLsizeiptr size) {
-  if (target != GL_ARRAY_BUFFER && target != GL_ELEMENT_ARRAY_BUFFER) {
+  if (!bufferBinding(target)) {
     record(GL_INVALID_ENUM);
     return nullptr;
   }
@@ -509,6 +521,8 @@ void Context::DeleteBuffer(GLuint buffer) {
   VGPU_NOT_IN_BEGIN();
   if (arrayBuffer_ == buffer) arrayBuffer_ = 0;
   if (elementBuffer_ == buffer) elementBuffer_ = 0;
+  if (pixelPackBuffer_ == buffer) pixelPackBuffer_ = 0;
+  if (pixelUnpackBuffer_ == buffer) pixelUnpackBuffer_ = 0;
   auto it = buffers_.find(buffer);
   if (it == buffers_.end()) return;
   objectMemory().resize(objectMemory().bytes() - it->second.size());
@@ -817,9 +831,11 @@ void Context::TexImage(GLenum target, GLint level, GLint internalFormat, GLsizei
   if (recordingList() && !isProxyTarget(target)) {
     // The image is unpacked when the list is compiled: keep its bytes and the unpack state.
     std::vector<uint8_t> bytes;
-    if (pixels && width > 0 && height > 0 && depth > 0 && checkFormatType(format, type) == 0) {
-      const uint8_t* p = static_cast<const uint8_t*>(pixels);
-      bytes.assign(p, p + imageSpan(unpack_, format, type, width, height, depth));
+    if (width > 0 && height > 0 && depth > 0 && checkFormatType(format, type) == 0) {
+      const size_t span = imageSpan(unpack_, format, type, width, height, depth);
+      bool failed = false;
+      pixels = pixelBufferRange(GL_PIXEL_UNPACK_BUFFER, pixels, span, &failed);
+      if (pixels) bytes.assign(static_cast<const uint8_t*>(pixels), static_cast<const uint8_t*>(pixels) + span);
     }
     const PixelStoreState store = unpack_;
     const bool none = !pixels;
@@ -828,6 +844,13 @@ void Context::TexImage(GLenum target, GLint level, GLint internalFormat, GLsizei
                      none ? nullptr : bytes.data());
     });
     return;
+  }
+  if (!inBegin_ && !isProxyTarget(target) && width > 0 && height > 0 && depth > 0 &&
+      checkFormatType(format, type) == 0) {
+    bool failed = false;
+    pixels = pixelBufferRange(GL_PIXEL_UNPACK_BUFFER, pixels, imageSpan(unpack_, format, type, width, height, depth),
+                              &failed);
+    if (failed) return;
   }
   texImageWith(unpack_, target, level, internalFormat, width, height, depth, border, format, type, pixels);
 }
@@ -918,7 +941,8 @@ std::string Context::GetString(GLenum name) {
              "GL_EXT_blend_equation_separate GL_EXT_stencil_wrap GL_EXT_secondary_color GL_EXT_fog_coord "
              "GL_ARB_depth_clamp GL_EXT_provoking_vertex GL_ARB_texture_float GL_ARB_framebuffer_object "
              "GL_EXT_framebuffer_object GL_EXT_framebuffer_blit GL_EXT_framebuffer_multisample GL_ARB_multisample "
-             "GL_ARB_vertex_buffer_object GL_ARB_occlusion_query GL_EXT_texture_object";
+             "GL_ARB_vertex_buffer_object GL_ARB_occlusion_query GL_EXT_texture_object GL_ARB_pixel_buffer_object "
+             "GL_EXT_pixel_buffer_object";
     default: record(GL_INVALID_ENUM); return "";
   }
 }

@@ -49,9 +49,11 @@ void Context::TexSubImage(GLenum target, GLint level, GLint xoffset, GLint yoffs
   if (recordingList()) {
     // The region is unpacked when the list is compiled, as for glTexImage.
     std::vector<uint8_t> bytes;
-    if (pixels && width > 0 && height > 0 && depth > 0 && checkFormatType(format, type) == 0) {
-      const uint8_t* p = static_cast<const uint8_t*>(pixels);
-      bytes.assign(p, p + imageSpan(unpack_, format, type, width, height, depth));
+    if (width > 0 && height > 0 && depth > 0 && checkFormatType(format, type) == 0) {
+      const size_t span = imageSpan(unpack_, format, type, width, height, depth);
+      bool failed = false;
+      pixels = pixelBufferRange(GL_PIXEL_UNPACK_BUFFER, pixels, span, &failed);
+      if (pixels) bytes.assign(static_cast<const uint8_t*>(pixels), static_cast<const uint8_t*>(pixels) + span);
     }
     const PixelStoreState store = unpack_;
     listSave([=, bytes = std::move(bytes)](Context& c) {
@@ -67,7 +69,13 @@ void Context::TexSubImage(GLenum target, GLint level, GLint xoffset, GLint yoffs
   builtins::Texture* t = textureFor(target);
   if (!t || isProxyTarget(target)) return record(GL_INVALID_ENUM);
   if (GLenum e = checkFormatType(format, type)) return record(e);
-  if (width > 0 && height > 0 && depth > 0 && !pixels) return record(GL_INVALID_VALUE);  // no pixel buffers
+  if (width > 0 && height > 0 && depth > 0) {
+    if (!pixels && !pixelBufferBound(GL_PIXEL_UNPACK_BUFFER)) return record(GL_INVALID_VALUE);
+    bool failed = false;
+    pixels = pixelBufferRange(GL_PIXEL_UNPACK_BUFFER, pixels, imageSpan(unpack_, format, type, width, height, depth),
+                              &failed);
+    if (failed) return;
+  }
   // With a pixel transfer the region is unpacked and transferred here first (tight floats).
   std::vector<float> transferred;
   PixelStoreState store = unpack_;
@@ -170,7 +178,11 @@ void Context::GetTexImage(GLenum target, GLint level, GLenum format, GLenum type
   const builtins::TextureLevel* lv = t->levelOf(target, level);
   if (!lv) return record(GL_INVALID_VALUE);
   if ((format == GL_DEPTH_COMPONENT) != (lv->format.base == GL_DEPTH_COMPONENT)) return record(GL_INVALID_OPERATION);
-  if (!lv->defined() || !pixels) return;
+  if (!lv->defined()) return;
+  bool failed = false;
+  pixels = pixelBufferRange(GL_PIXEL_PACK_BUFFER, pixels, imageSpan(pack_, format, type, lv->width, lv->height, lv->depth),
+                            &failed);
+  if (!pixels) return;
   flushSurface();  // what was drawn into the level
   // The level's texels are RGBA as sampling sees them; GL 2.1 table 6.1 returns a luminance or
   // intensity as red alone (green and blue 0, alpha 1 unless the format has alpha), and

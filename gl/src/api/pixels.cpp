@@ -38,9 +38,10 @@ VGPU_GL_IMPL void vgpu_glReadPixels(GLint x, GLint y, GLsizei width, GLsizei hei
   vgpu::GLApi* gl = device();
   if (!gl) return;
   gl->ReadPixels(x, y, width, height, format, type, pixels);
-  // Nowhere to write (there are no pixel buffer objects): GL_INVALID_VALUE, after the device's
-  // own checks of the arguments.
-  if (!pixels && width > 0 && height > 0) {
+  // Nowhere to write (a null pointer with no pixel pack buffer bound, where it is offset 0):
+  // GL_INVALID_VALUE, after the device's own checks of the arguments.
+  vgpu::ctx::Context* c = vgpuContext();
+  if (!pixels && width > 0 && height > 0 && !(c && c->pixelBufferBound(GL_PIXEL_PACK_BUFFER))) {
     const GLenum e = gl->GetError();
     vgpu::gl::recordError(e ? e : GL_INVALID_VALUE);
   }
@@ -76,12 +77,19 @@ void pixelMapFrom(GLenum map, GLsizei size, const T* values) {
   vgpu::ctx::Context* c = vgpuContext();
   if (!c) return;
   std::vector<GLfloat> v;
+  if (size > 0 && size <= vgpu::ctx::PixelMaps::kMaxSize) {
+    // From the unpack buffer when one is bound.
+    bool failed = false;
+    values = reinterpret_cast<const T*>(
+        c->pixelBufferRange(GL_PIXEL_UNPACK_BUFFER, values, size_t(size) * sizeof(T), &failed));
+    if (failed) return;
+  }
   if (values && size > 0 && size <= vgpu::ctx::PixelMaps::kMaxSize) {
     const double scale = isColorMap(map) ? 1.0 / double(std::numeric_limits<T>::max()) : 1.0;
     for (GLsizei i = 0; i < size; ++i) v.push_back(GLfloat(double(values[i]) * scale));
   }
   // (An out-of-range size converts nothing: the device records GL_INVALID_VALUE for it first.)
-  c->PixelMapfv(map, size, values ? v.data() : nullptr);
+  c->PixelMapValues(map, size, values ? v.data() : nullptr);
 }
 
 // glGetPixelMap*: colour entries converted to the integer range (rounded), index entries as
@@ -92,7 +100,12 @@ void getPixelMap(GLenum map, T* values) {
   if (!c) return;
   const std::vector<float>* m = c->pixelMap(map);
   if (!m) return;
-  if (!values) return recordError(GL_INVALID_VALUE);
+  // Into the pack buffer when one is bound.
+  const bool buffer = c->pixelBufferBound(GL_PIXEL_PACK_BUFFER);
+  bool failed = false;
+  values = reinterpret_cast<T*>(c->pixelBufferRange(GL_PIXEL_PACK_BUFFER, values, m->size() * sizeof(T), &failed));
+  if (failed) return;
+  if (!values && !buffer) return recordError(GL_INVALID_VALUE);
   for (size_t i = 0; i < m->size(); ++i) {
     const double v = double((*m)[i]);
     if constexpr (std::is_same_v<T, GLfloat>) {

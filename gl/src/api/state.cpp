@@ -145,7 +145,7 @@ VGPU_GL_IMPL void vgpu_glLineStipple(GLint factor, GLushort pattern) {
 VGPU_GL_IMPL void vgpu_glPolygonStipple(const GLubyte* mask) {
   vgpu::ctx::Context* c = vgpu::gl::vgpuContext();
   if (!c) return;
-  if (!mask) return vgpu::gl::recordError(GL_INVALID_VALUE);
+  if (!mask && !c->pixelBufferBound(GL_PIXEL_UNPACK_BUFFER)) return vgpu::gl::recordError(GL_INVALID_VALUE);
   c->PolygonStipple(mask);
 }
 VGPU_GL_IMPL void vgpu_glGetPolygonStipple(GLubyte* mask) {
