@@ -49,6 +49,7 @@ add_library(vgpu_vm
   src/handlers.cpp
   src/bytecode.cpp
   src/debug.cpp
+  src/verify.cpp
   ${VM_AVX2_SOURCES}
 )
 target_include_directories(vgpu_vm PUBLIC include PRIVATE src ${VM_GEN})

@@ -208,6 +208,99 @@ TEST(VmRobust, ACompositeConstantOfTooFewConstituentsIsRefused) {
       << r.error;
 }
 
+// The id of the first float vector type of `count` components (0 when there is none).
+static uint32_t floatVector(const std::vector<uint32_t>& w, uint32_t count) {
+  uint32_t f = 0;
+  for (size_t i = 5; i < w.size(); i += w[i] >> 16) {
+    if ((w[i] & 0xffff) == 22 /* OpTypeFloat */) f = w[i + 1];
+    if ((w[i] & 0xffff) == 23 /* OpTypeVector */ && w[i + 2] == f && w[i + 3] == count) return w[i + 1];
+  }
+  return 0;
+}
+
+// Each custom lowering compares its operands' sizes with what its handler moves: a module that
+// gives one a value of another size is refused with the operand named, not run past a register.
+TEST(VmRobust, AnExtractWhoseResultIsNotTheComponentIsRefused) {
+  auto c = vgpu::frontend::compile(vgpu::frontend::Stage::Fragment,
+                                   {{"f.frag", "uniform vec4 t;\nvoid main() { gl_FragColor = vec4((t * 2.0).x); }\n"}});
+  ASSERT_TRUE(c.ok()) << c.log();
+  std::vector<uint32_t> w = c.shader->spirv;
+  size_t at = firstOf(w, 81 /* OpCompositeExtract */);
+  uint32_t vec4 = floatVector(w, 4);
+  ASSERT_TRUE(at && vec4);
+  ASSERT_TRUE(vgpu::vm::Program::load(w, {.validate = false}).ok());
+  w[at + 1] = vec4;  // (t * 2.0).x typed as a vec4: four components copied from the one
+  auto r = vgpu::vm::Program::load(w, {.validate = false});
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(r.error.find("OpCompositeExtract: the result has 4 components, not 1"), std::string::npos) << r.error;
+}
+
+TEST(VmRobust, ACrossProductOfFourComponentsIsRefused) {
+  auto c = vgpu::frontend::compile(vgpu::frontend::Stage::Fragment,
+                                   {{"f.frag", "uniform vec3 a, b;\nvoid main() { gl_FragColor = vec4(cross(a, b), 1.0); }\n"}});
+  ASSERT_TRUE(c.ok()) << c.log();
+  std::vector<uint32_t> w = c.shader->spirv;
+  size_t at = firstOf(w, 12 /* OpExtInst */);
+  uint32_t vec4 = floatVector(w, 4);
+  ASSERT_TRUE(at && vec4);
+  ASSERT_EQ(w[at + 4], 68u);  // GLSLstd450Cross
+  ASSERT_TRUE(vgpu::vm::Program::load(w, {.validate = false}).ok());
+  w[at + 1] = vec4;  // the operands stay vec3s: the generic check passes them (4 >= 3 is what it needs of the result)
+  auto r = vgpu::vm::Program::load(w, {.validate = false});
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(r.error.find("the result type has 4 components, not the 3 of a cross product"), std::string::npos) << r.error;
+}
+
+TEST(VmRobust, ACallWhoseArgumentOrResultIsOfAnotherSizeIsRefused) {
+  auto c = vgpu::frontend::compile(vgpu::frontend::Stage::Fragment,
+                                   {{"f.frag", "uniform float a; uniform vec4 b;\n"
+                                               "float f(float x) { return x * 3.0; }\n"
+                                               "void main() { gl_FragColor = b * f(a); }\n"}});
+  ASSERT_TRUE(c.ok()) << c.log();
+  const std::vector<uint32_t>& w = c.shader->spirv;
+  size_t call = firstOf(w, 57 /* OpFunctionCall */), ret = firstOf(w, 254 /* OpReturnValue */);
+  uint32_t vec4 = floatVector(w, 4);
+  ASSERT_TRUE(call && ret && vec4);
+  ASSERT_TRUE(vgpu::vm::Program::load(w, {.validate = false}).ok());
+  // glslang passes f's argument through a Function variable: the call's operand is a pointer
+  // to a float. Typed as the result of a vec4 (OpLoad of b), the result is checked first.
+  std::vector<uint32_t> res = w;
+  res[call + 1] = vec4;  // f(a) typed as a vec4
+  auto r = vgpu::vm::Program::load(res, {.validate = false});
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(r.error.find("OpFunctionCall: the result has 4 components, the callee returns 1"), std::string::npos) << r.error;
+  // return b (a vec4) from a float function
+  std::vector<uint32_t> rv = w;
+  size_t load = 0;
+  for (size_t i = 5; i < w.size(); i += w[i] >> 16)
+    if ((w[i] & 0xffff) == 61 /* OpLoad */ && w[i + 1] == vec4) load = i;
+  ASSERT_TRUE(load);
+  rv[ret + 1] = w[load + 2];
+  r = vgpu::vm::Program::load(rv, {.validate = false});
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(r.error.find("OpReturnValue: the returned value has 4 components, the function's type 1"), std::string::npos)
+      << r.error;
+}
+
+TEST(VmRobust, AMatrixTimesAVectorOfAnotherSizeIsRefused) {
+  auto c = vgpu::frontend::compile(vgpu::frontend::Stage::Fragment,
+                                   {{"f.frag", "uniform mat4 m; uniform vec4 v; uniform vec3 u;\n"
+                                               "void main() { gl_FragColor = m * v + vec4(u, 1.0); }\n"}});
+  ASSERT_TRUE(c.ok()) << c.log();
+  std::vector<uint32_t> w = c.shader->spirv;
+  size_t mv = firstOf(w, 145 /* OpMatrixTimesVector */);
+  uint32_t vec3 = floatVector(w, 3);
+  size_t load3 = 0;
+  for (size_t i = 5; i < w.size(); i += w[i] >> 16)
+    if ((w[i] & 0xffff) == 61 /* OpLoad */ && w[i + 1] == vec3) load3 = i;
+  ASSERT_TRUE(mv && load3);
+  ASSERT_TRUE(vgpu::vm::Program::load(w, {.validate = false}).ok());
+  w[mv + 4] = w[load3 + 2];  // m * u: a mat4 times a vec3
+  auto r = vgpu::vm::Program::load(w, {.validate = false});
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(r.error.find("OpMatrixTimesVector: the vector has 3 components, not 4"), std::string::npos) << r.error;
+}
+
 TEST(VmRobust, MutatedModulesNeverCrash) {
   uint32_t seed = 99;
   auto rnd = [&](uint32_t n) {

@@ -98,6 +98,10 @@ bool lowerRouted(Lowerer& L, const SpvInst& in, const Route& r) {
   };
   const bool extended = r.handler == HandlerId::IAddCarry || r.handler == HandlerId::ISubBorrow ||
                         r.handler == HandlerId::UMulExtended || r.handler == HandlerId::SMulExtended;
+  if (r.handler == HandlerId::Cross && resultN() != 3) {  // (the handler moves 3 components whatever n is)
+    L.error("the result type has " + std::to_string(resultN()) + " components, not the 3 of a cross product");
+    return true;
+  }
   switch (r.lowering) {
     case Lowering::None: return false;
     case Lowering::Un: return sized(1, resultN(), resultN());

@@ -345,6 +345,22 @@ struct Lowerer {
   // Scalar kind of a scalar/vector/matrix type.
   ScalarKind scalarKind(uint32_t typeIndex) const;
   uint32_t components(uint32_t typeIndex) const { return m.types[typeIndex].scalars; }
+  // Whether value `id` has `want` components (an error naming it `what` otherwise): a lowering
+  // whose handler moves `want` components of a value refuses one of another size, which an
+  // unvalidated module may give it.
+  bool hasComponents(uint32_t id, uint32_t want, const std::string& what) {
+    const uint32_t got = typeOfId(id).scalars;
+    if (got == want) return true;
+    error(what + " has " + std::to_string(got) + " components, not " + std::to_string(want));
+    return false;
+  }
+  // Whether value `id` is a matrix (an error naming it `what` otherwise).
+  bool isMatrix(uint32_t id, const std::string& what) {
+    const TypeInfo& t = typeOfId(id);
+    if (t.kind == TypeInfo::Kind::Matrix && t.count) return true;
+    error(what + " is not a matrix");
+    return false;
+  }
   bool constU32(uint32_t id, uint32_t& v) const;
   void emit(HandlerId h, uint32_t d, uint32_t a = 0, uint32_t b = 0, uint32_t c = 0, uint32_t n = 0, uint32_t aux = 0) {
     Insn i;
@@ -369,6 +385,11 @@ struct Lowerer {
   void error(const std::string& msg);
   void unsupportedOp(const std::string& what);
 };
+
+// The lowered module's last check (verify.cpp): every instruction's registers, variable
+// accesses, operand lists and scratch space lie inside what an executor allocates. False
+// (an error recorded) when one does not.
+bool verifyCode(Lowerer& L);
 
 // Emits a load / store of n scalars through pointer id `ptr` (used by families
 // whose instructions take pointer operands: Modf, Frexp, InterpolateAt*).

@@ -658,6 +658,7 @@ LoadResult Program::load(std::span<const uint32_t> spirv, const LoadOptions& opt
     if (ld.L->errors.empty()) {
       ld.assignRegisters();
       if (ld.L->errors.empty()) ld.lowerFunctions();
+      if (ld.L->errors.empty() && ld.L->unsupported.empty()) verifyCode(*ld.L);
     }
   }
   if (ld.L->errors.empty() && ld.L->unsupported.empty()) {

@@ -306,6 +306,12 @@ void Loader::lowerFunction(uint32_t fi) {
         ci.result = m.regOf[w[2]];
         ci.resultN = ci.result == kNone ? 0 : L->typeOfId(w[2]).scalars;
         const RawFunc& g = funcs[callee];
+        const uint32_t calleeType = m.typeIndexOfId[g.resultType];
+        const uint32_t retN = calleeType == kNone ? 0 : m.types[calleeType].scalars;
+        if (ci.resultN != retN) {
+          L->error("the result has " + std::to_string(ci.resultN) + " components, the callee returns " + std::to_string(retN));
+          continue;
+        }
         if (g.params.size() != in.n - 4) { L->error("the argument count does not match the callee"); continue; }
         for (uint32_t a = 0; a < g.params.size(); a++) {
           CallInfo::Arg arg{};
@@ -317,11 +323,22 @@ void Loader::lowerFunction(uint32_t fi) {
             arg.paramSlot = uint32_t(pp.var);
             arg.paramReg = pp.offReg;
             if (m.ptrs[aid].var < 0) { L->error("pointer argument of unknown origin"); continue; }
+            if (m.types[m.ptrs[aid].pointee].scalars != m.types[pp.pointee].scalars) {
+              L->error("argument " + std::to_string(a + 1) + " points to " +
+                       std::to_string(m.types[m.ptrs[aid].pointee].scalars) + " components, the parameter to " +
+                       std::to_string(m.types[pp.pointee].scalars));
+              continue;
+            }
           } else {
             arg.src = m.regOf[aid];
             arg.paramReg = m.regOf[pid];
             arg.n = L->typeOfId(pid).scalars;
             if (arg.src == kNone || arg.paramReg == kNone) { L->error("call argument without a value"); continue; }
+            if (L->typeOfId(aid).scalars != arg.n) {
+              L->error("argument " + std::to_string(a + 1) + " has " + std::to_string(L->typeOfId(aid).scalars) +
+                       " components, the parameter " + std::to_string(arg.n));
+              continue;
+            }
           }
           ci.args.push_back(arg);
         }
@@ -380,6 +397,9 @@ void Loader::lowerFunction(uint32_t fi) {
         B.term = Term::ReturnValue;
         B.cond = m.regOf[t.w[1]];
         if (B.cond == kNone || F.retReg == kNone) L->error("no value to return");
+        else if (L->typeOfId(t.w[1]).scalars != F.retN)
+          L->error("the returned value has " + std::to_string(L->typeOfId(t.w[1]).scalars) + " components, the function's type " +
+                   std::to_string(F.retN));
         break;
       case spv::OpKill: case spv::OpTerminateInvocation: B.term = Term::Kill; m.usesDiscard = true; break;
       default: B.term = Term::Unreachable; break;

@@ -284,12 +284,21 @@ VGPU_RUN(SMulExtended, hExtended<3>)
 bool lowerSelect(Lowerer& L, const SpvInst& in, HandlerId) {
   const uint32_t* w = in.w;
   uint32_t n = L.typeOfId(w[2]).scalars, cn = L.typeOfId(w[3]).scalars;
+  if (cn != 1 && cn != n) {
+    L.error("the condition has " + std::to_string(cn) + " components, not 1 or the result's " + std::to_string(n));
+    return true;
+  }
+  if (!L.hasComponents(w[4], n, "the first object") || !L.hasComponents(w[5], n, "the second object")) return true;
   L.emit(cn == 1 && n > 1 ? HandlerId::SelectScalar : HandlerId::Select, L.r(w[2]), L.r(w[3]), L.r(w[4]), L.r(w[5]), n);
   return true;
 }
 
 bool lowerBitFieldInsert(Lowerer& L, const SpvInst& in, HandlerId h) {
   const uint32_t* w = in.w;
+  const uint32_t n = L.typeOfId(w[2]).scalars;
+  if (!L.hasComponents(w[3], n, "the base") || !L.hasComponents(w[4], n, "the insert") ||
+      !L.hasComponents(w[5], 1, "the offset") || !L.hasComponents(w[6], 1, "the count"))
+    return true;
   L.emit(h, L.r(w[2]), L.r(w[3]), L.r(w[4]), L.r(w[5]), L.typeOfId(w[2]).scalars, L.auxPush({L.r(w[6])}));
   return true;
 }

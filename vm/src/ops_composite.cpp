@@ -221,6 +221,7 @@ bool lowerExtract(Lowerer& L, const SpvInst& in, HandlerId h) {
     L.error("index out of range");
     return true;
   }
+  if (!L.hasComponents(w[2], L.type(t).scalars, "the result")) return true;
   L.emit(h, L.r(w[2]), L.r(w[3]) + off * W, 0, 0, L.type(t).scalars);
   return true;
 }
@@ -236,24 +237,34 @@ bool lowerInsert(Lowerer& L, const SpvInst& in, HandlerId h) {
     L.error("index out of range");
     return true;
   }
+  if (!L.hasComponents(w[3], L.type(t).scalars, "the object") ||
+      !L.hasComponents(w[4], L.typeOfId(w[2]).scalars, "the composite"))
+    return true;
   L.emit(h, L.r(w[2]), L.r(w[3]), L.r(w[4]), off, L.typeOfId(w[2]).scalars, L.type(t).scalars);
   return true;
 }
 
 bool lowerTranspose(Lowerer& L, const SpvInst& in, HandlerId h) {
   const TypeInfo& t = L.typeOfId(in.w[3]);
+  if (!L.isMatrix(in.w[3], "the operand") || !L.hasComponents(in.w[2], t.scalars, "the result")) return true;
   L.emit(h, L.r(in.w[2]), L.r(in.w[3]), 0, 0, t.count, t.count ? t.scalars / t.count : 0);
   return true;
 }
 
 bool lowerMatrixTimesVector(Lowerer& L, const SpvInst& in, HandlerId h) {
   const TypeInfo& m = L.typeOfId(in.w[3]);
+  if (!L.isMatrix(in.w[3], "the matrix") || !L.hasComponents(in.w[4], m.count, "the vector") ||
+      !L.hasComponents(in.w[2], m.scalars / m.count, "the result"))
+    return true;
   L.emit(h, L.r(in.w[2]), L.r(in.w[3]), L.r(in.w[4]), 0, m.count, m.count ? m.scalars / m.count : 0);
   return true;
 }
 
 bool lowerVectorTimesMatrix(Lowerer& L, const SpvInst& in, HandlerId h) {
   const TypeInfo& m = L.typeOfId(in.w[4]);
+  if (!L.isMatrix(in.w[4], "the matrix") || !L.hasComponents(in.w[3], m.scalars / m.count, "the vector") ||
+      !L.hasComponents(in.w[2], m.count, "the result"))
+    return true;
   L.emit(h, L.r(in.w[2]), L.r(in.w[3]), L.r(in.w[4]), 0, m.count, m.count ? m.scalars / m.count : 0);
   return true;
 }
@@ -261,12 +272,24 @@ bool lowerVectorTimesMatrix(Lowerer& L, const SpvInst& in, HandlerId h) {
 bool lowerMatrixTimesMatrix(Lowerer& L, const SpvInst& in, HandlerId h) {
   const TypeInfo& a = L.typeOfId(in.w[3]);
   const TypeInfo& b = L.typeOfId(in.w[4]);
-  uint32_t Rr = a.count ? a.scalars / a.count : 0;
+  if (!L.isMatrix(in.w[3], "the left matrix") || !L.isMatrix(in.w[4], "the right matrix")) return true;
+  uint32_t Rr = a.scalars / a.count;
+  if (b.scalars / b.count != a.count) {
+    L.error("the right matrix has " + std::to_string(b.scalars / b.count) + " rows, not the left's " +
+            std::to_string(a.count) + " columns");
+    return true;
+  }
+  if (!L.hasComponents(in.w[2], Rr * b.count, "the result")) return true;
   L.emit(h, L.r(in.w[2]), L.r(in.w[3]), L.r(in.w[4]), 0, 0, L.auxPush({Rr, a.count, b.count}));
   return true;
 }
 
 bool lowerOuterProduct(Lowerer& L, const SpvInst& in, HandlerId h) {
+  if (L.typeOfId(in.w[3]).kind != TypeInfo::Kind::Vector || L.typeOfId(in.w[4]).kind != TypeInfo::Kind::Vector) {
+    L.error("the operands are not vectors");
+    return true;
+  }
+  if (!L.hasComponents(in.w[2], L.typeOfId(in.w[3]).scalars * L.typeOfId(in.w[4]).scalars, "the result")) return true;
   L.emit(h, L.r(in.w[2]), L.r(in.w[3]), L.r(in.w[4]), 0, L.typeOfId(in.w[4]).scalars, L.typeOfId(in.w[3]).scalars);
   return true;
 }

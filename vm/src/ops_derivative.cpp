@@ -58,6 +58,7 @@ VGPU_RUN(DerivativeZero, hZero)
 bool lowerDerivative(Lowerer& L, const SpvInst& in, HandlerId h) {
   // Outside fragment shaders there are no quads: derivatives are 0.
   bool frag = L.m.stage == Stage::Fragment;
+  if (!L.hasComponents(in.w[3], L.typeOfId(in.w[2]).scalars, "the operand")) return true;
   L.emit(frag ? h : HandlerId::DerivativeZero, L.r(in.w[2]), L.r(in.w[3]), 0, 0, L.typeOfId(in.w[2]).scalars);
   return true;
 }

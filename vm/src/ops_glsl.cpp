@@ -430,15 +430,46 @@ uint32_t arg(Lowerer& L, const SpvInst& in, uint32_t k) {
   return 0;
 }
 
+// The value operand k's id (0 when it is missing: arg's error then).
+uint32_t argId(const SpvInst& in, uint32_t k) { return 5 + k < in.n ? in.w[5 + k] : 0; }
+
+// The components a Pack instruction reads and an Unpack one writes.
+uint32_t packedComponents(uint32_t inst) {
+  return inst == GLSLstd450PackSnorm4x8 || inst == GLSLstd450PackUnorm4x8 || inst == GLSLstd450UnpackSnorm4x8 ||
+                 inst == GLSLstd450UnpackUnorm4x8
+             ? 4
+             : 2;
+}
+
+// Whether the pointee of pointer `ptr` has n components (an error otherwise).
+bool pointeeHas(Lowerer& L, uint32_t ptr, uint32_t n, const std::string& what) {
+  if (ptr >= L.m.ptrs.size() || L.m.ptrs[ptr].var < 0) return true;  // (the caller's "bad pointer operand")
+  const uint32_t got = L.type(L.m.ptrs[ptr].pointee).scalars;
+  if (got == n) return true;
+  L.error(what + " points to " + std::to_string(got) + " components, not " + std::to_string(n));
+  return false;
+}
+
 }  // namespace
 
 bool lowerMatrixUn(Lowerer& L, const SpvInst& in, HandlerId h) {
+  const uint32_t m = argId(in, 0);
+  if (!L.isMatrix(m, "the operand")) return true;
+  const TypeInfo& t = L.typeOfId(m);
+  if (t.scalars != t.count * t.count) {
+    L.error("the operand is not a square matrix");
+    return true;
+  }
+  if (!L.hasComponents(in.w[2], h == HandlerId::Determinant ? 1 : t.scalars, "the result")) return true;
   L.emit(h, L.r(in.w[2]), arg(L, in, 0), 0, 0, in.n > 5 ? L.typeOfId(in.w[5]).count : 0);
   return true;
 }
 
 bool lowerModfFrexp(Lowerer& L, const SpvInst& in, HandlerId h) {
-  uint32_t n = L.typeOfId(in.w[2]).scalars, whole = L.newReg(n);
+  uint32_t n = L.typeOfId(in.w[2]).scalars;
+  if (!L.hasComponents(argId(in, 0), n, "the operand") || (in.n >= 7 && !pointeeHas(L, in.w[6], n, "the pointer operand")))
+    return true;
+  uint32_t whole = L.newReg(n);
   L.emit(h, L.r(in.w[2]), arg(L, in, 0), 0, whole, n);
   if (in.n < 7 || !emitStore(L, in.w[6], whole)) L.error(glslName(in.w[4]) + ": bad pointer operand");
   return true;
@@ -446,28 +477,37 @@ bool lowerModfFrexp(Lowerer& L, const SpvInst& in, HandlerId h) {
 
 bool lowerModfFrexpStruct(Lowerer& L, const SpvInst& in, HandlerId h) {
   uint32_t k = in.n > 5 ? L.typeOfId(in.w[5]).scalars : 0;  // struct {T fract; T whole / int exp}
+  if (!L.hasComponents(in.w[2], 2 * k, "the result")) return true;
   uint32_t d = L.r(in.w[2]);
   L.emit(h, d, arg(L, in, 0), 0, d + k * W, k);
   return true;
 }
 
 bool lowerPack(Lowerer& L, const SpvInst& in, HandlerId h) {
+  if (!L.hasComponents(argId(in, 0), packedComponents(in.w[4]), "the operand") || !L.hasComponents(in.w[2], 1, "the result"))
+    return true;
   L.emit(h, L.r(in.w[2]), arg(L, in, 0), 0, 0, 1, in.w[4]);
   return true;
 }
 
 bool lowerUnpack(Lowerer& L, const SpvInst& in, HandlerId h) {
+  if (!L.hasComponents(argId(in, 0), 1, "the operand") || !L.hasComponents(in.w[2], packedComponents(in.w[4]), "the result"))
+    return true;
   L.emit(h, L.r(in.w[2]), arg(L, in, 0), 0, 0, L.typeOfId(in.w[2]).scalars, in.w[4]);
   return true;
 }
 
 bool lowerInterpolateAt(Lowerer& L, const SpvInst& in, HandlerId) {
+  if (in.n >= 6 && !pointeeHas(L, in.w[5], L.typeOfId(in.w[2]).scalars, "the operand")) return true;
   if (in.n < 6 || !emitLoad(L, in.w[5], L.r(in.w[2]))) L.error(glslName(in.w[4]) + ": bad pointer operand");
   return true;
 }
 
 bool lowerInterpolateAtOffset(Lowerer& L, const SpvInst& in, HandlerId h) {
-  uint32_t n = L.typeOfId(in.w[2]).scalars, v = L.newReg(n);
+  uint32_t n = L.typeOfId(in.w[2]).scalars;
+  if ((in.n >= 6 && !pointeeHas(L, in.w[5], n, "the operand")) || !L.hasComponents(argId(in, 1), 2, "the offset"))
+    return true;
+  uint32_t v = L.newReg(n);
   if (in.n < 7 || !emitLoad(L, in.w[5], v)) L.error(glslName(in.w[4]) + ": bad pointer operand");
   else L.emit(h, L.r(in.w[2]), v, arg(L, in, 1), 0, n);
   return true;

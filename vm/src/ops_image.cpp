@@ -149,10 +149,15 @@ bool lowerImage(Lowerer& L, const SpvInst& in, HandlerId h) {
   } else {
     a[kCoord] = L.r(w[4]);
     a[kCoordN] = L.typeOfId(w[4]).scalars;
+    if (a[kCoordN] == 0 || a[kCoordN] > 4) {
+      L.error("the coordinate has " + std::to_string(a[kCoordN]) + " components, not 1 to 4");
+      return true;
+    }
     next = 5;
     if (dref) {
       a[kShadow] = 1;
       a[kDref] = L.r(w[5]);
+      if (!L.hasComponents(w[5], 1, "the depth reference")) return true;
       next = 6;
     }
     a[kProj] = proj;
