@@ -354,6 +354,15 @@ struct Lowerer {
     error(what + " has " + std::to_string(got) + " components, not " + std::to_string(want));
     return false;
   }
+  // Whether a value of `scalars` components fits the pointee of p exactly (an error naming the
+  // value `what` otherwise): a load, store or copy moves the pointee's components, so a value of
+  // another size would be read or written past its registers.
+  bool fitsPointee(const Ptr& p, uint32_t scalars, const std::string& what) {
+    const uint32_t n = m.types[p.pointee].scalars;
+    if (n == scalars) return true;
+    error(what + " has " + std::to_string(scalars) + " components, the pointer's type " + std::to_string(n));
+    return false;
+  }
   // Whether value `id` is a matrix (an error naming it `what` otherwise).
   bool isMatrix(uint32_t id, const std::string& what) {
     const TypeInfo& t = typeOfId(id);

@@ -205,11 +205,7 @@ void Loader::lowerFunction(uint32_t fi) {
         if (pred == from) {
           uint32_t src = L->reg(val);
           if (src == kNone) { L->error("an OpPhi operand has no value"); continue; }
-          if (L->typeOfId(val).scalars != p.n) {
-            L->error("OpPhi: operand " + std::to_string(val) + " has " + std::to_string(L->typeOfId(val).scalars) +
-                     " components, the result " + std::to_string(p.n));
-            continue;
-          }
+          if (!L->hasComponents(val, p.n, "OpPhi: operand " + std::to_string(val))) continue;
           for (const PhiInfo& q : ps) if (q.dst == src) e.viaTemp = true;
           m.phiCopies.push_back({p.dst, src, p.n});
         }

@@ -441,13 +441,10 @@ uint32_t packedComponents(uint32_t inst) {
              : 2;
 }
 
-// Whether the pointee of pointer `ptr` has n components (an error otherwise).
+// Whether a value of n components fits the pointee of pointer `ptr` (one that is no pointer is
+// the caller's "bad pointer operand").
 bool pointeeHas(Lowerer& L, uint32_t ptr, uint32_t n, const std::string& what) {
-  if (ptr >= L.m.ptrs.size() || L.m.ptrs[ptr].var < 0) return true;  // (the caller's "bad pointer operand")
-  const uint32_t got = L.type(L.m.ptrs[ptr].pointee).scalars;
-  if (got == n) return true;
-  L.error(what + " points to " + std::to_string(got) + " components, not " + std::to_string(n));
-  return false;
+  return ptr >= L.m.ptrs.size() || L.m.ptrs[ptr].var < 0 || L.fitsPointee(L.m.ptrs[ptr], n, what);
 }
 
 }  // namespace
@@ -467,7 +464,7 @@ bool lowerMatrixUn(Lowerer& L, const SpvInst& in, HandlerId h) {
 
 bool lowerModfFrexp(Lowerer& L, const SpvInst& in, HandlerId h) {
   uint32_t n = L.typeOfId(in.w[2]).scalars;
-  if (!L.hasComponents(argId(in, 0), n, "the operand") || (in.n >= 7 && !pointeeHas(L, in.w[6], n, "the pointer operand")))
+  if (!L.hasComponents(argId(in, 0), n, "the operand") || (in.n >= 7 && !pointeeHas(L, in.w[6], n, "the result")))
     return true;
   uint32_t whole = L.newReg(n);
   L.emit(h, L.r(in.w[2]), arg(L, in, 0), 0, whole, n);
@@ -498,14 +495,14 @@ bool lowerUnpack(Lowerer& L, const SpvInst& in, HandlerId h) {
 }
 
 bool lowerInterpolateAt(Lowerer& L, const SpvInst& in, HandlerId) {
-  if (in.n >= 6 && !pointeeHas(L, in.w[5], L.typeOfId(in.w[2]).scalars, "the operand")) return true;
+  if (in.n >= 6 && !pointeeHas(L, in.w[5], L.typeOfId(in.w[2]).scalars, "the result")) return true;
   if (in.n < 6 || !emitLoad(L, in.w[5], L.r(in.w[2]))) L.error(glslName(in.w[4]) + ": bad pointer operand");
   return true;
 }
 
 bool lowerInterpolateAtOffset(Lowerer& L, const SpvInst& in, HandlerId h) {
   uint32_t n = L.typeOfId(in.w[2]).scalars;
-  if ((in.n >= 6 && !pointeeHas(L, in.w[5], n, "the operand")) || !L.hasComponents(argId(in, 1), 2, "the offset"))
+  if ((in.n >= 6 && !pointeeHas(L, in.w[5], n, "the result")) || !L.hasComponents(argId(in, 1), 2, "the offset"))
     return true;
   uint32_t v = L.newReg(n);
   if (in.n < 7 || !emitLoad(L, in.w[5], v)) L.error(glslName(in.w[4]) + ": bad pointer operand");

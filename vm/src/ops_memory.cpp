@@ -129,23 +129,12 @@ const Ptr* pointer(Lowerer& L, uint32_t id) {
   return &L.m.ptrs[id];
 }
 
-// Whether a value of `scalars` components fits the pointee of p exactly (an error otherwise):
-// a load, store or copy moves the pointee's components, so a value of another size would be
-// read or written past its registers.
-bool sameSize(Lowerer& L, const Ptr& p, uint32_t scalars, const char* what) {
-  uint32_t n = L.type(p.pointee).scalars;
-  if (n == scalars) return true;
-  L.error(std::string(what) + " has " + std::to_string(scalars) + " components, the pointer's type " +
-          std::to_string(n));
-  return false;
-}
-
 }  // namespace
 
 bool lowerLoad(Lowerer& L, const SpvInst& in, HandlerId) {
   const uint32_t* w = in.w;
   const Ptr* p = pointer(L, w[3]);
-  if (!p || !sameSize(L, *p, L.typeOfId(w[2]).scalars, "the result")) return true;
+  if (!p || !L.fitsPointee(*p, L.typeOfId(w[2]).scalars, "the result")) return true;
   if (p->kind == Ptr::Static) {
     auto key = std::make_tuple(p->var, p->off, L.type(p->pointee).scalars);
     auto it = L.fwd.find(key);
@@ -169,7 +158,7 @@ bool lowerStore(Lowerer& L, const SpvInst& in, HandlerId) {
     L.error("a store to a uniform");
     return true;
   }
-  if (!sameSize(L, *p, L.typeOfId(w[2]).scalars, "the object")) return true;
+  if (!L.fitsPointee(*p, L.typeOfId(w[2]).scalars, "the object")) return true;
   if (p->kind != Ptr::Param && L.m.vars[p->var].builtIn == BuiltIn::FragDepth) L.m.writesDepth = true;
   emitStore(L, w[1], L.r(w[2]));
   return true;
@@ -179,7 +168,7 @@ bool lowerCopyMemory(Lowerer& L, const SpvInst& in, HandlerId) {
   const uint32_t* w = in.w;
   const Ptr* dst = pointer(L, w[1]);
   const Ptr* src = pointer(L, w[2]);
-  if (!dst || !src || !sameSize(L, *dst, L.type(src->pointee).scalars, "the source")) return true;
+  if (!dst || !src || !L.fitsPointee(*dst, L.type(src->pointee).scalars, "the source")) return true;
   uint32_t t = L.newReg(L.type(src->pointee).scalars);
   emitLoad(L, w[2], t);
   if (!emitStore(L, w[1], t)) L.error("a copy to a uniform");
