@@ -86,7 +86,31 @@ const FormatRow kFormats[] = {
     {GL_INTENSITY16F_ARB, GL_INTENSITY16F_ARB, GL_INTENSITY, K::Half, 16},
     {GL_LUMINANCE16F_ARB, GL_LUMINANCE16F_ARB, GL_LUMINANCE, K::Half, 16},
     {GL_LUMINANCE_ALPHA16F_ARB, GL_LUMINANCE_ALPHA16F_ARB, GL_LUMINANCE_ALPHA, K::Half, 16},
+    // sRGB (GL 2.1 section 3.8.15); the generic compressed ones stored uncompressed, as above.
+    {GL_SRGB, GL_SRGB8, GL_RGB, K::SRGB, 8}, {GL_SRGB8, GL_SRGB8, GL_RGB, K::SRGB, 8},
+    {GL_SRGB_ALPHA, GL_SRGB8_ALPHA8, GL_RGBA, K::SRGB, 8}, {GL_SRGB8_ALPHA8, GL_SRGB8_ALPHA8, GL_RGBA, K::SRGB, 8},
+    {GL_SLUMINANCE, GL_SLUMINANCE8, GL_LUMINANCE, K::SRGB, 8},
+    {GL_SLUMINANCE8, GL_SLUMINANCE8, GL_LUMINANCE, K::SRGB, 8},
+    {GL_SLUMINANCE_ALPHA, GL_SLUMINANCE8_ALPHA8, GL_LUMINANCE_ALPHA, K::SRGB, 8},
+    {GL_SLUMINANCE8_ALPHA8, GL_SLUMINANCE8_ALPHA8, GL_LUMINANCE_ALPHA, K::SRGB, 8},
+    {GL_COMPRESSED_SRGB, GL_SRGB8, GL_RGB, K::SRGB, 8},
+    {GL_COMPRESSED_SRGB_ALPHA, GL_SRGB8_ALPHA8, GL_RGBA, K::SRGB, 8},
+    {GL_COMPRESSED_SLUMINANCE, GL_SLUMINANCE8, GL_LUMINANCE, K::SRGB, 8},
+    {GL_COMPRESSED_SLUMINANCE_ALPHA, GL_SLUMINANCE8_ALPHA8, GL_LUMINANCE_ALPHA, K::SRGB, 8},
 };
+
+// The linear value of each 8-bit sRGB encoding, by GL 2.1 equation 3.29 in double precision.
+const std::array<float, 256>& srgbTable() {
+  static const std::array<float, 256> table = [] {
+    std::array<float, 256> t{};
+    for (int i = 0; i < 256; ++i) {
+      const double c = double(i) / 255.0;
+      t[size_t(i)] = float(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
+    }
+    return t;
+  }();
+  return table;
+}
 
 float halfToFloat(uint16_t h) {
   uint32_t sign = uint32_t(h >> 15) << 31, exp = (h >> 10) & 0x1f, mant = h & 0x3ff;
@@ -214,6 +238,7 @@ struct Quantizer {
       // Colour channels: the product is rounded to float before rounding to the nearest
       // even integer, as Mesa stores texels: 0.3 in RGBA8 is 76 (0.3f * 255 is 76.5f),
       // not 77. Depth (24 bits) keeps the exact product.
+      case K::SRGB:  // the alpha channel: 8-bit linear (colour channels: stored())
       case K::UNorm: {
         if (bits > 16) {
           double c = std::min(1.0, std::max(0.0, double(v)));
@@ -229,15 +254,22 @@ struct Quantizer {
     }
     return v;
   }
+  // The stored value of component `channel` (0-3, R G B A) of a client pixel: an sRGB colour
+  // channel is an encoding, rounded to 8 bits as UNorm rounds, kept as its linear value.
+  float operator()(float v, int channel) const {
+    if (kind != K::SRGB || channel >= 3) return (*this)(v);
+    return srgbTable()[size_t((*this)(v) * 255.0f + 0.5f)];
+  }
 };
-
-float quantizeImpl(float v, const InternalFormat& f) { return Quantizer(f)(v); }
 
 }  // namespace
 
 namespace detail {
 
-float quantize(float v, const InternalFormat& f) { return quantizeImpl(v, f); }
+float quantizeLinear(float v, const InternalFormat& f, int channel) {
+  if (isSrgb(f) && channel < 3) return srgbTable()[linearToSrgb(v)];
+  return Quantizer(f)(v);
+}
 
 void expand(GLenum base, const float q[4], float t[4]) {
   switch (base) {
@@ -255,6 +287,14 @@ void expand(GLenum base, const float q[4], float t[4]) {
 }
 
 }  // namespace detail
+
+float srgbToLinear(uint8_t encoded) { return srgbTable()[encoded]; }
+
+uint8_t linearToSrgb(float linear) {
+  const double l = std::min(1.0, std::max(0.0, double(linear)));  // NaN: 0
+  const double c = l <= 0.0031308 ? l * 12.92 : 1.055 * std::pow(l, 1.0 / 2.4) - 0.055;
+  return uint8_t(std::nearbyint(std::min(1.0, std::max(0.0, c)) * 255.0));
+}
 
 bool lookupInternalFormat(GLint internalFormat, InternalFormat* out) {
   for (const FormatRow& r : kFormats) {
@@ -342,19 +382,20 @@ GLenum convertPixels(const InternalFormat& internal, int width, int height, int 
   const uint8_t* src = static_cast<const uint8_t*>(pixels);
   const Quantizer quantizer(internal);
   const bool plainFloats = type == GL_FLOAT && !unpack.swapBytes;  // what scalarValue gives, by a copy
+  // (Equal for every channel: an sRGB encoding of 0 or 1 is that linear value.)
   const float stored0 = quantizer(0.0f), stored1 = quantizer(1.0f);
 
   // RGBA bytes into a colour format: each component's stored value is a function of its byte
   // alone (scalarValue, then the quantizer), so it is looked up in a table of those values.
   if (format == GL_RGBA && type == GL_UNSIGNED_BYTE && !depthDst) {
-    float table[256];
-    for (int b = 0; b < 256; ++b) table[b] = quantizer(float(b) / 255.0f);
+    float table[256], alpha[256];
+    for (int b = 0; b < 256; ++b) table[b] = quantizer(float(b) / 255.0f, 0), alpha[b] = quantizer(float(b) / 255.0f, 3);
     for (int z = 0; z < depth; ++z)
       for (int y = 0; y < height; ++y) {
         const uint8_t* row = src + z * imageBytes + y * rowBytes;
         float* out = &(*texels)[(size_t(z) * height + y) * width * 4];
         for (int x = 0; x < width; ++x) {
-          const float q[4] = {table[row[4 * x]], table[row[4 * x + 1]], table[row[4 * x + 2]], table[row[4 * x + 3]]};
+          const float q[4] = {table[row[4 * x]], table[row[4 * x + 1]], table[row[4 * x + 2]], alpha[row[4 * x + 3]]};
           detail::expand(internal.base, q, out + size_t(x) * 4);
         }
       }
@@ -411,7 +452,7 @@ GLenum convertPixels(const InternalFormat& internal, int width, int height, int 
         for (int k = 0; k < 4; ++k) {
           uint32_t bits;
           std::memcpy(&bits, &rgba[k], 4);
-          q[k] = bits == 0u ? stored0 : bits == 0x3f800000u ? stored1 : quantizer(rgba[k]);
+          q[k] = bits == 0u ? stored0 : bits == 0x3f800000u ? stored1 : quantizer(rgba[k], k);
         }
         // Table 3.15 component selection, then expansion to what sampling returns.
         detail::expand(internal.base, q, &(*texels)[((size_t(z) * height + y) * width + x) * 4]);

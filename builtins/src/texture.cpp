@@ -62,7 +62,7 @@ void downsample(const TextureLevel& src, TextureLevel* dst) {
             float bottom = lerp(src.texel(x0, y1, zz)[c], src.texel(x1, y1, zz)[c], wx);
             return lerp(top, bottom, wy);
           };
-          stored[c] = detail::quantize(lerp(plane(z0), plane(z1), wz), src.format);
+          stored[c] = detail::quantizeLinear(lerp(plane(z0), plane(z1), wz), src.format, c);
         }
         float* out = &dst->texels[((size_t(z) * dst->height + y) * dst->width + x) * 4];
         std::copy(stored, stored + 4, out);

@@ -1,5 +1,6 @@
 // TexImage conversions: client format/type -> internal format texels.
 #include <cstring>
+#include <limits>
 
 #include "test_util.h"
 #include "vgpu/builtins.h"
@@ -189,12 +190,67 @@ TEST(TexFormat, RgbaBytesGiveTheTexelsOfTheirFloats) {
       floats[size_t(i) * 4 + size_t(c)] = float(bytes[size_t(i) * 4 + size_t(c)]) / 255.0f;
     }
   for (GLint internal : {GL_RGBA8, GL_RGB8, GL_RGB5, GL_RGBA4, GL_RGB10_A2, GL_RGBA16, GL_LUMINANCE8, GL_ALPHA8,
-                         GL_INTENSITY8, GL_LUMINANCE8_ALPHA8, GL_R8, GL_RG8, GL_RGBA8_SNORM, GL_RGBA16F, GL_RGBA32F, GL_R3_G3_B2}) {
+                         GL_INTENSITY8, GL_LUMINANCE8_ALPHA8, GL_R8, GL_RG8, GL_RGBA8_SNORM, GL_RGBA16F, GL_RGBA32F, GL_R3_G3_B2,
+                         GL_SRGB8_ALPHA8, GL_SRGB8, GL_SLUMINANCE8, GL_SLUMINANCE8_ALPHA8}) {
     const std::vector<float> a = texelsOf(internal, 256, GL_RGBA, GL_UNSIGNED_BYTE, bytes.data());
     const std::vector<float> b = texelsOf(internal, 256, GL_RGBA, GL_FLOAT, floats.data());
     ASSERT_EQ(a.size(), b.size());
     EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(float)), 0) << "internal format 0x" << std::hex << internal;
   }
+}
+
+// sRGB (GL 2.1 section 3.8.15): the texels are the linear values of the 8-bit encodings, by
+// equation 3.29: c / 12.92 up to 0.04045, else ((c + 0.055) / 1.055)^2.4, worked out apart
+// (in double precision) for these bytes: 10 -> 0.0030352698, 11 -> 0.0033465358 (the last byte of
+// the linear segment and the first past it), 128 -> 0.2158605001, 200 -> 0.5775804404.
+TEST(TexFormat, SrgbTexelsAreTheLinearValuesOfTheirEncodings) {
+  const uint8_t px[8] = {10, 11, 128, 128, 200, 0, 255, 10};
+  auto t = texelsOf(GL_SRGB8_ALPHA8, 2, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  // Alpha is linear: 128 / 255 and 10 / 255.
+  expectTexel(t, 0, 0.0030352698f, 0.0033465358f, 0.2158605001f, 128 / 255.0f);
+  expectTexel(t, 1, 0.5775804404f, 0, 1, 10 / 255.0f);
+  t = texelsOf(GL_SRGB, 2, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  expectTexel(t, 0, 0.0030352698f, 0.0033465358f, 0.2158605001f, 1);
+  t = texelsOf(GL_SLUMINANCE8, 2, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  expectTexel(t, 0, 0.0030352698f, 0.0030352698f, 0.0030352698f, 1);
+  t = texelsOf(GL_SLUMINANCE_ALPHA, 2, GL_LUMINANCE_ALPHA, GL_UNSIGNED_BYTE, px);
+  expectTexel(t, 0, 0.0030352698f, 0.0030352698f, 0.0030352698f, 11 / 255.0f);
+  expectTexel(t, 1, 0.2158605001f, 0.2158605001f, 0.2158605001f, 128 / 255.0f);
+  // A float is an encoding rounded to 8 bits first: 0.5 * 255 = 127.5 -> 128.
+  const float f[3] = {0.5f, 2.0f, -1.0f};
+  t = texelsOf(GL_SRGB8, 1, GL_RGB, GL_FLOAT, f);
+  expectTexel(t, 0, 0.2158605001f, 1, 0, 1);
+  // Every generic and sized sRGB format is one of the four, 8 bits a component.
+  const GLint formats[][2] = {{GL_SRGB, GL_SRGB8},
+                              {GL_SRGB_ALPHA, GL_SRGB8_ALPHA8},
+                              {GL_SLUMINANCE, GL_SLUMINANCE8},
+                              {GL_SLUMINANCE_ALPHA, GL_SLUMINANCE8_ALPHA8},
+                              {GL_COMPRESSED_SRGB, GL_SRGB8},
+                              {GL_COMPRESSED_SRGB_ALPHA, GL_SRGB8_ALPHA8},
+                              {GL_COMPRESSED_SLUMINANCE, GL_SLUMINANCE8},
+                              {GL_COMPRESSED_SLUMINANCE_ALPHA, GL_SLUMINANCE8_ALPHA8}};
+  for (const auto& f2 : formats) {
+    InternalFormat out;
+    ASSERT_TRUE(lookupInternalFormat(f2[0], &out)) << f2[0];
+    EXPECT_EQ(GLint(out.sized), f2[1]);
+    EXPECT_TRUE(isSrgb(out));
+    EXPECT_EQ(out.bits, 8);
+  }
+  // No S3TC: its sRGB formats are not internal formats here.
+  InternalFormat out;
+  EXPECT_FALSE(lookupInternalFormat(GL_COMPRESSED_SRGB_S3TC_DXT1_EXT, &out));
+  EXPECT_FALSE(lookupInternalFormat(GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT5_EXT, &out));
+}
+
+TEST(TexFormat, SrgbEncodingInvertsTheDecoding) {
+  for (int i = 0; i < 256; ++i) EXPECT_EQ(int(linearToSrgb(srgbToLinear(uint8_t(i)))), i);
+  // The inverse of equation 3.29 rounded: 0.5 -> 1.055 * 0.5^(1/2.4) - 0.055 = 0.73535 -> 187.5160 -> 188;
+  // 0.002 is in the linear segment: 0.002 * 12.92 * 255 = 6.589 -> 7; out of range clamps.
+  EXPECT_EQ(linearToSrgb(0.5f), 188);
+  EXPECT_EQ(linearToSrgb(0.002f), 7);
+  EXPECT_EQ(linearToSrgb(-3.0f), 0);
+  EXPECT_EQ(linearToSrgb(7.0f), 255);
+  EXPECT_EQ(linearToSrgb(std::numeric_limits<float>::quiet_NaN()), 0);
 }
 
 }  // namespace

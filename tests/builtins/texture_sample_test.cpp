@@ -411,5 +411,36 @@ TEST(Sample, GenerateMipmapAveragesTexels) {
   EXPECT_EQ(empty.generateMipmap(), GLenum(GL_INVALID_OPERATION));
 }
 
+// sRGB textures are converted to linear before filtering (GL 2.1 section 3.8.15): halfway between
+// an encoding of 0 and one of 255 is the linear 0.5 (filtering the encodings and then converting
+// would give 0.2140), by NEAREST the texels' linear values; and not in llvmpipe's 8-bit steps.
+TEST(Sample, SrgbIsLinearBeforeFiltering) {
+  Texture t(GL_TEXTURE_2D);
+  const uint8_t px[8] = {0, 128, 255, 64, 255, 128, 0, 192};
+  ASSERT_EQ(t.image(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, 2, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, px), GLenum(GL_NO_ERROR));
+  setFilters(&t, GL_NEAREST, GL_NEAREST);
+  test::expectNear(sampleAt(t, 0.25f, 0.5f), glm::vec4(0, 0.2158605001f, 1, 64 / 255.0f));
+  setFilters(&t, GL_LINEAR, GL_LINEAR);
+  // 3/8 of the way from texel 0 to texel 1 (u = 0.4375 * 2 - 0.5 = 0.375): linear weights of the
+  // linear values: red 0.375, green 0.2158605, blue 0.625, alpha (64 + 0.375 * 128) / 255.
+  test::expectNear(sampleAt(t, 0.4375f, 0.5f), glm::vec4(0.375f, 0.2158605001f, 0.625f, 112 / 255.0f));
+  test::expectNear(sampleAt(t, 0.5f, 0.5f), glm::vec4(0.5f, 0.2158605001f, 0.5f, 128 / 255.0f));
+}
+
+// glGenerateMipmap of an sRGB image averages linear values and stores the nearest encoding:
+// (0 + 1) / 2 = 0.5 -> 188 (not the average 128 of the encodings), whose linear value is
+// 0.5028864580.
+TEST(Sample, SrgbMipmapsAverageLinearValues) {
+  Texture t(GL_TEXTURE_2D);
+  const uint8_t px[8] = {0, 0, 0, 255, 255, 255, 255, 255};
+  ASSERT_EQ(t.image(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, 2, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, px), GLenum(GL_NO_ERROR));
+  ASSERT_EQ(t.generateMipmap(), GLenum(GL_NO_ERROR));
+  const float* texel = t.level(0, 1).texel(0, 0, 0);
+  EXPECT_NEAR(texel[0], 0.5028864580f, 1e-6f);
+  EXPECT_NEAR(texel[2], 0.5028864580f, 1e-6f);
+  EXPECT_EQ(texel[3], 1.0f);
+  EXPECT_EQ(int(linearToSrgb(texel[1])), 188);
+}
+
 }  // namespace
 }  // namespace vgpu::builtins

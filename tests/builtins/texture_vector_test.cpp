@@ -159,14 +159,16 @@ TEST(VectorSampling, OnWhereTheCpuHasAvx2) {
 TEST(VectorSampling, SameBitsAsTheReference) {
   if (!vectorSampling()) GTEST_SKIP() << "the CPU has no AVX2 (or VGPU_ISA=baseline): there is one path only";
   std::mt19937 rng(1234);
-  const GLint formats[] = {GL_RGBA8, GL_RGB8, GL_LUMINANCE8, GL_ALPHA8, GL_LUMINANCE8_ALPHA8, GL_INTENSITY8};
+  // (The sRGB formats, which the vector path leaves to the reference, must come out the same too.)
+  const GLint formats[] = {GL_RGBA8,   GL_RGB8,        GL_LUMINANCE8,  GL_ALPHA8,          GL_LUMINANCE8_ALPHA8,
+                           GL_INTENSITY8, GL_SRGB8_ALPHA8, GL_SRGB8, GL_SLUMINANCE8, GL_SLUMINANCE8_ALPHA8};
   const int sizes[][2] = {{256, 256}, {100, 37}, {1, 1}, {2, 64}, {33, 1}};
   const GLenum wraps[] = {GL_REPEAT, GL_CLAMP_TO_EDGE};
   const GLenum minFilters[] = {GL_LINEAR, GL_LINEAR_MIPMAP_NEAREST};
   long compared = 0;
-  for (int f = 0; f < 6; ++f)
+  for (GLint format : formats)
     for (const auto& size : sizes) {
-      Texture tex = makeTexture(rng, formats[f], size[0], size[1]);
+      Texture tex = makeTexture(rng, format, size[0], size[1]);
       for (int config = 0; config < 16; ++config) {
         tex.parameteri(GL_TEXTURE_MIN_FILTER, GLint(minFilters[config & 1]));
         tex.parameteri(GL_TEXTURE_MAG_FILTER, GL_LINEAR);
@@ -203,7 +205,7 @@ TEST(VectorSampling, SameBitsAsTheReference) {
             for (int w = 0; w < 4 * kLanes; ++w) {
               const int lane = w % kLanes;
               ASSERT_EQ(fast[w], reference[w])
-                  << "format " << f << " size " << size[0] << "x" << size[1] << " config " << config << " mode "
+                  << "format " << format << " size " << size[0] << "x" << size[1] << " config " << config << " mode "
                   << mode << " flush " << flush << " channel " << w / kLanes << " lane " << lane << ": s "
                   << lanes.s[lane] << " t " << lanes.t[lane] << " ds/dx " << lanes.dsdx[lane] << " lod "
                   << lanes.lod[lane];

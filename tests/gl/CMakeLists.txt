@@ -6,7 +6,7 @@ vgpu_target(vgpu_gl_table_tests)
 gtest_discover_tests(vgpu_gl_table_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(vgpu_osmesa_api_tests osmesa_api_test.cpp osmesa_eval_pixel_map_test.cpp osmesa_compressed_test.cpp osmesa_share_test.cpp
-               osmesa_pbo_test.cpp)
+               osmesa_pbo_test.cpp osmesa_srgb_test.cpp)
 target_link_libraries(vgpu_osmesa_api_tests PRIVATE vgpu_osmesa GTest::gtest_main Threads::Threads)
 vgpu_target(vgpu_osmesa_api_tests)
 gtest_discover_tests(vgpu_osmesa_api_tests DISCOVERY_TIMEOUT 60)
@@ -45,6 +45,10 @@ if(VGPU_SYSTEM_OSMESA)
   # list compiled from one.
   vgpu_gl_c_program(pixel_buffer_scenes)
   vgpu_gl_program(pixel_buffer_scenes "" $<TARGET_FILE:pixel_buffer_scenes>)
+  # sRGB textures: filtered after the conversion, through the fixed function and GLSL, mipmapped,
+  # rendered into through a framebuffer object.
+  vgpu_gl_c_program(srgb_scenes)
+  vgpu_gl_program(srgb_scenes "" $<TARGET_FILE:srgb_scenes>)
   # 4x multisampling: coverage, depth and stencil per sample, alpha-to-coverage, glSampleCoverage,
   # the resolve by glBlitFramebuffer.
   vgpu_gl_c_program(msaa_scene)

@@ -352,9 +352,17 @@ class BuiltinUniformTable {
 struct InternalFormat {
   GLenum sized = 0;  // GL_RGBA8, GL_LUMINANCE8, GL_DEPTH_COMPONENT24, GL_RGBA32F, ...
   GLenum base = 0;   // GL_RGBA, GL_RGB, GL_RG, GL_RED, GL_LUMINANCE_ALPHA, GL_LUMINANCE, GL_ALPHA, GL_INTENSITY, GL_DEPTH_COMPONENT
-  enum class Kind { UNorm, SNorm, Half, Float } kind = Kind::UNorm;
-  int bits = 8;  // per component for UNorm/SNorm
+  // SRGB: 8-bit sRGB-encoded R, G, B (or L) and a linear 8-bit alpha (GL 2.1 section 3.8.15).
+  enum class Kind { UNorm, SNorm, Half, Float, SRGB } kind = Kind::UNorm;
+  int bits = 8;  // per component for UNorm/SNorm/SRGB
 };
+// sRGB texture images (GL 2.1 section 3.8.15, from EXT_texture_sRGB) keep the linear values
+// sampling filters (the conversion comes before filtering): an 8-bit sRGB-encoded component as
+// its linear value (the equation of section 3.8.15), and a linear value as the nearest 8-bit
+// encoding (the inverse, rounded; exact for the values srgbToLinear gives).
+float srgbToLinear(uint8_t encoded);
+uint8_t linearToSrgb(float linear);
+inline bool isSrgb(const InternalFormat& f) { return f.kind == InternalFormat::Kind::SRGB; }
 // False for unknown or unsupported (e.g. compressed) internal formats.
 bool lookupInternalFormat(GLint internalFormat, InternalFormat* out);
 // Depth formats of float values, which keep depths outside [0, 1] (GL_ARB_depth_buffer_float).
@@ -385,7 +393,8 @@ struct SamplerState {
 
 // One mip level of one face: texels stored as RGBA floats, already quantised
 // to the internal format's precision and expanded (L -> (L,L,L,1), A -> (0,0,0,A),
-// I -> (I,I,I,I), depth -> (D,0,0,1)).
+// I -> (I,I,I,I), depth -> (D,0,0,1)). The colour components of an sRGB format are the
+// linear values of their 8-bit encodings (srgbToLinear).
 struct TextureLevel {
   int width = 0, height = 0, depth = 0;
   InternalFormat format;
@@ -425,7 +434,7 @@ struct FetchInput {
 };
 
 // Texture::sample runs eight lanes at a time with AVX2 where the CPU has it (unless the
-// environment sets VGPU_ISA=baseline) for 2D 8-bit textures filtered LINEAR in a level;
+// environment sets VGPU_ISA=baseline) for 2D 8-bit UNorm (not sRGB) textures filtered LINEAR in a level;
 // it computes the same bits as the per-lane reference. Tests turn it off to compare.
 bool vectorSampling();
 void setVectorSampling(bool enabled);  // on only where the CPU has AVX2

@@ -614,6 +614,13 @@ std::unique_ptr<raster::Framebuffer> Context::buildSurface(const FramebufferObje
           const size_t p = size_t(k) * n + size_t(y) * size_t(w) + size_t(x);
           if (floatColor) {
             std::copy(t, t + 4, s->color32f(i) + p * 4);
+          } else if (builtins::isSrgb(img.format)) {
+            // The image keeps linear values; the framebuffer holds what is stored, the encodings
+            // (GL 2.1 has no sRGB conversion of framebuffer writes: written bytes are stored as
+            // they are, and read back so).
+            uint8_t* q = reinterpret_cast<uint8_t*>(s->color8(i) + p);
+            for (int c = 0; c < 3; ++c) q[c] = builtins::linearToSrgb(t[c]);
+            q[3] = uint8_t(std::lround(std::clamp(t[3], 0.0f, 1.0f) * 255.0f));
           } else {
             uint8_t* q = reinterpret_cast<uint8_t*>(s->color8(i) + p);
             for (int c = 0; c < 4; ++c) q[c] = uint8_t(std::lround(std::clamp(t[c], 0.0f, 1.0f) * 255.0f));

@@ -942,7 +942,7 @@ std::string Context::GetString(GLenum name) {
              "GL_ARB_depth_clamp GL_EXT_provoking_vertex GL_ARB_texture_float GL_ARB_framebuffer_object "
              "GL_EXT_framebuffer_object GL_EXT_framebuffer_blit GL_EXT_framebuffer_multisample GL_ARB_multisample "
              "GL_ARB_vertex_buffer_object GL_ARB_occlusion_query GL_EXT_texture_object GL_ARB_pixel_buffer_object "
-             "GL_EXT_pixel_buffer_object";
+             "GL_EXT_pixel_buffer_object GL_EXT_texture_sRGB";
     default: record(GL_INVALID_ENUM); return "";
   }
 }

@@ -189,6 +189,10 @@ void Context::GetTexImage(GLenum target, GLint level, GLenum format, GLenum type
   // luminance reads the red component, where packing a framebuffer's pixels would sum red,
   // green and blue.
   std::vector<float> values = lv->texels;
+  // An sRGB image returns its stored encodings (GL 2.1 section 3.8.15 converts only sampled texels).
+  if (builtins::isSrgb(lv->format))
+    for (size_t i = 0; i < values.size(); ++i)
+      if (i % 4 != 3) values[i] = float(builtins::linearToSrgb(values[i])) / 255.0f;
   const GLenum base = lv->format.base;
   const bool redOnly = base == GL_LUMINANCE || base == GL_LUMINANCE_ALPHA || base == GL_INTENSITY;
   if (redOnly || format == GL_LUMINANCE || format == GL_LUMINANCE_ALPHA)
