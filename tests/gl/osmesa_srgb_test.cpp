@@ -11,23 +11,14 @@
 #include <string>
 #include <vector>
 
+#include "osmesa_current.h"
+
 namespace {
 
 constexpr int kSize = 8;
 
-struct Current {
-  OSMesaContext ctx;
-  std::vector<uint8_t> buffer;
-  Current() : ctx(OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr)), buffer(kSize * kSize * 4, 0) {
-    EXPECT_NE(ctx, nullptr);
-    EXPECT_TRUE(OSMesaMakeCurrent(ctx, buffer.data(), GL_UNSIGNED_BYTE, kSize, kSize));
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  }
-  ~Current() {
-    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
-    OSMesaDestroyContext(ctx);
-  }
+struct Current : TightCurrent {
+  Current() : TightCurrent(kSize) {}
 };
 
 GLint levelParameter(GLenum pname) {
