@@ -6,7 +6,7 @@ vgpu_target(vgpu_gl_table_tests)
 gtest_discover_tests(vgpu_gl_table_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(vgpu_osmesa_api_tests osmesa_api_test.cpp osmesa_eval_pixel_map_test.cpp osmesa_compressed_test.cpp osmesa_share_test.cpp
-               osmesa_pbo_test.cpp osmesa_srgb_test.cpp)
+               osmesa_pbo_test.cpp osmesa_srgb_test.cpp osmesa_pixel_state_test.cpp)
 target_link_libraries(vgpu_osmesa_api_tests PRIVATE vgpu_osmesa GTest::gtest_main Threads::Threads)
 vgpu_target(vgpu_osmesa_api_tests)
 gtest_discover_tests(vgpu_osmesa_api_tests DISCOVERY_TIMEOUT 60)

@@ -19,6 +19,10 @@ struct AttribSnapshot {
   raster::DrawState draw;
   std::array<float, 4> clearColor{};
   GLenum drawBuffer = GL_FRONT;
+  // GL_READ_BUFFER (the pixel group, GL 2.1 table 6.29): the window's, and the bound read
+  // framebuffer object's when one was bound.
+  GLenum readBuffer = GL_FRONT, objectReadBuffer = GL_NONE;
+  GLuint readFramebuffer = 0;
   double clearDepth = 1;
   GLint clearStencil = 0;
   bool lineSmooth = false, polygonSmooth = false, dither = true, vertexProgramTwoSide = false;
@@ -91,6 +95,9 @@ void Context::PushAttrib(GLbitfield mask) {
   s->draw = draw_;
   s->clearColor = clearColor_;
   s->drawBuffer = drawBuffer_;
+  s->readBuffer = readBuffer_;
+  s->readFramebuffer = readFbo_;
+  if (readFbo_) s->objectReadBuffer = framebuffers_[readFbo_].readBuffer;
   s->clearDepth = clearDepth_;
   s->clearStencil = clearStencil_;
   s->lineSmooth = lineSmooth_, s->polygonSmooth = polygonSmooth_, s->dither = dither_;
@@ -131,7 +138,17 @@ void Context::PopAttrib() {
     rasterPos_ = s->rasterPos;
   }
   // (The pixel maps belong to no attribute group in the GL 2.1 state tables.)
-  if (m & GL_PIXEL_MODE_BIT) transfer_ = s->transfer;
+  if (m & GL_PIXEL_MODE_BIT) {
+    transfer_ = s->transfer;
+    readBuffer_ = s->readBuffer;
+    // A framebuffer object's read buffer comes back when that object is still the one bound.
+    auto f = framebuffers_.find(s->readFramebuffer);
+    if (s->readFramebuffer && s->readFramebuffer == readFbo_ && f != framebuffers_.end() &&
+        f->second.readBuffer != s->objectReadBuffer) {
+      if (readFbo_ == drawFbo_) releaseSurface();
+      f->second.readBuffer = s->objectReadBuffer;
+    }
+  }
   if (m & GL_EVAL_BIT) {
     // The map enables, GL_AUTO_NORMAL and the grids (table 6.38's "eval" attributes); the maps
     // themselves are not pushed.
