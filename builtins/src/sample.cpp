@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include <atomic>
+#include <bit>
 
 #include "gl_enums.h"
 #include "sample_vector.h"
@@ -376,11 +377,13 @@ bool Texture::vectorCase(const Sampler& sm, const SampleInput& in, const SampleO
                          detail::VectorSampler* vs, detail::VectorLanes* vl) const {
   const SamplerState& s = sampler_;
   const bool mipNearest = s.minFilter == GL_LINEAR_MIPMAP_NEAREST;
+  const bool mipLinear = s.minFilter == GL_LINEAR_MIPMAP_LINEAR;
+  const bool mip = mipNearest || mipLinear;
   if (target_ != GL_TEXTURE_2D || !sm.path8 || sm.depth || s.magFilter != GL_LINEAR ||
-      (s.minFilter != GL_LINEAR && !mipNearest) || in.proj || !in.coord[0] || !in.coord[1])
+      (s.minFilter != GL_LINEAR && !mip) || in.proj || !in.coord[0] || !in.coord[1])
     return false;
-  if (mipNearest && !in.lod && in.dPdx[0] && (!in.dPdx[1] || !in.dPdy[0] || !in.dPdy[1])) return false;
-  if (mipNearest && !in.lod && !in.dPdx[0] && in.quads) return false;
+  if (mip && !in.lod && in.dPdx[0] && (!in.dPdx[1] || !in.dPdy[0] || !in.dPdy[1])) return false;
+  if (mip && !in.lod && !in.dPdx[0] && in.quads) return false;
   vs->base = sm.base;
   vs->last = sm.q;
   if (vs->base < 0 || vs->last >= kMaxTextureLevels || vs->base > vs->last) return false;
@@ -411,6 +414,7 @@ bool Texture::vectorCase(const Sampler& sm, const SampleInput& in, const SampleO
     vs->levels[l] = {c.levels[l].data(), faces_[0][l].width, faces_[0][l].height};
   }
   vs->mipNearest = mipNearest;
+  vs->mipLinear = mipLinear;
   vs->repeatS = s.wrapS == GL_REPEAT;
   vs->repeatT = s.wrapT == GL_REPEAT;
   vs->sizeS = float(faces_[0][vs->base].width);
@@ -528,9 +532,14 @@ void Texture::sample(const SampleInput& in, const SampleOutput& out) const {
   detail::VectorSampler vs;
   detail::VectorLanes vl;
   if (vectorSampling() && vectorCase(sm, in, out, &vs, &vl)) {
-    for (; i + 8 <= in.count; i += 8)
-      if (!detail::sample8Avx2(vs, vl, i))
-        for (int k = i; k < i + 8; ++k) lane(k);
+    while (i + 8 <= in.count) {
+      const int groups = std::min((in.count - i) / 8, 64);
+      for (uint64_t left = detail::sampleAvx2(vs, vl, i, groups); left; left &= left - 1) {
+        const int first = i + 8 * std::countr_zero(left);
+        for (int k = first; k < first + 8; ++k) lane(k);
+      }
+      i += 8 * groups;
+    }
   }
   for (; i < in.count; ++i) lane(i);
 }

@@ -47,15 +47,68 @@ VGPU_AVX2 inline void wrap8(__m256 s, int n, bool repeat, __m256i* i0, __m256i* 
   }
 }
 
-// lerp8: a + (((b - a) * w + 128) >> 8).
-VGPU_AVX2 inline __m256i lerp8(__m256i a, __m256i b, __m256i w) {
-  const __m256i d = _mm256_mullo_epi32(_mm256_sub_epi32(b, a), w);
-  return _mm256_add_epi32(a, _mm256_srai_epi32(_mm256_add_epi32(d, _mm256_set1_epi32(128)), 8));
+// lerp8 (a + (((b - a) * w + 128) >> 8)) on sixteen 16-bit channels at once, as
+// (a * (256 - w) + b * w + 128) >> 8: the two are equal, since a * 256 is a multiple of
+// 256, and for a, b, w in [0, 255] every term and sum fits 16 bits unsigned.
+VGPU_AVX2 inline __m256i lerp16(__m256i a, __m256i b, __m256i w, __m256i wc) {
+  const __m256i sum = _mm256_add_epi16(_mm256_mullo_epi16(a, wc), _mm256_mullo_epi16(b, w));
+  return _mm256_srli_epi16(_mm256_add_epi16(sum, _mm256_set1_epi16(128)), 8);
 }
 
-// Channel c (to8 of the float component) of the 8-bit texels t.
-VGPU_AVX2 inline __m256i channel(__m256i t, int c) {
-  return _mm256_and_si256(_mm256_srli_epi32(t, 8 * c), _mm256_set1_epi32(255));
+// The lerp8 of the four channels of 8-bit texels a and b (RGBA in bytes 0..3 of each
+// lane) by each lane's weight w in [0, 255], as 8-bit texels again. The channels are
+// widened to 16 bits: unpacklo takes lanes 0, 1 (and 4, 5), unpackhi lanes 2, 3 (and
+// 6, 7), and the weights are spread to match.
+struct Weights16 {
+  __m256i lo, hi, loc, hic;  // w and 256 - w for the unpacklo and unpackhi lanes
+};
+
+VGPU_AVX2 inline Weights16 spread(__m256i w) {
+  const __m256i pickLo = _mm256_setr_epi8(0, -1, 0, -1, 0, -1, 0, -1, 4, -1, 4, -1, 4, -1, 4, -1,  //
+                                          0, -1, 0, -1, 0, -1, 0, -1, 4, -1, 4, -1, 4, -1, 4, -1);
+  const __m256i pickHi = _mm256_setr_epi8(8, -1, 8, -1, 8, -1, 8, -1, 12, -1, 12, -1, 12, -1, 12, -1,  //
+                                          8, -1, 8, -1, 8, -1, 8, -1, 12, -1, 12, -1, 12, -1, 12, -1);
+  const __m256i full = _mm256_set1_epi16(256);
+  Weights16 r;
+  r.lo = _mm256_shuffle_epi8(w, pickLo);
+  r.hi = _mm256_shuffle_epi8(w, pickHi);
+  r.loc = _mm256_sub_epi16(full, r.lo);
+  r.hic = _mm256_sub_epi16(full, r.hi);
+  return r;
+}
+
+struct Wide {
+  __m256i lo, hi;  // the unpacklo and unpackhi lanes' channels, 16 bits each
+};
+
+VGPU_AVX2 inline Wide widen(__m256i t) {
+  const __m256i zero = _mm256_setzero_si256();
+  return {_mm256_unpacklo_epi8(t, zero), _mm256_unpackhi_epi8(t, zero)};
+}
+
+VGPU_AVX2 inline Wide lerpWide(const Wide& a, const Wide& b, const Weights16& w) {
+  return {lerp16(a.lo, b.lo, w.lo, w.loc), lerp16(a.hi, b.hi, w.hi, w.hic)};
+}
+
+VGPU_AVX2 inline __m256i narrow(const Wide& v) { return _mm256_packus_epi16(v.lo, v.hi); }
+
+// Sampler::filterLevel's 8-bit path in 2D (the third axis is texel 0): the bilinear
+// texel of each lane, RGBA in bytes 0..3.
+VGPU_AVX2 __attribute__((always_inline)) inline Wide bilinear(const VectorLevel& lv, bool repeatS, bool repeatT, __m256 s, __m256 t) {
+  __m256i x0, x1, wx, y0, y1, wy;
+  wrap8(s, lv.width, repeatS, &x0, &x1, &wx);
+  wrap8(t, lv.height, repeatT, &y0, &y1, &wy);
+  const __m256i width = _mm256_set1_epi32(lv.width);
+  const __m256i r0 = _mm256_mullo_epi32(y0, width), r1 = _mm256_mullo_epi32(y1, width);
+  const int* texels = reinterpret_cast<const int*>(lv.texels);
+  const __m256i t00 = _mm256_i32gather_epi32(texels, _mm256_add_epi32(r0, x0), 4);
+  const __m256i t10 = _mm256_i32gather_epi32(texels, _mm256_add_epi32(r0, x1), 4);
+  const __m256i t01 = _mm256_i32gather_epi32(texels, _mm256_add_epi32(r1, x0), 4);
+  const __m256i t11 = _mm256_i32gather_epi32(texels, _mm256_add_epi32(r1, x1), 4);
+  const Weights16 ws = spread(wx);
+  const Wide top = lerpWide(widen(t00), widen(t10), ws);
+  const Wide bottom = lerpWide(widen(t01), widen(t11), ws);
+  return lerpWide(top, bottom, spread(wy));
 }
 
 // Sampler::lambdaFrom for 2D: rho^2 from the scaled derivatives, then llvmpipe's log2.
@@ -85,9 +138,8 @@ VGPU_AVX2 inline __m256 lambdaFrom(const VectorSampler& vs, __m256 dx0, __m256 d
   return _mm256_blendv_ps(special, normal, _mm256_and_ps(pos, fin));
 }
 
-}  // namespace
-
-VGPU_AVX2 bool sample8Avx2(const VectorSampler& vs, const VectorLanes& in, int first) {
+// One group of eight lanes; false: the reference samples them.
+VGPU_AVX2 __attribute__((always_inline)) inline bool sample8(const VectorSampler& vs, const VectorLanes& in, int first) {
   __m256i active = _mm256_set1_epi32(-1);
   if (in.active) {
     uint64_t bytes;
@@ -97,7 +149,9 @@ VGPU_AVX2 bool sample8Avx2(const VectorSampler& vs, const VectorLanes& in, int f
   const int activeBits = _mm256_movemask_ps(_mm256_castsi256_ps(active));
   if (!activeBits) return true;
   int level = vs.base;
-  if (vs.mipNearest) {
+  __m256i levelWeight = _mm256_setzero_si256();  // LINEAR_MIPMAP_LINEAR: of level + 1, in 1/256
+  bool between = false;
+  if (vs.mipNearest || vs.mipLinear) {
     __m256 lb = _mm256_setzero_ps();
     if (in.lod) {
       lb = _mm256_loadu_ps(in.lod + first);
@@ -115,14 +169,30 @@ VGPU_AVX2 bool sample8Avx2(const VectorSampler& vs, const VectorLanes& in, int f
     __m256 l = _mm256_add_ps(lb, b);
     l = _mm256_andnot_ps(_mm256_cmp_ps(l, l, _CMP_UNORD_Q), l);
     const __m256 lambda = minOf(maxOf(l, _mm256_set1_ps(vs.minLod)), _mm256_set1_ps(vs.maxLod));
-    // sampleOne: magnification (lambda <= 0) samples the base level; LINEAR_MIPMAP_NEAREST
-    // the level base + floor(lambda + 1/2), at most q.
+    // sampleOne: magnification (lambda <= 0) samples the base level.
     if (_mm256_movemask_ps(_mm256_cmp_ps(lambda, _mm256_set1_ps(1048576.0f), _CMP_NLT_UQ)) & activeBits) return false;
-    const __m256 magnify = _mm256_cmp_ps(lambda, _mm256_setzero_ps(), _CMP_LE_OQ);
-    __m256i d = _mm256_add_epi32(_mm256_set1_epi32(vs.base),
-                                 _mm256_cvttps_epi32(_mm256_floor_ps(_mm256_add_ps(lambda, _mm256_set1_ps(0.5f)))));
-    d = _mm256_min_epi32(d, _mm256_set1_epi32(vs.last));
-    d = _mm256_blendv_epi8(d, _mm256_set1_epi32(vs.base), _mm256_castps_si256(magnify));
+    const __m256i magnify = _mm256_castps_si256(_mm256_cmp_ps(lambda, _mm256_setzero_ps(), _CMP_LE_OQ));
+    const __m256i base = _mm256_set1_epi32(vs.base), last = _mm256_set1_epi32(vs.last);
+    __m256i d;
+    if (vs.mipNearest) {
+      // The level base + floor(lambda + 1/2), at most q.
+      d = _mm256_add_epi32(base, _mm256_cvttps_epi32(_mm256_floor_ps(_mm256_add_ps(lambda, _mm256_set1_ps(0.5f)))));
+      d = _mm256_min_epi32(d, last);
+    } else {
+      // Levels d1 = base + floor(lambda) and d1 + 1 weighted by the fraction truncated
+      // to 1/256, or q alone when d1 >= q. A lane of one level gets the weight 0:
+      // lerp8(v, any, 0) is v.
+      const __m256 fl = _mm256_floor_ps(lambda);
+      const __m256i d1 = _mm256_add_epi32(base, _mm256_cvttps_epi32(fl));
+      const __m256i pastLast = _mm256_cmpgt_epi32(d1, _mm256_sub_epi32(last, _mm256_set1_epi32(1)));
+      d = _mm256_min_epi32(d1, last);
+      const __m256i w8 = _mm256_min_epi32(
+          _mm256_cvttps_epi32(_mm256_mul_ps(_mm256_sub_ps(lambda, fl), _mm256_set1_ps(256.0f))), _mm256_set1_epi32(255));
+      levelWeight = _mm256_andnot_si256(_mm256_or_si256(magnify, pastLast), w8);
+      levelWeight = _mm256_and_si256(levelWeight, active);
+      between = !_mm256_testz_si256(levelWeight, levelWeight);
+    }
+    d = _mm256_blendv_epi8(d, base, magnify);
     // One level for the eight lanes, or the reference path.
     alignas(32) int32_t levels[8];
     _mm256_store_si256(reinterpret_cast<__m256i*>(levels), d);
@@ -130,26 +200,30 @@ VGPU_AVX2 bool sample8Avx2(const VectorSampler& vs, const VectorLanes& in, int f
     const int same = _mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(d, _mm256_set1_epi32(level))));
     if ((same & activeBits) != activeBits) return false;
   }
-  // Sampler::filterLevel, the 8-bit path in 2D (the third axis is texel 0).
-  const VectorLevel& lv = vs.levels[level];
-  __m256i x0, x1, wx, y0, y1, wy;
-  wrap8(_mm256_loadu_ps(in.s + first), lv.width, vs.repeatS, &x0, &x1, &wx);
-  wrap8(_mm256_loadu_ps(in.t + first), lv.height, vs.repeatT, &y0, &y1, &wy);
-  const __m256i width = _mm256_set1_epi32(lv.width);
-  const __m256i r0 = _mm256_mullo_epi32(y0, width), r1 = _mm256_mullo_epi32(y1, width);
-  const int* texels = reinterpret_cast<const int*>(lv.texels);
-  const __m256i t00 = _mm256_i32gather_epi32(texels, _mm256_add_epi32(r0, x0), 4);
-  const __m256i t10 = _mm256_i32gather_epi32(texels, _mm256_add_epi32(r0, x1), 4);
-  const __m256i t01 = _mm256_i32gather_epi32(texels, _mm256_add_epi32(r1, x0), 4);
-  const __m256i t11 = _mm256_i32gather_epi32(texels, _mm256_add_epi32(r1, x1), 4);
+  const __m256 s = _mm256_loadu_ps(in.s + first), t = _mm256_loadu_ps(in.t + first);
+  __m256i texel = narrow(bilinear(vs.levels[level], vs.repeatS, vs.repeatT, s, t));
+  if (between) {
+    // Level d1 + 1 exists: a lane with a weight is not past q.
+    const Wide next = bilinear(vs.levels[level + 1], vs.repeatS, vs.repeatT, s, t);
+    texel = narrow(lerpWide(widen(texel), next, spread(levelWeight)));
+  }
   for (int c = 0; c < 4; ++c) {
     if (!in.out[c]) continue;
-    const __m256i top = lerp8(channel(t00, c), channel(t10, c), wx);
-    const __m256i bottom = lerp8(channel(t01, c), channel(t11, c), wx);
-    const __m256 v = _mm256_div_ps(_mm256_cvtepi32_ps(lerp8(top, bottom, wy)), _mm256_set1_ps(255.0f));
-    _mm256_maskstore_ps(in.out[c] + first, active, v);
+    const __m256i v8 = _mm256_and_si256(_mm256_srli_epi32(texel, 8 * c), _mm256_set1_epi32(255));
+    const __m256 v = _mm256_div_ps(_mm256_cvtepi32_ps(v8), _mm256_set1_ps(255.0f));
+    if (in.active) _mm256_maskstore_ps(in.out[c] + first, active, v);
+    else _mm256_storeu_ps(in.out[c] + first, v);
   }
   return true;
+}
+
+}  // namespace
+
+VGPU_AVX2 uint64_t sampleAvx2(const VectorSampler& vs, const VectorLanes& in, int first, int groups) {
+  uint64_t reference = 0;
+  for (int g = 0; g < groups; ++g)
+    if (!sample8(vs, in, first + 8 * g)) reference |= uint64_t(1) << g;
+  return reference;
 }
 
 bool avx2Available() {

@@ -1,6 +1,7 @@
 // The vector path of Texture::sample (sample_avx2.cpp): eight lanes per step for the
-// common case of a 2D texture of an 8-bit unorm format filtered LINEAR within a level,
-// with REPEAT or CLAMP_TO_EDGE wrapping. It computes the same bits as the per-lane
+// common case of a 2D texture of an 8-bit unorm format filtered LINEAR within a level
+// or between two (LINEAR, LINEAR_MIPMAP_NEAREST, LINEAR_MIPMAP_LINEAR), with REPEAT or
+// CLAMP_TO_EDGE wrapping. It computes the same bits as the per-lane
 // reference in sample.cpp (tests/builtins/texture_vector_test.cpp checks it).
 #pragma once
 
@@ -32,7 +33,8 @@ struct Unorm8Levels {
 struct VectorSampler {
   VectorLevel levels[kMaxTextureLevels];
   int base = 0, last = 0;   // the base level and q, the last one the chain uses
-  bool mipNearest = false;  // minification is LINEAR_MIPMAP_NEAREST; otherwise LINEAR at the base level
+  bool mipNearest = false;  // minification is LINEAR_MIPMAP_NEAREST
+  bool mipLinear = false;   // minification is LINEAR_MIPMAP_LINEAR; neither: LINEAR at the base level
   bool repeatS = false, repeatT = false;  // otherwise CLAMP_TO_EDGE
   float sizeS = 0, sizeT = 0;             // the base level's size, for rho
   float lodBias = 0, minLod = 0, maxLod = 0;
@@ -54,10 +56,11 @@ struct VectorLanes {
   float* out[4] = {};
 };
 
-// Samples lanes [first, first + 8) and returns true, or returns false having written
-// nothing when a lane needs what the vector path leaves to the reference: lanes of
-// different mipmap levels, a LOD past 2^20, or a denormal rho.
-bool sample8Avx2(const VectorSampler& vs, const VectorLanes& in, int first);
+// Samples the lanes [first, first + 8 * groups), eight a step. Returns a bit for each
+// group of eight it wrote nothing for because a lane needs what the vector path leaves to the
+// reference: lanes of different mipmap levels, a LOD past 2^20, or a denormal rho.
+// groups is at most 64.
+uint64_t sampleAvx2(const VectorSampler& vs, const VectorLanes& in, int first, int groups);
 
 // Whether the CPU runs sample8Avx2 (and VGPU_ISA does not ask for the baseline).
 bool avx2Available();

@@ -109,6 +109,14 @@ Lanes randomLanes(std::mt19937& rng) {
     l.bias[i] = std::uniform_real_distribution<float>(-2, 2)(rng);
     l.active[i] = std::uniform_int_distribution<int>(0, 7)(rng) != 0;
   }
+  // Explicit LODs between the same two levels, with different fractions (the weights of
+  // LINEAR_MIPMAP_LINEAR), sometimes on the level itself.
+  if (std::uniform_int_distribution<int>(0, 3)(rng) == 0) {
+    const float level = float(std::uniform_int_distribution<int>(0, 4)(rng));
+    for (int i = 0; i < kLanes; ++i)
+      l.lod[i] = level + (std::uniform_int_distribution<int>(0, 7)(rng) == 0 ? 0.0f
+                                                                            : std::uniform_real_distribution<float>(0, 1)(rng));
+  }
   // Neighbouring quads of one level (the vector path's common case): small derivatives.
   if (std::uniform_int_distribution<int>(0, 1)(rng)) {
     const float d = std::ldexp(1.0f, std::uniform_int_distribution<int>(-10, -2)(rng));
@@ -164,17 +172,17 @@ TEST(VectorSampling, SameBitsAsTheReference) {
                            GL_INTENSITY8, GL_SRGB8_ALPHA8, GL_SRGB8, GL_SLUMINANCE8, GL_SLUMINANCE8_ALPHA8};
   const int sizes[][2] = {{256, 256}, {100, 37}, {1, 1}, {2, 64}, {33, 1}};
   const GLenum wraps[] = {GL_REPEAT, GL_CLAMP_TO_EDGE};
-  const GLenum minFilters[] = {GL_LINEAR, GL_LINEAR_MIPMAP_NEAREST};
+  const GLenum minFilters[] = {GL_LINEAR, GL_LINEAR_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_LINEAR};
   long compared = 0;
   for (GLint format : formats)
     for (const auto& size : sizes) {
       Texture tex = makeTexture(rng, format, size[0], size[1]);
-      for (int config = 0; config < 16; ++config) {
-        tex.parameteri(GL_TEXTURE_MIN_FILTER, GLint(minFilters[config & 1]));
+      for (int config = 0; config < 24; ++config) {
+        tex.parameteri(GL_TEXTURE_MIN_FILTER, GLint(minFilters[config % 3]));
         tex.parameteri(GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-        tex.parameteri(GL_TEXTURE_WRAP_S, GLint(wraps[config >> 1 & 1]));
-        tex.parameteri(GL_TEXTURE_WRAP_T, GLint(wraps[config >> 2 & 1]));
-        const bool states = config >> 3 & 1;
+        tex.parameteri(GL_TEXTURE_WRAP_S, GLint(wraps[config / 3 & 1]));
+        tex.parameteri(GL_TEXTURE_WRAP_T, GLint(wraps[config / 3 >> 1 & 1]));
+        const bool states = config / 3 >> 2 & 1;
         const float bias = states ? 1.5f : 0.0f, minLod = states ? 0.5f : -1000.0f, maxLod = states ? 3.25f : 1000.0f;
         tex.parameterfv(GL_TEXTURE_LOD_BIAS, &bias);
         tex.parameterfv(GL_TEXTURE_MIN_LOD, &minLod);
@@ -182,7 +190,7 @@ TEST(VectorSampling, SameBitsAsTheReference) {
         tex.parameteri(GL_TEXTURE_BASE_LEVEL, states && size[0] > 2 ? 1 : 0);
         tex.parameteri(GL_TEXTURE_MAX_LEVEL, states ? 3 : 1000);
         ASSERT_TRUE(tex.complete());
-        if (config % 3 == 2) {
+        if (config % 4 == 2) {
           // New texels in part of a level: the vector path must not sample the old ones.
           const int level = size[0] * size[1] > 1 ? config % 2 : 0, w = std::max(1, size[0] >> level), h = std::max(1, size[1] >> level);
           std::vector<uint8_t> px(size_t(w) * h * 4);
