@@ -431,6 +431,7 @@ bool Texture::vectorCase(const Sampler& sm, const SampleInput& in, const SampleO
     vl->dtdx = in.dPdx[1];
     vl->dsdy = in.dPdy[0];
     vl->dtdy = in.dPdy[1];
+    vl->quadDerivatives = in.quadDerivatives;
   }
   vl->unitLodBias = in.unitLodBias;
   vl->active = in.active;

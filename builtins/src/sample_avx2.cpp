@@ -29,8 +29,11 @@ VGPU_AVX2 inline __m256i finiteMask(__m256 v) {
 VGPU_AVX2 inline void wrap8(__m256 s, int n, bool repeat, __m256i* i0, __m256i* i1, __m256i* w) {
   s = _mm256_and_ps(s, _mm256_castsi256_ps(finiteMask(s)));  // non-finite -> +0
   if (repeat) s = _mm256_sub_ps(s, _mm256_floor_ps(s));
-  __m256 scaled = _mm256_mul_ps(_mm256_mul_ps(s, _mm256_set1_ps(float(n))), _mm256_set1_ps(256.0f));
-  scaled = minOf(maxOf(scaled, _mm256_set1_ps(-1073741824.0f)), _mm256_set1_ps(1073741824.0f));
+  // s * n * 256 as one product: scaling by 256 is exact and commutes with rounding, and
+  // where it does not (s * n denormal, or past FLT_MAX / 256) both round to 0 or clamp
+  // to 2^30 alike. The product is not NaN, so min and max need no NaN order.
+  __m256 scaled = _mm256_mul_ps(s, _mm256_set1_ps(float(n) * 256.0f));
+  scaled = _mm256_min_ps(_mm256_max_ps(scaled, _mm256_set1_ps(-1073741824.0f)), _mm256_set1_ps(1073741824.0f));
   // nearbyint: the conversion rounds in the current mode, as nearbyint does.
   const __m256i fixed = _mm256_sub_epi32(_mm256_cvtps_epi32(scaled), _mm256_set1_epi32(128));
   *w = _mm256_and_si256(fixed, _mm256_set1_epi32(255));
@@ -98,8 +101,9 @@ VGPU_AVX2 __attribute__((always_inline)) inline Wide bilinear(const VectorLevel&
   __m256i x0, x1, wx, y0, y1, wy;
   wrap8(s, lv.width, repeatS, &x0, &x1, &wx);
   wrap8(t, lv.height, repeatT, &y0, &y1, &wy);
+  // Row starts: y * width by pmaddwd, as y and width are below 2^15 (the high halves are 0).
   const __m256i width = _mm256_set1_epi32(lv.width);
-  const __m256i r0 = _mm256_mullo_epi32(y0, width), r1 = _mm256_mullo_epi32(y1, width);
+  const __m256i r0 = _mm256_madd_epi16(y0, width), r1 = _mm256_madd_epi16(y1, width);
   const int* texels = reinterpret_cast<const int*>(lv.texels);
   const __m256i t00 = _mm256_i32gather_epi32(texels, _mm256_add_epi32(r0, x0), 4);
   const __m256i t10 = _mm256_i32gather_epi32(texels, _mm256_add_epi32(r0, x1), 4);
@@ -138,8 +142,33 @@ VGPU_AVX2 inline __m256 lambdaFrom(const VectorSampler& vs, __m256 dx0, __m256 d
   return _mm256_blendv_ps(special, normal, _mm256_and_ps(pos, fin));
 }
 
-// One group of eight lanes; false: the reference samples them.
-VGPU_AVX2 __attribute__((always_inline)) inline bool sample8(const VectorSampler& vs, const VectorLanes& in, int first) {
+// Sampler::finalLambda, and for 2D Sampler::lambdaFrom first when the lanes have
+// derivatives; *odd: lanes whose rho^2 is denormal.
+VGPU_AVX2 inline __m256 finalLambda(const VectorSampler& vs, const VectorLanes& in, __m256 dx0, __m256 dx1,
+                                    __m256 dy0, __m256 dy1, __m256 lb, __m256 bias, __m256* odd) {
+  if (in.dsdx) lb = lambdaFrom(vs, dx0, dx1, dy0, dy1, odd);
+  const __m256 biasArg = _mm256_add_ps(_mm256_set1_ps(in.unitLodBias), bias);
+  const __m256 b = minOf(maxOf(_mm256_add_ps(_mm256_set1_ps(vs.lodBias), biasArg), _mm256_set1_ps(-kMaxTextureLodBias)),
+                         _mm256_set1_ps(kMaxTextureLodBias));
+  __m256 l = _mm256_add_ps(lb, b);
+  l = _mm256_andnot_ps(_mm256_cmp_ps(l, l, _CMP_UNORD_Q), l);
+  return minOf(maxOf(l, _mm256_set1_ps(vs.minLod)), _mm256_set1_ps(vs.maxLod));
+}
+
+// Lane 4k of each of the eight quads of lanes [0, 32) of p, in the order of quads
+// 0 4 2 6 1 5 3 7 (kQuadAt gives a quad's place).
+VGPU_AVX2 inline __m256 quadFirsts(const float* p) {
+  const __m256 a = _mm256_shuffle_ps(_mm256_loadu_ps(p), _mm256_loadu_ps(p + 8), 0);        // 0 0 2 2 | 1 1 3 3
+  const __m256 b = _mm256_shuffle_ps(_mm256_loadu_ps(p + 16), _mm256_loadu_ps(p + 24), 0);  // 4 4 6 6 | 5 5 7 7
+  return _mm256_blend_ps(a, b, 0xaa);
+}
+constexpr int kQuadAt[8] = {0, 4, 2, 6, 1, 5, 3, 7};
+
+// One group of eight lanes; false: the reference samples them. quadLambda, when set,
+// holds the final lambda of the group's lanes and quadOdd their denormal rho^2 (both
+// computed once per quad).
+VGPU_AVX2 __attribute__((always_inline)) inline bool sample8(const VectorSampler& vs, const VectorLanes& in, int first,
+                                                             const __m256* quadLambda, __m256 quadOdd) {
   __m256i active = _mm256_set1_epi32(-1);
   if (in.active) {
     uint64_t bytes;
@@ -152,23 +181,19 @@ VGPU_AVX2 __attribute__((always_inline)) inline bool sample8(const VectorSampler
   __m256i levelWeight = _mm256_setzero_si256();  // LINEAR_MIPMAP_LINEAR: of level + 1, in 1/256
   bool between = false;
   if (vs.mipNearest || vs.mipLinear) {
-    __m256 lb = _mm256_setzero_ps();
-    if (in.lod) {
-      lb = _mm256_loadu_ps(in.lod + first);
-    } else if (in.dsdx) {
-      __m256 odd;
-      lb = lambdaFrom(vs, _mm256_loadu_ps(in.dsdx + first), _mm256_loadu_ps(in.dtdx + first),
-                      _mm256_loadu_ps(in.dsdy + first), _mm256_loadu_ps(in.dtdy + first), &odd);
-      if (_mm256_movemask_ps(odd) & activeBits) return false;
+    __m256 lambda, odd = quadOdd;
+    if (quadLambda) {
+      lambda = *quadLambda;
+    } else {
+      const __m256 zero = _mm256_setzero_ps();
+      odd = zero;
+      lambda = in.dsdx ? finalLambda(vs, in, _mm256_loadu_ps(in.dsdx + first), _mm256_loadu_ps(in.dtdx + first),
+                                     _mm256_loadu_ps(in.dsdy + first), _mm256_loadu_ps(in.dtdy + first), zero,
+                                     in.bias ? _mm256_loadu_ps(in.bias + first) : zero, &odd)
+                       : finalLambda(vs, in, zero, zero, zero, zero, in.lod ? _mm256_loadu_ps(in.lod + first) : zero,
+                                     in.bias ? _mm256_loadu_ps(in.bias + first) : zero, &odd);
     }
-    // Sampler::finalLambda.
-    const __m256 biasArg =
-        _mm256_add_ps(_mm256_set1_ps(in.unitLodBias), in.bias ? _mm256_loadu_ps(in.bias + first) : _mm256_setzero_ps());
-    const __m256 b = minOf(maxOf(_mm256_add_ps(_mm256_set1_ps(vs.lodBias), biasArg), _mm256_set1_ps(-kMaxTextureLodBias)),
-                           _mm256_set1_ps(kMaxTextureLodBias));
-    __m256 l = _mm256_add_ps(lb, b);
-    l = _mm256_andnot_ps(_mm256_cmp_ps(l, l, _CMP_UNORD_Q), l);
-    const __m256 lambda = minOf(maxOf(l, _mm256_set1_ps(vs.minLod)), _mm256_set1_ps(vs.maxLod));
+    if (_mm256_movemask_ps(odd) & activeBits) return false;
     // sampleOne: magnification (lambda <= 0) samples the base level.
     if (_mm256_movemask_ps(_mm256_cmp_ps(lambda, _mm256_set1_ps(1048576.0f), _CMP_NLT_UQ)) & activeBits) return false;
     const __m256i magnify = _mm256_castps_si256(_mm256_cmp_ps(lambda, _mm256_setzero_ps(), _CMP_LE_OQ));
@@ -194,9 +219,7 @@ VGPU_AVX2 __attribute__((always_inline)) inline bool sample8(const VectorSampler
     }
     d = _mm256_blendv_epi8(d, base, magnify);
     // One level for the eight lanes, or the reference path.
-    alignas(32) int32_t levels[8];
-    _mm256_store_si256(reinterpret_cast<__m256i*>(levels), d);
-    level = levels[__builtin_ctz(unsigned(activeBits))];
+    level = _mm256_cvtsi256_si32(_mm256_permutevar8x32_epi32(d, _mm256_set1_epi32(__builtin_ctz(unsigned(activeBits)))));
     const int same = _mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(d, _mm256_set1_epi32(level))));
     if ((same & activeBits) != activeBits) return false;
   }
@@ -209,8 +232,10 @@ VGPU_AVX2 __attribute__((always_inline)) inline bool sample8(const VectorSampler
   }
   for (int c = 0; c < 4; ++c) {
     if (!in.out[c]) continue;
-    const __m256i v8 = _mm256_and_si256(_mm256_srli_epi32(texel, 8 * c), _mm256_set1_epi32(255));
-    const __m256 v = _mm256_div_ps(_mm256_cvtepi32_ps(v8), _mm256_set1_ps(255.0f));
+    // Byte c of each lane, zero-extended (pshufb indexes the bytes of each 128-bit half).
+    const int p = int(0x80808000u | unsigned(c));
+    const __m256i pick = _mm256_setr_epi32(p, p + 4, p + 8, p + 12, p, p + 4, p + 8, p + 12);
+    const __m256 v = _mm256_div_ps(_mm256_cvtepi32_ps(_mm256_shuffle_epi8(texel, pick)), _mm256_set1_ps(255.0f));
     if (in.active) _mm256_maskstore_ps(in.out[c] + first, active, v);
     else _mm256_storeu_ps(in.out[c] + first, v);
   }
@@ -221,8 +246,28 @@ VGPU_AVX2 __attribute__((always_inline)) inline bool sample8(const VectorSampler
 
 VGPU_AVX2 uint64_t sampleAvx2(const VectorSampler& vs, const VectorLanes& in, int first, int groups) {
   uint64_t reference = 0;
-  for (int g = 0; g < groups; ++g)
-    if (!sample8(vs, in, first + 8 * g)) reference |= uint64_t(1) << g;
+  int g = 0;
+  // Derivatives the same within each quad (implicit LOD) and no per-lane bias: lambda
+  // once per quad, eight quads a step, spread to the lanes of each group.
+  if ((vs.mipNearest || vs.mipLinear) && in.dsdx && in.quadDerivatives && !in.bias) {
+    const __m256 zero = _mm256_setzero_ps();
+    for (; g + 4 <= groups; g += 4) {
+      const int at = first + 8 * g;
+      __m256 odd = zero;
+      const __m256 lambda = finalLambda(vs, in, quadFirsts(in.dsdx + at), quadFirsts(in.dtdx + at),
+                                        quadFirsts(in.dsdy + at), quadFirsts(in.dtdy + at), zero, zero, &odd);
+      for (int k = 0; k < 4; ++k) {
+        const __m256i spreadQuads = _mm256_setr_epi32(kQuadAt[2 * k], kQuadAt[2 * k], kQuadAt[2 * k], kQuadAt[2 * k],
+                                                      kQuadAt[2 * k + 1], kQuadAt[2 * k + 1], kQuadAt[2 * k + 1],
+                                                      kQuadAt[2 * k + 1]);
+        const __m256 lanes = _mm256_permutevar8x32_ps(lambda, spreadQuads);
+        if (!sample8(vs, in, at + 8 * k, &lanes, _mm256_permutevar8x32_ps(odd, spreadQuads)))
+          reference |= uint64_t(1) << (g + k);
+      }
+    }
+  }
+  for (; g < groups; ++g)
+    if (!sample8(vs, in, first + 8 * g, nullptr, _mm256_setzero_ps())) reference |= uint64_t(1) << g;
   return reference;
 }
 

@@ -51,6 +51,7 @@ struct VectorLanes {
   const float* dtdx = nullptr;
   const float* dsdy = nullptr;
   const float* dtdy = nullptr;
+  bool quadDerivatives = false;  // the derivatives of lane 4k are those of lanes 4k + 1..3
   float unitLodBias = 0;
   const uint8_t* active = nullptr;  // null: all
   float* out[4] = {};

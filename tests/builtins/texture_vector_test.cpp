@@ -83,6 +83,7 @@ float derivative(std::mt19937& rng) {
 struct Lanes {
   std::vector<float> s, t, dsdx, dtdx, dsdy, dtdy, lod, bias;
   std::vector<uint8_t> active;
+  bool perQuad = false;  // the derivatives are the same in the four lanes of each quad
   Lanes() : s(kLanes), t(kLanes), dsdx(kLanes), dtdx(kLanes), dsdy(kLanes), dtdy(kLanes), lod(kLanes), bias(kLanes),
             active(kLanes) {}
 };
@@ -90,6 +91,7 @@ struct Lanes {
 Lanes randomLanes(std::mt19937& rng) {
   Lanes l;
   const bool perQuad = std::uniform_int_distribution<int>(0, 3)(rng) != 0;
+  l.perQuad = perQuad;
   for (int i = 0; i < kLanes; ++i) {
     l.s[i] = coordinate(rng);
     l.t[i] = coordinate(rng);
@@ -119,7 +121,10 @@ Lanes randomLanes(std::mt19937& rng) {
   }
   // Neighbouring quads of one level (the vector path's common case): small derivatives.
   if (std::uniform_int_distribution<int>(0, 1)(rng)) {
-    const float d = std::ldexp(1.0f, std::uniform_int_distribution<int>(-10, -2)(rng));
+    const float d = std::ldexp(std::uniform_int_distribution<int>(0, 1)(rng) ? 1.0f
+                                                                             : std::uniform_real_distribution<float>(1, 2)(rng),
+                               std::uniform_int_distribution<int>(-10, -2)(rng));
+    l.perQuad = true;
     for (int i = 0; i < kLanes; ++i) {
       l.dsdx[i] = d;
       l.dtdy[i] = d;
@@ -145,6 +150,7 @@ void sampleInto(const Texture& tex, const Lanes& l, int count, int mode, std::ve
     in.dPdx[1] = l.dtdx.data();
     in.dPdy[0] = l.dsdy.data();
     in.dPdy[1] = l.dtdy.data();
+    in.quadDerivatives = l.perQuad && (mode & 64);
   }
   if (mode & 4) in.bias = l.bias.data();
   if (mode & 8) in.active = l.active.data();
@@ -200,7 +206,7 @@ TEST(VectorSampling, SameBitsAsTheReference) {
         }
         for (int round = 0; round < 24; ++round) {
           const Lanes lanes = randomLanes(rng);
-          const int mode = std::uniform_int_distribution<int>(0, 63)(rng);
+          const int mode = std::uniform_int_distribution<int>(0, 127)(rng);
           const int count = round % 6 == 5 ? 61 : kLanes;
           for (bool flush : {true, false}) {
             Mxcsr mx(flush);

@@ -86,6 +86,7 @@ void hImage(State& s, const Insn& i) {
     }
     q.dPdx = ddx;
     q.dPdy = ddy;
+    q.quadDerivatives = true;
   } else if (a[kGradX] != kNone) {
     q.dPdx = R<float>(s, a[kGradX]);
     q.dPdy = R<float>(s, a[kGradY]);

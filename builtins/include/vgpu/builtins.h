@@ -414,6 +414,8 @@ struct SampleInput {
   // Explicit derivatives of the (already projected) coordinates (texture*Grad).
   const float* dPdx[3] = {};
   const float* dPdy[3] = {};
+  // The derivatives are the same in the four lanes of each quad (as above): lane 4k's.
+  bool quadDerivatives = false;
   // With neither lod nor dPdx: true means lanes are 2x2 quads (lane 4k+0 at (x,y),
   // +1 at (x+1,y), +2 at (x,y+1), +3 at (x+1,y+1)) and the LOD comes from the
   // coordinate differences inside each quad, one LOD per quad; false means LOD 0

@@ -92,6 +92,7 @@ void TextureEnvironment::texture(const vm::TextureRequest& r) {
           in.dPdx[c] = r.dPdx ? r.dPdx + c * W : nullptr;
           in.dPdy[c] = r.dPdy ? r.dPdy + c * W : nullptr;
         }
+        in.quadDerivatives = r.quadDerivatives;
         break;
       default: break;
     }

@@ -202,6 +202,7 @@ struct TextureRequest {
   int derivComponents = 0;                    // components of dPdx/dPdy (no array layer)
   const float* dPdx = nullptr;                // Sample, SampleBias, SampleGrad, QueryLod
   const float* dPdy = nullptr;
+  bool quadDerivatives = false;               // dPdx and dPdy are the same in the 4 lanes of each quad
   const float* lod = nullptr;                 // [kLanes] SampleLod: lod; SampleBias: bias
   const int32_t* ilod = nullptr;              // [kLanes] Fetch / QuerySize level, null = 0
   const float* dref = nullptr;                // [kLanes] shadow reference, null unless shadow
