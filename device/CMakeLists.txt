@@ -20,6 +20,7 @@ add_library(vgpu_device STATIC
   src/context/program.cpp
   src/context/queries.cpp
   src/context/select_feedback.cpp
+  src/context/share_group.cpp
   src/context/state.cpp
   src/context/stipple.cpp
   src/context/texture_environment.cpp

@@ -1,11 +1,13 @@
 // OSMesaCreateContext*'s sharelist through the C API of libOSMesa.so.8: textures, buffers, display
 // lists, shaders and programs and renderbuffers are one set of objects for the contexts of a share
-// group (framebuffer objects are not shared), in one thread or several, and deleting a program
-// another context uses follows GL's rule (it goes when no context uses it).
+// group (framebuffer objects are not shared), in one thread or several, and deleting a program,
+// texture, buffer or renderbuffer another context uses follows GL's rule (it goes when no
+// context uses it).
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/osmesa.h>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <thread>
@@ -227,7 +229,10 @@ TEST(OSMesaShare, ATextureDeletedWhileAnotherContextBindsItStaysThere) {
   OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
 }
 
-TEST(OSMesaShare, BuffersAndRenderbuffersDeletedElsewhereNameNothing) {
+// GL 2.1 appendix D: a buffer or renderbuffer deleted in one context stays for another that
+// binds it, names it in a vertex array (its own or a pushed one) or attaches it; its name is free
+// at once, and the context that deleted it has its own bindings reset.
+TEST(OSMesaShare, ABufferOrRenderbufferDeletedWhileAnotherContextUsesItStaysThere) {
   Surface a(nullptr);
   Surface b(a.ctx);
   a.makeCurrent();
@@ -238,30 +243,83 @@ TEST(OSMesaShare, BuffersAndRenderbuffersDeletedElsewhereNameNothing) {
   glBufferData(GL_ARRAY_BUFFER, sizeof quad, quad, GL_STATIC_DRAW);
   glVertexPointer(2, GL_FLOAT, 0, nullptr);
   glEnableClientState(GL_VERTEX_ARRAY);
+  glPushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT);  // the pushed array names the buffer too
   glGenRenderbuffers(1, &rb);
   glBindRenderbuffer(GL_RENDERBUFFER, rb);
   glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, 8, 8);
+  glBindRenderbuffer(GL_RENDERBUFFER, 0);
   glGenFramebuffers(1, &fbo);
   glBindFramebuffer(GL_FRAMEBUFFER, fbo);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb);
   EXPECT_EQ(glCheckFramebufferStatus(GL_FRAMEBUFFER), GLenum(GL_FRAMEBUFFER_COMPLETE));
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   b.makeCurrent();
+  glBindBuffer(GL_ARRAY_BUFFER, buffer);
+  glBindRenderbuffer(GL_RENDERBUFFER, rb);
   glDeleteBuffers(1, &buffer);
   glDeleteRenderbuffers(1, &rb);
   EXPECT_FALSE(glIsBuffer(buffer));
   EXPECT_FALSE(glIsRenderbuffer(rb));
+  GLint binding = -1;
+  glGetIntegerv(GL_ARRAY_BUFFER_BINDING, &binding);
+  EXPECT_EQ(binding, 0);  // B's bindings were reset
+  glGetIntegerv(GL_RENDERBUFFER_BINDING, &binding);
+  EXPECT_EQ(binding, 0);
   a.makeCurrent();
-  // The array names no buffer: the draw reads nothing (an error, no crash); the framebuffer
-  // object's attachment names no renderbuffer: incomplete.
-  glDrawArrays(GL_QUADS, 0, 4);
-  glGetError();
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-  EXPECT_NE(glCheckFramebufferStatus(GL_FRAMEBUFFER), GLenum(GL_FRAMEBUFFER_COMPLETE));
+  EXPECT_FALSE(glIsBuffer(buffer));
+  EXPECT_FALSE(glIsRenderbuffer(rb));
+  glGetIntegerv(GL_ARRAY_BUFFER_BINDING, &binding);
+  EXPECT_EQ(GLuint(binding), buffer);  // the name A knew it by
+  glGetIntegerv(GL_VERTEX_ARRAY_BUFFER_BINDING, &binding);
+  EXPECT_EQ(GLuint(binding), buffer);
+  GLfloat back[8] = {};
+  glGetBufferSubData(GL_ARRAY_BUFFER, 0, sizeof back, back);
+  for (int i = 0; i < 8; ++i) EXPECT_EQ(back[i], quad[i]);
+  // The array still draws the window-filling quad from the buffer.
+  glClearColor(0, 0, 0, 0);
   glClear(GL_COLOR_BUFFER_BIT);
-  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_FRAMEBUFFER_OPERATION));
+  glColor4f(0, 1, 0, 1);
+  glDrawArrays(GL_QUADS, 0, 4);
+  GLubyte px[4] = {};
+  glReadPixels(4, 4, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  EXPECT_EQ((std::array<int, 4>{px[0], px[1], px[2], px[3]}), (std::array<int, 4>{0, 255, 0, 255}));
+  // The framebuffer object keeps its renderbuffer: complete, drawn into, read back.
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  EXPECT_EQ(glCheckFramebufferStatus(GL_FRAMEBUFFER), GLenum(GL_FRAMEBUFFER_COMPLETE));
+  glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME,
+                                        &binding);
+  EXPECT_EQ(GLuint(binding), rb);
+  glClearColor(1, 0, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glReadPixels(1, 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  EXPECT_EQ((std::array<int, 4>{px[0], px[1], px[2], px[3]}), (std::array<int, 4>{255, 0, 0, 255}));
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  // Let go of the buffer in the arrays and the binding: the pushed snapshot still holds it, and
+  // popping brings the array back to it.
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  static const GLfloat clientQuad[8] = {-1, -1, 0, -1, 0, 1, -1, 1};  // the left half
+  glVertexPointer(2, GL_FLOAT, 0, clientQuad);
+  glPopClientAttrib();
+  glGetIntegerv(GL_VERTEX_ARRAY_BUFFER_BINDING, &binding);
+  EXPECT_EQ(GLuint(binding), buffer);
+  glClearColor(0, 0, 0, 0);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glColor4f(0, 0, 1, 1);
+  glDrawArrays(GL_QUADS, 0, 4);
+  glReadPixels(6, 4, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);  // right half: the buffer's quad drew it
+  EXPECT_EQ((std::array<int, 4>{px[0], px[1], px[2], px[3]}), (std::array<int, 4>{0, 0, 255, 255}));
+  // The last uses go: the objects with them; the free names make new, empty objects.
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  glVertexPointer(2, GL_FLOAT, 0, clientQuad);
   glDisableClientState(GL_VERTEX_ARRAY);
+  glDeleteFramebuffers(1, &fbo);
+  glBindBuffer(GL_ARRAY_BUFFER, buffer);
+  GLint size = -1;
+  glGetBufferParameteriv(GL_ARRAY_BUFFER, GL_BUFFER_SIZE, &size);
+  EXPECT_EQ(size, 0);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
   OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
 }
 

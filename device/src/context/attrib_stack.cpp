@@ -278,6 +278,33 @@ void Context::renameInAttribStack(GLuint from, GLuint to) {
         if (t.id == from) t.id = to;
 }
 
+namespace {
+
+// The buffer names a client attribute snapshot holds, to read or rename.
+template <class Snapshot, class F>
+void forEachBufferName(Snapshot& s, F f) {
+  for (auto* b : {&s.arrayBuffer, &s.elementBuffer, &s.pixelPackBuffer, &s.pixelUnpackBuffer}) f(*b);
+  for (auto* a : {&s.vertex, &s.normal, &s.color, &s.secondaryColor, &s.fogCoord, &s.edgeFlag, &s.index}) f(a->buffer);
+  for (auto& a : s.texCoords) f(a.buffer);
+  for (auto& a : s.generic) f(a.buffer);
+}
+
+}  // namespace
+
+bool Context::clientStackNamesBuffer(GLuint name) const {
+  bool found = false;
+  for (const auto& s : clientAttribStack_)
+    forEachBufferName(*s, [&](const GLuint& b) { found = found || b == name; });
+  return found;
+}
+
+void Context::renameBufferInClientStack(GLuint from, GLuint to) {
+  for (auto& s : clientAttribStack_)
+    forEachBufferName(*s, [&](GLuint& b) {
+      if (b == from) b = to;
+    });
+}
+
 void Context::PushClientAttrib(GLbitfield mask) {
   VGPU_NOT_IN_BEGIN();
   if (clientAttribStack_.size() >= size_t(kMaxAttribStackDepth)) return record(GL_STACK_OVERFLOW);
@@ -316,6 +343,7 @@ void Context::PopClientAttrib() {
     arrayBuffer_ = buffers_.count(s->arrayBuffer) ? s->arrayBuffer : 0;
     elementBuffer_ = buffers_.count(s->elementBuffer) ? s->elementBuffer : 0;
   }
+  releaseHiddenObjects();  // the snapshot may have been the last to name one
 }
 
 void Context::PixelStorei(GLenum pname, GLint param) {

@@ -302,6 +302,11 @@ struct SharedObjects {
   static constexpr GLuint kHiddenNames = 0x80000000u;
   GLuint nextHiddenName = kHiddenNames;
   std::map<GLuint, GLuint> hiddenTextures;
+  // The same for a buffer another context binds or names in a vertex array (its own or a
+  // pushed one), and a renderbuffer another context binds or attaches (share_group.cpp).
+  std::map<GLuint, GLuint> hiddenBuffers;
+  GLuint nextHiddenRenderbufferName = kHiddenNames;
+  std::map<GLuint, GLuint> hiddenRenderbuffers;
   std::map<GLuint, std::shared_ptr<DisplayList>> lists;
   std::map<GLuint, RenderbufferObject> renderbuffers;
   std::set<GLuint> renderbufferNames;  // generated, not yet deleted
@@ -796,6 +801,26 @@ class Context final : public GLApi {
   bool attribStackNames(GLuint texture) const;  // a pushed GL_TEXTURE_BIT binds it
   void renameInAttribStack(GLuint from, GLuint to);
   GLuint publicTextureName(GLuint name) const;
+  // Buffers and renderbuffers of the share group, likewise (share_group.cpp): a deleted one
+  // another context uses lives on for it under a hidden name until no context uses it.
+  bool bufferUsedBy(GLuint name) const;
+  bool clientStackNamesBuffer(GLuint name) const;  // a pushed client attribute names it
+  void renameBufferInClientStack(GLuint from, GLuint to);
+  void renameBuffer(GLuint from, GLuint to);
+  // True when `buffer` was kept for another context (then it is no longer under its name).
+  bool hideBufferIfUsedElsewhere(GLuint buffer);
+  void releaseHiddenBuffers();
+  GLuint publicBufferName(GLuint name) const;
+  bool renderbufferUsedBy(GLuint name) const;
+  void renameRenderbuffer(GLuint from, GLuint to);
+  bool hideRenderbufferIfUsedElsewhere(GLuint renderbuffer);
+  void releaseHiddenRenderbuffers();
+  GLuint publicRenderbufferName(GLuint name) const;
+  // Drops what no context uses any more (after a binding, array or attachment changed).
+  void releaseHiddenObjects() {
+    if (!shared_->hiddenBuffers.empty()) releaseHiddenBuffers();
+    if (!shared_->hiddenRenderbuffers.empty()) releaseHiddenRenderbuffers();
+  }
   // Whether another context of the share group has program `id` current (it is deleted only
   // when no context uses it, GL 2.1 section 2.15.2 and appendix D).
   bool programCurrentElsewhere(GLuint id) const;

@@ -140,6 +140,7 @@ void Context::DeleteFramebuffers(GLsizei n, const GLuint* names) {
     framebufferNames_.erase(name);
   }
   updateColorWrites();
+  releaseHiddenObjects();
 }
 
 GLboolean Context::IsFramebuffer(GLuint name) {
@@ -155,6 +156,7 @@ void Context::BindRenderbuffer(GLenum target, GLuint name) {
     renderbuffers_[name] = RenderbufferObject{};
   }
   renderbuffer_ = name;
+  releaseHiddenObjects();
 }
 
 void Context::DeleteRenderbuffers(GLsizei n, const GLuint* names) {
@@ -163,17 +165,21 @@ void Context::DeleteRenderbuffers(GLsizei n, const GLuint* names) {
   for (GLsizei i = 0; i < n; ++i) {
     const GLuint name = names[i];
     if (!name) continue;
+    if (renderbuffer_ == name) renderbuffer_ = 0;
     auto it = renderbuffers_.find(name);
     if (it != renderbuffers_.end()) {
       detachFromBoundFramebuffers(GL_RENDERBUFFER, name);
-      const uint64_t bytes = (it->second.texels.size() * sizeof(float) + it->second.stencil.size());
-      renderbufferBytes_ -= bytes;
-      objectMemory().resize(objectMemory().bytes() - bytes);
-      renderbuffers_.erase(it);
+      // Bound or attached in another context of the group: it stays there (share_group.cpp).
+      if (!hideRenderbufferIfUsedElsewhere(name)) {
+        const uint64_t bytes = (it->second.texels.size() * sizeof(float) + it->second.stencil.size());
+        renderbufferBytes_ -= bytes;
+        objectMemory().resize(objectMemory().bytes() - bytes);
+        renderbuffers_.erase(it);
+      }
     }
-    if (renderbuffer_ == name) renderbuffer_ = 0;
     renderbufferNames_.erase(name);
   }
+  releaseHiddenObjects();
 }
 
 void Context::detachFromBoundFramebuffers(GLenum type, GLuint name) {
@@ -296,6 +302,7 @@ void Context::FramebufferRenderbuffer(GLenum target, GLenum attachment, GLenum r
   }
   if (attachment == GL_DEPTH_STENCIL_ATTACHMENT) f->depth = f->stencil = a;
   else *attachmentPoint(*f, attachment) = a;
+  releaseHiddenObjects();
 }
 
 void Context::FramebufferTexture(int dims, GLenum target, GLenum attachment, GLenum imageTarget, GLuint texture,
@@ -337,6 +344,7 @@ void Context::FramebufferTexture(int dims, GLenum target, GLenum attachment, GLe
   releaseSurface();
   if (attachment == GL_DEPTH_STENCIL_ATTACHMENT) f->depth = f->stencil = a;
   else *attachmentPoint(*f, attachment) = a;
+  releaseHiddenObjects();  // the attachment replaced may have been a deleted renderbuffer's last use
 }
 
 namespace {
@@ -471,7 +479,7 @@ void Context::GetFramebufferAttachmentParameteriv(GLenum target, GLenum attachme
     return;
   }
   if (pname == GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME) {
-    *params = GLint(a->name);
+    *params = GLint(a->type == GL_RENDERBUFFER ? publicRenderbufferName(a->name) : a->name);
     return;
   }
   if (a->type == GL_NONE) return record(GL_INVALID_ENUM);

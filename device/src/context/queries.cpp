@@ -140,7 +140,7 @@ bool Context::stateValue(GLenum pname, StateValue* s) {
       case 0: s->set(I, a.size); break;
       case 1: s->set(I, a.type); break;
       case 2: s->set(I, a.stride); break;
-      default: s->set(I, a.buffer); break;
+      default: s->set(I, publicBufferName(a.buffer)); break;
     }
   };
   const raster::StencilFace& sf = draw_.stencilFront;
@@ -282,10 +282,10 @@ bool Context::stateValue(GLenum pname, StateValue* s) {
     case GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING:
       arrayState(texCoordArrays_[size_t(clientActiveTexture_)], 3);
       return true;
-    case GL_ARRAY_BUFFER_BINDING: s->set(I, arrayBuffer_); return true;
-    case GL_ELEMENT_ARRAY_BUFFER_BINDING: s->set(I, elementBuffer_); return true;
-    case GL_PIXEL_PACK_BUFFER_BINDING: s->set(I, pixelPackBuffer_); return true;
-    case GL_PIXEL_UNPACK_BUFFER_BINDING: s->set(I, pixelUnpackBuffer_); return true;
+    case GL_ARRAY_BUFFER_BINDING: s->set(I, publicBufferName(arrayBuffer_)); return true;
+    case GL_ELEMENT_ARRAY_BUFFER_BINDING: s->set(I, publicBufferName(elementBuffer_)); return true;
+    case GL_PIXEL_PACK_BUFFER_BINDING: s->set(I, publicBufferName(pixelPackBuffer_)); return true;
+    case GL_PIXEL_UNPACK_BUFFER_BINDING: s->set(I, publicBufferName(pixelUnpackBuffer_)); return true;
 
     // --- transformation (table 6.10) ---
     case GL_MODELVIEW_MATRIX: s->setMatrix(ff_.modelView(), false); return true;
@@ -396,7 +396,7 @@ bool Context::stateValue(GLenum pname, StateValue* s) {
     // --- framebuffer objects (GL_ARB_framebuffer_object) ---
     case GL_DRAW_FRAMEBUFFER_BINDING: s->set(I, drawFbo_); return true;
     case GL_READ_FRAMEBUFFER_BINDING: s->set(I, readFbo_); return true;
-    case GL_RENDERBUFFER_BINDING: s->set(I, renderbuffer_); return true;
+    case GL_RENDERBUFFER_BINDING: s->set(I, publicRenderbufferName(renderbuffer_)); return true;
     case GL_MAX_RENDERBUFFER_SIZE: s->set(I, kMaxRenderbufferSize); return true;
     case GL_MAX_COLOR_ATTACHMENTS: s->set(I, raster::kMaxColorAttachments); return true;
     case GL_MAX_SAMPLES: s->set(I, raster::kMaxSamples); return true;
@@ -726,7 +726,7 @@ void Context::GetVertexAttribdv(GLuint index, GLenum pname, GLdouble* data) {
     case GL_VERTEX_ATTRIB_ARRAY_STRIDE: s.set(Kind::Int, a.stride); break;
     case GL_VERTEX_ATTRIB_ARRAY_TYPE: s.set(Kind::Int, a.type); break;
     case GL_VERTEX_ATTRIB_ARRAY_NORMALIZED: s.set(Kind::Bool, a.normalized); break;
-    case GL_VERTEX_ATTRIB_ARRAY_BUFFER_BINDING: s.set(Kind::Int, a.buffer); break;
+    case GL_VERTEX_ATTRIB_ARRAY_BUFFER_BINDING: s.set(Kind::Int, publicBufferName(a.buffer)); break;
     case GL_CURRENT_VERTEX_ATTRIB:
       if (index == 0) return record(GL_INVALID_OPERATION);  // attribute 0 has no current value
       s.setVec(Kind::Float, genericCurrent_[index].data(), 4);

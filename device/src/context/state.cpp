@@ -68,6 +68,7 @@ Context::~Context() {
   auto& members = shared_->members;
   members.erase(std::remove(members.begin(), members.end(), this), members.end());
   if (!shared_->hiddenTextures.empty()) releaseHiddenTextures();
+  releaseHiddenObjects();
   if (ProgramObject* p = program(current_); p && p->deletePending && !programCurrentElsewhere(current_)) {
     const GLuint id = current_;
     current_ = 0;
@@ -475,6 +476,7 @@ void Context::BindBuffer(GLenum target, GLuint buffer) {
   if (!binding) return record(GL_INVALID_ENUM);
   if (buffer) buffers_[buffer];  // glBindBuffer creates the object
   *binding = buffer;
+  releaseHiddenObjects();  // the binding replaced may have been a deleted buffer's last use
 }
 
 void Context::BufferData(GLenum target, GLsizeiptr size, const void* data, GLenum usage) {
@@ -525,9 +527,13 @@ void Context::DeleteBuffer(GLuint buffer) {
   if (pixelUnpackBuffer_ == buffer) pixelUnpackBuffer_ = 0;
   auto it = buffers_.find(buffer);
   if (it == buffers_.end()) return;
-  objectMemory().resize(objectMemory().bytes() - it->second.size());
-  buffers_.erase(it);
-  bufferState_.erase(buffer);
+  // Bound or named by an array in another context of the group: it stays there (share_group.cpp).
+  if (!hideBufferIfUsedElsewhere(buffer)) {
+    objectMemory().resize(objectMemory().bytes() - it->second.size());
+    buffers_.erase(it);
+    bufferState_.erase(buffer);
+  }
+  releaseHiddenObjects();
 }
 
 namespace {
@@ -554,6 +560,7 @@ void Context::VertexAttribPointer(GLuint index, GLint size, GLenum type, GLboole
   a.stride = stride;
   a.pointer = pointer;
   a.buffer = arrayBuffer_;
+  releaseHiddenObjects();
 }
 
 void Context::EnableVertexAttribArray(GLuint index) {
@@ -601,6 +608,7 @@ void Context::LegacyArrayPointer(GLenum array, GLint size, GLenum type, GLsizei 
   a->stride = stride;
   a->pointer = pointer;
   a->buffer = arrayBuffer_;
+  releaseHiddenObjects();
 }
 
 void Context::EnableClientState(GLenum array) {
