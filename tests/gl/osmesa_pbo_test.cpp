@@ -194,6 +194,34 @@ TEST(OSMesaPixelBuffers, AnAccessPastTheEndOrIntoAMappedBufferIsInvalidOperation
   glDeleteBuffers(1, &b);
 }
 
+// Spans past 64 bits: GL_PACK_ROW_LENGTH 2^30 of RGBA floats makes rows of 2^34 bytes, and 2^29
+// rows skipped plus 2^29 read reach row 2^30: byte 2^64 (+ 16 for the pixel), which wrapped to
+// 16 in 64-bit arithmetic would pass the check of a 64-byte buffer and write 2^63 bytes on.
+TEST(OSMesaPixelBuffers, ASpanPastSixtyFourBitsIsInvalidOperation) {
+  Current cur;
+  std::vector<uint8_t> init(64, 0xee);
+  GLuint b = makeBuffer(GL_PIXEL_PACK_BUFFER, init);
+  glPixelStorei(GL_PACK_ROW_LENGTH, 1 << 30);
+  glPixelStorei(GL_PACK_SKIP_ROWS, (1 << 29) + 1);
+  glReadPixels(0, 0, 1, 1 << 29, GL_RGBA, GL_FLOAT, mutableOffset(0));
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION));
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_FLOAT, mutableOffset(0));  // (no image: nothing to write)
+  glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+  glPixelStorei(GL_PACK_SKIP_ROWS, 0);
+  EXPECT_EQ(contents(GL_PIXEL_PACK_BUFFER, 64), init);
+  // The same from an unpack buffer.
+  glBindBuffer(GL_PIXEL_UNPACK_BUFFER, b);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 1 << 30);
+  glPixelStorei(GL_UNPACK_SKIP_ROWS, (1 << 29) + 1);
+  glDrawPixels(1, 1 << 29, GL_RGBA, GL_FLOAT, offset(0));
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION));
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 1, 1 << 29, GL_RGBA, GL_FLOAT, offset(0));
+  EXPECT_NE(glGetError(), GLenum(GL_NO_ERROR));  // no image to replace, or the span
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+  glDeleteBuffers(1, &b);
+}
+
 TEST(OSMesaPixelBuffers, TextureImagesComeFromTheUnpackBufferAndGoToThePackBuffer) {
   Current cur;
   const std::vector<uint8_t> p = pattern();

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 
 namespace vgpu::ctx {
@@ -180,11 +181,18 @@ PixelAddress addressOf(const PixelStoreState& s, GLenum format, GLenum type, int
 
 size_t imageSpan(const PixelStoreState& s, GLenum format, GLenum type, int width, int height, int depth) {
   if (width <= 0 || height <= 0 || depth <= 0) return 0;
-  PixelAddress a = addressOf(s, format, type, width, height);
-  size_t last;
-  if (type == GL_BITMAP) last = (size_t(s.skipPixels) + size_t(width) + 7) / 8;
-  else last = a.pixelBytes * size_t(width) + size_t(s.skipPixels) * a.pixelBytes;
-  return size_t(s.skipImages + depth - 1) * a.imageBytes + size_t(s.skipRows + height - 1) * a.rowBytes + last;
+  // In 128 bits: row lengths, heights and skips of up to 2^31 each multiply past 64 (a span
+  // that wrapped to a few bytes would pass a buffer's bounds check); saturated to SIZE_MAX.
+  using Wide = unsigned __int128;
+  const PixelAddress a = addressOf(s, format, type, width, height);
+  const Wide rowBytes = a.rowBytes;  // at most 16 * 2^31 (or 2^31 / 8 bits), exact in 64 bits
+  const Wide imageBytes = rowBytes * Wide(size_t(s.imageHeight > 0 ? s.imageHeight : height));
+  Wide last;
+  if (type == GL_BITMAP) last = (Wide(size_t(s.skipPixels)) + Wide(size_t(width)) + 7) / 8;
+  else last = Wide(a.pixelBytes) * (Wide(size_t(width)) + Wide(size_t(s.skipPixels)));
+  const Wide span = Wide(uint64_t(s.skipImages) + uint64_t(depth) - 1) * imageBytes +
+                    Wide(uint64_t(s.skipRows) + uint64_t(height) - 1) * rowBytes + last;
+  return span > Wide(SIZE_MAX) ? SIZE_MAX : size_t(span);
 }
 
 void unpackImage(const PixelStoreState& s, GLenum format, GLenum type, int width, int height, const void* pixels,
