@@ -68,6 +68,9 @@ struct Pipeline::Impl {
   int running = 0;
   bool quit = false;
   const DrawContext* ctx = nullptr;
+  // The job the workers run: the tiles of `ctx`, or parallelFor's items.
+  const std::function<void(int worker, int item)>* job = nullptr;
+  int jobItems = 0;
   std::atomic<int> nextTile{0};
   std::atomic<bool> failed{false};
   std::exception_ptr error;
@@ -96,6 +99,26 @@ struct Pipeline::Impl {
     }
   }
 
+  void runItems(int worker) {
+    try {
+      for (;;) {
+        if (failed.load(std::memory_order_relaxed)) return;
+        int item = nextTile.fetch_add(1, std::memory_order_relaxed);
+        if (item >= jobItems) return;
+        (*job)(worker, item);
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!error) error = std::current_exception();
+      failed = true;
+    }
+  }
+
+  void work(int worker) {
+    if (job) runItems(worker);
+    else runTiles(worker);
+  }
+
   void threadMain(int worker) {
     uint64_t seen = 0;
     for (;;) {
@@ -105,7 +128,7 @@ struct Pipeline::Impl {
         if (quit) return;
         seen = generation;
       }
-      runTiles(worker);
+      work(worker);
       {
         std::lock_guard<std::mutex> lock(mutex);
         if (--running == 0) done.notify_one();
@@ -113,15 +136,11 @@ struct Pipeline::Impl {
     }
   }
 
-  void run(const DrawContext& c) {
-    ctx = &c;
+  // Runs work() on every thread, the caller's as worker 0, and waits for all.
+  void runAll() {
     nextTile = 0;
     failed = false;
     error = nullptr;
-    for (auto& w : workers) {
-      w->shader.reset();
-      w->stats = DrawStats{};
-    }
     if (threads > 1) {
       {
         std::lock_guard<std::mutex> lock(mutex);
@@ -130,13 +149,31 @@ struct Pipeline::Impl {
       }
       wake.notify_all();
     }
-    runTiles(0);
+    work(0);
     if (threads > 1) {
       std::unique_lock<std::mutex> lock(mutex);
       done.wait(lock, [&] { return running == 0; });
     }
+  }
+
+  void run(const DrawContext& c) {
+    ctx = &c;
+    for (auto& w : workers) {
+      w->shader.reset();
+      w->stats = DrawStats{};
+    }
+    runAll();
     for (auto& w : workers) w->shader.reset();
     ctx = nullptr;
+    if (error) std::rethrow_exception(error);
+  }
+
+  void runJob(int items, const std::function<void(int, int)>& f) {
+    job = &f;
+    jobItems = items;
+    runAll();
+    job = nullptr;
+    jobItems = 0;
     if (error) std::rethrow_exception(error);
   }
 };
@@ -162,6 +199,15 @@ Pipeline::~Pipeline() {
 }
 
 int Pipeline::threads() const { return impl_->threads; }
+
+void Pipeline::parallelFor(int count, const std::function<void(int worker, int item)>& job) {
+  if (count <= 0) return;
+  if (impl_->threads == 1 || count == 1) {
+    for (int i = 0; i < count; ++i) job(0, i);
+    return;
+  }
+  impl_->runJob(count, job);
+}
 void Pipeline::setReference(bool reference) { impl_->reuse.reference = reference; }
 
 namespace {

@@ -19,6 +19,7 @@ add_executable(vgpu_device_tests
   occlusion_query_test.cpp
   select_feedback_test.cpp
   stipple_test.cpp
+  vertex_threads_test.cpp
 )
 target_include_directories(vgpu_device_tests PRIVATE ${PROJECT_SOURCE_DIR}/device/src ${PROJECT_SOURCE_DIR}/tests/support)
 target_link_libraries(vgpu_device_tests PRIVATE vgpu_device vgpu_builtins vgpu_raster GTest::gtest_main ${CMAKE_DL_LIBS})

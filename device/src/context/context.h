@@ -928,6 +928,13 @@ class Context final : public GLApi {
   uint64_t framebufferBytes_ = 0;
   std::unique_ptr<raster::Framebuffer> fb_;
   std::unique_ptr<raster::Pipeline> pipeline_;
+  // runDraw's per-vertex arrays, kept across draws so that their memory is reused (a draw of
+  // 60,000 vertices otherwise faults in megabytes of fresh pages every time).
+  struct DrawScratch {
+    std::vector<uint32_t> shade, drawIndices;
+    std::vector<float> vout, position, varying;
+  };
+  DrawScratch drawScratch_;
   raster::DrawState draw_;
   builtins::GLState ff_;
   builtins::FixedFunctionCache ffCache_;

@@ -4,6 +4,7 @@
 #include <glm/glm.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cstring>
 #include <stdexcept>
 #include <unordered_map>
@@ -167,16 +168,28 @@ class FragmentRunner final : public raster::FragmentShader {
   alignas(64) uint32_t helper_[W];
 };
 
+// The vertex stage's state on one thread: its executor, and a batch's inputs and outputs.
+struct VertexWorker {
+  VertexWorker(const Context& c, std::shared_ptr<const vm::Program> program) : env(c), ex(std::move(program)) {}
+  TextureEnvironment env;
+  vm::Executor ex;
+  std::vector<std::vector<uint32_t>> inputs;
+  std::vector<std::vector<float>> outputs;
+};
+
 }  // namespace
 
 bool runDraw(Context& c, const DrawInputs& in, StageInstance& vs, StageInstance& fs, const raster::DrawState& state,
              std::string* error, DebugProbe* probe) {
   const vm::Program& vp = *vs.program;
   const vm::Program& fp = *fs.program;
+  Context::DrawScratch& scratch = c.drawScratch_;
 
   // Vertices to shade, each once, and the indices raster draws with.
-  std::vector<uint32_t> shade;
-  std::vector<uint32_t> drawIndices;
+  std::vector<uint32_t>& shade = scratch.shade;
+  std::vector<uint32_t>& drawIndices = scratch.drawIndices;
+  shade.clear();
+  drawIndices.clear();
   if (!in.indices) {
     shade.resize(size_t(in.count));
     for (size_t i = 0; i < shade.size(); ++i) shade[i] = in.first + uint32_t(i);
@@ -209,85 +222,14 @@ bool runDraw(Context& c, const DrawInputs& in, StageInstance& vs, StageInstance&
     outs.push_back({int(i), record, v.scalars});
     record += v.scalars;
   }
-  std::vector<float> vout(nv * record, 0.0f);
-
-  // The vertex stage, a batch of vm::kLanes shaded vertices at a time; `keep` stores the outputs
-  // (a debugger's second run of a batch, under its hook, does not).
-  // A debugger's batches run the stages' programs without load forwarding (see StageInstance).
-  if (probe && probe->hook) {
-    vs.debuggable();
-    fs.debuggable();
-  }
-  TextureEnvironment vertexEnv(c);
-  std::vector<std::vector<uint32_t>> inputData(in.vertexInputs.size());
-  for (size_t k = 0; k < in.vertexInputs.size(); ++k)
-    inputData[k].assign(size_t(vp.variables()[size_t(in.vertexInputs[k].var)].scalars) * W, 0);
-  std::vector<std::vector<float>> outputData(outs.size());
-  for (size_t k = 0; k < outs.size(); ++k) outputData[k].assign(size_t(outs[k].scalars) * W, 0.0f);
-  auto prepare = [&](vm::Executor& e) {
-    e.setEnvironment(&vertexEnv);
-    e.setBudget(c.options_.instructionBudget);
-    bindUniforms(e, vs);
-    for (size_t k = 0; k < in.vertexInputs.size(); ++k) e.bindInput(in.vertexInputs[k].var, inputData[k].data());
-    for (size_t k = 0; k < outs.size(); ++k) e.bindOutput(outs[k].var, outputData[k].data());
-  };
-  vm::Executor vertexEx(vs.program);
-  prepare(vertexEx);
-  std::unique_ptr<vm::Executor> debugVertexEx;
-  auto shadeVertices = [&](size_t base, vm::DebugHook* hook, bool keep) {
-    if (hook && vs.debugProgram && !debugVertexEx) {
-      debugVertexEx = std::make_unique<vm::Executor>(vs.debugProgram);
-      prepare(*debugVertexEx);
-    }
-    vm::Executor& ex = hook && debugVertexEx ? *debugVertexEx : vertexEx;
-    const int lanes = int(std::min<size_t>(W, nv - base));
-    for (size_t k = 0; k < in.vertexInputs.size(); ++k) {
-      const VertexInput& input = in.vertexInputs[k];
-      const vm::Variable& v = vp.variables()[size_t(input.var)];
-      uint32_t* data = inputData[k].data();
-      for (int l = 0; l < lanes; ++l) {
-        const uint32_t vertex = shade[base + size_t(l)];
-        if (input.vertexId) {
-          data[l] = vertex;
-          continue;
-        }
-        if (input.columns.empty()) continue;
-        const uint32_t perColumn = v.scalars / uint32_t(input.columns.size());
-        for (size_t col = 0; col < input.columns.size(); ++col) {
-          float value[4];
-          input.columns[col].fetch(vertex, value);
-          for (uint32_t s = 0; s < perColumn && s < 4; ++s) {
-            const uint32_t scalar = uint32_t(col) * perColumn + s;
-            const vm::ScalarKind kind = v.kinds.empty() ? vm::ScalarKind::Float : v.kinds[scalar];
-            if (kind == vm::ScalarKind::Float) std::memcpy(&data[scalar * W + uint32_t(l)], &value[s], 4);
-            else data[scalar * W + uint32_t(l)] = uint32_t(int32_t(value[s]));
-          }
-        }
-      }
-    }
-    const vm::LaneMask active = lanes >= 64 ? vm::kAllLanes : ((vm::LaneMask(1) << lanes) - 1);
-    vm::RunResult r = ex.run(active, 0, hook);
-    if (!r.ok) {
-      *error = r.error;
-      return false;
-    }
-    if (!keep) return true;
-    for (size_t k = 0; k < outs.size(); ++k) {
-      const float* src = outputData[k].data();
-      for (int l = 0; l < lanes; ++l) {
-        float* dst = &vout[(base + size_t(l)) * record + outs[k].offset];
-        for (uint32_t s = 0; s < outs[k].scalars; ++s) dst[s] = src[s * W + uint32_t(l)];
-      }
-    }
-    return true;
-  };
-  for (size_t base = 0; base < nv; base += W)
-    if (!shadeVertices(base, int(base / W) == hookedBatch ? probe->hook : nullptr, true)) return false;
+  std::vector<float>& vout = scratch.vout;
+  vout.resize(nv * record);  // every record is written by its batch
 
   // Fragment inputs: special built-ins, or a range of varying components fed by a vertex output.
   // GL 2.1 clamps the vertex colours to [0, 1] before interpolation (GL_CLAMP_VERTEX_COLOR,
   // TRUE unless ARB_color_buffer_float changes it; vgpu does not offer that extension), for
-  // shaders and for the fixed-function stage alike; a NaN becomes 0.
+  // shaders and for the fixed-function stage alike; a NaN becomes 0. Too many varyings are
+  // reported after the vertex stage (whose errors come first).
   struct Copy {
     uint32_t from, to, count;
     bool clampColor = false;
@@ -297,7 +239,8 @@ bool runDraw(Context& c, const DrawInputs& in, StageInstance& vs, StageInstance&
   std::vector<raster::Vertices::SidePair> twoSided;
   std::vector<FragmentInput> fragInputs;
   int varyings = 0;
-  for (size_t i = 0; i < fp.variables().size(); ++i) {
+  std::string varyingError;
+  for (size_t i = 0; i < fp.variables().size() && varyingError.empty(); ++i) {
     const vm::Variable& v = fp.variables()[i];
     if (v.storage != vm::Storage::Input) continue;
     FragmentInput fi;
@@ -320,9 +263,9 @@ bool runDraw(Context& c, const DrawInputs& in, StageInstance& vs, StageInstance&
     fi.slot = varyings;
     varyings += int(v.scalars);
     if (varyings > raster::Pipeline::kMaxVaryings) {
-      *error = "error: the fragment shader reads more than " + std::to_string(raster::Pipeline::kMaxVaryings) +
-               " varying components";
-      return false;
+      varyingError = "error: the fragment shader reads more than " + std::to_string(raster::Pipeline::kMaxVaryings) +
+                     " varying components";
+      break;
     }
     interpolation.insert(interpolation.end(), v.scalars, mode);
     if (const OutputSlot* src = findOutput(outs, vp, sourceOf(v.name, false)))
@@ -337,23 +280,155 @@ bool runDraw(Context& c, const DrawInputs& in, StageInstance& vs, StageInstance&
     }
     fragInputs.push_back(fi);
   }
+  if (!varyingError.empty()) copies.clear();
 
-  // Per-vertex arrays for raster.
-  std::vector<float> position(nv * 4, 0.0f), varying(nv * size_t(std::max(varyings, 1)), 0.0f);
+  // Per-vertex arrays for raster, filled batch by batch from the records.
+  std::vector<float>& position = scratch.position;
+  std::vector<float>& varying = scratch.varying;
   const OutputSlot* pos = findOutput(outs, vp, vm::BuiltIn::Position);
+  if (pos) position.resize(nv * 4);  // written below
+  else position.assign(nv * 4, 0.0f);
+  varying.resize(nv * size_t(std::max(varyings, 1)));  // every vertex's components are written below
+  // Components no copy writes stay zero.
+  std::vector<uint8_t> written(size_t(std::max(varyings, 1)), 0);
+  for (const Copy& cp : copies) std::fill_n(written.begin() + cp.to, cp.count, 1);
+  const bool allWritten = std::all_of(written.begin(), written.begin() + varyings, [](uint8_t w) { return w; });
+  auto storeVertices = [&](size_t first, size_t count) {
+    if (!allWritten)
+      std::fill(varying.begin() + first * size_t(varyings), varying.begin() + (first + count) * size_t(varyings), 0.0f);
+    for (size_t v = first; v < first + count; ++v) {
+      const float* rec = &vout[v * record];
+      if (pos) std::copy(rec + pos->offset, rec + pos->offset + 4, &position[v * 4]);
+      for (const Copy& cp : copies) {
+        float* dst = &varying[v * size_t(varyings) + cp.to];
+        std::copy(rec + cp.from, rec + cp.from + cp.count, dst);
+        if (cp.clampColor)
+          for (uint32_t k = 0; k < cp.count; ++k) dst[k] = dst[k] > 0.0f ? (dst[k] < 1.0f ? dst[k] : 1.0f) : 0.0f;
+      }
+    }
+  };
+
+  // The vertex stage, a batch of vm::kLanes shaded vertices at a time; `keep` stores the outputs
+  // (a debugger's second run of a batch, under its hook, does not). A batch without a hook
+  // starts its outputs at zero, so that one the shader leaves unwritten does not depend on the
+  // batch before (nor on the thread that ran it); a hooked batch sees what the one before left,
+  // as the debugger always showed it.
+  // A debugger's batches run the stages' programs without load forwarding (see StageInstance).
+  if (probe && probe->hook) {
+    vs.debuggable();
+    fs.debuggable();
+  }
+  const uint64_t budget = c.options_.instructionBudget;
+  auto prepare = [&](VertexWorker& w, vm::Executor& e) {
+    e.setEnvironment(&w.env);
+    e.setBudget(budget);
+    bindUniforms(e, vs);
+    for (size_t k = 0; k < in.vertexInputs.size(); ++k) e.bindInput(in.vertexInputs[k].var, w.inputs[k].data());
+    for (size_t k = 0; k < outs.size(); ++k) e.bindOutput(outs[k].var, w.outputs[k].data());
+  };
+  auto newWorker = [&]() {
+    auto w = std::make_unique<VertexWorker>(c, vs.program);
+    w->inputs.resize(in.vertexInputs.size());
+    for (size_t k = 0; k < in.vertexInputs.size(); ++k)
+      w->inputs[k].assign(size_t(vp.variables()[size_t(in.vertexInputs[k].var)].scalars) * W, 0);
+    w->outputs.resize(outs.size());
+    for (size_t k = 0; k < outs.size(); ++k) w->outputs[k].assign(size_t(outs[k].scalars) * W, 0.0f);
+    prepare(*w, w->ex);
+    return w;
+  };
+  std::unique_ptr<VertexWorker> serial = newWorker();
+  std::unique_ptr<vm::Executor> debugVertexEx;
+  auto shadeVertices = [&](VertexWorker& w, size_t base, vm::DebugHook* hook, bool keep, std::string* why) {
+    if (hook && vs.debugProgram && !debugVertexEx) {
+      debugVertexEx = std::make_unique<vm::Executor>(vs.debugProgram);
+      prepare(w, *debugVertexEx);
+    }
+    vm::Executor& ex = hook && debugVertexEx ? *debugVertexEx : w.ex;
+    const int lanes = int(std::min<size_t>(W, nv - base));
+    for (size_t k = 0; k < in.vertexInputs.size(); ++k) {
+      const VertexInput& input = in.vertexInputs[k];
+      const vm::Variable& v = vp.variables()[size_t(input.var)];
+      uint32_t* data = w.inputs[k].data();
+      for (int l = 0; l < lanes; ++l) {
+        const uint32_t vertex = shade[base + size_t(l)];
+        if (input.vertexId) {
+          data[l] = vertex;
+          continue;
+        }
+        if (input.columns.empty()) continue;
+        const uint32_t perColumn = v.scalars / uint32_t(input.columns.size());
+        for (size_t col = 0; col < input.columns.size(); ++col) {
+          float value[4];
+          input.columns[col].fetch(vertex, value);
+          for (uint32_t s = 0; s < perColumn && s < 4; ++s) {
+            const uint32_t scalar = uint32_t(col) * perColumn + s;
+            const vm::ScalarKind kind = v.kinds.empty() ? vm::ScalarKind::Float : v.kinds[scalar];
+            if (kind == vm::ScalarKind::Float) std::memcpy(&data[scalar * W + uint32_t(l)], &value[s], 4);
+            else data[scalar * W + uint32_t(l)] = uint32_t(int32_t(value[s]));
+          }
+        }
+      }
+    }
+    if (!hook)
+      for (std::vector<float>& o : w.outputs) std::fill(o.begin(), o.end(), 0.0f);
+    const vm::LaneMask active = lanes >= 64 ? vm::kAllLanes : ((vm::LaneMask(1) << lanes) - 1);
+    vm::RunResult r = ex.run(active, 0, hook);
+    if (!r.ok) {
+      *why = r.error;
+      return false;
+    }
+    if (!keep) return true;
+    for (size_t k = 0; k < outs.size(); ++k) {
+      const float* src = w.outputs[k].data();
+      for (int l = 0; l < lanes; ++l) {
+        float* dst = &vout[(base + size_t(l)) * record + outs[k].offset];
+        for (uint32_t s = 0; s < outs[k].scalars; ++s) dst[s] = src[s * W + uint32_t(l)];
+      }
+    }
+    storeVertices(base, size_t(lanes));
+    return true;
+  };
+  // Large draws without a debugger's hook shade their batches on the pipeline's threads, one
+  // executor each, with the draw's whole budget. The serial run's outcome is the reference:
+  // when a batch fails, or the executors together used more than the budget (where the serial
+  // run would have stopped), the draw is shaded again serially, which reports the same error
+  // at the same instruction.
+  const size_t batches = (nv + W - 1) / W;
+  const int threads = c.pipeline_->threads();
+  bool shaded = false;
+  if (threads > 1 && batches >= 8 && !(probe && probe->hook)) {
+    constexpr size_t kChunk = 4;  // batches a worker takes at a time
+    std::vector<std::unique_ptr<VertexWorker>> workers(static_cast<size_t>(threads));
+    workers[0] = std::move(serial);
+    std::atomic<bool> failed{false};
+    c.pipeline_->parallelFor(int((batches + kChunk - 1) / kChunk), [&](int worker, int item) {
+      if (failed.load(std::memory_order_relaxed)) return;
+      std::unique_ptr<VertexWorker>& w = workers[size_t(worker)];
+      if (!w) w = newWorker();
+      std::string why;
+      for (size_t b = size_t(item) * kChunk; b < std::min(batches, size_t(item + 1) * kChunk); ++b)
+        if (!shadeVertices(*w, b * W, nullptr, true, &why)) {
+          failed = true;
+          return;
+        }
+    });
+    uint64_t used = 0;
+    for (const auto& w : workers)
+      if (w) used += w->ex.budgetUsed();
+    shaded = !failed && used <= budget;
+    serial = newWorker();  // fresh, as the serial path starts
+  }
+  if (!shaded)
+    for (size_t base = 0; base < nv; base += W)
+      if (!shadeVertices(*serial, base, int(base / W) == hookedBatch ? probe->hook : nullptr, true, error))
+        return false;
+  if (!varyingError.empty()) {
+    *error = varyingError;
+    return false;
+  }
   if (probe && probe->vertexSlot >= 0 && pos) {
     const float* rec = &vout[size_t(probe->vertexSlot) * record + pos->offset];
     probe->outcome.vertexPosition.assign(rec, rec + 4);
-  }
-  for (size_t v = 0; v < nv; ++v) {
-    const float* rec = &vout[v * record];
-    if (pos) std::copy(rec + pos->offset, rec + pos->offset + 4, &position[v * 4]);
-    for (const Copy& cp : copies) {
-      float* dst = &varying[v * size_t(varyings) + cp.to];
-      std::copy(rec + cp.from, rec + cp.from + cp.count, dst);
-      if (cp.clampColor)
-        for (uint32_t k = 0; k < cp.count; ++k) dst[k] = dst[k] > 0.0f ? (dst[k] < 1.0f ? dst[k] : 1.0f) : 0.0f;
-    }
   }
   // Edge flags of the shaded vertices, when some edge is hidden.
   std::vector<uint8_t> edgeFlags;
@@ -470,7 +545,6 @@ bool runDraw(Context& c, const DrawInputs& in, StageInstance& vs, StageInstance&
   shader.mayDiscard = fp.usesDiscard() || observedPixel;
   // Shaded once per worker, not per batch; a probe sees every batch shaded.
   shader.uniformOutputs = fp.laneInvariant() && !fp.usesDiscard() && !shader.writesDepth && !probe;
-  const uint64_t budget = c.options_.instructionBudget;
   const bool writesDepth = shader.writesDepth;
   shader.create = [&c, &fs, &fragInputs, &fragOutputs, budget, probe,
                    writesDepth](int) -> std::unique_ptr<raster::FragmentShader> {
@@ -506,7 +580,7 @@ bool runDraw(Context& c, const DrawInputs& in, StageInstance& vs, StageInstance&
     if (probe->hook && probe->observer)
       for (size_t k = 0; k < prim.size(); ++k)
         if (vm::DebugHook* hook = probe->observer->beginPrimitiveVertex(int(k), prim[k]))
-          if (!shadeVertices(slots[k] / W * W, hook, false)) return false;
+          if (!shadeVertices(*serial, slots[k] / W * W, hook, false, error)) return false;
   }
   return true;
 }

@@ -410,6 +410,12 @@ class Pipeline {
 
   int threads() const;
 
+  // Runs job(worker, item) for every item in [0, count) on the pipeline's threads (the caller's
+  // is worker 0, the others 1 .. threads() - 1), each item once, taken in order by whichever
+  // worker is free; returns when all are done. After an exception the workers take no more
+  // items and the first exception is rethrown. Not reentrant, and not during a draw.
+  void parallelFor(int count, const std::function<void(int worker, int item)>& job);
+
   // The scalar reference paths instead of the vector ones (batches of whole 8x8 blocks,
   // interpolation and colour packing four lanes a step, two-pixel stores). Both give the
   // same image; tests compare them.
