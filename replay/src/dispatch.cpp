@@ -179,6 +179,7 @@ const void* Invocation::input(size_t i, const trace::Value& value, size_t elemen
 }
 
 void* Invocation::outputBuffer(size_t i) {
+  if (outputsAreOffsets_) return reinterpret_cast<void*>(uintptr_t(call_.arg(i).machine().toUInt()));
   // Large enough for what a GL 2.1 query writes (a 4x4 matrix, a name array of the call's count,
   // an info log): the call's count or size argument, if any, times 16 bytes, and at least 64 KiB.
   size_t size = 64 << 10;

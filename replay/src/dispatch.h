@@ -63,6 +63,8 @@ class Invocation {
     else returnValue = uint64_t(int64_t(v));
   }
 
+  // Output pointers are the traced values (offsets into a bound pixel pack buffer), not buffers.
+  void outputsAreOffsets() { outputsAreOffsets_ = true; }
   // The buffer an output parameter pointed to (null when it had none).
   const uint8_t* output(size_t i) const { return i < outputs_.size() && outputs_[i] ? outputs_[i]->data() : nullptr; }
   bool hasReturn = false;
@@ -77,6 +79,7 @@ class Invocation {
   const Entry& entry_;
   Mapper& mapper_;
   bool persist_;
+  bool outputsAreOffsets_ = false;
   std::vector<std::unique_ptr<std::vector<uint8_t>>> temps_;
   std::vector<std::unique_ptr<std::vector<uint8_t>>> outputs_;
 };

@@ -38,6 +38,13 @@ bool isQuery(const std::string& n) {
   return startsWith(n, "glGet") || startsWith(n, "glIs") || startsWith(n, "glAre") || n == "glReadPixels";
 }
 
+// The queries that write pixels: into a bound pixel pack buffer they change the GL's state (the
+// buffer, read later as an unpack buffer), so a replay runs them then.
+bool packsPixels(const std::string& n) {
+  return n == "glReadPixels" || n == "glGetTexImage" || n == "glGetCompressedTexImage" ||
+         n == "glGetCompressedTexImageARB" || n == "glGetPolygonStipple" || startsWith(n, "glGetPixelMap");
+}
+
 bool isArrayPointer(const std::string& n) {
   return n.find("Pointer") != std::string::npos || n == "glInterleavedArrays";
 }
@@ -91,7 +98,7 @@ class Replayer : public Mapper {
   std::map<NameKind, std::unordered_map<uint64_t, uint64_t>> names_;
   std::map<std::pair<uint64_t, uint64_t>, uint64_t> uniforms_;  // (trace program, trace location)
   uint64_t currentProgram_ = 0;
-  GLuint arrayBuffer_ = 0, elementBuffer_ = 0, unpackBuffer_ = 0;
+  GLuint arrayBuffer_ = 0, elementBuffer_ = 0, unpackBuffer_ = 0, packBuffer_ = 0;
   GLenum clientTexture_ = GL_TEXTURE0;
   std::map<std::string, std::string> kept_;  // client arrays the GL points into
   std::set<std::string> warned_;
@@ -291,7 +298,8 @@ void Replayer::endFrame(const trace::Call& c) {
 
 void Replayer::glCall(const trace::Call& c, const Entry& e) {
   const std::string& n = c.name();
-  if (isQuery(n)) return;
+  const bool intoPackBuffer = packBuffer_ && packsPixels(n);
+  if (isQuery(n) && !intoPackBuffer) return;
   if (!currentContext_) {
     warnOnce("nocontext", "call " + std::to_string(c.no) + ": " + n + " with no current context; skipped");
     incomplete(n + " with no current context");
@@ -342,6 +350,7 @@ void Replayer::glCall(const trace::Call& c, const Entry& e) {
   if (o_.beforeCall && !o_.beforeCall(c)) return;
 
   Invocation inv(c, e, *this, isArrayPointer(n));
+  if (intoPackBuffer) inv.outputsAreOffsets();  // the traced pointer is an offset into the buffer
   e.thunk(p, inv);
   if (o_.afterCall) o_.afterCall(c);
 
@@ -370,6 +379,7 @@ void Replayer::glCall(const trace::Call& c, const Entry& e) {
       case GL_ARRAY_BUFFER: arrayBuffer_ = b; break;
       case GL_ELEMENT_ARRAY_BUFFER: elementBuffer_ = b; break;
       case GL_PIXEL_UNPACK_BUFFER: unpackBuffer_ = b; break;
+      case GL_PIXEL_PACK_BUFFER: packBuffer_ = b; break;
     }
   } else if (n == "glClientActiveTexture" || n == "glClientActiveTextureARB") {
     clientTexture_ = GLenum(c.arg(0).toUInt());

@@ -116,6 +116,46 @@ TEST(Replay, ObjectNamesAndUniformLocationsAreMappedFromTheTraces) {
   fs::remove_all(dir);
 }
 
+// A glReadPixels into a pixel pack buffer is a query that changes the buffer: the replay runs it
+// (with the traced offset, not a buffer of its own), so that the buffer then drawn from as the
+// unpack buffer holds the red read before the green clear.
+TEST(Replay, ReadsIntoAPixelPackBufferAreReplayed) {
+  std::string dir = tempDir();
+  std::string path = writeTrace(dir, [](trace::Writer& w) {
+    enum : int64_t { kPack = 0x88EB, kUnpack = 0x88EC, kStreamCopy = 0x88E2, kRgba = 0x1908, kUByte = 0x1401 };
+    clearTo(w, 1, 0, 0);
+    const trace::Value buffer = trace::Value::uint(4321);  // a name no GL would choose first
+    w.write(w.function("glGenBuffers", {"n", "buffers"}), {trace::Value::sint(1), trace::Value::array({buffer})});
+    auto* bind = w.function("glBindBuffer", {"target", "buffer"});
+    w.write(bind, {trace::Value::uint(kPack), buffer});
+    w.write(w.function("glBufferData", {"target", "size", "data", "usage"}),
+            {trace::Value::uint(kPack), trace::Value::sint(8 * 8 * 4), trace::Value::null(),
+             trace::Value::uint(kStreamCopy)});
+    w.write(w.function("glReadPixels", {"x", "y", "width", "height", "format", "type", "pixels"}),
+            {trace::Value::sint(0), trace::Value::sint(0), trace::Value::sint(8), trace::Value::sint(8),
+             trace::Value::uint(kRgba), trace::Value::uint(kUByte), trace::Value::null()});
+    w.write(bind, {trace::Value::uint(kPack), trace::Value::uint(0)});
+    clearTo(w, 0, 1, 0);
+    w.write(bind, {trace::Value::uint(kUnpack), buffer});
+    w.write(w.function("glWindowPos2i", {"x", "y"}), {trace::Value::sint(0), trace::Value::sint(0)});
+    w.write(w.function("glDrawPixels", {"width", "height", "format", "type", "pixels"}),
+            {trace::Value::sint(8), trace::Value::sint(8), trace::Value::uint(kRgba), trace::Value::uint(kUByte),
+             trace::Value::null()});
+  });
+  for (const char* backend : {"vgpu", "mesa"}) {
+    if (std::string(backend) == "mesa" && !haveMesa()) continue;
+    Frames f = replayOn(backend, path);
+    ASSERT_EQ(f.result.error, "") << backend;
+    ASSERT_EQ(f.images.size(), 1u) << backend;
+    EXPECT_EQ(f.reports[0].incomplete.size(), 0u) << backend;
+    const uint8_t* px = &f.images[0].rgba[(4 * 8 + 4) * 4];
+    EXPECT_EQ(px[0], 255) << backend;
+    EXPECT_EQ(px[1], 0) << backend;
+    EXPECT_EQ(px[2], 0) << backend;
+  }
+  fs::remove_all(dir);
+}
+
 TEST(Replay, CallsBeyondGL21AreSkippedAndMarkTheFrameIncomplete) {
   if (!haveMesa()) VGPU_MISSING_DEPENDENCY("libOSMesa.so.8 (Debian package libosmesa6)");
   std::string dir = tempDir();
