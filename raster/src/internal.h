@@ -3,6 +3,8 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <vector>
 
 #include "vgpu/raster.h"
@@ -54,6 +56,7 @@ struct Prim {
   bool front;
   PrimKind kind;
   uint32_t attrOffset;  // into DrawContext::attrs: 3 floats per varying (base, d1, d2)
+  const float* attrs;   // the same, as a pointer, once the draw's set-up is done (linkAttributes)
   PrimitiveSource source;  // the draw's primitive this one was set up for
 };
 
@@ -91,7 +94,15 @@ struct DrawContext {
   // Tile bins: primitive indices per tile, in submission order.
   int tilesX = 0, tilesY = 0;
   std::vector<std::vector<uint32_t>> bins;
+  // What tiles rasterize, in order: the prims and bins of this context, or those of the
+  // shards a parallel front end set the draw's consecutive ranges of primitives up into.
+  std::vector<const DrawContext*> parts;
 };
+
+// Points each primitive of `ctx` at its attributes (Prim::attrs).
+void linkAttributes(DrawContext& ctx);
+// A shard of `ctx` for the parallel front end: the same draw configuration, no primitives.
+void configureShard(DrawContext& shard, const DrawContext& ctx);
 
 // Clip planes of a draw: view-volume planes as coefficients on (x, y, z, w), user planes as
 // indices of clip distances. A vertex is inside a plane when its distance is >= 0.
@@ -143,6 +154,18 @@ double polygonOffset(const DrawState& st, const double win[3][3]);
 // Front end (single-threaded): assembly, clipping, culling, setup, binning.
 void buildPrimitives(DrawContext& ctx, PrimitiveMode mode, const Vertices& vertices, const uint32_t* indices,
                      int indexCount, DrawStats& stats);
+
+// The same front end on several threads, for the modes where primitives are independent
+// (points, lines, triangles, triangle strips and fans): `run(items, job)` runs job(worker, item)
+// for each item on the threads. The vertex records are built in ranges of vertices, then
+// shard k sets up the k-th of shards.size() consecutive ranges of primitives, each in order,
+// with its own prims, attributes, bins and stats; they are summed into `stats`, and tiles take
+// the shards in order (ctx.parts), so that every tile sees the primitives in draw order and
+// the image is the serial front end's. False (nothing done) for the other modes.
+using ParallelRun = std::function<void(int items, const std::function<void(int worker, int item)>& job)>;
+bool buildPrimitivesParallel(DrawContext& ctx, std::vector<std::unique_ptr<DrawContext>>& shards, PrimitiveMode mode,
+                             const Vertices& vertices, const uint32_t* indices, int indexCount, DrawStats& stats,
+                             const ParallelRun& run);
 
 // Per-worker scratch used by the tile rasterizer.
 struct WorkerState;

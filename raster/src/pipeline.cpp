@@ -19,6 +19,9 @@ using namespace detail;
 
 namespace {
 
+// Primitives from which a draw's set-up is shared among the threads.
+constexpr int kParallelSetup = 1024;
+
 struct LambdaFragmentShader final : FragmentShader {
   std::shared_ptr<std::function<void(const FragmentBatch&, FragmentOutput&)>> fn;
   void shade(const FragmentBatch& b, FragmentOutput& o) override { (*fn)(b, o); }
@@ -77,6 +80,7 @@ struct Pipeline::Impl {
 
   // Kept across draws so their storage is reused (no page faults per draw).
   DrawContext reuse;
+  std::vector<std::unique_ptr<DrawContext>> shards;  // the parallel front end's
 
   void runTiles(int worker) {
     Worker& w = *workers[worker];
@@ -85,7 +89,9 @@ struct Pipeline::Impl {
         if (failed.load(std::memory_order_relaxed)) return;
         int tile = nextTile.fetch_add(1, std::memory_order_relaxed);
         if (tile >= int(ctx->bins.size())) return;
-        if (ctx->bins[tile].empty()) continue;
+        bool empty = true;
+        for (const DrawContext* part : ctx->parts) empty = empty && part->bins[tile].empty();
+        if (empty) continue;
         if (!w.shader) {
           w.shader = ctx->shader->create(worker);
           if (!w.shader) throw std::runtime_error("raster: the fragment shader factory returned no shader");
@@ -341,8 +347,30 @@ DrawStats Pipeline::draw(Framebuffer& fb, const DrawState& state, PrimitiveMode 
   for (auto& bin : ctx.bins) bin.clear();
   ctx.prims.reserve(size_t(indexCount));
 
-  buildPrimitives(ctx, mode, v, indices, indexCount, stats);
-  if (ctx.prims.empty()) return stats;
+  // Large draws of independent primitives are set up on every thread (not for the reference).
+  const int primitives = mode == PrimitiveMode::Triangles ? indexCount / 3
+                         : mode == PrimitiveMode::Lines   ? indexCount / 2
+                                                          : indexCount;
+  const int threads = impl_->threads;
+  ctx.parts.assign(1, &ctx);
+  bool parallel = false;
+  if (!ctx.reference && threads > 1 && primitives >= kParallelSetup) {
+    impl_->shards.resize(size_t(std::min(4 * threads, primitives / (kParallelSetup / 4))));
+    parallel = buildPrimitivesParallel(ctx, impl_->shards, mode, v, indices, indexCount, stats,
+                                       [this](int items, const std::function<void(int, int)>& job) {
+                                         impl_->runJob(items, job);
+                                       });
+  }
+  if (parallel) {
+    ctx.parts.clear();
+    for (const auto& s : impl_->shards) ctx.parts.push_back(s.get());
+  } else {
+    buildPrimitives(ctx, mode, v, indices, indexCount, stats);
+    linkAttributes(ctx);
+  }
+  size_t prims = 0;
+  for (const DrawContext* part : ctx.parts) prims += part->prims.size();
+  if (prims == 0) return stats;
   // Smooth primitives scale the colours' alpha, multisampling may set it to one: in place.
   ctx.uniformOutputs = shader.uniformOutputs && !ctx.reference && ctx.samples == 1 && !ctx.anySmooth &&
                        !shader.writesDepth && !shader.mayDiscard;

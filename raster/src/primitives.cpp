@@ -22,27 +22,46 @@ constexpr int kMaxPolyVerts = 3 + 10 + kMaxClipDistances + 2;
 // an edge of the original polygon (drawn in line mode; its first vertex is drawn in point mode).
 constexpr uint8_t kAllEdges = 7;
 
+VertexLayout layoutOf(const DrawContext& ctx, const Vertices& v) {
+  VertexLayout layout;
+  layout.numClip = std::min(v.clipDistances.data ? v.clipDistances.components : 0, kMaxClipDistances);
+  layout.numVaryings = ctx.numVaryings;
+  return layout;
+}
+
+// The records and clip codes of vertices [begin, end) (records and codes already sized);
+// true when one of them is outside a clip plane.
+bool buildRecords(const DrawState& st, const VertexLayout& layout, const ClipPlanes& planes, const Vertices& v,
+                  int begin, int end, float* records, uint32_t* codes) {
+  const int stride = layout.stride();
+  for (int i = begin; i < end; ++i) {
+    float* r = &records[size_t(i) * stride];
+    for (int c = 0; c < 4; ++c) r[c] = v.position.at(i, c);
+    for (int c = 0; c < layout.numClip; ++c) r[layout.clipOffset() + c] = v.clipDistances.at(i, c);
+    r[layout.pointSizeOffset()] = v.pointSize.data ? v.pointSize.at(i, 0) : st.pointSize;
+    for (int c = 0; c < layout.numVaryings; ++c) r[layout.varyingOffset() + c] = v.varyings.at(i, c);
+  }
+  bool outside = false;
+  for (int i = begin; i < end; ++i) {
+    codes[i] = outcode(planes, layout, &records[size_t(i) * stride]);
+    outside = outside || codes[i] != 0;
+  }
+  return outside;
+}
+
 class FrontEnd {
  public:
-  FrontEnd(DrawContext& ctx, const Vertices& v, DrawStats& stats)
-      : ctx_(ctx), st_(*ctx.state), stats_(stats), records_(ctx.records), codes_(ctx.codes), sink_(ctx.sink) {
-    layout_.numClip = std::min(v.clipDistances.data ? v.clipDistances.components : 0, kMaxClipDistances);
-    layout_.numVaryings = ctx.numVaryings;
+  // `records` and `codes`: the vertex records to build, or (`built`) built already.
+  FrontEnd(DrawContext& ctx, const Vertices& v, DrawStats& stats, std::vector<float>& records,
+           std::vector<uint32_t>& codes, bool built = false)
+      : ctx_(ctx), st_(*ctx.state), stats_(stats), records_(records), codes_(codes), sink_(ctx.sink) {
+    layout_ = layoutOf(ctx, v);
     planes_ = makeClipPlanes(st_, layout_);
     if (sink_) feedbackVaryings_.assign(size_t(kMaxPolyVerts) * size_t(std::max(1, layout_.numVaryings)), 0.0f);
-    const int stride = layout_.stride();
-    records_.resize(size_t(v.count) * stride);
-    for (int i = 0; i < v.count; ++i) {
-      float* r = &records_[size_t(i) * stride];
-      for (int c = 0; c < 4; ++c) r[c] = v.position.at(i, c);
-      for (int c = 0; c < layout_.numClip; ++c) r[layout_.clipOffset() + c] = v.clipDistances.at(i, c);
-      r[layout_.pointSizeOffset()] = v.pointSize.data ? v.pointSize.at(i, 0) : st_.pointSize;
-      for (int c = 0; c < layout_.numVaryings; ++c) r[layout_.varyingOffset() + c] = v.varyings.at(i, c);
-    }
-    codes_.resize(v.count);
-    for (int i = 0; i < v.count; ++i) {
-      codes_[i] = outcode(planes_, layout_, &records_[size_t(i) * stride]);
-      anyOutside_ = anyOutside_ || codes_[i] != 0;
+    if (!built) {
+      records_.resize(size_t(v.count) * layout_.stride());
+      codes_.resize(v.count);
+      anyOutside_ = buildRecords(st_, layout_, planes_, v, 0, v.count, records_.data(), codes_.data());
     }
 
     // Flat slots: a back slot of a two-sided pair is flat when its front slot is.
@@ -304,11 +323,103 @@ class FrontEnd {
   std::vector<float> feedbackVaryings_;  // kMaxPolyVerts vertices' varyings, with a sink
 };
 
+// The primitives [begin, last) of the draw (by their number in the draw's sequence) through `fe`.
+void assemble(DrawContext& ctx, FrontEnd* fe, PrimitiveMode mode, const Vertices& vertices, const uint32_t* indices,
+              int n, int begin, int last);
+
 }  // namespace
+
+void linkAttributes(DrawContext& ctx) {
+  for (Prim& p : ctx.prims) p.attrs = ctx.attrs.data() + p.attrOffset;
+}
+
+void configureShard(DrawContext& shard, const DrawContext& ctx) {
+  shard.state = ctx.state;
+  shard.shader = ctx.shader;
+  shard.fb = ctx.fb;
+  shard.samples = ctx.samples;
+  shard.perSample = ctx.perSample;
+  shard.numVaryings = ctx.numVaryings;
+  shard.smoothVaryings = ctx.smoothVaryings;
+  shard.noPerspVaryings = ctx.noPerspVaryings;
+  shard.flatVaryings = ctx.flatVaryings;
+  shard.prims.clear();
+  shard.attrs.clear();
+  shard.clipMinX = ctx.clipMinX;
+  shard.clipMinY = ctx.clipMinY;
+  shard.clipMaxX = ctx.clipMaxX;
+  shard.clipMaxY = ctx.clipMaxY;
+  shard.zMin = ctx.zMin;
+  shard.zMax = ctx.zMax;
+  shard.earlyTests = ctx.earlyTests;
+  shard.earlyDepthStencil = ctx.earlyDepthStencil;
+  shard.pointSprite = ctx.pointSprite;
+  shard.anyPoints = false;
+  shard.anySmooth = false;
+  shard.upperLeftOrigin = ctx.upperLeftOrigin;
+  shard.reference = ctx.reference;
+  shard.sink = ctx.sink;
+  shard.tilesX = ctx.tilesX;
+  shard.tilesY = ctx.tilesY;
+  shard.bins.resize(ctx.bins.size());
+  for (auto& bin : shard.bins) bin.clear();
+  shard.parts.clear();
+}
 
 void buildPrimitives(DrawContext& ctx, PrimitiveMode mode, const Vertices& vertices, const uint32_t* indices,
                      int n, DrawStats& stats) {
-  auto fe = std::make_unique<FrontEnd>(ctx, vertices, stats);
+  auto fe = std::make_unique<FrontEnd>(ctx, vertices, stats, ctx.records, ctx.codes);
+  assemble(ctx, fe.get(), mode, vertices, indices, n, 0, INT32_MAX);
+}
+
+bool buildPrimitivesParallel(DrawContext& ctx, std::vector<std::unique_ptr<DrawContext>>& shards, PrimitiveMode mode,
+                             const Vertices& vertices, const uint32_t* indices, int n, DrawStats& stats,
+                             const ParallelRun& run) {
+  int primitives = 0;
+  switch (mode) {
+    case PrimitiveMode::Points: primitives = n; break;
+    case PrimitiveMode::Lines: primitives = n / 2; break;
+    case PrimitiveMode::Triangles: primitives = n / 3; break;
+    case PrimitiveMode::TriangleStrip:
+    case PrimitiveMode::TriangleFan: primitives = std::max(0, n - 2); break;
+    default: return false;  // strips of lines (the stipple), quads and polygons (their split) go on
+  }
+  if (shards.empty() || ctx.sink) return false;
+  const VertexLayout layout = layoutOf(ctx, vertices);
+  const ClipPlanes planes = makeClipPlanes(*ctx.state, layout);
+  ctx.records.resize(size_t(vertices.count) * layout.stride());
+  ctx.codes.resize(size_t(vertices.count));
+  constexpr int kVertexChunk = 4096;
+  run((vertices.count + kVertexChunk - 1) / kVertexChunk, [&](int, int item) {
+    buildRecords(*ctx.state, layout, planes, vertices, item * kVertexChunk,
+                 std::min(vertices.count, (item + 1) * kVertexChunk), ctx.records.data(), ctx.codes.data());
+  });
+  const int parts = int(shards.size());
+  std::vector<DrawStats> partStats(static_cast<size_t>(parts));
+  run(parts, [&](int, int k) {
+    if (!shards[size_t(k)]) shards[size_t(k)] = std::make_unique<DrawContext>();
+    DrawContext& shard = *shards[size_t(k)];
+    configureShard(shard, ctx);
+    const int first = int(int64_t(primitives) * k / parts), last = int(int64_t(primitives) * (k + 1) / parts);
+    shard.prims.reserve(size_t(last - first));
+    auto fe = std::make_unique<FrontEnd>(shard, vertices, partStats[size_t(k)], ctx.records, ctx.codes, true);
+    assemble(shard, fe.get(), mode, vertices, indices, n, first, last);
+    linkAttributes(shard);
+  });
+  for (int k = 0; k < parts; ++k) {
+    const DrawContext& shard = *shards[size_t(k)];
+    ctx.anyPoints = ctx.anyPoints || shard.anyPoints;
+    ctx.anySmooth = ctx.anySmooth || shard.anySmooth;
+    stats.primitives += partStats[size_t(k)].primitives;
+    stats.rasterized += partStats[size_t(k)].rasterized;
+  }
+  return true;
+}
+
+namespace {
+
+void assemble(DrawContext& ctx, FrontEnd* fe, PrimitiveMode mode, const Vertices& vertices, const uint32_t* indices,
+              int n, int begin, int last) {
   // Edge flags apply to independent triangles, quads and polygons only (GL 2.1 section 2.6.2).
   if (mode == PrimitiveMode::Triangles || mode == PrimitiveMode::Quads || mode == PrimitiveMode::Polygon)
     fe->useEdgeFlags(vertices.edgeFlags);
@@ -324,10 +435,11 @@ void buildPrimitives(DrawContext& ctx, PrimitiveMode mode, const Vertices& verti
   const bool first = ctx.state->provoking == ProvokingVertex::First;
   switch (mode) {
     case PrimitiveMode::Points:
-      for (int i = 0; i < n; ++i) source({i}), fe->point(idx(i));
+      for (int i = begin; i < n && i < last; ++i) source({i}), fe->point(idx(i));
       break;
     case PrimitiveMode::Lines:
-      for (int i = 0; i + 1 < n; i += 2) source({i, i + 1}), fe->line(idx(i), idx(i + 1), idx(first ? i : i + 1), true);
+      for (int i = 2 * begin; i + 1 < n && i / 2 < last; i += 2)
+        source({i, i + 1}), fe->line(idx(i), idx(i + 1), idx(first ? i : i + 1), true);
       break;
     case PrimitiveMode::LineStrip:
     case PrimitiveMode::LineLoop:
@@ -336,12 +448,12 @@ void buildPrimitives(DrawContext& ctx, PrimitiveMode mode, const Vertices& verti
         source({n - 1, 0}), fe->line(idx(n - 1), idx(0), idx(first ? n - 1 : 0), false);
       break;
     case PrimitiveMode::Triangles:
-      for (int i = 0; i + 2 < n; i += 3)
+      for (int i = 3 * begin; i + 2 < n && i / 3 < last; i += 3)
         source({i, i + 1, i + 2}), fe->triangle(idx(i), idx(i + 1), idx(i + 2), idx(first ? i : i + 2));
       break;
     case PrimitiveMode::TriangleStrip:
       // Odd triangles swap their first two vertices to keep the strip's winding.
-      for (int i = 0; i + 2 < n; ++i) {
+      for (int i = begin; i + 2 < n && i < last; ++i) {
         uint32_t prov = idx(first ? i : i + 2);
         if (i & 1)
           source({i + 1, i, i + 2}), fe->triangle(idx(i + 1), idx(i), idx(i + 2), prov);
@@ -350,7 +462,7 @@ void buildPrimitives(DrawContext& ctx, PrimitiveMode mode, const Vertices& verti
       }
       break;
     case PrimitiveMode::TriangleFan:
-      for (int i = 1; i + 1 < n; ++i)
+      for (int i = 1 + begin; i + 1 < n && i - 1 < last; ++i)
         source({0, i, i + 1}), fe->triangle(idx(0), idx(i), idx(i + 1), idx(first ? i : i + 1));
       break;
     case PrimitiveMode::Quads:
@@ -391,5 +503,7 @@ void buildPrimitives(DrawContext& ctx, PrimitiveMode mode, const Vertices& verti
       throw std::invalid_argument("raster: unknown primitive mode " + std::to_string(int(mode)));
   }
 }
+
+}  // namespace
 
 }  // namespace vgpu::raster::detail

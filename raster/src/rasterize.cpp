@@ -92,7 +92,7 @@ void interpolateReference(const DrawContext& ctx, WorkerState& w) {
       std::fill(w.pointCoord + kMaxLanes + a, w.pointCoord + kMaxLanes + b, 0.0f);
     }
     if (p.smooth) smoothCoverage(p, w, a, b);
-    const float* attrs = ctx.attrs.data() + p.attrOffset;
+    const float* attrs = p.attrs;
     for (uint16_t v : ctx.smoothVaryings) {
       const float a0 = attrs[3 * v], d1 = attrs[3 * v + 1], d2 = attrs[3 * v + 2];
       float* out = w.varyings + v * kMaxLanes;
@@ -136,7 +136,7 @@ void interpolateRun(const DrawContext& ctx, WorkerState& w, const Prim& p, int a
       store(w.sb2 + l, d0 + d1 * dx + d2 * dy);
     }
   }
-  const float* attrs = ctx.attrs.data() + p.attrOffset;
+  const float* attrs = p.attrs;
   for (uint16_t v : ctx.smoothVaryings) {
     const f4 e0 = splat(attrs[3 * v]), e1 = splat(attrs[3 * v + 1]), e2 = splat(attrs[3 * v + 2]);
     float* out = w.varyings + v * kMaxLanes;
@@ -412,8 +412,9 @@ void rasterizeTile(const DrawContext& ctx, int tile, WorkerState& w, FragmentSha
   const int tx1 = tx0 + kTileSize - 1, ty1 = ty0 + kTileSize - 1;
   const int64_t step = kSubpixel;
   const int64_t reach = ctx.perSample ? kSampleReach : 0;
-  for (uint32_t index : ctx.bins[tile]) {
-    const Prim& p = ctx.prims[index];
+  for (const DrawContext* part : ctx.parts)
+  for (uint32_t index : part->bins[tile]) {
+    const Prim& p = part->prims[index];
     const int x0 = std::max(p.minX, tx0) & ~1, y0 = std::max(p.minY, ty0) & ~1;
     const int x1 = std::min(p.maxX, tx1), y1 = std::min(p.maxY, ty1);
     const int ne = p.numEdges;

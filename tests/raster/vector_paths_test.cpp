@@ -198,6 +198,99 @@ TEST(VectorPaths, SameImageAsTheReference) {
   EXPECT_EQ(drawn, 480);
 }
 
+// A draw of thousands of small primitives: large enough that the fast pipeline sets it up on
+// every thread, in shards whose primitives tiles take in order.
+Scene largeScene(std::mt19937& rng, const Framebuffer& fb, PrimitiveMode mode) {
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  auto pick = [&](int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng); };
+  Scene sc;
+  const int varyings = 1 + pick(3);
+  sc.mesh = Mesh(varyings);
+  for (int v = 0; v < varyings; ++v) sc.mesh.interp.push_back(Interpolation(pick(3)));
+  sc.mode = mode;
+  const int vertices = 3000 + pick(4000);
+  float cx = 0, cy = 0;
+  for (int p = 0; p < vertices; ++p) {
+    // Neighbourhoods of a few pixels (strips and fans stay local too), some across the edges.
+    if (p % 3 == 0) cx = u(rng) * 1.1f, cy = u(rng) * 1.1f;
+    std::vector<float> vary;
+    for (int v = 0; v < varyings; ++v) vary.push_back(u(rng) * 1.5f);
+    const float w = pick(4) ? 1.0f : 0.5f + 2.0f * std::fabs(u(rng));
+    const float r = pick(10) ? 0.08f : 0.6f;
+    sc.mesh.add((cx + u(rng) * r) * w, (cy + u(rng) * r) * w, u(rng) * 1.2f * w, w, vary);
+  }
+  DrawState& st = sc.state;
+  st = stateFor(fb);
+  st.depthTest = pick(3) != 0;
+  st.depthFunc = pick(2) ? CompareFunc::Less : CompareFunc::LEqual;
+  st.stencilTest = pick(6) == 0;
+  if (st.stencilTest) {
+    st.stencilFront.func = st.stencilBack.func = CompareFunc::Always;
+    st.stencilFront.dppass = st.stencilBack.dppass = StencilOp::Incr;
+  }
+  if (pick(3) == 0) {
+    st.blend.enable = true;
+    st.blend.srcRGB = BlendFactor::SrcAlpha;
+    st.blend.dstRGB = BlendFactor::OneMinusSrcAlpha;
+  }
+  if (pick(5) == 0) {
+    st.scissorEnable = true;
+    st.scissor = {pick(fb.width()), pick(fb.height()), 1 + pick(fb.width()), 1 + pick(fb.height())};
+  }
+  st.cullEnable = pick(4) == 0;
+  const PolygonMode modes[3] = {PolygonMode::Fill, PolygonMode::Line, PolygonMode::Point};
+  st.polygonModeFront = pick(3) ? PolygonMode::Fill : modes[pick(3)];
+  st.polygonModeBack = pick(3) ? PolygonMode::Fill : modes[pick(3)];
+  st.lineStipple = pick(3) == 0;
+  st.lineStipplePattern = uint16_t(0x0f0f ^ pick(65536));
+  st.lineStippleFactor = 1 + pick(3);
+  st.pointSize = float(1 + pick(5));
+  st.lineWidth = float(1 + pick(3));
+  st.pointSmooth = pick(4) == 0;
+  st.lineSmooth = pick(4) == 0;
+  sc.discard = pick(4) == 0;
+  return sc;
+}
+
+TEST(VectorPaths, LargeDrawsSetUpOnEveryThreadAsTheReference) {
+  std::mt19937 rng(2024);
+  const PrimitiveMode modes[] = {PrimitiveMode::Triangles, PrimitiveMode::TriangleStrip, PrimitiveMode::TriangleFan,
+                                 PrimitiveMode::Points,    PrimitiveMode::Lines,         PrimitiveMode::Quads};
+  Pipeline two(2), three(3), reference(1);
+  reference.setReference(true);
+  int draws = 0;
+  for (int round = 0; round < 18; ++round) {
+    const int w = round % 2 ? 200 : 131, h = round % 3 ? 150 : 64;
+    Framebuffer a(w, h), b(w, h), c(w, h);
+    for (Framebuffer* fb : {&a, &b, &c}) {
+      const float clear[4] = {0.1f, 0.2f, 0.3f, 0.4f};
+      fb->clearColor(0, clear);
+      fb->clearDepth(0.7);
+      fb->clearStencil(1);
+    }
+    for (int draw = 0; draw < 2; ++draw) {
+      const Scene sc = largeScene(rng, a, modes[(round + draw) % 6]);
+      const DrawShader shader = probeShader(sc.discard, 1);
+      const DrawStats sr = reference.draw(c, sc.state, sc.mode, sc.mesh.vertices(), nullptr, sc.mesh.count(), shader);
+      for (auto [pipe, fb] : {std::pair{&two, &a}, std::pair{&three, &b}}) {
+        const DrawStats s = pipe->draw(*fb, sc.state, sc.mode, sc.mesh.vertices(), nullptr, sc.mesh.count(), shader);
+        EXPECT_EQ(s.primitives, sr.primitives);
+        EXPECT_EQ(s.rasterized, sr.rasterized);
+        EXPECT_EQ(s.quads, sr.quads);
+        EXPECT_EQ(s.fragments, sr.fragments);
+      }
+      EXPECT_GT(sr.rasterized, 500u);
+      ++draws;
+    }
+    const std::vector<uint32_t> wa = words(a), wb = words(b), wc = words(c);
+    for (size_t i = 0; i < wc.size(); ++i) {
+      ASSERT_EQ(wa[i], wc[i]) << "round " << round << ", 2 threads, word " << i << " of " << wc.size();
+      ASSERT_EQ(wb[i], wc[i]) << "round " << round << ", 3 threads, word " << i << " of " << wc.size();
+    }
+  }
+  EXPECT_EQ(draws, 36);
+}
+
 // The one case whose batches the vector path builds itself: full 8x8 blocks, with and
 // without a (late) depth test, compared with the reference on a full-window quad.
 TEST(VectorPaths, CoveredBlocks) {
