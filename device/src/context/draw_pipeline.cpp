@@ -432,7 +432,7 @@ bool runDraw(Context& c, const DrawInputs& in, StageInstance& vs, StageInstance&
   }
   // Edge flags of the shaded vertices, when some edge is hidden.
   std::vector<uint8_t> edgeFlags;
-  {
+  if (in.edgeFlag.array || in.edgeFlag.constant[0] == 0.0f) {  // (a constant flag of 1 hides none)
     float flag[4];
     for (size_t v = 0; v < nv && edgeFlags.empty(); ++v) {
       in.edgeFlag.fetch(shade[v], flag);
