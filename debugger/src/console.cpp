@@ -464,7 +464,8 @@ void Console::cmdQuad(const std::string& arg) {
       int x = (s_.target().x & ~1) + (l & 1), y = (s_.target().y & ~1) + ((l >> 1) & 1);
       who = "(" + std::to_string(x) + ", " + std::to_string(y) + ")";
     } else {
-      who = "vertex " + std::to_string(s_.target().vertex - s_.lane() + l);
+      who = s_.laneVertex(l);
+      if (who.empty()) who = "(no vertex)";
     }
     bool active = st.active >> l & 1, helper = s_.helperLane(l);
     std::string value = s_.format(v);

@@ -231,7 +231,8 @@ Json Server::threads() {
       name = "lane " + std::to_string(l) + " pixel (" + std::to_string(x) + ", " + std::to_string(y) + ")";
       if (!(session_->outcome().quadCovered >> (l & 3) & 1)) name += " helper";
     } else {
-      name = "lane " + std::to_string(l) + " vertex " + std::to_string(session_->target().vertex - inv.lane + l);
+      const std::string v = session_->laneVertex(l);
+      name = "lane " + std::to_string(l) + (v.empty() ? "" : " " + v);
     }
     if (l == inv.lane) name += " (debugged)";
     list.push(Json::object().set("id", l - base + 1).set("name", name));

@@ -64,7 +64,7 @@ class DrawRecorder : public DebugObserver {
 
   void endDraw(const DebugOutcome& o) override {
     ++draws_;
-    bool hit = target_.kind == DebugTarget::Kind::Pixel ? o.covered : target_.vertex < o.vertexCount;
+    bool hit = target_.kind == DebugTarget::Kind::Pixel ? o.covered : o.vertexLane >= 0;  // (a position of the draw's sequence)
     if (hit) ++hits_;
     if (hit && current_ && (!want_ || o.draw == want_)) {
       best_ = current_;
@@ -261,7 +261,11 @@ bool Session::load(std::string* error) {
       inv->corner = int(c);
       inv->primitiveVertex = outcome_.primitive[c];
     }
-  int lane = target.kind == DebugTarget::Kind::Pixel ? (target.y & 1) * 2 + (target.x & 1) : target.vertex % vm::kLanes;
+  // A vertex's lane is its slot among the vertices the draw shades (an indexed draw shades each
+  // index once), which the device reports.
+  int lane = target.kind == DebugTarget::Kind::Pixel ? (target.y & 1) * 2 + (target.x & 1)
+             : outcome_.vertexLane >= 0               ? outcome_.vertexLane
+                                                      : target.vertex % vm::kLanes;
   add(target.kind == DebugTarget::Kind::Vertex, rec.stage_, rec.best_, lane);
   run_ = int(threads_.size()) - 1;
   select(run_);
@@ -546,6 +550,20 @@ std::string Session::threadName(int t) const {
   }
   if (!inv.vertex) return "fragment at pixel (" + std::to_string(target_.x) + ", " + std::to_string(target_.y) + ")";
   return "vertex " + std::to_string(target_.vertex);
+}
+
+std::string Session::laneVertex(int lane) const {
+  if (t_->corner >= 0)
+    return lane == t_->lane ? "vertex " + std::to_string(t_->primitiveVertex.vertex) + " (index " +
+                                  std::to_string(t_->primitiveVertex.index) + ")"
+                            : "";
+  for (const DebugOutcome::PrimitiveVertex& v : outcome_.batch)
+    if (v.lane == lane) {
+      const int position = lane == t_->lane ? target_.vertex : v.vertex;
+      return "vertex " + std::to_string(position) +
+             (outcome_.state.indexed ? " (index " + std::to_string(v.index) + ")" : "");
+    }
+  return "";
 }
 
 bool Session::selectThread(int t) {

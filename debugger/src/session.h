@@ -230,6 +230,10 @@ class Session {
   int runningThread() const { return run_; }   // the one the session stands in
   const Invocation& threadAt(int t) const { return *threads_[size_t(t)]; }
   std::string threadName(int t) const;         // "vertex 2 (index 5) of the triangle", "fragment at pixel (x, y)"
+  // What lane `lane` of the current vertex thread shades: "vertex 7", "vertex 7 (index 3)" in an
+  // indexed draw (the first position that fetches it), "" when the session does not know it (the
+  // other lanes of a primitive's vertex) or the lane holds no vertex.
+  std::string laneVertex(int lane) const;
   // Selects a thread to inspect (print, list, frames); motions go on from the running one.
   bool selectThread(int t);
   // Whether a thread of that stage was recorded.

@@ -240,6 +240,53 @@ TEST(TraceDebug, AVertexOfACallsLastDrawWithoutAPixel) {
   EXPECT_EQ(fails(0, 1357, 99999), kGears + ": error: no draw has a vertex 99999 (call 1357 made 6 draws)\n");
 }
 
+// An indexed draw shades each index it names once, in the order of first use: the invocation of a
+// position in the draw is that of its index. glDrawElements(GL_TRIANGLES) of {0, 1, 2, 2, 1, 3}
+// over four corners shades vertices 0-3 in lanes 0-3; position 3 fetches index 2 (lane 2) and
+// position 5 index 3 (lane 3), though the draw shaded only four vertices.
+TEST(TraceDebug, AVertexOfAnIndexedDrawIsTheInvocationOfItsIndex) {
+  const std::string dir = ::testing::TempDir() + "/trace_debug_indexed";
+  std::filesystem::create_directories(dir);
+  const float corners[8] = {-1, -1, 1, -1, -1, 1, 1, 1};
+  const uint16_t indices[6] = {0, 1, 2, 2, 1, 3};
+  std::string path = testing::writeTrace(dir, [&](trace::Writer& w) {
+    testing::clearTo(w, 0, 0, 0);
+    testing::useProgram(w, "varying vec4 p;\nvoid main()\n{\n    p = gl_Vertex * 0.5;\n    gl_Position = gl_Vertex;\n}\n",
+                        "varying vec4 p;\nvoid main() { gl_FragColor = p + 0.5; }\n");
+    w.write(w.function("glVertexPointer", {"size", "type", "stride", "pointer"}),
+            {trace::Value::sint(2), trace::Value::uint(0x1406 /* GL_FLOAT */), trace::Value::sint(0),
+             trace::Value::blob(corners, sizeof corners)});
+    w.write(w.function("glEnableClientState", {"array"}), {trace::Value::uint(0x8074 /* GL_VERTEX_ARRAY */)});
+    w.write(w.function("glDrawElements", {"mode", "count", "type", "indices"}),
+            {trace::Value::uint(4 /* GL_TRIANGLES */), trace::Value::sint(6), trace::Value::uint(0x1403 /* GL_UNSIGNED_SHORT */),
+             trace::Value::blob(indices, sizeof indices)});
+  });
+  auto debugVertex = [&](int vertex, const std::string& script) {
+    DebugOptions o;
+    o.path = path;
+    o.frame = 0;
+    o.tracePixel = false;
+    o.call = 18;  // 0-2 the window system, 3-4 the clear, 5-15 the program, 16-17 the array
+    o.target.kind = DebugTarget::Kind::Vertex;
+    o.target.vertex = vertex;
+    std::istringstream in(script);
+    std::ostringstream out, log;
+    EXPECT_EQ(debugTrace(o, in, out, log, false), 0) << out.str() << log.str();
+    return out.str();
+  };
+  std::string r = debugVertex(3, "break 4\nrun\nprint gl_Vertex\nquad gl_Vertex.x\n");
+  EXPECT_NE(r.find("vertex shader for vertex 3 (lane 2)"), std::string::npos) << r;
+  EXPECT_NE(r.find("\ngl_Vertex = vec4(-1, 1, 0, 1)\n"), std::string::npos) << r;  // corner 2, not corner 3
+  EXPECT_NE(r.find("  lane 0 vertex 0 (index 0): gl_Vertex.x = -1\n"), std::string::npos) << r;
+  EXPECT_NE(r.find("  lane 1 vertex 1 (index 1): gl_Vertex.x = 1\n"), std::string::npos) << r;
+  EXPECT_NE(r.find("* lane 2 vertex 3 (index 2): gl_Vertex.x = -1\n"), std::string::npos) << r;
+  EXPECT_NE(r.find("  lane 3 vertex 5 (index 3): gl_Vertex.x = 1\n"), std::string::npos) << r;
+  r = debugVertex(5, "print gl_Vertex\nprint gl_Position\n");
+  EXPECT_NE(r.find("vertex shader for vertex 5 (lane 3)"), std::string::npos) << r;
+  EXPECT_NE(r.find("\ngl_Vertex = vec4(1, 1, 0, 1)\n"), std::string::npos) << r;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(TraceDebug, PngIsTheFrameWithTheQuadOutlined) {
   // Frame 2: the gears have turned about z, which leaves the red gear's face normal as it was;
   // the face still covers (60, 100).

@@ -277,6 +277,11 @@ struct DebugOutcome {
     float position[4] = {0, 0, 0, 0};  // its gl_Position
   };
   std::vector<PrimitiveVertex> primitive;
+  // Vertex: the batch of vm::kLanes vertices the debugged one is shaded in, lane by lane. A draw
+  // shades each vertex it fetches once (an indexed draw each index it names, in the order of their
+  // first use), so a lane's `vertex` is the first position in the sequence that fetches it.
+  int vertexLane = -1;                 // the debugged vertex's lane
+  std::vector<PrimitiveVertex> batch;  // the lanes that hold a vertex (fewer at the draw's end)
   // The textures the draw samples (DebugDrawState::textures), copied after it ran, for sampling
   // in the debugger (texture units as the sampler uniforms give them); null for draws the
   // observer did not hook or that missed the target.

@@ -210,6 +210,19 @@ bool runDraw(Context& c, const DrawInputs& in, StageInstance& vs, StageInstance&
         probe->target.vertex < in.count) {
       probe->vertexSlot = in.indices ? int(drawIndices[size_t(probe->target.vertex)]) : probe->target.vertex;
       if (probe->hook) hookedBatch = probe->vertexSlot / W;
+      // The batch's lanes: slot s holds shade[s], first fetched at the position that added it.
+      const size_t base = size_t(probe->vertexSlot) / W * W, lanes = std::min<size_t>(W, nv - base);
+      probe->outcome.vertexLane = probe->vertexSlot % int(W);
+      probe->outcome.batch.assign(lanes, {});
+      for (size_t l = 0; l < lanes; ++l) {
+        probe->outcome.batch[l].vertex = in.indices ? -1 : int(base + l);
+        probe->outcome.batch[l].index = shade[base + l];
+        probe->outcome.batch[l].lane = int(l);
+      }
+      if (in.indices)
+        for (size_t i = 0; i < drawIndices.size(); ++i)
+          if (drawIndices[i] >= base && drawIndices[i] < base + lanes && probe->outcome.batch[drawIndices[i] - base].vertex < 0)
+            probe->outcome.batch[drawIndices[i] - base].vertex = int(i);
     }
   }
 
@@ -429,6 +442,9 @@ bool runDraw(Context& c, const DrawInputs& in, StageInstance& vs, StageInstance&
   if (probe && probe->vertexSlot >= 0 && pos) {
     const float* rec = &vout[size_t(probe->vertexSlot) * record + pos->offset];
     probe->outcome.vertexPosition.assign(rec, rec + 4);
+    const size_t base = size_t(probe->vertexSlot) / W * W;
+    for (size_t l = 0; l < probe->outcome.batch.size(); ++l)
+      std::copy_n(&vout[(base + l) * record + pos->offset], 4, probe->outcome.batch[l].position);
   }
   // Edge flags of the shaded vertices, when some edge is hidden.
   std::vector<uint8_t> edgeFlags;
