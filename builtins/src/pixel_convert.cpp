@@ -290,6 +290,16 @@ void expand(GLenum base, const float q[4], float t[4]) {
 
 float srgbToLinear(uint8_t encoded) { return srgbTable()[encoded]; }
 
+GLint reportedInternalFormat(GLint requested, const InternalFormat& f) {
+  switch (requested) {
+    case GL_COMPRESSED_RGB: case GL_COMPRESSED_RGBA: case GL_COMPRESSED_ALPHA: case GL_COMPRESSED_LUMINANCE:
+    case GL_COMPRESSED_LUMINANCE_ALPHA: case GL_COMPRESSED_INTENSITY: case GL_COMPRESSED_SRGB:
+    case GL_COMPRESSED_SRGB_ALPHA: case GL_COMPRESSED_SLUMINANCE: case GL_COMPRESSED_SLUMINANCE_ALPHA:
+      return GLint(f.sized);
+    default: return requested;
+  }
+}
+
 uint8_t linearToSrgb(float linear) {
   const double l = std::min(1.0, std::max(0.0, double(linear)));  // NaN: 0
   const double c = l <= 0.0031308 ? l * 12.92 : 1.055 * std::pow(l, 1.0 / 2.4) - 0.055;

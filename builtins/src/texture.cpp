@@ -161,6 +161,7 @@ GLenum Texture::image(GLenum imageTarget, GLint level, GLint internalFormat, GLs
   lv.height = h;
   lv.depth = z;
   lv.format = fmt;
+  lv.reportedFormat = reportedInternalFormat(internalFormat, fmt);
   if (border == 0) {
     lv.texels = std::move(all);
   } else {
@@ -317,6 +318,7 @@ GLenum Texture::generateMipmap() {
       dst.height = std::max(1, src.height / 2);
       dst.depth = std::max(1, src.depth / 2);
       dst.format = src.format;
+      dst.reportedFormat = src.reportedFormat;
       downsample(src, &dst);
     }
   }

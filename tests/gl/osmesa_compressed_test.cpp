@@ -151,7 +151,7 @@ TEST(OSMesaBadInput, CompressedTexImageRefusesEveryFormat) {
   EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
   // The texture is unchanged.
   EXPECT_EQ(levelParameter(GL_TEXTURE_WIDTH), 4);
-  EXPECT_EQ(levelParameter(GL_TEXTURE_INTERNAL_FORMAT), GL_RGBA8);
+  EXPECT_EQ(levelParameter(GL_TEXTURE_INTERNAL_FORMAT), GL_RGBA);  // as given, as on Mesa
   // Between glBegin and glEnd: GL_INVALID_OPERATION.
   glBegin(GL_POINTS);
   glCompressedTexImage2D(GL_TEXTURE_2D, 0, GL_COMPRESSED_RGBA, 4, 4, 0, 16, data);
@@ -183,6 +183,34 @@ TEST(OSMesaBadInput, CompressedTexImageRefusesEveryFormat) {
   EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
   glGetCompressedTexImage(GL_TEXTURE_CUBE_MAP, 0, out);
   EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+  glDeleteTextures(1, &tex);
+}
+
+// GL_TEXTURE_INTERNAL_FORMAT is the internalformat as given (Mesa 22 reports the same), for
+// images, their generated mipmaps and proxies; a generic compressed format, stored uncompressed,
+// reports the sized format it is stored as.
+TEST(OSMesaCompressed, InternalFormatIsReportedAsGiven) {
+  Current cur;
+  GLuint tex;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  const GLubyte texels[16] = {};
+  const GLint cases[][2] = {{GL_RGBA, GL_RGBA}, {4, 4}, {3, 3}, {GL_RGB5, GL_RGB5}, {GL_LUMINANCE, GL_LUMINANCE},
+                            {GL_RGBA16F, GL_RGBA16F}, {GL_COMPRESSED_RGB, GL_RGB8},
+                            {GL_COMPRESSED_LUMINANCE_ALPHA, GL_LUMINANCE8_ALPHA8}};
+  for (const auto& c : cases) {
+    glTexImage2D(GL_TEXTURE_2D, 0, c[0], 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+    glGenerateMipmap(GL_TEXTURE_2D);
+    GLint level0 = 0, level1 = 0, proxy = 0;
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_INTERNAL_FORMAT, &level0);
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 1, GL_TEXTURE_INTERNAL_FORMAT, &level1);
+    glTexImage2D(GL_PROXY_TEXTURE_2D, 0, c[0], 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glGetTexLevelParameteriv(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_INTERNAL_FORMAT, &proxy);
+    EXPECT_EQ(level0, c[1]) << c[0];
+    EXPECT_EQ(level1, c[1]) << c[0];
+    EXPECT_EQ(proxy, c[1]) << c[0];
+  }
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
   glDeleteTextures(1, &tex);
 }
 

@@ -58,14 +58,16 @@ TEST(OSMesaSrgb, FormatsAreAcceptedAndReported) {
     GLenum internal, reported;
     GLint red, alpha, luminance;
   };
+  // GL_TEXTURE_INTERNAL_FORMAT is the format given (as on Mesa); a generic compressed one,
+  // stored uncompressed, reports the sized format it is stored as.
   const Case cases[] = {
-      {GL_SRGB, GL_SRGB8, 8, 0, 0},
+      {GL_SRGB, GL_SRGB, 8, 0, 0},
       {GL_SRGB8, GL_SRGB8, 8, 0, 0},
-      {GL_SRGB_ALPHA, GL_SRGB8_ALPHA8, 8, 8, 0},
+      {GL_SRGB_ALPHA, GL_SRGB_ALPHA, 8, 8, 0},
       {GL_SRGB8_ALPHA8, GL_SRGB8_ALPHA8, 8, 8, 0},
-      {GL_SLUMINANCE, GL_SLUMINANCE8, 0, 0, 8},
+      {GL_SLUMINANCE, GL_SLUMINANCE, 0, 0, 8},
       {GL_SLUMINANCE8, GL_SLUMINANCE8, 0, 0, 8},
-      {GL_SLUMINANCE_ALPHA, GL_SLUMINANCE8_ALPHA8, 0, 8, 8},
+      {GL_SLUMINANCE_ALPHA, GL_SLUMINANCE_ALPHA, 0, 8, 8},
       {GL_SLUMINANCE8_ALPHA8, GL_SLUMINANCE8_ALPHA8, 0, 8, 8},
       {GL_COMPRESSED_SRGB, GL_SRGB8, 8, 0, 0},
       {GL_COMPRESSED_SRGB_ALPHA, GL_SRGB8_ALPHA8, 8, 8, 0},

@@ -363,6 +363,10 @@ struct InternalFormat {
 float srgbToLinear(uint8_t encoded);
 uint8_t linearToSrgb(float linear);
 inline bool isSrgb(const InternalFormat& f) { return f.kind == InternalFormat::Kind::SRGB; }
+// GL_TEXTURE_INTERNAL_FORMAT of an image specified with `requested` (which resolved to `f`):
+// the internalformat as given, as Mesa reports it, except that a generic compressed format,
+// stored uncompressed here, reports the sized format it is stored as.
+GLint reportedInternalFormat(GLint requested, const InternalFormat& f);
 // False for unknown or unsupported (e.g. compressed) internal formats.
 bool lookupInternalFormat(GLint internalFormat, InternalFormat* out);
 // Depth formats of float values, which keep depths outside [0, 1] (GL_ARB_depth_buffer_float).
@@ -398,6 +402,7 @@ struct SamplerState {
 struct TextureLevel {
   int width = 0, height = 0, depth = 0;
   InternalFormat format;
+  GLint reportedFormat = 0;  // GL_TEXTURE_INTERNAL_FORMAT (reportedInternalFormat)
   std::vector<float> texels;
   bool defined() const { return width > 0 && height > 0 && depth > 0; }
   const float* texel(int x, int y, int z) const { return &texels[((size_t(z) * height + y) * width + x) * 4]; }

@@ -693,7 +693,9 @@ void Context::GetTexLevelParameteriv(GLenum target, GLint level, GLenum pname, G
     case GL_TEXTURE_HEIGHT: v = lv.defined() ? lv.height : 0; break;
     case GL_TEXTURE_DEPTH: v = lv.defined() ? lv.depth : 0; break;
     case GL_TEXTURE_BORDER: v = 0; break;  // borders are stripped when the image is specified
-    case GL_TEXTURE_INTERNAL_FORMAT: v = lv.defined() ? GLint(lv.format.sized) : 1; break;
+    case GL_TEXTURE_INTERNAL_FORMAT:
+      v = !lv.defined() ? 1 : lv.reportedFormat ? lv.reportedFormat : GLint(lv.format.sized);
+      break;
     case GL_TEXTURE_COMPRESSED: v = 0; break;
     case GL_TEXTURE_COMPRESSED_IMAGE_SIZE: return record(GL_INVALID_OPERATION);
     case GL_TEXTURE_RED_SIZE: case GL_TEXTURE_GREEN_SIZE: case GL_TEXTURE_BLUE_SIZE: case GL_TEXTURE_ALPHA_SIZE:

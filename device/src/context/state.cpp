@@ -830,7 +830,8 @@ void Context::proxyImage(GLenum target, GLint level, GLint internalFormat, GLsiz
     p = ProxyLevel{};
     return;
   }
-  p.width = GLint(w), p.height = GLint(h), p.depth = GLint(d), p.internalFormat = GLenum(internalFormat);
+  p.width = GLint(w), p.height = GLint(h), p.depth = GLint(d);
+  p.internalFormat = GLenum(builtins::reportedInternalFormat(internalFormat, f));
   p.format = f;
 }
 
