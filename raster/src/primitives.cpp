@@ -389,11 +389,18 @@ bool buildPrimitivesParallel(DrawContext& ctx, std::vector<std::unique_ptr<DrawC
   const ClipPlanes planes = makeClipPlanes(*ctx.state, layout);
   ctx.records.resize(size_t(vertices.count) * layout.stride());
   ctx.codes.resize(size_t(vertices.count));
-  constexpr int kVertexChunk = 4096;
-  run((vertices.count + kVertexChunk - 1) / kVertexChunk, [&](int, int item) {
-    buildRecords(*ctx.state, layout, planes, vertices, item * kVertexChunk,
-                 std::min(vertices.count, (item + 1) * kVertexChunk), ctx.records.data(), ctx.codes.data());
-  });
+  // Unindexed lists: a shard's primitives use its own range of vertices, whose records it
+  // builds itself. Otherwise the records are built first, in ranges of vertices.
+  const int perPrimitive = mode == PrimitiveMode::Points ? 1 : mode == PrimitiveMode::Lines ? 2 : 3;
+  const bool ownVertices = !indices && (mode == PrimitiveMode::Points || mode == PrimitiveMode::Lines ||
+                                        mode == PrimitiveMode::Triangles);
+  if (!ownVertices) {
+    constexpr int kVertexChunk = 4096;
+    run((vertices.count + kVertexChunk - 1) / kVertexChunk, [&](int, int item) {
+      buildRecords(*ctx.state, layout, planes, vertices, item * kVertexChunk,
+                   std::min(vertices.count, (item + 1) * kVertexChunk), ctx.records.data(), ctx.codes.data());
+    });
+  }
   const int parts = int(shards.size());
   std::vector<DrawStats> partStats(static_cast<size_t>(parts));
   run(parts, [&](int, int k) {
@@ -401,6 +408,9 @@ bool buildPrimitivesParallel(DrawContext& ctx, std::vector<std::unique_ptr<DrawC
     DrawContext& shard = *shards[size_t(k)];
     configureShard(shard, ctx);
     const int first = int(int64_t(primitives) * k / parts), last = int(int64_t(primitives) * (k + 1) / parts);
+    if (ownVertices)
+      buildRecords(*ctx.state, layout, planes, vertices, first * perPrimitive, last * perPrimitive, ctx.records.data(),
+                   ctx.codes.data());
     shard.prims.reserve(size_t(last - first));
     auto fe = std::make_unique<FrontEnd>(shard, vertices, partStats[size_t(k)], ctx.records, ctx.codes, true);
     assemble(shard, fe.get(), mode, vertices, indices, n, first, last);

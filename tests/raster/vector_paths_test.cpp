@@ -199,7 +199,8 @@ TEST(VectorPaths, SameImageAsTheReference) {
 }
 
 // A draw of thousands of small primitives: large enough that the fast pipeline sets it up on
-// every thread, in shards whose primitives tiles take in order.
+// every thread, in shards whose primitives tiles take in order (unindexed lists: each shard
+// builds the records of its own vertices).
 Scene largeScene(std::mt19937& rng, const Framebuffer& fb, PrimitiveMode mode) {
   std::uniform_real_distribution<float> u(-1.0f, 1.0f);
   auto pick = [&](int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng); };
@@ -271,9 +272,14 @@ TEST(VectorPaths, LargeDrawsSetUpOnEveryThreadAsTheReference) {
     for (int draw = 0; draw < 2; ++draw) {
       const Scene sc = largeScene(rng, a, modes[(round + draw) % 6]);
       const DrawShader shader = probeShader(sc.discard, 1);
-      const DrawStats sr = reference.draw(c, sc.state, sc.mode, sc.mesh.vertices(), nullptr, sc.mesh.count(), shader);
+      // Every third draw indexed: the vertices in another order, some twice, some never.
+      std::vector<uint32_t> indices;
+      if (draws % 3 == 2)
+        for (int i = 0; i < sc.mesh.count(); ++i) indices.push_back(uint32_t((i * 7 + i / 5) % sc.mesh.count()));
+      const uint32_t* index = indices.empty() ? nullptr : indices.data();
+      const DrawStats sr = reference.draw(c, sc.state, sc.mode, sc.mesh.vertices(), index, sc.mesh.count(), shader);
       for (auto [pipe, fb] : {std::pair{&two, &a}, std::pair{&three, &b}}) {
-        const DrawStats s = pipe->draw(*fb, sc.state, sc.mode, sc.mesh.vertices(), nullptr, sc.mesh.count(), shader);
+        const DrawStats s = pipe->draw(*fb, sc.state, sc.mode, sc.mesh.vertices(), index, sc.mesh.count(), shader);
         EXPECT_EQ(s.primitives, sr.primitives);
         EXPECT_EQ(s.rasterized, sr.rasterized);
         EXPECT_EQ(s.quads, sr.quads);
