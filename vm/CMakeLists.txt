@@ -26,11 +26,12 @@ file(CONFIGURE OUTPUT ${VM_GEN}/spv_names.inc CONTENT
 # The handlers again for AVX2 (see src/handlers.h): each family file is included by a
 # generated file that includes the library headers first (their inline functions stay
 # baseline code) and then switches the target for internal.h's helpers (in a namespace of
-# their own) and the family's handlers.
+# their own) and the family's handlers (GCC's target pragma; clang's attribute push, since clang
+# ignores that pragma).
 set(VM_AVX2_SOURCES "")
 foreach(family arith composite memory glsl derivative image)
   file(CONFIGURE OUTPUT ${VM_GEN}/avx2_ops_${family}.cpp CONTENT
-    "// Generated: vm/src/ops_${family}.cpp's handlers compiled for AVX2.\n#define VGPU_HANDLERS_ONLY\n#include <spirv/unified1/GLSL.std.450.h>\n#include <spirv/unified1/spirv.hpp>\n#include <algorithm>\n#include <cmath>\n#include <limits>\n#include <map>\n#include <tuple>\n#include <unordered_map>\n#include <unordered_set>\n#include <xmmintrin.h>\n#include \"handlers.h\"\n#include \"vgpu/vm.h\"\n#pragma GCC target(\"avx2\")\n#include \"internal.h\"\n#pragma GCC diagnostic ignored \"-Wunused-function\"\n#include \"ops_${family}.cpp\"\n")
+    "// Generated: vm/src/ops_${family}.cpp's handlers compiled for AVX2.\n#define VGPU_HANDLERS_ONLY\n#include <spirv/unified1/GLSL.std.450.h>\n#include <spirv/unified1/spirv.hpp>\n#include <algorithm>\n#include <cmath>\n#include <limits>\n#include <map>\n#include <tuple>\n#include <unordered_map>\n#include <unordered_set>\n#include <xmmintrin.h>\n#include \"handlers.h\"\n#include \"vgpu/vm.h\"\n#if defined(__clang__)\n#pragma clang attribute push (__attribute__((target(\"avx2\"))), apply_to = function)\n#else\n#pragma GCC target(\"avx2\")\n#endif\n#include \"internal.h\"\n#pragma GCC diagnostic ignored \"-Wunused-function\"\n#include \"ops_${family}.cpp\"\n#if defined(__clang__)\n#pragma clang attribute pop\n#endif\n")
   list(APPEND VM_AVX2_SOURCES ${VM_GEN}/avx2_ops_${family}.cpp)
 endforeach()
 
