@@ -372,56 +372,66 @@ void setVectorSampling(bool enabled) {
   vectorSamplingState.store(enabled && detail::avx2Available() ? 1 : 0, std::memory_order_relaxed);
 }
 
-// Whether a call is the vector path's case (sample_vector.h), and its constants.
-bool Texture::vectorCase(const Sampler& sm, const SampleInput& in, const SampleOutput& out,
-                         detail::VectorSampler* vs, detail::VectorLanes* vl) const {
+const detail::VectorSampler* Texture::vectorSampler() const {
+  detail::Unorm8Levels& c = *cache_.unorm8;
+  if (c.generation.load(std::memory_order_acquire) == generation_) return c.vector ? &c.sampler : nullptr;
+  std::lock_guard<std::mutex> lock(c.mutex);
+  if (c.generation.load(std::memory_order_relaxed) == generation_) return c.vector ? &c.sampler : nullptr;
+  c.vector = false;
+  const Sampler sm(*this);
   const SamplerState& s = sampler_;
   const bool mipNearest = s.minFilter == GL_LINEAR_MIPMAP_NEAREST;
   const bool mipLinear = s.minFilter == GL_LINEAR_MIPMAP_LINEAR;
-  const bool mip = mipNearest || mipLinear;
-  if (target_ != GL_TEXTURE_2D || !sm.path8 || sm.depth || s.magFilter != GL_LINEAR ||
-      (s.minFilter != GL_LINEAR && !mip) || in.proj || !in.coord[0] || !in.coord[1])
-    return false;
+  detail::VectorSampler& vs = c.sampler;
+  vs = {};
+  vs.base = sm.base;
+  vs.last = sm.q;
+  if (target_ == GL_TEXTURE_2D && sm.path8 && !sm.depth && s.magFilter == GL_LINEAR &&
+      (s.minFilter == GL_LINEAR || mipNearest || mipLinear) && vs.base >= 0 && vs.last < kMaxTextureLevels &&
+      vs.base <= vs.last) {
+    c.vector = true;
+    for (int l = 0; l < kMaxTextureLevels; ++l) {
+      const TextureLevel& lv = faces_[0][l];
+      const size_t n = lv.depth == 1 ? size_t(lv.width) * size_t(lv.height) : 0;
+      c.levels[l].resize(n);
+      c.exact[l] = n > 0 && n <= (size_t(1) << 28) && lv.texels.size() >= 4 * n;
+      for (size_t i = 0; c.exact[l] && i < n; ++i) {
+        uint32_t word = 0;
+        for (int k = 0; k < 4; ++k) {
+          const int v = to8(lv.texels[4 * i + size_t(k)]);
+          if (v < 0 || v > 255) c.exact[l] = false;
+          word |= uint32_t(v & 255) << (8 * k);
+        }
+        c.levels[l][i] = word;
+      }
+    }
+    for (int l = vs.base; l <= vs.last; ++l) {
+      if (!c.exact[l]) c.vector = false;
+      vs.levels[l] = {c.levels[l].data(), faces_[0][l].width, faces_[0][l].height};
+    }
+    vs.mipNearest = mipNearest;
+    vs.mipLinear = mipLinear;
+    vs.repeatS = s.wrapS == GL_REPEAT;
+    vs.repeatT = s.wrapT == GL_REPEAT;
+    vs.sizeS = float(faces_[0][vs.base].width);
+    vs.sizeT = float(faces_[0][vs.base].height);
+    vs.lodBias = s.lodBias;
+    vs.minLod = s.minLod;
+    vs.maxLod = s.maxLod;
+  }
+  c.generation.store(generation_, std::memory_order_release);
+  return c.vector ? &c.sampler : nullptr;
+}
+
+namespace {
+
+// Whether a call's inputs are the vector path's case (sample_vector.h), and its lanes.
+bool vectorLanes(const detail::VectorSampler& vs, const SampleInput& in, const SampleOutput& out,
+                 detail::VectorLanes* vl) {
+  const bool mip = vs.mipNearest || vs.mipLinear;
+  if (in.proj || !in.coord[0] || !in.coord[1]) return false;
   if (mip && !in.lod && in.dPdx[0] && (!in.dPdx[1] || !in.dPdy[0] || !in.dPdy[1])) return false;
   if (mip && !in.lod && !in.dPdx[0] && in.quads) return false;
-  vs->base = sm.base;
-  vs->last = sm.q;
-  if (vs->base < 0 || vs->last >= kMaxTextureLevels || vs->base > vs->last) return false;
-  detail::Unorm8Levels& c = *cache_.unorm8;
-  if (c.generation.load(std::memory_order_acquire) != generation_) {
-    std::lock_guard<std::mutex> lock(c.mutex);
-    if (c.generation.load(std::memory_order_relaxed) != generation_) {
-      for (int l = 0; l < kMaxTextureLevels; ++l) {
-        const TextureLevel& lv = faces_[0][l];
-        const size_t n = lv.depth == 1 ? size_t(lv.width) * size_t(lv.height) : 0;
-        c.levels[l].resize(n);
-        c.exact[l] = n > 0 && n <= (size_t(1) << 28) && lv.texels.size() >= 4 * n;
-        for (size_t i = 0; c.exact[l] && i < n; ++i) {
-          uint32_t word = 0;
-          for (int k = 0; k < 4; ++k) {
-            const int v = to8(lv.texels[4 * i + size_t(k)]);
-            if (v < 0 || v > 255) c.exact[l] = false;
-            word |= uint32_t(v & 255) << (8 * k);
-          }
-          c.levels[l][i] = word;
-        }
-      }
-      c.generation.store(generation_, std::memory_order_release);
-    }
-  }
-  for (int l = vs->base; l <= vs->last; ++l) {
-    if (!c.exact[l]) return false;
-    vs->levels[l] = {c.levels[l].data(), faces_[0][l].width, faces_[0][l].height};
-  }
-  vs->mipNearest = mipNearest;
-  vs->mipLinear = mipLinear;
-  vs->repeatS = s.wrapS == GL_REPEAT;
-  vs->repeatT = s.wrapT == GL_REPEAT;
-  vs->sizeS = float(faces_[0][vs->base].width);
-  vs->sizeT = float(faces_[0][vs->base].height);
-  vs->lodBias = s.lodBias;
-  vs->minLod = s.minLod;
-  vs->maxLod = s.maxLod;
   vl->s = in.coord[0];
   vl->t = in.coord[1];
   vl->lod = in.lod;
@@ -439,6 +449,8 @@ bool Texture::vectorCase(const Sampler& sm, const SampleInput& in, const SampleO
   return true;
 }
 
+}  // namespace
+
 void Texture::sample(const SampleInput& in, const SampleOutput& out) const {
   auto write = [&](int i, const float v[4]) {
     for (int c = 0; c < 4; ++c)
@@ -449,6 +461,24 @@ void Texture::sample(const SampleInput& in, const SampleOutput& out) const {
     for (int i = 0; i < in.count; ++i)
       if (!in.active || in.active[i]) write(i, black);
     return;
+  }
+  // The vector path first; the reference's sampler is set up only for the lanes it
+  // leaves (groups it declines, and the last count % 8).
+  int i = 0;
+  const detail::VectorSampler* vs = vectorSampling() ? vectorSampler() : nullptr;
+  detail::VectorLanes vl;
+  uint64_t declined[8] = {};  // per 512 lanes; more lanes than that are sampled by the reference
+  int vectorEnd = 0;
+  if (vs && vectorLanes(*vs, in, out, &vl)) {
+    bool any = false;
+    for (int chunk = 0; i + 8 <= in.count && chunk < 8; ++chunk) {
+      const int groups = std::min((in.count - i) / 8, 64);
+      declined[chunk] = detail::sampleAvx2(*vs, vl, i, groups);
+      any |= declined[chunk] != 0;
+      i += 8 * groups;
+    }
+    vectorEnd = i;
+    if (!any && i == in.count) return;
   }
   Sampler sm(*this);
   bool cube = target_ == GL_TEXTURE_CUBE_MAP;
@@ -529,19 +559,11 @@ void Texture::sample(const SampleInput& in, const SampleOutput& out) const {
     write(i, rgba);
   };
 
-  int i = 0;
-  detail::VectorSampler vs;
-  detail::VectorLanes vl;
-  if (vectorSampling() && vectorCase(sm, in, out, &vs, &vl)) {
-    while (i + 8 <= in.count) {
-      const int groups = std::min((in.count - i) / 8, 64);
-      for (uint64_t left = detail::sampleAvx2(vs, vl, i, groups); left; left &= left - 1) {
-        const int first = i + 8 * std::countr_zero(left);
-        for (int k = first; k < first + 8; ++k) lane(k);
-      }
-      i += 8 * groups;
+  for (int chunk = 0; chunk < 8 && 512 * chunk < vectorEnd; ++chunk)
+    for (uint64_t left = declined[chunk]; left; left &= left - 1) {
+      const int first = 512 * chunk + 8 * std::countr_zero(left);
+      for (int k = first; k < first + 8; ++k) lane(k);
     }
-  }
   for (; i < in.count; ++i) lane(i);
 }
 

@@ -19,17 +19,7 @@ struct VectorLevel {
   int width = 0, height = 0;
 };
 
-// The levels of face 0 as 8-bit texels (to8 of each float component), for the texture
-// generation they were made from. Built by the first draw that samples the texture
-// after it changed; draws never run while a texture changes.
-struct Unorm8Levels {
-  std::mutex mutex;
-  std::atomic<uint64_t> generation{0};
-  std::vector<uint32_t> levels[kMaxTextureLevels];
-  bool exact[kMaxTextureLevels] = {};  // every component's to8 fits a byte
-};
-
-// Per-call constants: what the sampler state and the texture decide for every lane.
+// What the sampler state and the texture decide for every lane of every call.
 struct VectorSampler {
   VectorLevel levels[kMaxTextureLevels];
   int base = 0, last = 0;   // the base level and q, the last one the chain uses
@@ -38,6 +28,19 @@ struct VectorSampler {
   bool repeatS = false, repeatT = false;  // otherwise CLAMP_TO_EDGE
   float sizeS = 0, sizeT = 0;             // the base level's size, for rho
   float lodBias = 0, minLod = 0, maxLod = 0;
+};
+
+// The levels of face 0 as 8-bit texels (to8 of each float component) and the vector
+// path's sampler, for the texture generation they were made from (any change of the
+// images or the sampler state bumps it). Built by the first draw that samples the
+// texture after it changed; draws never run while a texture changes.
+struct Unorm8Levels {
+  std::mutex mutex;
+  std::atomic<uint64_t> generation{0};
+  std::vector<uint32_t> levels[kMaxTextureLevels];
+  bool exact[kMaxTextureLevels] = {};  // every component's to8 fits a byte
+  bool vector = false;                 // the vector path takes the texture and its state
+  VectorSampler sampler;               // when it does
 };
 
 // The lanes of one call (SoA, as SampleInput has them): the LOD comes from `lod` when

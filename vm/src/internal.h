@@ -407,12 +407,32 @@ bool emitStore(Lowerer& L, uint32_t ptr, uint32_t value);
 
 inline namespace VGPU_BUILD_NAMESPACE {
 
+// One component's W words, as straight-line vector moves (8 words each; two SSE2 moves
+// in the baseline build). Written without a loop so that the compiler does not turn it
+// into a memcpy call.
+inline void copyComponent(uint32_t* __restrict d, const uint32_t* __restrict a) {
+  typedef uint32_t Words __attribute__((vector_size(32), aligned(4), may_alias));
+  static_assert(W == 64, "copyComponent copies 64 words");
+  const Words* from = reinterpret_cast<const Words*>(a);
+  Words* to = reinterpret_cast<Words*>(d);
+  const Words w0 = from[0], w1 = from[1], w2 = from[2], w3 = from[3];
+  const Words w4 = from[4], w5 = from[5], w6 = from[6], w7 = from[7];
+  to[0] = w0; to[1] = w1; to[2] = w2; to[3] = w3;
+  to[4] = w4; to[5] = w5; to[6] = w6; to[7] = w7;
+}
+
 // Copies n components (n*W words) under the current mask. Inline: the common
 // sizes (1-4 components) are a few vector moves, cheaper than a memcpy call.
 inline void copyMasked(State& s, uint32_t* __restrict d, const uint32_t* __restrict a, uint32_t n) {
   if (s.full) {
-    for (size_t k = 0; k < size_t(n) * W; k++) d[k] = a[k];
-    return;
+    switch (n) {
+      case 4: copyComponent(d + 3 * W, a + 3 * W); [[fallthrough]];
+      case 3: copyComponent(d + 2 * W, a + 2 * W); [[fallthrough]];
+      case 2: copyComponent(d + W, a + W); [[fallthrough]];
+      case 1: copyComponent(d, a); [[fallthrough]];
+      case 0: return;
+      default: std::memcpy(d, a, size_t(n) * W * 4); return;
+    }
   }
   apply(s, d, n, [&](size_t k) { return a[k]; });
 }

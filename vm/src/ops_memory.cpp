@@ -15,18 +15,25 @@ void hLoadS(State& s, const Insn& i) { copyMasked(s, R<u32>(s, i.d), s.varMem[i.
 
 void hLoadSU(State& s, const Insn& i) { broadcastMasked(s, R<u32>(s, i.d), s.uniMem[i.a] + i.b, i.n); }
 
+// Whether the active lanes of x hold one value (a loop counter's, say), and which.
+bool laneUniform(const State& s, const i32* x, i32* value) {
+  const i32 x0 = x[std::countr_zero(s.mask | (LaneMask(1) << (W - 1)))];
+  i32 diff = 0;
+  if (s.full)
+    for (u32 l = 0; l < W; l++) diff |= x[l] ^ x0;
+  else
+    for (u32 l = 0; l < W; l++) diff |= (x[l] ^ x0) & s.lm[l];
+  *value = x0;
+  return !diff;
+}
+
 void gather(State& s, const Insn& i, i32 var, const i32* off) {
   u32* d = R<u32>(s, i.d);
   if (s.m->vars[var].storage == Storage::Uniform) {
     const u32* u = s.uniMem[var];
     // Indices into uniforms are usually lane-uniform (loop counters): broadcast then.
-    i32 o0 = off[std::countr_zero(s.mask | (LaneMask(1) << (W - 1)))];
-    i32 diff = 0;
-    if (s.full)
-      for (u32 l = 0; l < W; l++) diff |= off[l] ^ o0;
-    else
-      for (u32 l = 0; l < W; l++) diff |= (off[l] ^ o0) & s.lm[l];
-    if (!diff) {
+    i32 o0;
+    if (laneUniform(s, off, &o0)) {
       broadcastMasked(s, d, u + o0, i.n);
       return;
     }
@@ -64,6 +71,24 @@ void hStoreP(State& s, const Insn& i) { scatter(s, i, s.paramVar[i.a], R<i32>(s,
 void hChain(State& s, const Insn& i) {
   const u32* aux = &s.m->aux[i.aux];
   i32* d = R<i32>(s, i.d);
+  // Lane-uniform indices: the clamped sum once, the same value in every lane.
+  i32 sum = i32(i.c);
+  bool uniform = true;
+  for (u32 k = 0; uniform && k < aux[0]; k++) {
+    i32 x;
+    uniform = laneUniform(s, R<i32>(s, aux[1 + 3 * k]), &x);
+    const i32 len = i32(aux[2 + 3 * k]), stride = i32(aux[3 + 3 * k]);
+    sum += (x < 0 ? 0 : (x >= len ? len - 1 : x)) * stride;
+  }
+  if (uniform) {
+    if (i.a != kNone) {
+      const i32* base = R<i32>(s, i.a);
+      apply(s, d, 1, [&](size_t l) { return base[l] + sum; });
+    } else {
+      apply(s, d, 1, [&](size_t) { return sum; });
+    }
+    return;
+  }
   i32 t[W];
   if (i.a != kNone) {
     const i32* base = R<i32>(s, i.a);

@@ -496,8 +496,9 @@ class Texture {
 
  private:
   friend struct Sampler;
-  bool vectorCase(const Sampler& sm, const SampleInput& in, const SampleOutput& out, detail::VectorSampler* vs,
-                  detail::VectorLanes* vl) const;
+  // The vector path's sampler for the current generation, or null when it does not take
+  // the texture in its current state.
+  const detail::VectorSampler* vectorSampler() const;
   int maxLevels() const;
   int lastLevel() const;  // q of the spec: the last level the mipmap chain uses
   void regenerateIfAuto(int face, int level);
