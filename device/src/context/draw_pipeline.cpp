@@ -429,7 +429,7 @@ bool runDraw(Context& c, const DrawInputs& in, StageInstance& vs, StageInstance&
     for (const auto& w : workers)
       if (w) used += w->ex.budgetUsed();
     shaded = !failed && used <= budget;
-    serial = newWorker();  // fresh, as the serial path starts
+    if (!shaded) serial = newWorker();  // fresh, as the serial path starts
   }
   if (!shaded)
     for (size_t base = 0; base < nv; base += W)
@@ -596,7 +596,8 @@ bool runDraw(Context& c, const DrawInputs& in, StageInstance& vs, StageInstance&
     if (probe->hook && probe->observer)
       for (size_t k = 0; k < prim.size(); ++k)
         if (vm::DebugHook* hook = probe->observer->beginPrimitiveVertex(int(k), prim[k]))
-          if (!shadeVertices(*serial, slots[k] / W * W, hook, false, error)) return false;
+          if (!shadeVertices(serial ? *serial : *(serial = newWorker()), slots[k] / W * W, hook, false, error))
+            return false;
   }
   return true;
 }
