@@ -163,6 +163,13 @@ VGPU_AVX2 inline __m256 quadFirsts(const float* p) {
   return _mm256_blend_ps(a, b, 0xaa);
 }
 constexpr int kQuadAt[8] = {0, 4, 2, 6, 1, 5, 3, 7};
+// The places of the two quads of group k, each for its four lanes: loaded as constants
+// (built with setr in the loop, they went through the stack and stalled the load).
+alignas(32) constexpr int32_t kSpreadQuads[4][8] = {
+    {kQuadAt[0], kQuadAt[0], kQuadAt[0], kQuadAt[0], kQuadAt[1], kQuadAt[1], kQuadAt[1], kQuadAt[1]},
+    {kQuadAt[2], kQuadAt[2], kQuadAt[2], kQuadAt[2], kQuadAt[3], kQuadAt[3], kQuadAt[3], kQuadAt[3]},
+    {kQuadAt[4], kQuadAt[4], kQuadAt[4], kQuadAt[4], kQuadAt[5], kQuadAt[5], kQuadAt[5], kQuadAt[5]},
+    {kQuadAt[6], kQuadAt[6], kQuadAt[6], kQuadAt[6], kQuadAt[7], kQuadAt[7], kQuadAt[7], kQuadAt[7]}};
 
 // One group of eight lanes; false: the reference samples them. quadLambda, when set,
 // holds the final lambda of the group's lanes and quadOdd their denormal rho^2 (both
@@ -232,10 +239,19 @@ VGPU_AVX2 __attribute__((always_inline)) inline bool sample8(const VectorSampler
   }
   for (int c = 0; c < 4; ++c) {
     if (!in.out[c]) continue;
-    // Byte c of each lane, zero-extended (pshufb indexes the bytes of each 128-bit half).
-    const int p = int(0x80808000u | unsigned(c));
-    const __m256i pick = _mm256_setr_epi32(p, p + 4, p + 8, p + 12, p, p + 4, p + 8, p + 12);
-    const __m256 v = _mm256_div_ps(_mm256_cvtepi32_ps(_mm256_shuffle_epi8(texel, pick)), _mm256_set1_ps(255.0f));
+    // float(v) / 255 of byte c of each lane, v in [0, 255], without a division: v / 255
+    // is 0.vvvv... in binary (v's eight bits repeated), so f = v * 0x010101 (byte c put in
+    // bytes 0..2 by pshufb, which indexes the bytes of each 128-bit half) is exact, and
+    // f * 2^-24 + f * 2^-48 rounds once to the nearest float of the true quotient: the
+    // products are exact, the sum lies within v * 2^-56 of v / 255, and no quotient of a
+    // byte by 255 lies nearer than 2^-8 of its unit in the last place to a rounding tie
+    // (the repeated bits are never 1000...). Checked for all 256 bytes by
+    // texture_vector_test.
+    const int p = int(0x80000000u | unsigned(c) * 0x010101u);
+    const __m256i pick = _mm256_setr_epi32(p, p + 0x040404, p + 0x080808, p + 0x0c0c0c, p, p + 0x040404, p + 0x080808,
+                                           p + 0x0c0c0c);
+    const __m256 f = _mm256_cvtepi32_ps(_mm256_shuffle_epi8(texel, pick));
+    const __m256 v = _mm256_add_ps(_mm256_mul_ps(f, _mm256_set1_ps(0x1p-24f)), _mm256_mul_ps(f, _mm256_set1_ps(0x1p-48f)));
     if (in.active) _mm256_maskstore_ps(in.out[c] + first, active, v);
     else _mm256_storeu_ps(in.out[c] + first, v);
   }
@@ -257,9 +273,7 @@ VGPU_AVX2 uint64_t sampleAvx2(const VectorSampler& vs, const VectorLanes& in, in
       const __m256 lambda = finalLambda(vs, in, quadFirsts(in.dsdx + at), quadFirsts(in.dtdx + at),
                                         quadFirsts(in.dsdy + at), quadFirsts(in.dtdy + at), zero, zero, &odd);
       for (int k = 0; k < 4; ++k) {
-        const __m256i spreadQuads = _mm256_setr_epi32(kQuadAt[2 * k], kQuadAt[2 * k], kQuadAt[2 * k], kQuadAt[2 * k],
-                                                      kQuadAt[2 * k + 1], kQuadAt[2 * k + 1], kQuadAt[2 * k + 1],
-                                                      kQuadAt[2 * k + 1]);
+        const __m256i spreadQuads = _mm256_load_si256(reinterpret_cast<const __m256i*>(kSpreadQuads[k]));
         const __m256 lanes = _mm256_permutevar8x32_ps(lambda, spreadQuads);
         if (!sample8(vs, in, at + 8 * k, &lanes, _mm256_permutevar8x32_ps(odd, spreadQuads)))
           reference |= uint64_t(1) << (g + k);

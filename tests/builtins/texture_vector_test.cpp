@@ -170,6 +170,64 @@ TEST(VectorSampling, OnWhereTheCpuHasAvx2) {
   EXPECT_EQ(vectorSampling(), bool(__builtin_cpu_supports("avx2")));
 }
 
+// Every byte of every channel, sampled at texel centres (weight 0, so the texel itself):
+// the vector path's conversion to float without a division gives float(v) / 255 for all
+// 256 values, as the reference does.
+TEST(VectorSampling, EveryByteConvertsAsTheReference) {
+  if (!vectorSampling()) GTEST_SKIP() << "the CPU has no AVX2 (or VGPU_ISA=baseline): there is one path only";
+  const int n = 16;
+  std::vector<uint8_t> px(size_t(n) * n * 4);
+  for (int i = 0; i < n * n; ++i) {
+    px[4 * i + 0] = uint8_t(i);
+    px[4 * i + 1] = uint8_t(255 - i);
+    px[4 * i + 2] = uint8_t(i * 7);
+    px[4 * i + 3] = uint8_t(i * 11 + 3);
+  }
+  Texture tex(GL_TEXTURE_2D);
+  ASSERT_EQ(tex.image(GL_TEXTURE_2D, 0, GL_RGBA8, n, n, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, px.data()),
+            GLenum(GL_NO_ERROR));
+  tex.parameteri(GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  tex.parameteri(GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  ASSERT_TRUE(tex.complete());
+  for (bool flush : {true, false}) {
+    Mxcsr mx(flush);
+    for (int call = 0; call < n * n / kLanes; ++call) {
+      std::vector<float> s(kLanes), t(kLanes);
+      for (int l = 0; l < kLanes; ++l) {
+        const int i = call * kLanes + l;
+        s[l] = (float(i % n) + 0.5f) / float(n);
+        t[l] = (float(i / n) + 0.5f) / float(n);
+      }
+      SampleInput in;
+      in.count = kLanes;
+      in.coord[0] = s.data();
+      in.coord[1] = t.data();
+      std::vector<float> fast(4 * kLanes, -1.0f), reference(4 * kLanes, -1.0f);
+      auto run = [&](std::vector<float>& out) {
+        SampleOutput o;
+        for (int c = 0; c < 4; ++c) o.rgba[c] = out.data() + c * kLanes;
+        tex.sample(in, o);
+      };
+      run(fast);
+      {
+        VectorOff off;
+        run(reference);
+      }
+      for (int c = 0; c < 4; ++c)
+        for (int l = 0; l < kLanes; ++l) {
+          const int v = px[4 * (call * kLanes + l) + c];
+          const float expected = float(v) / 255.0f;
+          uint32_t a, b, e;
+          std::memcpy(&a, &fast[c * kLanes + l], 4);
+          std::memcpy(&b, &reference[c * kLanes + l], 4);
+          std::memcpy(&e, &expected, 4);
+          ASSERT_EQ(a, e) << "byte " << v << " channel " << c << " flush " << flush;
+          ASSERT_EQ(b, e) << "byte " << v << " channel " << c << " flush " << flush;
+        }
+    }
+  }
+}
+
 TEST(VectorSampling, SameBitsAsTheReference) {
   if (!vectorSampling()) GTEST_SKIP() << "the CPU has no AVX2 (or VGPU_ISA=baseline): there is one path only";
   std::mt19937 rng(1234);
