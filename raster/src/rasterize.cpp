@@ -301,8 +301,16 @@ void addQuad(const DrawContext& ctx, WorkerState& w, const Prim& p, int qx, int 
     if (!mask) return;
   }
   const int qi = ((qy - ty0) >> 1) * (kTileSize / 2) + ((qx - tx0) >> 1);
-  if (w.quads == kMaxQuads || w.stamp[qi] == w.batchId) flush(ctx, w, shader, stats);
-  w.stamp[qi] = w.batchId;
+  // Two primitives' quads at one place in a batch cover different pixels (an edge shared
+  // inside a quad): they need no flush between them. Samples stay per quad.
+  const unsigned pixelsUsed = ctx.samples > 1 ? 0xfu : mask;
+  if (w.quads == kMaxQuads || (w.stamp[qi] == w.batchId && (w.stampMask[qi] & pixelsUsed)))
+    flush(ctx, w, shader, stats);
+  if (w.stamp[qi] != w.batchId) {
+    w.stamp[qi] = w.batchId;
+    w.stampMask[qi] = 0;
+  }
+  w.stampMask[qi] = uint8_t(w.stampMask[qi] | pixelsUsed);
   int q = w.quads++;
   w.quadPrim[q] = &p;
   w.quadX[q] = qx;

@@ -19,9 +19,12 @@ struct WorkerState {
   const Prim* quadPrim[kMaxQuads];
   const PrimitiveSource* quadSource[kMaxQuads];  // FragmentBatch::primitive
   int quadX[kMaxQuads], quadY[kMaxQuads];
-  // A batch never holds the same quad twice (a repeat flushes first), so the resolve may
-  // gather, blend and scatter all lanes at once.
+  // A batch never holds the same pixel twice (a quad covering a pixel the batch covers
+  // flushes first; with several samples, any repeat of a quad does), so the resolve may
+  // gather, blend and scatter all lanes at once. stampMask: the pixels of the tile's quad
+  // qi that batch stamp[qi] covers.
   uint32_t stamp[kTileQuads];
+  uint8_t stampMask[kTileQuads];
   uint32_t batchId = 1;
   bool pointCoordZero = false;   // pointCoord holds zeros in every lane
   // DrawContext::uniformOutputs: color holds the draw's colours in every lane when
