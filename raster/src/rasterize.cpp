@@ -413,6 +413,44 @@ unsigned sampleCoverage(const Prim& p, const int64_t E0[4], int dx, int dy, int 
   return mask;
 }
 
+// The quads of the block at (bx, by) in [qx0, qx1] x [qy0, qy1] that the primitive covers,
+// as rasterizeTile's 64-bit loop finds them, for edge values that fit in int32: E0 holds the
+// edges at the block's first pixel centre. NE: the primitive's edge count.
+template <int NE>
+void partialQuads32(const DrawContext& ctx, WorkerState& w, const Prim& p, const int64_t E0[4], int bx, int by,
+                    int qx0, int qy0, int qx1, int qy1, int tx0, int ty0, FragmentShader& shader, DrawStats& stats) {
+  using namespace simd;
+  // Unsigned arithmetic: steps and sums wrap where they pass int32 (past the block's last
+  // quad, say), and every value tested is an edge value in range, which they give exactly.
+  u4 row[NE], stepX[NE], stepY[NE];
+  for (int e = 0; e < NE; ++e) {
+    const uint32_t a = uint32_t(p.A[e] * kSubpixel), b = uint32_t(p.B[e] * kSubpixel);
+    // The edge at the first quad's four pixel centres.
+    const uint32_t first = uint32_t(E0[e] + p.A[e] * kSubpixel * (qx0 - bx) + p.B[e] * kSubpixel * (qy0 - by));
+    row[e] = u4{first, first + a, first + b, first + a + b};
+    stepX[e] = u4{2 * a, 2 * a, 2 * a, 2 * a};
+    stepY[e] = u4{2 * b, 2 * b, 2 * b, 2 * b};
+  }
+  for (int qy = qy0; qy <= qy1; qy += 2) {
+    u4 v[NE];
+    for (int e = 0; e < NE; ++e) v[e] = row[e];
+    unsigned rowMask = 0xf;
+    // Lanes outside the primitive's clipped bounds (window, scissor, viewport) are helpers.
+    if (qy < p.minY) rowMask &= 0b1100;
+    if (qy + 1 > p.maxY) rowMask &= 0b0011;
+    for (int qx = qx0; qx <= qx1; qx += 2) {
+      u4 negative = v[0];
+      for (int e = 1; e < NE; ++e) negative |= v[e];
+      unsigned mask = rowMask & ~signMask(i4(negative));
+      for (int e = 0; e < NE; ++e) v[e] += stepX[e];
+      if (qx < p.minX) mask &= 0b1010;
+      if (qx + 1 > p.maxX) mask &= 0b0101;
+      if (mask) addQuad(ctx, w, p, qx, qy, mask, tx0, ty0, shader, stats);
+    }
+    for (int e = 0; e < NE; ++e) row[e] += stepY[e];
+  }
+}
+
 }  // namespace
 
 void rasterizeTile(const DrawContext& ctx, int tile, WorkerState& w, FragmentShader& shader, DrawStats& stats) {
@@ -431,7 +469,7 @@ void rasterizeTile(const DrawContext& ctx, int tile, WorkerState& w, FragmentSha
         // Edge values at the block's first pixel centre; min/max over the block's corners.
         // Per-sample coverage widens each pixel's reach by the samples' largest offset.
         int64_t E0[4];
-        bool outside = false, full = true;
+        bool outside = false, full = true, narrow = true;
         for (int e = 0; e < ne; ++e) {
           E0[e] = p.A[e] * (int64_t(bx) * step + step / 2) + p.B[e] * (int64_t(by) * step + step / 2) + p.C[e];
           int64_t ax = p.A[e] * step * (kBlock - 1), ay = p.B[e] * step * (kBlock - 1);
@@ -440,6 +478,7 @@ void rasterizeTile(const DrawContext& ctx, int tile, WorkerState& w, FragmentSha
           int64_t hi = E0[e] + std::max<int64_t>(ax, 0) + std::max<int64_t>(ay, 0) + spread;
           if (hi < 0) outside = true;
           if (lo < 0) full = false;
+          if (lo < INT32_MIN || hi > INT32_MAX) narrow = false;
         }
         if (outside) continue;
         const int qx0 = std::max(bx, x0), qy0 = std::max(by, y0);
@@ -461,6 +500,13 @@ void rasterizeTile(const DrawContext& ctx, int tile, WorkerState& w, FragmentSha
               const unsigned mask = sampleCoverage(p, E0, qx - bx, qy - by, qx, qy, sm);
               if (mask) addQuad(ctx, w, p, qx, qy, mask, tx0, ty0, shader, stats, sm);
             }
+          continue;
+        }
+        if (narrow && (ne == 3 || ne == 4)) {
+          // Every edge value at the block's pixel centres lies between its corners' (lo and
+          // hi above), inside int32: the same values in 32 bits, a quad's four at once.
+          if (ne == 3) partialQuads32<3>(ctx, w, p, E0, bx, by, qx0, qy0, qx1, qy1, tx0, ty0, shader, stats);
+          else partialQuads32<4>(ctx, w, p, E0, bx, by, qx0, qy0, qx1, qy1, tx0, ty0, shader, stats);
           continue;
         }
         for (int qy = qy0; qy <= qy1; qy += 2) {

@@ -21,6 +21,14 @@ inline void store(float* p, f4 v) { std::memcpy(p, &v, sizeof v); }
 inline void store(uint32_t* p, u4 v) { std::memcpy(p, &v, sizeof v); }
 inline f4 splat(float x) { return f4{x, x, x, x}; }
 // std::min(a, b) and std::max(a, b) per lane, NaNs included.
+// Bit l set where lane l of v is negative.
+inline unsigned signMask(i4 v) {
+#if defined(__SSE2__)
+  return unsigned(__builtin_ia32_movmskps(f4(v)));
+#else
+  return unsigned(v[0] < 0) | unsigned(v[1] < 0) << 1 | unsigned(v[2] < 0) << 2 | unsigned(v[3] < 0) << 3;
+#endif
+}
 inline f4 minOf(f4 a, f4 b) { return b < a ? b : a; }
 inline f4 maxOf(f4 a, f4 b) { return a < b ? b : a; }
 
