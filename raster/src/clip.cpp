@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "internal.h"
+#include "simd.h"
 
 namespace vgpu::raster::detail {
 
@@ -62,14 +63,32 @@ ClipPlanes makeClipPlanes(const DrawState& st, const VertexLayout& layout) {
     p.offset[p.count] = 0.0f;
     ++p.count;
   }
+  for (int i = 0; i < p.count; ++i) {
+    if (p.distance[i] >= 0) {
+      p.userMask |= 1u << i;
+      continue;
+    }
+    for (int k = 0; k < 4; ++k) p.group[i / 4][k][i % 4] = p.coef[i][k];
+    p.group[i / 4][4][i % 4] = p.offset[i];
+  }
   return p;
 }
 
 uint32_t outcode(const ClipPlanes& planes, const VertexLayout& layout, const float* rec) {
+  using namespace simd;
+  // distance()'s products and sums in its order, four planes a step.
+  const f4 x = splat(rec[0]), y = splat(rec[1]), z = splat(rec[2]), w = splat(rec[3]);
   uint32_t code = 0;
-  for (int i = 0; i < planes.count; ++i) {
-    float d = distance(planes, i, layout, rec);
-    if (!(d >= 0.0f)) code |= 1u << i;  // NaN counts as outside
+  for (int g = 0; 4 * g < planes.count; ++g) {
+    const auto& c = planes.group[g];
+    const f4 d = load(c[0]) * x + load(c[1]) * y + load(c[2]) * z + load(c[3]) * w + load(c[4]);
+    code |= (~signMask(d >= splat(0.0f)) & 0xfu) << (4 * g);  // NaN counts as outside
+  }
+  code &= planes.count >= 32 ? ~0u : (1u << planes.count) - 1;
+  code &= ~planes.userMask;
+  for (uint32_t m = planes.userMask; m; m &= m - 1) {
+    const int i = std::countr_zero(m);
+    if (!(distance(planes, i, layout, rec) >= 0.0f)) code |= 1u << i;
   }
   // A vertex exactly at w = 0 passes near/far (z = 0) but cannot be projected.
   if (!(rec[3] > 0.0f)) code |= 1u;

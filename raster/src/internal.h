@@ -111,6 +111,11 @@ struct ClipPlanes {
   float coef[10 + kMaxClipDistances][4];
   float offset[10 + kMaxClipDistances];  // distance = coef . (x, y, z, w) + offset
   int distance[10 + kMaxClipDistances];  // -1: use coef
+  // The same planes four at a time for outcode: group g's coefficients and offsets of planes
+  // 4g..4g+3 (zero for user planes and past count), and the user planes as a mask.
+  static constexpr int kGroups = (10 + kMaxClipDistances + 3) / 4;
+  float group[kGroups][5][4] = {};
+  uint32_t userMask = 0;
   uint32_t guardMask = 0;  // the x/y guard band: polygons clip against it (the viewport scissors them)
   uint32_t viewMask = 0;   // the x/y view volume: lines and points clip against it, as on Mesa
   uint32_t polygonPlanes() const { return ~viewMask; }
