@@ -177,6 +177,27 @@ struct VertexWorker {
   std::vector<std::vector<float>> outputs;
 };
 
+// The lanes' values of an input fed by one float array (the common case), as the general
+// loop of shadeVertices reads them through AttributeSource::fetch; false for other inputs.
+bool fetchFloats(const VertexInput& input, const vm::Variable& v, const uint32_t* vertices, int lanes, uint32_t* data) {
+  if (input.columns.size() != 1) return false;
+  const AttributeSource& src = input.columns[0];
+  const AttribArray* array = src.array;
+  if (!array || array->type != GL_FLOAT || array->size < 1 || array->size > 4) return false;
+  const uint32_t scalars = std::min<uint32_t>(v.scalars, 4);
+  for (uint32_t s = 0; s < scalars; ++s)
+    if (!v.kinds.empty() && v.kinds[s] != vm::ScalarKind::Float) return false;
+  const size_t size = size_t(array->size), stride = array->stride ? size_t(array->stride) : 4 * size;
+  for (int l = 0; l < lanes; ++l) {
+    float value[4] = {0, 0, 0, 1};
+    const size_t offset = size_t(vertices[l]) * stride;
+    if (src.bufferSize == SIZE_MAX || offset + 4 * size <= src.bufferSize)  // else outside the buffer
+      std::memcpy(value, src.base + offset, 4 * size);
+    for (uint32_t s = 0; s < scalars; ++s) std::memcpy(&data[s * W + uint32_t(l)], &value[s], 4);
+  }
+  return true;
+}
+
 }  // namespace
 
 bool runDraw(Context& c, const DrawInputs& in, StageInstance& vs, StageInstance& fs, const raster::DrawState& state,
@@ -362,6 +383,7 @@ bool runDraw(Context& c, const DrawInputs& in, StageInstance& vs, StageInstance&
       const VertexInput& input = in.vertexInputs[k];
       const vm::Variable& v = vp.variables()[size_t(input.var)];
       uint32_t* data = w.inputs[k].data();
+      if (!input.vertexId && fetchFloats(input, v, shade.data() + base, lanes, data)) continue;
       for (int l = 0; l < lanes; ++l) {
         const uint32_t vertex = shade[base + size_t(l)];
         if (input.vertexId) {
