@@ -390,29 +390,50 @@ const detail::VectorSampler* Texture::vectorSampler() const {
       (s.minFilter == GL_LINEAR || mipNearest || mipLinear) && vs.base >= 0 && vs.last < kMaxTextureLevels &&
       vs.base <= vs.last) {
     c.vector = true;
-    for (int l = 0; l < kMaxTextureLevels; ++l) {
+    vs.repeatS = s.wrapS == GL_REPEAT;
+    vs.repeatT = s.wrapT == GL_REPEAT;
+    // The padded index k of an axis of n texels (sample_vector.h): the texel it holds.
+    auto unpadded = [](int k, int n, bool repeat) {
+      if (k == 0) return repeat ? n - 1 : 0;
+      if (k == n + 1) return repeat ? 0 : n - 1;
+      return k - 1;
+    };
+    for (int l = vs.base; l <= vs.last; ++l) {
       const TextureLevel& lv = faces_[0][l];
-      const size_t n = lv.depth == 1 ? size_t(lv.width) * size_t(lv.height) : 0;
-      c.levels[l].resize(n);
-      c.exact[l] = n > 0 && n <= (size_t(1) << 28) && lv.texels.size() >= 4 * n;
-      for (size_t i = 0; c.exact[l] && i < n; ++i) {
+      const int w = lv.width, h = lv.height;
+      const size_t n = lv.depth == 1 ? size_t(w) * size_t(h) : 0;
+      bool exact = n > 0 && n <= (size_t(1) << 28) && lv.texels.size() >= 4 * n;  // every to8 fits a byte
+      if (!exact) {
+        c.vector = false;
+        continue;
+      }
+      std::vector<uint32_t> words(n);
+      for (size_t i = 0; exact && i < n; ++i) {
         uint32_t word = 0;
         for (int k = 0; k < 4; ++k) {
           const int v = to8(lv.texels[4 * i + size_t(k)]);
-          if (v < 0 || v > 255) c.exact[l] = false;
+          if (v < 0 || v > 255) exact = false;
           word |= uint32_t(v & 255) << (8 * k);
         }
-        c.levels[l][i] = word;
+        words[i] = word;
       }
-    }
-    for (int l = vs.base; l <= vs.last; ++l) {
-      if (!c.exact[l]) c.vector = false;
-      vs.levels[l] = {c.levels[l].data(), faces_[0][l].width, faces_[0][l].height};
+      if (!exact) {
+        c.vector = false;
+        continue;
+      }
+      const size_t stride = size_t(w) + 2;
+      c.levels[l].resize(stride * (size_t(h) + 2));
+      for (int y = 0; y < h + 2; ++y) {
+        const uint32_t* row = &words[size_t(unpadded(y, h, vs.repeatT)) * size_t(w)];
+        uint32_t* padded = &c.levels[l][size_t(y) * stride];
+        padded[0] = row[unpadded(0, w, vs.repeatS)];
+        std::copy(row, row + w, padded + 1);
+        padded[w + 1] = row[unpadded(w + 1, w, vs.repeatS)];
+      }
+      vs.levels[l] = {c.levels[l].data(), w, h, int(stride)};
     }
     vs.mipNearest = mipNearest;
     vs.mipLinear = mipLinear;
-    vs.repeatS = s.wrapS == GL_REPEAT;
-    vs.repeatT = s.wrapT == GL_REPEAT;
     vs.sizeS = float(faces_[0][vs.base].width);
     vs.sizeT = float(faces_[0][vs.base].height);
     vs.lodBias = s.lodBias;

@@ -24,9 +24,13 @@ VGPU_AVX2 inline __m256i finiteMask(__m256 v) {
   return _mm256_xor_si256(_mm256_cmpeq_epi32(_mm256_and_si256(_mm256_castps_si256(v), e), e), _mm256_set1_epi32(-1));
 }
 
-// wrapLinear8: texel pair and 1/256 weight along one axis. The REPEAT reduction leaves
-// s in [0, 1], so i is in [-1, n-1] and positiveMod is one compare each.
-VGPU_AVX2 inline void wrap8(__m256 s, int n, bool repeat, __m256i* i0, __m256i* i1, __m256i* w) {
+// wrapLinear8: the first texel of the pair along one axis, as an index of the padded
+// level (VectorLevel), and the 1/256 weight of the second. The reference's pair is
+// (i, i + 1) wrapped; the padded index i + 1 clamped to [0, n] reads the same two texels:
+// REPEAT leaves s in [0, 1], so i is in [-1, n - 1] and the border columns hold what
+// positiveMod gives at -1 and n; CLAMP_TO_EDGE clamps both to [0, n - 1], which for
+// i < 0 and i >= n - 1 is the edge texel twice, as the borders hold.
+VGPU_AVX2 inline __m256i wrap8(__m256 s, int n, bool repeat, __m256i* w) {
   s = _mm256_and_ps(s, _mm256_castsi256_ps(finiteMask(s)));  // non-finite -> +0
   if (repeat) s = _mm256_sub_ps(s, _mm256_floor_ps(s));
   // s * n * 256 as one product: scaling by 256 is exact and commutes with rounding, and
@@ -37,17 +41,8 @@ VGPU_AVX2 inline void wrap8(__m256 s, int n, bool repeat, __m256i* i0, __m256i* 
   // nearbyint: the conversion rounds in the current mode, as nearbyint does.
   const __m256i fixed = _mm256_sub_epi32(_mm256_cvtps_epi32(scaled), _mm256_set1_epi32(128));
   *w = _mm256_and_si256(fixed, _mm256_set1_epi32(255));
-  const __m256i i = _mm256_srai_epi32(fixed, 8);
-  const __m256i ip = _mm256_add_epi32(i, _mm256_set1_epi32(1));
-  const __m256i N = _mm256_set1_epi32(n);
-  if (repeat) {
-    *i0 = _mm256_add_epi32(i, _mm256_and_si256(_mm256_cmpgt_epi32(_mm256_setzero_si256(), i), N));
-    *i1 = _mm256_sub_epi32(ip, _mm256_and_si256(_mm256_cmpeq_epi32(ip, N), N));
-  } else {
-    const __m256i hi = _mm256_set1_epi32(n - 1);
-    *i0 = _mm256_min_epi32(_mm256_max_epi32(i, _mm256_setzero_si256()), hi);
-    *i1 = _mm256_min_epi32(_mm256_max_epi32(ip, _mm256_setzero_si256()), hi);
-  }
+  const __m256i ip = _mm256_add_epi32(_mm256_srai_epi32(fixed, 8), _mm256_set1_epi32(1));
+  return _mm256_min_epi32(_mm256_max_epi32(ip, _mm256_setzero_si256()), _mm256_set1_epi32(n));
 }
 
 // lerp8 (a + (((b - a) * w + 128) >> 8)) on sixteen 16-bit channels at once, as
@@ -95,20 +90,34 @@ VGPU_AVX2 inline Wide lerpWide(const Wide& a, const Wide& b, const Weights16& w)
 
 VGPU_AVX2 inline __m256i narrow(const Wide& v) { return _mm256_packus_epi16(v.lo, v.hi); }
 
+// The texels at padded indices at and at + 1 of each lane (the two of a pair), in lane
+// order: one 64-bit load a lane (scalar loads are cheaper than vpgatherdq here), lanes
+// 0 1 4 5 in a and 2 3 6 7 in b, which shuffle_ps puts back in order.
+VGPU_AVX2 inline void pairs(const uint32_t* texels, __m256i at, __m256i* first, __m256i* second) {
+  alignas(32) int32_t index[8];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(index), at);
+  auto two = [&](int l0, int l1) {
+    const __m128i lo = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(texels + index[l0]));
+    return _mm_castpd_si128(_mm_loadh_pd(_mm_castsi128_pd(lo), reinterpret_cast<const double*>(texels + index[l1])));
+  };
+  const __m256 a = _mm256_castsi256_ps(_mm256_setr_m128i(two(0, 1), two(4, 5)));
+  const __m256 b = _mm256_castsi256_ps(_mm256_setr_m128i(two(2, 3), two(6, 7)));
+  *first = _mm256_castps_si256(_mm256_shuffle_ps(a, b, 0x88));
+  *second = _mm256_castps_si256(_mm256_shuffle_ps(a, b, 0xdd));
+}
+
 // Sampler::filterLevel's 8-bit path in 2D (the third axis is texel 0): the bilinear
 // texel of each lane, RGBA in bytes 0..3.
 VGPU_AVX2 __attribute__((always_inline)) inline Wide bilinear(const VectorLevel& lv, bool repeatS, bool repeatT, __m256 s, __m256 t) {
-  __m256i x0, x1, wx, y0, y1, wy;
-  wrap8(s, lv.width, repeatS, &x0, &x1, &wx);
-  wrap8(t, lv.height, repeatT, &y0, &y1, &wy);
-  // Row starts: y * width by pmaddwd, as y and width are below 2^15 (the high halves are 0).
-  const __m256i width = _mm256_set1_epi32(lv.width);
-  const __m256i r0 = _mm256_madd_epi16(y0, width), r1 = _mm256_madd_epi16(y1, width);
-  const int* texels = reinterpret_cast<const int*>(lv.texels);
-  const __m256i t00 = _mm256_i32gather_epi32(texels, _mm256_add_epi32(r0, x0), 4);
-  const __m256i t10 = _mm256_i32gather_epi32(texels, _mm256_add_epi32(r0, x1), 4);
-  const __m256i t01 = _mm256_i32gather_epi32(texels, _mm256_add_epi32(r1, x0), 4);
-  const __m256i t11 = _mm256_i32gather_epi32(texels, _mm256_add_epi32(r1, x1), 4);
+  __m256i wx, wy;
+  const __m256i x = wrap8(s, lv.width, repeatS, &wx);
+  const __m256i y = wrap8(t, lv.height, repeatT, &wy);
+  // Row starts: y * stride by pmaddwd, as y and the stride are below 2^15 (the high halves are 0).
+  const __m256i stride = _mm256_set1_epi32(lv.stride);
+  const __m256i at0 = _mm256_add_epi32(_mm256_madd_epi16(y, stride), x);
+  __m256i t00, t10, t01, t11;
+  pairs(lv.texels, at0, &t00, &t10);
+  pairs(lv.texels, _mm256_add_epi32(at0, stride), &t01, &t11);
   const Weights16 ws = spread(wx);
   const Wide top = lerpWide(widen(t00), widen(t10), ws);
   const Wide bottom = lerpWide(widen(t01), widen(t11), ws);

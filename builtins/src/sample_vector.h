@@ -14,9 +14,16 @@
 
 namespace vgpu::builtins::detail {
 
+// A level's 8-bit texels with a border of one texel on every side, so that the two
+// texels of a bilinear pair along s are neighbours in memory (one 64-bit load) and so
+// are its two rows: padded column 0 and width + 1 hold the texels that wrapping puts
+// left of column 0 and right of column width - 1 (REPEAT: the last and the first column,
+// CLAMP_TO_EDGE: the first and the last), padded column x + 1 holds column x, and rows
+// likewise along t.
 struct VectorLevel {
-  const uint32_t* texels = nullptr;  // to8 of R, G, B, A in bytes 0..3, row-major
-  int width = 0, height = 0;
+  const uint32_t* texels = nullptr;  // to8 of R, G, B, A in bytes 0..3, padded rows of `stride`
+  int width = 0, height = 0;         // unpadded
+  int stride = 0;                    // width + 2
 };
 
 // What the sampler state and the texture decide for every lane of every call.
@@ -37,8 +44,7 @@ struct VectorSampler {
 struct Unorm8Levels {
   std::mutex mutex;
   std::atomic<uint64_t> generation{0};
-  std::vector<uint32_t> levels[kMaxTextureLevels];
-  bool exact[kMaxTextureLevels] = {};  // every component's to8 fits a byte
+  std::vector<uint32_t> levels[kMaxTextureLevels];  // padded (VectorLevel), base to q
   bool vector = false;                 // the vector path takes the texture and its state
   VectorSampler sampler;               // when it does
 };

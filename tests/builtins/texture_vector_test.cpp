@@ -228,6 +228,63 @@ TEST(VectorSampling, EveryByteConvertsAsTheReference) {
   }
 }
 
+// Coordinates around the first and the last texel of each axis, where wrapping picks the
+// pairs (the vector path reads them from the level's padded border), for both wraps on
+// each axis and small sizes.
+TEST(VectorSampling, EdgesAsTheReference) {
+  if (!vectorSampling()) GTEST_SKIP() << "the CPU has no AVX2 (or VGPU_ISA=baseline): there is one path only";
+  std::mt19937 rng(99);
+  const int sizes[][2] = {{1, 1}, {2, 3}, {3, 2}, {37, 5}, {1, 16}};
+  const GLenum wraps[] = {GL_REPEAT, GL_CLAMP_TO_EDGE};
+  const float offsets[] = {-0.75f, -0.5f, -0.25f, -0.01f, 0.0f, 0.01f, 0.25f, 0.49f, 0.5f, 0.51f, 0.75f, 1.0f};
+  long compared = 0;
+  for (const auto& size : sizes) {
+    Texture tex = makeTexture(rng, GL_RGBA8, size[0], size[1]);
+    tex.parameteri(GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    tex.parameteri(GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    for (int wrap = 0; wrap < 4; ++wrap) {
+      tex.parameteri(GL_TEXTURE_WRAP_S, GLint(wraps[wrap & 1]));
+      tex.parameteri(GL_TEXTURE_WRAP_T, GLint(wraps[wrap >> 1]));
+      ASSERT_TRUE(tex.complete());
+      // Texel k + offset of each axis, for k in -1, 0, n - 1, n (and two periods on).
+      auto near = [&](int n, int i) {
+        const int ks[] = {-1, 0, n - 1, n, 2 * n - 1, 2 * n};
+        const int k = ks[i / 12 % 6];
+        return (float(k) + offsets[i % 12]) / float(n);
+      };
+      std::vector<float> s(kLanes), t(kLanes);
+      for (int first = 0; first < 72 * 72; first += kLanes) {
+        for (int l = 0; l < kLanes; ++l) {
+          const int i = (first + l) % (72 * 72);
+          s[l] = near(size[0], i % 72);
+          t[l] = near(size[1], i / 72);
+        }
+        SampleInput in;
+        in.count = kLanes;
+        in.coord[0] = s.data();
+        in.coord[1] = t.data();
+        std::vector<uint32_t> fast(4 * kLanes), reference(4 * kLanes);
+        auto run = [&](std::vector<uint32_t>& out) {
+          SampleOutput o;
+          for (int c = 0; c < 4; ++c) o.rgba[c] = reinterpret_cast<float*>(out.data() + c * kLanes);
+          tex.sample(in, o);
+        };
+        run(fast);
+        {
+          VectorOff off;
+          run(reference);
+        }
+        for (int w = 0; w < 4 * kLanes; ++w) {
+          ASSERT_EQ(fast[w], reference[w]) << "size " << size[0] << "x" << size[1] << " wrap " << wrap << " s "
+                                           << s[w % kLanes] << " t " << t[w % kLanes] << " channel " << w / kLanes;
+          ++compared;
+        }
+      }
+    }
+  }
+  EXPECT_GT(compared, 100000);
+}
+
 TEST(VectorSampling, SameBitsAsTheReference) {
   if (!vectorSampling()) GTEST_SKIP() << "the CPU has no AVX2 (or VGPU_ISA=baseline): there is one path only";
   std::mt19937 rng(1234);
