@@ -258,18 +258,101 @@ unsigned earlyTestsPerSample(const DrawContext& ctx, const Prim& p, const uint32
   return mask;
 }
 
-// `sm`: each lane's covered samples when the framebuffer is multisampled (null: the lanes of
-// `mask` cover every sample).
-void addQuad(const DrawContext& ctx, WorkerState& w, const Prim& p, int qx, int qy, unsigned mask, int tx0, int ty0,
-             FragmentShader& shader, DrawStats& stats, const uint8_t* sm = nullptr) {
-  if (p.kind == PrimKind::Triangle && ctx.state->polygonStipple) {
-    const auto& rows = ctx.state->polygonStippleRows;
-    const uint32_t r0 = rows[size_t(qy) & 31], r1 = rows[size_t(qy + 1) & 31];
-    const unsigned x0 = unsigned(qx) & 31, x1 = unsigned(qx + 1) & 31;
-    mask &= unsigned(r0 >> x0 & 1) | unsigned(r0 >> x1 & 1) << 1 | unsigned(r1 >> x0 & 1) << 2 |
-            unsigned(r1 >> x1 & 1) << 3;
+// quadDepth's quantised depths (without the unquantised ones), two pixels a step: the same
+// sums, products, clamp and conversion per pixel.
+inline simd::u4 quadDepth4(const DrawContext& ctx, const Prim& p, int qx, int qy) {
+  using namespace simd;
+  const double dx0 = double(qx) + 0.5 - double(p.x0), dy0 = double(qy) + 0.5 - double(p.y0);
+  const double zBase = p.z[0] + p.z[1] * dx0 + p.z[2] * dy0;
+  const d2 bottom = {zBase, zBase + p.z[1]}, top = bottom + splat2(p.z[2]);
+  const d2 zMin = splat2(ctx.zMin), zMax = splat2(ctx.zMax);
+  auto quantize = [&](d2 z) {
+    z = z > zMin ? (z < zMax ? z : zMax) : zMin;
+    return z * splat2(16777215.0) + splat2(0.5);
+  };
+  const d2 b = quantize(bottom), t = quantize(top);
+  // (In [0, 16777215.5]: the 32-bit signed conversion truncates as the unsigned one.)
+  return u4{uint32_t(int32_t(b[0])), uint32_t(int32_t(b[1])), uint32_t(int32_t(t[0])), uint32_t(int32_t(t[1]))};
+}
+
+// The early depth test (no stencil) of a quad's lanes in `mask` whose four pixels are inside
+// the framebuffer, at once: depthOnlyTest's compare and write per pixel. Returns the lanes
+// that pass.
+inline unsigned earlyDepthQuad(const DrawState& st, uint32_t* ds, size_t width, simd::u4 zq, unsigned mask) {
+  using namespace simd;
+  u4 d;
+  std::memcpy(&d, ds, 8);
+  std::memcpy(reinterpret_cast<uint32_t*>(&d) + 2, ds + width, 8);
+  // Both sides are 24-bit values: signed compares order them as unsigned ones do.
+  const i4 z = i4(zq), stored = i4(d & 0xffffffu);
+  i4 pass;
+  switch (st.depthFunc) {
+    case CompareFunc::Never: pass = i4{0, 0, 0, 0}; break;
+    case CompareFunc::Less: pass = z < stored; break;
+    case CompareFunc::Equal: pass = z == stored; break;
+    case CompareFunc::LEqual: pass = z <= stored; break;
+    case CompareFunc::Greater: pass = z > stored; break;
+    case CompareFunc::NotEqual: pass = z != stored; break;
+    case CompareFunc::GEqual: pass = z >= stored; break;
+    default: pass = i4{-1, -1, -1, -1}; break;
+  }
+  const i4 lanes = (i4{1, 2, 4, 8} & i4{int(mask), int(mask), int(mask), int(mask)}) != 0;
+  pass &= lanes;
+  const unsigned passed = signMask(pass);
+  if (passed && st.depthWrite) {
+    const u4 written = u4(pass) ? ((d & 0xff000000u) | zq) : d;
+    std::memcpy(ds, &written, 8);
+    std::memcpy(ds + width, reinterpret_cast<const uint32_t*>(&written) + 2, 8);
+  }
+  return passed;
+}
+
+// addQuad for a framebuffer of one sample.
+void addQuadSingle(const DrawContext& ctx, WorkerState& w, const Prim& p, int qx, int qy, unsigned mask, int tx0,
+                   int ty0, FragmentShader& shader, DrawStats& stats) {
+  using namespace simd;
+  u4 zq = {0, 0, 0, 0};
+  if (ctx.state->depthTest) zq = quadDepth4(ctx, p, qx, qy);
+  const int width = ctx.fb->width();
+  const uint32_t pixel0 = uint32_t(qy) * uint32_t(width) + uint32_t(qx);
+  const u4 pixels = {pixel0, pixel0 + 1, pixel0 + uint32_t(width), pixel0 + uint32_t(width) + 1};
+  if (ctx.earlyDepthStencil) {
+    uint32_t* ds = ctx.fb->depthStencil();
+    if (!ctx.state->stencilTest && qx + 1 < width && qy + 1 < ctx.fb->height()) {
+      mask = earlyDepthQuad(*ctx.state, ds + pixel0, size_t(width), zq, mask);
+    } else if (!ctx.state->stencilTest) {
+      for (int l = 0; l < 4; ++l)
+        if ((mask & (1u << l)) && !depthOnlyTest(*ctx.state, ds[pixels[l]], zq[l])) mask &= ~(1u << l);
+    } else {
+      for (int l = 0; l < 4; ++l)
+        if ((mask & (1u << l)) && !depthStencilTest(*ctx.state, ds[pixels[l]], zq[l], p.front)) mask &= ~(1u << l);
+    }
     if (!mask) return;
   }
+  const int qi = ((qy - ty0) >> 1) * (kTileSize / 2) + ((qx - tx0) >> 1);
+  if (w.quads == kMaxQuads || (w.stamp[qi] == w.batchId && (w.stampMask[qi] & mask))) flush(ctx, w, shader, stats);
+  if (w.stamp[qi] != w.batchId) {
+    w.stamp[qi] = w.batchId;
+    w.stampMask[qi] = 0;
+  }
+  w.stampMask[qi] = uint8_t(w.stampMask[qi] | mask);
+  const int q = w.quads++;
+  w.quadPrim[q] = &p;
+  w.quadX[q] = qx;
+  w.quadY[q] = qy;
+  w.coverage |= uint64_t(mask) << (4 * q);
+  if (p.front) w.front |= uint64_t(0xf) << (4 * q);
+  const float x0 = float(qx) + 0.5f, x1 = float(qx + 1) + 0.5f, y0 = float(qy) + 0.5f, y1 = float(qy + 1) + 0.5f;
+  store(w.x + 4 * q, f4{x0, x1, x0, x1});
+  store(w.y + 4 * q, f4{y0, y0, y1, y1});
+  store(w.zq + 4 * q, zq);
+  store(w.pixel + 4 * q, pixels);
+}
+
+// `sm`: each lane's covered samples when the framebuffer is multisampled (null: the lanes of
+// `mask` cover every sample).
+void addQuadMultisample(const DrawContext& ctx, WorkerState& w, const Prim& p, int qx, int qy, unsigned mask, int tx0,
+                        int ty0, FragmentShader& shader, DrawStats& stats, const uint8_t* sm) {
   uint32_t zq[4] = {0, 0, 0, 0};
   double zd[4] = {0, 0, 0, 0};
   if (ctx.state->depthTest) quadDepth(ctx, p, qx, qy, zq, zd);
@@ -332,6 +415,19 @@ void addQuad(const DrawContext& ctx, WorkerState& w, const Prim& p, int qx, int 
     }
 }
 
+inline void addQuad(const DrawContext& ctx, WorkerState& w, const Prim& p, int qx, int qy, unsigned mask, int tx0,
+                    int ty0, FragmentShader& shader, DrawStats& stats, const uint8_t* sm = nullptr) {
+  if (p.kind == PrimKind::Triangle && ctx.state->polygonStipple) {
+    const auto& rows = ctx.state->polygonStippleRows;
+    const uint32_t r0 = rows[size_t(qy) & 31], r1 = rows[size_t(qy + 1) & 31];
+    const unsigned x0 = unsigned(qx) & 31, x1 = unsigned(qx + 1) & 31;
+    mask &= unsigned(r0 >> x0 & 1) | unsigned(r0 >> x1 & 1) << 1 | unsigned(r1 >> x0 & 1) << 2 |
+            unsigned(r1 >> x1 & 1) << 3;
+    if (!mask) return;
+  }
+  if (ctx.samples == 1) addQuadSingle(ctx, w, p, qx, qy, mask, tx0, ty0, shader, stats);
+  else addQuadMultisample(ctx, w, p, qx, qy, mask, tx0, ty0, shader, stats, sm);
+}
 
 // Lane l of a block batch: quad l / 4 in rows of kBlock / 2 quads, pixel l % 4 in the quad.
 struct BlockLanes {

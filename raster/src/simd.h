@@ -11,6 +11,7 @@ namespace vgpu::raster::detail::simd {
 typedef float f4 __attribute__((vector_size(16)));
 typedef int32_t i4 __attribute__((vector_size(16)));
 typedef uint32_t u4 __attribute__((vector_size(16)));
+typedef double d2 __attribute__((vector_size(16)));
 
 inline f4 load(const float* p) {
   f4 v;
@@ -19,6 +20,7 @@ inline f4 load(const float* p) {
 }
 inline void store(float* p, f4 v) { std::memcpy(p, &v, sizeof v); }
 inline void store(uint32_t* p, u4 v) { std::memcpy(p, &v, sizeof v); }
+inline d2 splat2(double x) { return d2{x, x}; }
 inline f4 splat(float x) { return f4{x, x, x, x}; }
 // std::min(a, b) and std::max(a, b) per lane, NaNs included.
 // Bit l set where lane l of v is negative.
