@@ -180,6 +180,86 @@ alignas(32) constexpr int32_t kSpreadQuads[4][8] = {
     {kQuadAt[4], kQuadAt[4], kQuadAt[4], kQuadAt[4], kQuadAt[5], kQuadAt[5], kQuadAt[5], kQuadAt[5]},
     {kQuadAt[6], kQuadAt[6], kQuadAt[6], kQuadAt[6], kQuadAt[7], kQuadAt[7], kQuadAt[7], kQuadAt[7]}};
 
+// The bytes c of the eight lanes' texels, each at bytes 0..2 of its lane (pshufb indexes
+// the bytes of each 128-bit half; 0x80 zeroes byte 3).
+alignas(32) constexpr int32_t kChannelPick[4][8] = {
+    {int32_t(0x80000000), int32_t(0x80040404), int32_t(0x80080808), int32_t(0x800c0c0c), int32_t(0x80000000),
+     int32_t(0x80040404), int32_t(0x80080808), int32_t(0x800c0c0c)},
+    {int32_t(0x80010101), int32_t(0x80050505), int32_t(0x80090909), int32_t(0x800d0d0d), int32_t(0x80010101),
+     int32_t(0x80050505), int32_t(0x80090909), int32_t(0x800d0d0d)},
+    {int32_t(0x80020202), int32_t(0x80060606), int32_t(0x800a0a0a), int32_t(0x800e0e0e), int32_t(0x80020202),
+     int32_t(0x80060606), int32_t(0x800a0a0a), int32_t(0x800e0e0e)},
+    {int32_t(0x80030303), int32_t(0x80070707), int32_t(0x800b0b0b), int32_t(0x800f0f0f), int32_t(0x80030303),
+     int32_t(0x80070707), int32_t(0x800b0b0b), int32_t(0x800f0f0f)}};
+
+// The mipmap level of a set of lanes (a group, or the eight quads of a block): false
+// when an active lane needs the reference (a denormal rho^2, a LOD past 2^20, or active
+// lanes of different levels). *weight: LINEAR_MIPMAP_LINEAR's weight of level + 1 in
+// 1/256 of each active lane (0 elsewhere); *between: some lane has one.
+VGPU_AVX2 __attribute__((always_inline)) inline bool chooseLevel(const VectorSampler& vs, __m256 lambda, __m256 odd,
+                                                                 __m256i active, int activeBits, int* level,
+                                                                 __m256i* weight, bool* between) {
+  if (_mm256_movemask_ps(odd) & activeBits) return false;
+  // sampleOne: magnification (lambda <= 0) samples the base level.
+  if (_mm256_movemask_ps(_mm256_cmp_ps(lambda, _mm256_set1_ps(1048576.0f), _CMP_NLT_UQ)) & activeBits) return false;
+  const __m256i magnify = _mm256_castps_si256(_mm256_cmp_ps(lambda, _mm256_setzero_ps(), _CMP_LE_OQ));
+  const __m256i base = _mm256_set1_epi32(vs.base), last = _mm256_set1_epi32(vs.last);
+  __m256i d;
+  *weight = _mm256_setzero_si256();
+  *between = false;
+  if (vs.mipNearest) {
+    // The level base + floor(lambda + 1/2), at most q.
+    d = _mm256_add_epi32(base, _mm256_cvttps_epi32(_mm256_floor_ps(_mm256_add_ps(lambda, _mm256_set1_ps(0.5f)))));
+    d = _mm256_min_epi32(d, last);
+  } else {
+    // Levels d1 = base + floor(lambda) and d1 + 1 weighted by the fraction truncated
+    // to 1/256, or q alone when d1 >= q. A lane of one level gets the weight 0:
+    // lerp8(v, any, 0) is v.
+    const __m256 fl = _mm256_floor_ps(lambda);
+    const __m256i d1 = _mm256_add_epi32(base, _mm256_cvttps_epi32(fl));
+    const __m256i pastLast = _mm256_cmpgt_epi32(d1, _mm256_sub_epi32(last, _mm256_set1_epi32(1)));
+    d = _mm256_min_epi32(d1, last);
+    const __m256i w8 = _mm256_min_epi32(
+        _mm256_cvttps_epi32(_mm256_mul_ps(_mm256_sub_ps(lambda, fl), _mm256_set1_ps(256.0f))), _mm256_set1_epi32(255));
+    *weight = _mm256_and_si256(_mm256_andnot_si256(_mm256_or_si256(magnify, pastLast), w8), active);
+    *between = !_mm256_testz_si256(*weight, *weight);
+  }
+  d = _mm256_blendv_epi8(d, base, magnify);
+  // One level for the active lanes, or the reference path.
+  *level = _mm256_cvtsi256_si32(_mm256_permutevar8x32_epi32(d, _mm256_set1_epi32(__builtin_ctz(unsigned(activeBits)))));
+  const int same = _mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(d, _mm256_set1_epi32(*level))));
+  return (same & activeBits) == activeBits;
+}
+
+// Filters the group of eight lanes at `first` in `level` (and level + 1 by `weight` when
+// `between`: a lane with a weight is not past q, so the level exists) and writes the
+// active lanes' channels.
+VGPU_AVX2 __attribute__((always_inline)) inline void filterAndWrite(const VectorSampler& vs, const VectorLanes& in,
+                                                                    int first, int level, __m256i weight, bool between,
+                                                                    __m256i active) {
+  const __m256 s = _mm256_loadu_ps(in.s + first), t = _mm256_loadu_ps(in.t + first);
+  __m256i texel = narrow(bilinear(vs.levels[level], vs.repeatS, vs.repeatT, s, t));
+  if (between) {
+    const Wide next = bilinear(vs.levels[level + 1], vs.repeatS, vs.repeatT, s, t);
+    texel = narrow(lerpWide(widen(texel), next, spread(weight)));
+  }
+  for (int c = 0; c < 4; ++c) {
+    if (!in.out[c]) continue;
+    // float(v) / 255 of byte c of each lane, v in [0, 255], without a division: v / 255
+    // is 0.vvvv... in binary (v's eight bits repeated), so f = v * 0x010101 (byte c put
+    // in bytes 0..2 by pshufb) is exact, and f * 2^-24 + f * 2^-48 rounds once to the
+    // nearest float of the true quotient: the products are exact, the sum lies within
+    // v * 2^-56 of v / 255, and no quotient of a byte by 255 lies nearer than 2^-8 of
+    // its unit in the last place to a rounding tie (the repeated bits are never
+    // 1000...). Checked for all 256 bytes by texture_vector_test.
+    const __m256i pick = _mm256_load_si256(reinterpret_cast<const __m256i*>(kChannelPick[c]));
+    const __m256 f = _mm256_cvtepi32_ps(_mm256_shuffle_epi8(texel, pick));
+    const __m256 v = _mm256_add_ps(_mm256_mul_ps(f, _mm256_set1_ps(0x1p-24f)), _mm256_mul_ps(f, _mm256_set1_ps(0x1p-48f)));
+    if (in.active) _mm256_maskstore_ps(in.out[c] + first, active, v);
+    else _mm256_storeu_ps(in.out[c] + first, v);
+  }
+}
+
 // One group of eight lanes; false: the reference samples them. quadLambda, when set,
 // holds the final lambda of the group's lanes and quadOdd their denormal rho^2 (both
 // computed once per quad).
@@ -194,7 +274,7 @@ VGPU_AVX2 __attribute__((always_inline)) inline bool sample8(const VectorSampler
   const int activeBits = _mm256_movemask_ps(_mm256_castsi256_ps(active));
   if (!activeBits) return true;
   int level = vs.base;
-  __m256i levelWeight = _mm256_setzero_si256();  // LINEAR_MIPMAP_LINEAR: of level + 1, in 1/256
+  __m256i weight = _mm256_setzero_si256();
   bool between = false;
   if (vs.mipNearest || vs.mipLinear) {
     __m256 lambda, odd = quadOdd;
@@ -209,61 +289,9 @@ VGPU_AVX2 __attribute__((always_inline)) inline bool sample8(const VectorSampler
                        : finalLambda(vs, in, zero, zero, zero, zero, in.lod ? _mm256_loadu_ps(in.lod + first) : zero,
                                      in.bias ? _mm256_loadu_ps(in.bias + first) : zero, &odd);
     }
-    if (_mm256_movemask_ps(odd) & activeBits) return false;
-    // sampleOne: magnification (lambda <= 0) samples the base level.
-    if (_mm256_movemask_ps(_mm256_cmp_ps(lambda, _mm256_set1_ps(1048576.0f), _CMP_NLT_UQ)) & activeBits) return false;
-    const __m256i magnify = _mm256_castps_si256(_mm256_cmp_ps(lambda, _mm256_setzero_ps(), _CMP_LE_OQ));
-    const __m256i base = _mm256_set1_epi32(vs.base), last = _mm256_set1_epi32(vs.last);
-    __m256i d;
-    if (vs.mipNearest) {
-      // The level base + floor(lambda + 1/2), at most q.
-      d = _mm256_add_epi32(base, _mm256_cvttps_epi32(_mm256_floor_ps(_mm256_add_ps(lambda, _mm256_set1_ps(0.5f)))));
-      d = _mm256_min_epi32(d, last);
-    } else {
-      // Levels d1 = base + floor(lambda) and d1 + 1 weighted by the fraction truncated
-      // to 1/256, or q alone when d1 >= q. A lane of one level gets the weight 0:
-      // lerp8(v, any, 0) is v.
-      const __m256 fl = _mm256_floor_ps(lambda);
-      const __m256i d1 = _mm256_add_epi32(base, _mm256_cvttps_epi32(fl));
-      const __m256i pastLast = _mm256_cmpgt_epi32(d1, _mm256_sub_epi32(last, _mm256_set1_epi32(1)));
-      d = _mm256_min_epi32(d1, last);
-      const __m256i w8 = _mm256_min_epi32(
-          _mm256_cvttps_epi32(_mm256_mul_ps(_mm256_sub_ps(lambda, fl), _mm256_set1_ps(256.0f))), _mm256_set1_epi32(255));
-      levelWeight = _mm256_andnot_si256(_mm256_or_si256(magnify, pastLast), w8);
-      levelWeight = _mm256_and_si256(levelWeight, active);
-      between = !_mm256_testz_si256(levelWeight, levelWeight);
-    }
-    d = _mm256_blendv_epi8(d, base, magnify);
-    // One level for the eight lanes, or the reference path.
-    level = _mm256_cvtsi256_si32(_mm256_permutevar8x32_epi32(d, _mm256_set1_epi32(__builtin_ctz(unsigned(activeBits)))));
-    const int same = _mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(d, _mm256_set1_epi32(level))));
-    if ((same & activeBits) != activeBits) return false;
+    if (!chooseLevel(vs, lambda, odd, active, activeBits, &level, &weight, &between)) return false;
   }
-  const __m256 s = _mm256_loadu_ps(in.s + first), t = _mm256_loadu_ps(in.t + first);
-  __m256i texel = narrow(bilinear(vs.levels[level], vs.repeatS, vs.repeatT, s, t));
-  if (between) {
-    // Level d1 + 1 exists: a lane with a weight is not past q.
-    const Wide next = bilinear(vs.levels[level + 1], vs.repeatS, vs.repeatT, s, t);
-    texel = narrow(lerpWide(widen(texel), next, spread(levelWeight)));
-  }
-  for (int c = 0; c < 4; ++c) {
-    if (!in.out[c]) continue;
-    // float(v) / 255 of byte c of each lane, v in [0, 255], without a division: v / 255
-    // is 0.vvvv... in binary (v's eight bits repeated), so f = v * 0x010101 (byte c put in
-    // bytes 0..2 by pshufb, which indexes the bytes of each 128-bit half) is exact, and
-    // f * 2^-24 + f * 2^-48 rounds once to the nearest float of the true quotient: the
-    // products are exact, the sum lies within v * 2^-56 of v / 255, and no quotient of a
-    // byte by 255 lies nearer than 2^-8 of its unit in the last place to a rounding tie
-    // (the repeated bits are never 1000...). Checked for all 256 bytes by
-    // texture_vector_test.
-    const int p = int(0x80000000u | unsigned(c) * 0x010101u);
-    const __m256i pick = _mm256_setr_epi32(p, p + 0x040404, p + 0x080808, p + 0x0c0c0c, p, p + 0x040404, p + 0x080808,
-                                           p + 0x0c0c0c);
-    const __m256 f = _mm256_cvtepi32_ps(_mm256_shuffle_epi8(texel, pick));
-    const __m256 v = _mm256_add_ps(_mm256_mul_ps(f, _mm256_set1_ps(0x1p-24f)), _mm256_mul_ps(f, _mm256_set1_ps(0x1p-48f)));
-    if (in.active) _mm256_maskstore_ps(in.out[c] + first, active, v);
-    else _mm256_storeu_ps(in.out[c] + first, v);
-  }
+  filterAndWrite(vs, in, first, level, weight, between, active);
   return true;
 }
 
@@ -276,11 +304,26 @@ VGPU_AVX2 uint64_t sampleAvx2(const VectorSampler& vs, const VectorLanes& in, in
   // once per quad, eight quads a step, spread to the lanes of each group.
   if ((vs.mipNearest || vs.mipLinear) && in.dsdx && in.quadDerivatives && !in.bias) {
     const __m256 zero = _mm256_setzero_ps();
+    const __m256i all = _mm256_set1_epi32(-1);
     for (; g + 4 <= groups; g += 4) {
       const int at = first + 8 * g;
       __m256 odd = zero;
       const __m256 lambda = finalLambda(vs, in, quadFirsts(in.dsdx + at), quadFirsts(in.dtdx + at),
                                         quadFirsts(in.dsdy + at), quadFirsts(in.dtdy + at), zero, zero, &odd);
+      // Every lane active and the eight quads of one level (the common case): the level
+      // is chosen once for the four groups. A group whose lanes all have the weight 0
+      // while another's have one is filtered between the levels too, which gives the
+      // same bits (lerp8(v, any, 0) is v).
+      int level;
+      __m256i weight;
+      bool between;
+      if (!in.active && chooseLevel(vs, lambda, odd, all, 0xff, &level, &weight, &between)) {
+        for (int k = 0; k < 4; ++k) {
+          const __m256i spreadQuads = _mm256_load_si256(reinterpret_cast<const __m256i*>(kSpreadQuads[k]));
+          filterAndWrite(vs, in, at + 8 * k, level, _mm256_permutevar8x32_epi32(weight, spreadQuads), between, all);
+        }
+        continue;
+      }
       for (int k = 0; k < 4; ++k) {
         const __m256i spreadQuads = _mm256_load_si256(reinterpret_cast<const __m256i*>(kSpreadQuads[k]));
         const __m256 lanes = _mm256_permutevar8x32_ps(lambda, spreadQuads);

@@ -125,9 +125,14 @@ Lanes randomLanes(std::mt19937& rng) {
                                                                              : std::uniform_real_distribution<float>(1, 2)(rng),
                                std::uniform_int_distribution<int>(-10, -2)(rng));
     l.perQuad = true;
+    // Sometimes each quad's own scale within one octave: one level, different fractions
+    // (LINEAR_MIPMAP_LINEAR's weights differ from quad to quad).
+    const bool octave = std::uniform_int_distribution<int>(0, 1)(rng);
+    float scale = 1;
     for (int i = 0; i < kLanes; ++i) {
-      l.dsdx[i] = d;
-      l.dtdy[i] = d;
+      if (octave && i % 4 == 0) scale = std::uniform_real_distribution<float>(1, 2)(rng);
+      l.dsdx[i] = octave ? std::ldexp(scale, std::ilogb(d)) : d;
+      l.dtdy[i] = l.dsdx[i];
       l.dtdx[i] = l.dsdy[i] = 0;
       l.s[i] = std::uniform_real_distribution<float>(-1, 2)(rng);
       l.t[i] = std::uniform_real_distribution<float>(-1, 2)(rng);
