@@ -34,12 +34,19 @@ VertexLayout layoutOf(const DrawContext& ctx, const Vertices& v) {
 bool buildRecords(const DrawState& st, const VertexLayout& layout, const ClipPlanes& planes, const Vertices& v,
                   int begin, int end, float* records, uint32_t* codes) {
   const int stride = layout.stride();
+  // Arrays of one record per vertex (components one after another) are copied a record at a time.
+  auto packed = [](const VertexArray& a) { return a.block <= 0 && a.componentStride == 1; };
+  const bool packedPosition = packed(v.position), packedVaryings = layout.numVaryings > 0 && packed(v.varyings);
   for (int i = begin; i < end; ++i) {
     float* r = &records[size_t(i) * stride];
-    for (int c = 0; c < 4; ++c) r[c] = v.position.at(i, c);
+    if (packedPosition) std::memcpy(r, v.position.data + size_t(i) * size_t(v.position.vertexStride), 4 * sizeof(float));
+    else for (int c = 0; c < 4; ++c) r[c] = v.position.at(i, c);
     for (int c = 0; c < layout.numClip; ++c) r[layout.clipOffset() + c] = v.clipDistances.at(i, c);
     r[layout.pointSizeOffset()] = v.pointSize.data ? v.pointSize.at(i, 0) : st.pointSize;
-    for (int c = 0; c < layout.numVaryings; ++c) r[layout.varyingOffset() + c] = v.varyings.at(i, c);
+    if (packedVaryings)
+      std::memcpy(r + layout.varyingOffset(), v.varyings.data + size_t(i) * size_t(v.varyings.vertexStride),
+                  size_t(layout.numVaryings) * sizeof(float));
+    else for (int c = 0; c < layout.numVaryings; ++c) r[layout.varyingOffset() + c] = v.varyings.at(i, c);
   }
   bool outside = false;
   for (int i = begin; i < end; ++i) {
