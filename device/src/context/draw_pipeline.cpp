@@ -415,10 +415,18 @@ bool runDraw(Context& c, const DrawInputs& in, StageInstance& vs, StageInstance&
     if (!keep) return true;
     for (size_t k = 0; k < outs.size(); ++k) {
       const float* src = w.outputs[k].data();
-      for (int l = 0; l < lanes; ++l) {
-        float* dst = &vout[(base + size_t(l)) * record + outs[k].offset];
-        for (uint32_t s = 0; s < outs[k].scalars; ++s) dst[s] = src[s * W + uint32_t(l)];
+      float* dst = &vout[base * record + outs[k].offset];
+      if (outs[k].scalars == 4) {  // a vec4 (gl_Position, a colour): unrolled
+        for (int l = 0; l < lanes; ++l, dst += record) {
+          dst[0] = src[l];
+          dst[1] = src[W + l];
+          dst[2] = src[2 * W + l];
+          dst[3] = src[3 * W + l];
+        }
+        continue;
       }
+      for (int l = 0; l < lanes; ++l, dst += record)
+        for (uint32_t s = 0; s < outs[k].scalars; ++s) dst[s] = src[s * W + uint32_t(l)];
     }
     storeVertices(base, size_t(lanes));
     return true;
