@@ -31,9 +31,7 @@ void pack(const float* c, uint32_t* out, int n) {
 void packVector(const float* c, uint32_t* out, int n) {
   using namespace simd;
   auto unorm8 = [](f4 v) {
-    const f4 one = splat(1.0f), zero = splat(0.0f);
-    const f4 clamped = v > zero ? (v < one ? v : one) : zero;
-    const f4 biased = clamped * splat(255.0f) + splat(12582912.0f);
+    const f4 biased = simd::clamp01(v) * splat(255.0f) + splat(12582912.0f);
     return u4(__builtin_convertvector(biased, i4) - 12582912);
   };
   for (int l = 0; l < n; l += 4) {

@@ -31,6 +31,16 @@ inline unsigned signMask(i4 v) {
   return unsigned(v[0] < 0) | unsigned(v[1] < 0) << 1 | unsigned(v[2] < 0) << 2 | unsigned(v[3] < 0) << 3;
 #endif
 }
+// std::clamp(v, 0, 1) as toUnorm8's clamp01 has it (v > 0 ? min(v, 1) : 0, NaN -> 0): max then
+// min, each returning its second operand where the first is NaN, as maxps and minps do.
+inline f4 clamp01(f4 v) {
+#if defined(__SSE2__)
+  return __builtin_ia32_minps(__builtin_ia32_maxps(v, splat(0.0f)), splat(1.0f));
+#else
+  const f4 m = v > splat(0.0f) ? v : splat(0.0f);
+  return m < splat(1.0f) ? m : splat(1.0f);
+#endif
+}
 inline f4 minOf(f4 a, f4 b) { return b < a ? b : a; }
 inline f4 maxOf(f4 a, f4 b) { return a < b ? b : a; }
 
