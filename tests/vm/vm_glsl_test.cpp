@@ -4,6 +4,8 @@
 #include <cmath>
 #include <functional>
 
+#include <xmmintrin.h>
+
 #include "vm_test_util.h"
 
 using namespace vmtest;
@@ -229,3 +231,89 @@ TEST_P(VmGlsl, MatchesCmathWithinGlslPrecision) {
 
 INSTANTIATE_TEST_SUITE_P(Functions, VmGlsl, ::testing::Range(0, int(sizeof kCases / sizeof kCases[0])),
                          [](const ::testing::TestParamInfo<int>& i) { return std::string(kCases[i.param].name); });
+
+namespace {
+
+// pow(a, b) of the batch with a[l], b[l] in lane l, as bits.
+std::vector<uint32_t> powBatch(Runner& r, const float* a, const float* b) {
+  for (int l = 0; l < kLanes; l++) {
+    r.input("a", 0, l, a[l]);
+    r.input("b", 0, l, b[l]);
+  }
+  auto res = r.run();
+  EXPECT_TRUE(res.ok) << res.error;
+  std::vector<uint32_t> out(kLanes);
+  for (int l = 0; l < kLanes; l++) out[size_t(l)] = bits(r.out("color", 0, l));
+  return out;
+}
+
+// std::pow as the VM runs it: denormals flushed to zero.
+uint32_t powFlushed(float a, float b) {
+  const unsigned saved = _mm_getcsr();
+  _mm_setcsr(saved | 0x8040);
+  const float r = std::pow(a, b);
+  _mm_setcsr(saved);
+  return bits(r);
+}
+
+}  // namespace
+
+// An integer exponent below 256 in magnitude runs by squaring in double: x^y correctly rounded
+// (but within 2^-44 of a halfway point, where it may be one ULP off); special values as
+// std::pow gives them. Every lane's result is its own: the exponents of the other lanes
+// never change it.
+TEST(VmGlslPow, IntegerExponentsAreCorrectlyRounded) {
+  std::string err;
+  auto p = loadFS("#version 130\nin float a; in float b;\nout vec4 color;\nvoid main() { color = vec4(pow(a, b)); }\n",
+                  &err, 130);
+  ASSERT_TRUE(p) << err;
+  Runner r(p);
+  uint32_t seed = 99;
+  int notRounded = 0, checked = 0;
+  for (int batch = 0; batch < 64; batch++) {
+    float a[kLanes], b[kLanes];
+    for (int l = 0; l < kLanes; l++) {
+      a[l] = inputOf(seed, batch % 2 ? -3 : 0, batch % 4 < 2 ? 1.2 : 8);
+      b[l] = std::round(inputOf(seed, -40, 300));  // past 255: the general path
+    }
+    std::vector<uint32_t> got = powBatch(r, a, b);
+    for (int l = 0; l < kLanes; l++) {
+      const double exact = std::pow(double(a[l]), double(b[l]));
+      const float want = float(exact);
+      if (!std::isfinite(want) || std::fabs(want) < 0x1p-126f) {
+        EXPECT_EQ(got[size_t(l)], powFlushed(a[l], b[l])) << a[l] << "^" << b[l];
+        continue;
+      }
+      checked++;
+      const float g = flt(got[size_t(l)]);
+      if (g != want) {
+        notRounded++;
+        EXPECT_LE(std::fabs(double(g) - exact), 1.0 * ulp(exact)) << a[l] << "^" << b[l];
+      }
+    }
+  }
+  EXPECT_GT(checked, 2000);
+  EXPECT_LE(notRounded, 2) << "of " << checked;
+  // Exact and special cases.
+  const float x[] = {2, 2, -2, -2, 0, -0.0f, 0, -0.0f, 0.5f, 3, 1, 7, NAN, INFINITY, -INFINITY, 1e-30f, 1e30f, 0.7f, -1, 2};
+  const float y[] = {10, -3, 3, 2, 32, 3, -2, -3, 1, 0, 200, 1, 2, 2, 3, 32, 8, 2.5f, 0.5f, 0x1p30f};
+  const size_t cases = sizeof x / sizeof x[0];
+  float a[kLanes], b[kLanes];
+  for (int l = 0; l < kLanes; l++) a[l] = x[size_t(l) % cases], b[l] = y[size_t(l) % cases];
+  std::vector<uint32_t> got = powBatch(r, a, b);
+  for (int l = 0; l < kLanes; l++)
+    if (!std::isnan(a[l])) EXPECT_EQ(got[size_t(l)], powFlushed(a[l], b[l])) << a[l] << "^" << b[l];
+    else EXPECT_TRUE(std::isnan(flt(got[size_t(l)])));
+  EXPECT_EQ(flt(got[0]), 1024.0f);
+  EXPECT_EQ(flt(got[2]), -8.0f);
+  // The same (a, b) in lane 5 beside other exponents: the same bits.
+  for (int k = 0; k < 3; k++) {
+    for (int l = 0; l < kLanes; l++) {
+      a[l] = 0.25f + 0.01f * float(l);
+      b[l] = k == 0 ? 32.0f : k == 1 ? float(l) : 0.3f * float(l);
+    }
+    a[5] = 0.8125f;
+    b[5] = 32.0f;
+    EXPECT_EQ(powBatch(r, a, b)[5], bits(float(std::pow(0.8125, 32.0)))) << k;
+  }
+}

@@ -2,6 +2,8 @@
 // flow with lane masks, calls with static frames, the instruction budget.
 // runFunction<Debug> and doCall<Debug> exist twice: without a hook the loop has no
 // per-instruction debugger check at all.
+#include <emmintrin.h>
+
 #include <algorithm>
 
 #include "debug.h"
@@ -50,6 +52,17 @@ void takeEdge(State& s, const Module& m, uint64_t* pend, uint64_t* bits, uint32_
   }
   pend[e.target] |= lanes;
   bits[e.target >> 6] |= uint64_t(1) << (e.target & 63);
+}
+
+// The lanes whose word in w[0..W) equals v (four lanes a step: a compare and a movemask).
+LaneMask lanesEqual(const uint32_t* w, uint32_t v) {
+  const __m128i vv = _mm_set1_epi32(int(v));
+  LaneMask t = 0;
+  for (uint32_t l = 0; l < W; l += 4) {
+    const __m128i x = _mm_loadu_si128(reinterpret_cast<const __m128i*>(w + l));
+    t |= LaneMask(unsigned(_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(x, vv))))) << l;
+  }
+  return t;
 }
 
 // A block costs its instructions (Block::cost: an instruction moving a large value counts once per
@@ -150,9 +163,7 @@ void runFunction(State& s, uint32_t fi, LaneMask entryMask) {
       case Term::Branch: takeEdge(s, m, pend, bits, b.edges[0], mask); break;
       case Term::Cond: {
         const uint32_t* c = s.regs + b.cond;
-        LaneMask t = 0;
-        for (uint32_t l = 0; l < W; l++) t |= LaneMask(c[l] != 0) << l;
-        t &= mask;
+        const LaneMask t = ~lanesEqual(c, 0) & mask;
         if (t) takeEdge(s, m, pend, bits, b.edges[0], t);
         if (mask & ~t) takeEdge(s, m, pend, bits, b.edges[1], mask & ~t);
         break;
@@ -161,9 +172,7 @@ void runFunction(State& s, uint32_t fi, LaneMask entryMask) {
         const uint32_t* sel = s.regs + b.cond;
         LaneMask rest = mask;
         for (uint32_t k = b.caseBegin; k < b.caseEnd && rest; k++) {
-          LaneMask hit = 0;
-          for (uint32_t l = 0; l < W; l++) hit |= LaneMask(sel[l] == m.cases[k].value) << l;
-          hit &= rest;
+          const LaneMask hit = lanesEqual(sel, m.cases[k].value) & rest;
           if (hit) takeEdge(s, m, pend, bits, m.cases[k].edge, hit);
           rest &= ~hit;
         }

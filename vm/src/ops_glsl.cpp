@@ -1,6 +1,8 @@
 // The Glsl family (handlers.def): every GLSL.std.450 instruction GLSL can reach, in float32 with at least the
 // precision GLSL 4.x specifies (the C++ library's float functions; pow/exp/log are
-// correctly rounded or within 1-2 ulp there, well inside GLSL's bounds).
+// correctly rounded or within 1-2 ulp there, well inside GLSL's bounds; pow with an
+// integer exponent is the VM's own, correctly rounded but for results within 2^-44 of a
+// halfway point: powLanes).
 #include <spirv/unified1/GLSL.std.450.h>
 
 #include <cmath>
@@ -62,7 +64,6 @@ F1(Log2, std::log2(x))
 F1(Sqrt, std::sqrt(x))
 F1(InvSqrt, 1.0f / std::sqrt(x))
 F2(Atan2, std::atan2(x, y))
-F2(Pow, std::pow(x, y))
 // min/max return the operand that is a number when the other is NaN, as Mesa does
 // (GLSL leaves NaN undefined; piglit's nan-builtin tests expect this).
 F2(FMin, (y < x || x != x) ? y : x)
@@ -169,6 +170,93 @@ void hFaceForward(State& s, const Insn& i) {
   for (size_t c = 1; c < i.n; c++)
     for (size_t l = 0; l < W; l++) d[l] += Nr[c * W + l] * I[c * W + l];
   apply(s, R<float>(s, i.d), i.n, [&](size_t k, size_t l) { return d[l] < 0.0f ? N[k] : -N[k]; });
+}
+
+// pow(x, y) of one component's lanes into out. An exponent that is an integer below 256 in
+// magnitude (a shininess, a square) is x^|y| by squaring in double, inverted when y < 0: the
+// double result is within 2^-44 of x^y, so its rounding to float is x^y correctly rounded
+// but for a result that close to a halfway point (a result below float's normal range is 0,
+// as the flushed std::pow gives it, one past its range infinity). Other exponents, and x NaN
+// or infinite, take std::pow. The lane loops are branch-free (integer compares,
+// unconditional divisions) so that every build vectorizes them, with the same bits: each step
+// is one IEEE operation, no contraction, and a lane's result depends on its x and y alone.
+typedef double Double4 __attribute__((vector_size(32)));
+
+void powLanes(const State& s, const float* __restrict x, const float* __restrict y, float* __restrict out) {
+  alignas(64) uint64_t n[W];  // |y| where it is such an integer
+  int32_t integral[W];        // -1 where it is, 0 elsewhere
+  u32 any = 0, all = ~0u, negative = 0;
+  for (size_t l = 0; l < W; l++) {
+    const u32 iy = std::bit_cast<u32>(y[l]), ay = iy & 0x7fffffffu;
+    const i32 small = -i32(ay < 0x43800000u);  // |y| < 256, not NaN
+    const float c = std::bit_cast<float>((ay & u32(small)) | (0x43800000u & ~u32(small)));
+    const i32 k = i32(c);
+    const i32 is = -i32(float(k) == c) & small;
+    integral[l] = is;
+    n[l] = u32(k & is);
+    any |= u32(k & is) | ~u32(is) << 8;  // a lane of another exponent sets bits past 255
+    all &= u32(k & is) | ~u32(is) << 8;
+    negative |= iy & u32(is);
+  }
+  alignas(64) double acc[W];
+  for (size_t l = 0; l < W; l++) acc[l] = double(x[l]);
+  if (any == all && any <= 0xffu) {
+    // One exponent in every lane: its set bits in ascending order, 16 lanes a step. The first
+    // is x^(2^b) itself (1.0 times it), and the squarings past the last bit are left out.
+    const u32 e = any;
+    for (size_t l = 0; l < W; l += 16) {
+      Double4 b[4], r[4];
+      std::memcpy(b, acc + l, sizeof b);
+      for (int k = 0; k < 4; k++) r[k] = Double4{1.0, 1.0, 1.0, 1.0};
+      for (u32 u = e; u; u >>= 1) {
+        if (u & 1)
+          for (int k = 0; k < 4; k++) r[k] *= b[k];
+        if (u > 1)
+          for (int k = 0; k < 4; k++) b[k] *= b[k];
+      }
+      std::memcpy(acc + l, r, sizeof r);
+    }
+  } else {
+    // Every lane takes the steps of the largest exponent: a step past a lane's bits multiplies
+    // by 1.0, which changes nothing, so the lanes get what the uniform steps give them.
+    alignas(64) double base[W];
+    std::memcpy(base, acc, sizeof base);
+    for (size_t l = 0; l < W; l++) acc[l] = 1.0;
+    const int bits = 32 - std::countl_zero(any & 0xffu);
+    for (int b = 0; b < bits; b++)
+      for (size_t l = 0; l < W; l++) {
+        const uint64_t m = uint64_t(0) - ((n[l] >> b) & 1);
+        acc[l] *= std::bit_cast<double>((std::bit_cast<uint64_t>(base[l]) & m) | (std::bit_cast<uint64_t>(1.0) & ~m));
+        base[l] *= base[l];
+      }
+  }
+  if (negative >> 31)
+    for (size_t l = 0; l < W; l++) {
+      const double inv = 1.0 / acc[l];
+      acc[l] = std::bit_cast<i32>(y[l]) < 0 ? inv : acc[l];
+    }
+  i32 other[W];
+  for (size_t l = 0; l < W; l++) {
+    out[l] = float(acc[l]);
+    const i32 ax = std::bit_cast<i32>(x[l]) & 0x7fffffff;
+    other[l] = ~(integral[l] & -i32(ax < 0x7f800000)) & (s.full ? -1 : s.lm[l]);
+  }
+  i32 anyOther = 0;
+  for (size_t l = 0; l < W; l++) anyOther |= other[l];
+  if (anyOther)
+    for (size_t l = 0; l < W; l++)
+      if (other[l]) out[l] = std::pow(x[l], y[l]);
+}
+
+void hPow(State& s, const Insn& i) {
+  const float* a = R<float>(s, i.a);
+  const float* b = R<float>(s, i.b);
+  float* d = R<float>(s, i.d);
+  for (size_t c = 0; c < i.n; c++) {
+    alignas(64) float t[W];
+    powLanes(s, a + c * W, b + c * W, t);
+    copyMasked(s, reinterpret_cast<u32*>(d + c * W), reinterpret_cast<const u32*>(t), 1);
+  }
 }
 
 // Fract part into d, whole part into register c (then stored or placed in the struct).
@@ -367,7 +455,7 @@ VGPU_RUN(Asinh, unary<float, float, Asinh>)
 VGPU_RUN(Acosh, unary<float, float, Acosh>)
 VGPU_RUN(Atanh, unary<float, float, Atanh>)
 VGPU_RUN(Atan2, binary<float, float, float, Atan2>)
-VGPU_RUN(Pow, binary<float, float, float, Pow>)
+VGPU_RUN(Pow, hPow)
 VGPU_RUN(Exp, unary<float, float, Exp>)
 VGPU_RUN(Log, unary<float, float, Log>)
 VGPU_RUN(Exp2, unary<float, float, Exp2>)
