@@ -361,3 +361,57 @@ TEST(VmControl, LaneInvariantProgramsReadNoInputAndNoImage) {
   EXPECT_FALSE(coord->laneInvariant());
   EXPECT_FALSE(texture->laneInvariant());
 }
+
+// Loads after the entry block read what the entry block left: inputs and uniforms it loaded,
+// and a local it stored once (no instruction loads them again), while a local stored again in
+// a loop, one written through a component and one passed to a function are loaded from memory.
+TEST(VmControl, EntryBlockValuesReachTheOtherBlocks) {
+  auto p = mustFS(R"(
+varying float k;
+uniform vec2 u;
+void bump(inout vec2 x) { x += vec2(1.0); }
+void main() {
+  vec2 once = vec2(k, u.y);
+  vec2 again = vec2(0.0);
+  vec2 part = vec2(k);
+  vec2 passed = vec2(2.0);
+  float acc = 0.0;
+  for (int i = 0; i < int(k); i++) {
+    acc += once.x + once.y + k * u.x;
+    again += vec2(1.0, once.x);
+    if (i == 1) part.y = 5.0;
+    bump(passed);
+  }
+  gl_FragColor = vec4(acc, again.y, part.y, passed.x);
+})");
+  ASSERT_TRUE(p);
+  const std::string code = vgpu::vm::formatBytecode(*p);
+  auto loadsOf = [&](const std::string& var) {
+    size_t n = 0;
+    for (size_t at = code.find("= " + var + ", off="); at != std::string::npos; at = code.find("= " + var + ", off=", at + 1)) n++;
+    return n;
+  };
+  EXPECT_EQ(loadsOf("once"), 0u) << code;
+  EXPECT_EQ(loadsOf("k"), 1u) << code;
+  EXPECT_GE(loadsOf("again"), 1u) << code;
+  EXPECT_GE(loadsOf("part"), 1u) << code;
+  Runner r(p);
+  r.uniform("u", {0.5f, 3.0f});
+  for (int l = 0; l < kLanes; l++) r.input("k", 0, l, float(l % 5));
+  auto res = r.run();
+  ASSERT_TRUE(res.ok) << res.error;
+  for (int l = 0; l < kLanes; l++) {
+    const float k = float(l % 5);
+    float acc = 0, again = 0, part = k, passed = 2;
+    for (int i = 0; i < int(k); i++) {
+      acc += k + 3.0f + k * 0.5f;
+      again += k;
+      if (i == 1) part = 5;
+      passed += 1;
+    }
+    EXPECT_EQ(r.out("gl_FragColor", 0, l), acc) << l;
+    EXPECT_EQ(r.out("gl_FragColor", 1, l), again) << l;
+    EXPECT_EQ(r.out("gl_FragColor", 2, l), part) << l;
+    EXPECT_EQ(r.out("gl_FragColor", 3, l), passed) << l;
+  }
+}

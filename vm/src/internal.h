@@ -323,6 +323,26 @@ struct Lowerer {
   // only in their own block then reuse that register instead of copying.
   std::map<std::tuple<int32_t, uint32_t, uint32_t>, uint32_t> fwd;
   bool forwardLoads = true;  // LoadOptions::forwardLoads
+  // Load forwarding across the blocks of one function, from its entry block (which runs once
+  // per call, before every other block): (variable, offset, count) -> the register that holds
+  // the value for the rest of the call. Filled while the entry block is lowered, by the loads
+  // of read-only variables (inputs, uniforms) and by the one store of a variable that has no
+  // other store and no other use than loads (storedOnce).
+  // A load of part of such a value reads that part of its register.
+  struct EntryValue {
+    uint32_t off, n, reg;
+  };
+  std::unordered_map<int32_t, std::vector<EntryValue>> entryFwd;
+  std::vector<uint8_t> storedOnce;  // variable index -> 1 (this function's such variables)
+  bool inEntry = false;             // the entry block is being lowered
+  // The register holding scalars [off, off + n) of var for the rest of the call, or kNone.
+  uint32_t entryValue(int32_t var, uint32_t off, uint32_t n) const {
+    auto it = entryFwd.find(var);
+    if (it == entryFwd.end()) return kNone;
+    for (const EntryValue& e : it->second)
+      if (off >= e.off && off + n <= e.off + e.n) return e.reg + (off - e.off) * W;
+    return kNone;
+  }
   std::vector<uint8_t> blockLocal;  // id -> used only inside its defining block
   void forgetVar(int32_t var) {
     for (auto it = fwd.begin(); it != fwd.end();) it = std::get<0>(it->first) == var ? fwd.erase(it) : std::next(it);

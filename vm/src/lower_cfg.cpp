@@ -239,10 +239,56 @@ void Loader::lowerFunction(uint32_t fi) {
         }
       }
   }
+  // Forwarding from the entry block to the others (Lowerer::entryFwd) needs an entry block that
+  // runs once per call (no branch targets it, as SPIR-V requires of a valid module) and lowered
+  // first. A Function variable of this function qualifies for storedOnce when its id appears
+  // (or a pointer into it, from an access chain) appears in no instruction but loads and the
+  // access chains, and in one OpStore of the whole variable, in the entry block.
+  L->entryFwd.clear();
+  L->storedOnce.assign(m.vars.size(), 0);
+  bool entryOnce = !rf.blocks.empty() && order[0] == 0;
+  for (const RawBlock& rb : rf.blocks)
+    if (std::find(rb.succ.begin(), rb.succ.end(), rf.blocks[0].label) != rb.succ.end() || rb.merge == rf.blocks[0].label ||
+        rb.cont == rf.blocks[0].label)
+      entryOnce = false;
+  if (entryOnce && L->forwardLoads) {
+    std::vector<int32_t> stores(m.vars.size(), 0);  // -1: another use
+    std::unordered_map<uint32_t, uint32_t> into;     // access chain id -> the variable it points into
+    for (uint32_t b = 0; b < rf.blocks.size(); b++)
+      for (size_t i = rf.blocks[b].begin; i <= rf.blocks[b].end && i < insts.size(); i++) {
+        const SpvInst& in = insts[i];
+        // Instructions and operand positions that hold no pointer (labels, line numbers,
+        // literals) are skipped: a literal that equals a variable's id would only count as a use.
+        if (in.op == spv::OpVariable || in.op == spv::OpLine || in.op == spv::OpNoLine || in.op == spv::OpSelectionMerge ||
+            in.op == spv::OpLoopMerge || in.op == spv::OpBranch || in.op == spv::OpBranchConditional || in.op == spv::OpSwitch)
+          continue;
+        uint32_t firstLiteral = in.n;  // operands from here on are literals
+        if (in.op == spv::OpCompositeExtract) firstLiteral = 4;
+        if (in.op == spv::OpCompositeInsert || in.op == spv::OpVectorShuffle) firstLiteral = 5;
+        for (uint32_t k = 1; k < firstLiteral; k++) {
+          if (in.op == spv::OpExtInst && (k == 3 || k == 4)) continue;  // the set and the instruction number
+          const uint32_t id = in.w[k];
+          const auto derived = into.find(id);
+          uint32_t v = kNone;
+          if (derived != into.end()) v = derived->second;
+          else if (id < m.varOfId.size()) v = m.varOfId[id];
+          if (v == kNone || m.vars[v].storage != Storage::Function || m.vars[v].function != int32_t(fi) || stores[v] < 0)
+            continue;
+          if (in.op == spv::OpLoad && k == 3) continue;
+          if ((in.op == spv::OpAccessChain || in.op == spv::OpInBoundsAccessChain) && k == 3) {
+            into[in.w[2]] = v;
+            continue;
+          }
+          stores[v] = in.op == spv::OpStore && k == 1 && b == 0 && derived == into.end() ? stores[v] + 1 : -1;
+        }
+      }
+    for (size_t v = 0; v < m.vars.size(); v++) L->storedOnce[v] = stores[v] == 1;
+  }
   for (uint32_t k = 0; k < order.size(); k++) {
     const RawBlock& rb = rf.blocks[order[k]];
     uint32_t bi = F.blockBegin + k;
     L->fwd.clear();
+    L->inEntry = entryOnce && L->forwardLoads && k == 0;
     m.blocks[bi].first = uint32_t(m.code.size());
     uint32_t loc = 0;
     L->curOp = spv::OpLabel;
@@ -401,6 +447,8 @@ void Loader::lowerFunction(uint32_t fi) {
       default: B.term = Term::Unreachable; break;
     }
   }
+  L->inEntry = false;
+  L->entryFwd.clear();
 }
 
 }  // namespace vgpu::vm

@@ -138,6 +138,8 @@ bool emitStore(Lowerer& L, uint32_t ptr, uint32_t v) {
   } else {
     L.forgetVar(p.var);
     if (p.kind == Ptr::Static) L.fwd[{p.var, p.off, n}] = v;
+    if (p.kind == Ptr::Static && L.inEntry && size_t(p.var) < L.storedOnce.size() && L.storedOnce[size_t(p.var)])
+      L.entryFwd[p.var] = {{p.off, n, v}};
   }
   if (p.kind == Ptr::Static) L.emit(HandlerId::StoreStatic, 0, uint32_t(p.var), p.off, v, n);
   else L.emit(p.kind == Ptr::Dynamic ? HandlerId::StoreDynamic : HandlerId::StoreParam, 0, uint32_t(p.var), p.offReg, v, n);
@@ -162,13 +164,19 @@ bool lowerLoad(Lowerer& L, const SpvInst& in, HandlerId) {
   if (!p || !L.fitsPointee(*p, L.typeOfId(w[2]).scalars, "the result")) return true;
   if (p->kind == Ptr::Static) {
     auto key = std::make_tuple(p->var, p->off, L.type(p->pointee).scalars);
+    if (const uint32_t e = L.entryValue(p->var, p->off, std::get<2>(key)); L.forwardLoads && e != kNone && w[2] < L.m.regOf.size()) {
+      L.m.regOf[w[2]] = e;
+      return true;
+    }
     auto it = L.fwd.find(key);
     if (L.forwardLoads && it != L.fwd.end() && w[2] < L.blockLocal.size() && L.blockLocal[w[2]]) {
       L.m.regOf[w[2]] = it->second;
-      return true;
+    } else {
+      emitLoad(L, w[3], L.r(w[2]));
+      L.fwd[key] = L.r(w[2]);
     }
-    emitLoad(L, w[3], L.r(w[2]));
-    L.fwd[key] = L.r(w[2]);
+    const Storage st = L.m.vars[size_t(p->var)].storage;
+    if (L.inEntry && (st == Storage::Input || st == Storage::Uniform)) L.entryFwd[p->var].push_back({p->off, std::get<2>(key), L.r(w[2])});
     return true;
   }
   emitLoad(L, w[3], L.r(w[2]));
