@@ -307,7 +307,7 @@ inline unsigned earlyDepthQuad(const DrawState& st, uint32_t* ds, size_t width, 
   return passed;
 }
 
-// addQuad for a framebuffer of one sample.
+// addQuad for a framebuffer of one sample on the vector paths (addQuadScalar is their reference).
 void addQuadSingle(const DrawContext& ctx, WorkerState& w, const Prim& p, int qx, int qy, unsigned mask, int tx0,
                    int ty0, FragmentShader& shader, DrawStats& stats) {
   using namespace simd;
@@ -349,10 +349,11 @@ void addQuadSingle(const DrawContext& ctx, WorkerState& w, const Prim& p, int qx
   store(w.pixel + 4 * q, pixels);
 }
 
+// A quad one lane at a time: multisampled framebuffers, and the reference of addQuadSingle.
 // `sm`: each lane's covered samples when the framebuffer is multisampled (null: the lanes of
 // `mask` cover every sample).
-void addQuadMultisample(const DrawContext& ctx, WorkerState& w, const Prim& p, int qx, int qy, unsigned mask, int tx0,
-                        int ty0, FragmentShader& shader, DrawStats& stats, const uint8_t* sm) {
+void addQuadScalar(const DrawContext& ctx, WorkerState& w, const Prim& p, int qx, int qy, unsigned mask, int tx0,
+                   int ty0, FragmentShader& shader, DrawStats& stats, const uint8_t* sm) {
   uint32_t zq[4] = {0, 0, 0, 0};
   double zd[4] = {0, 0, 0, 0};
   if (ctx.state->depthTest) quadDepth(ctx, p, qx, qy, zq, zd);
@@ -425,8 +426,8 @@ inline void addQuad(const DrawContext& ctx, WorkerState& w, const Prim& p, int q
             unsigned(r1 >> x1 & 1) << 3;
     if (!mask) return;
   }
-  if (ctx.samples == 1) addQuadSingle(ctx, w, p, qx, qy, mask, tx0, ty0, shader, stats);
-  else addQuadMultisample(ctx, w, p, qx, qy, mask, tx0, ty0, shader, stats, sm);
+  if (ctx.samples == 1 && !ctx.reference) addQuadSingle(ctx, w, p, qx, qy, mask, tx0, ty0, shader, stats);
+  else addQuadScalar(ctx, w, p, qx, qy, mask, tx0, ty0, shader, stats, sm);
 }
 
 // Lane l of a block batch: quad l / 4 in rows of kBlock / 2 quads, pixel l % 4 in the quad.
@@ -509,9 +510,10 @@ unsigned sampleCoverage(const Prim& p, const int64_t E0[4], int dx, int dy, int 
   return mask;
 }
 
-// The quads of the block at (bx, by) in [qx0, qx1] x [qy0, qy1] that the primitive covers,
-// as rasterizeTile's 64-bit loop finds them, for edge values that fit in int32: E0 holds the
-// edges at the block's first pixel centre. NE: the primitive's edge count.
+// The quads in [qx0, qx1] x [qy0, qy1] (of the block at (bx, by), or of a narrow primitive's
+// rectangle there) that the primitive covers, as rasterizeTile's 64-bit loop finds them, for
+// edge values that fit in int32: E0 holds the edges at the centre of pixel (bx, by). NE: the
+// primitive's edge count.
 template <int NE>
 void partialQuads32(const DrawContext& ctx, WorkerState& w, const Prim& p, const int64_t E0[4], int bx, int by,
                     int qx0, int qy0, int qx1, int qy1, int tx0, int ty0, FragmentShader& shader, DrawStats& stats) {
@@ -560,6 +562,27 @@ void rasterizeTile(const DrawContext& ctx, int tile, WorkerState& w, FragmentSha
     const int x0 = std::max(p.minX, tx0) & ~1, y0 = std::max(p.minY, ty0) & ~1;
     const int x1 = std::min(p.maxX, tx1), y1 = std::min(p.maxY, ty1);
     const int ne = p.numEdges;
+    // A primitive narrower than a block (in this tile) has no fully covered block: its quads
+    // go through one 32-bit pass over its rectangle when the edges' values there fit, in rows
+    // rather than block by block (the same quads and masks).
+    if (!ctx.reference && !ctx.perSample && (ne == 3 || ne == 4) && (x1 - std::max(p.minX, tx0) < kBlock - 1 ||
+                                                   y1 - std::max(p.minY, ty0) < kBlock - 1)) {
+      int64_t E0[4];
+      bool narrow = true;
+      for (int e = 0; e < ne; ++e) {
+        E0[e] = p.A[e] * (int64_t(x0) * step + step / 2) + p.B[e] * (int64_t(y0) * step + step / 2) + p.C[e];
+        // The pixel centres of the rectangle's quads lie in [x0, x1 + 1] x [y0, y1 + 1].
+        const int64_t ax = p.A[e] * step * (x1 + 1 - x0), ay = p.B[e] * step * (y1 + 1 - y0);
+        const int64_t lo = E0[e] + std::min<int64_t>(ax, 0) + std::min<int64_t>(ay, 0);
+        const int64_t hi = E0[e] + std::max<int64_t>(ax, 0) + std::max<int64_t>(ay, 0);
+        if (lo < INT32_MIN || hi > INT32_MAX) narrow = false;
+      }
+      if (narrow) {
+        if (ne == 3) partialQuads32<3>(ctx, w, p, E0, x0, y0, x0, y0, x1, y1, tx0, ty0, shader, stats);
+        else partialQuads32<4>(ctx, w, p, E0, x0, y0, x0, y0, x1, y1, tx0, ty0, shader, stats);
+        continue;
+      }
+    }
     for (int by = y0 & ~(kBlock - 1); by <= y1; by += kBlock) {
       for (int bx = x0 & ~(kBlock - 1); bx <= x1; bx += kBlock) {
         // Edge values at the block's first pixel centre; min/max over the block's corners.
@@ -598,7 +621,7 @@ void rasterizeTile(const DrawContext& ctx, int tile, WorkerState& w, FragmentSha
             }
           continue;
         }
-        if (narrow && (ne == 3 || ne == 4)) {
+        if (narrow && !ctx.reference && (ne == 3 || ne == 4)) {
           // Every edge value at the block's pixel centres lies between its corners' (lo and
           // hi above), inside int32: the same values in 32 bits, a quad's four at once.
           if (ne == 3) partialQuads32<3>(ctx, w, p, E0, bx, by, qx0, qy0, qx1, qy1, tx0, ty0, shader, stats);

@@ -1,6 +1,7 @@
 // The raster's vector paths (whole-block batches, interpolation and colour packing four
 // lanes a step, two-pixel stores, uniform outputs shaded once per worker and stored a block
-// row at a time) against its scalar reference (Pipeline::setReference):
+// row at a time, 32-bit coverage of small primitives, a quad's depths computed, tested and
+// written at once) against its scalar reference (Pipeline::setReference):
 // random scenes drawn both ways must leave the same bits in every colour, depth and
 // stencil word.
 #include <gtest/gtest.h>
