@@ -267,7 +267,13 @@ inline simd::u4 quadDepth4(const DrawContext& ctx, const Prim& p, int qx, int qy
   const d2 bottom = {zBase, zBase + p.z[1]}, top = bottom + splat2(p.z[2]);
   const d2 zMin = splat2(ctx.zMin), zMax = splat2(ctx.zMax);
   auto quantize = [&](d2 z) {
+    // quantizeClamped's clamp as a max then a min (NaN -> zMin; zMin <= zMax, and where
+    // they are equal either one quantises alike).
+#if defined(__SSE2__)
+    z = __builtin_ia32_minpd(__builtin_ia32_maxpd(z, zMin), zMax);
+#else
     z = z > zMin ? (z < zMax ? z : zMax) : zMin;
+#endif
     return z * splat2(16777215.0) + splat2(0.5);
   };
   const d2 b = quantize(bottom), t = quantize(top);
