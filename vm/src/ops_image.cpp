@@ -28,6 +28,19 @@ u32 dimCoords(ImageDim d) {
   }
 }
 
+// Zeroes four components (4 * W words) with straight-line vector stores (a memset of this
+// size is a rep stos, slow to start).
+void zeroFour(u32* d) {
+  typedef uint32_t Words __attribute__((vector_size(32), aligned(4), may_alias));
+  static_assert(W == 64, "zeroFour zeroes 4 * 64 words");
+  Words* to = reinterpret_cast<Words*>(d);
+  const Words z = {0, 0, 0, 0, 0, 0, 0, 0};
+  to[0] = z; to[1] = z; to[2] = z; to[3] = z; to[4] = z; to[5] = z; to[6] = z; to[7] = z;
+  to[8] = z; to[9] = z; to[10] = z; to[11] = z; to[12] = z; to[13] = z; to[14] = z; to[15] = z;
+  to[16] = z; to[17] = z; to[18] = z; to[19] = z; to[20] = z; to[21] = z; to[22] = z; to[23] = z;
+  to[24] = z; to[25] = z; to[26] = z; to[27] = z; to[28] = z; to[29] = z; to[30] = z; to[31] = z;
+}
+
 void hImage(State& s, const Insn& i) {
   const u32* a = &s.m->aux[i.aux];
   TextureRequest q;
@@ -47,8 +60,13 @@ void hImage(State& s, const Insn& i) {
   float* ddy = t + 8 * W;
   float* dref = t + 12 * W;
   float* lod = t + 13 * W;
-  u32* result = s.tmp + 16 * W;
-  std::memset(result, 0, 4 * W * 4);
+  // The result goes straight to the destination register when every lane is active, it
+  // has four components and the environment reads no register it overlaps (an implicit
+  // LOD's coordinates and derivatives are in the scratch, the unit must not overlap);
+  // otherwise to the scratch, copied to the destination under the mask.
+  const bool direct = s.full && a[kResultN] == 4 && q.op == TexOp::Sample && a[kLod] == kNone &&
+                      a[kGradX] == kNone && a[kOffset] == kNone && (i.a + W <= i.d || i.d + 4 * W <= i.a);
+  u32* result = direct ? R<u32>(s, i.d) : s.tmp + 16 * W;
   if (a[kCoord] != kNone && q.op != TexOp::QuerySize && q.op != TexOp::QueryLevels) {
     u32 have = a[kCoordN];
     q.coordComponents = int(nc);
@@ -103,8 +121,9 @@ void hImage(State& s, const Insn& i) {
     q.offsetComponents = int(a[kOffsetN]);
   }
   q.result = result;
+  zeroFour(result);
   if (s.env) s.env->texture(q);
-  copyMasked(s, R<u32>(s, i.d), result, a[kResultN]);
+  if (!direct) copyMasked(s, R<u32>(s, i.d), result, a[kResultN]);
 }
 
 }  // namespace
