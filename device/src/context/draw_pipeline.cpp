@@ -191,8 +191,22 @@ bool fetchFloats(const VertexInput& input, const vm::Variable& v, const uint32_t
   for (int l = 0; l < lanes; ++l) {
     float value[4] = {0, 0, 0, 1};
     const size_t offset = size_t(vertices[l]) * stride;
-    if (src.bufferSize == SIZE_MAX || offset + 4 * size <= src.bufferSize)  // else outside the buffer
-      std::memcpy(value, src.base + offset, 4 * size);
+    if (src.bufferSize == SIZE_MAX || offset + 4 * size <= src.bufferSize) {  // else outside the buffer
+      const uint8_t* from = src.base + offset;
+      switch (size) {  // fixed sizes, copied inline
+        case 4: std::memcpy(value, from, 16); break;
+        case 3: std::memcpy(value, from, 12); break;
+        case 2: std::memcpy(value, from, 8); break;
+        default: std::memcpy(value, from, 4); break;
+      }
+    }
+    if (scalars == 4) {
+      std::memcpy(&data[uint32_t(l)], &value[0], 4);
+      std::memcpy(&data[W + uint32_t(l)], &value[1], 4);
+      std::memcpy(&data[2 * W + uint32_t(l)], &value[2], 4);
+      std::memcpy(&data[3 * W + uint32_t(l)], &value[3], 4);
+      continue;
+    }
     for (uint32_t s = 0; s < scalars; ++s) std::memcpy(&data[s * W + uint32_t(l)], &value[s], 4);
   }
   return true;
