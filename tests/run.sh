@@ -2,9 +2,10 @@
 # The whole test suite: set-up, build (normal and sanitized, warnings as errors), a Release build
 # of the vgpu executable as a user makes it (no -Werror) with a smoke test, unit tests, the unit tests again
 # under AddressSanitizer/UndefinedBehaviorSanitizer, every libFuzzer target over its committed
-# inputs (seeds and every input a fuzzer found), the VS Code extension's debug adapter tests and its package, then the piglit
-# conformance corpus against the committed expectations; tests/long.sh adds the piglit corpus
-# under the sanitizers and live fuzzing. A missing dependency (piglit, Mesa's device, Node.js, the corpus list in
+# inputs (seeds and every input a fuzzer found) and then for 60 s with a fixed seed, the VS Code
+# extension's debug adapter tests and its package, then the piglit conformance corpus against the
+# committed expectations; tests/long.sh adds the piglit corpus under the sanitizers and longer
+# fuzzing. A missing dependency (piglit, Mesa's device, Node.js, the corpus list in
 # ../shared) is an error here, not a skipped test.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -36,9 +37,12 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:ha
   ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE "slow|mesa" -E "/mesa( |$)"
 echo "== the libFuzzer targets over their committed inputs (tests/fuzz/run.sh --replay)"
 tests/fuzz/run.sh --replay
-# Live fuzzing is in tests/long.sh, not here: a minute of it still finds a new fault now and then,
-# and CI's verdict must not depend on what a random minute finds. What it finds, once fixed, is
-# committed as an input (tests/bad_input/, tests/fuzz/regressions/) and replayed above.
+# Then each target for a minute on the committed seeds and 40 piglit files, with a fixed seed:
+# the inputs tried are the same on every run of a commit, so a fault found here is found again by
+# the same command, and once fixed its input is committed (tests/bad_input/,
+# tests/fuzz/regressions/) and replayed above. tests/long.sh fuzzes longer.
+echo "== every libFuzzer target for 60 s (tests/fuzz/run.sh --seconds 60 --seed 1)"
+tests/fuzz/run.sh --seconds 60 -j"$jobs" --seed 1
 echo "== VS Code extension: vgpu dap under @vscode/debugadapter-testsupport, and the .vsix"
 (cd editors/vscode && npm ci --no-audit --no-fund --loglevel=error && VGPU="$PWD/../../build/vgpu" npm test &&
   npm run package --silent)

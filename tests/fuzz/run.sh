@@ -9,7 +9,9 @@
 #                                           found (tests/bad_input/, tests/fuzz/regressions/)
 #   options: --build DIR (default build-fuzz), -j N, --targets "fuzz_frontend fuzz_shader_test",
 #            --seeds N (piglit files the corpora start from; default all of them for HOURS, 40 for
-#            --seconds)
+#            --seconds), --seed S (libFuzzer's random seed: the same corpus and S give the same
+#            inputs in the same order, so a run is repeatable up to where its time ends; targets
+#            that run the device's worker threads may take other paths after a while)
 #
 # Builds DIR first (CC=clang CXX=clang++, -DVGPU_FUZZ=ON) when it has no targets yet. Each target's
 # corpus is DIR/corpus/TARGET: the committed seeds (tests/fuzz/corpus/), inputs made from the
@@ -26,6 +28,7 @@ build=build-fuzz
 jobs=$(nproc)
 targets="fuzz_frontend fuzz_spirv_validated fuzz_spirv_raw fuzz_shader_test fuzz_trace fuzz_gl"
 seeds=""
+seed=""
 replay=0
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -35,7 +38,8 @@ while [ $# -gt 0 ]; do
     -j) jobs=$2; shift 2 ;;
     --targets) targets=$2; shift 2 ;;
     --seeds) seeds=$2; shift 2 ;;
-    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
+    --seed) seed=$2; shift 2 ;;
+    -h|--help) sed -n '2,21p' "$0"; exit 0 ;;
     -*) echo "run.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
     *) hours=$1; shift ;;
   esac
@@ -161,7 +165,7 @@ dict_of() {
   esac
 }
 
-echo "fuzzing: $targets, ${seconds}s each, $jobs at a time"
+echo "fuzzing: $targets, ${seconds}s each, $jobs at a time${seed:+, seed $seed}"
 art=$build/fuzz-artifacts
 logs=$build/fuzz-logs
 mkdir -p "$art" "$logs"
@@ -173,7 +177,7 @@ for t in $targets; do
   # -rss_limit_mb: vgpu's default memory limit.
   # The subshell's `times` gives the CPU time the fuzzer used (its children's line).
   (
-    nice -n 19 "$build/fuzz/$t" "$corpus/$t" -dict="$(dict_of "$t")" -max_total_time="$seconds" \
+    nice -n 19 "$build/fuzz/$t" "$corpus/$t" -dict="$(dict_of "$t")" -max_total_time="$seconds" ${seed:+-seed="$seed"} \
       -timeout=120 -report_slow_units=120 -rss_limit_mb=4096 -max_len=65536 -print_final_stats=1 \
       -artifact_prefix="$art/$t/" > "$logs/$t.log" 2>&1
     times > "$logs/$t.times"  # not in a pipeline: its subshell would have no children
