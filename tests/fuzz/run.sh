@@ -7,7 +7,7 @@
 #   tests/fuzz/run.sh --replay              every target once over its committed inputs (CI): the
 #                                           seeds of tests/fuzz/corpus/ and the inputs the fuzzers
 #                                           found (tests/bad_input/, tests/fuzz/regressions/)
-#   options: --build DIR (default build-fuzz), -j N, --targets "fuzz_frontend fuzz_shader_test",
+#   options: --build DIR (default build-fuzz), -j N (or -jN), --targets "fuzz_frontend fuzz_shader_test",
 #            --seeds N (piglit files the corpora start from; default all of them for HOURS, 40 for
 #            --seconds), --seed S (libFuzzer's random seed: the same corpus and S give the same
 #            inputs in the same order, so a run is repeatable up to where its time ends; targets
@@ -36,6 +36,7 @@ while [ $# -gt 0 ]; do
     --replay) replay=1; shift ;;
     --build) build=$2; shift 2 ;;
     -j) jobs=$2; shift 2 ;;
+    -j[0-9]*) jobs=${1#-j}; shift ;;
     --targets) targets=$2; shift 2 ;;
     --seeds) seeds=$2; shift 2 ;;
     --seed) seed=$2; shift 2 ;;
