@@ -200,7 +200,9 @@ void flush(const DrawContext& ctx, WorkerState& w, FragmentShader& shader, DrawS
   // A shader with uniform outputs shades every lane of one batch per worker (the batch's
   // inputs are not read; no lane is a helper), and the batches after reuse its colours.
   const bool ready = ctx.uniformOutputs && w.uniformDraw == ctx.drawSerial;
-  if (!ready || !shader.repeat()) shadeBatch(ctx, w, shader, out, lanes, ctx.uniformOutputs && !ready);
+  const bool refused = w.repeatRefused;
+  w.repeatRefused = false;
+  if (!ready || refused || !shader.repeat()) shadeBatch(ctx, w, shader, out, lanes, ctx.uniformOutputs && !ready);
   if (ctx.anySmooth) {
     // Mesa scales the shader's colour 0 alpha, before the alpha test and blending.
     float* alpha = w.color + 3 * kMaxLanes;
@@ -495,6 +497,27 @@ void addBlock(const DrawContext& ctx, WorkerState& w, const Prim& p, int bx, int
   flush(ctx, w, shader, stats);
 }
 
+// A block inside the primitive and its bounds. `fills`: blockFills(ctx); then a block whose
+// colours the worker holds (uniform outputs shaded once) is stored without a batch when the
+// shader agrees to repeat them.
+void fullBlock(const DrawContext& ctx, WorkerState& w, const Prim& p, int bx, int by, int tx0, int ty0, bool fills,
+               FragmentShader& shader, DrawStats& stats) {
+  const bool stippled = ctx.state->polygonStipple && p.kind == PrimKind::Triangle;  // addQuad masks it
+  if (!ctx.reference && !ctx.earlyDepthStencil && w.quads == 0 && ctx.samples == 1 && !stippled) {
+    if (fills && w.uniformDraw == ctx.drawSerial) {
+      if (shader.repeat()) {
+        fillBlock(ctx, w, bx, by, stats);
+        return;
+      }
+      w.repeatRefused = true;  // flush() shades the block without asking again
+    }
+    addBlock(ctx, w, p, bx, by, shader, stats);
+    return;
+  }
+  for (int qy = by; qy < by + kBlock; qy += 2)
+    for (int qx = bx; qx < bx + kBlock; qx += 2) addQuad(ctx, w, p, qx, qy, 0xf, tx0, ty0, shader, stats);
+}
+
 // Which samples of the quad at (qx, qy) the primitive covers, per lane in `sm`; returns the lanes
 // that cover any. E0 holds the edges at the centre of the pixel (dx, dy) pixels before the quad.
 unsigned sampleCoverage(const Prim& p, const int64_t E0[4], int dx, int dy, int qx, int qy, uint8_t sm[4]) {
@@ -562,6 +585,7 @@ void rasterizeTile(const DrawContext& ctx, int tile, WorkerState& w, FragmentSha
   const int tx1 = tx0 + kTileSize - 1, ty1 = ty0 + kTileSize - 1;
   const int64_t step = kSubpixel;
   const int64_t reach = ctx.perSample ? kSampleReach : 0;
+  const bool fills = !ctx.reference && blockFills(ctx);
   for (const DrawContext* part : ctx.parts)
   for (uint32_t index : part->bins[tile]) {
     const Prim& p = part->prims[index];
@@ -589,8 +613,28 @@ void rasterizeTile(const DrawContext& ctx, int tile, WorkerState& w, FragmentSha
         continue;
       }
     }
-    for (int by = y0 & ~(kBlock - 1); by <= y1; by += kBlock) {
-      for (int bx = x0 & ~(kBlock - 1); bx <= x1; bx += kBlock) {
+    // The blocks' rectangle first: an edge negative at all its corners leaves every block
+    // outside, and edges non-negative at all its corners cover every block (each block's
+    // values lie between the rectangle's, as the block's lie between its own corners').
+    const int bx0 = x0 & ~(kBlock - 1), by0 = y0 & ~(kBlock - 1);
+    const int bx1 = x1 & ~(kBlock - 1), by1 = y1 & ~(kBlock - 1);
+    // (The reference tests every block.)
+    bool covered = !ctx.reference, missed = false;
+    for (int e = 0; e < ne && !ctx.reference; ++e) {
+      const int64_t e0 = p.A[e] * (int64_t(bx0) * step + step / 2) + p.B[e] * (int64_t(by0) * step + step / 2) + p.C[e];
+      const int64_t ax = p.A[e] * step * (bx1 + kBlock - 1 - bx0), ay = p.B[e] * step * (by1 + kBlock - 1 - by0);
+      const int64_t spread = reach * (std::abs(p.A[e]) + std::abs(p.B[e]));
+      if (e0 + std::max<int64_t>(ax, 0) + std::max<int64_t>(ay, 0) + spread < 0) missed = true;
+      if (e0 + std::min<int64_t>(ax, 0) + std::min<int64_t>(ay, 0) - spread < 0) covered = false;
+    }
+    if (missed) continue;
+    for (int by = by0; by <= y1; by += kBlock) {
+      for (int bx = bx0; bx <= x1; bx += kBlock) {
+        const bool inBounds = bx >= p.minX && by >= p.minY && bx + kBlock - 1 <= p.maxX && by + kBlock - 1 <= p.maxY;
+        if (covered && inBounds) {
+          fullBlock(ctx, w, p, bx, by, tx0, ty0, fills, shader, stats);
+          continue;
+        }
         // Edge values at the block's first pixel centre; min/max over the block's corners.
         // Per-sample coverage widens each pixel's reach by the samples' largest offset.
         int64_t E0[4];
@@ -608,14 +652,8 @@ void rasterizeTile(const DrawContext& ctx, int tile, WorkerState& w, FragmentSha
         if (outside) continue;
         const int qx0 = std::max(bx, x0), qy0 = std::max(by, y0);
         const int qx1 = std::min(bx + kBlock - 1, x1), qy1 = std::min(by + kBlock - 1, y1);
-        if (full && bx >= p.minX && by >= p.minY && bx + kBlock - 1 <= p.maxX && by + kBlock - 1 <= p.maxY) {
-          const bool stippled = ctx.state->polygonStipple && p.kind == PrimKind::Triangle;  // addQuad masks it
-          if (!ctx.reference && !ctx.earlyDepthStencil && w.quads == 0 && ctx.samples == 1 && !stippled) {
-            addBlock(ctx, w, p, bx, by, shader, stats);
-            continue;
-          }
-          for (int qy = qy0; qy <= qy1; qy += 2)
-            for (int qx = qx0; qx <= qx1; qx += 2) addQuad(ctx, w, p, qx, qy, 0xf, tx0, ty0, shader, stats);
+        if (full && inBounds) {
+          fullBlock(ctx, w, p, bx, by, tx0, ty0, fills, shader, stats);
           continue;
         }
         if (ctx.perSample) {

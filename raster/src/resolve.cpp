@@ -240,6 +240,43 @@ int resolveMultisample(const DrawContext& ctx, WorkerState& w, uint64_t discarde
 
 }  // namespace
 
+bool blockFills(const DrawContext& ctx) {
+  const DrawState& st = *ctx.state;
+  const Framebuffer& fb = *ctx.fb;
+  // No test after shading (DrawContext::uniformOutputs has no discard, no depth write), no
+  // blending or logic op: resolveBatch's only work is storeUniform's, per attachment.
+  if (!ctx.uniformOutputs || ctx.samples != 1 || fb.format() != ColorFormat::RGBA8 || st.alphaTest ||
+      st.depthTest || st.stencilTest || st.blend.enable || st.logicOpEnable)
+    return false;
+  for (int a = 0; a < fb.colorCount(); ++a) {
+    const int o = ctx.shader->broadcastOutput0 ? 0 : a;
+    if (o >= ctx.shader->outputs) break;
+    bool all = true, none = true;
+    for (int c = 0; c < 4; ++c) (st.colorMask[a][c] ? none : all) = false;
+    if (!all && !none && st.colorWrites) return false;  // a partial mask keeps some bits of each word
+  }
+  return true;
+}
+
+void fillBlock(const DrawContext& ctx, WorkerState& w, int bx, int by, DrawStats& stats) {
+  const DrawState& st = *ctx.state;
+  const Framebuffer& fb = *ctx.fb;
+  const size_t width = size_t(fb.width());
+  for (int a = 0; a < fb.colorCount(); ++a) {
+    const int o = ctx.shader->broadcastOutput0 ? 0 : a;
+    if (o >= ctx.shader->outputs) break;
+    if (!st.colorWrites || !st.colorMask[a][0]) continue;  // blockFills: the mask is all or nothing
+    alignas(16) uint32_t word[4];
+    packVector(w.color + o * 4 * kMaxLanes, word, 4);
+    uint32_t* row = ctx.fb->color8(a) + size_t(by) * width + size_t(bx);
+    for (int r = 0; r < kBlock; ++r, row += width) std::fill_n(row, kBlock, word[0]);
+  }
+  ++stats.batches;
+  stats.quads += kMaxQuads;
+  stats.fragments += kMaxLanes;
+  stats.samplesPassed += kMaxLanes;
+}
+
 int resolveBatch(const DrawContext& ctx, WorkerState& w, uint64_t discarded) {
   const DrawState& st = *ctx.state;
   Framebuffer& fb = *ctx.fb;

@@ -30,6 +30,7 @@ struct WorkerState {
   // DrawContext::uniformOutputs: color holds the draw's colours in every lane when
   // uniformDraw is the draw's serial.
   uint64_t uniformDraw = 0;
+  bool repeatRefused = false;  // the next flush shades its batch: the shader refused to repeat it
   // The batch is one fully covered 8x8 block at (blockX, blockY) (addBlock), or blockX < 0.
   int blockX = -1, blockY = 0;
   // addBlock: each lane's pixel offset from the block's first pixel, for a framebuffer
@@ -64,5 +65,14 @@ static_assert(offsetof(WorkerState, y) == offsetof(WorkerState, x) + sizeof(floa
 // Fragment operations of a shaded batch: late tests, blending, masks, writes. `discarded`
 // comes from the shader. Returns the number of fragments that passed the tests.
 int resolveBatch(const DrawContext& ctx, WorkerState& w, uint64_t discarded);
+
+// Whether a fully covered block of DrawContext::uniformOutputs' colours may be stored by
+// fillBlock: one sample, RGBA8, no alpha, depth or stencil test, no blending or logic op, and
+// each written attachment's colour mask all or nothing.
+bool blockFills(const DrawContext& ctx);
+// What flush() and resolveBatch() do for a fully covered 8x8 block at (bx, by) whose colours
+// the worker holds (a repeat of its last batch, FragmentShader::repeat), without a batch:
+// each attachment's word into the block's rows, and the batch's statistics.
+void fillBlock(const DrawContext& ctx, WorkerState& w, int bx, int by, DrawStats& stats);
 
 }  // namespace vgpu::raster::detail

@@ -51,10 +51,12 @@ struct UniformCounts {
 struct UniformShader final : FragmentShader {
   float colour[4];
   int repeatsLeft;
+  int outputs = 1;  // output o: the colour's channels rotated by o
   std::shared_ptr<UniformCounts> counts;
   void shade(const FragmentBatch& in, FragmentOutput& out) override {
     ++counts->shades;
-    for (int c = 0; c < 4; ++c) std::fill_n(out.color + c * kMaxLanes, in.lanes, colour[c]);
+    for (int o = 0; o < outputs; ++o)
+      for (int c = 0; c < 4; ++c) std::fill_n(out.color + (o * 4 + c) * kMaxLanes, in.lanes, colour[(c + o) % 4]);
   }
   bool repeat() override {
     if (repeatsLeft == 0) return false;
@@ -63,13 +65,15 @@ struct UniformShader final : FragmentShader {
     return true;
   }
 };
-DrawShader uniformShader(const float colour[4], int repeats, std::shared_ptr<UniformCounts> counts) {
+DrawShader uniformShader(const float colour[4], int repeats, std::shared_ptr<UniformCounts> counts, int outputs = 1) {
   DrawShader s;
   s.uniformOutputs = true;
-  s.create = [c = std::vector<float>(colour, colour + 4), repeats, counts](int) {
+  s.outputs = outputs;
+  s.create = [c = std::vector<float>(colour, colour + 4), repeats, counts, outputs](int) {
     auto sh = std::make_unique<UniformShader>();
     std::copy(c.begin(), c.end(), sh->colour);
     sh->repeatsLeft = repeats;
+    sh->outputs = outputs;
     sh->counts = counts;
     return std::unique_ptr<FragmentShader>(std::move(sh));
   };
@@ -359,6 +363,94 @@ TEST(VectorPaths, UniformOutputsShadeOncePerWorker) {
       for (size_t i = 0; i < wa.size(); ++i)
         ASSERT_EQ(wa[i], wb[i]) << "size " << size << " repeats " << repeats << " word " << i;
     }
+}
+
+// Uniform outputs whose fully covered blocks are stored without a batch (one sample, RGBA8, no
+// test, blend or logic op, each attachment's mask all or nothing) and the states that keep them
+// in batches: the same words, statistics and shade()/repeat() counts per batch as the reference,
+// on one and two workers, with repeats refused part way.
+TEST(VectorPaths, UniformBlocksStoredAsTheReferenceResolvesThem) {
+  std::mt19937 rng(19);
+  auto pick = [&](int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng); };
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  const int sizes[][2] = {{200, 130}, {64, 64}, {77, 100}, {136, 72}};
+  Pipeline one(1), two(2), reference(1);
+  reference.setReference(true);
+  int filled = 0;
+  for (int round = 0; round < 120; ++round) {
+    const auto& size = sizes[round % 4];
+    const int attachments = 1 + pick(3);
+    Framebuffer a(size[0], size[1], ColorFormat::RGBA8, attachments);
+    Framebuffer b(size[0], size[1], ColorFormat::RGBA8, attachments);
+    Framebuffer c(size[0], size[1], ColorFormat::RGBA8, attachments);
+    const float clear[4] = {0.1f, 0.2f, 0.3f, 0.4f};
+    for (Framebuffer* fb : {&a, &b, &c}) {
+      for (int i = 0; i < attachments; ++i) fb->clearColor(i, clear);
+      fb->clearDepth(0.5);
+    }
+    // The window's two triangles, then up to two large ones over part of it.
+    Mesh m(0);
+    m.add(-1, -1, 0, 1, {}).add(1, -1, 0, 1, {}).add(-1, 1, 0, 1, {});
+    m.add(1, -1, 0, 1, {}).add(1, 1, 0, 1, {}).add(-1, 1, 0, 1, {});
+    for (int t = pick(3); t > 0; --t)
+      for (int v = 0; v < 3; ++v) m.add(u(rng) * 2.5f, u(rng) * 2.5f, u(rng) * 0.9f, 1, {});
+    DrawState st = stateFor(a);
+    const int variant = pick(10);  // 0..4: states whose blocks are stored whole
+    for (int i = 0; i < attachments; ++i) {
+      const int mask = pick(4);
+      st.colorMask[i] = mask == 0 ? std::array<bool, 4>{false, false, false, false}
+                        : mask == 1 && variant >= 5 ? std::array<bool, 4>{true, false, true, true}
+                                                    : std::array<bool, 4>{true, true, true, true};
+    }
+    if (variant == 1) st.colorWrites = false;
+    if (variant == 2 || variant == 6) {
+      st.scissorEnable = true;
+      st.scissor = {pick(size[0]), pick(size[1]), 8 + pick(size[0]), 8 + pick(size[1])};
+    }
+    if (variant == 3) st.cullEnable = true, st.cullFace = Face::Back;
+    if (variant == 7) st.depthTest = true, st.depthFunc = CompareFunc::Less;
+    if (variant == 8) {
+      st.blend.enable = true;
+      st.blend.srcRGB = BlendFactor::SrcAlpha;
+      st.blend.dstRGB = BlendFactor::OneMinusSrcAlpha;
+    }
+    if (variant == 9) st.alphaTest = true, st.alphaFunc = CompareFunc::Greater, st.alphaRef = 0.5f;
+    float colour[4];
+    for (float& ch : colour) ch = 1.4f * std::fabs(u(rng)) - 0.2f;
+    const int outputs = 1 + pick(attachments);
+    const int repeats = pick(3) == 0 ? pick(40) : -1;  // -1: always
+    const bool broadcast = pick(2) == 0;
+    auto shaderFor = [&](std::shared_ptr<UniformCounts> counts) {
+      DrawShader s = uniformShader(colour, repeats, std::move(counts), outputs);
+      s.broadcastOutput0 = broadcast;
+      return s;
+    };
+    auto countsA = std::make_shared<UniformCounts>(), countsB = std::make_shared<UniformCounts>();
+    auto countsC = std::make_shared<UniformCounts>();
+    const DrawStats sa = one.draw(a, st, PrimitiveMode::Triangles, m.vertices(), nullptr, m.count(), shaderFor(countsA));
+    const DrawStats sb = two.draw(b, st, PrimitiveMode::Triangles, m.vertices(), nullptr, m.count(), shaderFor(countsB));
+    const DrawStats sc =
+        reference.draw(c, st, PrimitiveMode::Triangles, m.vertices(), nullptr, m.count(), shaderFor(countsC));
+    for (const DrawStats* s : {&sa, &sb}) {
+      EXPECT_EQ(s->batches, sc.batches) << "round " << round;
+      EXPECT_EQ(s->quads, sc.quads) << "round " << round;
+      EXPECT_EQ(s->fragments, sc.fragments) << "round " << round;
+      EXPECT_EQ(s->samplesPassed, sc.samplesPassed) << "round " << round;
+    }
+    EXPECT_EQ(uint64_t(countsA->shades + countsA->repeats), sa.batches) << "round " << round;
+    EXPECT_EQ(uint64_t(countsB->shades + countsB->repeats), sb.batches) << "round " << round;
+    if (repeats < 0) {
+      EXPECT_EQ(countsA->shades, sa.batches ? 1 : 0) << "round " << round;
+    }
+    if (variant <= 4 && repeats < 0 && sa.batches > 8) ++filled;
+    const std::vector<uint32_t> wa = words(a), wb = words(b), wc = words(c);
+    ASSERT_EQ(wa.size(), wc.size());
+    for (size_t i = 0; i < wc.size(); ++i) {
+      ASSERT_EQ(wa[i], wc[i]) << "round " << round << " variant " << variant << ", 1 thread, word " << i;
+      ASSERT_EQ(wb[i], wc[i]) << "round " << round << " variant " << variant << ", 2 threads, word " << i;
+    }
+  }
+  EXPECT_GT(filled, 20);
 }
 
 }  // namespace
