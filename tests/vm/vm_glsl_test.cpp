@@ -317,3 +317,94 @@ TEST(VmGlslPow, IntegerExponentsAreCorrectlyRounded) {
     EXPECT_EQ(powBatch(r, a, b)[5], bits(float(std::pow(0.8125, 32.0)))) << k;
   }
 }
+
+// pow with a constant exponent of one small integer runs PowInt, which skips Pow's look at the
+// exponents: for every such exponent (and its neighbours past the range, and -0.0), the same bits
+// as Pow given that exponent in an input, for every lane of bases spread over the special values,
+// the denormal and overflow ranges, both signs.
+TEST(VmGlslPow, ConstantIntegerExponentsAreWhatPowGives) {
+  const float exps[] = {0.0f, -0.0f, 1.0f, -1.0f, 2.0f, 3.0f, 5.0f, -3.0f, 8.0f, 16.0f, 32.0f, 64.0f, 100.0f, -128.0f, 255.0f, -255.0f, 256.0f, 2.5f};
+  std::string err;
+  auto generic = loadFS("#version 130\nin float a; in float b;\nout vec4 color;\nvoid main() { color = vec4(pow(a, b)); }\n",
+                        &err, 130);
+  ASSERT_TRUE(generic) << err;
+  Runner g(generic);
+  uint32_t seed = 7;
+  for (float e : exps) {
+    char lit[64];
+    std::snprintf(lit, sizeof lit, "%.1f", double(e));
+    if (std::signbit(e) && e == 0.0f) std::snprintf(lit, sizeof lit, "-0.0");
+    const std::string src = std::string("#version 130\nin float a;\nout vec4 color;\nvoid main() { vec3 p = pow(vec3(a, -a, a), vec3(") +
+                            lit + ")); color = vec4(p, pow(a, " + lit + ")); }\n";
+    auto p = loadFS(src, &err, 130);
+    ASSERT_TRUE(p) << err;
+    const bool small = std::fabs(e) < 256.0f && e == std::trunc(e);
+    EXPECT_EQ(vgpu::vm::formatBytecode(*p).find("PowInt") != std::string::npos, small) << src;
+    Runner r(p);
+    for (int batch = 0; batch < 8; batch++) {
+      float a[kLanes], b[kLanes];
+      const float special[] = {0.0f, -0.0f, 1.0f, -1.0f, NAN, INFINITY, -INFINITY, 1e-30f, 1e30f, 0x1p-126f, 0x1p-149f, 3.4e38f};
+      for (int l = 0; l < kLanes; l++) {
+        a[l] = l < 12 && batch == 0 ? special[l] : inputOf(seed, batch % 2 ? -4 : 0, batch % 4 < 2 ? 1.5 : 40);
+        b[l] = e;
+        r.input("a", 0, l, a[l]);
+      }
+      auto res = r.run(batch == 3 ? vgpu::vm::LaneMask(0xf0f0f0f00ff00ff0ull) : vgpu::vm::kAllLanes);
+      ASSERT_TRUE(res.ok) << res.error;
+      for (int c = 0; c < 4; c++) {
+        float x[kLanes];
+        for (int l = 0; l < kLanes; l++) x[l] = c == 1 ? -a[l] : a[l];  // (a NaN's sign too)
+        std::vector<uint32_t> want = powBatch(g, x, b);
+        for (int l = 0; l < kLanes; l++) {
+          if (batch == 3 && !(0xf0f0f0f00ff00ff0ull >> l & 1)) continue;
+          EXPECT_EQ(bits(r.out("color", uint32_t(c), l)), want[size_t(l)]) << x[l] << "^" << e << " component " << c;
+        }
+      }
+    }
+  }
+}
+
+// v / s builds no vec3(s) (glslang's OpCompositeConstruct of s repeated): VectorDivScalar divides
+// each component by s, the same bits as the division by the vector. A vector of s that has other
+// uses is built, and the division is the plain one.
+TEST(VmGlslDivide, ByOneScalarRepeated) {
+  std::string err;
+  auto p = loadFS("#version 130\nin vec3 v; in float s;\nout vec4 color; out vec4 other;\n"
+                  "void main() { color = vec4(v / s, 1.0); vec3 t = vec3(s); other = vec4(v / t + t, 0.0); }\n",
+                  &err, 130);
+  ASSERT_TRUE(p) << err;
+  const std::string code = vgpu::vm::formatBytecode(*p);
+  size_t divs = 0;
+  for (size_t at = code.find("VectorDivScalar"); at != std::string::npos; at = code.find("VectorDivScalar", at + 1)) divs++;
+  EXPECT_EQ(divs, 1u) << code;
+  EXPECT_NE(code.find(" FDiv "), std::string::npos) << code;
+  Runner r(p);
+  uint32_t seed = 3;
+  const float special[] = {0.0f, -0.0f, INFINITY, -INFINITY, NAN, 2e-38f, 3e38f, 1.0f};
+  float v[3][kLanes], s[kLanes];
+  for (int l = 0; l < kLanes; l++) {
+    for (int c = 0; c < 3; c++) v[c][l] = l < 8 ? special[(l + c) % 8] : inputOf(seed, -10, 10);
+    s[l] = l < 16 ? special[l % 8] : inputOf(seed, -3, 3);
+    for (int c = 0; c < 3; c++) r.input("v", uint32_t(c), l, v[c][l]);
+    r.input("s", 0, l, s[l]);
+  }
+  for (vgpu::vm::LaneMask mask : {vgpu::vm::kAllLanes, vgpu::vm::LaneMask(0x00ff00ff0f0f0f0full)}) {
+    auto res = r.run(mask);
+    ASSERT_TRUE(res.ok) << res.error;
+    for (int l = 0; l < kLanes; l++) {
+      if (!(mask >> l & 1)) continue;
+      for (int c = 0; c < 3; c++) {
+        // The VM flushes denormals: the quotient of two normal floats may be one.
+        float q = v[c][l] / s[l];
+        if (std::fpclassify(q) == FP_SUBNORMAL) q = std::copysign(0.0f, q);
+        if (std::isnan(q)) {
+          EXPECT_TRUE(std::isnan(r.out("color", uint32_t(c), l))) << l;
+          EXPECT_TRUE(std::isnan(r.out("other", uint32_t(c), l))) << l;
+        } else {
+          EXPECT_EQ(bits(r.out("color", uint32_t(c), l)), bits(q)) << v[c][l] << " / " << s[l];
+          EXPECT_EQ(r.out("other", uint32_t(c), l), q + s[l]) << v[c][l] << " / " << s[l];
+        }
+      }
+    }
+  }
+}

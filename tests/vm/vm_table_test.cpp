@@ -107,7 +107,7 @@ TEST(VmTable, EveryHandlerIsReachedByARow) {
   // Variants a lowering picks instead of the row's handler (their rows say when).
   std::set<HandlerId> reached = {HandlerId::SelectScalar, HandlerId::LoadUniform, HandlerId::LoadDynamic,
                                  HandlerId::LoadParam,    HandlerId::StoreDynamic, HandlerId::StoreParam,
-                                 HandlerId::DerivativeZero};
+                                 HandlerId::DerivativeZero, HandlerId::PowInt, HandlerId::VectorDivScalar};
   for (const SpirvRow& s : kSpirv) reached.insert(s.handler);
   for (const GlslRow& g : kGlsl) reached.insert(g.handler);
   for (const Row& r : kRows) EXPECT_TRUE(reached.count(r.id)) << r.name << " is reached by no row";

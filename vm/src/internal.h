@@ -344,6 +344,12 @@ struct Lowerer {
     return kNone;
   }
   std::vector<uint8_t> blockLocal;  // id -> used only inside its defining block
+  // id -> how many operands of this function's instructions name it, and the last of them
+  // (opcode << 16 | word index). Literals that equal an id count too: a use is never missed.
+  std::vector<uint32_t> useCount, lastUse;
+  // A vector of one scalar repeated whose only use is as the divisor of an OpFDiv: its id -> the
+  // scalar's register. The vector is not built; the division is VectorDivScalar.
+  std::unordered_map<uint32_t, uint32_t> splatOf;
   void forgetVar(int32_t var) {
     for (auto it = fwd.begin(); it != fwd.end();) it = std::get<0>(it->first) == var ? fwd.erase(it) : std::next(it);
   }

@@ -216,6 +216,9 @@ void Loader::lowerFunction(uint32_t fi) {
   // Which ids are used only inside the block that defines them (operands that are
   // literals may look like ids: that only makes the answer more conservative).
   L->blockLocal.assign(m.bound, 0);
+  L->useCount.assign(m.bound, 0);
+  L->lastUse.assign(m.bound, 0);
+  L->splatOf.clear();
   {
     std::vector<int32_t> defBlock(m.bound, -1);
     for (uint32_t b = 0; b < rf.blocks.size(); b++)
@@ -235,6 +238,10 @@ void Loader::lowerFunction(uint32_t fi) {
         uint32_t first = 1 + (hasType ? 1 : 0) + (hasRes ? 1 : 0);
         for (uint32_t k = first; k < in.n; k++) {
           uint32_t id = in.w[k];
+          if (id < m.bound) {
+            L->useCount[id]++;
+            L->lastUse[id] = in.op << 16 | k;
+          }
           if (id < m.bound && defBlock[id] >= 0 && (defBlock[id] != int32_t(b) || in.op == spv::OpPhi)) L->blockLocal[id] = 0;
         }
       }

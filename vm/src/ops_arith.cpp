@@ -219,6 +219,7 @@ VGPU_RUN(SRem, binary<i32, i32, i32, SRem>)
 VGPU_RUN(SMod, binary<i32, i32, i32, SMod>)
 VGPU_RUN(SNegate, unary<u32, u32, SNeg>)
 VGPU_RUN(VectorTimesScalar, timesScalar<float, FMul>)
+VGPU_RUN(VectorDivScalar, timesScalar<float, FDiv>)
 VGPU_RUN(ShiftLeft, binary<u32, u32, u32, Shl>)
 VGPU_RUN(ShiftRight, binary<u32, u32, u32, Shr>)
 VGPU_RUN(ShiftRightArith, binary<i32, i32, i32, Sar>)
@@ -280,6 +281,21 @@ VGPU_RUN(UMulExtended, hExtended<2>)
 VGPU_RUN(SMulExtended, hExtended<3>)
 
 #ifndef VGPU_HANDLERS_ONLY  // the lowering is compiled once (handlers.h)
+
+bool lowerDivide(Lowerer& L, const SpvInst& in, HandlerId h) {
+  const uint32_t* w = in.w;
+  if (in.n == 5) {
+    const auto it = L.splatOf.find(w[4]);
+    if (it != L.splatOf.end()) {
+      // The divisor is one scalar repeated (lowerConstruct did not build it).
+      const uint32_t n = L.typeOfId(w[2]).scalars;
+      if (L.hasComponents(w[3], n, "the dividend") && L.hasComponents(w[4], n, "the divisor"))
+        L.emit(HandlerId::VectorDivScalar, L.r(w[2]), L.r(w[3]), it->second, 0, n);
+      return true;
+    }
+  }
+  return lowerRouted(L, in, Route{Family::Arith, h, Lowering::Bin});
+}
 
 bool lowerSelect(Lowerer& L, const SpvInst& in, HandlerId) {
   const uint32_t* w = in.w;

@@ -1,5 +1,9 @@
 // The Composite family (handlers.def): construct/extract/insert/shuffle over the
 // flattened component layout, dynamic vector indexing (clamped), matrix products.
+#include <spirv/unified1/spirv.hpp>
+
+#include <algorithm>
+
 #include "internal.h"
 
 namespace vgpu::vm {
@@ -154,8 +158,15 @@ bool lowerConstruct(Lowerer& L, const SpvInst& in, HandlerId) {
     L.emit(HandlerId::Copy, L.r(w[2]), L.r(w[3]), 0, 0, 4);
     return true;
   }
+  uint32_t want = L.typeOfId(w[2]).scalars;
+  if (in.n >= 5 && in.n - 3 == want && w[2] < L.useCount.size() && L.useCount[w[2]] == 1 &&
+      L.lastUse[w[2]] == (uint32_t(spv::OpFDiv) << 16 | 4) && L.typeOfId(w[3]).scalars == 1 &&
+      std::all_of(w + 4, w + in.n, [&](uint32_t id) { return id == w[3]; })) {
+    L.splatOf[w[2]] = L.r(w[3]);  // lowerDivide's
+    return true;
+  }
   std::vector<uint32_t> pieces;
-  uint32_t total = 0, want = L.typeOfId(w[2]).scalars;
+  uint32_t total = 0;
   for (uint32_t k = 3; k < in.n; k++) {
     uint32_t n = L.typeOfId(w[k]).scalars;
     addPiece(pieces, L.r(w[k]), n);

@@ -182,6 +182,48 @@ void hFaceForward(State& s, const Insn& i) {
 // is one IEEE operation, no contraction, and a lane's result depends on its x and y alone.
 typedef double Double4 __attribute__((vector_size(32)));
 
+// The end of pow for one component's lanes: 1/x^|y| where y < 0 (when `negative`), the rounding
+// to float, and std::pow for the lanes whose exponent is not such an integer (integral[l] 0; all
+// are when integral is null) or whose x is NaN or infinite.
+void powFinish(const State& s, const float* __restrict x, const float* __restrict y, const int32_t* __restrict integral,
+               bool negative, double* __restrict acc, float* __restrict out) {
+  if (negative)
+    for (size_t l = 0; l < W; l++) {
+      const double inv = 1.0 / acc[l];
+      acc[l] = std::bit_cast<i32>(y[l]) < 0 ? inv : acc[l];
+    }
+  i32 other[W];
+  for (size_t l = 0; l < W; l++) {
+    out[l] = float(acc[l]);
+    const i32 ax = std::bit_cast<i32>(x[l]) & 0x7fffffff;
+    other[l] = ~((integral ? integral[l] : -1) & -i32(ax < 0x7f800000)) & (s.full ? -1 : s.lm[l]);
+  }
+  i32 anyOther = 0;
+  for (size_t l = 0; l < W; l++) anyOther |= other[l];
+  if (anyOther)
+    for (size_t l = 0; l < W; l++)
+      if (other[l]) out[l] = std::pow(x[l], y[l]);
+}
+
+// x^e by squaring in double, e the same in every lane: e's set bits in ascending order, 16 lanes
+// a step. The first is x^(2^b) itself (1.0 times it), and the squarings past the last bit are
+// left out.
+void powSquare(const float* __restrict x, u32 e, double* __restrict acc) {
+  for (size_t l = 0; l < W; l += 16) {
+    Double4 b[4], r[4];
+    for (int k = 0; k < 4; k++)
+      for (int j = 0; j < 4; j++) b[k][j] = double(x[l + 4 * size_t(k) + size_t(j)]);
+    for (int k = 0; k < 4; k++) r[k] = Double4{1.0, 1.0, 1.0, 1.0};
+    for (u32 u = e; u; u >>= 1) {
+      if (u & 1)
+        for (int k = 0; k < 4; k++) r[k] *= b[k];
+      if (u > 1)
+        for (int k = 0; k < 4; k++) b[k] *= b[k];
+    }
+    std::memcpy(acc + l, r, sizeof r);
+  }
+}
+
 void powLanes(const State& s, const float* __restrict x, const float* __restrict y, float* __restrict out) {
   alignas(64) uint64_t n[W];  // |y| where it is such an integer
   int32_t integral[W];        // -1 where it is, 0 elsewhere
@@ -199,28 +241,14 @@ void powLanes(const State& s, const float* __restrict x, const float* __restrict
     negative |= iy & u32(is);
   }
   alignas(64) double acc[W];
-  for (size_t l = 0; l < W; l++) acc[l] = double(x[l]);
   if (any == all && any <= 0xffu) {
-    // One exponent in every lane: its set bits in ascending order, 16 lanes a step. The first
-    // is x^(2^b) itself (1.0 times it), and the squarings past the last bit are left out.
-    const u32 e = any;
-    for (size_t l = 0; l < W; l += 16) {
-      Double4 b[4], r[4];
-      std::memcpy(b, acc + l, sizeof b);
-      for (int k = 0; k < 4; k++) r[k] = Double4{1.0, 1.0, 1.0, 1.0};
-      for (u32 u = e; u; u >>= 1) {
-        if (u & 1)
-          for (int k = 0; k < 4; k++) r[k] *= b[k];
-        if (u > 1)
-          for (int k = 0; k < 4; k++) b[k] *= b[k];
-      }
-      std::memcpy(acc + l, r, sizeof r);
-    }
+    // One exponent in every lane.
+    powSquare(x, any, acc);
   } else {
     // Every lane takes the steps of the largest exponent: a step past a lane's bits multiplies
     // by 1.0, which changes nothing, so the lanes get what the uniform steps give them.
     alignas(64) double base[W];
-    std::memcpy(base, acc, sizeof base);
+    for (size_t l = 0; l < W; l++) base[l] = double(x[l]);
     for (size_t l = 0; l < W; l++) acc[l] = 1.0;
     const int bits = 32 - std::countl_zero(any & 0xffu);
     for (int b = 0; b < bits; b++)
@@ -230,22 +258,7 @@ void powLanes(const State& s, const float* __restrict x, const float* __restrict
         base[l] *= base[l];
       }
   }
-  if (negative >> 31)
-    for (size_t l = 0; l < W; l++) {
-      const double inv = 1.0 / acc[l];
-      acc[l] = std::bit_cast<i32>(y[l]) < 0 ? inv : acc[l];
-    }
-  i32 other[W];
-  for (size_t l = 0; l < W; l++) {
-    out[l] = float(acc[l]);
-    const i32 ax = std::bit_cast<i32>(x[l]) & 0x7fffffff;
-    other[l] = ~(integral[l] & -i32(ax < 0x7f800000)) & (s.full ? -1 : s.lm[l]);
-  }
-  i32 anyOther = 0;
-  for (size_t l = 0; l < W; l++) anyOther |= other[l];
-  if (anyOther)
-    for (size_t l = 0; l < W; l++)
-      if (other[l]) out[l] = std::pow(x[l], y[l]);
+  powFinish(s, x, y, integral, negative >> 31, acc, out);
 }
 
 void hPow(State& s, const Insn& i) {
@@ -255,6 +268,23 @@ void hPow(State& s, const Insn& i) {
   for (size_t c = 0; c < i.n; c++) {
     alignas(64) float t[W];
     powLanes(s, a + c * W, b + c * W, t);
+    copyMasked(s, reinterpret_cast<u32*>(d + c * W), reinterpret_cast<const u32*>(t), 1);
+  }
+}
+
+// pow(a, b) with b a constant of one value in every component and lane, an integer below 256 in
+// magnitude: c = |b|, and b's sign is the register's. What hPow computes for it without looking
+// at the exponents (powLanes' path for one exponent).
+void hPowInt(State& s, const Insn& i) {
+  const float* a = R<float>(s, i.a);
+  const float* b = R<float>(s, i.b);
+  float* d = R<float>(s, i.d);
+  const bool negative = std::bit_cast<i32>(b[0]) < 0;
+  for (size_t c = 0; c < i.n; c++) {
+    alignas(64) double acc[W];
+    alignas(64) float t[W];
+    powSquare(a + c * W, i.c, acc);
+    powFinish(s, a + c * W, b + c * W, nullptr, negative, acc, t);
     copyMasked(s, reinterpret_cast<u32*>(d + c * W), reinterpret_cast<const u32*>(t), 1);
   }
 }
@@ -456,6 +486,7 @@ VGPU_RUN(Acosh, unary<float, float, Acosh>)
 VGPU_RUN(Atanh, unary<float, float, Atanh>)
 VGPU_RUN(Atan2, binary<float, float, float, Atan2>)
 VGPU_RUN(Pow, hPow)
+VGPU_RUN(PowInt, hPowInt)
 VGPU_RUN(Exp, unary<float, float, Exp>)
 VGPU_RUN(Log, unary<float, float, Log>)
 VGPU_RUN(Exp2, unary<float, float, Exp2>)
@@ -499,6 +530,21 @@ VGPU_RUN(InterpolateAtOffset, hAtOffset)
 
 #ifndef VGPU_HANDLERS_ONLY  // the lowering is compiled once (handlers.h)
 
+// Whether pow's exponent (operand 2) is a constant whose components are one float, an integer
+// below 256 in magnitude; e = its magnitude.
+static bool powConstExponent(const Lowerer& L, const SpvInst& in, uint32_t& e) {
+  if (in.n < 7) return false;
+  const auto it = L.constWords.find(in.w[6]);
+  if (it == L.constWords.end() || it->second.empty()) return false;
+  const std::vector<uint32_t>& w = it->second;
+  for (uint32_t x : w)
+    if (x != w[0]) return false;
+  const float y = std::fabs(std::bit_cast<float>(w[0]));
+  if (!(y < 256.0f) || y != float(uint32_t(y))) return false;
+  e = uint32_t(y);
+  return true;
+}
+
 bool lowerExtInst(Lowerer& L, const SpvInst& in, HandlerId) {
   if (in.n < 5 || in.w[3] != L.glslSet) return false;
   Route r = glslRoute(in.w[4]);
@@ -506,7 +552,18 @@ bool lowerExtInst(Lowerer& L, const SpvInst& in, HandlerId) {
     L.unsupportedOp(glslName(in.w[4]));
     return true;
   }
-  return lowerRouted(L, in, r);
+  if (!lowerRouted(L, in, r)) return false;
+  // pow with an exponent of one constant small integer: PowInt, which skips the look at the
+  // exponents' lanes.
+  uint32_t e = 0;
+  if (r.handler == HandlerId::Pow && L.errors.empty() && !L.out->empty() && L.out->back().op == HandlerId::Pow &&
+      powConstExponent(L, in, e)) {
+    Insn& i = L.out->back();
+    i.op = HandlerId::PowInt;
+    i.fn = L.dispatch[uint32_t(HandlerId::PowInt)];
+    i.c = e;
+  }
+  return true;
 }
 
 namespace {

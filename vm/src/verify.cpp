@@ -108,7 +108,7 @@ bool Checker::insn(const Insn& i) {
   const u64 n = i.n;
   switch (i.op) {
     // Operands of one component, or of another count than n.
-    case HandlerId::VectorTimesScalar: return reg(i.d, n, "the result") && reg(i.a, n, "operand a") && reg(i.b, 1, "operand b");
+    case HandlerId::VectorTimesScalar: case HandlerId::VectorDivScalar: return reg(i.d, n, "the result") && reg(i.a, n, "operand a") && reg(i.b, 1, "operand b");
     case HandlerId::SelectScalar:
       return reg(i.d, n, "the result") && reg(i.a, 1, "the condition") && reg(i.b, n, "operand b") && reg(i.c, n, "operand c");
     case HandlerId::Any: case HandlerId::All: case HandlerId::Length:
