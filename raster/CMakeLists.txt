@@ -1,4 +1,5 @@
 add_library(vgpu_raster
+  src/avx2.cpp
   src/blend8.cpp
   src/clip.cpp
   src/fragment_ops.cpp

@@ -4,13 +4,28 @@
 #include <bit>
 #include <cmath>
 
+#include <cstdlib>
 #include <cstring>
+#include <string_view>
 
+#include "avx2.h"
 #include "fragment_ops.h"
 #include "simd.h"
 #include "worker.h"
 
 namespace vgpu::raster::detail {
+
+bool avx2Paths() {
+  static const bool on = [] {
+#if defined(__x86_64__) || defined(__i386__)
+    const char* isa = std::getenv("VGPU_ISA");
+    return !(isa && std::string_view(isa) == "baseline") && __builtin_cpu_supports("avx2");
+#else
+    return false;
+#endif
+  }();
+  return on;
+}
 
 WorkerState* createWorkerState() { return new WorkerState(); }
 void destroyWorkerState(WorkerState* w) { delete w; }
@@ -161,7 +176,8 @@ void interpolateVector(const DrawContext& ctx, WorkerState& w) {
     return;
   }
   zeroPointCoord(w);
-  forEachRun(w, [&](const Prim& p, int a, int b) { interpolateRun(ctx, w, p, a, b); });
+  if (avx2Paths()) forEachRun(w, [&](const Prim& p, int a, int b) { avx2::interpolateRun(ctx, w, p, a, b); });
+  else forEachRun(w, [&](const Prim& p, int a, int b) { interpolateRun(ctx, w, p, a, b); });
 }
 
 // Interpolates and shades the batch; `fill`: every lane, for DrawContext::uniformOutputs.

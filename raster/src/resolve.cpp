@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "avx2.h"
 #include "blend8.h"
 #include "fragment_ops.h"
 #include "simd.h"
@@ -91,6 +92,8 @@ void writeRgba8(const DrawContext& ctx, WorkerState& w, int attachment, const fl
     blendUnorm8(st, src, dst, w.packed, n);
   } else if (ctx.reference) {
     pack(src, w.packed, n);
+  } else if (avx2Paths()) {
+    avx2::packVector(src, w.packed, n);
   } else {
     packVector(src, w.packed, n);
   }

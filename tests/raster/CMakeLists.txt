@@ -14,6 +14,9 @@ add_executable(raster_tests
 target_link_libraries(raster_tests PRIVATE vgpu_raster GTest::gtest_main)
 vgpu_target(raster_tests)
 gtest_discover_tests(raster_tests)
+# The vector paths again with their four-lane versions (no AVX2), against the reference.
+add_test(NAME raster_vector_paths_baseline COMMAND raster_tests --gtest_filter=VectorPaths.*)
+set_tests_properties(raster_vector_paths_baseline PROPERTIES ENVIRONMENT VGPU_ISA=baseline)
 
 # raster against Mesa's llvmpipe, where EGL and GL are found (skips without a Mesa device).
 set(OpenGL_GL_PREFERENCE GLVND)

@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <memory>
 #include <random>
@@ -16,9 +17,24 @@
 
 #include "helpers.h"
 
+namespace vgpu::raster::detail {
+bool avx2Paths();  // raster/src/avx2.h
+}
+
 namespace {
 
 using namespace rt;
+
+// The eight-lane paths run where the CPU has AVX2 unless VGPU_ISA=baseline, under which
+// ctest runs these tests again (raster_vector_paths_baseline): both against the reference.
+TEST(VectorPaths, EightLanesWhereTheCpuHasAvx2) {
+  const char* isa = std::getenv("VGPU_ISA");
+  if (isa && std::string(isa) == "baseline") {
+    EXPECT_FALSE(vgpu::raster::detail::avx2Paths());
+    return;
+  }
+  EXPECT_EQ(vgpu::raster::detail::avx2Paths(), bool(__builtin_cpu_supports("avx2")));
+}
 
 // Colour from the varyings, gl_FragCoord and the facing bit; discards where asked.
 DrawShader probeShader(bool discard, int outputs) {
