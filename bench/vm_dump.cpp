@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::printf("%s", vgpu::vm::formatBytecode(*r.program).c_str());
+  std::printf("%s", vgpu::vm::formatTrace(*r.program).c_str());
   vgpu::vm::Executor ex(r.program);
   Counter cnt;
   auto res = ex.run(vgpu::vm::kAllLanes, 0, &cnt);

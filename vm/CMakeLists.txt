@@ -51,6 +51,7 @@ add_library(vgpu_vm
   src/bytecode.cpp
   src/debug.cpp
   src/verify.cpp
+  src/trace.cpp
   ${VM_AVX2_SOURCES}
 )
 target_include_directories(vgpu_vm PUBLIC include PRIVATE src ${VM_GEN})

@@ -11,6 +11,7 @@ add_executable(vm_tests
   vm_layout_test.cpp
   vm_table_test.cpp
   vm_verify_test.cpp
+  vm_trace_test.cpp
 )
 target_include_directories(vm_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_link_libraries(vm_tests PRIVATE vgpu_vm vgpu_frontend GTest::gtest GTest::gtest_main)

@@ -105,15 +105,26 @@ struct EveryStep : vgpu::vm::DebugHook {
 std::string runBuilds(const std::vector<uint32_t>& spirv) {
   using namespace vgpu::vm;
   std::vector<std::shared_ptr<const Program>> builds;
+  std::vector<std::string> names;  // what differs from the reference (builds[0]) when build b's run does
   for (Isa isa : {Isa::Baseline, Isa::Avx2}) {
     LoadResult r = Program::load(spirv, {.validate = false, .isa = isa});
     if (!r.ok()) return "does not load as a build of its own: " + r.error;
     if (isa == Isa::Avx2 && r.program->isa() != Isa::Avx2) break;  // no AVX2 here: nothing to compare
     builds.push_back(r.program);
+    names.push_back(isa == Isa::Avx2 ? "the AVX2 build differs from the reference" : "the reference");
   }
-  // The last run is the reference build with a debug hook: it executes every instruction,
-  // where a run without one leaves out the stores nothing reads back.
+  // The reference build without the straight-line trace of the entry function's lane-uniform
+  // start: every block goes through the scheduler.
+  {
+    LoadResult r = Program::load(spirv, {.validate = false, .isa = Isa::Baseline, .traceUniformFlow = false});
+    if (!r.ok()) return "does not load without the trace: " + r.error;
+    builds.push_back(r.program);
+    names.push_back("the run without the trace differs from the run with it");
+  }
+  // The last run is the reference build with a debug hook: it executes every instruction and
+  // block, where a run without one leaves out the stores nothing reads back and runs the trace.
   builds.push_back(builds[0]);
+  names.push_back("the run with a debug hook (every store) differs from the run without");
   const Program& p = *builds[0];
   uint32_t seed = 12345;
   auto rnd = [&]() { return seed = seed * 1664525u + 1013904223u; };
@@ -159,13 +170,12 @@ std::string runBuilds(const std::vector<uint32_t>& spirv) {
           for (int l = 0; l < kLanes; l++) out.push_back(active >> l & 1 ? val.at(s, l) : 0);
       }
       outputs.push_back(std::move(out));
-      results.push_back((rr.ok ? "ok" : rr.error) + " killed " + std::to_string(rr.killed));
+      results.push_back((rr.ok ? "ok" : rr.error) + " killed " + std::to_string(rr.killed) + " used " +
+                        std::to_string(ex.budgetUsed()));
     }
     for (size_t b = 1; b < builds.size(); b++)
       if (outputs[b] != outputs[0] || results[b] != results[0])
-        diff = std::string(b + 1 == builds.size() ? "the run with a debug hook (every store) differs from the run without"
-                                                  : "the AVX2 build differs from the reference") +
-               (active == kAllLanes ? "" : " (partial mask)");
+        diff = names[b] + (active == kAllLanes ? "" : " (partial mask)") + ": " + results[0] + " / " + results[b];
   }
   return diff;
 }

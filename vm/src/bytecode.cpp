@@ -42,6 +42,9 @@ class Printer {
         return s;
       }
     }
+    // (A constant register of the trace's owns no id.)
+    if (auto c = constants_.find(off); c != constants_.end() && c->second->words.size() == 1)
+      return std::to_string(int32_t(c->second->words[0]));
     std::string t = "t";
     t += std::to_string(off / W);
     return t;
@@ -109,6 +112,20 @@ class Printer {
       s += (c == ed.copyBegin ? " with " : ", ") + reg(pc.dst) + " = " + reg(pc.src);
     }
     return s;
+  }
+
+  std::string trace() const {
+    std::string out;
+    if (m_.entry < 0) return out;
+    const Function& F = m_.funcs[size_t(m_.entry)];
+    if (!F.traceBlocks) return "; no trace\n";
+    out += "; trace: " + std::to_string(F.traceBlocks) + " blocks, " + std::to_string(F.traceCount) +
+           " instructions, then the terminator of block " + std::to_string(F.traceExit) + "\n";
+    for (uint32_t k = F.traceFirst; k < F.traceFirst + F.traceCount; k++) {
+      const Insn& i = m_.traceCode[k];
+      line(out, where(i.src), handlerInfo(i.op).name, operands(i), i.src);
+    }
+    return out;
   }
 
   std::string print() const {
@@ -207,5 +224,6 @@ class Printer {
 }  // namespace
 
 std::string formatBytecode(const Program& program) { return Printer(program.impl()).print(); }
+std::string formatTrace(const Program& program) { return Printer(program.impl()).trace(); }
 
 }  // namespace vgpu::vm

@@ -84,6 +84,38 @@ bool overBudget(State& s, const Module& m, const Block& b) {
   return true;
 }
 
+// A block's terminator: where the block's lanes go.
+inline __attribute__((always_inline)) void endBlock(State& s, const Module& m, const Function& F, const Block& b,
+                                                    LaneMask mask, uint64_t* pend, uint64_t* bits) {
+  switch (b.term) {
+    case Term::Branch: takeEdge(s, m, pend, bits, b.edges[0], mask); break;
+    case Term::Cond: {
+      const uint32_t* c = s.regs + b.cond;
+      const LaneMask t = ~lanesEqual(c, 0) & mask;
+      if (t) takeEdge(s, m, pend, bits, b.edges[0], t);
+      if (mask & ~t) takeEdge(s, m, pend, bits, b.edges[1], mask & ~t);
+      break;
+    }
+    case Term::Switch: {
+      const uint32_t* sel = s.regs + b.cond;
+      LaneMask rest = mask;
+      for (uint32_t k = b.caseBegin; k < b.caseEnd && rest; k++) {
+        const LaneMask hit = lanesEqual(sel, m.cases[k].value) & rest;
+        if (hit) takeEdge(s, m, pend, bits, m.cases[k].edge, hit);
+        rest &= ~hit;
+      }
+      if (rest) takeEdge(s, m, pend, bits, b.edges[0], rest);
+      break;
+    }
+    case Term::ReturnValue: copyMasked(s, s.regs + F.retReg, s.regs + b.cond, F.retN); break;
+    case Term::Kill:
+      s.alive &= ~mask;
+      s.killed |= mask;
+      break;
+    case Term::Return: case Term::Unreachable: break;
+  }
+}
+
 template <bool Debug>
 void runFunction(State& s, uint32_t fi, LaneMask entryMask);
 
@@ -126,9 +158,26 @@ void runFunction(State& s, uint32_t fi, LaneMask entryMask) {
     setMask(s, entryMask);
     for (const LocalInit& li : F.inits) copyMasked(s, s.varMem[li.var], s.regs + li.init, m.vars[li.var].scalars);
   }
-  pend[0] = entryMask;
-  bits[0] |= 1;
   const Block* blocks = m.blocks.data() + F.blockBegin;
+  // Without a hook the function's lane-uniform start runs as one straight-line trace (trace.cpp)
+  // when the budget has room for all of its blocks; its last block's terminator makes the rest
+  // of the function pending as that block would. Otherwise the scheduler runs from block 0.
+  bool traced = false;
+  if constexpr (!Debug) {
+    if (F.traceBlocks && s.used <= s.budget && F.traceCost * W <= s.budget - s.used) {
+      const LaneMask mask = entryMask & s.alive;
+      if (!mask) return;
+      s.used += F.traceCost * W;
+      setMask(s, mask);
+      for (const Insn *ip = m.traceCode.data() + F.traceFirst, *end = ip + F.traceCount; ip != end; ++ip) ip->fn(s, *ip);
+      endBlock(s, m, F, blocks[F.traceExit], mask, pend, bits);
+      traced = true;
+    }
+  }
+  if (!traced) {
+    pend[0] = entryMask;
+    bits[0] |= 1;
+  }
   for (;;) {
     uint32_t w = 0;
     while (w < F.bitWords && !bits[w]) w++;
@@ -159,33 +208,7 @@ void runFunction(State& s, uint32_t fi, LaneMask entryMask) {
     if constexpr (Debug) {
       if (!debugStep(s, b.src)) return;
     }
-    switch (b.term) {
-      case Term::Branch: takeEdge(s, m, pend, bits, b.edges[0], mask); break;
-      case Term::Cond: {
-        const uint32_t* c = s.regs + b.cond;
-        const LaneMask t = ~lanesEqual(c, 0) & mask;
-        if (t) takeEdge(s, m, pend, bits, b.edges[0], t);
-        if (mask & ~t) takeEdge(s, m, pend, bits, b.edges[1], mask & ~t);
-        break;
-      }
-      case Term::Switch: {
-        const uint32_t* sel = s.regs + b.cond;
-        LaneMask rest = mask;
-        for (uint32_t k = b.caseBegin; k < b.caseEnd && rest; k++) {
-          const LaneMask hit = lanesEqual(sel, m.cases[k].value) & rest;
-          if (hit) takeEdge(s, m, pend, bits, m.cases[k].edge, hit);
-          rest &= ~hit;
-        }
-        if (rest) takeEdge(s, m, pend, bits, b.edges[0], rest);
-        break;
-      }
-      case Term::ReturnValue: copyMasked(s, s.regs + F.retReg, s.regs + b.cond, F.retN); break;
-      case Term::Kill:
-        s.alive &= ~mask;
-        s.killed |= mask;
-        break;
-      case Term::Return: case Term::Unreachable: break;
-    }
+    endBlock(s, m, F, b, mask, pend, bits);
   }
 }
 

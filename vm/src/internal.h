@@ -5,6 +5,7 @@
 #include <type_traits>
 #include <cstdint>
 #include <cstring>
+#include <functional>
 #include <map>
 #include <tuple>
 #include <string>
@@ -107,6 +108,12 @@ struct Function {
   std::vector<uint32_t> params;           // parameter ids
   std::vector<LocalInit> inits;           // Function variables with initializers
   std::vector<uint32_t> locals;           // Function variable indices
+  // The straight-line trace of the function's lane-uniform start (trace.cpp), for a run without
+  // a debug hook: Module::traceCode [traceFirst, traceFirst + traceCount) stands for the first
+  // traceBlocks blocks the scheduler would run, which cost traceCost; the terminator of block
+  // traceExit (function-relative), the last of them, follows it. traceBlocks 0: no trace.
+  uint32_t traceFirst = 0, traceCount = 0, traceBlocks = 0, traceExit = 0;
+  uint64_t traceCost = 0;
 };
 
 // Where a pointer id points, resolved at load.
@@ -150,6 +157,7 @@ struct Module {
   // variables that nothing reads back (no load names the variable and no call takes its
   // address). Only a debugger could see those values, and with a hook the full code runs.
   std::vector<Insn> fastCode;
+  std::vector<Insn> traceCode;        // the entry function's trace (Function::traceFirst)
   std::vector<Insn> initCode;         // spec-constant ops, run once per executor
   std::vector<uint32_t> aux;
   std::vector<SrcInfo> srcs;
@@ -425,6 +433,13 @@ struct Lowerer {
 // accesses, operand lists and scratch space lie inside what an executor allocates. False
 // (an error recorded) when one does not.
 bool verifyCode(Lowerer& L);
+
+// The registers instruction i reads and writes, as verifyCode checks them: f(register word
+// offset, components, written) for each operand (a result is written, the rest are read).
+void registerOperands(const Module& m, const Insn& i, const std::function<void(uint32_t r, uint64_t n, bool written)>& f);
+
+// Builds the entry function's trace (Function::traceFirst) of a verified module (trace.cpp).
+void buildTrace(Module& m);
 
 // Emits a load / store of n scalars through pointer id `ptr` (used by families
 // whose instructions take pointer operands: Modf, Frexp, InterpolateAt*).

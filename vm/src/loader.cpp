@@ -658,7 +658,8 @@ LoadResult Program::load(std::span<const uint32_t> spirv, const LoadOptions& opt
     if (ld.L->errors.empty()) {
       ld.assignRegisters();
       if (ld.L->errors.empty()) ld.lowerFunctions();
-      if (ld.L->errors.empty() && ld.L->unsupported.empty()) verifyCode(*ld.L);
+      if (ld.L->errors.empty() && ld.L->unsupported.empty() && verifyCode(*ld.L) && options.traceUniformFlow)
+        buildTrace(*ld.mod);
     }
   }
   if (ld.L->errors.empty() && ld.L->unsupported.empty()) {

@@ -6,6 +6,8 @@
 #include <spirv/unified1/GLSL.std.450.h>
 
 #include <algorithm>
+#include <cstring>
+#include <functional>
 #include <string>
 #include <unordered_map>
 
@@ -35,9 +37,13 @@ struct Checker {
     return false;
   }
 
+  // Told of every register operand when set (registerOperands): written is true for a result.
+  const std::function<void(u32 r, u64 n, bool written)>* visit = nullptr;
+
   // n components from register word offset r.
   bool reg(u32 r, u64 n, const char* what) {
     if (n == 0) return true;
+    if (visit) (*visit)(r, n, !std::strcmp(what, "the result") || !std::strcmp(what, "the second result"));
     if (r == kNone || r % W || u64(r) + n * W > m.regWords)
       return fail(std::string(what) + " spans " + std::to_string(n) + " components past the module's values");
     return true;
@@ -251,9 +257,15 @@ bool Checker::call(const CallInfo& c) {
 
 }  // namespace
 
+void registerOperands(const Module& m, const Insn& i, const std::function<void(uint32_t r, uint64_t n, bool written)>& f) {
+  Checker c{m, {}, {}, {}, &f};
+  c.slotScalars.assign(m.paramSlots, ~u64(0));  // (only the registers are of interest)
+  if (i.fn && u32(i.op) < u32(HandlerId::Count)) c.insn(i);
+}
+
 bool verifyCode(Lowerer& L) {
   const Module& m = L.m;
-  Checker c{m, {}, {}, {}};
+  Checker c{m, {}, {}, {}, nullptr};
   c.slotScalars.assign(m.paramSlots, 0);
   for (const Function& f : m.funcs)  // (a pointer derived from a parameter shares its slot)
     for (u32 id : f.params)

@@ -125,6 +125,11 @@ struct LoadOptions {
   // loaded from) it. A debugger that writes variables between instructions (DebugView::write)
   // needs every load to read the variable: false.
   bool forwardLoads = true;
+  // A run without a debug hook starts the entry function with a straight-line trace of its
+  // lane-uniform start: the blocks its loops with constant trip counts and its branches on
+  // constants run, one after the other, with their loop counters folded. false: every block
+  // goes through the scheduler (the trace computes the same bits; tests compare the two).
+  bool traceUniformFlow = true;
 };
 
 // A decoded module. Immutable after load; share it between threads freely.
@@ -357,6 +362,9 @@ class TraceRecorder : public DebugHook {
 // line (handler name, operands, source line, the SPIR-V instruction it came from) and
 // each block's terminator. Handlers are listed in vm/src/handlers.def.
 std::string formatBytecode(const Program& program);
+// The entry function's straight-line trace (LoadOptions::traceUniformFlow) as text, in the
+// same form: what a run without a debug hook executes before the scheduler takes over.
+std::string formatTrace(const Program& program);
 
 // Formats a value of a lane as GLSL-ish text: "vec3(1, 0.5, 0)", "{pos = vec4(...), ...}".
 std::string formatValue(const Program& program, const ValueRef& value, int lane);
