@@ -77,8 +77,10 @@ Stages parseShaderTest(const std::string& path, const std::string& text) {
 // Differential check of the handler builds: the stage runs on the reference (Baseline)
 // and on every other build with the same random inputs, uniforms and texels, once on
 // all lanes and once on a partial mask, and every output must be the same bits; so must
-// the reference build run with a debug hook (the full code, every store) and without one
-// (Module::fastCode). Returns "" or what differs.
+// the reference build run with a debug hook (the full code, every store, every block through
+// the scheduler), without one (Module::fastCode and the entry function's trace) and loaded
+// without the trace (LoadOptions::traceUniformFlow), with the same errors, killed lanes and
+// budget used. Returns "" or what differs.
 struct HashTextures : vgpu::vm::Environment {
   void texture(const vgpu::vm::TextureRequest& q) override {
     for (int l = 0; l < vgpu::vm::kLanes; l++) {
@@ -308,7 +310,7 @@ TEST(VmCorpus, EveryStageCompilesAndLoads) {
   if (!std::ifstream(root + "/" + files[0])) VGPU_MISSING_DEPENDENCY("the piglit corpus is not in " << root);
   Tally t = scanCorpus(root, files, compileAndLoad);
   std::printf("corpus: %d files, %d stages, %zu not compiled, %d loaded, %zu load errors, %zu crashes; "
-              "%d run on every handler build and with a debug hook with the same bits, %zu differing\n", t.files, t.stages,
+              "%d run on every handler build, without the trace and with a debug hook with the same bits, %zu differing\n", t.files, t.stages,
               t.notCompiling.size(), t.loaded, t.errors.size(), t.crashed.size(), t.compared, t.differs.size());
   EXPECT_EQ(size_t(t.files), files.size());
   // Every stage is accounted for: loaded, rejected by the frontend, or failed to load.

@@ -1,5 +1,7 @@
 // The interpreter loop: min-pending-block scheduling over structured control
-// flow with lane masks, calls with static frames, the instruction budget.
+// flow with lane masks, calls with static frames, the instruction budget. Without a
+// debug hook the entry function starts with its trace (trace.cpp): the blocks of its
+// lane-uniform start as one straight-line run, then the scheduler from where it ends.
 // runFunction<Debug> and doCall<Debug> exist twice: without a hook the loop has no
 // per-instruction debugger check at all.
 #include <emmintrin.h>

@@ -63,9 +63,17 @@ bool foldable(HandlerId h) {
   }
 }
 
+// Whether handler h's row in handlers.def names register field `field` ("a", "b", "c") as an
+// operand of its own (not a literal such as "exp:c").
+bool readsField(HandlerId h, const char* field) {
+  const std::string ops = std::string(" ") + handlerInfo(h).operands + " ";
+  return ops.find(std::string(" ") + field + " ") != std::string::npos;
+}
+
 struct Step {
   Insn insn;
-  bool folded = false;  // its one-component result (d) is known: left out unless something reads d
+  bool folded = false;  // its one-component result (d) is known: left out unless something reads d (and a
+                        // store nothing reads afterwards)
 };
 
 struct Tracer {
@@ -210,10 +218,9 @@ void Tracer::step(Insn i) {
         // The handler's operands, in its row's order (a, b, c).
         u32 args[3] = {0, 0, 0}, count = 0;
         bool all = true;
-        const std::string ops = handlerInfo(i.op).operands;
-        for (char o : {'a', 'b', 'c'}) {
-          if (ops.find(std::string(1, o) + " ") == std::string::npos) continue;
-          const u32 r = o == 'a' ? i.a : o == 'b' ? i.b : i.c;
+        const std::pair<const char*, u32> operands[] = {{"a", i.a}, {"b", i.b}, {"c", i.c}};
+        for (auto [name, r] : operands) {
+          if (!readsField(i.op, name)) continue;
           all = all && known(r, args[count]);
           count++;
         }
@@ -221,6 +228,16 @@ void Tracer::step(Insn i) {
           v = evalScalar(i.op, args, count);
           st.folded = true;
         }
+      }
+      // An arithmetic instruction of one component that stays reads its known operands from
+      // constant registers (a loop counter converted to float, say), so that what computed
+      // them can go.
+      if (!st.folded && i.n == 1 && handlerInfo(i.op).family == Family::Arith && i.op != HandlerId::BitFieldInsert &&
+          i.op != HandlerId::IAddCarry && i.op != HandlerId::ISubBorrow && i.op != HandlerId::UMulExtended &&
+          i.op != HandlerId::SMulExtended) {
+        const std::pair<const char*, u32*> operands[] = {{"a", &st.insn.a}, {"b", &st.insn.b}, {"c", &st.insn.c}};
+        for (auto [name, r] : operands)
+          if (readsField(i.op, name) && known(*r, v)) *r = constant(v);
       }
       break;
   }
@@ -370,6 +387,32 @@ void buildTrace(Module& m) {
       registerOperands(m, s.insn, markReads);
       changed = true;
     }
+  }
+  // A store to a local variable of the function that nothing reads afterwards (no load kept in
+  // the trace after it, no load or call of the blocks that may run after the trace) is left out,
+  // as fastCode leaves out the stores that nothing reads at all: a loop counter's, once its
+  // loads are folded.
+  std::vector<uint8_t> live(m.vars.size(), 0);
+  for (u32 bi = 0; bi < blocks; bi++) {
+    if (!after[bi]) continue;
+    const Block& b = t.block(bi);
+    for (u32 k = b.fastFirst; k < b.fastFirst + b.fastCount; k++) {
+      const Insn& i = m.fastCode[k];
+      if ((i.op == HandlerId::LoadStatic || i.op == HandlerId::LoadDynamic) && i.a < live.size()) live[i.a] = 1;
+      if (!i.fn)
+        for (const CallInfo::Arg& a : m.calls[i.aux].args)
+          if (a.pointer && m.ptrs[a.ptr].kind != Ptr::Param && size_t(m.ptrs[a.ptr].var) < live.size())
+            live[size_t(m.ptrs[a.ptr].var)] = 1;
+    }
+  }
+  for (size_t k = t.steps.size(); k-- > 0;) {
+    Step& s = t.steps[k];
+    const Insn& i = s.insn;
+    if (s.folded) continue;
+    if ((i.op == HandlerId::LoadStatic || i.op == HandlerId::LoadDynamic) && i.a < live.size()) live[i.a] = 1;
+    if ((i.op == HandlerId::StoreStatic || i.op == HandlerId::StoreDynamic) && i.a < live.size() && !live[i.a] &&
+        m.vars[i.a].storage == Storage::Function && m.vars[i.a].function == m.entry)
+      s.folded = true;  // (left out like a folded instruction)
   }
   F.traceFirst = uint32_t(m.traceCode.size());
   for (const Step& s : t.steps)
