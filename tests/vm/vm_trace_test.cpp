@@ -216,3 +216,29 @@ void main() {
     if (float(l % 7) - 1.0f < 1.5f) killed |= LaneMask(1) << l;
   EXPECT_EQ(o.killed, killed);
 }
+
+TEST(VmTrace, ASwitchAndAShortCircuitOnTheCounterAreFollowed) {
+  const std::string src = R"(#version 130
+varying float k;
+void main() {
+  float acc = 0.0;
+  for (int i = 0; i < 5; i++) {
+    switch (i) {
+      case 1: acc += k; break;
+      case 3: acc *= 2.0; break;
+      default: acc -= 1.0;
+    }
+    if (i > 1 && i < 3) acc += 0.5;
+  }
+  gl_FragColor = vec4(acc, 0.0, 0.0, 1.0);
+})";
+  auto p = loadWith(src, true);
+  ASSERT_TRUE(p);
+  const vgpu::vm::Function& F = entry(*p);
+  EXPECT_EQ(p->impl().blocks[F.blockBegin + F.traceExit].term, vgpu::vm::Term::Return) << vgpu::vm::formatTrace(*p);
+  const Outcome o = sameEveryWay(src);
+  for (int l = 0; l < kLanes; l++) {
+    const float k = float(l % 7) - 1.0f;
+    EXPECT_EQ(o.color[size_t(l) * 4], ((-1.0f + k - 1.0f + 0.5f) * 2.0f) - 1.0f) << l;
+  }
+}
