@@ -29,6 +29,7 @@
 // A trace costs the budget what its blocks cost; the executor checks that once, before the trace,
 // and runs the blocks one at a time when it does not fit, so that a run that exceeds the budget
 // stops where and as it stops without the trace.
+#include <algorithm>
 #include <map>
 
 #include "internal.h"
@@ -105,10 +106,14 @@ struct Tracer {
     return var < m.vars.size() && (m.vars[var].storage == Storage::Function || m.vars[var].storage == Storage::Private);
   }
 
-  // A register holding v in every lane: a constant's, or a new one.
+  // A register holding v in every lane: a constant's, or a new one (kNone past what a batch may
+  // hold: the module would be refused).
   u32 constant(u32 v) {
     auto it = constRegs.find(v);
     if (it != constRegs.end()) return it->second;
+    u64 words = m.regWords + W;
+    for (const Variable& var : m.vars) words += u64(std::max(1u, var.scalars)) * (var.storage == Storage::Uniform ? 1 : W);
+    if (words > kMaxStateWords) return kNone;
     const u32 r = u32(m.regWords);
     m.consts.push_back({r, {v}});
     m.regWords += W;
@@ -188,7 +193,7 @@ void Tracer::step(Insn i) {
         forgetVar(i.a, i.b, i.n);
         if (i.n == 1 && known(i.c, v)) {
           vars[{i.a, i.b}] = v;
-          st.insn.c = constant(v);
+          if (const u32 r = constant(v); r != kNone) st.insn.c = r;
         }
       }
       break;
@@ -237,7 +242,8 @@ void Tracer::step(Insn i) {
           i.op != HandlerId::SMulExtended) {
         const std::pair<const char*, u32*> operands[] = {{"a", &st.insn.a}, {"b", &st.insn.b}, {"c", &st.insn.c}};
         for (auto [name, r] : operands)
-          if (readsField(i.op, name) && known(*r, v)) *r = constant(v);
+          if (readsField(i.op, name) && known(*r, v))
+            if (const u32 c = constant(v); c != kNone) *r = c;
       }
       break;
   }
