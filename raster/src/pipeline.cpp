@@ -64,17 +64,20 @@ struct Pipeline::Impl {
   std::vector<std::unique_ptr<Worker>> workers;
   std::vector<std::thread> pool;
 
-  // The current job, published under `mutex` with a new generation.
+  // The current job, published under `mutex` with a new generation. Items are claimed from
+  // `claim` (the generation's low 32 bits, then the next item), so that a thread that wakes
+  // late claims nothing of a job that has ended, and the caller waits for the items to be
+  // done, not for every thread to wake.
   std::mutex mutex;
   std::condition_variable wake, done;
   uint64_t generation = 0;
-  int running = 0;
   bool quit = false;
+  // The job the workers run: the tiles of `ctx`, or parallelFor's items (`job`).
   const DrawContext* ctx = nullptr;
-  // The job the workers run: the tiles of `ctx`, or parallelFor's items.
   const std::function<void(int worker, int item)>* job = nullptr;
-  int jobItems = 0;
-  std::atomic<int> nextTile{0};
+  int items = 0;
+  std::atomic<uint64_t> claim{0};
+  std::atomic<int> finished{0};
   std::atomic<bool> failed{false};
   std::exception_ptr error;
 
@@ -82,104 +85,103 @@ struct Pipeline::Impl {
   DrawContext reuse;
   std::vector<std::unique_ptr<DrawContext>> shards;  // the parallel front end's
 
-  void runTiles(int worker) {
+  // What a thread read of the job when it woke.
+  struct Job {
+    uint64_t generation;
+    const DrawContext* ctx;
+    const std::function<void(int, int)>* job;
+    int items;
+  };
+
+  // Tile `tile` of the draw on `worker`.
+  void runTile(const DrawContext& c, int worker, int tile) {
     Worker& w = *workers[worker];
-    try {
-      for (;;) {
-        if (failed.load(std::memory_order_relaxed)) return;
-        int tile = nextTile.fetch_add(1, std::memory_order_relaxed);
-        if (tile >= int(ctx->bins.size())) return;
-        bool empty = true;
-        for (const DrawContext* part : ctx->parts) empty = empty && part->bins[tile].empty();
-        if (empty) continue;
-        if (!w.shader) {
-          w.shader = ctx->shader->create(worker);
-          if (!w.shader) throw std::runtime_error("raster: the fragment shader factory returned no shader");
+    bool empty = true;
+    for (const DrawContext* part : c.parts) empty = empty && part->bins[tile].empty();
+    if (empty) return;
+    if (!w.shader) {
+      w.shader = c.shader->create(worker);
+      if (!w.shader) throw std::runtime_error("raster: the fragment shader factory returned no shader");
+    }
+    rasterizeTile(c, tile, *w.state, *w.shader, w.stats);
+  }
+
+  // Claims and runs items of job `j` until none is left or another job has begun. Each claimed
+  // item counts as finished, run or (after a failure) not.
+  void work(int worker, const Job& j) {
+    const uint64_t tag = j.generation & 0xffffffffu;
+    for (;;) {
+      uint64_t c = claim.load(std::memory_order_acquire);
+      do {
+        if ((c >> 32) != tag || int(uint32_t(c)) >= j.items) return;
+      } while (!claim.compare_exchange_weak(c, c + 1, std::memory_order_acq_rel, std::memory_order_acquire));
+      const int item = int(uint32_t(c));
+      if (!failed.load(std::memory_order_relaxed)) {
+        try {
+          if (j.job) (*j.job)(worker, item);
+          else runTile(*j.ctx, worker, item);
+        } catch (...) {
+          std::lock_guard<std::mutex> lock(mutex);
+          if (!error) error = std::current_exception();
+          failed = true;
         }
-        rasterizeTile(*ctx, tile, *w.state, *w.shader, w.stats);
       }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(mutex);
-      if (!error) error = std::current_exception();
-      failed = true;
-    }
-  }
-
-  void runItems(int worker) {
-    try {
-      for (;;) {
-        if (failed.load(std::memory_order_relaxed)) return;
-        int item = nextTile.fetch_add(1, std::memory_order_relaxed);
-        if (item >= jobItems) return;
-        (*job)(worker, item);
+      if (finished.fetch_add(1, std::memory_order_acq_rel) + 1 == j.items) {
+        std::lock_guard<std::mutex> lock(mutex);
+        done.notify_all();
       }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(mutex);
-      if (!error) error = std::current_exception();
-      failed = true;
     }
-  }
-
-  void work(int worker) {
-    if (job) runItems(worker);
-    else runTiles(worker);
   }
 
   void threadMain(int worker) {
     uint64_t seen = 0;
     for (;;) {
+      Job j;
       {
         std::unique_lock<std::mutex> lock(mutex);
         wake.wait(lock, [&] { return quit || generation != seen; });
         if (quit) return;
         seen = generation;
+        j = {generation, ctx, job, items};
       }
-      work(worker);
-      {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (--running == 0) done.notify_one();
-      }
+      work(worker, j);
     }
   }
 
-  // Runs work() on every thread, the caller's as worker 0, and waits for all.
-  void runAll() {
-    nextTile = 0;
-    failed = false;
-    error = nullptr;
-    if (threads > 1) {
-      {
-        std::lock_guard<std::mutex> lock(mutex);
-        running = threads - 1;
-        ++generation;
-      }
-      wake.notify_all();
+  // Publishes the tiles of `c` or the items of `f` (n of them), runs them on every thread, the
+  // caller's as worker 0, and waits until every item is done.
+  void runAll(const DrawContext* c, const std::function<void(int, int)>* f, int n) {
+    Job j;
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      ++generation;
+      ctx = c;
+      job = f;
+      items = n;
+      finished = 0;
+      failed = false;
+      error = nullptr;
+      claim.store((generation & 0xffffffffu) << 32, std::memory_order_release);
+      j = {generation, ctx, job, items};
     }
-    work(0);
-    if (threads > 1) {
-      std::unique_lock<std::mutex> lock(mutex);
-      done.wait(lock, [&] { return running == 0; });
-    }
+    if (threads > 1) wake.notify_all();
+    work(0, j);
+    std::unique_lock<std::mutex> lock(mutex);
+    done.wait(lock, [&] { return finished.load(std::memory_order_acquire) == n; });
   }
 
   void run(const DrawContext& c) {
-    ctx = &c;
     for (auto& w : workers) {
       w->shader.reset();
       w->stats = DrawStats{};
     }
-    runAll();
+    runAll(&c, nullptr, int(c.bins.size()));
     for (auto& w : workers) w->shader.reset();
-    ctx = nullptr;
     if (error) std::rethrow_exception(error);
   }
 
   void runJob(int items, const std::function<void(int, int)>& f) {
-    job = &f;
-    jobItems = items;
-    runAll();
-    job = nullptr;
-    jobItems = 0;
+    runAll(nullptr, &f, items);
     if (error) std::rethrow_exception(error);
   }
 };

@@ -1,7 +1,9 @@
 // Pipeline-level behaviour: vertex layouts, thread-count independence across modes, reuse.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <random>
+#include <vector>
 
 #include "helpers.h"
 
@@ -121,4 +123,33 @@ TEST(Pipeline, TooManyVaryingsIsAnError) {
   v.varyings = {data.data(), 300, 300, 1};
   EXPECT_THROW(p.draw(fb, stateFor(fb), PrimitiveMode::Triangles, v, nullptr, 3, solid(1, 1, 1)),
                std::invalid_argument);
+}
+
+// More threads than cores, and jobs short enough that threads wake after the job they were
+// woken for has ended: each item of each job runs once, on that job, whichever thread takes
+// it, and draws between the jobs shade every fragment once.
+TEST(Pipeline, ThreadsWakingLateTakeNoItemOfAnEndedJob) {
+  Pipeline p(8);
+  Framebuffer fb(130, 70);
+  Mesh m;
+  m.add(-1, -1).add(1, -1).add(-1, 1).add(1, -1).add(1, 1).add(-1, 1);
+  for (int round = 0; round < 300; ++round) {
+    const int count = 2 + round % 7;
+    std::vector<std::atomic<int>> runs(size_t(count) + 1);
+    p.parallelFor(count, [&](int worker, int item) {
+      ASSERT_GE(worker, 0);
+      ASSERT_LT(worker, 8);
+      ASSERT_GE(item, 0);
+      ASSERT_LT(item, count);
+      ++runs[size_t(item)];
+    });
+    for (int i = 0; i < count; ++i) ASSERT_EQ(runs[size_t(i)].load(), 1) << "round " << round << " item " << i;
+    ASSERT_EQ(runs[size_t(count)].load(), 0);
+    if (round % 3 == 0) {
+      const DrawStats s = p.draw(fb, stateFor(fb), PrimitiveMode::Triangles, m.vertices(), nullptr, m.count(),
+                                 solid(float(round % 2), 0.5f, 0.25f));
+      ASSERT_EQ(s.fragments, uint64_t(130 * 70)) << "round " << round;
+      ASSERT_EQ(pixel8(fb, 129, 69)[0], round % 2 ? 255 : 0);
+    }
+  }
 }
