@@ -103,9 +103,10 @@ TEST(BadInput, BudgetStopsALoopOnOneLaneInEveryTier) {
                                                                          "  float x = 0.0;\n  while (x >= stop) x += 1.0;\n"
                                                                          "  gl_FragColor = vec4(x);\n}\n"}});
   ASSERT_TRUE(c.ok()) << c.log();
-  for (vm::Isa isa : {vm::Isa::Baseline, vm::Isa::Avx2}) {
+  for (vm::Isa isa : {vm::Isa::Baseline, vm::Isa::Avx2, vm::Isa::Avx512}) {
     for (bool debug : {false, true}) {
-      SCOPED_TRACE(std::string(isa == vm::Isa::Baseline ? "baseline" : "avx2") + (debug ? ", debug hook" : ""));
+      SCOPED_TRACE(std::string(isa == vm::Isa::Baseline ? "baseline" : isa == vm::Isa::Avx2 ? "avx2" : "avx512") +
+                   (debug ? ", debug hook" : ""));
       vm::LoadOptions o;
       o.validate = false;
       o.isa = isa;

@@ -108,12 +108,14 @@ std::string runBuilds(const std::vector<uint32_t>& spirv) {
   using namespace vgpu::vm;
   std::vector<std::shared_ptr<const Program>> builds;
   std::vector<std::string> names;  // what differs from the reference (builds[0]) when build b's run does
-  for (Isa isa : {Isa::Baseline, Isa::Avx2}) {
+  for (Isa isa : {Isa::Baseline, Isa::Avx2, Isa::Avx512}) {
     LoadResult r = Program::load(spirv, {.validate = false, .isa = isa});
     if (!r.ok()) return "does not load as a build of its own: " + r.error;
-    if (isa == Isa::Avx2 && r.program->isa() != Isa::Avx2) break;  // no AVX2 here: nothing to compare
+    if (r.program->isa() != isa) break;  // the CPU has not this build (nor a wider one)
     builds.push_back(r.program);
-    names.push_back(isa == Isa::Avx2 ? "the AVX2 build differs from the reference" : "the reference");
+    names.push_back(isa == Isa::Avx512 ? "the AVX-512 build differs from the reference"
+                    : isa == Isa::Avx2 ? "the AVX2 build differs from the reference"
+                                       : "the reference");
   }
   // The reference build without the straight-line trace of the entry function's lane-uniform
   // start: every block goes through the scheduler.

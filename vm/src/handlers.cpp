@@ -22,6 +22,11 @@ const Handler kDispatchAvx2[] = {
 #include "handlers.def"
 };
 
+const Handler kDispatchAvx512[] = {
+#define VGPU_HANDLER(name, family, operands, meaning) isa_avx512::run_##name,
+#include "handlers.def"
+};
+
 static_assert(sizeof kHandlerInfo / sizeof kHandlerInfo[0] == size_t(HandlerId::Count));
 
 const char* familyName(Family f) {

@@ -61,22 +61,30 @@ uint32_t evalScalar(HandlerId h, const uint32_t* args, uint32_t count);
 
 // Handler definitions: each family file defines its rows with VGPU_RUN(Name, impl),
 // impl being a function (often a template instance) of (State&, const Insn&).
-// The family files are compiled twice: once for the x86-64 baseline (SSE2, the
-// reference: run_Name, kDispatch) and once with VGPU_HANDLERS_ONLY for AVX2
-// (isa_avx2::run_Name, kDispatchAvx2; without FMA, and the same operations in the
-// same order, so the results are the same bits). The AVX2 build sees its headers
-// before it switches the target, so inline functions shared with the rest of the VM
-// stay baseline code.
+// The family files are compiled three times: once for the x86-64 baseline (SSE2, the
+// reference: run_Name, kDispatch) and with VGPU_HANDLERS_ONLY for AVX2
+// (isa_avx2::run_Name, kDispatchAvx2) and for AVX-512 (isa_avx512::run_Name,
+// kDispatchAvx512, 512-bit vectors); without FMA, and the same operations in the same
+// order, so the results are the same bits. VGPU_HANDLERS_ISA names the build
+// (vm/CMakeLists.txt generates its files). These builds see their headers before they
+// switch the target, so inline functions shared with the rest of the VM stay baseline code.
 #define VGPU_HANDLER(name, family, operands, meaning) void run_##name(State& s, const Insn& i);
 #include "handlers.def"
 namespace isa_avx2 {
 #define VGPU_HANDLER(name, family, operands, meaning) void run_##name(State& s, const Insn& i);
 #include "handlers.def"
 }  // namespace isa_avx2
+namespace isa_avx512 {
+#define VGPU_HANDLER(name, family, operands, meaning) void run_##name(State& s, const Insn& i);
+#include "handlers.def"
+}  // namespace isa_avx512
 extern const Handler kDispatchAvx2[];
+extern const Handler kDispatchAvx512[];
 #ifdef VGPU_HANDLERS_ONLY
+#define VGPU_RUN_NS2(isa) isa_##isa
+#define VGPU_RUN_NS(isa) VGPU_RUN_NS2(isa)
 #define VGPU_RUN(name, ...) \
-  namespace isa_avx2 {      \
+  namespace VGPU_RUN_NS(VGPU_HANDLERS_ISA) {      \
   void run_##name(State& s, const Insn& i) { __VA_ARGS__(s, i); } \
   }
 #else

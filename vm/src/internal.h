@@ -219,9 +219,11 @@ struct State {
 };
 
 // The helpers the handlers inline live in a namespace of each handler build (see
-// handlers.h), so that the AVX2 build's copies never stand in for the baseline's.
+// handlers.h), so that the AVX2 or AVX-512 build's copies never stand in for the baseline's.
 #ifdef VGPU_HANDLERS_ONLY
-#define VGPU_BUILD_NAMESPACE build_avx2
+#define VGPU_BUILD_NAMESPACE2(isa) build_##isa
+#define VGPU_BUILD_NAMESPACE1(isa) VGPU_BUILD_NAMESPACE2(isa)
+#define VGPU_BUILD_NAMESPACE VGPU_BUILD_NAMESPACE1(VGPU_HANDLERS_ISA)
 #else
 #define VGPU_BUILD_NAMESPACE build_baseline
 #endif

@@ -629,9 +629,20 @@ void Loader::assignRegisters() {
 }
 
 Isa resolveIsa(Isa requested) {
-  if (requested != Isa::Auto) return requested == Isa::Avx2 && !__builtin_cpu_supports("avx2") ? Isa::Baseline : requested;
-  if (const char* e = std::getenv("VGPU_ISA"); e && std::string(e) == "baseline") return Isa::Baseline;
-  return __builtin_cpu_supports("avx2") ? Isa::Avx2 : Isa::Baseline;
+  const bool avx2 = __builtin_cpu_supports("avx2");
+  const bool avx512 = avx2 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+                      __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq");
+  if (requested == Isa::Auto) {
+    requested = Isa::Avx512;
+    if (const char* e = std::getenv("VGPU_ISA")) {
+      const std::string v = e;
+      if (v == "baseline") requested = Isa::Baseline;
+      else if (v == "avx2") requested = Isa::Avx2;
+    }
+  }
+  if (requested == Isa::Avx512 && !avx512) requested = Isa::Avx2;
+  if (requested == Isa::Avx2 && !avx2) requested = Isa::Baseline;
+  return requested;
 }
 
 LoadResult Program::load(std::span<const uint32_t> spirv, const LoadOptions& options) {
@@ -651,7 +662,7 @@ LoadResult Program::load(std::span<const uint32_t> spirv, const LoadOptions& opt
   ld.mod = std::make_unique<Program::Impl>();
   ld.L = std::make_unique<Lowerer>(Lowerer{*ld.mod, &ld.mod->code});
   ld.mod->isa = resolveIsa(options.isa);
-  ld.L->dispatch = ld.mod->isa == Isa::Avx2 ? kDispatchAvx2 : kDispatch;
+  ld.L->dispatch = ld.mod->isa == Isa::Avx512 ? kDispatchAvx512 : ld.mod->isa == Isa::Avx2 ? kDispatchAvx2 : kDispatch;
   ld.L->forwardLoads = options.forwardLoads;
   if (ld.parse(spirv)) {
     ld.moduleLevel();

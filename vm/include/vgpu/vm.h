@@ -111,9 +111,10 @@ struct LoadResult;
 // Which build of the VM's handlers a program runs. Both compute the same bits (the
 // differential test in tests/vm checks it over the piglit corpus).
 enum class Isa : uint8_t {
-  Auto,      // Avx2 where the CPU has it, unless the environment sets VGPU_ISA=baseline
+  Auto,      // the widest build the CPU runs, unless the environment sets VGPU_ISA=baseline|avx2|avx512
   Baseline,  // x86-64 (SSE2): the reference
   Avx2,      // the same handlers compiled for AVX2 (no FMA); Baseline on CPUs without it
+  Avx512,    // ... for AVX-512 (F, VL, BW, DQ) with 512-bit vectors (no FMA); Avx2 on CPUs without it
 };
 
 struct LoadOptions {
