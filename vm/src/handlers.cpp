@@ -27,6 +27,10 @@ const Handler kDispatchAvx512[] = {
 #include "handlers.def"
 };
 
+const Handler* dispatchFor(Isa isa) {
+  return isa == Isa::Avx512 ? kDispatchAvx512 : isa == Isa::Avx2 ? kDispatchAvx2 : kDispatch;
+}
+
 static_assert(sizeof kHandlerInfo / sizeof kHandlerInfo[0] == size_t(HandlerId::Count));
 
 const char* familyName(Family f) {

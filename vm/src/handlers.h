@@ -8,6 +8,7 @@
 namespace vgpu::vm {
 
 struct State;
+enum class Isa : uint8_t;  // vgpu/vm.h
 struct Insn;
 struct Lowerer;
 struct SpvInst;
@@ -80,6 +81,8 @@ namespace isa_avx512 {
 }  // namespace isa_avx512
 extern const Handler kDispatchAvx2[];
 extern const Handler kDispatchAvx512[];
+// The dispatch table of a handler build (Baseline for Auto).
+const Handler* dispatchFor(Isa isa);
 #ifdef VGPU_HANDLERS_ONLY
 #define VGPU_RUN_NS2(isa) isa_##isa
 #define VGPU_RUN_NS(isa) VGPU_RUN_NS2(isa)

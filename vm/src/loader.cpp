@@ -662,7 +662,7 @@ LoadResult Program::load(std::span<const uint32_t> spirv, const LoadOptions& opt
   ld.mod = std::make_unique<Program::Impl>();
   ld.L = std::make_unique<Lowerer>(Lowerer{*ld.mod, &ld.mod->code});
   ld.mod->isa = resolveIsa(options.isa);
-  ld.L->dispatch = ld.mod->isa == Isa::Avx512 ? kDispatchAvx512 : ld.mod->isa == Isa::Avx2 ? kDispatchAvx2 : kDispatch;
+  ld.L->dispatch = dispatchFor(ld.mod->isa);
   ld.L->forwardLoads = options.forwardLoads;
   if (ld.parse(spirv)) {
     ld.moduleLevel();

@@ -291,7 +291,7 @@ void buildTrace(Module& m) {
   F.traceBlocks = 0;
   F.traceCost = 0;
   if (F.blockEnd == F.blockBegin) return;
-  Tracer t{m, F, m.isa == Isa::Avx2 ? kDispatchAvx2 : kDispatch, {}, {}, {}, {}, {}};
+  Tracer t{m, F, dispatchFor(m.isa), {}, {}, {}, {}, {}};
   if (!t.traceable(0)) return;
   t.knownConstants();
   t.enter(0);
