@@ -8,8 +8,15 @@
 #include "simd.h"
 #include "worker.h"
 
+// (Not "fma": products and sums stay separate roundings. Clang ignores GCC's target pragma:
+// it takes the attribute on every function of the file instead.)
 #if defined(__x86_64__) || defined(__i386__)
-#pragma GCC target("avx2")  // (not "fma": products and sums stay separate roundings)
+#if defined(__clang__)
+#pragma clang attribute push (__attribute__((target("avx2"))), apply_to = function)
+#define VGPU_RASTER_CLANG_TARGET 1
+#else
+#pragma GCC target("avx2")
+#endif
 #define VGPU_RASTER_AVX2 1
 #endif
 // Eight-lane values pass between this file's functions only, all compiled for AVX2.
@@ -32,9 +39,6 @@ inline f8 load8(const float* p) {
 inline void store8(float* p, f8 v) { std::memcpy(p, &v, sizeof v); }
 inline void store8(uint32_t* p, u8 v) { std::memcpy(p, &v, sizeof v); }
 inline f8 splat8(float x) { return f8{x, x, x, x, x, x, x, x}; }
-// simd::minOf and simd::maxOf per lane.
-inline f8 minOf8(f8 a, f8 b) { return b < a ? b : a; }
-inline f8 maxOf8(f8 a, f8 b) { return a < b ? b : a; }
 // simd::clamp01: max then min, each returning its second operand where the first is NaN.
 inline f8 clamp01x8(f8 v) {
 #if defined(VGPU_RASTER_AVX2)
@@ -148,3 +152,7 @@ void packVector(const float* c, uint32_t* out, int n) {
 }
 
 }  // namespace vgpu::raster::detail::avx2
+
+#if defined(VGPU_RASTER_CLANG_TARGET)
+#pragma clang attribute pop
+#endif
