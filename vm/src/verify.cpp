@@ -6,7 +6,6 @@
 #include <spirv/unified1/GLSL.std.450.h>
 
 #include <algorithm>
-#include <cstring>
 #include <functional>
 #include <string>
 #include <unordered_map>
@@ -40,14 +39,17 @@ struct Checker {
   // Told of every register operand when set (registerOperands): written is true for a result.
   const std::function<void(u32 r, u64 n, bool written)>* visit = nullptr;
 
-  // n components from register word offset r.
-  bool reg(u32 r, u64 n, const char* what) {
+  // n components from register word offset r, which the instruction reads (or writes: res).
+  bool reg(u32 r, u64 n, const char* what, bool written = false) {
     if (n == 0) return true;
-    if (visit) (*visit)(r, n, !std::strcmp(what, "the result") || !std::strcmp(what, "the second result"));
+    if (visit) (*visit)(r, n, written);
     if (r == kNone || r % W || u64(r) + n * W > m.regWords)
       return fail(std::string(what) + " spans " + std::to_string(n) + " components past the module's values");
     return true;
   }
+
+  // n components the instruction writes from register word offset r.
+  bool res(u32 r, u64 n, const char* what = "the result") { return reg(r, n, what, true); }
 
   bool aux(u32 at, u64 count) {
     if (u64(at) + count > m.aux.size()) return fail("its operand list is past the module's");
@@ -101,7 +103,7 @@ bool Checker::image(const Insn& i) {
                      : ImageDim(a[kDim]) == ImageDim::Dim2D || ImageDim(a[kDim]) == ImageDim::Rect ? 2 : 3;
   if (a[kResultN] > 4) return fail("its result is wider than a texel");
   if (a[kCoord] != kNone && a[kCoordN] == 0) return fail("its coordinate has no components");
-  return reg(i.d, a[kResultN], "the result") && reg(i.a, 1, "the image") &&
+  return res(i.d, a[kResultN]) && reg(i.a, 1, "the image") &&
          (a[kCoord] == kNone || reg(a[kCoord], a[kCoordN], "the coordinate")) &&
          (a[kDref] == kNone || reg(a[kDref], 1, "the depth reference")) &&
          (a[kLod] == kNone || reg(a[kLod], 1, "the level of detail")) &&
@@ -114,20 +116,20 @@ bool Checker::insn(const Insn& i) {
   const u64 n = i.n;
   switch (i.op) {
     // Operands of one component, or of another count than n.
-    case HandlerId::VectorTimesScalar: case HandlerId::VectorDivScalar: return reg(i.d, n, "the result") && reg(i.a, n, "operand a") && reg(i.b, 1, "operand b");
+    case HandlerId::VectorTimesScalar: case HandlerId::VectorDivScalar: return res(i.d, n) && reg(i.a, n, "operand a") && reg(i.b, 1, "operand b");
     case HandlerId::SelectScalar:
-      return reg(i.d, n, "the result") && reg(i.a, 1, "the condition") && reg(i.b, n, "operand b") && reg(i.c, n, "operand c");
+      return res(i.d, n) && reg(i.a, 1, "the condition") && reg(i.b, n, "operand b") && reg(i.c, n, "operand c");
     case HandlerId::Any: case HandlerId::All: case HandlerId::Length:
-      return reg(i.d, 1, "the result") && reg(i.a, n, "the operand");
+      return res(i.d, 1) && reg(i.a, n, "the operand");
     case HandlerId::Dot: case HandlerId::Distance:
-      return reg(i.d, 1, "the result") && reg(i.a, n, "operand a") && reg(i.b, n, "operand b");
+      return res(i.d, 1) && reg(i.a, n, "operand a") && reg(i.b, n, "operand b");
     case HandlerId::BitFieldInsert:
-      return aux(i.aux, 1) && reg(i.d, n, "the result") && reg(i.a, n, "the base") && reg(i.b, n, "the insert") &&
+      return aux(i.aux, 1) && res(i.d, n) && reg(i.a, n, "the base") && reg(i.b, n, "the insert") &&
              reg(i.c, 1, "the offset") && reg(m.aux[i.aux], 1, "the count");
     case HandlerId::BitFieldSExtract: case HandlerId::BitFieldUExtract:
-      return reg(i.d, n, "the result") && reg(i.a, n, "the base") && reg(i.b, 1, "the offset") && reg(i.c, 1, "the count");
+      return res(i.d, n) && reg(i.a, n, "the base") && reg(i.b, 1, "the offset") && reg(i.c, 1, "the count");
     case HandlerId::IAddCarry: case HandlerId::ISubBorrow: case HandlerId::UMulExtended: case HandlerId::SMulExtended:
-      return reg(i.d, 2 * n, "the result") && reg(i.a, n, "operand a") && reg(i.b, n, "operand b");
+      return res(i.d, 2 * n) && reg(i.a, n, "operand a") && reg(i.b, n, "operand b");
     case HandlerId::Construct: {
       if (!aux(i.aux, 1) || !aux(i.aux + 1, u64(m.aux[i.aux]) * 2)) return false;
       u64 at = 0;
@@ -136,45 +138,47 @@ bool Checker::insn(const Insn& i) {
         if (!reg(src, k, "a constituent")) return false;
         at += k;
       }
-      return reg(i.d, at, "the result");
+      return res(i.d, at);
     }
     case HandlerId::Insert:
-      return reg(i.d, std::max<u64>(n, u64(i.c) + i.aux), "the result") && reg(i.b, n, "the composite") &&
+      return res(i.d, std::max<u64>(n, u64(i.c) + i.aux)) && reg(i.b, n, "the composite") &&
              reg(i.a, i.aux, "the object") && (u64(i.c) + i.aux <= n || fail("the object lies past the composite"));
-    case HandlerId::ExtractDynamic: return reg(i.d, 1, "the result") && reg(i.a, n, "the vector") && reg(i.b, 1, "the index");
+    case HandlerId::ExtractDynamic: return res(i.d, 1) && reg(i.a, n, "the vector") && reg(i.b, 1, "the index");
     case HandlerId::InsertDynamic:
-      return reg(i.d, n, "the result") && reg(i.a, n, "the vector") && reg(i.b, 1, "the component") && reg(i.c, 1, "the index");
+      return res(i.d, n) && reg(i.a, n, "the vector") && reg(i.b, 1, "the component") && reg(i.c, 1, "the index");
     case HandlerId::Transpose:
-      return scratch(n * i.aux) && reg(i.d, n * i.aux, "the result") && reg(i.a, n * i.aux, "the matrix");
+      return scratch(n * i.aux) && res(i.d, n * i.aux) && reg(i.a, n * i.aux, "the matrix");
     case HandlerId::MatrixTimesVector:
-      return scratch(i.aux) && reg(i.d, i.aux, "the result") && reg(i.a, n * i.aux, "the matrix") && reg(i.b, n, "the vector");
+      return scratch(i.aux) && res(i.d, i.aux) && reg(i.a, n * i.aux, "the matrix") && reg(i.b, n, "the vector");
     case HandlerId::VectorTimesMatrix:
-      return scratch(n) && reg(i.d, n, "the result") && reg(i.a, i.aux, "the vector") && reg(i.b, n * i.aux, "the matrix");
+      return scratch(n) && res(i.d, n) && reg(i.a, i.aux, "the vector") && reg(i.b, n * i.aux, "the matrix");
     case HandlerId::MatrixTimesMatrix: {
       if (!aux(i.aux, 3)) return false;
       const u64 rows = m.aux[i.aux], inner = m.aux[i.aux + 1], cols = m.aux[i.aux + 2];
-      return scratch(rows * cols) && reg(i.d, rows * cols, "the result") && reg(i.a, rows * inner, "the left matrix") &&
+      return scratch(rows * cols) && res(i.d, rows * cols) && reg(i.a, rows * inner, "the left matrix") &&
              reg(i.b, inner * cols, "the right matrix");
     }
     case HandlerId::OuterProduct:
-      return scratch(n * i.aux) && reg(i.d, n * i.aux, "the result") && reg(i.a, i.aux, "the column") && reg(i.b, n, "the row");
-    case HandlerId::LoadStatic: return reg(i.d, n, "the result") && staticAccess(i.a, i.b, n);
+      return scratch(n * i.aux) && res(i.d, n * i.aux) && reg(i.a, i.aux, "the column") && reg(i.b, n, "the row");
+    case HandlerId::LoadStatic: return res(i.d, n) && staticAccess(i.a, i.b, n);
     case HandlerId::LoadUniform:
-      return reg(i.d, n, "the result") && staticAccess(i.a, i.b, n) &&
+      return res(i.d, n) && staticAccess(i.a, i.b, n) &&
              (m.vars[i.a].storage == Storage::Uniform || fail("it reads a per-lane variable as a uniform"));
     case HandlerId::StoreStatic:
       return reg(i.c, n, "the value") && staticAccess(i.a, i.b, n) &&
              (m.vars[i.a].storage != Storage::Uniform || fail("it writes a uniform"));
     case HandlerId::LoadDynamic: case HandlerId::StoreDynamic:
       if (i.a >= m.vars.size()) return fail("it names no variable of the module");
-      return reg(i.op == HandlerId::LoadDynamic ? i.d : i.c, n, i.op == HandlerId::LoadDynamic ? "the result" : "the value") &&
+      return reg(i.op == HandlerId::LoadDynamic ? i.d : i.c, n, i.op == HandlerId::LoadDynamic ? "the result" : "the value",
+                 i.op == HandlerId::LoadDynamic) &&
              dynamicAccess(i.b, n, varScalars(i.a));
     case HandlerId::LoadParam: case HandlerId::StoreParam:
       return slot(i.a) &&
-             reg(i.op == HandlerId::LoadParam ? i.d : i.c, n, i.op == HandlerId::LoadParam ? "the result" : "the value") &&
+             reg(i.op == HandlerId::LoadParam ? i.d : i.c, n, i.op == HandlerId::LoadParam ? "the result" : "the value",
+                 i.op == HandlerId::LoadParam) &&
              dynamicAccess(i.b, n, slotScalars[i.a]);
     case HandlerId::AccessChain: {
-      if (!aux(i.aux, 1) || !aux(i.aux + 1, u64(m.aux[i.aux]) * 3) || !reg(i.d, 1, "the result")) return false;
+      if (!aux(i.aux, 1) || !aux(i.aux + 1, u64(m.aux[i.aux]) * 3) || !res(i.d, 1)) return false;
       u64 top = i.c;
       if (i.a != kNone) {
         if (!reg(i.a, 1, "the base")) return false;
@@ -192,23 +196,23 @@ bool Checker::insn(const Insn& i) {
       return true;
     }
     case HandlerId::Determinant:
-      return (n >= 1 && n <= 4 ? true : fail("its matrix is not of 1 to 4 columns")) && reg(i.d, 1, "the result") &&
+      return (n >= 1 && n <= 4 ? true : fail("its matrix is not of 1 to 4 columns")) && res(i.d, 1) &&
              reg(i.a, n * n, "the matrix");
     case HandlerId::MatrixInverse:
-      return (n >= 1 && n <= 4 ? true : fail("its matrix is not of 1 to 4 columns")) && reg(i.d, n * n, "the result") &&
+      return (n >= 1 && n <= 4 ? true : fail("its matrix is not of 1 to 4 columns")) && res(i.d, n * n) &&
              reg(i.a, n * n, "the matrix");
     case HandlerId::Pack: {
       const u64 k = i.aux == GLSLstd450PackSnorm4x8 || i.aux == GLSLstd450PackUnorm4x8 ? 4 : 2;
-      return reg(i.d, 1, "the result") && reg(i.a, k, "the operand");
+      return res(i.d, 1) && reg(i.a, k, "the operand");
     }
-    case HandlerId::Unpack: return scratch(n) && reg(i.d, n, "the result") && reg(i.a, 1, "the operand");
-    case HandlerId::Cross: return reg(i.d, 3, "the result") && reg(i.a, 3, "operand a") && reg(i.b, 3, "operand b");
+    case HandlerId::Unpack: return scratch(n) && res(i.d, n) && reg(i.a, 1, "the operand");
+    case HandlerId::Cross: return res(i.d, 3) && reg(i.a, 3, "operand a") && reg(i.b, 3, "operand b");
     case HandlerId::Refract:
-      return reg(i.d, n, "the result") && reg(i.a, n, "the incident") && reg(i.b, n, "the normal") && reg(i.c, 1, "the ratio");
+      return res(i.d, n) && reg(i.a, n, "the incident") && reg(i.b, n, "the normal") && reg(i.c, 1, "the ratio");
     case HandlerId::Modf: case HandlerId::Frexp:
-      return reg(i.d, n, "the result") && reg(i.a, n, "the operand") && reg(i.c, n, "the second result");
+      return res(i.d, n) && reg(i.a, n, "the operand") && res(i.c, n, "the second result");
     case HandlerId::InterpolateAtOffset:
-      return reg(i.d, n, "the result") && reg(i.a, n, "the value") && reg(i.b, 2, "the offset");
+      return res(i.d, n) && reg(i.a, n, "the value") && reg(i.b, 2, "the offset");
     case HandlerId::Image: return image(i);
     default: break;
   }
@@ -220,7 +224,7 @@ bool Checker::insn(const Insn& i) {
     if (to == std::string::npos) to = ops.size();
     const std::string t = ops.substr(from, to - from);
     from = to + 1;
-    if (t == "d" && !reg(i.d, n, "the result")) return false;
+    if (t == "d" && !res(i.d, n)) return false;
     if (t == "a" && !reg(i.a, n, "operand a")) return false;
     if (t == "b" && !reg(i.b, n, "operand b")) return false;
     if (t == "c" && !reg(i.c, n, "operand c")) return false;
@@ -231,7 +235,7 @@ bool Checker::insn(const Insn& i) {
 bool Checker::call(const CallInfo& c) {
   if (c.function >= m.funcs.size()) return fail("it calls no function of the module");
   const Function& g = m.funcs[c.function];
-  if (c.result != kNone && (c.resultN > g.retN || !reg(c.result, c.resultN, "the result")))
+  if (c.result != kNone && (c.resultN > g.retN || !res(c.result, c.resultN)))
     return fail("its result has " + std::to_string(c.resultN) + " components, the callee returns " + std::to_string(g.retN));
   if (g.retN && !reg(g.retReg, g.retN, "the callee's return value")) return false;
   for (const CallInfo::Arg& a : c.args) {
