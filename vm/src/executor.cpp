@@ -232,7 +232,7 @@ Executor::Executor(std::shared_ptr<const Program> program) : state_(std::make_un
   std::vector<size_t> at(m.vars.size());
   for (size_t v = 0; v < m.vars.size(); v++) {
     at[v] = words;
-    words += size_t(std::max(1u, m.vars[v].scalars)) * (m.vars[v].storage == Storage::Uniform ? 1 : W);
+    words += size_t(varWords(m.vars[v]));
   }
   s.memStore.assign(words, 0);
   s.varMem.assign(m.vars.size(), nullptr);

@@ -1,6 +1,7 @@
 // Internal representation shared by the loader, the handlers and the executor.
 #pragma once
 
+#include <algorithm>
 #include <bit>
 #include <type_traits>
 #include <cstdint>
@@ -184,6 +185,18 @@ struct Module {
   uint32_t bound = 0;
   std::string empty;
 };
+
+// The words variable v takes in a batch: one per scalar, times the lanes unless it is a uniform.
+inline uint64_t varWords(const Variable& v) {
+  return uint64_t(std::max(1u, v.scalars)) * (v.storage == Storage::Uniform ? 1 : W);
+}
+// What one batch of lanes holds: registers and variables (an executor allocates it whole; a
+// module needing more than kMaxStateWords is refused).
+inline uint64_t batchWords(const Module& m) {
+  uint64_t words = m.regWords;
+  for (const Variable& v : m.vars) words += varWords(v);
+  return words;
+}
 
 struct Program::Impl : Module {};
 

@@ -674,10 +674,7 @@ LoadResult Program::load(std::span<const uint32_t> spirv, const LoadOptions& opt
     }
   }
   if (ld.L->errors.empty() && ld.L->unsupported.empty()) {
-    // What one batch of lanes holds: registers and variables (an executor allocates it whole).
-    const Module& m = *ld.mod;
-    uint64_t words = m.regWords;
-    for (const Variable& v : m.vars) words += uint64_t(std::max(1u, v.scalars)) * (v.storage == Storage::Uniform ? 1 : W);
+    const uint64_t words = batchWords(*ld.mod);
     if (words > kMaxStateWords)
       ld.L->error("the shader's values and variables need " + std::to_string(words * 4 >> 20) +
                   " MiB for a batch of " + std::to_string(W) + " lanes, past the limit of " +

@@ -111,9 +111,7 @@ struct Tracer {
   u32 constant(u32 v) {
     auto it = constRegs.find(v);
     if (it != constRegs.end()) return it->second;
-    u64 words = m.regWords + W;
-    for (const Variable& var : m.vars) words += u64(std::max(1u, var.scalars)) * (var.storage == Storage::Uniform ? 1 : W);
-    if (words > kMaxStateWords) return kNone;
+    if (batchWords(m) + W > kMaxStateWords) return kNone;
     const u32 r = u32(m.regWords);
     m.consts.push_back({r, {v}});
     m.regWords += W;
