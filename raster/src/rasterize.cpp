@@ -534,6 +534,21 @@ void fullBlock(const DrawContext& ctx, WorkerState& w, const Prim& p, int bx, in
     for (int qx = bx; qx < bx + kBlock; qx += 2) addQuad(ctx, w, p, qx, qy, 0xf, tx0, ty0, shader, stats);
 }
 
+// Edge e of p at the centre of pixel (x, y), and its least and greatest values over the pixel
+// centres up to dx, dy pixels further (an edge is linear: they are at the rectangle's corners),
+// each widened by `reach` sub-pixels in x and y (per-sample coverage's largest offset).
+struct EdgeSpan {
+  int64_t at, lo, hi;
+};
+inline EdgeSpan edgeSpan(const Prim& p, int e, int x, int y, int dx, int dy, int64_t reach) {
+  const int64_t step = kSubpixel;
+  const int64_t at = p.A[e] * (int64_t(x) * step + step / 2) + p.B[e] * (int64_t(y) * step + step / 2) + p.C[e];
+  const int64_t ax = p.A[e] * step * dx, ay = p.B[e] * step * dy;
+  const int64_t spread = reach * (std::abs(p.A[e]) + std::abs(p.B[e]));
+  return {at, at + std::min<int64_t>(ax, 0) + std::min<int64_t>(ay, 0) - spread,
+          at + std::max<int64_t>(ax, 0) + std::max<int64_t>(ay, 0) + spread};
+}
+
 // Which samples of the quad at (qx, qy) the primitive covers, per lane in `sm`; returns the lanes
 // that cover any. E0 holds the edges at the centre of the pixel (dx, dy) pixels before the quad.
 unsigned sampleCoverage(const Prim& p, const int64_t E0[4], int dx, int dy, int qx, int qy, uint8_t sm[4]) {
@@ -616,12 +631,10 @@ void rasterizeTile(const DrawContext& ctx, int tile, WorkerState& w, FragmentSha
       int64_t E0[4];
       bool narrow = true;
       for (int e = 0; e < ne; ++e) {
-        E0[e] = p.A[e] * (int64_t(x0) * step + step / 2) + p.B[e] * (int64_t(y0) * step + step / 2) + p.C[e];
         // The pixel centres of the rectangle's quads lie in [x0, x1 + 1] x [y0, y1 + 1].
-        const int64_t ax = p.A[e] * step * (x1 + 1 - x0), ay = p.B[e] * step * (y1 + 1 - y0);
-        const int64_t lo = E0[e] + std::min<int64_t>(ax, 0) + std::min<int64_t>(ay, 0);
-        const int64_t hi = E0[e] + std::max<int64_t>(ax, 0) + std::max<int64_t>(ay, 0);
-        if (lo < INT32_MIN || hi > INT32_MAX) narrow = false;
+        const EdgeSpan s = edgeSpan(p, e, x0, y0, x1 + 1 - x0, y1 + 1 - y0, 0);
+        E0[e] = s.at;
+        if (s.lo < INT32_MIN || s.hi > INT32_MAX) narrow = false;
       }
       if (narrow) {
         if (ne == 3) partialQuads32<3>(ctx, w, p, E0, x0, y0, x0, y0, x1, y1, tx0, ty0, shader, stats);
@@ -637,11 +650,9 @@ void rasterizeTile(const DrawContext& ctx, int tile, WorkerState& w, FragmentSha
     // (The reference tests every block.)
     bool covered = !ctx.reference, missed = false;
     for (int e = 0; e < ne && !ctx.reference; ++e) {
-      const int64_t e0 = p.A[e] * (int64_t(bx0) * step + step / 2) + p.B[e] * (int64_t(by0) * step + step / 2) + p.C[e];
-      const int64_t ax = p.A[e] * step * (bx1 + kBlock - 1 - bx0), ay = p.B[e] * step * (by1 + kBlock - 1 - by0);
-      const int64_t spread = reach * (std::abs(p.A[e]) + std::abs(p.B[e]));
-      if (e0 + std::max<int64_t>(ax, 0) + std::max<int64_t>(ay, 0) + spread < 0) missed = true;
-      if (e0 + std::min<int64_t>(ax, 0) + std::min<int64_t>(ay, 0) - spread < 0) covered = false;
+      const EdgeSpan s = edgeSpan(p, e, bx0, by0, bx1 + kBlock - 1 - bx0, by1 + kBlock - 1 - by0, reach);
+      if (s.hi < 0) missed = true;
+      if (s.lo < 0) covered = false;
     }
     if (missed) continue;
     for (int by = by0; by <= y1; by += kBlock) {
@@ -656,14 +667,11 @@ void rasterizeTile(const DrawContext& ctx, int tile, WorkerState& w, FragmentSha
         int64_t E0[4];
         bool outside = false, full = true, narrow = true;
         for (int e = 0; e < ne; ++e) {
-          E0[e] = p.A[e] * (int64_t(bx) * step + step / 2) + p.B[e] * (int64_t(by) * step + step / 2) + p.C[e];
-          int64_t ax = p.A[e] * step * (kBlock - 1), ay = p.B[e] * step * (kBlock - 1);
-          const int64_t spread = reach * (std::abs(p.A[e]) + std::abs(p.B[e]));
-          int64_t lo = E0[e] + std::min<int64_t>(ax, 0) + std::min<int64_t>(ay, 0) - spread;
-          int64_t hi = E0[e] + std::max<int64_t>(ax, 0) + std::max<int64_t>(ay, 0) + spread;
-          if (hi < 0) outside = true;
-          if (lo < 0) full = false;
-          if (lo < INT32_MIN || hi > INT32_MAX) narrow = false;
+          const EdgeSpan s = edgeSpan(p, e, bx, by, kBlock - 1, kBlock - 1, reach);
+          E0[e] = s.at;
+          if (s.hi < 0) outside = true;
+          if (s.lo < 0) full = false;
+          if (s.lo < INT32_MIN || s.hi > INT32_MAX) narrow = false;
         }
         if (outside) continue;
         const int qx0 = std::max(bx, x0), qy0 = std::max(by, y0);
